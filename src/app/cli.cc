@@ -1,0 +1,63 @@
+#include "app/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/error.h"
+
+namespace omninav::app {
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+            std::istream& in) {
+  CLI::App app{"omninav: map and navigate textureless indoor spaces with one omnidirectional "
+               "(hyperboloid-mirror) camera"};
+  app.set_version_flag("--version", std::string("omninav ") + OMNINAV_VERSION);
+  app.require_subcommand(1);
+  int status = 0;
+  const Streams io{out, err, in, status};
+  add_render_command(app, io);
+  add_camera_command(app, io);
+  add_worlds_command(app, io);
+
+  std::vector<std::string> rev(args.rbegin(), args.rend());
+  if (!rev.empty()) rev.pop_back();  // the program name
+  try {
+    app.parse(rev);
+  } catch (const CLI::CallForHelp&) {
+    // Help of the deepest subcommand named on the line.
+    const CLI::App* shown = &app;
+    for (bool deeper = true; deeper;) {
+      deeper = false;
+      for (const CLI::App* sub : shown->get_subcommands()) {
+        shown = sub;
+        deeper = true;
+        break;
+      }
+    }
+    out << shown->help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    out << app.version() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    for (char& ch : msg) {
+      if (ch == '\n') ch = ' ';
+    }
+    err << "omninav: error: " << msg << " (see omninav --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    err << "omninav: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "omninav: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return status;
+}
+
+}  // namespace omninav::app

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace omninav::app {
+
+// Runs the omninav command line. Exit status: 0 success; 2 bad input (unknown option, missing or
+// malformed file, impossible parameter) with a one-line "omninav: error: ..." on `err`; 1 when a
+// command ran but its outcome is a failure (later: a run that did not reach its goal).
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+            std::istream& in);
+
+// Subcommand registration; each returns after adding its options and callback to `app`.
+struct Streams {
+  std::ostream& out;
+  std::ostream& err;
+  std::istream& in;
+  int& status;  // a command's own exit status when it ran (0 unless it sets one)
+};
+void add_render_command(CLI::App& app, const Streams& io);
+void add_camera_command(CLI::App& app, const Streams& io);
+void add_worlds_command(CLI::App& app, const Streams& io);
+
+}  // namespace omninav::app

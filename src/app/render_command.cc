@@ -1,0 +1,149 @@
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "app/cli.h"
+#include "camera/calibration.h"
+#include "common/atomic_write.h"
+#include "common/error.h"
+#include "common/text_parse.h"
+#include "sim/renderer.h"
+#include "sim/world_io.h"
+
+namespace omninav::app {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct RenderArgs {
+  std::string world = "corridor_20m";
+  std::string calib = "default";
+  std::string pose;
+  std::string poses_csv;
+  std::string out;
+  double noise = sim::RenderOptions{}.noise_sigma;
+  double blur = sim::RenderOptions{}.blur_sigma_px;
+  int spp = sim::RenderOptions{}.samples_per_pixel;
+  uint64_t seed = 0;
+};
+
+Pose2 pose_from_numbers(const std::vector<double>& v) {
+  Pose2 pose;
+  pose.position_m = {v[0], v[1]};
+  pose.heading_rad = v[2] * kDeg;
+  return pose;
+}
+
+// Reads "x,y,heading_deg" lines; blank lines, '#' comments and a header line are skipped.
+std::vector<Pose2> read_poses_csv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw_input_error(file, 0, "--poses", "cannot open file");
+  std::vector<Pose2> poses;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (poses.empty() && line.find_first_of("0123456789") > line.find_first_of("xXhH")) {
+      continue;  // header such as "x,y,heading_deg"
+    }
+    const auto v = parse_numbers(line, 3);
+    if (!v) throw_input_error(file, line_no, "", "expected 'x,y,heading_deg', got '" + line + "'");
+    poses.push_back(pose_from_numbers(*v));
+  }
+  if (poses.empty()) throw_input_error(file, 0, "", "no poses in file");
+  return poses;
+}
+
+void write_png(const std::filesystem::path& file, const cv::Mat& image) {
+  write_file_atomically(file, [&](const std::filesystem::path& tmp) {
+    return cv::imwrite(tmp.string(), image);
+  });
+}
+
+void run_render(const RenderArgs& args, const Streams& io) {
+  if (args.pose.empty() == args.poses_csv.empty()) {
+    throw InputError("render: give exactly one of --pose X,Y,HEADING_DEG or --poses FILE.csv");
+  }
+  sim::RenderOptions options;
+  options.noise_sigma = args.noise;
+  options.blur_sigma_px = args.blur;
+  options.samples_per_pixel = args.spp;
+  try {
+    options.check();
+  } catch (const InputError& e) {
+    throw InputError(std::string("render: ") + e.what());
+  }
+
+  std::vector<Pose2> poses;
+  if (!args.pose.empty()) {
+    const auto v = parse_numbers(args.pose, 3);
+    if (!v) throw InputError("--pose: expected X,Y,HEADING_DEG, got '" + args.pose + "'");
+    poses.push_back(pose_from_numbers(*v));
+    const std::filesystem::path out(args.out);
+    if (out.extension() != ".png") throw InputError("--out: expected a .png file, got '" + args.out + "'");
+  } else {
+    poses = read_poses_csv(args.poses_csv);
+  }
+
+  const sim::World world = sim::load_world(args.world);
+  const Calibration calib = load_calibration(args.calib);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (sim::clearance_m(world, poses[i].position_m) <= 0.0) {
+      io.err << "omninav: warning: pose " << i << " is on or inside a wall\n";
+    }
+  }
+  const sim::Renderer renderer(world, calib, options);
+
+  if (!args.pose.empty()) {
+    write_png(args.out, renderer.render(poses[0], args.seed));
+    io.out << "wrote " << args.out << "\n";
+    return;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (!std::filesystem::is_directory(args.out)) {
+    throw InputError("--out: cannot create directory '" + args.out + "'");
+  }
+  for (size_t i = 0; i < poses.size(); ++i) {
+    std::ostringstream name;
+    name << std::setw(6) << std::setfill('0') << i << ".png";
+    // Each image gets its own noise; the sequence is reproducible from --seed.
+    write_png(std::filesystem::path(args.out) / name.str(), renderer.render(poses[i], args.seed + i));
+    io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
+  }
+  io.err << "\n";
+  io.out << "wrote " << poses.size() << " images to " << args.out << "\n";
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, const Streams& io) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render the omnidirectional image(s) the camera sees from robot pose(s)");
+  cmd->add_option("--world", args->world, "Built-in world name or world YAML file")
+      ->capture_default_str();
+  cmd->add_option("--calib", args->calib, "Calibration YAML file or built-in name")
+      ->capture_default_str();
+  cmd->add_option("--pose", args->pose, "Robot pose X,Y,HEADING_DEG (metres, degrees CCW from +x)");
+  cmd->add_option("--poses", args->poses_csv, "CSV of poses, one 'x,y,heading_deg' per line");
+  cmd->add_option("--out", args->out, "Output .png (with --pose) or directory (with --poses)")
+      ->required();
+  cmd->add_option("--noise", args->noise, "Gaussian sensor noise sigma, grey levels (0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--blur", args->blur, "Gaussian optical blur sigma, pixels (0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--spp", args->spp, "Samples per pixel: 1, 4 or 16")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Noise seed (image i of --poses uses seed + i)")
+      ->capture_default_str();
+  cmd->callback([args, &io]() { run_render(*args, io); });
+}
+
+}  // namespace omninav::app

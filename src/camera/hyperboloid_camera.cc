@@ -1,0 +1,158 @@
+#include "camera/hyperboloid_camera.h"
+
+#include <cmath>
+
+namespace omninav {
+
+double HyperboloidCamera::c_m() const { return std::sqrt(a_m * a_m + b_m * b_m); }
+
+bool HyperboloidCamera::in_valid_region(const Eigen::Vector2d& pixel) const {
+  if (!(pixel.x() >= -0.5 && pixel.y() >= -0.5 && pixel.x() <= width_px - 0.5 &&
+        pixel.y() <= height_px - 0.5)) {
+    return false;
+  }
+  const double r2 = (pixel - principal_point_px).squaredNorm();
+  return r2 >= min_radius_px * min_radius_px && r2 <= max_radius_px * max_radius_px;
+}
+
+Eigen::Vector2d HyperboloidCamera::distort(const Eigen::Vector2d& ideal_uv) const {
+  const double rho2 = ideal_uv.squaredNorm() / (focal_px * focal_px);
+  return ideal_uv * (1.0 + rho2 * (k1 + k2 * rho2));
+}
+
+std::optional<Eigen::Vector2d> HyperboloidCamera::undistort(const Eigen::Vector2d& observed_uv) const {
+  if (k1 == 0.0 && k2 == 0.0) return observed_uv;
+  const double r_obs = observed_uv.norm();
+  if (r_obs == 0.0) return observed_uv;
+  // Newton on the radius: h(r) = r (1 + k1 (r/f)^2 + k2 (r/f)^4) = r_obs.
+  const double inv_f2 = 1.0 / (focal_px * focal_px);
+  double r = r_obs;
+  for (int iter = 0; iter < 50; ++iter) {
+    const double q = r * r * inv_f2;
+    const double h = r * (1.0 + q * (k1 + k2 * q)) - r_obs;
+    const double dh = 1.0 + q * (3.0 * k1 + 5.0 * k2 * q);
+    if (!(dh > 0.0)) return std::nullopt;  // distortion folds over here: no unique inverse
+    const double step = h / dh;
+    r -= step;
+    if (std::abs(step) <= 1e-15 * r_obs) break;
+  }
+  if (!(r > 0.0) || std::abs(r * (1.0 + r * r * inv_f2 * (k1 + k2 * r * r * inv_f2)) - r_obs) >
+                        1e-10 * r_obs) {
+    return std::nullopt;
+  }
+  return observed_uv * (r / r_obs);
+}
+
+std::optional<Eigen::Vector3d> HyperboloidCamera::unproject(const Eigen::Vector2d& pixel) const {
+  if (!in_valid_region(pixel)) return std::nullopt;
+  const std::optional<Eigen::Vector2d> uv = undistort(pixel - principal_point_px);
+  if (!uv) return std::nullopt;
+  const double a2 = a_m * a_m;
+  const double b2 = b_m * b_m;
+  const double c = c_m();
+  const double f = focal_px;
+  const double rho2 = uv->squaredNorm();
+  // The line of sight from the lens centre (0,0,-2c) along (u, v, f) meets the mirror at
+  // (s u, s v, s f - 2c). Substituting into the mirror equation gives
+  //   (a^2 f^2 - b^2 rho^2) s^2 - 2 a^2 f c s + a^4 = 0,
+  // whose roots are s = a^2 (f c +- b sqrt(rho^2 + f^2)) / (a^2 f^2 - b^2 rho^2).
+  // Seed Eq. (2): the '+' root is the upper sheet (the mirror; at rho = 0 it gives the vertex
+  // Z = b), and the radical is b sqrt(u^2 + v^2 + f^2). (The f sqrt(...) printed in one seed
+  // text does not satisfy the mirror equation; tests/camera prove this.)
+  const double denom = a2 * f * f - b2 * rho2;
+  if (!(denom > 0.0)) return std::nullopt;  // beyond the asymptote: no mirror there
+  const double s = a2 * (f * c + b_m * std::sqrt(rho2 + f * f)) / denom;
+  // Seed Eq. (1): r = [s u, s v, s f - 2c], normalised.
+  const Eigen::Vector3d r(s * uv->x(), s * uv->y(), s * f - 2.0 * c);
+  return r.normalized();
+}
+
+std::optional<Eigen::Vector2d> HyperboloidCamera::project(
+    const Eigen::Vector3d& point, Eigen::Matrix<double, 2, 3>* d_pixel_d_point) const {
+  const double n = point.norm();
+  if (!(n > 0.0)) return std::nullopt;
+  const double a2 = a_m * a_m;
+  const double b2 = b_m * b_m;
+  const double c = c_m();
+  // The mirror point on the ray is P = a^2 X / (b |X| - c z) (the positive root of the mirror
+  // equation along the ray); it exists while z/|X| < b/c, i.e. below the asymptote.
+  if (!(b_m * n - c * point.z() > 0.0)) return std::nullopt;
+  // Perspective projection of P from the lens centre (0,0,-2c), simplified:
+  //   (u, v) = f a^2 (x, y) / (2 b c |X| - (a^2 + 2 b^2) z).
+  const double den = 2.0 * b_m * c * n - (a2 + 2.0 * b2) * point.z();
+  const double k = focal_px * a2;
+  const Eigen::Vector2d ideal(k * point.x() / den, k * point.y() / den);
+  const Eigen::Vector2d observed = distort(ideal);
+  const Eigen::Vector2d pixel = principal_point_px + observed;
+  if (!in_valid_region(pixel)) return std::nullopt;
+
+  if (d_pixel_d_point != nullptr) {
+    // d ideal / d X
+    Eigen::Vector3d d_den = (2.0 * b_m * c / n) * point;
+    d_den.z() -= a2 + 2.0 * b2;
+    Eigen::Matrix<double, 2, 3> d_ideal;
+    d_ideal.row(0) = -(ideal.x() / den) * d_den.transpose();
+    d_ideal.row(1) = -(ideal.y() / den) * d_den.transpose();
+    d_ideal(0, 0) += k / den;
+    d_ideal(1, 1) += k / den;
+    // d observed / d ideal
+    const double inv_f2 = 1.0 / (focal_px * focal_px);
+    const double rho2 = ideal.squaredNorm() * inv_f2;
+    const double factor = 1.0 + rho2 * (k1 + k2 * rho2);
+    const double d_factor_d_rho2 = k1 + 2.0 * k2 * rho2;
+    Eigen::Matrix2d d_obs = factor * Eigen::Matrix2d::Identity() +
+                            (2.0 * inv_f2 * d_factor_d_rho2) * ideal * ideal.transpose();
+    *d_pixel_d_point = d_obs * d_ideal;
+  }
+  return pixel;
+}
+
+double HyperboloidCamera::elevation_at_radius(double radius_px) const {
+  const std::optional<Eigen::Vector2d> uv = undistort(Eigen::Vector2d(radius_px, 0.0));
+  const double rho = uv ? uv->x() : radius_px;
+  const double a2 = a_m * a_m;
+  const double f = focal_px;
+  const double c = c_m();
+  const double denom = a2 * f * f - b_m * b_m * rho * rho;
+  if (!(denom > 0.0)) return std::atan2(b_m, a_m);  // the asymptote
+  const double s = a2 * (f * c + b_m * std::sqrt(rho * rho + f * f)) / denom;
+  return std::atan2(s * f - 2.0 * c, s * rho);
+}
+
+std::optional<HyperboloidCamera::Problem> HyperboloidCamera::find_problem() const {
+  const auto problem = [](std::string field, std::string reason) {
+    return std::optional<Problem>(Problem{std::move(field), std::move(reason)});
+  };
+  if (width_px <= 0) return problem("image.width", "must be > 0");
+  if (height_px <= 0) return problem("image.height", "must be > 0");
+  if (!(a_m > 0.0) || !std::isfinite(a_m)) return problem("mirror.a", "must be > 0");
+  if (!(b_m > 0.0) || !std::isfinite(b_m)) return problem("mirror.b", "must be > 0");
+  if (!(focal_px > 0.0) || !std::isfinite(focal_px)) return problem("focal_px", "must be > 0");
+  if (!(principal_point_px.x() >= 0.0 && principal_point_px.x() <= width_px &&
+        principal_point_px.y() >= 0.0 && principal_point_px.y() <= height_px)) {
+    return problem("principal_point", "must lie inside the image");
+  }
+  if (!(min_radius_px >= 0.0 && min_radius_px < max_radius_px)) {
+    return problem("valid_radius_px", "must be [inner, outer] with 0 <= inner < outer");
+  }
+  // Radial distortion must be one-to-one over the annulus, or pixels would have two rays.
+  const double inv_f2 = 1.0 / (focal_px * focal_px);
+  const std::optional<Eigen::Vector2d> outer = undistort(Eigen::Vector2d(max_radius_px, 0.0));
+  if (!outer) return problem("distortion", "not invertible within the valid radius");
+  for (int i = 0; i <= 200; ++i) {
+    const double r = outer->x() * i / 200.0;
+    const double q = r * r * inv_f2;
+    if (!(1.0 + q * (3.0 * k1 + 5.0 * k2 * q) > 0.0)) {
+      return problem("distortion", "not monotonic within the valid radius");
+    }
+  }
+  const double asymptote_px = a_m * focal_px / b_m;
+  if (!(outer->x() < asymptote_px)) {
+    return problem("valid_radius_px",
+                   "outer radius reaches the mirror's asymptote (a f / b = " +
+                       std::to_string(asymptote_px) + " px): no mirror is seen there");
+  }
+  return std::nullopt;
+}
+
+}  // namespace omninav

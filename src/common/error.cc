@@ -1,0 +1,28 @@
+#include "common/error.h"
+
+#include <sstream>
+
+namespace omninav {
+
+std::string input_error_message(const std::string& file, int line, const std::string& field,
+                                const std::string& problem) {
+  std::ostringstream out;
+  out << file;
+  if (line > 0) out << ':' << line;
+  out << ": ";
+  if (!field.empty()) out << field << ": ";
+  out << problem;
+  std::string msg = out.str();
+  // Keep it one line whatever the problem text contains.
+  for (char& ch : msg) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  return msg;
+}
+
+void throw_input_error(const std::string& file, int line, const std::string& field,
+                       const std::string& problem) {
+  throw InputError(input_error_message(file, line, field, problem));
+}
+
+}  // namespace omninav

@@ -1,0 +1,39 @@
+#include "common/text_parse.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace omninav {
+
+std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t count) {
+  std::vector<double> values;
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) ++i;
+    if (i == text.size()) break;
+    double v = 0;
+    const char* begin = text.data() + i;
+    const char* end = text.data() + text.size();
+    if (*begin == '+') ++begin;  // from_chars rejects a leading '+'
+    const auto [ptr, ec] = std::from_chars(begin, end, v);
+    if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+    values.push_back(v);
+    i = static_cast<size_t>(ptr - text.data());
+    const size_t after_number = i;
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) ++i;
+    if (i < text.size()) {
+      if (text[i] == ',') {
+        ++i;
+        if (text.find_first_not_of(" \t\r", i) == std::string_view::npos) {
+          return std::nullopt;  // trailing comma
+        }
+      } else if (i == after_number) {
+        return std::nullopt;  // a number followed by neither a blank nor a comma
+      }
+    }
+  }
+  if (values.size() != count) return std::nullopt;
+  return values;
+}
+
+}  // namespace omninav

@@ -1,0 +1,31 @@
+#include "geometry/rigid3.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace omninav {
+
+Eigen::Matrix3d rotation_z(double angle_rad) {
+  return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+double rotation_angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double cos_angle = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(cos_angle);
+}
+
+double wrap_angle(double angle_rad) {
+  double a = std::remainder(angle_rad, 2.0 * M_PI);  // in [-pi, pi]
+  if (a <= -M_PI) a += 2.0 * M_PI;
+  return a;
+}
+
+Rigid3d Pose2::world_from_robot() const {
+  return {rotation_z(heading_rad), Eigen::Vector3d(position_m.x(), position_m.y(), 0.0)};
+}
+
+Eigen::Vector2d Pose2::forward() const {
+  return {std::cos(heading_rad), std::sin(heading_rad)};
+}
+
+}  // namespace omninav

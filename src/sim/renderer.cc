@@ -1,0 +1,491 @@
+#include "sim/renderer.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+
+namespace omninav::sim {
+
+void RenderOptions::check() const {
+  const auto bad = [](const std::string& field, const std::string& why) {
+    throw_input_error("render options", 0, field, why);
+  };
+  if (samples_per_pixel != 1 && samples_per_pixel != 4 && samples_per_pixel != 16) {
+    bad("samples_per_pixel", "must be 1, 4 or 16 (got " + std::to_string(samples_per_pixel) + ")");
+  }
+  if (!(noise_sigma >= 0.0 && noise_sigma < 100.0)) bad("noise_sigma", "must be in [0, 100)");
+  if (!(blur_sigma_px >= 0.0 && blur_sigma_px < 20.0)) bad("blur_sigma_px", "must be in [0, 20)");
+  if (!(ambient >= 0.0 && ambient <= 10.0)) bad("ambient", "must be in [0, 10]");
+  if (!(exposure > 0.0 && exposure <= 100.0)) bad("exposure", "must be in (0, 100]");
+}
+
+namespace {
+
+// Irradiance over a planar surface on a regular (u, v) grid, sampled bilinearly.
+struct LightMap {
+  float u0 = 0, v0 = 0, inv_texel = 1;
+  int nu = 1, nv = 1;
+  std::vector<float> irradiance;
+
+  float sample(float u, float v) const {
+    const float fu = std::clamp((u - u0) * inv_texel, 0.0f, static_cast<float>(nu - 1));
+    const float fv = std::clamp((v - v0) * inv_texel, 0.0f, static_cast<float>(nv - 1));
+    const int iu = std::min(static_cast<int>(fu), nu - 2 < 0 ? 0 : nu - 2);
+    const int iv = std::min(static_cast<int>(fv), nv - 2 < 0 ? 0 : nv - 2);
+    const float wu = nu > 1 ? fu - iu : 0.0f;
+    const float wv = nv > 1 ? fv - iv : 0.0f;
+    const int iu1 = nu > 1 ? iu + 1 : iu;
+    const int iv1 = nv > 1 ? iv + 1 : iv;
+    const float* row0 = &irradiance[static_cast<size_t>(iv) * nu];
+    const float* row1 = &irradiance[static_cast<size_t>(iv1) * nu];
+    const float top = row0[iu] + wu * (row0[iu1] - row0[iu]);
+    const float bottom = row1[iu] + wu * (row1[iu1] - row1[iu]);
+    return top + wv * (bottom - top);
+  }
+};
+
+// A vertical rectangle over the floor-plan segment p0 -> p0 + e, z in [z0, z1]: a wall or a box
+// side. Panels on it are albedo decals in its (s, z) coordinates, s in metres along e.
+struct Quad {
+  float p0x, p0y, ex, ey, length, z0, z1, albedo;
+  int lightmap[2];  // side 0: the side to the left of e; side 1: the other
+  int panel_begin, panel_end;
+};
+
+struct Decal {
+  float s0, s1, z0, z1, albedo;
+};
+
+// A horizontal rectangle (box top) at height z: centre, unit axis (cx, sx), half extents.
+struct TopRect {
+  float x, y, cx, sx, hx, hy, z, albedo;
+  int lightmap;
+};
+
+enum SurfaceKind : int { kNone = 0, kFloor, kCeiling, kQuad, kTop };
+
+struct Hit {
+  float t = std::numeric_limits<float>::infinity();
+  int kind = kNone;
+  int index = -1;
+  float s = 0;  // along a quad, metres
+};
+
+struct Scene {
+  float ceiling_z = 2.6f;
+  float floor_albedo = 0.35f, ceiling_albedo = 0.85f;
+  std::vector<Quad> quads;
+  std::vector<Decal> decals;
+  std::vector<TopRect> tops;
+  LightMap floor_map, ceiling_map;
+  std::vector<LightMap> maps;  // quads (two per quad) and tops
+};
+
+// Occlusion test for a shadow ray from p to the light at p + d (t in (0, 1)).
+bool occluded(const Scene& scene, const Eigen::Vector3f& p, const Eigen::Vector3f& d,
+              int skip_quad, int skip_top) {
+  for (size_t i = 0; i < scene.quads.size(); ++i) {
+    if (static_cast<int>(i) == skip_quad) continue;
+    const Quad& q = scene.quads[i];
+    const float denom = d.x() * q.ey - d.y() * q.ex;
+    if (std::abs(denom) < 1e-12f) continue;
+    const float wx = q.p0x - p.x(), wy = q.p0y - p.y();
+    const float t = (wx * q.ey - wy * q.ex) / denom;
+    if (t <= 1e-4f || t >= 1.0f - 1e-4f) continue;
+    const float s = (wx * d.y() - wy * d.x()) / denom;
+    if (s < 0.0f || s > 1.0f) continue;
+    const float z = p.z() + t * d.z();
+    if (z >= q.z0 && z <= q.z1) return true;
+  }
+  for (size_t i = 0; i < scene.tops.size(); ++i) {
+    if (static_cast<int>(i) == skip_top) continue;
+    const TopRect& r = scene.tops[i];
+    if (std::abs(d.z()) < 1e-12f) continue;
+    const float t = (r.z - p.z()) / d.z();
+    if (t <= 1e-4f || t >= 1.0f - 1e-4f) continue;
+    const float lx = p.x() + t * d.x() - r.x, ly = p.y() + t * d.y() - r.y;
+    if (std::abs(r.cx * lx + r.sx * ly) <= r.hx && std::abs(-r.sx * lx + r.cx * ly) <= r.hy) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Bakes irradiance (ambient + direct light with shadows) on a planar grid: texel (i, j) is at
+// world point origin + (i + 0.5) * du + (j + 0.5) * dv, with the given unit normal.
+void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, LightMap& map,
+          const Eigen::Vector3f& origin, const Eigen::Vector3f& du, const Eigen::Vector3f& dv,
+          const Eigen::Vector3f& normal, int skip_quad, int skip_top) {
+  constexpr float kCutoff2 = 12.0f * 12.0f;  // lamps farther than 12 m contribute < 1 %
+  map.irradiance.assign(static_cast<size_t>(map.nu) * map.nv, 0.0f);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int j = 0; j < map.nv; ++j) {
+    for (int i = 0; i < map.nu; ++i) {
+      const Eigen::Vector3f p =
+          origin + (i + 0.5f) * du + (j + 0.5f) * dv + 1e-3f * normal;  // off the surface
+      float e = static_cast<float>(ambient);
+      for (const Light& light : lights) {
+        const Eigen::Vector3f d = light.position.cast<float>() - p;
+        const float dist2 = d.squaredNorm();
+        if (dist2 > kCutoff2 || dist2 < 1e-8f) continue;
+        const float cos_in = normal.dot(d);
+        if (cos_in <= 0.0f) continue;
+        if (occluded(scene, p, d, skip_quad, skip_top)) continue;
+        e += static_cast<float>(light.intensity) * cos_in / (dist2 * std::sqrt(dist2));
+      }
+      map.irradiance[static_cast<size_t>(j) * map.nu + i] = e;
+    }
+  }
+}
+
+LightMap make_grid(float u0, float v0, float u_len, float v_len, float texel) {
+  LightMap map;
+  map.nu = std::max(2, static_cast<int>(std::ceil(u_len / texel)));
+  map.nv = std::max(2, static_cast<int>(std::ceil(v_len / texel)));
+  map.inv_texel = 1.0f / texel;
+  // Texel (i, j) is centred at (u0, v0) + (i + 0.5, j + 0.5) * texel; sample() measures from the
+  // first centre.
+  map.u0 = u0 + 0.5f * texel;
+  map.v0 = v0 + 0.5f * texel;
+  return map;
+}
+
+Scene build_scene(const World& world, const RenderOptions& options) {
+  Scene scene;
+  scene.ceiling_z = static_cast<float>(world.ceiling_height_m);
+  scene.floor_albedo = static_cast<float>(world.floor_albedo);
+  scene.ceiling_albedo = static_cast<float>(world.ceiling_albedo);
+
+  const auto add_quad = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z1,
+                            double albedo) {
+    Quad q{};
+    q.p0x = static_cast<float>(a.x());
+    q.p0y = static_cast<float>(a.y());
+    q.ex = static_cast<float>(b.x() - a.x());
+    q.ey = static_cast<float>(b.y() - a.y());
+    q.length = static_cast<float>((b - a).norm());
+    q.z0 = 0.0f;
+    q.z1 = static_cast<float>(z1);
+    q.albedo = static_cast<float>(albedo);
+    q.panel_begin = q.panel_end = static_cast<int>(scene.decals.size());
+    scene.quads.push_back(q);
+    return scene.quads.size() - 1;
+  };
+
+  for (const Wall& w : world.walls) {
+    const size_t qi = add_quad(w.from, w.to, w.height_m, w.albedo);
+    Quad& q = scene.quads[qi];
+    const Eigen::Vector2d e = (w.to - w.from) / (w.to - w.from).norm();
+    for (const Panel& p : world.panels) {
+      if (distance_to_segment(p.from, w.from, w.to) > 0.01 ||
+          distance_to_segment(p.to, w.from, w.to) > 0.01) {
+        continue;
+      }
+      const float s_a = static_cast<float>((p.from - w.from).dot(e));
+      const float s_b = static_cast<float>((p.to - w.from).dot(e));
+      scene.decals.push_back({std::min(s_a, s_b), std::max(s_a, s_b),
+                              static_cast<float>(p.bottom_m), static_cast<float>(p.top_m),
+                              static_cast<float>(p.albedo)});
+    }
+    q.panel_end = static_cast<int>(scene.decals.size());
+  }
+  for (const Box& box : world.boxes) {
+    const auto c = box.corners();
+    for (size_t i = 0; i < 4; ++i) add_quad(c[i], c[(i + 1) % 4], box.height_m, box.albedo);
+    scene.tops.push_back({static_cast<float>(box.center.x()), static_cast<float>(box.center.y()),
+                          static_cast<float>(std::cos(box.yaw_rad)),
+                          static_cast<float>(std::sin(box.yaw_rad)),
+                          static_cast<float>(0.5 * box.size_m.x()),
+                          static_cast<float>(0.5 * box.size_m.y()),
+                          static_cast<float>(box.height_m), static_cast<float>(box.albedo), -1});
+  }
+
+  // Light maps. Floor and ceiling cover the floor plan's bounds plus a margin; beyond it the
+  // edge texel is repeated (only ever seen at a great distance).
+  const auto [lo, hi] = floor_plan_bounds(world);
+  const float margin = 1.0f;
+  const float fx0 = static_cast<float>(lo.x()) - margin, fy0 = static_cast<float>(lo.y()) - margin;
+  const float fxl = static_cast<float>(hi.x() - lo.x()) + 2 * margin;
+  const float fyl = static_cast<float>(hi.y() - lo.y()) + 2 * margin;
+  // Keep the bake bounded on large worlds: at most ~1M texels per horizontal map.
+  const float flat_texel = std::max(0.10f, std::sqrt(fxl * fyl / 1.0e6f));
+  const float wall_texel = 0.05f;
+  const double ambient = options.ambient;
+  const std::vector<Light>& lights = world.lights;
+
+  scene.floor_map = make_grid(fx0, fy0, fxl, fyl, flat_texel);
+  bake(scene, lights, ambient, scene.floor_map, {fx0, fy0, 0.0f}, {1.0f / scene.floor_map.inv_texel, 0, 0},
+       {0, 1.0f / scene.floor_map.inv_texel, 0}, {0, 0, 1}, -1, -1);
+  scene.ceiling_map = make_grid(fx0, fy0, fxl, fyl, flat_texel);
+  bake(scene, lights, ambient, scene.ceiling_map, {fx0, fy0, scene.ceiling_z},
+       {1.0f / scene.ceiling_map.inv_texel, 0, 0}, {0, 1.0f / scene.ceiling_map.inv_texel, 0},
+       {0, 0, -1}, -1, -1);
+
+  for (size_t qi = 0; qi < scene.quads.size(); ++qi) {
+    Quad& q = scene.quads[qi];
+    const Eigen::Vector3f along(q.ex / q.length, q.ey / q.length, 0.0f);
+    const Eigen::Vector3f left(-along.y(), along.x(), 0.0f);
+    for (int side = 0; side < 2; ++side) {
+      LightMap map = make_grid(0.0f, q.z0, q.length, q.z1 - q.z0, wall_texel);
+      const float texel = 1.0f / map.inv_texel;
+      bake(scene, lights, ambient, map, {q.p0x, q.p0y, q.z0}, along * texel, {0, 0, texel},
+           side == 0 ? left : Eigen::Vector3f(-left), static_cast<int>(qi), -1);
+      q.lightmap[side] = static_cast<int>(scene.maps.size());
+      scene.maps.push_back(std::move(map));
+    }
+  }
+  for (size_t ti = 0; ti < scene.tops.size(); ++ti) {
+    TopRect& r = scene.tops[ti];
+    LightMap map = make_grid(-r.hx, -r.hy, 2 * r.hx, 2 * r.hy, wall_texel);
+    const float texel = 1.0f / map.inv_texel;
+    const Eigen::Vector3f ax(r.cx, r.sx, 0.0f), ay(-r.sx, r.cx, 0.0f);
+    const Eigen::Vector3f origin = Eigen::Vector3f(r.x, r.y, r.z) - r.hx * ax - r.hy * ay;
+    bake(scene, lights, ambient, map, origin, ax * texel, ay * texel, {0, 0, 1}, -1,
+         static_cast<int>(ti));
+    r.lightmap = static_cast<int>(scene.maps.size());
+    scene.maps.push_back(std::move(map));
+  }
+  return scene;
+}
+
+// Nearest intersection of the ray o + t d (t > 0) with the scene.
+inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, float dy, float dz) {
+  Hit hit;
+  if (dz < 0.0f) {
+    hit.t = -oz / dz;
+    hit.kind = kFloor;
+  } else if (dz > 0.0f) {
+    hit.t = (scene.ceiling_z - oz) / dz;
+    hit.kind = kCeiling;
+  }
+  const Quad* quads = scene.quads.data();
+  const int n = static_cast<int>(scene.quads.size());
+  for (int i = 0; i < n; ++i) {
+    const Quad& q = quads[i];
+    const float denom = dx * q.ey - dy * q.ex;
+    if (denom == 0.0f) continue;
+    const float inv = 1.0f / denom;
+    const float wx = q.p0x - ox, wy = q.p0y - oy;
+    const float t = (wx * q.ey - wy * q.ex) * inv;
+    if (!(t > 0.0f && t < hit.t)) continue;
+    const float s = (wx * dy - wy * dx) * inv;
+    if (s < 0.0f || s > 1.0f) continue;
+    const float z = oz + t * dz;
+    if (z < q.z0 || z > q.z1) continue;
+    hit.t = t;
+    hit.kind = kQuad;
+    hit.index = i;
+    hit.s = s * q.length;
+  }
+  if (dz != 0.0f) {
+    for (size_t i = 0; i < scene.tops.size(); ++i) {
+      const TopRect& r = scene.tops[i];
+      const float t = (r.z - oz) / dz;
+      if (!(t > 0.0f && t < hit.t)) continue;
+      const float lx = ox + t * dx - r.x, ly = oy + t * dy - r.y;
+      if (std::abs(r.cx * lx + r.sx * ly) <= r.hx && std::abs(-r.sx * lx + r.cx * ly) <= r.hy) {
+        hit.t = t;
+        hit.kind = kTop;
+        hit.index = static_cast<int>(i);
+      }
+    }
+  }
+  return hit;
+}
+
+// Radiance (albedo times irradiance) at a hit; `quad_side` says which side of each quad the
+// camera is on.
+inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float oz, float dx,
+                   float dy, float dz, const unsigned char* quad_side) {
+  const float x = ox + hit.t * dx, y = oy + hit.t * dy;
+  switch (hit.kind) {
+    case kFloor:
+      return scene.floor_albedo * scene.floor_map.sample(x, y);
+    case kCeiling:
+      return scene.ceiling_albedo * scene.ceiling_map.sample(x, y);
+    case kQuad: {
+      const Quad& q = scene.quads[hit.index];
+      const float z = oz + hit.t * dz;
+      float albedo = q.albedo;
+      for (int k = q.panel_begin; k < q.panel_end; ++k) {
+        const Decal& p = scene.decals[k];
+        if (hit.s >= p.s0 && hit.s <= p.s1 && z >= p.z0 && z <= p.z1) albedo = p.albedo;
+      }
+      return albedo * scene.maps[q.lightmap[quad_side[hit.index]]].sample(hit.s, z);
+    }
+    case kTop: {
+      const TopRect& r = scene.tops[hit.index];
+      const float lx = x - r.x, ly = y - r.y;
+      return r.albedo *
+             scene.maps[r.lightmap].sample(r.cx * lx + r.sx * ly, -r.sx * lx + r.cx * ly);
+    }
+    default:
+      return 0.0f;
+  }
+}
+
+// Sub-pixel sample offsets (pixel units, around the pixel centre).
+std::vector<std::array<double, 2>> sample_pattern(int spp) {
+  if (spp == 1) return {{0.0, 0.0}};
+  if (spp == 4) {
+    // Rotated grid: no two samples share a row or column, so near-horizontal and near-vertical
+    // edges get four distinct coverage levels.
+    return {{-0.125, -0.375}, {0.375, -0.125}, {0.125, 0.375}, {-0.375, 0.125}};
+  }
+  // 4x4 stratified grid, deterministically jittered (n-rooks within strata).
+  std::vector<std::array<double, 2>> pattern;
+  const int perm[4] = {2, 0, 3, 1};
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      pattern.push_back({(i + (perm[j] + 0.5) / 4.0) / 4.0 - 0.5, (j + (perm[i] + 0.5) / 4.0) / 4.0 - 0.5});
+    }
+  }
+  return pattern;
+}
+
+inline uint64_t splitmix64(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Calibration calib;
+  RenderOptions options;
+  Scene scene;
+  // Precomputed rays of the annulus pixels, row-major: pixel p is at (pixel_col[p], row), its
+  // samples are rays[sample_begin[p] .. sample_begin[p + 1]), rows start at row_begin[row].
+  std::vector<int> row_begin;
+  std::vector<int> pixel_col;
+  std::vector<int> sample_begin;
+  std::vector<Eigen::Vector3f> rays;
+};
+
+Renderer::Renderer(const World& world, const Calibration& calib, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  options.check();
+  impl_->calib = calib;
+  impl_->options = options;
+  impl_->scene = build_scene(world, options);
+
+  const HyperboloidCamera& cam = calib.camera;
+  const auto pattern = sample_pattern(options.samples_per_pixel);
+  impl_->row_begin.assign(cam.height_px + 1, 0);
+  for (int row = 0; row < cam.height_px; ++row) {
+    impl_->row_begin[row] = static_cast<int>(impl_->pixel_col.size());
+    for (int col = 0; col < cam.width_px; ++col) {
+      const int first = static_cast<int>(impl_->rays.size());
+      for (const auto& [du, dv] : pattern) {
+        if (auto ray = cam.unproject(Eigen::Vector2d(col + du, row + dv))) {
+          impl_->rays.push_back(ray->cast<float>());
+        }
+      }
+      if (static_cast<int>(impl_->rays.size()) > first) {
+        impl_->pixel_col.push_back(col);
+        impl_->sample_begin.push_back(first);
+      }
+    }
+  }
+  impl_->row_begin[cam.height_px] = static_cast<int>(impl_->pixel_col.size());
+  impl_->sample_begin.push_back(static_cast<int>(impl_->rays.size()));
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+
+cv::Mat Renderer::render_radiance(const Pose2& world_from_robot) const {
+  const Impl& im = *impl_;
+  const HyperboloidCamera& cam = im.calib.camera;
+  const Rigid3d world_from_cam = world_from_robot.world_from_robot() * im.calib.mount.robot_from_cam();
+  // The camera is mounted z-up, so world_from_cam's rotation is a rotation about z.
+  const float cos_yaw = static_cast<float>(world_from_cam.rotation(0, 0));
+  const float sin_yaw = static_cast<float>(world_from_cam.rotation(1, 0));
+  const float ox = static_cast<float>(world_from_cam.translation.x());
+  const float oy = static_cast<float>(world_from_cam.translation.y());
+  const float oz = static_cast<float>(world_from_cam.translation.z());
+
+  std::vector<unsigned char> quad_side(im.scene.quads.size());
+  for (size_t i = 0; i < im.scene.quads.size(); ++i) {
+    const Quad& q = im.scene.quads[i];
+    quad_side[i] = (q.ex * (oy - q.p0y) - q.ey * (ox - q.p0x)) > 0.0f ? 0 : 1;
+  }
+
+  cv::Mat out(cam.height_px, cam.width_px, CV_32FC1, cv::Scalar(0));
+  const float gain = static_cast<float>(255.0 * im.options.exposure /
+                                        im.options.samples_per_pixel);
+  const Eigen::Vector3f* rays = im.rays.data();
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int row = 0; row < cam.height_px; ++row) {
+    float* dst = out.ptr<float>(row);
+    for (int p = im.row_begin[row]; p < im.row_begin[row + 1]; ++p) {
+      float sum = 0.0f;
+      for (int k = im.sample_begin[p]; k < im.sample_begin[p + 1]; ++k) {
+        const Eigen::Vector3f& r = rays[k];
+        const float dx = cos_yaw * r.x() - sin_yaw * r.y();
+        const float dy = sin_yaw * r.x() + cos_yaw * r.y();
+        const float dz = r.z();
+        const Hit hit = trace(im.scene, ox, oy, oz, dx, dy, dz);
+        sum += shade(im.scene, hit, ox, oy, oz, dx, dy, dz, quad_side.data());
+      }
+      dst[im.pixel_col[p]] = std::min(255.0f, gain * sum);
+    }
+  }
+  return out;
+}
+
+cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
+  const Impl& im = *impl_;
+  cv::Mat radiance = render_radiance(world_from_robot);
+  if (im.options.blur_sigma_px > 0.0) {
+    cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), im.options.blur_sigma_px);
+  }
+  const HyperboloidCamera& cam = im.calib.camera;
+  cv::Mat out(cam.height_px, cam.width_px, CV_8UC1, cv::Scalar(0));
+  const float sigma = static_cast<float>(im.options.noise_sigma);
+#pragma omp parallel for schedule(static)
+  for (int row = 0; row < cam.height_px; ++row) {
+    // One generator per row, seeded from (seed, row): the same image for any thread count.
+    uint64_t state = seed * 0x2545F4914F6CDD1Dull + static_cast<uint64_t>(row) * 0x9E3779B97F4A7C15ull;
+    const float* src = radiance.ptr<float>(row);
+    unsigned char* dst = out.ptr<unsigned char>(row);
+    float spare = 0.0f;
+    bool has_spare = false;
+    for (int p = im.row_begin[row]; p < im.row_begin[row + 1]; ++p) {
+      const int col = im.pixel_col[p];
+      float v = src[col];
+      if (sigma > 0.0f) {
+        float n;
+        if (has_spare) {
+          n = spare;
+          has_spare = false;
+        } else {
+          // Box-Muller: two normals from two uniforms in (0, 1].
+          const double u1 = (static_cast<double>(splitmix64(state) >> 11) + 1.0) * 0x1.0p-53;
+          const double u2 = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
+          const double radius = std::sqrt(-2.0 * std::log(u1));
+          n = static_cast<float>(radius * std::cos(2.0 * M_PI * u2));
+          spare = static_cast<float>(radius * std::sin(2.0 * M_PI * u2));
+          has_spare = true;
+        }
+        v += sigma * n;
+      }
+      dst[col] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+    }
+  }
+  return out;
+}
+
+}  // namespace omninav::sim

@@ -1,0 +1,101 @@
+#include "sim/robot.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace omninav::sim {
+
+void MotionNoiseOptions::check() const {
+  const auto nonneg = [](double v, const char* field) {
+    if (!(v >= 0.0 && v < 1.0)) throw_input_error("motion noise", 0, field, "must be in [0, 1)");
+  };
+  nonneg(distance_sigma_fraction, "distance_sigma_fraction");
+  nonneg(drift_sigma_rad_per_m, "drift_sigma_rad_per_m");
+  nonneg(rotation_sigma_fraction, "rotation_sigma_fraction");
+  nonneg(odometry_distance_sigma_fraction, "odometry_distance_sigma_fraction");
+  nonneg(odometry_rotation_sigma_fraction, "odometry_rotation_sigma_fraction");
+}
+
+bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m) {
+  return clearance_m(world, p) < radius_m;
+}
+
+SimRobot::SimRobot(const World& world, const MotionNoiseOptions& noise, uint64_t seed)
+    : world_(world), noise_(noise), rng_(seed), pose_(world.start) {
+  noise_.check();
+  collided_ = disk_collides(world_, pose_.position_m, world_.robot_radius_m);
+}
+
+MotionOutcome SimRobot::advance(double distance_m) {
+  MotionOutcome outcome;
+  if (collided_ || distance_m == 0.0) {
+    outcome.collided = collided_;
+    return outcome;
+  }
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double true_distance = distance_m * (1.0 + noise_.distance_sigma_fraction * unit(rng_));
+  const double curvature = noise_.drift_sigma_rad_per_m * unit(rng_);  // rad per metre
+  const double radius = world_.robot_radius_m;
+
+  // Pose after driving `s` metres along the arc from `start`.
+  const Pose2 start = pose_;
+  const auto pose_at = [&](double s) {
+    Pose2 p = start;
+    const double dtheta = curvature * s;
+    if (std::abs(dtheta) < 1e-9) {
+      p.position_m += s * start.forward();
+    } else {
+      const double r = s / dtheta;
+      const Eigen::Vector2d left(-std::sin(start.heading_rad), std::cos(start.heading_rad));
+      const Eigen::Vector2d centre = start.position_m + r * left;
+      const double h = start.heading_rad + dtheta;
+      p.position_m = centre - r * Eigen::Vector2d(-std::sin(h), std::cos(h));
+    }
+    p.heading_rad = wrap_angle(start.heading_rad + dtheta);
+    return p;
+  };
+
+  const double sign = true_distance < 0.0 ? -1.0 : 1.0;
+  const double length = std::abs(true_distance);
+  constexpr double kStep = 0.01;
+  double free_s = 0.0;
+  bool hit = false;
+  for (double s = std::min(kStep, length); ; s = std::min(s + kStep, length)) {
+    if (disk_collides(world_, pose_at(sign * s).position_m, radius)) {
+      // Refine the contact to a millimetre between the last free and the first colliding point.
+      double lo = free_s, hi = s;
+      while (hi - lo > 1e-3) {
+        const double mid = 0.5 * (lo + hi);
+        (disk_collides(world_, pose_at(sign * mid).position_m, radius) ? hi : lo) = mid;
+      }
+      free_s = lo;
+      hit = true;
+      break;
+    }
+    free_s = s;
+    if (s >= length) break;
+  }
+  pose_ = pose_at(sign * free_s);
+  outcome.executed = sign * free_s;
+  outcome.collided = hit;
+  collided_ = hit;
+  odometry_.distance_m +=
+      outcome.executed * (1.0 + noise_.odometry_distance_sigma_fraction * unit(rng_));
+  return outcome;
+}
+
+MotionOutcome SimRobot::rotate(double angle_rad) {
+  MotionOutcome outcome;
+  outcome.collided = collided_;
+  if (collided_) return outcome;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double true_angle = angle_rad * (1.0 + noise_.rotation_sigma_fraction * unit(rng_));
+  pose_.heading_rad = wrap_angle(pose_.heading_rad + true_angle);
+  outcome.executed = true_angle;
+  odometry_.rotation_rad +=
+      true_angle * (1.0 + noise_.odometry_rotation_sigma_fraction * unit(rng_));
+  return outcome;
+}
+
+}  // namespace omninav::sim

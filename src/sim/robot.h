@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "geometry/rigid3.h"
+#include "sim/world.h"
+
+namespace omninav::sim {
+
+// Errors of the simulated differential-drive base. The true motion deviates from the command
+// (wheel slip: distance scale error and a slow heading drift while driving straight); odometry
+// reports the commanded motion corrupted by its own, independent noise.
+struct MotionNoiseOptions {
+  double distance_sigma_fraction = 0.005;    // true distance = commanded * (1 + N(0, s))
+  double drift_sigma_rad_per_m = 0.01;       // true heading drift per metre driven, N(0, s)
+  double rotation_sigma_fraction = 0.01;     // true rotation = commanded * (1 + N(0, s))
+  double odometry_distance_sigma_fraction = 0.01;  // odometry reading = true * (1 + N(0, s))
+  double odometry_rotation_sigma_fraction = 0.01;
+
+  void check() const;  // throws InputError on negative values
+};
+
+// Cumulative odometry: what the wheels say, not the truth.
+struct Odometry {
+  double distance_m = 0.0;   // total forward distance driven
+  double rotation_rad = 0.0; // total in-place rotation, counter-clockwise positive
+};
+
+struct MotionOutcome {
+  double executed = 0.0;   // metres or radians actually moved (true)
+  bool collided = false;   // the robot disk touched a wall or box and stopped there
+};
+
+// The simulated robot: a disk of the world's robot radius driving in the world. It owns the true
+// pose; perception code never sees it (it gets images and odometry only).
+class SimRobot {
+ public:
+  SimRobot(const World& world, const MotionNoiseOptions& noise, uint64_t seed);
+
+  const Pose2& true_pose() const { return pose_; }
+  const Odometry& odometry() const { return odometry_; }
+  bool collided() const { return collided_; }
+
+  // Drives straight ahead (with the noise model's drift); stops at the first contact.
+  MotionOutcome advance(double distance_m);
+  // Turns in place (a disk turning in place sweeps no new area, so it cannot collide).
+  MotionOutcome rotate(double angle_rad);
+
+ private:
+  World world_;
+  MotionNoiseOptions noise_;
+  std::mt19937_64 rng_;
+  Pose2 pose_;
+  Odometry odometry_;
+  bool collided_ = false;
+};
+
+// True when a disk of `radius_m` centred at p overlaps a wall or box.
+bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m);
+
+}  // namespace omninav::sim

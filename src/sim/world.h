@@ -1,0 +1,88 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "geometry/rigid3.h"
+
+namespace omninav::sim {
+
+// A textureless indoor world (format: README.md, "World file"). World frame: x right, y forward,
+// z up, metres, floor at z = 0. Angles are radians here; the file uses degrees.
+struct Wall {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+  double height_m = 0.0;
+  double albedo = 0.75;
+};
+
+struct Box {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d size_m = Eigen::Vector2d::Zero();  // extent along the box's own x and y
+  double height_m = 0.0;
+  double yaw_rad = 0.0;
+  double albedo = 0.5;
+
+  std::vector<Eigen::Vector2d> corners() const;  // counter-clockwise
+};
+
+// A flat rectangle drawn on a wall face (door, poster, baseboard): changes the albedo there.
+struct Panel {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+  double bottom_m = 0.0;
+  double top_m = 0.0;
+  double albedo = 0.45;
+};
+
+struct Light {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double intensity = 1.0;
+};
+
+struct Goal {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double radius_m = 0.75;
+};
+
+struct World {
+  std::string name;
+  std::string source;  // file path or "builtin:<name>"
+  double floor_albedo = 0.35;
+  double ceiling_height_m = 2.6;
+  double ceiling_albedo = 0.85;
+  std::vector<Wall> walls;
+  std::vector<Box> boxes;
+  std::vector<Panel> panels;
+  std::vector<Light> lights;  // the file's lights, or the default ceiling lighting
+  bool default_lighting = false;
+  Pose2 start;
+  std::vector<Goal> goals;
+  double robot_radius_m = 0.25;
+  int max_stops = 40;
+};
+
+// A wall-like obstacle edge on the floor plan (wall or box side), for collision and clearance.
+struct Segment2 {
+  Eigen::Vector2d a;
+  Eigen::Vector2d b;
+};
+
+std::vector<Segment2> obstacle_segments(const World& world);
+
+// Distance from p to the nearest obstacle edge; +inf if there is none. Points inside a box count
+// as distance 0 (overlapping).
+double clearance_m(const World& world, const Eigen::Vector2d& p);
+
+// Axis-aligned bounds of walls and boxes on the floor plan: (min, max).
+std::pair<Eigen::Vector2d, Eigen::Vector2d> floor_plan_bounds(const World& world);
+
+// The lighting used when a world lists none: lamps 0.1 m below the ceiling on a grid of about
+// 2.5 m over the floor plan's bounds.
+std::vector<Light> default_lights(const World& world);
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b);
+
+}  // namespace omninav::sim

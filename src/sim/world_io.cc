@@ -1,0 +1,242 @@
+#include "sim/world_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include "common/error.h"
+#include "common/yaml_util.h"
+
+namespace omninav {
+extern const std::vector<std::pair<std::string_view, std::string_view>> kBuiltinWorlds;
+}
+
+namespace omninav::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+double optional_fraction(const YamlField& map, std::string_view key, double fallback) {
+  return map.has(key) ? map[key].as_fraction() : fallback;
+}
+
+// A panel lies on a wall when both its ends are within 1 cm of the wall's segment.
+bool panel_on_wall(const Panel& p, const Wall& w) {
+  constexpr double kTolerance = 0.01;
+  return distance_to_segment(p.from, w.from, w.to) <= kTolerance &&
+         distance_to_segment(p.to, w.from, w.to) <= kTolerance;
+}
+
+World parse_root(const YamlField& root) {
+  root.check_keys({"name", "floor", "ceiling", "walls", "start"},
+                  {"boxes", "panels", "lights", "goals", "robot", "max_stops"});
+  World world;
+  world.name = root["name"].as_string();
+  world.source = root.file();
+
+  const YamlField floor = root["floor"];
+  floor.check_keys({}, {"albedo"});
+  world.floor_albedo = optional_fraction(floor, "albedo", world.floor_albedo);
+
+  const YamlField ceiling = root["ceiling"];
+  ceiling.check_keys({"height"}, {"albedo"});
+  world.ceiling_height_m = ceiling["height"].as_positive();
+  world.ceiling_albedo = optional_fraction(ceiling, "albedo", world.ceiling_albedo);
+
+  const YamlField walls = root["walls"];
+  walls.require(walls.size() > 0, "a world needs at least one wall");
+  for (size_t i = 0; i < walls.size(); ++i) {
+    const YamlField w = walls.at(i);
+    w.check_keys({"from", "to"}, {"albedo", "height"});
+    Wall wall;
+    wall.from = w["from"].as_vec2();
+    wall.to = w["to"].as_vec2();
+    w.require((wall.to - wall.from).norm() > 1e-3, "from and to must differ");
+    wall.albedo = optional_fraction(w, "albedo", wall.albedo);
+    wall.height_m = w.has("height") ? w["height"].as_positive() : world.ceiling_height_m;
+    if (w.has("height")) {
+      w["height"].require(wall.height_m <= world.ceiling_height_m + 1e-9,
+                          "exceeds the ceiling height");
+    }
+    world.walls.push_back(wall);
+  }
+
+  if (root.has("boxes")) {
+    const YamlField boxes = root["boxes"];
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      const YamlField b = boxes.at(i);
+      b.check_keys({"center", "size", "height"}, {"yaw_deg", "albedo"});
+      Box box;
+      box.center = b["center"].as_vec2();
+      box.size_m = b["size"].as_vec2();
+      b["size"].require(box.size_m.minCoeff() > 0.0, "both sizes must be > 0");
+      box.height_m = b["height"].as_positive();
+      b["height"].require(box.height_m <= world.ceiling_height_m + 1e-9,
+                          "exceeds the ceiling height");
+      if (b.has("yaw_deg")) box.yaw_rad = b["yaw_deg"].as_double() * kDeg;
+      box.albedo = optional_fraction(b, "albedo", box.albedo);
+      world.boxes.push_back(box);
+    }
+  }
+
+  if (root.has("panels")) {
+    const YamlField panels = root["panels"];
+    for (size_t i = 0; i < panels.size(); ++i) {
+      const YamlField p = panels.at(i);
+      p.check_keys({"from", "to", "bottom", "top"}, {"albedo"});
+      Panel panel;
+      panel.from = p["from"].as_vec2();
+      panel.to = p["to"].as_vec2();
+      p.require((panel.to - panel.from).norm() > 1e-3, "from and to must differ");
+      panel.bottom_m = p["bottom"].as_nonnegative();
+      panel.top_m = p["top"].as_positive();
+      p["top"].require(panel.top_m > panel.bottom_m, "must be above bottom");
+      panel.albedo = optional_fraction(p, "albedo", panel.albedo);
+      bool on_wall = false;
+      for (const Wall& w : world.walls) on_wall = on_wall || panel_on_wall(panel, w);
+      p.require(on_wall, "does not lie on any wall (both ends must be within 1 cm of one wall)");
+      world.panels.push_back(panel);
+    }
+  }
+
+  if (root.has("lights")) {
+    const YamlField lights = root["lights"];
+    for (size_t i = 0; i < lights.size(); ++i) {
+      const YamlField l = lights.at(i);
+      l.check_keys({"position"}, {"intensity"});
+      Light light;
+      light.position = l["position"].as_vec3();
+      l["position"].require(light.position.z() > 0.0 &&
+                                light.position.z() <= world.ceiling_height_m + 1e-9,
+                            "height must be between the floor and the ceiling");
+      if (l.has("intensity")) light.intensity = l["intensity"].as_nonnegative();
+      world.lights.push_back(light);
+    }
+  }
+
+  if (root.has("robot")) {
+    const YamlField robot = root["robot"];
+    robot.check_keys({}, {"radius"});
+    if (robot.has("radius")) world.robot_radius_m = robot["radius"].as_positive();
+  }
+
+  const YamlField start = root["start"];
+  start.check_keys({"position", "heading_deg"});
+  world.start.position_m = start["position"].as_vec2();
+  world.start.heading_rad = start["heading_deg"].as_double() * kDeg;
+  start["position"].require(clearance_m(world, world.start.position_m) > world.robot_radius_m,
+                            "the robot disk (radius " + std::to_string(world.robot_radius_m) +
+                                " m) overlaps a wall or box here");
+
+  if (root.has("goals")) {
+    const YamlField goals = root["goals"];
+    for (size_t i = 0; i < goals.size(); ++i) {
+      const YamlField g = goals.at(i);
+      g.check_keys({"position"}, {"radius"});
+      Goal goal;
+      goal.position = g["position"].as_vec2();
+      if (g.has("radius")) goal.radius_m = g["radius"].as_positive();
+      world.goals.push_back(goal);
+    }
+  }
+
+  if (root.has("max_stops")) {
+    const YamlField m = root["max_stops"];
+    world.max_stops = m.as_int();
+    m.require(world.max_stops >= 1, "must be >= 1");
+  }
+
+  world.default_lighting = world.lights.empty();
+  if (world.default_lighting) world.lights = default_lights(world);
+  return world;
+}
+
+}  // namespace
+
+std::vector<std::string> builtin_world_names() {
+  std::vector<std::string> names;
+  for (const auto& [stem, text] : kBuiltinWorlds) names.emplace_back(stem);
+  return names;
+}
+
+std::string builtin_world_text(const std::string& name) {
+  for (const auto& [stem, text] : kBuiltinWorlds) {
+    if (stem == name) return std::string(text);
+  }
+  return {};
+}
+
+World parse_world(const std::string& yaml_text, const std::string& display_name) {
+  return parse_root(load_yaml_string(yaml_text, display_name));
+}
+
+World load_world(const std::string& name_or_path) {
+  const std::string builtin = builtin_world_text(name_or_path);
+  if (!builtin.empty() && !std::filesystem::exists(name_or_path)) {
+    return parse_world(builtin, "builtin:" + name_or_path);
+  }
+  if (!std::filesystem::exists(name_or_path)) {
+    std::string names;
+    for (const auto& n : builtin_world_names()) names += (names.empty() ? "" : ", ") + n;
+    throw_input_error(name_or_path, 0, "",
+                      "no such world file, and not a built-in world (built-in: " + names + ")");
+  }
+  return parse_root(load_yaml_file(name_or_path));
+}
+
+std::string world_to_yaml(const World& world) {
+  std::ostringstream out;
+  out << std::setprecision(10);
+  const auto v2 = [](const Eigen::Vector2d& v) {
+    std::ostringstream s;
+    s << std::setprecision(10) << "[" << v.x() << ", " << v.y() << "]";
+    return s.str();
+  };
+  out << "name: " << world.name << "\n";
+  out << "floor: {albedo: " << world.floor_albedo << "}\n";
+  out << "ceiling: {height: " << world.ceiling_height_m << ", albedo: " << world.ceiling_albedo
+      << "}\n";
+  out << "walls:\n";
+  for (const Wall& w : world.walls) {
+    out << "  - {from: " << v2(w.from) << ", to: " << v2(w.to) << ", height: " << w.height_m
+        << ", albedo: " << w.albedo << "}\n";
+  }
+  if (!world.boxes.empty()) {
+    out << "boxes:\n";
+    for (const Box& b : world.boxes) {
+      out << "  - {center: " << v2(b.center) << ", size: " << v2(b.size_m)
+          << ", height: " << b.height_m << ", yaw_deg: " << b.yaw_rad / kDeg
+          << ", albedo: " << b.albedo << "}\n";
+    }
+  }
+  if (!world.panels.empty()) {
+    out << "panels:\n";
+    for (const Panel& p : world.panels) {
+      out << "  - {from: " << v2(p.from) << ", to: " << v2(p.to) << ", bottom: " << p.bottom_m
+          << ", top: " << p.top_m << ", albedo: " << p.albedo << "}\n";
+    }
+  }
+  if (!world.default_lighting) {
+    out << "lights:\n";
+    for (const Light& l : world.lights) {
+      out << "  - {position: [" << l.position.x() << ", " << l.position.y() << ", "
+          << l.position.z() << "], intensity: " << l.intensity << "}\n";
+    }
+  }
+  out << "start: {position: " << v2(world.start.position_m)
+      << ", heading_deg: " << world.start.heading_rad / kDeg << "}\n";
+  if (!world.goals.empty()) {
+    out << "goals:\n";
+    for (const Goal& g : world.goals) {
+      out << "  - {position: " << v2(g.position) << ", radius: " << g.radius_m << "}\n";
+    }
+  }
+  out << "robot: {radius: " << world.robot_radius_m << "}\n";
+  out << "max_stops: " << world.max_stops << "\n";
+  return out.str();
+}
+
+}  // namespace omninav::sim

@@ -1,0 +1,9 @@
+include(GoogleTest)
+omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc
+  DEPS omninav::common LABELS unit)
+omninav_add_test(camera_test SOURCES camera/hyperboloid_camera_test.cc camera/calibration_test.cc
+  DEPS omninav::camera LABELS unit)
+omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/renderer_test.cc sim/robot_test.cc
+  DEPS omninav::sim LABELS unit)
+omninav_add_test(app_test SOURCES app/cli_test.cc
+  DEPS omninav::app opencv_imgcodecs LABELS unit)

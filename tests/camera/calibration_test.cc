@@ -1,0 +1,111 @@
+#include "camera/calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "common/error.h"
+
+namespace omninav {
+namespace {
+
+const char* kValid = R"(model: hyperboloid
+image: {width: 640, height: 480}
+mirror: {a: 0.030, b: 0.020}
+focal_px: 300.0
+principal_point: [320.0, 240.0]
+valid_radius_px: [40.0, 230.0]
+distortion: [0.01, 0.0]
+mount: {height_m: 0.8, yaw_deg: 90.0}
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+// The one-line error for a calibration text; fails the test if it parses.
+std::string error_of(const std::string& text) {
+  try {
+    parse_calibration(text, "calib.yaml");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+    return msg;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+TEST(Calibration, ParsesEveryField) {
+  const Calibration calib = parse_calibration(kValid, "calib.yaml");
+  EXPECT_EQ(calib.camera.width_px, 640);
+  EXPECT_EQ(calib.camera.height_px, 480);
+  EXPECT_DOUBLE_EQ(calib.camera.a_m, 0.030);
+  EXPECT_DOUBLE_EQ(calib.camera.b_m, 0.020);
+  EXPECT_DOUBLE_EQ(calib.camera.focal_px, 300.0);
+  EXPECT_DOUBLE_EQ(calib.camera.principal_point_px.x(), 320.0);
+  EXPECT_DOUBLE_EQ(calib.camera.min_radius_px, 40.0);
+  EXPECT_DOUBLE_EQ(calib.camera.max_radius_px, 230.0);
+  EXPECT_DOUBLE_EQ(calib.camera.k1, 0.01);
+  EXPECT_DOUBLE_EQ(calib.mount.height_m, 0.8);
+  EXPECT_NEAR(calib.mount.yaw_rad, M_PI / 2, 1e-15);
+  // Camera +x at yaw 90 deg is the robot's left (+y).
+  const Eigen::Vector3d x_in_robot = calib.mount.robot_from_cam().rotation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(x_in_robot.y(), 1.0, 1e-12);
+  EXPECT_NEAR(calib.mount.robot_from_cam().translation.z(), 0.8, 1e-15);
+}
+
+TEST(Calibration, BuiltinDefaultLoads) {
+  const Calibration calib = load_calibration("default");
+  EXPECT_EQ(calib.source, "builtin:default");
+  EXPECT_FALSE(calib.camera.find_problem().has_value());
+}
+
+TEST(Calibration, UnknownKeyNamesFileLineAndField) {
+  const std::string msg = error_of(replace(kValid, "mirror: {a: 0.030, b: 0.020}",
+                                           "mirror: {a: 0.030, b: 0.020, c: 0.036}"));
+  EXPECT_NE(msg.find("calib.yaml:3: mirror.c: unknown key"), std::string::npos) << msg;
+  const std::string top = error_of(std::string(kValid) + "skew: 0\n");
+  EXPECT_NE(top.find("calib.yaml:9: skew: unknown key"), std::string::npos) << top;
+}
+
+TEST(Calibration, MissingKeyIsAnError) {
+  const std::string msg = error_of(replace(kValid, "focal_px: 300.0\n", ""));
+  EXPECT_NE(msg.find("calib.yaml:1: focal_px: missing required key"), std::string::npos) << msg;
+  const std::string nested = error_of(replace(kValid, ", height: 480", ""));
+  EXPECT_NE(nested.find("calib.yaml:2: image.height: missing required key"), std::string::npos)
+      << nested;
+}
+
+TEST(Calibration, ImpossibleValuesNameTheField) {
+  EXPECT_NE(error_of(replace(kValid, "a: 0.030", "a: -0.030")).find("calib.yaml:3: mirror.a: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "focal_px: 300.0", "focal_px: abc")).find("calib.yaml:4: focal_px: expected a finite number"),
+            std::string::npos);
+  // a f / b = 450 px: an outer radius of 480 px looks past the mirror's asymptote.
+  EXPECT_NE(error_of(replace(kValid, "[40.0, 230.0]", "[40.0, 480.0]")).find("calib.yaml:6: valid_radius_px:"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "[0.01, 0.0]", "[-3.0, 0.0]")).find("calib.yaml:7: distortion:"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "model: hyperboloid", "model: pinhole")).find("calib.yaml:1: model: unsupported"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "[320.0, 240.0]", "[320.0]")).find("principal_point: expected [x, y]"),
+            std::string::npos);
+}
+
+TEST(Calibration, MalformedYamlAndMissingFile) {
+  const std::string msg = error_of("model: hyperboloid\nimage: {width: 640, height: 480\n");
+  EXPECT_TRUE(std::regex_search(msg, std::regex("^calib\\.yaml:[0-9]+: malformed YAML"))) << msg;
+  EXPECT_NE(error_of("- 1\n- 2\n").find("must be a YAML map"), std::string::npos);
+  try {
+    load_calibration("/nonexistent/calib.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/calib.yaml: cannot open file");
+  }
+}
+
+}  // namespace
+}  // namespace omninav
