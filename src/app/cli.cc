@@ -12,6 +12,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             std::istream& in) {
   CLI::App app{"omninav: map and navigate textureless indoor spaces with one omnidirectional "
                "(hyperboloid-mirror) camera"};
+  app.name("omninav");
   app.set_version_flag("--version", std::string("omninav ") + OMNINAV_VERSION);
   app.require_subcommand(1);
   int status = 0;
@@ -22,6 +23,20 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // the program name
+  // Name an unknown command plainly (CLI11 would only say that a subcommand is required).
+  if (args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == args[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      err << "omninav: error: unknown command '" << args[1] << "' (commands: " << names
+          << "; see omninav --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(rev);
   } catch (const CLI::CallForHelp&) {

@@ -68,6 +68,7 @@ void write_png(const std::filesystem::path& file, const cv::Mat& image) {
 }
 
 void run_render(const RenderArgs& args, const Streams& io) {
+  if (args.out.empty()) throw InputError("render: --out is required");
   if (args.pose.empty() == args.poses_csv.empty()) {
     throw InputError("render: give exactly one of --pose X,Y,HEADING_DEG or --poses FILE.csv");
   }
@@ -134,8 +135,9 @@ void add_render_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_option("--pose", args->pose, "Robot pose X,Y,HEADING_DEG (metres, degrees CCW from +x)");
   cmd->add_option("--poses", args->poses_csv, "CSV of poses, one 'x,y,heading_deg' per line");
-  cmd->add_option("--out", args->out, "Output .png (with --pose) or directory (with --poses)")
-      ->required();
+  // --out is checked in run_render rather than marked required, so that a mistyped option is
+  // reported as such instead of as a missing --out.
+  cmd->add_option("--out", args->out, "Output .png (with --pose) or directory (with --poses)");
   cmd->add_option("--noise", args->noise, "Gaussian sensor noise sigma, grey levels (0 = off)")
       ->capture_default_str();
   cmd->add_option("--blur", args->blur, "Gaussian optical blur sigma, pixels (0 = off)")

@@ -1,1 +1,171 @@
+#include "app/cli.h"
+
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace omninav::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Result run(std::vector<std::string> args, const std::string& input = "") {
+  args.insert(args.begin(), "omninav");
+  std::ostringstream out, err;
+  std::istringstream in(input);
+  const int status = run_cli(args, out, err, in);
+  return {status, out.str(), err.str()};
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("omninav_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  static void expect_one_line_error(const Result& r, const std::string& needle) {
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.rfind("omninav: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+};
+
+TEST_F(CliTest, RendersOneImage) {
+  const std::string out = (dir_ / "a.png").string();
+  const Result r = run({"render", "--world", "corridor_20m", "--pose", "0,2,90", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat image = cv::imread(out, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.type(), CV_8UC1);
+  EXPECT_EQ(image.cols, 800);
+  EXPECT_GT(cv::mean(image)[0], 20.0);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // no temp
+}
+
+TEST_F(CliTest, RendersAPoseSequence) {
+  const std::string csv = write("poses.csv", "x,y,heading_deg\n0,0,90\n# comment\n\n0,0.5,91\n0.05,1.0,92\n");
+  const std::string out = (dir_ / "seq").string();
+  const Result r = run({"render", "--poses", csv, "--out", out, "--spp", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"000000.png", "000001.png", "000002.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(fs::path(out) / "000003.png"));
+}
+
+TEST_F(CliTest, BadPoseFileWritesNothing) {
+  const std::string csv = write("poses.csv", "0,0,90\n0,1\n");
+  const std::string out = (dir_ / "seq").string();
+  const Result r = run({"render", "--poses", csv, "--out", out});
+  expect_one_line_error(r, csv + ":2: expected 'x,y,heading_deg'");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliTest, BadWorldFileNamesFileAndLine) {
+  const std::string world = write("w.yaml", "name: w\nfloor: {albedo: 0.3}\nceiling: {height: 2.5}\n"
+                                            "walls:\n  - {from: [0, 0], to: [0, 5], albdo: 0.5}\n"
+                                            "start: {position: [1, 1], heading_deg: 0}\n");
+  const std::string out = (dir_ / "a.png").string();
+  const Result r = run({"render", "--world", world, "--pose", "1,1,0", "--out", out});
+  expect_one_line_error(r, world + ":5: walls[0].albdo: unknown key");
+  EXPECT_FALSE(fs::exists(out));
+  expect_one_line_error(run({"worlds", "check", world}), world + ":5:");
+  expect_one_line_error(run({"render", "--world", write("m.yaml", "name: [unclosed\n"), "--pose",
+                             "0,0,0", "--out", out}),
+                        "malformed YAML");
+}
+
+TEST_F(CliTest, BadCalibrationNamesFileAndField) {
+  const std::string calib = write("c.yaml", "model: hyperboloid\nimage: {width: 800, height: 800}\n"
+                                            "mirror: {a: 0.03, b: 0.02}\nfocal_px: -450\n"
+                                            "principal_point: [400, 400]\nvalid_radius_px: [45, 390]\n");
+  const Result r = run({"camera", "unproject", "--calib", calib, "--pixel", "400,100"});
+  expect_one_line_error(r, calib + ":4: focal_px: must be > 0");
+  expect_one_line_error(run({"camera", "unproject", "--calib", (dir_ / "none.yaml").string(),
+                             "--pixel", "1,2"}),
+                        "none.yaml: cannot open file");
+}
+
+TEST_F(CliTest, ImpossibleParametersAndUsageErrors) {
+  const std::string out = (dir_ / "a.png").string();
+  expect_one_line_error(run({"render", "--pose", "0,0,90", "--spp", "3", "--out", out}),
+                        "samples_per_pixel");
+  expect_one_line_error(run({"render", "--pose", "0,0", "--out", out}), "--pose");
+  expect_one_line_error(run({"render", "--pose", "0,0,90", "--out", (dir_ / "a.jpg").string()}), "--out");
+  expect_one_line_error(run({"render", "--pose", "0,0,90", "--out", (dir_ / "no" / "a.png").string()}),
+                        "output directory does not exist");
+  expect_one_line_error(run({"render", "--bogus"}), "bogus");
+  expect_one_line_error(run({"frobnicate"}), "frobnicate");
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(CliTest, CameraProjectAndUnprojectAreInverse) {
+  const Result un = run({"camera", "unproject", "--pixel", "600.25,380.5"});
+  ASSERT_EQ(un.status, 0) << un.err;
+  std::istringstream ray(un.out);
+  double x, y, z;
+  ASSERT_TRUE(ray >> x >> y >> z);
+  EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);
+  const Result pr = run({"camera", "project", "--point",
+                         std::to_string(2 * x) + "," + std::to_string(2 * y) + "," + std::to_string(2 * z)});
+  ASSERT_EQ(pr.status, 0) << pr.err;
+  std::istringstream pixel(pr.out);
+  double u, v;
+  ASSERT_TRUE(pixel >> u >> v);
+  EXPECT_NEAR(u, 600.25, 1e-3);  // std::to_string keeps 6 decimals
+  EXPECT_NEAR(v, 380.5, 1e-3);
+  EXPECT_EQ(run({"camera", "unproject", "--pixel", "399.5,399.5"}).out, "invalid\n");
+  EXPECT_EQ(run({"camera", "project", "--point", "0,0,1"}).out, "invalid\n");
+}
+
+TEST_F(CliTest, CameraStdinAnswersLineByLine) {
+  const Result r = run({"camera", "unproject", "--stdin"}, "600,400\n0,0\n\n399.5 100\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string l1, l2, l3, l4;
+  std::getline(lines, l1);
+  std::getline(lines, l2);
+  std::getline(lines, l3);
+  std::getline(lines, l4);
+  EXPECT_EQ(std::count(l1.begin(), l1.end(), ' '), 2);
+  EXPECT_EQ(l2, "invalid");
+  EXPECT_EQ(l3, "");
+  EXPECT_EQ(std::count(l4.begin(), l4.end(), ' '), 2);
+  const Result bad = run({"camera", "project", "--stdin"}, "1,2,3\n1,2\n");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("<stdin>:2: expected X,Y,Z"), std::string::npos) << bad.err;
+}
+
+TEST_F(CliTest, WorldsListAndShow) {
+  const Result list = run({"worlds", "list"});
+  EXPECT_EQ(list.status, 0);
+  EXPECT_NE(list.out.find("corridor_20m"), std::string::npos);
+  EXPECT_NE(list.out.find("corner"), std::string::npos);
+  const Result show = run({"worlds", "show", "corner"});
+  EXPECT_EQ(show.status, 0);
+  EXPECT_NE(show.out.find("name: corner"), std::string::npos);
+  expect_one_line_error(run({"worlds", "show", "nowhere"}), "nowhere");
+}
+
+}  // namespace
+}  // namespace omninav::app

@@ -1,1 +1,218 @@
+#include "sim/renderer.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "common/error.h"
+#include "sim/world_io.h"
+
+namespace omninav::sim {
+namespace {
+
+// A plain corridor (no panels, so the floor-wall boundary is one clean step in albedo).
+const char* kPlainCorridor = R"(name: plain
+floor:   {albedo: 0.3}
+ceiling: {height: 2.6, albedo: 0.8}
+walls:
+  - {from: [-0.9, -5.0], to: [-0.9, 25.0], albedo: 0.8}
+  - {from: [ 0.9, -5.0], to: [ 0.9, 25.0], albedo: 0.8}
+start: {position: [0.0, 0.0], heading_deg: 90.0}
+)";
+
+Pose2 pose(double x, double y, double heading_deg) {
+  Pose2 p;
+  p.position_m = {x, y};
+  p.heading_rad = heading_deg * M_PI / 180.0;
+  return p;
+}
+
+float bilinear(const cv::Mat& image, const Eigen::Vector2d& p) {
+  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+  const float fx = static_cast<float>(p.x() - x0), fy = static_cast<float>(p.y() - y0);
+  const auto at = [&](int x, int y) { return image.at<float>(y, x); };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+         fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+// For points along the true floor-wall boundary line, the offset (pixels, along the image
+// direction from floor to wall) between the projected 3-D line and the intensity step's
+// half-way crossing in the rendered image.
+std::vector<double> boundary_offsets(const World& world, const Calibration& calib,
+                                     const Pose2& robot, double wall_x, double y0, double y1) {
+  const Renderer renderer(world, calib);
+  const cv::Mat image = renderer.render_radiance(robot);
+  const Rigid3d cam_from_world =
+      (robot.world_from_robot() * calib.mount.robot_from_cam()).inverse();
+  const HyperboloidCamera& cam = calib.camera;
+  std::vector<double> offsets;
+  for (double y = y0; y <= y1; y += 0.05) {
+    const auto p0 = cam.project(cam_from_world * Eigen::Vector3d(wall_x, y, 0.0));
+    const auto p_up = cam.project(cam_from_world * Eigen::Vector3d(wall_x, y, 0.1));
+    const auto p_in = cam.project(cam_from_world * Eigen::Vector3d(wall_x * 0.8, y, 0.0));
+    if (!p0 || !p_up || !p_in) continue;
+    // Step across the boundary: perpendicular to the projected boundary curve, toward the wall.
+    const auto p_next = cam.project(cam_from_world * Eigen::Vector3d(wall_x, y + 0.01, 0.0));
+    if (!p_next) continue;
+    const Eigen::Vector2d tangent = (*p_next - *p0).normalized();
+    Eigen::Vector2d normal(-tangent.y(), tangent.x());
+    if (normal.dot(*p_up - *p0) < 0) normal = -normal;
+    constexpr double kHalf = 5.0;
+    const Eigen::Vector2d a = *p0 - kHalf * normal, b = *p0 + kHalf * normal;
+    if (!cam.in_valid_region(a) || !cam.in_valid_region(b)) continue;
+    // Stay 2 px away from the image of the wall top, the corridor's far end and the lamps' glare:
+    // only the floor and the wall may be on the profile.
+    std::vector<float> profile;
+    for (double s = -kHalf; s <= kHalf + 1e-9; s += 0.05) profile.push_back(bilinear(image, *p0 + s * normal));
+    const float lo = profile.front(), hi = profile.back();
+    if (!(hi - lo > 20.0f)) continue;  // not a clean floor-to-wall step here
+    const float mid = 0.5f * (lo + hi);
+    for (size_t i = 1; i < profile.size(); ++i) {
+      if (profile[i - 1] < mid && profile[i] >= mid) {
+        const double frac = (mid - profile[i - 1]) / (profile[i] - profile[i - 1]);
+        offsets.push_back(-kHalf + 0.05 * (i - 1 + frac));
+        break;
+      }
+    }
+  }
+  return offsets;
+}
+
+TEST(Renderer, FloorWallBoundaryWithinOnePixelOfProjectedLine) {
+  const World world = parse_world(kPlainCorridor, "plain.yaml");
+  const Calibration calib = load_calibration("default");
+  for (const Pose2& robot : {pose(0.0, 0.0, 90.0), pose(0.3, 2.0, 75.0)}) {
+    for (double wall_x : {-0.9, 0.9}) {
+      const auto offsets = boundary_offsets(world, calib, robot, wall_x, robot.position_m.y() - 4.0,
+                                            robot.position_m.y() + 8.0);
+      ASSERT_GT(offsets.size(), 150u);
+      double worst = 0.0, sum = 0.0;
+      for (double o : offsets) {
+        worst = std::max(worst, std::abs(o));
+        sum += o;
+      }
+      RecordProperty("worst_offset_px", std::to_string(worst));
+      std::cout << "boundary offsets: n=" << offsets.size() << " worst=" << worst << " mean=" << sum / offsets.size() << "\n";
+      EXPECT_LT(worst, 1.0) << "wall " << wall_x;
+      EXPECT_LT(std::abs(sum / offsets.size()), 0.25) << "wall " << wall_x;  // no systematic bias
+    }
+  }
+}
+
+TEST(Renderer, BlackOutsideTheAnnulusAndLitInside) {
+  const World world = load_world("corridor_20m");
+  const Calibration calib = load_calibration("default");
+  const HyperboloidCamera& cam = calib.camera;
+  const cv::Mat image = Renderer(world, calib).render(pose(0.0, 2.0, 90.0), 3);
+  ASSERT_EQ(image.type(), CV_8UC1);
+  ASSERT_EQ(image.cols, cam.width_px);
+  ASSERT_EQ(image.rows, cam.height_px);
+  int outside_nonzero = 0, inside_dark = 0, inside = 0;
+  for (int row = 0; row < image.rows; ++row) {
+    for (int col = 0; col < image.cols; ++col) {
+      const double r = (Eigen::Vector2d(col, row) - cam.principal_point_px).norm();
+      const int v = image.at<unsigned char>(row, col);
+      if (r > cam.max_radius_px + 1.0 || r < cam.min_radius_px - 1.0) outside_nonzero += v != 0;
+      if (r < cam.max_radius_px - 1.0 && r > cam.min_radius_px + 1.0) {
+        ++inside;
+        inside_dark += v < 10;
+      }
+    }
+  }
+  EXPECT_EQ(outside_nonzero, 0);
+  EXPECT_LT(inside_dark, inside / 100);
+}
+
+TEST(Renderer, DeterministicPerSeedWithTheConfiguredNoise) {
+  const World world = load_world("corridor_20m");
+  const Calibration calib = load_calibration("default");
+  RenderOptions options;
+  options.noise_sigma = 2.0;
+  const Renderer renderer(world, calib, options);
+  const Pose2 p = pose(0.0, 4.0, 90.0);
+  const cv::Mat a = renderer.render(p, 7), b = renderer.render(p, 7), c = renderer.render(p, 8);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0);
+  // The difference of two independent noisy images has sigma * sqrt(2) where nothing clips.
+  double sum2 = 0;
+  int n = 0;
+  for (int row = 0; row < a.rows; ++row) {
+    for (int col = 0; col < a.cols; ++col) {
+      const int va = a.at<unsigned char>(row, col), vc = c.at<unsigned char>(row, col);
+      if (va < 10 || va > 245 || (va == 0 && vc == 0)) continue;
+      sum2 += (va - vc) * (va - vc);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 100000);
+  EXPECT_NEAR(std::sqrt(sum2 / n / 2.0), 2.0, 0.2);
+}
+
+TEST(Renderer, AntiAliasingGivesIntermediateBoundaryPixels) {
+  const World world = parse_world(kPlainCorridor, "plain.yaml");
+  const Calibration calib = load_calibration("default");
+  const Pose2 robot = pose(0.0, 0.0, 90.0);
+  const Rigid3d cam_from_world = (robot.world_from_robot() * calib.mount.robot_from_cam()).inverse();
+  const auto count_mixed = [&](int spp) {
+    RenderOptions options;
+    options.samples_per_pixel = spp;
+    const cv::Mat image = Renderer(world, calib, options).render_radiance(robot);
+    int mixed = 0, total = 0;
+    for (double y = -3.0; y <= 6.0; y += 0.02) {
+      const auto p = calib.camera.project(cam_from_world * Eigen::Vector3d(-0.9, y, 0.0));
+      if (!p) continue;
+      const int col = static_cast<int>(std::lround(p->x())), row = static_cast<int>(std::lround(p->y()));
+      // Floor and wall levels from pixels 4 px to either side of the boundary, radially.
+      const Eigen::Vector2d radial = (*p - calib.camera.principal_point_px).normalized();
+      const auto level = [&](double s) {
+        const Eigen::Vector2d q = *p + s * radial;
+        return image.at<float>(static_cast<int>(std::lround(q.y())), static_cast<int>(std::lround(q.x())));
+      };
+      const float a = level(-4.0), b = level(4.0);
+      const float v = image.at<float>(row, col);
+      const float lo = std::min(a, b), hi = std::max(a, b);
+      if (hi - lo < 20) continue;
+      ++total;
+      if (v > lo + 0.2f * (hi - lo) && v < hi - 0.2f * (hi - lo)) ++mixed;
+    }
+    EXPECT_GT(total, 100);
+    return static_cast<double>(mixed) / std::max(total, 1);
+  };
+  const double mixed_aa = count_mixed(4);
+  const double mixed_point = count_mixed(1);
+  EXPECT_GT(mixed_aa, 0.3);
+  EXPECT_LT(mixed_point, 0.05);
+}
+
+TEST(Renderer, WallsBrighterThanFloorAndPanelsVisible) {
+  const World world = load_world("corridor_20m");
+  const Calibration calib = load_calibration("default");
+  const Pose2 robot = pose(0.0, 1.0, 90.0);
+  const Rigid3d cam_from_world = (robot.world_from_robot() * calib.mount.robot_from_cam()).inverse();
+  const cv::Mat image = Renderer(world, calib).render_radiance(robot);
+  const auto value_at = [&](const Eigen::Vector3d& world_point) {
+    const auto p = calib.camera.project(cam_from_world * world_point);
+    EXPECT_TRUE(p.has_value());
+    return p ? bilinear(image, *p) : 0.0f;
+  };
+  const float floor = value_at({-0.5, 2.0, 0.0});
+  const float wall = value_at({-0.9, 2.0, 0.8});
+  const float door = value_at({-0.9, 3.45, 0.8});  // the door panel at y 3.0-3.9
+  EXPECT_GT(wall, floor + 30.0f);
+  EXPECT_LT(door, wall - 30.0f);
+}
+
+TEST(Renderer, RejectsImpossibleOptions) {
+  const World world = load_world("corridor_20m");
+  const Calibration calib = load_calibration("default");
+  RenderOptions options;
+  options.samples_per_pixel = 3;
+  EXPECT_THROW(Renderer(world, calib, options), InputError);
+  options = {};
+  options.noise_sigma = -1;
+  EXPECT_THROW(Renderer(world, calib, options), InputError);
+}
+
+}  // namespace
+}  // namespace omninav::sim

@@ -1,1 +1,133 @@
+#include "sim/world_io.h"
+
 #include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace omninav::sim {
+namespace {
+
+const char* kWorld = R"(name: test_world
+floor:   {albedo: 0.3}
+ceiling: {height: 2.5, albedo: 0.8}
+walls:
+  - {from: [-1.0, 0.0], to: [-1.0, 10.0], albedo: 0.7}
+  - {from: [ 1.0, 0.0], to: [ 1.0, 10.0], height: 2.0}
+boxes:
+  - {center: [0.3, 5.0], size: [0.4, 0.6], height: 0.8, yaw_deg: 30.0, albedo: 0.5}
+panels:
+  - {from: [-1.0, 2.0], to: [-1.0, 2.9], bottom: 0.0, top: 2.0, albedo: 0.45}
+lights:
+  - {position: [0.0, 5.0, 2.4], intensity: 2.0}
+start: {position: [0.0, 1.0], heading_deg: 90.0}
+goals:
+  - {position: [0.0, 9.0], radius: 0.5}
+robot: {radius: 0.3}
+max_stops: 12
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_world(text, "w.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+TEST(WorldIo, ParsesEveryField) {
+  const World w = parse_world(kWorld, "w.yaml");
+  EXPECT_EQ(w.name, "test_world");
+  EXPECT_DOUBLE_EQ(w.floor_albedo, 0.3);
+  EXPECT_DOUBLE_EQ(w.ceiling_height_m, 2.5);
+  ASSERT_EQ(w.walls.size(), 2u);
+  EXPECT_DOUBLE_EQ(w.walls[0].height_m, 2.5);  // defaults to the ceiling
+  EXPECT_DOUBLE_EQ(w.walls[1].height_m, 2.0);
+  EXPECT_DOUBLE_EQ(w.walls[1].albedo, 0.75);   // default albedo
+  ASSERT_EQ(w.boxes.size(), 1u);
+  EXPECT_NEAR(w.boxes[0].yaw_rad, M_PI / 6, 1e-12);
+  ASSERT_EQ(w.panels.size(), 1u);
+  ASSERT_EQ(w.lights.size(), 1u);
+  EXPECT_FALSE(w.default_lighting);
+  EXPECT_NEAR(w.start.heading_rad, M_PI / 2, 1e-12);
+  ASSERT_EQ(w.goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.goals[0].radius_m, 0.5);
+  EXPECT_DOUBLE_EQ(w.robot_radius_m, 0.3);
+  EXPECT_EQ(w.max_stops, 12);
+}
+
+TEST(WorldIo, BuiltinWorldsLoadWithDefaultLighting) {
+  for (const std::string& name : builtin_world_names()) {
+    const World w = load_world(name);
+    EXPECT_EQ(w.name, name);
+    EXPECT_EQ(w.source, "builtin:" + name);
+    EXPECT_TRUE(w.default_lighting);
+    EXPECT_GE(w.lights.size(), 3u);
+    EXPECT_FALSE(w.goals.empty());
+    EXPECT_GT(clearance_m(w, w.start.position_m), w.robot_radius_m);
+  }
+  const World corridor = load_world("corridor_20m");
+  const auto [lo, hi] = floor_plan_bounds(corridor);
+  EXPECT_NEAR(hi.x() - lo.x(), 1.8, 1e-12);
+  EXPECT_NEAR(hi.y() - lo.y(), 22.0, 1e-12);
+}
+
+TEST(WorldIo, YamlRoundTrip) {
+  const World w = parse_world(kWorld, "w.yaml");
+  const World back = parse_world(world_to_yaml(w), "back.yaml");
+  ASSERT_EQ(back.walls.size(), w.walls.size());
+  EXPECT_TRUE(back.walls[1].to.isApprox(w.walls[1].to));
+  EXPECT_NEAR(back.boxes[0].yaw_rad, w.boxes[0].yaw_rad, 1e-9);
+  EXPECT_DOUBLE_EQ(back.panels[0].top_m, w.panels[0].top_m);
+  EXPECT_DOUBLE_EQ(back.lights[0].intensity, 2.0);
+  EXPECT_EQ(back.max_stops, 12);
+}
+
+TEST(WorldIo, ErrorsNameFileLineAndField) {
+  EXPECT_NE(error_of(replace(kWorld, "albedo: 0.7}", "albedo: 0.7, colour: red}"))
+                .find("w.yaml:5: walls[0].colour: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "max_stops: 12", "max_stop: 12")).find("w.yaml:17: max_stop: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "albedo: 0.7}", "albedo: 1.7}")).find("w.yaml:5: walls[0].albedo: must be in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "height: 2.0}", "height: 3.0}")).find("w.yaml:6: walls[1].height: exceeds the ceiling"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "from: [-1.0, 2.0], to: [-1.0, 2.9]", "from: [-0.5, 2.0], to: [-0.5, 2.9]"))
+                .find("w.yaml:10: panels[0]: does not lie on any wall"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "position: [0.0, 1.0]", "position: [0.9, 1.0]")).find("w.yaml:13: start.position: the robot disk"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "heading_deg: 90.0", "heading: 90.0")).find("w.yaml:13: start.heading: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "{from: [ 1.0, 0.0], to: [ 1.0, 10.0], height: 2.0}", "{from: [ 1.0, 0.0], to: [ 1.0, 0.0]}"))
+                .find("w.yaml:6: walls[1]: from and to must differ"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "size: [0.4, 0.6]", "size: [0.4, -0.6]")).find("w.yaml:8: boxes[0].size: both sizes must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "walls:\n", "walls: [\n")).find("w.yaml:"), std::string::npos);
+  EXPECT_NE(error_of(replace(kWorld, "name: test_world\n", "")).find("w.yaml:1: name: missing required key"),
+            std::string::npos);
+}
+
+TEST(WorldIo, UnknownNameOrMissingFile) {
+  try {
+    load_world("no_such_world");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_world: no such world file, and not a built-in world"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace omninav::sim
