@@ -1,2 +1,12 @@
 add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE omninav::sim benchmark::benchmark omninav_warnings)
+
+# Relative pose: omninav's 8-point RANSAC (+ two-view BA) against OpenGV's, on the same data.
+find_package(opengv REQUIRED)
+add_executable(relpose_bench relpose_bench.cc)
+target_link_libraries(relpose_bench PRIVATE
+  omninav::sim omninav::tracking omninav::geometry omninav::motion omninav::camera opengv
+  omninav_warnings)
+# OpenGV's headers are not warning-clean; keep them out of the project's zero-warning build.
+get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(relpose_bench SYSTEM PRIVATE ${opengv_includes})

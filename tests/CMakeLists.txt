@@ -7,3 +7,12 @@ omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/renderer_test.cc sim/
   DEPS omninav::sim LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
   DEPS omninav::app opencv_imgcodecs LABELS unit)
+
+# Test support: rendered legs with ground truth (links the simulator; tests are evaluation code).
+add_library(omninav_testing STATIC support/rendered_leg.cc)
+target_include_directories(omninav_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::geometry omninav_warnings)
+
+omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
+  DEPS omninav::motion omninav_testing LABELS scenario)
+omninav_add_test(exp_test SOURCES motion/exp_test.cc DEPS omninav::motion omninav_testing LABELS exp)

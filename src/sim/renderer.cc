@@ -143,6 +143,31 @@ void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, 
       map.irradiance[static_cast<size_t>(j) * map.nu + i] = e;
     }
   }
+  // Texel centres just behind a wall (the texel straddles the wall's base) see no lamp; their
+  // bilinear weight would draw a dark seam along every floor-wall boundary. Give each unlit texel
+  // the mean of its lit neighbours (real shadows lose at most one texel of sharpness).
+  const float unlit = static_cast<float>(ambient) + 1e-6f;
+  std::vector<float> fixed = map.irradiance;
+  for (int j = 0; j < map.nv; ++j) {
+    for (int i = 0; i < map.nu; ++i) {
+      if (map.irradiance[static_cast<size_t>(j) * map.nu + i] > unlit) continue;
+      float sum = 0.0f;
+      int count = 0;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int ii = i + di, jj = j + dj;
+          if (ii < 0 || jj < 0 || ii >= map.nu || jj >= map.nv) continue;
+          const float v = map.irradiance[static_cast<size_t>(jj) * map.nu + ii];
+          if (v > unlit) {
+            sum += v;
+            ++count;
+          }
+        }
+      }
+      if (count > 0) fixed[static_cast<size_t>(j) * map.nu + i] = sum / count;
+    }
+  }
+  map.irradiance = std::move(fixed);
 }
 
 LightMap make_grid(float u0, float v0, float u_len, float v_len, float texel) {

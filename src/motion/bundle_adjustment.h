@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "geometry/rigid3.h"
+
+namespace omninav {
+
+struct BundleObservation {
+  int frame = 0;
+  int point = 0;
+  Eigen::Vector3d bearing;  // unit ray in camera `frame`
+};
+
+// Frames are cam0_from_camk (frame 0 is the gauge: held at identity); points in frame 0.
+struct BundleProblem {
+  std::vector<Rigid3d> cam0_from_camk;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<BundleObservation> observations;
+};
+
+struct BundleOptions {
+  // Scale gauge: the last frame's position is held at this distance from frame 0 (odometry);
+  // 1 when no distance is known (translation then is a unit direction).
+  double last_frame_distance = 1.0;
+  int scale_frame = -1;           // the frame held at that distance; -1: the last frame
+  double loss_scale_rad = 0.004;  // Cauchy loss scale on the angular residual
+  int max_iterations = 50;
+  int num_threads = 1;
+
+  void check() const;
+};
+
+struct BundleReport {
+  bool converged = false;
+  int iterations = 0;
+  double initial_rms_rad = 0.0;
+  double final_rms_rad = 0.0;
+};
+
+// Bundle adjustment over all frames and points of a leg (Ceres): residuals are the angle between
+// each observed ray and the predicted direction, expressed in the tangent plane of the observed
+// ray (2 components, radians), with a robust (Cauchy) loss. Frame 0 is fixed; the last frame's
+// translation (options.scale_frame) lives on a sphere of radius `last_frame_distance`.
+BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options);
+
+// Per-observation angular residual (radians) of a problem as it stands.
+std::vector<double> angular_residuals(const BundleProblem& problem);
+
+}  // namespace omninav

@@ -1,0 +1,331 @@
+#include "motion/leg_motion.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/error.h"
+#include "geometry/bearing.h"
+#include "geometry/essential.h"
+#include "geometry/feature_count.h"
+
+namespace omninav {
+
+void FeatureCountOptions::check() const {
+  if (step < 1) throw_input_error("motion options", 0, "feature_count.step", "must be >= 1");
+  if (window_a < step) {
+    throw_input_error("motion options", 0, "feature_count.window_a", "must be >= step");
+  }
+  if (!(slope_t > 0.0)) throw_input_error("motion options", 0, "feature_count.slope_t", "must be > 0");
+}
+
+void MotionOptions::check() const {
+  tracker.check();
+  ransac.check();
+  feature_count.check();
+  bundle.check();
+  if (min_tracks < 8) throw_input_error("motion options", 0, "min_tracks", "must be >= 8");
+  if (!(min_parallax_deg >= 0.0)) {
+    throw_input_error("motion options", 0, "min_parallax_deg", "must be >= 0");
+  }
+  if (!(outlier_angle_rad > 0.0)) {
+    throw_input_error("motion options", 0, "outlier_angle_rad", "must be > 0");
+  }
+}
+
+std::string to_string(MotionStatus status) {
+  switch (status) {
+    case MotionStatus::kOk:
+      return "ok";
+    case MotionStatus::kTooFewTracks:
+      return "too_few_tracks";
+    case MotionStatus::kInsufficientTranslation:
+      return "insufficient_translation";
+    case MotionStatus::kUnusableFrame:
+      return "unusable_frame";
+    case MotionStatus::kNoEstimate:
+      return "no_estimate";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Missing, blank or flat frames (a black image, a covered lens) carry no motion information.
+bool frame_usable(const cv::Mat& image, const cv::Mat& annulus, double min_stddev) {
+  if (image.empty() || image.size() != annulus.size()) return false;
+  cv::Mat gray = image;
+  if (gray.channels() != 1) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev, annulus);
+  return stddev[0] >= min_stddev;
+}
+
+cv::Mat annulus_mask(const HyperboloidCamera& cam) {
+  cv::Mat mask(cam.height_px, cam.width_px, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
+                             static_cast<int>(std::lround(cam.principal_point_px.y()))),
+             static_cast<int>(cam.max_radius_px), cv::Scalar(255), cv::FILLED);
+  cv::circle(mask, cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
+                             static_cast<int>(std::lround(cam.principal_point_px.y()))),
+             static_cast<int>(cam.min_radius_px), cv::Scalar(0), cv::FILLED);
+  return mask;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  return v[mid];
+}
+
+// Bearing pairs of the given tracks between frames a and b.
+void pairs_between(const std::vector<Track>& tracks, const std::vector<int>& ids, int a, int b,
+                   Bearings* ra, Bearings* rb) {
+  ra->clear();
+  rb->clear();
+  for (int id : ids) {
+    const Track& t = tracks[id];
+    ra->push_back(t.bearings[a - t.first_frame]);
+    rb->push_back(t.bearings[b - t.first_frame]);
+  }
+}
+
+double median_parallax_deg(const RelativePose& rel, const Bearings& r0, const Bearings& r1) {
+  std::vector<double> angles;
+  for (size_t i = 0; i < r0.size(); ++i) {
+    if (rel.report.inlier_mask[i]) {
+      angles.push_back(angle_between(r1[i], rel.cam1_from_cam0.rotation * r0[i]));
+    }
+  }
+  return median(angles) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const HyperboloidCamera& camera,
+                              std::optional<double> distance_m, const MotionOptions& options) {
+  options.check();
+  if (distance_m && !(*distance_m > 0.0)) {
+    throw_input_error("odometry", 0, "distance", "must be > 0");
+  }
+  LegMotion out;
+  const int n = static_cast<int>(images.size());
+  out.frames.resize(n);
+  out.metric = distance_m.has_value();
+  if (n < 2) return out;
+
+  const cv::Mat annulus = annulus_mask(camera);
+  std::vector<char> usable(n);
+  for (int k = 0; k < n; ++k) {
+    usable[k] = frame_usable(images[k], annulus, options.unusable_stddev);
+    if (!usable[k]) out.frames[k].status = MotionStatus::kUnusableFrame;
+  }
+  if (!usable[0]) {
+    out.status = MotionStatus::kUnusableFrame;  // frame 0 is the reference: nothing to anchor to
+    return out;
+  }
+  out.frames[0] = {Rigid3d{}, 0, MotionStatus::kOk};
+
+  const auto t_track = Clock::now();
+  out.tracking = track_features(images, usable, camera, options.tracker);
+  out.tracking_ms = ms_since(t_track);
+  const std::vector<Track>& tracks = out.tracking.tracks;
+
+  int last = n - 1;
+  while (last > 0 && !usable[last]) --last;
+  if (last == 0) return out;  // too few tracks: no second usable frame
+
+  const auto t_ransac = Clock::now();
+  // Tracks from frame 0 to the last usable frame, strongest corners first.
+  std::vector<int> spanning;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (tracks[i].first_frame == 0 && tracks[i].spans(0, last)) spanning.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(spanning.begin(), spanning.end(), [&](int a, int b) {
+    return tracks[a].strength_rank < tracks[b].strength_rank;
+  });
+  if (static_cast<int>(spanning.size()) < options.min_tracks) {
+    out.ransac_ms = ms_since(t_ransac);
+    return out;
+  }
+
+  Bearings r0, rl;
+  // Seed 001 §3.3: the number of features from the outlier-count slope (Eq. (5)-(6)).
+  int chosen = static_cast<int>(spanning.size());
+  const FeatureCountOptions& fc = options.feature_count;
+  if (fc.automatic && static_cast<int>(spanning.size()) >= fc.window_a + fc.step) {
+    for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
+      const std::vector<int> first(spanning.begin(), spanning.begin() + count);
+      pairs_between(tracks, first, 0, last, &r0, &rl);
+      const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+      out.feature_counts.push_back(count);
+      out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
+    }
+    const auto choice =
+        choose_feature_count(out.feature_counts, out.outlier_counts, fc.window_a, fc.slope_t);
+    if (choice && *choice >= options.min_tracks) chosen = *choice;
+  }
+  out.chosen_feature_count = chosen;
+  const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
+  pairs_between(tracks, used, 0, last, &r0, &rl);
+  const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+  if (!rel || rel->report.num_inliers < options.min_tracks) {
+    out.ransac_ms = ms_since(t_ransac);
+    return out;
+  }
+  out.ransac_inliers = rel->report.num_inliers;
+  std::vector<char> rejected(tracks.size(), 0);
+  for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
+  // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
+  for (size_t i = chosen; i < spanning.size(); ++i) rejected[spanning[i]] = 1;
+
+  if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
+    // No measurable translation: report rotations (Kabsch on the inlier rays), not a made-up
+    // translation.
+    std::vector<int> inlier_tracks;
+    for (size_t i = 0; i < used.size(); ++i) {
+      if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
+    }
+    for (int k = 1; k < n; ++k) {
+      if (!usable[k]) continue;
+      std::vector<int> ids;
+      for (int id : inlier_tracks) {
+        if (tracks[id].spans(0, k)) ids.push_back(id);
+      }
+      if (ids.size() < 3) continue;
+      Bearings a, b;
+      pairs_between(tracks, ids, 0, k, &a, &b);
+      const Eigen::Matrix3d camk_from_cam0 = rotation_from_bearings(a, b, {});
+      out.frames[k] = {Rigid3d{camk_from_cam0.transpose(), Eigen::Vector3d::Zero()},
+                       static_cast<int>(ids.size()), MotionStatus::kInsufficientTranslation};
+    }
+    out.status = MotionStatus::kInsufficientTranslation;
+    out.ransac_ms = ms_since(t_ransac);
+    return out;
+  }
+
+  // Scale: odometry gives the distance between the first and the last image; images are taken
+  // at equal spacing, so an unusable last frame shortens the anchor proportionally.
+  const double scale = distance_m ? *distance_m * last / (n - 1) : 1.0;
+  std::vector<Rigid3d> init(n);
+  const Rigid3d cam0_from_last = Rigid3d{rel->cam1_from_cam0.rotation,
+                                         scale * rel->cam1_from_cam0.translation}
+                                     .inverse();
+  init[last] = cam0_from_last;
+  const Eigen::Quaterniond q_last(cam0_from_last.rotation);
+  for (int k = 1; k < n; ++k) {
+    if (k == last) continue;
+    const double fraction = static_cast<double>(k) / last;
+    // Default: interpolate along the leg (the robot drives at constant speed).
+    init[k].rotation = Eigen::Quaterniond::Identity().slerp(fraction, q_last).toRotationMatrix();
+    init[k].translation = fraction * cam0_from_last.translation;
+    if (!usable[k] || k > last) continue;
+    std::vector<int> ids;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      if (!rejected[i] && tracks[i].first_frame == 0 && tracks[i].spans(0, k)) {
+        ids.push_back(static_cast<int>(i));
+      }
+    }
+    if (static_cast<int>(ids.size()) < options.min_tracks) continue;
+    Bearings a, b;
+    pairs_between(tracks, ids, 0, k, &a, &b);
+    const auto rel_k = ransac_relative_pose(a, b, options.ransac);
+    if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
+    const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
+    init[k].rotation = cam0_from_k.rotation;
+    if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
+      init[k].translation = fraction * scale * cam0_from_k.translation;
+    }
+  }
+  out.ransac_ms = ms_since(t_ransac);
+
+  // Points: every track seen in two or more frames, triangulated from its first and last frames
+  // with the initial poses; tracks whose initial residuals are far off are left out.
+  const auto t_ba = Clock::now();
+  BundleProblem problem;
+  problem.cam0_from_camk = init;
+  std::vector<int> point_track;
+  const auto build = [&](const std::vector<char>& skip) {
+    problem.points.clear();
+    problem.observations.clear();
+    point_track.clear();
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const Track& t = tracks[i];
+      if (skip[i] || t.pixels.size() < 2 || t.last_frame() > last) continue;
+      const int a = t.first_frame, b = t.last_frame();
+      const Rigid3d b_from_a = problem.cam0_from_camk[b].inverse() * problem.cam0_from_camk[a];
+      double da, db;
+      if (!triangulate_depths(b_from_a, t.bearings.front(), t.bearings.back(), &da, &db)) continue;
+      const double parallax = angle_between(t.bearings.back(), b_from_a.rotation * t.bearings.front());
+      if (!(da > 0.0 && db > 0.0) || parallax < 0.25 * M_PI / 180.0 || da > 50.0 * scale) continue;
+      const Eigen::Vector3d x0 = problem.cam0_from_camk[a] * (da * t.bearings.front());
+      bool consistent = true;
+      for (size_t j = 0; j < t.bearings.size() && consistent; ++j) {
+        const Eigen::Vector3d p = problem.cam0_from_camk[a + j].inverse() * x0;
+        consistent = angle_between(p, t.bearings[j]) < 4.0 * options.outlier_angle_rad;
+      }
+      if (!consistent) continue;
+      const int id = static_cast<int>(problem.points.size());
+      problem.points.push_back(x0);
+      point_track.push_back(static_cast<int>(i));
+      for (size_t j = 0; j < t.bearings.size(); ++j) {
+        problem.observations.push_back({a + static_cast<int>(j), id, t.bearings[j]});
+      }
+    }
+  };
+
+  BundleOptions bundle = options.bundle;
+  bundle.last_frame_distance = scale;
+  bundle.scale_frame = last;
+  build(rejected);
+  if (options.bundle_adjustment && !problem.observations.empty()) {
+    // Adjust, drop the tracks with any observation off by more than outlier_angle_rad, re-adjust.
+    out.bundle = bundle_adjust(&problem, bundle);
+    const std::vector<double> residuals = angular_residuals(problem);
+    std::vector<char> skip = rejected;
+    for (size_t o = 0; o < residuals.size(); ++o) {
+      if (residuals[o] > options.outlier_angle_rad) {
+        skip[point_track[problem.observations[o].point]] = 1;
+      }
+    }
+    build(skip);
+    const BundleReport second = bundle_adjust(&problem, bundle);
+    out.bundle.converged = second.converged;
+    out.bundle.iterations += second.iterations;
+    out.bundle.final_rms_rad = second.final_rms_rad;
+  }
+  out.bundle_adjustment_ms = ms_since(t_ba);
+
+  std::vector<int> support(n, 0);
+  std::vector<int> frames_of_point(problem.points.size(), 0);
+  for (const BundleObservation& obs : problem.observations) {
+    ++support[obs.frame];
+    ++frames_of_point[obs.point];
+  }
+  for (int k = 1; k < n; ++k) {
+    if (!usable[k] || k > last) continue;
+    if (support[k] >= 8) {
+      out.frames[k] = {problem.cam0_from_camk[k], support[k], MotionStatus::kOk};
+    } else {
+      out.frames[k] = {std::nullopt, support[k], MotionStatus::kNoEstimate};
+    }
+  }
+  out.frames[0].inliers = support[0];
+  for (size_t p = 0; p < problem.points.size(); ++p) {
+    out.points.push_back({problem.points[p], point_track[p], frames_of_point[p]});
+  }
+  out.status = out.frames[last].status == MotionStatus::kOk ? MotionStatus::kOk
+                                                            : MotionStatus::kTooFewTracks;
+  return out;
+}
+
+}  // namespace omninav

@@ -1,0 +1,160 @@
+#include "tracking/tracker.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace omninav {
+
+void TrackerOptions::check() const {
+  const auto bad = [](const char* field, const char* why) {
+    throw_input_error("tracker options", 0, field, why);
+  };
+  if (max_features < 8) bad("max_features", "must be >= 8");
+  if (!(quality_level > 0.0 && quality_level < 1.0)) bad("quality_level", "must be in (0, 1)");
+  if (!(min_distance_px >= 0.0)) bad("min_distance_px", "must be >= 0");
+  if (block_size < 3) bad("block_size", "must be >= 3");
+  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
+  if (window_px < 5 || window_px % 2 == 0) bad("window_px", "must be odd and >= 5");
+  if (pyramid_levels < 0 || pyramid_levels > 8) bad("pyramid_levels", "must be in [0, 8]");
+  if (!(max_forward_backward_px > 0.0)) bad("max_forward_backward_px", "must be > 0");
+}
+
+namespace {
+
+cv::Mat annulus_mask(const HyperboloidCamera& cam, double margin) {
+  cv::Mat mask(cam.height_px, cam.width_px, CV_8UC1, cv::Scalar(0));
+  const double r_in = cam.min_radius_px + margin, r_out = cam.max_radius_px - margin;
+  for (int row = 0; row < cam.height_px; ++row) {
+    unsigned char* m = mask.ptr<unsigned char>(row);
+    for (int col = 0; col < cam.width_px; ++col) {
+      const double r = (Eigen::Vector2d(col, row) - cam.principal_point_px).norm();
+      m[col] = (r >= r_in && r <= r_out && col >= margin && row >= margin &&
+                col <= cam.width_px - 1 - margin && row <= cam.height_px - 1 - margin)
+                   ? 255
+                   : 0;
+    }
+  }
+  return mask;
+}
+
+cv::Mat to_gray8(const cv::Mat& image) {
+  cv::Mat gray = image;
+  if (gray.channels() == 3) cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
+  if (gray.channels() == 4) cv::cvtColor(gray, gray, cv::COLOR_BGRA2GRAY);
+  if (gray.depth() != CV_8U) {
+    gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
+  }
+  return gray;
+}
+
+}  // namespace
+
+TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
+                              const HyperboloidCamera& camera, const TrackerOptions& options) {
+  options.check();
+  TrackingResult result;
+  result.features_per_frame.assign(images.size(), 0);
+  const cv::Mat mask = annulus_mask(camera, options.mask_margin_px);
+  const cv::Size window(options.window_px, options.window_px);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+
+  std::vector<int> live;                // indices into result.tracks
+  std::vector<cv::Point2f> live_points; // their pixels in the previous frame
+  cv::Mat prev;
+  for (size_t k = 0; k < images.size(); ++k) {
+    const bool ok_frame = !images[k].empty() && (usable.empty() || usable[k]);
+    if (!ok_frame) {
+      live.clear();
+      live_points.clear();
+      prev.release();
+      continue;
+    }
+    const cv::Mat gray = to_gray8(images[k]);
+    if (gray.cols != camera.width_px || gray.rows != camera.height_px) {
+      throw_input_error("image " + std::to_string(k), 0, "",
+                        "size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                            " does not match the calibration's " +
+                            std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px));
+    }
+
+    if (!prev.empty() && !live_points.empty()) {
+      std::vector<cv::Point2f> next, back;
+      std::vector<unsigned char> status, status_back;
+      std::vector<float> err;
+      cv::calcOpticalFlowPyrLK(prev, gray, live_points, next, status, err, window,
+                               options.pyramid_levels, criteria);
+      cv::calcOpticalFlowPyrLK(gray, prev, next, back, status_back, err, window,
+                               options.pyramid_levels, criteria);
+      std::vector<cv::Point2f> lk = next;
+      if (options.subpixel_window_px > 0 && !next.empty()) {
+        const int w = options.subpixel_window_px;
+        cv::cornerSubPix(gray, next, cv::Size(w, w), cv::Size(-1, -1), criteria);
+      }
+      std::vector<int> kept;
+      std::vector<cv::Point2f> kept_points;
+      for (size_t i = 0; i < live.size(); ++i) {
+        if (!status[i] || !status_back[i]) continue;
+        const cv::Point2f d = back[i] - live_points[i];
+        if (std::hypot(d.x, d.y) > options.max_forward_backward_px) continue;
+        const cv::Point2f shift = next[i] - lk[i];
+        if (std::hypot(shift.x, shift.y) > options.max_subpixel_shift_px) continue;
+        const int col = static_cast<int>(std::lround(next[i].x));
+        const int row = static_cast<int>(std::lround(next[i].y));
+        if (col < 0 || row < 0 || col >= mask.cols || row >= mask.rows ||
+            !mask.at<unsigned char>(row, col)) {
+          continue;
+        }
+        const Eigen::Vector2d pixel(next[i].x, next[i].y);
+        const auto ray = camera.unproject(pixel);
+        if (!ray) continue;
+        Track& track = result.tracks[live[i]];
+        track.pixels.push_back(pixel);
+        track.bearings.push_back(*ray);
+        kept.push_back(live[i]);
+        kept_points.push_back(next[i]);
+      }
+      live = std::move(kept);
+      live_points = std::move(kept_points);
+    }
+
+    const bool first = prev.empty();
+    const int wanted = options.max_features - static_cast<int>(live.size());
+    if ((first || options.replenish) && wanted > 0) {
+      cv::Mat detect_mask = mask.clone();
+      for (const cv::Point2f& p : live_points) {
+        cv::circle(detect_mask, p, static_cast<int>(std::ceil(options.min_distance_px)),
+                   cv::Scalar(0), cv::FILLED);
+      }
+      std::vector<cv::Point2f> corners;
+      cv::goodFeaturesToTrack(gray, corners, wanted, options.quality_level,
+                              options.min_distance_px, detect_mask, options.block_size);
+      if (options.subpixel_window_px > 0 && !corners.empty()) {
+        const int w = options.subpixel_window_px;
+        cv::cornerSubPix(gray, corners, cv::Size(w, w), cv::Size(-1, -1), criteria);
+      }
+      int rank = 0;
+      for (const cv::Point2f& c : corners) {
+        const Eigen::Vector2d pixel(c.x, c.y);
+        const auto ray = camera.unproject(pixel);
+        if (!ray) continue;
+        Track track;
+        track.first_frame = static_cast<int>(k);
+        track.strength_rank = rank++;
+        track.pixels.push_back(pixel);
+        track.bearings.push_back(*ray);
+        live.push_back(static_cast<int>(result.tracks.size()));
+        live_points.push_back(c);
+        result.tracks.push_back(std::move(track));
+      }
+    }
+    result.features_per_frame[k] = static_cast<int>(live.size());
+    prev = gray;
+  }
+  return result;
+}
+
+}  // namespace omninav

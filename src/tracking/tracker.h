@@ -1,0 +1,53 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "camera/hyperboloid_camera.h"
+
+namespace omninav {
+
+struct TrackerOptions {
+  int max_features = 400;          // Shi-Tomasi corners kept per detection, strongest first
+  double quality_level = 0.01;     // relative to the strongest corner (cv::goodFeaturesToTrack)
+  double min_distance_px = 8.0;    // between corners, and from live tracks when replenishing
+  int block_size = 7;
+  double mask_margin_px = 12.0;    // stay this far inside the mirror's annulus
+  int window_px = 21;              // Lucas-Kanade window
+  int pyramid_levels = 3;
+  double max_forward_backward_px = 0.5;  // forward-backward check
+  bool replenish = true;           // detect new corners where tracks died
+  int subpixel_window_px = 0;      // > 0: refine corners with cv::cornerSubPix (half window)
+  double max_subpixel_shift_px = 1.0;  // a refinement moving a track further ends it
+
+  void check() const;  // throws InputError naming the option
+};
+
+// One feature followed through a leg: its pixel and ray vector in each frame where it was seen
+// (consecutive frames from `first_frame`). `strength_rank` orders tracks by the Shi-Tomasi
+// response at detection (0 = strongest among those detected in the same frame).
+struct Track {
+  int first_frame = 0;
+  int strength_rank = 0;
+  std::vector<Eigen::Vector2d> pixels;
+  std::vector<Eigen::Vector3d> bearings;
+
+  int last_frame() const { return first_frame + static_cast<int>(pixels.size()) - 1; }
+  bool spans(int a, int b) const { return first_frame <= a && last_frame() >= b; }
+};
+
+struct TrackingResult {
+  std::vector<Track> tracks;
+  std::vector<int> features_per_frame;  // live tracks in each frame
+};
+
+// Shi-Tomasi corners inside the mirror's annulus, tracked frame to frame with pyramidal
+// Lucas-Kanade and a forward-backward check, replenished where tracks die. Empty (missing) or
+// featureless frames end the tracks through them; tracking resumes at the next usable frame.
+// `usable[k]` false skips frame k entirely (no observations there).
+TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
+                              const HyperboloidCamera& camera, const TrackerOptions& options);
+
+}  // namespace omninav

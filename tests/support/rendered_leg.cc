@@ -1,0 +1,56 @@
+#include "support/rendered_leg.h"
+
+#include <cmath>
+
+#include "geometry/bearing.h"
+#include "sim/renderer.h"
+#include "sim/world_io.h"
+
+namespace omninav::testing {
+
+LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg) {
+  LegSpec spec;
+  spec.start.position_m = {x, y};
+  spec.start.heading_rad = heading_deg * M_PI / 180.0;
+  spec.drift_deg = drift_deg;
+  return spec;
+}
+
+RenderedLeg render_leg(const LegSpec& spec) {
+  RenderedLeg leg;
+  leg.calib = load_calibration("default");
+  leg.world = sim::load_world(spec.world);
+  sim::RenderOptions options;
+  options.noise_sigma = spec.noise_sigma;
+  const sim::Renderer renderer(leg.world, leg.calib, options);
+  // Drive along a gentle arc: the heading turns by drift_deg over the leg.
+  const double step = spec.length_m / (spec.num_images - 1);
+  const double dtheta = spec.drift_deg * M_PI / 180.0 / (spec.num_images - 1);
+  Pose2 pose = spec.start;
+  const Rigid3d robot_from_cam = leg.calib.mount.robot_from_cam();
+  Rigid3d cam0_from_world;
+  for (int k = 0; k < spec.num_images; ++k) {
+    if (k > 0) {
+      pose.heading_rad += 0.5 * dtheta;
+      pose.position_m += step * pose.forward();
+      pose.heading_rad += 0.5 * dtheta;
+      leg.distance_m += step;
+    }
+    leg.poses.push_back(pose);
+    leg.images.push_back(renderer.render(pose, spec.seed * 1000 + k));
+    const Rigid3d world_from_cam = pose.world_from_robot() * robot_from_cam;
+    if (k == 0) cam0_from_world = world_from_cam.inverse();
+    leg.cam0_from_camk.push_back(cam0_from_world * world_from_cam);
+  }
+  return leg;
+}
+
+double rotation_error_deg(const Rigid3d& estimate, const Rigid3d& truth) {
+  return rotation_angle_between(estimate.rotation, truth.rotation) * 180.0 / M_PI;
+}
+
+double translation_direction_error_deg(const Rigid3d& estimate, const Rigid3d& truth) {
+  return angle_between(estimate.translation, truth.translation) * 180.0 / M_PI;
+}
+
+}  // namespace omninav::testing

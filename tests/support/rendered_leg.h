@@ -1,0 +1,41 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "camera/calibration.h"
+#include "geometry/rigid3.h"
+#include "sim/world.h"
+
+namespace omninav::testing {
+
+// A rendered forward leg of the simulated robot, with its ground truth (test/evaluation side only).
+struct RenderedLeg {
+  Calibration calib;
+  sim::World world;
+  std::vector<Pose2> poses;            // true robot poses at the images
+  std::vector<cv::Mat> images;
+  std::vector<Rigid3d> cam0_from_camk;  // true camera motion
+  double distance_m = 0.0;              // true path length from the first to the last image
+};
+
+struct LegSpec {
+  std::string world = "corridor_20m";
+  Pose2 start;
+  double length_m = 1.25;
+  int num_images = 10;
+  double drift_deg = 0.5;  // heading change spread evenly over the leg ("a little heading drift")
+  double noise_sigma = 1.0;
+  uint64_t seed = 1;
+};
+
+LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg = 0.5);
+
+RenderedLeg render_leg(const LegSpec& spec);
+
+double rotation_error_deg(const Rigid3d& estimate, const Rigid3d& truth);
+double translation_direction_error_deg(const Rigid3d& estimate, const Rigid3d& truth);
+
+}  // namespace omninav::testing
