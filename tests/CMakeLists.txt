@@ -15,4 +15,3 @@ target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::geometry omni
 
 omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)
-omninav_add_test(exp_test SOURCES motion/exp_test.cc DEPS omninav::motion omninav_testing LABELS exp)

@@ -145,11 +145,28 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   if (last == 0) return out;  // too few tracks: no second usable frame
 
   const auto t_ransac = Clock::now();
-  // Tracks from frame 0 to the last usable frame, strongest corners first.
+  // The anchor frame pairs with frame 0 for the essential matrix: the last usable frame, or, when
+  // too few features survive that long (textureless stretches), the farthest usable frame in the
+  // second half of the leg that keeps enough of them.
+  const auto spanning_tracks = [&](int frame) {
+    std::vector<int> ids;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      if (tracks[i].first_frame == 0 && tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
+    }
+    return ids;
+  };
+  int anchor = last;
   std::vector<int> spanning;
-  for (size_t i = 0; i < tracks.size(); ++i) {
-    if (tracks[i].first_frame == 0 && tracks[i].spans(0, last)) spanning.push_back(static_cast<int>(i));
+  for (int m = last; m >= 1 && 2 * m >= last; --m) {
+    if (!usable[m]) continue;
+    std::vector<int> ids = spanning_tracks(m);
+    if (static_cast<int>(ids.size()) >= options.min_tracks) {
+      anchor = m;
+      spanning = std::move(ids);
+      break;
+    }
   }
+  out.anchor_frame = anchor;
   std::stable_sort(spanning.begin(), spanning.end(), [&](int a, int b) {
     return tracks[a].strength_rank < tracks[b].strength_rank;
   });
@@ -165,7 +182,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   if (fc.automatic && static_cast<int>(spanning.size()) >= fc.window_a + fc.step) {
     for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
       const std::vector<int> first(spanning.begin(), spanning.begin() + count);
-      pairs_between(tracks, first, 0, last, &r0, &rl);
+      pairs_between(tracks, first, 0, anchor, &r0, &rl);
       const auto rel = ransac_relative_pose(r0, rl, options.ransac);
       out.feature_counts.push_back(count);
       out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
@@ -176,7 +193,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   }
   out.chosen_feature_count = chosen;
   const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
-  pairs_between(tracks, used, 0, last, &r0, &rl);
+  pairs_between(tracks, used, 0, anchor, &r0, &rl);
   const auto rel = ransac_relative_pose(r0, rl, options.ransac);
   if (!rel || rel->report.num_inliers < options.min_tracks) {
     out.ransac_ms = ms_since(t_ransac);
@@ -214,20 +231,21 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   }
 
   // Scale: odometry gives the distance between the first and the last image; images are taken
-  // at equal spacing, so an unusable last frame shortens the anchor proportionally.
-  const double scale = distance_m ? *distance_m * last / (n - 1) : 1.0;
+  // at equal spacing, so the anchor frame k is k / (n - 1) of that distance from frame 0.
+  const double scale = distance_m ? *distance_m * anchor / (n - 1) : 1.0;
   std::vector<Rigid3d> init(n);
-  const Rigid3d cam0_from_last = Rigid3d{rel->cam1_from_cam0.rotation,
-                                         scale * rel->cam1_from_cam0.translation}
-                                     .inverse();
-  init[last] = cam0_from_last;
-  const Eigen::Quaterniond q_last(cam0_from_last.rotation);
+  const Rigid3d cam0_from_anchor = Rigid3d{rel->cam1_from_cam0.rotation,
+                                           scale * rel->cam1_from_cam0.translation}
+                                       .inverse();
+  init[anchor] = cam0_from_anchor;
+  const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
   for (int k = 1; k < n; ++k) {
-    if (k == last) continue;
-    const double fraction = static_cast<double>(k) / last;
+    if (k == anchor) continue;
+    const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
     // Default: interpolate along the leg (the robot drives at constant speed).
-    init[k].rotation = Eigen::Quaterniond::Identity().slerp(fraction, q_last).toRotationMatrix();
-    init[k].translation = fraction * cam0_from_last.translation;
+    init[k].rotation =
+        Eigen::Quaterniond::Identity().slerp(std::min(fraction, 1.0), q_anchor).toRotationMatrix();
+    init[k].translation = fraction * cam0_from_anchor.translation;
     if (!usable[k] || k > last) continue;
     std::vector<int> ids;
     for (size_t i = 0; i < tracks.size(); ++i) {
@@ -285,7 +303,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
 
   BundleOptions bundle = options.bundle;
   bundle.last_frame_distance = scale;
-  bundle.scale_frame = last;
+  bundle.scale_frame = anchor;
   build(rejected);
   if (options.bundle_adjustment && !problem.observations.empty()) {
     // Adjust, drop the tracks with any observation off by more than outlier_angle_rad, re-adjust.

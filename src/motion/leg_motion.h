@@ -30,7 +30,7 @@ struct MotionOptions {
   RansacOptions ransac;
   FeatureCountOptions feature_count;
   BundleOptions bundle;
-  int min_tracks = 15;              // spanning the first and last usable frames
+  int min_tracks = 12;              // spanning frame 0 and the anchor frame
   double min_parallax_deg = 0.3;    // median rotation-compensated ray angle; below: no translation
   double unusable_stddev = 2.0;     // a frame whose annulus has a smaller grey-level spread is unusable
   double outlier_angle_rad = 0.008; // after bundle adjustment, observations worse than this are dropped
@@ -71,7 +71,8 @@ struct LegMotion {
   std::vector<int> feature_counts;
   std::vector<int> outlier_counts;
   int chosen_feature_count = 0;
-  int ransac_inliers = 0;          // first-to-last pair
+  int anchor_frame = 0;            // the frame paired with frame 0 for the essential matrix
+  int ransac_inliers = 0;          // of that pair
   BundleReport bundle;
   double tracking_ms = 0, ransac_ms = 0, bundle_adjustment_ms = 0;
 };

@@ -21,6 +21,8 @@ void TrackerOptions::check() const {
   if (window_px < 5 || window_px % 2 == 0) bad("window_px", "must be odd and >= 5");
   if (pyramid_levels < 0 || pyramid_levels > 8) bad("pyramid_levels", "must be in [0, 8]");
   if (!(max_forward_backward_px > 0.0)) bad("max_forward_backward_px", "must be > 0");
+  if (subpixel_window_px < 0) bad("subpixel_window_px", "must be >= 0");
+  if (!(max_subpixel_shift_px > 0.0)) bad("max_subpixel_shift_px", "must be > 0");
 }
 
 namespace {
@@ -89,7 +91,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
                                options.pyramid_levels, criteria);
       cv::calcOpticalFlowPyrLK(gray, prev, next, back, status_back, err, window,
                                options.pyramid_levels, criteria);
-      std::vector<cv::Point2f> lk = next;
+      const std::vector<cv::Point2f> flow = next;
       if (options.subpixel_window_px > 0 && !next.empty()) {
         const int w = options.subpixel_window_px;
         cv::cornerSubPix(gray, next, cv::Size(w, w), cv::Size(-1, -1), criteria);
@@ -100,7 +102,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
         if (!status[i] || !status_back[i]) continue;
         const cv::Point2f d = back[i] - live_points[i];
         if (std::hypot(d.x, d.y) > options.max_forward_backward_px) continue;
-        const cv::Point2f shift = next[i] - lk[i];
+        const cv::Point2f shift = next[i] - flow[i];
         if (std::hypot(shift.x, shift.y) > options.max_subpixel_shift_px) continue;
         const int col = static_cast<int>(std::lround(next[i].x));
         const int row = static_cast<int>(std::lround(next[i].y));

@@ -11,7 +11,7 @@ namespace omninav {
 
 struct TrackerOptions {
   int max_features = 400;          // Shi-Tomasi corners kept per detection, strongest first
-  double quality_level = 0.01;     // relative to the strongest corner (cv::goodFeaturesToTrack)
+  double quality_level = 0.03;     // relative to the strongest corner (cv::goodFeaturesToTrack)
   double min_distance_px = 8.0;    // between corners, and from live tracks when replenishing
   int block_size = 7;
   double mask_margin_px = 12.0;    // stay this far inside the mirror's annulus
@@ -19,8 +19,8 @@ struct TrackerOptions {
   int pyramid_levels = 3;
   double max_forward_backward_px = 0.5;  // forward-backward check
   bool replenish = true;           // detect new corners where tracks died
-  int subpixel_window_px = 0;      // > 0: refine corners with cv::cornerSubPix (half window)
-  double max_subpixel_shift_px = 1.0;  // a refinement moving a track further ends it
+  int subpixel_window_px = 5;      // > 0: refine every position with cv::cornerSubPix (half window)
+  double max_subpixel_shift_px = 1.0;  // a refinement moving a point further ends its track
 
   void check() const;  // throws InputError naming the option
 };

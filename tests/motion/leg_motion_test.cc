@@ -26,7 +26,6 @@ LegErrors errors_of(const LegMotion& motion, const testing::RenderedLeg& leg) {
     const Rigid3d& est = *motion.frames[k].cam0_from_camk;
     const Rigid3d& truth = leg.cam0_from_camk[k];
     e.max_rotation_deg = std::max(e.max_rotation_deg, testing::rotation_error_deg(est, truth));
-    std::cout << "  frame " << k << " rot " << testing::rotation_error_deg(est, truth) << " dir " << testing::translation_direction_error_deg(est, truth) << " support " << motion.frames[k].inliers << "\n";
     if (truth.translation.norm() >= 0.4) {
       e.max_direction_deg =
           std::max(e.max_direction_deg, testing::translation_direction_error_deg(est, truth));
@@ -54,8 +53,6 @@ TEST(LegMotion, CorridorLegsWithinTolerance) {
               << ", rot " << e.max_rotation_deg << " deg, dir " << e.max_direction_deg
               << " deg, length ratio " << e.last_length_ratio << ", ms " << motion.tracking_ms
               << "/" << motion.ransac_ms << "/" << motion.bundle_adjustment_ms << "\n";
-    for (size_t i = 0; i < motion.feature_counts.size(); ++i) std::cout << motion.feature_counts[i] << ":" << motion.outlier_counts[i] << " ";
-    std::cout << "\n";
     EXPECT_LT(e.max_rotation_deg, 0.3);
     EXPECT_LT(e.max_direction_deg, 2.0);
     EXPECT_NEAR(e.last_length_ratio, 1.0, 0.03);
