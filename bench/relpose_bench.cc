@@ -211,8 +211,8 @@ Dataset corridor_dataset(int repeats) {
     p.cam1_from_cam0 = world_from_cam[kFrames - 1].inverse() * world_from_cam[0];
     for (const omninav::Track& track : tracking.tracks) {
       if (!track.spans(0, kFrames - 1)) continue;
-      p.r0.push_back(track.bearings[0 - track.first_frame]);
-      p.r1.push_back(track.bearings[kFrames - 1 - track.first_frame]);
+      p.r0.push_back(track.bearings[track.index_of(0)]);
+      p.r1.push_back(track.bearings[track.index_of(kFrames - 1)]);
     }
     std::printf("corridor leg from y = %.1f m: %zu pairs spanning frames 0-%d\n", y0, p.r0.size(),
                 kFrames - 1);

@@ -94,8 +94,8 @@ void pairs_between(const std::vector<Track>& tracks, const std::vector<int>& ids
   rb->clear();
   for (int id : ids) {
     const Track& t = tracks[id];
-    ra->push_back(t.bearings[a - t.first_frame]);
-    rb->push_back(t.bearings[b - t.first_frame]);
+    ra->push_back(t.bearings[t.index_of(a)]);
+    rb->push_back(t.bearings[t.index_of(b)]);
   }
 }
 
@@ -151,7 +151,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   const auto spanning_tracks = [&](int frame) {
     std::vector<int> ids;
     for (size_t i = 0; i < tracks.size(); ++i) {
-      if (tracks[i].first_frame == 0 && tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
+      if (tracks[i].first_frame() == 0 && tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
     }
     return ids;
   };
@@ -249,7 +249,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
     if (!usable[k] || k > last) continue;
     std::vector<int> ids;
     for (size_t i = 0; i < tracks.size(); ++i) {
-      if (!rejected[i] && tracks[i].first_frame == 0 && tracks[i].spans(0, k)) {
+      if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
         ids.push_back(static_cast<int>(i));
       }
     }
@@ -279,7 +279,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
     for (size_t i = 0; i < tracks.size(); ++i) {
       const Track& t = tracks[i];
       if (skip[i] || t.pixels.size() < 2 || t.last_frame() > last) continue;
-      const int a = t.first_frame, b = t.last_frame();
+      const int a = t.first_frame(), b = t.last_frame();
       const Rigid3d b_from_a = problem.cam0_from_camk[b].inverse() * problem.cam0_from_camk[a];
       double da, db;
       if (!triangulate_depths(b_from_a, t.bearings.front(), t.bearings.back(), &da, &db)) continue;
@@ -288,7 +288,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
       const Eigen::Vector3d x0 = problem.cam0_from_camk[a] * (da * t.bearings.front());
       bool consistent = true;
       for (size_t j = 0; j < t.bearings.size() && consistent; ++j) {
-        const Eigen::Vector3d p = problem.cam0_from_camk[a + j].inverse() * x0;
+        const Eigen::Vector3d p = problem.cam0_from_camk[t.frames[j]].inverse() * x0;
         consistent = angle_between(p, t.bearings[j]) < 4.0 * options.outlier_angle_rad;
       }
       if (!consistent) continue;
@@ -296,7 +296,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
       problem.points.push_back(x0);
       point_track.push_back(static_cast<int>(i));
       for (size_t j = 0; j < t.bearings.size(); ++j) {
-        problem.observations.push_back({a + static_cast<int>(j), id, t.bearings[j]});
+        problem.observations.push_back({t.frames[j], id, t.bearings[j]});
       }
     }
   };

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -23,6 +24,11 @@ void TrackerOptions::check() const {
   if (!(max_forward_backward_px > 0.0)) bad("max_forward_backward_px", "must be > 0");
   if (subpixel_window_px < 0) bad("subpixel_window_px", "must be >= 0");
   if (!(max_subpixel_shift_px > 0.0)) bad("max_subpixel_shift_px", "must be > 0");
+}
+
+int Track::index_of(int frame) const {
+  const auto it = std::lower_bound(frames.begin(), frames.end(), frame);
+  return it != frames.end() && *it == frame ? static_cast<int>(it - frames.begin()) : -1;
 }
 
 namespace {
@@ -69,12 +75,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
   cv::Mat prev;
   for (size_t k = 0; k < images.size(); ++k) {
     const bool ok_frame = !images[k].empty() && (usable.empty() || usable[k]);
-    if (!ok_frame) {
-      live.clear();
-      live_points.clear();
-      prev.release();
-      continue;
-    }
+    if (!ok_frame) continue;  // bridge it: the next usable frame is tracked from `prev`
     const cv::Mat gray = to_gray8(images[k]);
     if (gray.cols != camera.width_px || gray.rows != camera.height_px) {
       throw_input_error("image " + std::to_string(k), 0, "",
@@ -114,6 +115,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
         const auto ray = camera.unproject(pixel);
         if (!ray) continue;
         Track& track = result.tracks[live[i]];
+        track.frames.push_back(static_cast<int>(k));
         track.pixels.push_back(pixel);
         track.bearings.push_back(*ray);
         kept.push_back(live[i]);
@@ -144,7 +146,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
         const auto ray = camera.unproject(pixel);
         if (!ray) continue;
         Track track;
-        track.first_frame = static_cast<int>(k);
+        track.frames.push_back(static_cast<int>(k));
         track.strength_rank = rank++;
         track.pixels.push_back(pixel);
         track.bearings.push_back(*ray);

@@ -25,17 +25,22 @@ struct TrackerOptions {
   void check() const;  // throws InputError naming the option
 };
 
-// One feature followed through a leg: its pixel and ray vector in each frame where it was seen
-// (consecutive frames from `first_frame`). `strength_rank` orders tracks by the Shi-Tomasi
-// response at detection (0 = strongest among those detected in the same frame).
+// One feature followed through a leg: its pixel and ray vector in each frame where it was seen.
+// Frames are increasing; unusable frames (missing, blank) are bridged, so they may be absent in
+// the middle. `strength_rank` orders tracks by the Shi-Tomasi response at detection (0 = the
+// strongest among those detected in the same frame).
 struct Track {
-  int first_frame = 0;
   int strength_rank = 0;
+  std::vector<int> frames;
   std::vector<Eigen::Vector2d> pixels;
   std::vector<Eigen::Vector3d> bearings;
 
-  int last_frame() const { return first_frame + static_cast<int>(pixels.size()) - 1; }
-  bool spans(int a, int b) const { return first_frame <= a && last_frame() >= b; }
+  int first_frame() const { return frames.front(); }
+  int last_frame() const { return frames.back(); }
+  // Position of `frame` in the arrays, or -1 when the feature was not seen there.
+  int index_of(int frame) const;
+  bool seen_in(int frame) const { return index_of(frame) >= 0; }
+  bool spans(int a, int b) const { return seen_in(a) && seen_in(b); }
 };
 
 struct TrackingResult {
@@ -44,9 +49,8 @@ struct TrackingResult {
 };
 
 // Shi-Tomasi corners inside the mirror's annulus, tracked frame to frame with pyramidal
-// Lucas-Kanade and a forward-backward check, replenished where tracks die. Empty (missing) or
-// featureless frames end the tracks through them; tracking resumes at the next usable frame.
-// `usable[k]` false skips frame k entirely (no observations there).
+// Lucas-Kanade and a forward-backward check, replenished where tracks die. Frames that are empty
+// or marked `usable[k] == false` are skipped: tracks continue from the previous usable frame.
 TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
                               const HyperboloidCamera& camera, const TrackerOptions& options);
 
