@@ -1,5 +1,6 @@
 # Modules link strictly downward:
-#   common -> geometry -> camera -> tracking -> motion -> (edges, planes, navigation, mapping)
+#   common -> geometry -> camera -> tracking -> motion -> pipeline (edges, planes, navigation
+#   and mapping join in later issues)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
 #   perception side may depend on sim. app (the omninav CLI) sits on top.
 add_subdirectory(common)
@@ -7,5 +8,6 @@ add_subdirectory(geometry)
 add_subdirectory(camera)
 add_subdirectory(tracking)
 add_subdirectory(motion)
+add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(app)

@@ -19,3 +19,8 @@ omninav_add_test(geometry_test SOURCES geometry/essential_test.cc
   DEPS omninav::geometry LABELS unit)
 omninav_add_test(bundle_adjustment_test SOURCES motion/bundle_adjustment_test.cc
   DEPS omninav::motion LABELS unit)
+find_package(opengv REQUIRED)
+omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
+  DEPS omninav::geometry opengv LABELS unit)
+get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})

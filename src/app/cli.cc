@@ -19,6 +19,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   const Streams io{out, err, in, status};
   add_render_command(app, io);
   add_camera_command(app, io);
+  add_process_command(app, io);
   add_worlds_command(app, io);
 
   std::vector<std::string> rev(args.rbegin(), args.rend());

@@ -26,5 +26,6 @@ struct Streams {
 void add_render_command(CLI::App& app, const Streams& io);
 void add_camera_command(CLI::App& app, const Streams& io);
 void add_worlds_command(CLI::App& app, const Streams& io);
+void add_process_command(CLI::App& app, const Streams& io);
 
 }  // namespace omninav::app

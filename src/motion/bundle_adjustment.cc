@@ -140,9 +140,9 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;
   solver_options.max_num_iterations = options.max_iterations;
   solver_options.num_threads = options.num_threads;
-  solver_options.function_tolerance = 1e-10;
+  solver_options.function_tolerance = 1e-8;
   solver_options.gradient_tolerance = 1e-12;
-  solver_options.parameter_tolerance = 1e-10;
+  solver_options.parameter_tolerance = 1e-9;
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &ceres_problem, &summary);

@@ -169,3 +169,86 @@ TEST_F(CliTest, WorldsListAndShow) {
 
 }  // namespace
 }  // namespace omninav::app
+
+namespace omninav::app {
+namespace {
+
+class ProcessTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // One rendered leg shared by the tests: 10 images over 1.25 m with a little heading drift.
+    dir_ = new fs::path(fs::temp_directory_path() / "omninav_process_test");
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_);
+    std::ofstream csv(*dir_ / "poses.csv");
+    for (int k = 0; k < 10; ++k) csv << "0.1," << 6.0 + 1.25 * k / 9 << "," << 90.0 + 0.05 * k << "\n";
+    csv.close();
+    std::ostringstream out, err;
+    std::istringstream in;
+    ASSERT_EQ(run_cli({"omninav", "render", "--poses", (*dir_ / "poses.csv").string(), "--out",
+                       (*dir_ / "leg").string()},
+                      out, err, in),
+              0)
+        << err.str();
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static fs::path* dir_;
+};
+fs::path* ProcessTest::dir_ = nullptr;
+
+Result run2(std::vector<std::string> args) {
+  args.insert(args.begin(), "omninav");
+  std::ostringstream out, err;
+  std::istringstream in;
+  const int status = run_cli(args, out, err, in);
+  return {status, out.str(), err.str()};
+}
+
+TEST_F(ProcessTest, WritesMotionJson) {
+  const fs::path out = *dir_ / "out";
+  const Result r = run2({"process", "--images", (*dir_ / "leg").string(), "--distance", "1.25",
+                         "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out / "motion.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  EXPECT_NE(json.find("\"scale\": \"metric\""), std::string::npos);
+  EXPECT_NE(json.find("\"image\": \"000009.png\""), std::string::npos);
+  EXPECT_NE(json.find("\"bundle_adjustment\""), std::string::npos);
+  EXPECT_EQ(json.find("\"status\": \"too_few_tracks\""), std::string::npos);
+  // Ten frames, each with a status.
+  size_t frames = 0;
+  for (size_t pos = json.find("\"status\": \"ok\""); pos != std::string::npos;
+       pos = json.find("\"status\": \"ok\"", pos + 1)) {
+    ++frames;
+  }
+  EXPECT_EQ(frames, 11u);  // ten frames and the leg
+}
+
+TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
+  const fs::path out = *dir_ / "bad_out";
+  const Result neg = run2({"process", "--images", (*dir_ / "leg").string(), "--distance", "-1",
+                           "--out", out.string()});
+  EXPECT_EQ(neg.status, 2);
+  EXPECT_NE(neg.err.find("--distance"), std::string::npos);
+  const Result missing = run2({"process", "--images", (*dir_ / "nowhere").string(), "--out", out.string()});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("nowhere: --images: not a directory"), std::string::npos) << missing.err;
+  // A corrupt image among good ones.
+  const fs::path broken = *dir_ / "broken";
+  fs::create_directories(broken);
+  fs::copy_file(*dir_ / "leg" / "000000.png", broken / "000000.png");
+  std::ofstream(broken / "000001.png") << "not a png";
+  const Result corrupt = run2({"process", "--images", broken.string(), "--out", out.string()});
+  EXPECT_EQ(corrupt.status, 2);
+  EXPECT_NE(corrupt.err.find("000001.png: cannot decode image"), std::string::npos) << corrupt.err;
+  EXPECT_EQ(std::count(corrupt.err.begin(), corrupt.err.end(), '\n'), 1);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace omninav::app

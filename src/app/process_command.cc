@@ -1,0 +1,77 @@
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+
+#include "app/cli.h"
+#include "camera/calibration.h"
+#include "common/atomic_write.h"
+#include "common/error.h"
+#include "pipeline/leg_io.h"
+#include "pipeline/process_leg.h"
+
+namespace omninav::app {
+namespace {
+
+struct ProcessArgs {
+  std::string calib = "default";
+  std::string images;
+  std::string out;
+  double distance = std::nan("");
+  uint64_t seed = 0;
+};
+
+void run_process(const ProcessArgs& args, const Streams& io) {
+  if (args.images.empty()) throw InputError("process: --images DIR is required");
+  if (args.out.empty()) throw InputError("process: --out DIR is required");
+  if (!std::isnan(args.distance) && !(args.distance > 0.0 && std::isfinite(args.distance))) {
+    throw InputError("--distance: must be a positive number of metres");
+  }
+  const Calibration calib = load_calibration(args.calib);
+  Leg leg = load_leg_images(args.images, calib.camera);
+  if (!std::isnan(args.distance)) leg.distance_m = args.distance;
+  PipelineOptions options;
+  options.motion.ransac.seed = args.seed;
+
+  io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
+  const LegResult result = process_leg(leg, calib, options);
+
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (!std::filesystem::is_directory(args.out)) {
+    throw InputError("--out: cannot create directory '" + args.out + "'");
+  }
+  const std::filesystem::path motion_file = std::filesystem::path(args.out) / "motion.json";
+  write_text_atomically(motion_file, motion_json(leg, result));
+
+  const LegMotion& m = result.motion;
+  int estimated = 0;
+  for (const FrameMotion& f : m.frames) estimated += f.cam0_from_camk.has_value();
+  io.out << "motion: " << to_string(m.status) << ", " << estimated << "/" << m.frames.size()
+         << " frames, " << m.tracking.tracks.size() << " tracks, " << m.points.size()
+         << " points, scale " << (m.metric ? "metric" : "unit") << ", " << std::fixed
+         << std::setprecision(0) << result.total_ms << " ms\n";
+  io.out << "wrote " << motion_file.string() << "\n";
+  // A leg whose motion could not be estimated is a failed run of the command, not bad input.
+  if (m.status != MotionStatus::kOk) io.status = 1;
+}
+
+}  // namespace
+
+void add_process_command(CLI::App& app, const Streams& io) {
+  auto args = std::make_shared<ProcessArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "process", "Run the perception pipeline on the recorded images of one forward leg");
+  cmd->add_option("--calib", args->calib, "Calibration YAML file or built-in name")
+      ->capture_default_str();
+  cmd->add_option("--images", args->images,
+                  "Directory of the leg's images (PNG/JPEG/PGM, in file-name order)");
+  cmd->add_option("--distance", args->distance,
+                  "Odometry: metres driven from the first to the last image (metric scale)");
+  cmd->add_option("--out", args->out, "Output directory (motion.json, ...)");
+  cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
+  cmd->callback([args, &io]() { run_process(*args, io); });
+}
+
+}  // namespace omninav::app

@@ -1,0 +1,6 @@
+# The per-stop perception pipeline (process_leg), its inputs from disk and its output files.
+# Shared by `omninav process` (recorded images) and the closed loop; it never links the simulator.
+omninav_add_library(pipeline
+  SOURCES process_leg.cc leg_io.cc
+  DEPS omninav::motion omninav::camera omninav::common opencv_core
+  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json)

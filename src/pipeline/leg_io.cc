@@ -1,0 +1,94 @@
+#include "pipeline/leg_io.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+
+namespace omninav {
+
+Leg load_leg_images(const std::filesystem::path& dir, const HyperboloidCamera& camera) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw_input_error(dir.string(), 0, "--images", "not a directory");
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file()) continue;
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm") files.push_back(entry.path());
+  }
+  if (ec) throw_input_error(dir.string(), 0, "--images", "cannot list directory: " + ec.message());
+  std::sort(files.begin(), files.end(),
+            [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
+  if (files.size() < 2) {
+    throw_input_error(dir.string(), 0, "--images",
+                      "needs at least two PNG, JPEG or PGM images (found " +
+                          std::to_string(files.size()) + ")");
+  }
+  Leg leg;
+  for (const fs::path& file : files) {
+    cv::Mat image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+    if (image.empty()) throw_input_error(file.string(), 0, "", "cannot decode image");
+    if (image.cols != camera.width_px || image.rows != camera.height_px) {
+      throw_input_error(file.string(), 0, "",
+                        "image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                            " but the calibration's image.width x image.height is " +
+                            std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px));
+    }
+    leg.images.push_back(std::move(image));
+    leg.names.push_back(file.filename().string());
+  }
+  return leg;
+}
+
+std::string motion_json(const Leg& leg, const LegResult& result) {
+  using nlohmann::json;
+  const LegMotion& m = result.motion;
+  json frames = json::array();
+  for (size_t k = 0; k < m.frames.size(); ++k) {
+    const FrameMotion& f = m.frames[k];
+    json frame;
+    frame["image"] = k < leg.names.size() ? leg.names[k] : std::to_string(k);
+    if (f.cam0_from_camk) {
+      const Eigen::Matrix3d& R = f.cam0_from_camk->rotation;
+      frame["R"] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
+      const Eigen::Vector3d& t = f.cam0_from_camk->translation;
+      frame["t"] = {t.x(), t.y(), t.z()};
+    } else {
+      frame["R"] = nullptr;
+      frame["t"] = nullptr;
+    }
+    frame["inliers"] = f.inliers;
+    frame["status"] = to_string(f.status);
+    frames.push_back(frame);
+  }
+  json curve = json::array();
+  for (size_t i = 0; i < m.feature_counts.size(); ++i) {
+    curve.push_back({{"features", m.feature_counts[i]}, {"outliers", m.outlier_counts[i]}});
+  }
+  json doc;
+  doc["status"] = to_string(m.status);
+  doc["frames"] = frames;
+  doc["scale"] = m.metric ? "metric" : "unit";
+  doc["tracks"] = m.tracking.tracks.size();
+  doc["points"] = m.points.size();
+  doc["anchor_frame"] = m.anchor_frame;
+  doc["ransac_inliers"] = m.ransac_inliers;
+  doc["feature_count"] = {{"chosen", m.chosen_feature_count}, {"curve", curve}};
+  doc["bundle_adjustment"] = {{"initial_rms_rad", m.bundle.initial_rms_rad},
+                              {"final_rms_rad", m.bundle.final_rms_rad},
+                              {"iterations", m.bundle.iterations},
+                              {"converged", m.bundle.converged}};
+  doc["timings_ms"] = {{"tracking", m.tracking_ms},
+                       {"ransac", m.ransac_ms},
+                       {"bundle_adjustment", m.bundle_adjustment_ms},
+                       {"total", result.total_ms}};
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace omninav
