@@ -24,3 +24,5 @@ omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
   DEPS omninav::geometry opengv LABELS unit)
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
+omninav_add_test(edges_test SOURCES edges/edge_points_test.cc
+  DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)

@@ -44,6 +44,8 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   }
   const std::filesystem::path motion_file = std::filesystem::path(args.out) / "motion.json";
   write_text_atomically(motion_file, motion_json(leg, result));
+  const std::filesystem::path edges_file = std::filesystem::path(args.out) / "edges.ply";
+  if (result.motion.status == MotionStatus::kOk) write_text_atomically(edges_file, edges_ply(result.edges));
 
   const LegMotion& m = result.motion;
   int estimated = 0;
@@ -52,7 +54,14 @@ void run_process(const ProcessArgs& args, const Streams& io) {
          << " frames, " << m.tracking.tracks.size() << " tracks, " << m.points.size()
          << " points, scale " << (m.metric ? "metric" : "unit") << ", " << std::fixed
          << std::setprecision(0) << result.total_ms << " ms\n";
-  io.out << "wrote " << motion_file.string() << "\n";
+  if (m.status == MotionStatus::kOk) {
+    const EdgeResult& e = result.edges;
+    io.out << "edges: " << e.detected << " detected, " << e.ambiguous << " ambiguous, " << e.matched
+           << " matched, " << e.triangulated << " triangulated\n";
+    io.out << "wrote " << motion_file.string() << ", " << edges_file.string() << "\n";
+  } else {
+    io.out << "wrote " << motion_file.string() << "\n";
+  }
   // A leg whose motion could not be estimated is a failed run of the command, not bad input.
   if (m.status != MotionStatus::kOk) io.status = 1;
 }

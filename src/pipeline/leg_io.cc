@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iomanip>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
@@ -84,11 +86,33 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
                               {"final_rms_rad", m.bundle.final_rms_rad},
                               {"iterations", m.bundle.iterations},
                               {"converged", m.bundle.converged}};
+  const EdgeResult& e = result.edges;
+  doc["edges"] = {{"detected", e.detected},
+                  {"ambiguous", e.ambiguous},
+                  {"matched", e.matched},
+                  {"triangulated", e.triangulated}};
   doc["timings_ms"] = {{"tracking", m.tracking_ms},
                        {"ransac", m.ransac_ms},
                        {"bundle_adjustment", m.bundle_adjustment_ms},
+                       {"edges", e.ms},
                        {"total", result.total_ms}};
   return doc.dump(2) + "\n";
+}
+
+std::string edges_ply(const EdgeResult& edges) {
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\ncomment omninav 3-D edge points, first camera frame\n"
+      << "element vertex " << edges.points.size() << "\n"
+      << "property float x\nproperty float y\nproperty float z\n"
+      << "property float depth_sigma\nproperty uchar num_frames\nproperty float score\n"
+      << "property float parallax_deg\nproperty float u\nproperty float v\nend_header\n";
+  out << std::setprecision(6);
+  for (const EdgePoint& p : edges.points) {
+    out << p.position.x() << " " << p.position.y() << " " << p.position.z() << " " << p.depth_sigma
+        << " " << std::min(p.num_frames, 255) << " " << p.score << " " << p.parallax_deg << " "
+        << p.pixel.x() << " " << p.pixel.y() << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace omninav

@@ -16,4 +16,9 @@ Leg load_leg_images(const std::filesystem::path& dir, const HyperboloidCamera& c
 // (row-major) and translation, the supporting feature count and the status; the scale; timings.
 std::string motion_json(const Leg& leg, const LegResult& result);
 
+// edges.ply: ASCII PLY of the 3-D edge points in the first camera's frame (metres when the leg is
+// metric), with properties depth_sigma (1-sigma depth uncertainty), num_frames, score (ZNCC),
+// parallax_deg and the frame-0 pixel (u, v). Opens in MeshLab and CloudCompare.
+std::string edges_ply(const EdgeResult& edges);
+
 }  // namespace omninav

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "edges/edge_points.h"
 #include "motion/leg_motion.h"
 
 namespace omninav {
@@ -21,17 +22,20 @@ struct Leg {
 
 struct PipelineOptions {
   MotionOptions motion;
+  EdgeOptions edges;
+  double assumed_leg_length_m = 1.25;  // scale of the depth search when no odometry is given
 
   void check() const;
 };
 
 struct LegResult {
   LegMotion motion;
+  EdgeResult edges;  // empty unless the motion was estimated
   double total_ms = 0.0;
 };
 
-// The whole perception pipeline for one stop (camera motion now; edges, planes and the heading
-// decision in later stages). `omninav process` and the closed loop both call this.
+// The whole perception pipeline for one stop: camera motion, then 3-D edge points (planes and the
+// heading decision join in later stages). `omninav process` and the closed loop both call this.
 LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options);
 
 }  // namespace omninav

@@ -1,0 +1,276 @@
+#include "edges/edge_points.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/error.h"
+#include "geometry/bearing.h"
+
+namespace omninav {
+
+void EdgeOptions::check() const {
+  const auto bad = [](const char* field, const char* why) {
+    throw_input_error("edge options", 0, field, why);
+  };
+  if (!(canny_low > 0.0 && canny_high >= canny_low)) bad("canny_low", "need 0 < canny_low <= canny_high");
+  if (pixel_step < 1) bad("pixel_step", "must be >= 1");
+  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
+  if (patch_radius_px < 1 || patch_radius_px > 10) bad("patch_radius_px", "must be in [1, 10]");
+  if (!(min_depth_m > 0.0 && max_depth_m > min_depth_m)) bad("min_depth_m", "need 0 < min_depth_m < max_depth_m");
+  if (!(sample_spacing_px > 0.0)) bad("sample_spacing_px", "must be > 0");
+  if (!(search_px > 0.0)) bad("search_px", "must be > 0");
+  if (!(min_score > -1.0 && min_score < 1.0)) bad("min_score", "must be in (-1, 1)");
+  if (!(ambiguity_margin >= 0.0)) bad("ambiguity_margin", "must be >= 0");
+  if (!(min_edge_curve_angle_deg >= 0.0 && min_edge_curve_angle_deg < 90.0)) {
+    bad("min_edge_curve_angle_deg", "must be in [0, 90)");
+  }
+  if (!(min_parallax_deg >= 0.0)) bad("min_parallax_deg", "must be >= 0");
+  if (min_frames < 2) bad("min_frames", "must be >= 2");
+  if (!(localization_sigma_px > 0.0)) bad("localization_sigma_px", "must be > 0");
+}
+
+namespace {
+
+// A zero-mean, unit-norm template of (2r+1)^2 bilinear samples around a sub-pixel position.
+class Patch {
+ public:
+  explicit Patch(int radius) : r_(radius), n_((2 * radius + 1) * (2 * radius + 1)), v_(n_) {}
+
+  // Samples `image` (CV_32F) around q; false when it does not fit or is flat.
+  bool sample(const cv::Mat& image, const Eigen::Vector2d& q) {
+    const double xf = std::floor(q.x()), yf = std::floor(q.y());
+    const int x0 = static_cast<int>(xf), y0 = static_cast<int>(yf);
+    if (x0 - r_ < 0 || y0 - r_ < 0 || x0 + r_ + 1 >= image.cols || y0 + r_ + 1 >= image.rows) {
+      return false;
+    }
+    const float fx = static_cast<float>(q.x() - xf), fy = static_cast<float>(q.y() - yf);
+    const float w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
+    int i = 0;
+    float sum = 0;
+    for (int dy = -r_; dy <= r_; ++dy) {
+      const float* a = image.ptr<float>(y0 + dy) + x0;
+      const float* b = image.ptr<float>(y0 + dy + 1) + x0;
+      for (int dx = -r_; dx <= r_; ++dx, ++i) {
+        v_[i] = w00 * a[dx] + w01 * a[dx + 1] + w10 * b[dx] + w11 * b[dx + 1];
+        sum += v_[i];
+      }
+    }
+    const float mean = sum / n_;
+    float norm2 = 0;
+    for (float& x : v_) {
+      x -= mean;
+      norm2 += x * x;
+    }
+    if (norm2 < 1e-3f * n_) return false;  // flat: no information to match
+    const float inv = 1.0f / std::sqrt(norm2);
+    for (float& x : v_) x *= inv;
+    return true;
+  }
+
+  // Zero-mean normalised cross-correlation with another sampled patch.
+  float zncc(const Patch& other) const {
+    float s = 0;
+    for (int i = 0; i < n_; ++i) s += v_[i] * other.v_[i];
+    return s;
+  }
+
+ private:
+  int r_, n_;
+  std::vector<float> v_;
+};
+
+struct FramePose {
+  int frame;
+  Rigid3d camk_from_cam0;
+};
+
+enum class Outcome { kKept, kAmbiguous, kLost, kLowParallax };
+
+}  // namespace
+
+EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCamera& camera,
+                         const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
+                         const EdgeOptions& options, double units_per_metre) {
+  options.check();
+  if (!(units_per_metre > 0.0)) throw_input_error("edge options", 0, "units_per_metre", "must be > 0");
+  const auto start = std::chrono::steady_clock::now();
+  EdgeResult result;
+  if (images.empty() || images[0].empty() || cam0_from_camk.size() != images.size()) return result;
+
+  std::vector<FramePose> poses;
+  for (size_t k = 1; k < images.size(); ++k) {
+    if (cam0_from_camk[k] && !images[k].empty()) {
+      poses.push_back({static_cast<int>(k), cam0_from_camk[k]->inverse()});
+    }
+  }
+  if (poses.empty()) return result;
+  const Eigen::Vector3d baseline = cam0_from_camk[poses.back().frame]->translation;
+  if (baseline.norm() <= 0.0) return result;
+  const double rho_min = 1.0 / (options.max_depth_m * units_per_metre);
+  const double rho_max = 1.0 / (options.min_depth_m * units_per_metre);
+
+  std::vector<cv::Mat> frames(images.size());
+  for (size_t k = 0; k < images.size(); ++k) {
+    if (!images[k].empty()) images[k].convertTo(frames[k], CV_32F);
+  }
+
+  // Canny edges of frame 0 and their gradient directions.
+  cv::Mat gray0 = images[0];
+  if (gray0.channels() != 1) cv::cvtColor(images[0], gray0, cv::COLOR_BGR2GRAY);
+  cv::Mat edges, gx, gy;
+  cv::Canny(gray0, edges, options.canny_low, options.canny_high, 3, true);
+  cv::Sobel(frames[0], gx, CV_32F, 1, 0, 3);
+  cv::Sobel(frames[0], gy, CV_32F, 0, 1, 3);
+  std::vector<Eigen::Vector2i> candidates;
+  const double r_in = camera.min_radius_px + options.mask_margin_px;
+  const double r_out = camera.max_radius_px - options.mask_margin_px;
+  int seen = 0;
+  for (int row = 0; row < edges.rows; ++row) {
+    const unsigned char* e = edges.ptr<unsigned char>(row);
+    for (int col = 0; col < edges.cols; ++col) {
+      if (!e[col]) continue;
+      const double r = (Eigen::Vector2d(col, row) - camera.principal_point_px).norm();
+      if (r < r_in || r > r_out) continue;
+      if (seen++ % options.pixel_step == 0) candidates.emplace_back(col, row);
+    }
+  }
+  result.detected = static_cast<int>(candidates.size());
+
+  const double min_sin_edge_curve = std::sin(options.min_edge_curve_angle_deg * M_PI / 180.0);
+  const double min_parallax = options.min_parallax_deg * M_PI / 180.0;
+  std::vector<Outcome> outcome(candidates.size(), Outcome::kLost);
+  std::vector<EdgePoint> found(candidates.size());
+
+#pragma omp parallel
+  {
+    Patch templ(options.patch_radius_px), cand(options.patch_radius_px);
+    std::vector<double> rhos, scores;
+    std::vector<Eigen::Vector2d> pixels;
+#pragma omp for schedule(dynamic, 64)
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const Eigen::Vector2d p0 = candidates[c].cast<double>();
+      const auto r0_opt = camera.unproject(p0);
+      Eigen::Vector2d grad(gx.at<float>(candidates[c].y(), candidates[c].x()),
+                           gy.at<float>(candidates[c].y(), candidates[c].x()));
+      if (!r0_opt || grad.norm() <= 0.0 || !templ.sample(frames[0], p0)) continue;
+      grad.normalize();
+      const Eigen::Vector3d r0 = *r0_opt;
+
+      // An edge running along its epipolar curve matches equally well everywhere along it
+      // (seed 000 Fig. 8-9): detect that from the geometry before matching.
+      const Eigen::Vector3d normal = baseline.cross(r0);
+      if (normal.norm() < 1e-9) {
+        outcome[c] = Outcome::kLowParallax;
+        continue;
+      }
+      const Eigen::Vector3d along_plane = normal.normalized().cross(r0);
+      const auto p_next = camera.project(r0 + 1e-3 * along_plane);
+      if (!p_next) continue;
+      const Eigen::Vector2d tangent = (*p_next - p0).normalized();
+      if (std::abs(grad.dot(tangent)) < min_sin_edge_curve) {
+        outcome[c] = Outcome::kAmbiguous;
+        continue;
+      }
+
+      // Follow the point frame by frame along its epipolar curve, in inverse depth rho: in frame
+      // k the candidate direction is R r0 + rho t (cam_k_from_cam0 = (R, t)), linear in rho.
+      bool have = false, ambiguous = false;
+      double rho = 0.0, gain = 0.0;
+      int matched = 0, last_frame = 0;
+      float last_score = 0.0f;
+      for (const FramePose& fp : poses) {
+        const Eigen::Vector3d a = fp.camk_from_cam0.rotation * r0;
+        const Eigen::Vector3d& t = fp.camk_from_cam0.translation;
+        const auto pixel_at = [&](double rr) { return camera.project(a + rr * t); };
+        double lo = rho_min, hi = rho_max;
+        if (have) {
+          const auto q0 = pixel_at(rho), q1 = pixel_at(rho * 1.001 + 1e-9);
+          if (!q0 || !q1) break;
+          const double g = (*q1 - *q0).norm() / (rho * 0.001 + 1e-9);
+          if (!(g > 0.0)) break;
+          lo = std::max(rho_min, rho - options.search_px / g);
+          hi = std::min(rho_max, rho + options.search_px / g);
+        }
+        // Enough samples for the requested spacing along the curve's (polyline) length.
+        double length = 0.0;
+        std::optional<Eigen::Vector2d> prev_q;
+        for (int i = 0; i <= 8; ++i) {
+          const auto q = pixel_at(lo + (hi - lo) * i / 8.0);
+          if (q && prev_q) length += (*q - *prev_q).norm();
+          if (q) prev_q = q;
+        }
+        const int n = std::clamp(static_cast<int>(std::ceil(length / options.sample_spacing_px)) + 1, 3, 800);
+        rhos.resize(n);
+        scores.assign(n, -2.0);
+        pixels.resize(n);
+        int best = -1;
+        for (int i = 0; i < n; ++i) {
+          rhos[i] = lo + (hi - lo) * i / (n - 1);
+          const auto q = pixel_at(rhos[i]);
+          if (!q || !cand.sample(frames[fp.frame], *q)) continue;
+          pixels[i] = *q;
+          scores[i] = templ.zncc(cand);
+          if (best < 0 || scores[i] > scores[best]) best = i;
+        }
+        if (best < 0 || scores[best] < options.min_score) break;
+        // Interior maximum only once the point is localised: at the window's edge the match has
+        // moved out of it.
+        if (have && (best == 0 || best == n - 1)) break;
+        for (int i = 0; i < n && !ambiguous; ++i) {
+          ambiguous = scores[i] >= scores[best] - options.ambiguity_margin &&
+                      (pixels[i] - pixels[best]).norm() >= options.ambiguity_separation_px;
+        }
+        if (ambiguous) break;
+        // Sub-pixel: parabola through the best score and its neighbours.
+        double refined = rhos[best];
+        if (best > 0 && best < n - 1 && scores[best - 1] > -2 && scores[best + 1] > -2) {
+          const double sm = scores[best - 1], s0 = scores[best], sp = scores[best + 1];
+          const double denom = sm - 2 * s0 + sp;
+          if (denom < 0) refined += std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5) * (hi - lo) / (n - 1);
+        }
+        const auto q = pixel_at(refined);
+        if (!q || !templ.sample(frames[fp.frame], *q)) break;  // the template follows the point
+        const auto q_gain = pixel_at(refined * 1.001 + 1e-9);
+        if (!q_gain) break;
+        gain = (*q_gain - *q).norm() / (refined * 0.001 + 1e-9);
+        rho = refined;
+        have = true;
+        last_score = static_cast<float>(scores[best]);
+        last_frame = fp.frame;
+        ++matched;
+      }
+      if (ambiguous) {
+        outcome[c] = Outcome::kAmbiguous;
+        continue;
+      }
+      if (matched + 1 < options.min_frames || !(rho > 0.0)) continue;
+      EdgePoint& point = found[c];
+      point.depth = 1.0 / rho;
+      point.position = point.depth * r0;
+      point.pixel = p0;
+      point.gradient = grad;
+      point.num_frames = matched + 1;
+      point.score = last_score;
+      point.depth_sigma = options.localization_sigma_px / gain / (rho * rho);
+      const Eigen::Vector3d from_last = point.position - cam0_from_camk[last_frame]->translation;
+      point.parallax_deg = angle_between(r0, from_last) * 180.0 / M_PI;
+      outcome[c] = angle_between(r0, from_last) < min_parallax ? Outcome::kLowParallax : Outcome::kKept;
+    }
+  }
+
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    if (outcome[c] == Outcome::kAmbiguous) ++result.ambiguous;
+    if (outcome[c] == Outcome::kKept || outcome[c] == Outcome::kLowParallax) {
+      if (found[c].num_frames > 0) ++result.matched;
+    }
+    if (outcome[c] == Outcome::kKept) result.points.push_back(found[c]);
+  }
+  result.triangulated = static_cast<int>(result.points.size());
+  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace omninav

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "camera/hyperboloid_camera.h"
+#include "geometry/rigid3.h"
+
+namespace omninav {
+
+struct EdgeOptions {
+  double canny_low = 20.0;          // hysteresis thresholds on the Sobel gradient magnitude
+  double canny_high = 50.0;
+  int pixel_step = 2;               // use every n-th edge pixel (row-major), bounding the cost
+  double mask_margin_px = 6.0;      // edge pixels this close to the annulus edges are ignored
+  int patch_radius_px = 3;          // (2r+1)^2 template
+  double min_depth_m = 0.3;         // depth range searched along the epipolar curve
+  double max_depth_m = 30.0;
+  double sample_spacing_px = 0.5;   // spacing of the candidate positions along the curve
+  double search_px = 3.0;           // after the first match, the search window along the curve
+  double min_score = 0.75;          // ZNCC below this ends the point's track
+  double ambiguity_margin = 0.05;   // a second peak within this of the best: ambiguous
+  double ambiguity_separation_px = 2.0;  // ... at least this far from the best along the curve
+  double min_edge_curve_angle_deg = 12.0;  // edges closer than this to the epipolar curve: ambiguous
+  double min_parallax_deg = 1.0;    // between the first and the last supporting ray
+  int min_frames = 3;               // frames a point must be followed through
+  double localization_sigma_px = 0.3;  // matching precision, for the depth uncertainty
+
+  void check() const;  // throws InputError naming the option
+};
+
+// A measured 3-D edge point, in the first camera's frame (frame 0 of the leg).
+struct EdgePoint {
+  Eigen::Vector3d position;        // metres when the leg's motion is metric
+  Eigen::Vector2d pixel;           // where it was detected in frame 0
+  Eigen::Vector2d gradient;        // unit image gradient direction there
+  double depth = 0.0;              // along the frame-0 ray
+  double depth_sigma = 0.0;        // 1-sigma uncertainty of the depth (same unit)
+  double parallax_deg = 0.0;       // angle between the frame-0 ray and the last supporting ray
+  float score = 0.0f;              // ZNCC of the last match
+  int num_frames = 0;              // frames where the point was matched, including frame 0
+};
+
+struct EdgeResult {
+  std::vector<EdgePoint> points;
+  int detected = 0;      // Canny edge pixels used (after pixel_step)
+  int ambiguous = 0;     // dropped: the edge runs along its epipolar curve, or two matches score alike
+  int matched = 0;       // followed through at least min_frames frames
+  int triangulated = 0;  // kept: enough parallax
+  double ms = 0.0;
+};
+
+// Measures 3-D edge points of one leg (seed 000 §III.B): Canny edges of frame 0, each followed
+// frame by frame along its epipolar curve (the rays of its epipolar plane, projected through the
+// camera model, sampled in inverse depth) by ZNCC template matching against its appearance in the
+// previous frame, refined to sub-pixel, then triangulated. `cam0_from_camk[k]` is the leg's
+// motion; frames without one are skipped. `units_per_metre` converts the depth range: 1 for a
+// metric leg; for a unit-scale leg, 1 / (an assumed leg length in metres).
+EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCamera& camera,
+                         const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
+                         const EdgeOptions& options, double units_per_metre = 1.0);
+
+}  // namespace omninav
