@@ -10,3 +10,6 @@ target_link_libraries(relpose_bench PRIVATE
 # OpenGV's headers are not warning-clean; keep them out of the project's zero-warning build.
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(relpose_bench SYSTEM PRIVATE ${opengv_includes})
+
+add_executable(edges_bench edges_bench.cc)
+target_link_libraries(edges_bench PRIVATE omninav::pipeline omninav::sim benchmark::benchmark omninav_warnings)

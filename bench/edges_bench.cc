@@ -1,0 +1,65 @@
+// Speed of the edge stage (issue 4 target: at most 150 ms for a 10-image 800x800 leg on the
+// 2-core reference machine), and of the whole per-stop pipeline for reference.
+//   ./build/release/bench/edges_bench
+#include <benchmark/benchmark.h>
+
+#include "edges/edge_points.h"
+#include "motion/leg_motion.h"
+#include "pipeline/process_leg.h"
+#include "sim/renderer.h"
+#include "sim/world_io.h"
+
+namespace {
+
+struct LegData {
+  omninav::Calibration calib;
+  std::vector<cv::Mat> images;
+  std::vector<std::optional<omninav::Rigid3d>> poses;
+};
+
+const LegData& leg() {
+  static const LegData data = [] {
+    LegData d;
+    d.calib = omninav::load_calibration("default");
+    const auto world = omninav::sim::load_world("corridor_20m");
+    const omninav::sim::Renderer renderer(world, d.calib);
+    for (int k = 0; k < 10; ++k) {
+      omninav::Pose2 pose;
+      pose.position_m = {0.1, 6.0 + 1.25 * k / 9.0};
+      pose.heading_rad = (90.0 + 0.05 * k) * M_PI / 180.0;
+      d.images.push_back(renderer.render(pose, k));
+    }
+    const auto motion = omninav::estimate_leg_motion(d.images, d.calib.camera, 1.25, {});
+    for (const auto& f : motion.frames) d.poses.push_back(f.cam0_from_camk);
+    return d;
+  }();
+  return data;
+}
+
+void BM_MeasureEdges(benchmark::State& state) {
+  const LegData& d = leg();
+  size_t points = 0;
+  for (auto _ : state) {
+    const auto result = omninav::measure_edges(d.images, d.calib.camera, d.poses, {});
+    points = result.points.size();
+    benchmark::DoNotOptimize(points);
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_MeasureEdges)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ProcessLeg(benchmark::State& state) {
+  const LegData& d = leg();
+  omninav::Leg input;
+  input.images = d.images;
+  input.distance_m = 1.25;
+  for (auto _ : state) {
+    const auto result = omninav::process_leg(input, d.calib, {});
+    benchmark::DoNotOptimize(result.edges.points.size());
+  }
+}
+BENCHMARK(BM_ProcessLeg)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
