@@ -9,9 +9,9 @@ omninav_add_test(app_test SOURCES app/cli_test.cc
   DEPS omninav::app opencv_imgcodecs LABELS unit)
 
 # Test support: rendered legs with ground truth (links the simulator; tests are evaluation code).
-add_library(omninav_testing STATIC support/rendered_leg.cc)
+add_library(omninav_testing STATIC support/rendered_leg.cc support/evaluation.cc)
 target_include_directories(omninav_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::geometry omninav_warnings)
+target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::planes omninav::geometry opencv_imgcodecs opencv_imgproc omninav_warnings)
 
 omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)
@@ -26,3 +26,5 @@ get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
+omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
+  DEPS omninav::planes omninav::edges omninav::motion omninav_testing LABELS scenario)

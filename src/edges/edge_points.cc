@@ -24,6 +24,8 @@ void EdgeOptions::check() const {
   if (!(search_px > 0.0)) bad("search_px", "must be > 0");
   if (!(min_score > -1.0 && min_score < 1.0)) bad("min_score", "must be in (-1, 1)");
   if (!(ambiguity_margin >= 0.0)) bad("ambiguity_margin", "must be >= 0");
+  if (!(hypothesis_margin >= 0.0)) bad("hypothesis_margin", "must be >= 0");
+  if (max_hypotheses < 1) bad("max_hypotheses", "must be >= 1");
   if (!(min_edge_curve_angle_deg >= 0.0 && min_edge_curve_angle_deg < 90.0)) {
     bad("min_edge_curve_angle_deg", "must be in [0, 90)");
   }
@@ -177,24 +179,31 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
 
       // Follow the point frame by frame along its epipolar curve, in inverse depth rho: in frame
       // k the candidate direction is R r0 + rho t (cam_k_from_cam0 = (R, t)), linear in rho.
-      bool have = false, ambiguous = false;
-      double rho = 0.0, gain = 0.0;
-      int matched = 0, last_frame = 0;
-      float last_score = 0.0f;
-      for (const FramePose& fp : poses) {
+      // The first frame's search spans the whole depth range, where other edges of the same
+      // orientation also match: every peak close to the best starts a hypothesis, and the later
+      // frames (longer baselines, small windows) keep only those that go on matching.
+      struct Hypothesis {
+        double rho = 0.0, gain = 0.0;
+        Patch templ;
+        int matched = 0, last_frame = 0;
+        float score = 0.0f;
+        bool alive = true;
+      };
+      std::vector<Hypothesis> hyps;
+      bool ambiguous = false;
+      // Scores the curve over [lo, hi] against `tmpl`; returns the local maxima (refined rho,
+      // score, pixel), best first.
+      struct Peak {
+        double rho;
+        float score;
+        Eigen::Vector2d pixel;
+      };
+      const auto search = [&](const FramePose& fp, const Patch& tmpl, double lo, double hi,
+                              std::vector<Peak>* peaks) {
+        peaks->clear();
         const Eigen::Vector3d a = fp.camk_from_cam0.rotation * r0;
         const Eigen::Vector3d& t = fp.camk_from_cam0.translation;
         const auto pixel_at = [&](double rr) { return camera.project(a + rr * t); };
-        double lo = rho_min, hi = rho_max;
-        if (have) {
-          const auto q0 = pixel_at(rho), q1 = pixel_at(rho * 1.001 + 1e-9);
-          if (!q0 || !q1) break;
-          const double g = (*q1 - *q0).norm() / (rho * 0.001 + 1e-9);
-          if (!(g > 0.0)) break;
-          lo = std::max(rho_min, rho - options.search_px / g);
-          hi = std::min(rho_max, rho + options.search_px / g);
-        }
-        // Enough samples for the requested spacing along the curve's (polyline) length.
         double length = 0.0;
         std::optional<Eigen::Vector2d> prev_q;
         for (int i = 0; i <= 8; ++i) {
@@ -206,42 +215,109 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
         rhos.resize(n);
         scores.assign(n, -2.0);
         pixels.resize(n);
-        int best = -1;
         for (int i = 0; i < n; ++i) {
           rhos[i] = lo + (hi - lo) * i / (n - 1);
           const auto q = pixel_at(rhos[i]);
           if (!q || !cand.sample(frames[fp.frame], *q)) continue;
           pixels[i] = *q;
-          scores[i] = templ.zncc(cand);
-          if (best < 0 || scores[i] > scores[best]) best = i;
+          scores[i] = tmpl.zncc(cand);
         }
-        if (best < 0 || scores[best] < options.min_score) break;
-        // Interior maximum only once the point is localised: at the window's edge the match has
-        // moved out of it.
-        if (have && (best == 0 || best == n - 1)) break;
-        for (int i = 0; i < n && !ambiguous; ++i) {
-          ambiguous = scores[i] >= scores[best] - options.ambiguity_margin &&
-                      (pixels[i] - pixels[best]).norm() >= options.ambiguity_separation_px;
+        for (int i = 0; i < n; ++i) {
+          if (scores[i] < options.min_score) continue;
+          if ((i > 0 && scores[i - 1] > scores[i]) || (i + 1 < n && scores[i + 1] >= scores[i])) continue;
+          double refined = rhos[i];
+          if (i > 0 && i < n - 1 && scores[i - 1] > -2 && scores[i + 1] > -2) {
+            const double sm = scores[i - 1], s0 = scores[i], sp = scores[i + 1];
+            const double denom = sm - 2 * s0 + sp;
+            if (denom < 0) refined += std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5) * (hi - lo) / (n - 1);
+          } else if (i == 0 || i == n - 1) {
+            refined = -1.0;  // a maximum at the window's edge: the match lies outside it
+          }
+          peaks->push_back({refined, static_cast<float>(scores[i]), pixels[i]});
         }
-        if (ambiguous) break;
-        // Sub-pixel: parabola through the best score and its neighbours.
-        double refined = rhos[best];
-        if (best > 0 && best < n - 1 && scores[best - 1] > -2 && scores[best + 1] > -2) {
-          const double sm = scores[best - 1], s0 = scores[best], sp = scores[best + 1];
-          const double denom = sm - 2 * s0 + sp;
-          if (denom < 0) refined += std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5) * (hi - lo) / (n - 1);
+        std::sort(peaks->begin(), peaks->end(), [](const Peak& x, const Peak& y) { return x.score > y.score; });
+      };
+      // Accepts a match for a hypothesis: the template moves to the new frame.
+      const auto accept = [&](Hypothesis* h, const FramePose& fp, const Peak& peak) {
+        const Eigen::Vector3d a = fp.camk_from_cam0.rotation * r0;
+        const Eigen::Vector3d& t = fp.camk_from_cam0.translation;
+        const auto q = camera.project(a + peak.rho * t);
+        const auto q_gain = camera.project(a + (peak.rho * 1.001 + 1e-9) * t);
+        if (!q || !q_gain || !h->templ.sample(frames[fp.frame], *q)) return false;
+        h->gain = (*q_gain - *q).norm() / (peak.rho * 0.001 + 1e-9);
+        h->rho = peak.rho;
+        h->score = peak.score;
+        h->last_frame = fp.frame;
+        ++h->matched;
+        return true;
+      };
+      std::vector<Peak> peaks;
+      for (const FramePose& fp : poses) {
+        if (hyps.empty()) {
+          search(fp, templ, rho_min, rho_max, &peaks);
+          if (peaks.empty()) break;
+          std::vector<Peak> starts;
+          for (const Peak& pk : peaks) {
+            if (pk.score < peaks.front().score - options.hypothesis_margin) break;
+            if (pk.rho <= 0.0) continue;
+            bool separate = true;
+            for (const Peak& st : starts) {
+              separate = separate && (st.pixel - pk.pixel).norm() >= options.ambiguity_separation_px;
+            }
+            if (separate) starts.push_back(pk);
+          }
+          if (static_cast<int>(starts.size()) > options.max_hypotheses) {
+            ambiguous = true;  // a repetitive pattern along the curve
+            break;
+          }
+          for (const Peak& st : starts) {
+            Hypothesis h{0.0, 0.0, templ, 0, 0, 0.0f, true};
+            if (accept(&h, fp, st)) hyps.push_back(std::move(h));
+          }
+          if (hyps.empty()) break;
+          continue;
         }
-        const auto q = pixel_at(refined);
-        if (!q || !templ.sample(frames[fp.frame], *q)) break;  // the template follows the point
-        const auto q_gain = pixel_at(refined * 1.001 + 1e-9);
-        if (!q_gain) break;
-        gain = (*q_gain - *q).norm() / (refined * 0.001 + 1e-9);
-        rho = refined;
-        have = true;
-        last_score = static_cast<float>(scores[best]);
-        last_frame = fp.frame;
-        ++matched;
+        bool any_alive = false;
+        for (Hypothesis& h : hyps) {
+          if (!h.alive) continue;
+          const double half = options.search_px / std::max(h.gain, 1e-9);
+          search(fp, h.templ, std::max(rho_min, h.rho - half), std::min(rho_max, h.rho + half), &peaks);
+          if (peaks.empty() || peaks.front().rho <= 0.0) {
+            h.alive = false;
+            continue;
+          }
+          // Two peaks alike inside the small window: the edge slides along the curve here.
+          for (size_t i = 1; i < peaks.size() && !ambiguous; ++i) {
+            ambiguous = peaks[i].score >= peaks.front().score - options.ambiguity_margin &&
+                        (peaks[i].pixel - peaks.front().pixel).norm() >= options.ambiguity_separation_px;
+          }
+          if (ambiguous) break;
+          h.alive = accept(&h, fp, peaks.front());
+          any_alive = any_alive || h.alive;
+        }
+        if (ambiguous || !any_alive) break;
       }
+      // The hypothesis followed furthest wins; another one followed as far at a different depth
+      // means the data cannot tell them apart.
+      const Hypothesis* winner = nullptr;
+      for (const Hypothesis& h : hyps) {
+        if (!winner || h.matched > winner->matched || (h.matched == winner->matched && h.score > winner->score)) {
+          winner = &h;
+        }
+      }
+      if (!ambiguous && winner) {
+        for (const Hypothesis& h : hyps) {
+          if (&h != winner && h.matched == winner->matched &&
+              std::abs(h.rho - winner->rho) > 0.1 * winner->rho) {
+            ambiguous = true;
+          }
+        }
+      }
+      const int matched = winner ? winner->matched : 0;
+      const double rho = winner ? winner->rho : 0.0;
+      const double gain = winner ? winner->gain : 0.0;
+      const int last_frame = winner ? winner->last_frame : 0;
+      const float last_score = winner ? winner->score : 0.0f;
       if (ambiguous) {
         outcome[c] = Outcome::kAmbiguous;
         continue;

@@ -22,7 +22,9 @@ struct EdgeOptions {
   double sample_spacing_px = 0.5;   // spacing of the candidate positions along the curve
   double search_px = 3.0;           // after the first match, the search window along the curve
   double min_score = 0.75;          // ZNCC below this ends the point's track
-  double ambiguity_margin = 0.05;   // a second peak within this of the best: ambiguous
+  double hypothesis_margin = 0.1;   // first frame: every peak within this of the best is followed
+  int max_hypotheses = 6;           // more such peaks than this: ambiguous (repetitive pattern)
+  double ambiguity_margin = 0.05;   // later frames: a second peak within this of the best: ambiguous
   double ambiguity_separation_px = 2.0;  // ... at least this far from the best along the curve
   double min_edge_curve_angle_deg = 12.0;  // edges closer than this to the epipolar curve: ambiguous
   double min_parallax_deg = 1.0;    // between the first and the last supporting ray

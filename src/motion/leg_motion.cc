@@ -1,11 +1,10 @@
 #include "motion/leg_motion.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
 #include "geometry/bearing.h"
@@ -19,7 +18,8 @@ void FeatureCountOptions::check() const {
   if (window_a < step) {
     throw_input_error("motion options", 0, "feature_count.window_a", "must be >= step");
   }
-  if (!(slope_t > 0.0)) throw_input_error("motion options", 0, "feature_count.slope_t", "must be > 0");
+  if (!(slope_t > 0.0))
+    throw_input_error("motion options", 0, "feature_count.slope_t", "must be > 0");
 }
 
 void MotionOptions::check() const {
@@ -71,11 +71,13 @@ bool frame_usable(const cv::Mat& image, const cv::Mat& annulus, double min_stdde
 
 cv::Mat annulus_mask(const HyperboloidCamera& cam) {
   cv::Mat mask(cam.height_px, cam.width_px, CV_8UC1, cv::Scalar(0));
-  cv::circle(mask, cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
-                             static_cast<int>(std::lround(cam.principal_point_px.y()))),
+  cv::circle(mask,
+             cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
+                       static_cast<int>(std::lround(cam.principal_point_px.y()))),
              static_cast<int>(cam.max_radius_px), cv::Scalar(255), cv::FILLED);
-  cv::circle(mask, cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
-                             static_cast<int>(std::lround(cam.principal_point_px.y()))),
+  cv::circle(mask,
+             cv::Point(static_cast<int>(std::lround(cam.principal_point_px.x())),
+                       static_cast<int>(std::lround(cam.principal_point_px.y()))),
              static_cast<int>(cam.min_radius_px), cv::Scalar(0), cv::FILLED);
   return mask;
 }
@@ -107,6 +109,45 @@ double median_parallax_deg(const RelativePose& rel, const Bearings& r0, const Be
     }
   }
   return median(angles) * 180.0 / M_PI;
+}
+
+// Fallback initialisation when too few features survive from frame 0 to any anchor frame (very
+// textureless stretches): chain the relative rotations of consecutive usable frames, which share
+// many more tracks, and place the cameras along the mean of the step directions at constant speed.
+bool chained_initialization(const std::vector<Track>& tracks, const std::vector<char>& usable,
+                            int last, double scale, const MotionOptions& options,
+                            std::vector<Rigid3d>* init) {
+  Eigen::Matrix3d cam0_from_prev = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d direction_sum = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Matrix3d> rotations(init->size(), Eigen::Matrix3d::Identity());
+  int prev = 0;
+  for (int k = 1; k <= last; ++k) {
+    if (!usable[k]) continue;
+    std::vector<int> ids;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      if (tracks[i].spans(prev, k)) ids.push_back(static_cast<int>(i));
+    }
+    if (ids.size() < 8) return false;
+    Bearings a, b;
+    pairs_between(tracks, ids, prev, k, &a, &b);
+    const auto rel = ransac_relative_pose(a, b, options.ransac);
+    if (!rel) return false;
+    const Eigen::Matrix3d prev_from_k = rel->cam1_from_cam0.rotation.transpose();
+    if (median_parallax_deg(*rel, a, b) >= 0.5 * options.min_parallax_deg) {
+      // Camera k's centre in the previous frame is -R^T t.
+      direction_sum += cam0_from_prev * (-(prev_from_k * rel->cam1_from_cam0.translation));
+    }
+    cam0_from_prev = cam0_from_prev * prev_from_k;
+    rotations[k] = cam0_from_prev;
+    prev = k;
+  }
+  if (direction_sum.norm() < 1e-9) return false;
+  const Eigen::Vector3d direction = direction_sum.normalized();
+  for (int k = 1; k < static_cast<int>(init->size()); ++k) {
+    (*init)[k].rotation = rotations[std::min(k, last)];
+    (*init)[k].translation = (static_cast<double>(k) / last) * scale * direction;
+  }
+  return true;
 }
 
 }  // namespace
@@ -151,7 +192,8 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   const auto spanning_tracks = [&](int frame) {
     std::vector<int> ids;
     for (size_t i = 0; i < tracks.size(); ++i) {
-      if (tracks[i].first_frame() == 0 && tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
+      if (tracks[i].first_frame() == 0 && tracks[i].spans(0, frame))
+        ids.push_back(static_cast<int>(i));
     }
     return ids;
   };
@@ -167,101 +209,115 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
     }
   }
   out.anchor_frame = anchor;
-  std::stable_sort(spanning.begin(), spanning.end(), [&](int a, int b) {
-    return tracks[a].strength_rank < tracks[b].strength_rank;
-  });
-  if (static_cast<int>(spanning.size()) < options.min_tracks) {
-    out.ransac_ms = ms_since(t_ransac);
-    return out;
-  }
-
-  Bearings r0, rl;
-  // Seed 001 §3.3: the number of features from the outlier-count slope (Eq. (5)-(6)).
-  int chosen = static_cast<int>(spanning.size());
-  const FeatureCountOptions& fc = options.feature_count;
-  if (fc.automatic && static_cast<int>(spanning.size()) >= fc.window_a + fc.step) {
-    for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
-      const std::vector<int> first(spanning.begin(), spanning.begin() + count);
-      pairs_between(tracks, first, 0, anchor, &r0, &rl);
-      const auto rel = ransac_relative_pose(r0, rl, options.ransac);
-      out.feature_counts.push_back(count);
-      out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
-    }
-    const auto choice =
-        choose_feature_count(out.feature_counts, out.outlier_counts, fc.window_a, fc.slope_t);
-    if (choice && *choice >= options.min_tracks) chosen = *choice;
-  }
-  out.chosen_feature_count = chosen;
-  const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
-  pairs_between(tracks, used, 0, anchor, &r0, &rl);
-  const auto rel = ransac_relative_pose(r0, rl, options.ransac);
-  if (!rel || rel->report.num_inliers < options.min_tracks) {
-    out.ransac_ms = ms_since(t_ransac);
-    return out;
-  }
-  out.ransac_inliers = rel->report.num_inliers;
+  std::stable_sort(spanning.begin(), spanning.end(),
+                   [&](int a, int b) { return tracks[a].strength_rank < tracks[b].strength_rank; });
+  std::vector<Rigid3d> init(n);
   std::vector<char> rejected(tracks.size(), 0);
-  for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
-  // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
-  for (size_t i = chosen; i < spanning.size(); ++i) rejected[spanning[i]] = 1;
-
-  if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
-    // No measurable translation: report rotations (Kabsch on the inlier rays), not a made-up
-    // translation.
-    std::vector<int> inlier_tracks;
-    for (size_t i = 0; i < used.size(); ++i) {
-      if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
+  double scale = 1.0;
+  // The anchor pair must give a model supported by enough of its features; otherwise the poses
+  // are chained frame to frame.
+  const bool anchored = [&] {
+    if (static_cast<int>(spanning.size()) < options.min_tracks) return false;
+    Bearings a, b;
+    pairs_between(tracks, spanning, 0, anchor, &a, &b);
+    const auto rel = ransac_relative_pose(a, b, options.ransac);
+    return rel && rel->report.num_inliers >= options.min_tracks;
+  }();
+  if (!anchored) {
+    anchor = last;
+    out.anchor_frame = -1;  // chained initialisation
+    scale = distance_m ? *distance_m * last / (n - 1) : 1.0;
+    if (!chained_initialization(tracks, usable, last, scale, options, &init)) {
+      out.ransac_ms = ms_since(t_ransac);
+      return out;
     }
-    for (int k = 1; k < n; ++k) {
-      if (!usable[k]) continue;
-      std::vector<int> ids;
-      for (int id : inlier_tracks) {
-        if (tracks[id].spans(0, k)) ids.push_back(id);
+  } else {
+    Bearings r0, rl;
+    // Seed 001 §3.3: the number of features from the outlier-count slope (Eq. (5)-(6)).
+    int chosen = static_cast<int>(spanning.size());
+    const FeatureCountOptions& fc = options.feature_count;
+    if (fc.automatic && static_cast<int>(spanning.size()) >= fc.window_a + fc.step) {
+      for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
+        const std::vector<int> first(spanning.begin(), spanning.begin() + count);
+        pairs_between(tracks, first, 0, anchor, &r0, &rl);
+        const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+        out.feature_counts.push_back(count);
+        out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
       }
-      if (ids.size() < 3) continue;
+      const auto choice =
+          choose_feature_count(out.feature_counts, out.outlier_counts, fc.window_a, fc.slope_t);
+      if (choice && *choice >= options.min_tracks) chosen = *choice;
+    }
+    out.chosen_feature_count = chosen;
+    const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
+    pairs_between(tracks, used, 0, anchor, &r0, &rl);
+    const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+    if (!rel || rel->report.num_inliers < options.min_tracks) {
+      out.ransac_ms = ms_since(t_ransac);
+      return out;
+    }
+    out.ransac_inliers = rel->report.num_inliers;
+    for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
+    // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
+    for (size_t i = chosen; i < spanning.size(); ++i) rejected[spanning[i]] = 1;
+
+    if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
+      // No measurable translation: report rotations (Kabsch on the inlier rays), not a made-up
+      // translation.
+      std::vector<int> inlier_tracks;
+      for (size_t i = 0; i < used.size(); ++i) {
+        if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
+      }
+      for (int k = 1; k < n; ++k) {
+        if (!usable[k]) continue;
+        std::vector<int> ids;
+        for (int id : inlier_tracks) {
+          if (tracks[id].spans(0, k)) ids.push_back(id);
+        }
+        if (ids.size() < 3) continue;
+        Bearings a, b;
+        pairs_between(tracks, ids, 0, k, &a, &b);
+        const Eigen::Matrix3d camk_from_cam0 = rotation_from_bearings(a, b, {});
+        out.frames[k] = {Rigid3d{camk_from_cam0.transpose(), Eigen::Vector3d::Zero()},
+                         static_cast<int>(ids.size()), MotionStatus::kInsufficientTranslation};
+      }
+      out.status = MotionStatus::kInsufficientTranslation;
+      out.ransac_ms = ms_since(t_ransac);
+      return out;
+    }
+
+    // Scale: odometry gives the distance between the first and the last image; images are taken
+    // at equal spacing, so the anchor frame k is k / (n - 1) of that distance from frame 0.
+    scale = distance_m ? *distance_m * anchor / (n - 1) : 1.0;
+    const Rigid3d cam0_from_anchor =
+        Rigid3d{rel->cam1_from_cam0.rotation, scale * rel->cam1_from_cam0.translation}.inverse();
+    init[anchor] = cam0_from_anchor;
+    const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
+    for (int k = 1; k < n; ++k) {
+      if (k == anchor) continue;
+      const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
+      // Default: interpolate along the leg (the robot drives at constant speed).
+      init[k].rotation = Eigen::Quaterniond::Identity()
+                             .slerp(std::min(fraction, 1.0), q_anchor)
+                             .toRotationMatrix();
+      init[k].translation = fraction * cam0_from_anchor.translation;
+      if (!usable[k] || k > last) continue;
+      std::vector<int> ids;
+      for (size_t i = 0; i < tracks.size(); ++i) {
+        if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
+          ids.push_back(static_cast<int>(i));
+        }
+      }
+      if (static_cast<int>(ids.size()) < options.min_tracks) continue;
       Bearings a, b;
       pairs_between(tracks, ids, 0, k, &a, &b);
-      const Eigen::Matrix3d camk_from_cam0 = rotation_from_bearings(a, b, {});
-      out.frames[k] = {Rigid3d{camk_from_cam0.transpose(), Eigen::Vector3d::Zero()},
-                       static_cast<int>(ids.size()), MotionStatus::kInsufficientTranslation};
-    }
-    out.status = MotionStatus::kInsufficientTranslation;
-    out.ransac_ms = ms_since(t_ransac);
-    return out;
-  }
-
-  // Scale: odometry gives the distance between the first and the last image; images are taken
-  // at equal spacing, so the anchor frame k is k / (n - 1) of that distance from frame 0.
-  const double scale = distance_m ? *distance_m * anchor / (n - 1) : 1.0;
-  std::vector<Rigid3d> init(n);
-  const Rigid3d cam0_from_anchor = Rigid3d{rel->cam1_from_cam0.rotation,
-                                           scale * rel->cam1_from_cam0.translation}
-                                       .inverse();
-  init[anchor] = cam0_from_anchor;
-  const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
-  for (int k = 1; k < n; ++k) {
-    if (k == anchor) continue;
-    const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
-    // Default: interpolate along the leg (the robot drives at constant speed).
-    init[k].rotation =
-        Eigen::Quaterniond::Identity().slerp(std::min(fraction, 1.0), q_anchor).toRotationMatrix();
-    init[k].translation = fraction * cam0_from_anchor.translation;
-    if (!usable[k] || k > last) continue;
-    std::vector<int> ids;
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
-        ids.push_back(static_cast<int>(i));
+      const auto rel_k = ransac_relative_pose(a, b, options.ransac);
+      if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
+      const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
+      init[k].rotation = cam0_from_k.rotation;
+      if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
+        init[k].translation = fraction * scale * cam0_from_k.translation;
       }
-    }
-    if (static_cast<int>(ids.size()) < options.min_tracks) continue;
-    Bearings a, b;
-    pairs_between(tracks, ids, 0, k, &a, &b);
-    const auto rel_k = ransac_relative_pose(a, b, options.ransac);
-    if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
-    const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
-    init[k].rotation = cam0_from_k.rotation;
-    if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
-      init[k].translation = fraction * scale * cam0_from_k.translation;
     }
   }
   out.ransac_ms = ms_since(t_ransac);
@@ -283,7 +339,8 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
       const Rigid3d b_from_a = problem.cam0_from_camk[b].inverse() * problem.cam0_from_camk[a];
       double da, db;
       if (!triangulate_depths(b_from_a, t.bearings.front(), t.bearings.back(), &da, &db)) continue;
-      const double parallax = angle_between(t.bearings.back(), b_from_a.rotation * t.bearings.front());
+      const double parallax =
+          angle_between(t.bearings.back(), b_from_a.rotation * t.bearings.front());
       if (!(da > 0.0 && db > 0.0) || parallax < 0.25 * M_PI / 180.0 || da > 50.0 * scale) continue;
       const Eigen::Vector3d x0 = problem.cam0_from_camk[a] * (da * t.bearings.front());
       bool consistent = true;

@@ -16,6 +16,7 @@ void TrackerOptions::check() const {
   };
   if (max_features < 8) bad("max_features", "must be >= 8");
   if (!(quality_level > 0.0 && quality_level < 1.0)) bad("quality_level", "must be in (0, 1)");
+  if (!(min_corner_strength >= 0.0)) bad("min_corner_strength", "must be >= 0");
   if (!(min_distance_px >= 0.0)) bad("min_distance_px", "must be >= 0");
   if (block_size < 3) bad("block_size", "must be >= 3");
   if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
@@ -133,9 +134,20 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
         cv::circle(detect_mask, p, static_cast<int>(std::ceil(options.min_distance_px)),
                    cv::Scalar(0), cv::FILLED);
       }
+      // One corner-strength threshold per frame, from the whole annulus: the quality level of
+      // cv::goodFeaturesToTrack is relative to the strongest corner *inside the mask*, so masking
+      // out the live tracks would otherwise admit ever weaker corners at each replenishment.
+      cv::Mat strength;
+      cv::cornerMinEigenVal(gray, strength, options.block_size, 3);
+      double strongest = 0.0, strongest_free = 0.0;
+      cv::minMaxLoc(strength, nullptr, &strongest, nullptr, nullptr, mask);
+      cv::minMaxLoc(strength, nullptr, &strongest_free, nullptr, nullptr, detect_mask);
+      const double threshold = std::max(options.quality_level * strongest, options.min_corner_strength);
       std::vector<cv::Point2f> corners;
-      cv::goodFeaturesToTrack(gray, corners, wanted, options.quality_level,
-                              options.min_distance_px, detect_mask, options.block_size);
+      if (strongest_free > threshold) {
+        cv::goodFeaturesToTrack(gray, corners, wanted, threshold / strongest_free,
+                                options.min_distance_px, detect_mask, options.block_size);
+      }
       if (options.subpixel_window_px > 0 && !corners.empty()) {
         const int w = options.subpixel_window_px;
         cv::cornerSubPix(gray, corners, cv::Size(w, w), cv::Size(-1, -1), criteria);

@@ -11,7 +11,8 @@ namespace omninav {
 
 struct TrackerOptions {
   int max_features = 400;          // Shi-Tomasi corners kept per detection, strongest first
-  double quality_level = 0.03;     // relative to the strongest corner (cv::goodFeaturesToTrack)
+  double quality_level = 0.03;     // corner strength relative to the frame's strongest corner ...
+  double min_corner_strength = 0.0;  // ... and in absolute terms (cv::cornerMinEigenVal units)
   double min_distance_px = 8.0;    // between corners, and from live tracks when replenishing
   int block_size = 7;
   double mask_margin_px = 12.0;    // stay this far inside the mirror's annulus

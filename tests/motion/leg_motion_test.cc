@@ -167,3 +167,27 @@ TEST(LegMotion, CorridorSweep) {
 
 }  // namespace
 }  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// The corner world's first leg sees few corners: too few survive from frame 0 to the last frame
+// for the anchor pair, and the poses are chained frame to frame before bundle adjustment.
+TEST(LegMotion, CornerLegs) {
+  for (double y : {1.5, 2.5, 3.8}) {
+    testing::LegSpec spec = corridor_leg(0.0, y, 90.0, 0.3);
+    spec.world = "corner";
+    const testing::RenderedLeg leg = render_leg(spec);
+    const LegMotion motion = estimate_leg_motion(leg.images, leg.calib.camera, leg.distance_m, MotionOptions{});
+    ASSERT_EQ(motion.status, MotionStatus::kOk) << "y = " << y;
+    const LegErrors e = errors_of(motion, leg);
+    std::cout << "corner leg at y=" << y << ": anchor " << motion.anchor_frame << ", rot "
+              << e.max_rotation_deg << " deg, dir " << e.max_direction_deg << " deg\n";
+    // Fewer, more clustered corners than in the corridor: measured 0.09-0.6 deg.
+    EXPECT_LT(e.max_rotation_deg, 1.0);
+    EXPECT_LT(e.max_direction_deg, 2.0);
+  }
+}
+
+}  // namespace
+}  // namespace omninav

@@ -1,0 +1,354 @@
+#include "planes/plane_reconstruction.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "common/error.h"
+
+namespace omninav {
+
+void PlaneOptions::check() const {
+  const auto bad = [](const char* field, const char* why) {
+    throw_input_error("plane options", 0, field, why);
+  };
+  if (density_cells_deg.empty()) bad("density_cells_deg", "needs at least one density");
+  for (double d : density_cells_deg) {
+    if (!(d >= 0.0 && d <= 90.0)) bad("density_cells_deg", "each must be in [0, 90]");
+  }
+  if (!(max_side_m > 0.0)) bad("max_side_m", "must be > 0");
+  if (!(side_sample_m > 0.0)) bad("side_sample_m", "must be > 0");
+  if (!(min_support_radius_m > 0.0)) bad("min_support_radius_m", "must be > 0");
+  if (!(support_radius_per_m >= 0.0)) bad("support_radius_per_m", "must be >= 0");
+  if (!(min_side_density >= 0.0 && min_side_density <= 1.0)) bad("min_side_density", "must be in [0, 1]");
+  if (min_dense_sides < 0 || min_dense_sides > 3) bad("min_dense_sides", "must be in [0, 3]");
+  if (!(visibility_margin_m >= 0.0 && visibility_margin_per_m >= 0.0)) {
+    bad("visibility_margin_m", "margins must be >= 0");
+  }
+  if (grid_cells_per_deg < 1 || grid_cells_per_deg > 10) bad("grid_cells_per_deg", "must be in [1, 10]");
+  if (!(interpolation_spacing_m > 0.0)) bad("interpolation_spacing_m", "must be > 0");
+}
+
+namespace {
+
+struct Direction {
+  double azimuth_deg;
+  double elevation_deg;
+};
+
+Direction direction_of(const Eigen::Vector3d& v) {
+  const double n = v.norm();
+  return {std::atan2(v.y(), v.x()) * 180.0 / M_PI, std::asin(std::clamp(v.z() / n, -1.0, 1.0)) * 180.0 / M_PI};
+}
+
+// Uniform 3-D hash grid for "is there an edge point within r of x" queries.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : points_(points), cell_(cell) {
+    for (size_t i = 0; i < points.size(); ++i) cells_[key(cell_index(points[i]))].push_back(static_cast<int>(i));
+  }
+
+  template <typename F>
+  void for_each_within(const Eigen::Vector3d& x, double r, F&& f) const {
+    const Eigen::Vector3i lo = cell_index(x - Eigen::Vector3d::Constant(r));
+    const Eigen::Vector3i hi = cell_index(x + Eigen::Vector3d::Constant(r));
+    const double r2 = r * r;
+    for (int i = lo.x(); i <= hi.x(); ++i) {
+      for (int j = lo.y(); j <= hi.y(); ++j) {
+        for (int k = lo.z(); k <= hi.z(); ++k) {
+          const auto it = cells_.find(key({i, j, k}));
+          if (it == cells_.end()) continue;
+          for (int p : it->second) {
+            if ((points_[p] - x).squaredNorm() <= r2 && !f(p)) return;
+          }
+        }
+      }
+    }
+  }
+
+  bool any_within(const Eigen::Vector3d& x, double r) const {
+    bool found = false;
+    for_each_within(x, r, [&](int) {
+      found = true;
+      return false;
+    });
+    return found;
+  }
+
+ private:
+  Eigen::Vector3i cell_index(const Eigen::Vector3d& x) const {
+    return (x / cell_).array().floor().cast<int>();
+  }
+  static int64_t key(const Eigen::Vector3i& c) {
+    return (static_cast<int64_t>(c.x() + (1 << 20)) << 42) ^ (static_cast<int64_t>(c.y() + (1 << 20)) << 21) ^
+           static_cast<int64_t>(c.z() + (1 << 20));
+  }
+  const std::vector<Eigen::Vector3d>& points_;
+  double cell_;
+  std::unordered_map<int64_t, std::vector<int>> cells_;
+};
+
+// Points binned by their direction from one camera centre, for the visibility test.
+class DirectionGrid {
+ public:
+  DirectionGrid(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre, int per_deg)
+      : centre_(centre), per_deg_(per_deg), cols_(360 * per_deg), rows_(180 * per_deg), bins_(cols_ * rows_) {
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Direction d = direction_of(points[i] - centre);
+      bins_[row(d.elevation_deg) * cols_ + col(d.azimuth_deg)].push_back(static_cast<int>(i));
+    }
+  }
+
+  // Calls f(point) for the points whose direction falls in the angular bounding box of the
+  // triangle (a, b, c) seen from the centre; handles the azimuth wrap.
+  template <typename F>
+  void for_each_behind(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, F&& f) const {
+    Direction d[3] = {direction_of(a - centre_), direction_of(b - centre_), direction_of(c - centre_)};
+    double az[3] = {d[0].azimuth_deg, d[1].azimuth_deg, d[2].azimuth_deg};
+    if (std::max({az[0], az[1], az[2]}) - std::min({az[0], az[1], az[2]}) > 180.0) {
+      for (double& x : az) {
+        if (x < 0) x += 360.0;
+      }
+    }
+    const double az_lo = std::min({az[0], az[1], az[2]}), az_hi = std::max({az[0], az[1], az[2]});
+    if (az_hi - az_lo > 180.0) return;  // the camera is (nearly) inside the triangle's plane fan
+    const int r_lo = row(std::min({d[0].elevation_deg, d[1].elevation_deg, d[2].elevation_deg}));
+    const int r_hi = row(std::max({d[0].elevation_deg, d[1].elevation_deg, d[2].elevation_deg}));
+    const int c_lo = static_cast<int>(std::floor((az_lo + 180.0) * per_deg_));
+    const int c_hi = static_cast<int>(std::floor((az_hi + 180.0) * per_deg_));
+    for (int r = r_lo; r <= r_hi; ++r) {
+      for (int cc = c_lo; cc <= c_hi; ++cc) {
+        const int wrapped = ((cc % cols_) + cols_) % cols_;
+        for (int p : bins_[r * cols_ + wrapped]) {
+          if (!f(p)) return;
+        }
+      }
+    }
+  }
+
+  const Eigen::Vector3d& centre() const { return centre_; }
+
+ private:
+  int col(double azimuth_deg) const {
+    return std::clamp(static_cast<int>(std::floor((azimuth_deg + 180.0) * per_deg_)), 0, cols_ - 1);
+  }
+  int row(double elevation_deg) const {
+    return std::clamp(static_cast<int>(std::floor((elevation_deg + 90.0) * per_deg_)), 0, rows_ - 1);
+  }
+  Eigen::Vector3d centre_;
+  int per_deg_, cols_, rows_;
+  std::vector<std::vector<int>> bins_;
+};
+
+// Segment from o to o + d (t in [0, 1]) against triangle (a, b, c), Moller-Trumbore. Returns the
+// parameter t of the crossing, or a negative value when there is none.
+double segment_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d e1 = b - a, e2 = c - a;
+  const Eigen::Vector3d p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-14) return -1.0;
+  const double inv = 1.0 / det;
+  const Eigen::Vector3d s = o - a;
+  const double u = s.dot(p) * inv;
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const Eigen::Vector3d q = s.cross(e1);
+  const double v = d.dot(q) * inv;
+  if (v < 0.0 || u + v > 1.0) return -1.0;
+  const double t = e2.dot(q) * inv;
+  return t > 0.0 && t < 1.0 ? t : -1.0;
+}
+
+// Delaunay triangulation of the directions of `subset` seen from `centre`, over the whole circle
+// of azimuth: points near +-180 deg are repeated on the other side, and only triangles whose
+// centroid lies in [-180, 180) are kept. Adds sorted vertex triples to `out`.
+void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& subset,
+                         const Eigen::Vector3d& centre, std::vector<std::array<int, 3>>* out) {
+  if (subset.size() < 3) return;
+  cv::Subdiv2D subdiv(cv::Rect(-400, -100, 800, 200));
+  std::unordered_map<uint64_t, int> owner;  // inserted coordinates -> point index
+  const auto add = [&](float az, float el, int index) {
+    const cv::Point2f q(az, el);
+    uint32_t bx, by;
+    std::memcpy(&bx, &q.x, 4);
+    std::memcpy(&by, &q.y, 4);
+    const uint64_t k = (static_cast<uint64_t>(bx) << 32) | by;
+    if (owner.count(k)) return;
+    owner[k] = index;
+    subdiv.insert(q);
+  };
+  for (int i : subset) {
+    const Direction d = direction_of(points[i] - centre);
+    const float az = static_cast<float>(d.azimuth_deg), el = static_cast<float>(d.elevation_deg);
+    add(az, el, i);
+    if (az > 150.0f) add(az - 360.0f, el, i);
+    if (az < -150.0f) add(az + 360.0f, el, i);
+  }
+  std::vector<cv::Vec6f> triangles;
+  subdiv.getTriangleList(triangles);
+  const auto lookup = [&](float x, float y) {
+    uint32_t bx, by;
+    std::memcpy(&bx, &x, 4);
+    std::memcpy(&by, &y, 4);
+    const auto it = owner.find((static_cast<uint64_t>(bx) << 32) | by);
+    return it == owner.end() ? -1 : it->second;
+  };
+  for (const cv::Vec6f& t : triangles) {
+    const float cx = (t[0] + t[2] + t[4]) / 3.0f;
+    if (cx < -180.0f || cx >= 180.0f) continue;
+    std::array<int, 3> v = {lookup(t[0], t[1]), lookup(t[2], t[3]), lookup(t[4], t[5])};
+    if (v[0] < 0 || v[1] < 0 || v[2] < 0) continue;
+    std::sort(v.begin(), v.end());
+    if (v[0] == v[1] || v[1] == v[2]) continue;
+    out->push_back(v);
+  }
+}
+
+}  // namespace
+
+PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
+                               const std::vector<Rigid3d>& cameras, const PlaneOptions& options) {
+  options.check();
+  const auto start = std::chrono::steady_clock::now();
+  PlaneResult result;
+  if (points.size() < 3 || cameras.empty()) return result;
+
+  // Candidates from the first and the last viewpoint, at every density.
+  std::vector<Eigen::Vector3d> centres;
+  for (const Rigid3d& c : cameras) centres.push_back(c.translation);
+  std::vector<Eigen::Vector3d> views = {centres.front()};
+  if ((centres.back() - centres.front()).norm() > 1e-9) views.push_back(centres.back());
+  std::vector<std::array<int, 3>> triples;
+  for (const Eigen::Vector3d& centre : views) {
+    for (double cell : options.density_cells_deg) {
+      std::vector<int> subset;
+      if (cell <= 0.0) {
+        subset.resize(points.size());
+        for (size_t i = 0; i < points.size(); ++i) subset[i] = static_cast<int>(i);
+      } else {
+        std::unordered_set<int64_t> taken;
+        for (size_t i = 0; i < points.size(); ++i) {
+          const Direction d = direction_of(points[i] - centre);
+          const int64_t key = static_cast<int64_t>(std::floor((d.azimuth_deg + 180.0) / cell)) * 100000 +
+                              static_cast<int64_t>(std::floor((d.elevation_deg + 90.0) / cell));
+          if (taken.insert(key).second) subset.push_back(static_cast<int>(i));
+        }
+      }
+      delaunay_directions(points, subset, centre, &triples);
+    }
+  }
+  std::sort(triples.begin(), triples.end());
+  triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
+  for (const auto& v : triples) {
+    const Eigen::Vector3d& a = points[v[0]];
+    const Eigen::Vector3d& b = points[v[1]];
+    const Eigen::Vector3d& c = points[v[2]];
+    if ((b - a).norm() > options.max_side_m || (c - b).norm() > options.max_side_m ||
+        (a - c).norm() > options.max_side_m) {
+      continue;
+    }
+    Triangle t;
+    t.vertices = v;
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    t.area = 0.5 * n.norm();
+    t.normal = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+    result.candidates.push_back(t);
+  }
+
+  const size_t m = result.candidates.size();
+  result.visible_ok.assign(m, 1);
+  result.dense_ok.assign(m, 0);
+  const PointGrid grid(points, 0.1);
+  std::vector<DirectionGrid> direction_grids;
+  for (const Eigen::Vector3d& c : centres) direction_grids.emplace_back(points, c, options.grid_cells_per_deg);
+  const auto support_radius = [&](const Eigen::Vector3d& x) {
+    return std::max(options.min_support_radius_m, options.support_radius_per_m * (x - centres.front()).norm());
+  };
+
+#pragma omp parallel for schedule(dynamic, 32)
+  for (size_t ti = 0; ti < m; ++ti) {
+    const Triangle& t = result.candidates[ti];
+    const Eigen::Vector3d& a = points[t.vertices[0]];
+    const Eigen::Vector3d& b = points[t.vertices[1]];
+    const Eigen::Vector3d& c = points[t.vertices[2]];
+    // Fit and density (seed 000 §II): the edge points must lie along the triangle's sides.
+    int dense = 0;
+    const Eigen::Vector3d corners[3] = {a, b, c};
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::Vector3d& p = corners[s];
+      const Eigen::Vector3d& q = corners[(s + 1) % 3];
+      const int n = std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
+      int supported = 0;
+      for (int j = 0; j < n; ++j) {
+        const Eigen::Vector3d x = p + (j + 0.5) / n * (q - p);
+        supported += grid.any_within(x, support_radius(x));
+      }
+      dense += supported >= options.min_side_density * n;
+    }
+    result.dense_ok[ti] = dense >= options.min_dense_sides;
+    // Visibility (seed 000 §IV): no observed point may be seen through the triangle.
+    bool visible_ok = true;
+    for (const DirectionGrid& dg : direction_grids) {
+      const Eigen::Vector3d& o = dg.centre();
+      dg.for_each_behind(a, b, c, [&](int p) {
+        if (p == t.vertices[0] || p == t.vertices[1] || p == t.vertices[2]) return true;
+        const Eigen::Vector3d d = points[p] - o;
+        const double hit = segment_triangle(o, d, a, b, c);
+        if (hit < 0.0) return true;
+        const double length = d.norm();
+        const double margin = options.visibility_margin_m + options.visibility_margin_per_m * length;
+        if ((1.0 - hit) * length > margin) {
+          visible_ok = false;
+          return false;
+        }
+        return true;
+      });
+      if (!visible_ok) break;
+    }
+    result.visible_ok[ti] = visible_ok;
+  }
+
+  std::vector<char> supports(points.size(), 0);
+  for (size_t ti = 0; ti < m; ++ti) {
+    if (!result.visible_ok[ti] || !result.dense_ok[ti]) continue;
+    const Triangle& t = result.candidates[ti];
+    result.kept.push_back(t);
+    const Eigen::Vector3d& a = points[t.vertices[0]];
+    const Eigen::Vector3d& b = points[t.vertices[1]];
+    const Eigen::Vector3d& c = points[t.vertices[2]];
+    // Dense map: samples on the triangle (seed 001 §1's interpolation of textureless areas).
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = std::clamp(static_cast<int>(std::ceil(longest / options.interpolation_spacing_m)), 1, 60);
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        result.samples.push_back(a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a));
+      }
+    }
+    // The edge points on its sides (the 2-D line segments of seed 000 Fig. 5).
+    const Eigen::Vector3d corners[3] = {a, b, c};
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::Vector3d& p = corners[s];
+      const Eigen::Vector3d& q = corners[(s + 1) % 3];
+      const int k = std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
+      for (int j = 0; j <= k; ++j) {
+        const Eigen::Vector3d x = p + (static_cast<double>(j) / k) * (q - p);
+        grid.for_each_within(x, support_radius(x), [&](int idx) {
+          supports[idx] = 1;
+          return true;
+        });
+      }
+    }
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (supports[i]) result.support.push_back(static_cast<int>(i));
+  }
+  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace omninav

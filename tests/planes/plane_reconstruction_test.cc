@@ -1,0 +1,77 @@
+#include "planes/plane_reconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "edges/edge_points.h"
+#include "motion/leg_motion.h"
+#include "support/evaluation.h"
+
+namespace omninav {
+namespace {
+
+struct Measured {
+  testing::RenderedLeg leg;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Rigid3d> cameras;
+};
+
+Measured measure(const testing::LegSpec& spec) {
+  Measured m;
+  m.leg = testing::render_leg(spec);
+  const LegMotion motion = estimate_leg_motion(m.leg.images, m.leg.calib.camera, m.leg.distance_m, MotionOptions{});
+  EXPECT_EQ(motion.status, MotionStatus::kOk);
+  std::vector<std::optional<Rigid3d>> poses;
+  for (const FrameMotion& f : motion.frames) {
+    poses.push_back(f.cam0_from_camk);
+    if (f.cam0_from_camk) m.cameras.push_back(*f.cam0_from_camk);
+  }
+  const EdgeResult edges = measure_edges(m.leg.images, m.leg.calib.camera, poses, EdgeOptions{});
+  for (const EdgePoint& p : edges.points) {
+    if (p.depth_sigma <= 0.03) m.points.push_back(p.position);
+  }
+  return m;
+}
+
+void check_leg(const testing::LegSpec& spec) {
+  const Measured m = measure(spec);
+  const PlaneResult planes = reconstruct_planes(m.points, m.cameras, PlaneOptions{});
+  std::vector<Triangle> visible;
+  for (size_t i = 0; i < planes.candidates.size(); ++i) {
+    if (planes.visible_ok[i]) visible.push_back(planes.candidates[i]);
+  }
+  const double p_all = testing::surface_precision(m.leg, testing::sample_triangles(m.points, planes.candidates, 0.05), 0.05);
+  const double p_vis = testing::surface_precision(m.leg, testing::sample_triangles(m.points, visible, 0.05), 0.05);
+  const double p_kept = testing::surface_precision(m.leg, planes.samples, 0.05);
+  std::vector<Eigen::Vector3d> mapped = planes.samples;
+  const double recall = testing::wall_recall(m.leg, mapped, 2.0, 0.1);
+  std::cout << spec.world << " y=" << spec.start.position_m.y() << ": points " << m.points.size()
+            << ", candidates " << planes.candidates.size() << " (precision " << p_all << "), visible "
+            << visible.size() << " (" << p_vis << "), kept " << planes.kept.size() << " (" << p_kept
+            << "), recall " << recall << ", " << planes.ms << " ms\n";
+  testing::write_topview_png("/tmp/planes_" + spec.world + "_" + std::to_string(int(spec.start.position_m.y())) + ".png", m.leg,
+                             {{planes.samples, {255, 160, 0}}, {m.points, {0, 0, 255}}});
+  EXPECT_GE(p_kept, 0.95);
+  EXPECT_GE(recall, 0.8);
+  EXPECT_GE(p_vis, p_all);
+}
+
+TEST(Planes, CorridorLegs) {
+  check_leg(testing::corridor_leg(0.0, 2.0, 90.0, 0.5));
+  check_leg(testing::corridor_leg(0.25, 8.0, 80.0, -0.8));
+  check_leg(testing::corridor_leg(-0.3, 5.0, 70.0, 0.5));
+  check_leg(testing::corridor_leg(0.3, 12.0, 115.0, 0.5));
+}
+
+TEST(Planes, CornerLegs) {
+  testing::LegSpec a = testing::corridor_leg(0.0, 1.5, 90.0, 0.3);
+  a.world = "corner";
+  check_leg(a);
+  testing::LegSpec b = testing::corridor_leg(0.0, 3.8, 90.0, 0.3);
+  b.world = "corner";
+  check_leg(b);
+}
+
+}  // namespace
+}  // namespace omninav
