@@ -583,7 +583,7 @@ void write_png(const std::string& path, const cv::Mat& img) {
   try {
     ok = cv::imwrite(path, img);
   } catch (const cv::Exception& e) {
-    fail(path + ": cannot write PNG (" + e.what() + ")");
+    fail(path + ": cannot write PNG (" + e.err + ")");
   }
   if (!ok) fail(path + ": cannot write PNG");
 }

@@ -45,7 +45,13 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   const std::filesystem::path motion_file = std::filesystem::path(args.out) / "motion.json";
   write_text_atomically(motion_file, motion_json(leg, result));
   const std::filesystem::path edges_file = std::filesystem::path(args.out) / "edges.ply";
-  if (result.motion.status == MotionStatus::kOk) write_text_atomically(edges_file, edges_ply(result.edges));
+  const std::filesystem::path planes_file = std::filesystem::path(args.out) / "planes.ply";
+  const std::filesystem::path decision_file = std::filesystem::path(args.out) / "decision.json";
+  if (result.motion.status == MotionStatus::kOk) {
+    write_text_atomically(edges_file, edges_ply(result.edges));
+    write_text_atomically(planes_file, planes_ply(result));
+  }
+  write_text_atomically(decision_file, decision_json(result));
 
   const LegMotion& m = result.motion;
   int estimated = 0;
@@ -58,7 +64,12 @@ void run_process(const ProcessArgs& args, const Streams& io) {
     const EdgeResult& e = result.edges;
     io.out << "edges: " << e.detected << " detected, " << e.ambiguous << " ambiguous, " << e.matched
            << " matched, " << e.triangulated << " triangulated\n";
-    io.out << "wrote " << motion_file.string() << ", " << edges_file.string() << "\n";
+    io.out << "planes: " << result.planes.candidates.size() << " candidates, "
+           << result.planes.kept.size() << " kept\n";
+    io.out << "decision: " << to_string(result.decision.status) << ", heading change "
+           << std::setprecision(1) << result.decision.heading_change_rad * 180.0 / M_PI << " deg\n";
+    io.out << "wrote " << motion_file.string() << ", " << edges_file.string() << ", "
+           << planes_file.string() << ", " << decision_file.string() << "\n";
   } else {
     io.out << "wrote " << motion_file.string() << "\n";
   }

@@ -339,6 +339,9 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
 
   for (size_t c = 0; c < candidates.size(); ++c) {
     if (outcome[c] == Outcome::kAmbiguous) ++result.ambiguous;
+    if (outcome[c] != Outcome::kKept) {
+      if (const auto ray = camera.unproject(candidates[c].cast<double>())) result.unmeasured_rays.push_back(*ray);
+    }
     if (outcome[c] == Outcome::kKept || outcome[c] == Outcome::kLowParallax) {
       if (found[c].num_frames > 0) ++result.matched;
     }

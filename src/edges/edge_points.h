@@ -12,8 +12,8 @@
 namespace omninav {
 
 struct EdgeOptions {
-  double canny_low = 20.0;          // hysteresis thresholds on the Sobel gradient magnitude
-  double canny_high = 50.0;
+  double canny_low = 10.0;          // hysteresis thresholds on the Sobel gradient magnitude
+  double canny_high = 30.0;
   int pixel_step = 2;               // use every n-th edge pixel (row-major), bounding the cost
   double mask_margin_px = 6.0;      // edge pixels this close to the annulus edges are ignored
   int patch_radius_px = 3;          // (2r+1)^2 template
@@ -48,6 +48,10 @@ struct EdgePoint {
 
 struct EdgeResult {
   std::vector<EdgePoint> points;
+  // Frame-0 rays of the edge pixels that gave no 3-D point (ambiguous, lost or without parallax):
+  // something is there (typically a floor-wall boundary parallel to the motion, seed 000 Fig. 9),
+  // its depth is unknown.
+  std::vector<Eigen::Vector3d> unmeasured_rays;
   int detected = 0;      // Canny edge pixels used (after pixel_step)
   int ambiguous = 0;     // dropped: the edge runs along its epipolar curve, or two matches score alike
   int matched = 0;       // followed through at least min_frames frames

@@ -2,5 +2,5 @@
 # Shared by `omninav process` (recorded images) and the closed loop; it never links the simulator.
 omninav_add_library(pipeline
   SOURCES process_leg.cc leg_io.cc
-  DEPS omninav::edges omninav::motion omninav::camera omninav::common opencv_core
+  DEPS omninav::navigation omninav::planes omninav::edges omninav::motion omninav::camera omninav::common opencv_core
   PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <iomanip>
 #include <sstream>
@@ -95,6 +96,8 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
                        {"ransac", m.ransac_ms},
                        {"bundle_adjustment", m.bundle_adjustment_ms},
                        {"edges", e.ms},
+                       {"planes", result.planes_ms},
+                       {"decision", result.decision_ms},
                        {"total", result.total_ms}};
   return doc.dump(2) + "\n";
 }
@@ -113,6 +116,46 @@ std::string edges_ply(const EdgeResult& edges) {
         << p.pixel.x() << " " << p.pixel.y() << "\n";
   }
   return out.str();
+}
+
+std::string planes_ply(const LegResult& result) {
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\ncomment omninav planes (kept triangles), first camera frame\n"
+      << "element vertex " << result.plane_points.size() << "\n"
+      << "property float x\nproperty float y\nproperty float z\n"
+      << "element face " << result.planes.kept.size() << "\n"
+      << "property list uchar int vertex_indices\nend_header\n";
+  out << std::setprecision(6);
+  for (const Eigen::Vector3d& p : result.plane_points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (const Triangle& t : result.planes.kept) {
+    out << "3 " << t.vertices[0] << " " << t.vertices[1] << " " << t.vertices[2] << "\n";
+  }
+  return out.str();
+}
+
+std::string decision_json(const LegResult& result) {
+  using nlohmann::json;
+  constexpr double kDeg = 180.0 / M_PI;
+  const HeadingDecision& d = result.decision;
+  json sectors = json::array();
+  for (const Sector& s : d.sectors) sectors.push_back({{"start_deg", s.start_rad * kDeg}, {"count", s.count}});
+  json areas = json::array();
+  for (const EmptyArea& a : d.empty_areas) {
+    areas.push_back({{"start_deg", a.start_rad * kDeg}, {"end_deg", a.end_rad * kDeg}, {"centre_deg", a.centre_rad * kDeg}});
+  }
+  json doc;
+  doc["heading_change_deg"] = d.heading_change_rad * kDeg;
+  doc["status"] = to_string(d.status);
+  doc["strategy"] = to_string(d.strategy);
+  doc["range_m"] = d.range_m;
+  doc["points_in_range"] = d.points_in_range;
+  doc["sectors"] = sectors;
+  doc["empty_areas"] = areas;
+  doc["planes"] = {{"input_points", result.plane_points.size()},
+                   {"candidates", result.planes.candidates.size()},
+                   {"kept", result.planes.kept.size()}};
+  doc["timings_ms"] = {{"planes", result.planes_ms}, {"decision", result.decision_ms}};
+  return doc.dump(2) + "\n";
 }
 
 }  // namespace omninav

@@ -21,4 +21,11 @@ std::string motion_json(const Leg& leg, const LegResult& result);
 // parallax_deg and the frame-0 pixel (u, v). Opens in MeshLab and CloudCompare.
 std::string edges_ply(const EdgeResult& edges);
 
+// planes.ply: ASCII PLY mesh of the kept triangles (faces) over the edge points used for planes
+// (vertices), first camera frame.
+std::string planes_ply(const LegResult& result);
+
+// decision.json (README.md, "Output files"): the heading change and how it was found.
+std::string decision_json(const LegResult& result);
+
 }  // namespace omninav

@@ -1,14 +1,29 @@
 #include "pipeline/process_leg.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "common/error.h"
 
 namespace omninav {
 
+namespace {
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
 void PipelineOptions::check() const {
   motion.check();
   edges.check();
+  planes.check();
+  decision.check();
+  if (!(floor_edge_min_depression_deg >= 0.0 && floor_edge_min_depression_deg < 90.0)) {
+    throw_input_error("pipeline options", 0, "floor_edge_min_depression_deg", "must be in [0, 90)");
+  }
+  if (!(planes_max_depth_sigma_m > 0.0)) {
+    throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
+  }
   if (!(assumed_leg_length_m > 0.0)) {
     throw_input_error("pipeline options", 0, "assumed_leg_length_m", "must be > 0");
   }
@@ -29,6 +44,50 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
                              : 1.0 / (options.assumed_leg_length_m * result.motion.anchor_frame /
                                       (leg.images.size() - 1));
     result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
+
+    const auto t_planes = std::chrono::steady_clock::now();
+    for (const EdgePoint& p : result.edges.points) {
+      if (p.depth_sigma <= options.planes_max_depth_sigma_m * units_per_metre) {
+        result.plane_points.push_back(p.position);
+      }
+    }
+    std::vector<Rigid3d> cameras;
+    int last = -1;
+    for (size_t k = 0; k < poses.size(); ++k) {
+      if (poses[k]) {
+        cameras.push_back(*poses[k]);
+        last = static_cast<int>(k);
+      }
+    }
+    result.planes = reconstruct_planes(result.plane_points, cameras, options.planes);
+    result.planes_ms = ms_since(t_planes);
+
+    // Plane points (the edge points on kept triangles' sides and the points sampled on them)
+    // on the floor around the robot at the last image, heights dropped (seed 000 §V).
+    const auto t_decision = std::chrono::steady_clock::now();
+    const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * poses[last]->inverse();
+    const double metres_per_unit = 1.0 / units_per_metre;
+    const auto add = [&](const Eigen::Vector3d& p_cam0) {
+      result.floor_points.push_back(metres_per_unit * (robot_from_cam0 * p_cam0).head<2>());
+    };
+    for (int i : result.planes.support) add(result.plane_points[i]);
+    for (const Eigen::Vector3d& p : result.planes.samples) add(p);
+    if (options.unmeasured_floor_edges) {
+      // The floor in frame 0 is z = -height (the camera is mounted z-up).
+      const double height = calib.mount.height_m * units_per_metre;
+      const double min_sin = std::sin(options.floor_edge_min_depression_deg * M_PI / 180.0);
+      for (const Eigen::Vector3d& r : result.edges.unmeasured_rays) {
+        if (-r.z() < min_sin) continue;
+        add(r * (height / -r.z()));
+        ++result.floor_edge_points;
+      }
+    }
+    result.decision = decide_heading(result.floor_points, options.decision);
+    result.decision_ms = ms_since(t_decision);
+  } else {
+    result.decision.status = DecisionStatus::kInsufficientData;
+    result.decision.strategy = options.decision.strategy;
+    result.decision.range_m = options.decision.range_m;
   }
   result.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

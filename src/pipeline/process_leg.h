@@ -9,6 +9,8 @@
 #include "camera/calibration.h"
 #include "edges/edge_points.h"
 #include "motion/leg_motion.h"
+#include "navigation/heading_decision.h"
+#include "planes/plane_reconstruction.h"
 
 namespace omninav {
 
@@ -24,6 +26,16 @@ struct PipelineOptions {
   MotionOptions motion;
   EdgeOptions edges;
   double assumed_leg_length_m = 1.25;  // scale of the depth search when no odometry is given
+  PlaneOptions planes;
+  double planes_max_depth_sigma_m = 0.03;  // edge points less certain than this do not make planes
+  DecisionOptions decision;
+  // Extension to the seeds: edge pixels that gave no 3-D point (ambiguous or lost) and look down
+  // at the floor (at least this far below the horizon) are placed where their ray meets the floor
+  // (the camera's height is known from the calibration) and count as obstacles in the decision.
+  // Driving parallel to a wall, its floor boundary is exactly such an edge and would otherwise
+  // leave the wall unseen.
+  bool unmeasured_floor_edges = true;
+  double floor_edge_min_depression_deg = 10.0;
 
   void check() const;
 };
@@ -31,11 +43,17 @@ struct PipelineOptions {
 struct LegResult {
   LegMotion motion;
   EdgeResult edges;  // empty unless the motion was estimated
+  std::vector<Eigen::Vector3d> plane_points;  // edge points used for planes (first camera frame)
+  PlaneResult planes;                         // triangles index plane_points
+  std::vector<Eigen::Vector2d> floor_points;  // plane points on the floor, robot frame at the last image, metres
+  int floor_edge_points = 0;                  // of which from unmeasured floor edges
+  HeadingDecision decision;
+  double planes_ms = 0.0, decision_ms = 0.0;
   double total_ms = 0.0;
 };
 
-// The whole perception pipeline for one stop: camera motion, then 3-D edge points (planes and the
-// heading decision join in later stages). `omninav process` and the closed loop both call this.
+// The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
+// heading decision relative to the robot's heading at the last image. `omninav process` and the closed loop both call this.
 LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options);
 
 }  // namespace omninav

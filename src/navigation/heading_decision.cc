@@ -1,0 +1,133 @@
+#include "navigation/heading_decision.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/error.h"
+#include "geometry/rigid3.h"
+
+namespace omninav {
+
+std::string to_string(DecisionStrategy strategy) {
+  return strategy == DecisionStrategy::kSectors ? "sectors" : "lines";
+}
+
+std::string to_string(DecisionStatus status) {
+  switch (status) {
+    case DecisionStatus::kOk:
+      return "ok";
+    case DecisionStatus::kNoEmptyArea:
+      return "no_empty_area";
+    case DecisionStatus::kInsufficientData:
+      return "insufficient_data";
+  }
+  return "unknown";
+}
+
+double DecisionOptions::min_width_rad() const {
+  if (min_width_deg > 0.0) return min_width_deg * M_PI / 180.0;
+  return 2.0 * std::asin(std::min(1.0, (robot_radius_m + clearance_margin_m) / range_m));
+}
+
+void DecisionOptions::check() const {
+  const auto bad = [](const char* field, const char* why) {
+    throw_input_error("decision options", 0, field, why);
+  };
+  if (!(range_m > 0.0)) bad("range_m", "must be > 0");
+  if (!(sector_width_deg > 0.0 && sector_width_deg <= 90.0)) bad("sector_width_deg", "must be in (0, 90]");
+  if (std::abs(std::remainder(360.0, sector_width_deg)) > 1e-9) bad("sector_width_deg", "must divide 360");
+  if (empty_sector_max_points < 0) bad("empty_sector_max_points", "must be >= 0");
+  if (!(robot_radius_m > 0.0)) bad("robot_radius_m", "must be > 0");
+  if (!(clearance_margin_m >= 0.0)) bad("clearance_margin_m", "must be >= 0");
+  if (!(min_width_deg < 360.0)) bad("min_width_deg", "must be < 360");
+}
+
+namespace {
+
+// The area closest to the current heading (0): the smallest |centre|; a heading inside an area
+// that spans the full circle stays.
+void choose(HeadingDecision* d) {
+  if (d->empty_areas.empty()) {
+    d->status = DecisionStatus::kNoEmptyArea;
+    return;
+  }
+  const EmptyArea* best = nullptr;
+  for (const EmptyArea& a : d->empty_areas) {
+    if (!best || std::abs(a.centre_rad) < std::abs(best->centre_rad)) best = &a;
+  }
+  d->status = DecisionStatus::kOk;
+  d->heading_change_rad = best->centre_rad;
+}
+
+void decide_sectors(const std::vector<double>& angles, const DecisionOptions& o, HeadingDecision* d) {
+  const int n = static_cast<int>(std::lround(360.0 / o.sector_width_deg));
+  const double width = 2.0 * M_PI / n;
+  d->sectors.resize(n);
+  for (int i = 0; i < n; ++i) d->sectors[i].start_rad = -M_PI + i * width;
+  for (double a : angles) {
+    const int i = std::clamp(static_cast<int>(std::floor((a + M_PI) / width)), 0, n - 1);
+    ++d->sectors[i].count;
+  }
+  std::vector<char> empty(n);
+  int num_empty = 0;
+  for (int i = 0; i < n; ++i) num_empty += empty[i] = d->sectors[i].count <= o.empty_sector_max_points;
+  if (num_empty == n) {
+    d->empty_areas.push_back({-M_PI, M_PI, 0.0});
+    return;
+  }
+  // Runs of empty sectors around the circle, starting after an occupied one.
+  int first_occupied = 0;
+  while (empty[first_occupied]) ++first_occupied;
+  for (int k = 1; k <= n; ++k) {
+    const int i = (first_occupied + k) % n;
+    if (!empty[i]) continue;
+    int len = 0;
+    while (empty[(i + len) % n]) ++len;
+    const double start = d->sectors[i].start_rad;
+    const double span = len * width;
+    if (span >= o.min_width_rad() - 1e-9) {
+      d->empty_areas.push_back({start, wrap_angle(start + span), wrap_angle(start + 0.5 * span)});
+    }
+    k += len;
+  }
+}
+
+void decide_lines(std::vector<double> angles, const DecisionOptions& o, HeadingDecision* d) {
+  if (angles.empty()) {
+    d->empty_areas.push_back({-M_PI, M_PI, 0.0});
+    return;
+  }
+  std::sort(angles.begin(), angles.end());
+  for (size_t i = 0; i < angles.size(); ++i) {
+    const double a = angles[i];
+    const double b = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
+    if (b - a >= o.min_width_rad()) d->empty_areas.push_back({a, wrap_angle(b), wrap_angle(0.5 * (a + b))});
+  }
+}
+
+}  // namespace
+
+HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
+                               const DecisionOptions& options) {
+  options.check();
+  const auto start = std::chrono::steady_clock::now();
+  HeadingDecision d;
+  d.strategy = options.strategy;
+  d.range_m = options.range_m;
+  std::vector<double> angles;
+  for (const Eigen::Vector2d& p : points_robot) {
+    if (p.norm() <= options.range_m) angles.push_back(std::atan2(p.y(), p.x()));
+  }
+  d.points_in_range = static_cast<int>(angles.size());
+  if (options.strategy == DecisionStrategy::kSectors) {
+    decide_sectors(angles, options, &d);
+  } else {
+    decide_lines(angles, options, &d);
+  }
+  choose(&d);
+  d.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+}  // namespace omninav

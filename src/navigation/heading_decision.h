@@ -1,0 +1,62 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace omninav {
+
+enum class DecisionStrategy {
+  kSectors,  // seed 000 §V.A: sectors with at most a few points are empty; runs of them are areas
+  kLines,    // seed 001 §5: lines to every point; a wide enough angle between adjacent lines
+};
+std::string to_string(DecisionStrategy strategy);
+
+struct DecisionOptions {
+  DecisionStrategy strategy = DecisionStrategy::kSectors;
+  double range_m = 2.0;              // points farther than this are ignored (seed 000 §V.B)
+  double sector_width_deg = 5.0;     // sectors strategy
+  int empty_sector_max_points = 3;   // a sector with at most this many points is empty (Fig. 6)
+  double robot_radius_m = 0.25;
+  double clearance_margin_m = 0.15;  // on each side of the robot
+  // Minimum width of an empty area; <= 0 derives it: the angle the robot's width plus margins
+  // subtends at the search range, 2 asin((radius + margin) / range).
+  double min_width_deg = 0.0;
+
+  double min_width_rad() const;
+  void check() const;  // throws InputError naming the option
+};
+
+struct Sector {
+  double start_rad = 0.0;  // counter-clockwise from the robot's forward direction
+  int count = 0;
+};
+
+struct EmptyArea {
+  double start_rad = 0.0;  // the area runs counter-clockwise from start to end
+  double end_rad = 0.0;
+  double centre_rad = 0.0;
+};
+
+enum class DecisionStatus { kOk, kNoEmptyArea, kInsufficientData };
+std::string to_string(DecisionStatus status);
+
+struct HeadingDecision {
+  DecisionStatus status = DecisionStatus::kInsufficientData;
+  double heading_change_rad = 0.0;  // counter-clockwise, relative to the current heading
+  DecisionStrategy strategy = DecisionStrategy::kSectors;
+  double range_m = 0.0;
+  std::vector<Sector> sectors;       // sectors strategy only
+  std::vector<EmptyArea> empty_areas;
+  int points_in_range = 0;
+  double ms = 0.0;
+};
+
+// Chooses the new heading from plane points projected on the floor, in the robot frame (x
+// forward, y left; heights already dropped): the centre of the empty area closest to the current
+// heading (seed 000 Fig. 7). kNoEmptyArea when there is none (the robot then turns in place and
+// measures again).
+HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
+                               const DecisionOptions& options);
+
+}  // namespace omninav

@@ -1,0 +1,62 @@
+// The heading decision on rendered legs (issue 5): the whole per-stop pipeline on images.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "pipeline/process_leg.h"
+#include "support/rendered_leg.h"
+
+namespace omninav {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+LegResult run(const testing::LegSpec& spec) {
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  Leg input;
+  input.images = leg.images;
+  input.distance_m = leg.distance_m;
+  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  std::cout << spec.world << " from (" << spec.start.position_m.transpose() << ") heading "
+            << spec.start.heading_rad * kDeg << ": motion " << to_string(r.motion.status)
+            << ", decision " << to_string(r.decision.status) << " "
+            << r.decision.heading_change_rad * kDeg << " deg, " << r.decision.points_in_range
+            << " points in range, " << r.planes_ms << "+" << r.decision_ms << " ms\n";
+  return r;
+}
+
+TEST(DecisionScenarios, NearAWallAndAngledTowardItTurnsAway) {
+  // 0.45 m right of the centre line, heading 25 deg toward the right wall (clockwise of +y).
+  const LegResult r = run(testing::corridor_leg(0.35, 6.0, 65.0, 0.0));
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  EXPECT_GT(r.decision.heading_change_rad * kDeg, 10.0);  // counter-clockwise: away from it
+}
+
+TEST(DecisionScenarios, FacingTheCornersEndWallTurnsIntoTheOpenBranch) {
+  testing::LegSpec spec = testing::corridor_leg(0.0, 3.6, 90.0, 0.0);
+  spec.world = "corner";
+  const LegResult r = run(spec);
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  // The open branch is to the right (world +x), i.e. clockwise: a negative change, and not back
+  // down the corridor.
+  EXPECT_LT(r.decision.heading_change_rad * kDeg, -10.0);
+  EXPECT_GT(r.decision.heading_change_rad * kDeg, -120.0);
+}
+
+TEST(DecisionScenarios, CorridorCentreHeadingStraight) {
+  const LegResult r = run(testing::corridor_leg(0.0, 7.0, 90.0, 0.3));
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  EXPECT_LT(std::abs(r.decision.heading_change_rad * kDeg), 15.0);
+}
+
+TEST(DecisionScenarios, FacingAWallWithNoOpeningHasNoEmptyArea) {
+  // A closed 2.0 m x 2.85 m room: the leg ends 1.25 m from the wall ahead, every wall within 2 m.
+  testing::LegSpec spec = testing::corridor_leg(0.0, -1.1, 90.0, 0.0);
+  spec.world = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/closed_room.yaml";
+  const LegResult r = run(spec);
+  ASSERT_EQ(r.motion.status, MotionStatus::kOk);
+  EXPECT_EQ(r.decision.status, DecisionStatus::kNoEmptyArea);
+}
+
+}  // namespace
+}  // namespace omninav
