@@ -18,3 +18,6 @@ target_link_libraries(edges_bench PRIVATE omninav::pipeline omninav::sim benchma
 add_executable(edge_angle_study edge_angle_study.cc)
 target_link_libraries(edge_angle_study PRIVATE
   omninav::pipeline omninav::sim opencv_imgcodecs opencv_imgproc omninav_warnings)
+
+add_executable(planes_bench planes_bench.cc)
+target_link_libraries(planes_bench PRIVATE omninav::planes omninav::navigation benchmark::benchmark omninav_warnings)

@@ -31,6 +31,12 @@ void MotionOptions::check() const {
   if (!(min_parallax_deg >= 0.0)) {
     throw_input_error("motion options", 0, "min_parallax_deg", "must be >= 0");
   }
+  if (forward_direction && !(forward_direction->norm() > 0.0)) {
+    throw_input_error("motion options", 0, "forward_direction", "must be non-zero");
+  }
+  if (!(max_direction_deviation_deg > 0.0 && max_direction_deviation_deg <= 180.0)) {
+    throw_input_error("motion options", 0, "max_direction_deviation_deg", "must be in (0, 180]");
+  }
   if (!(outlier_angle_rad > 0.0)) {
     throw_input_error("motion options", 0, "outlier_angle_rad", "must be > 0");
   }
@@ -48,6 +54,8 @@ std::string to_string(MotionStatus status) {
       return "unusable_frame";
     case MotionStatus::kNoEstimate:
       return "no_estimate";
+    case MotionStatus::kInconsistentMotion:
+      return "inconsistent_motion";
   }
   return "unknown";
 }
@@ -109,6 +117,13 @@ double median_parallax_deg(const RelativePose& rel, const Bearings& r0, const Be
     }
   }
   return median(angles) * 180.0 / M_PI;
+}
+
+// The translation of a leg must point the way the robot drove (within the allowed deviation).
+bool consistent_with_forward(const Eigen::Vector3d& translation, const MotionOptions& options) {
+  if (!options.forward_direction) return true;
+  return angle_between(translation, *options.forward_direction) <=
+         options.max_direction_deviation_deg * M_PI / 180.0;
 }
 
 // Fallback initialisation when too few features survive from frame 0 to any anchor frame (very
@@ -221,7 +236,8 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
     Bearings a, b;
     pairs_between(tracks, spanning, 0, anchor, &a, &b);
     const auto rel = ransac_relative_pose(a, b, options.ransac);
-    return rel && rel->report.num_inliers >= options.min_tracks;
+    return rel && rel->report.num_inliers >= options.min_tracks &&
+           consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
   }();
   if (!anchored) {
     anchor = last;
@@ -400,6 +416,14 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   }
   out.status = out.frames[last].status == MotionStatus::kOk ? MotionStatus::kOk
                                                             : MotionStatus::kTooFewTracks;
+  if (out.status == MotionStatus::kOk &&
+      !consistent_with_forward(out.frames[last].cam0_from_camk->translation, options)) {
+    // A wrong solution is worse than none: report it, keep no poses.
+    out.status = MotionStatus::kInconsistentMotion;
+    for (int k = 1; k < n; ++k) {
+      if (out.frames[k].cam0_from_camk) out.frames[k] = {std::nullopt, out.frames[k].inliers, MotionStatus::kInconsistentMotion};
+    }
+  }
   return out;
 }
 

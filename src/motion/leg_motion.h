@@ -35,6 +35,11 @@ struct MotionOptions {
   double unusable_stddev = 2.0;     // a frame whose annulus has a smaller grey-level spread is unusable
   double outlier_angle_rad = 0.008; // after bundle adjustment, observations worse than this are dropped
   bool bundle_adjustment = true;
+  // The robot advances straight during a leg (odometry): the direction it drives in, in the
+  // camera frame (from the mount), and how far the estimated translation may deviate from it.
+  // Unset: no check.
+  std::optional<Eigen::Vector3d> forward_direction;
+  double max_direction_deviation_deg = 15.0;
 
   void check() const;
 };
@@ -45,6 +50,7 @@ enum class MotionStatus {
   kInsufficientTranslation,  // no measurable parallax: rotation only, translation unknown
   kUnusableFrame,            // this frame was missing or blank (per frame)
   kNoEstimate,               // this frame had no observations (per frame)
+  kInconsistentMotion,       // the estimate contradicts the odometry (not driving forward)
 };
 std::string to_string(MotionStatus status);
 

@@ -33,7 +33,13 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   options.check();
   const auto start = std::chrono::steady_clock::now();
   LegResult result;
-  result.motion = estimate_leg_motion(leg.images, calib.camera, leg.distance_m, options.motion);
+  MotionOptions motion_options = options.motion;
+  if (!motion_options.forward_direction) {
+    // The robot drives along its x axis; in the camera frame that is the mount's inverse.
+    motion_options.forward_direction =
+        calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
+  }
+  result.motion = estimate_leg_motion(leg.images, calib.camera, leg.distance_m, motion_options);
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
