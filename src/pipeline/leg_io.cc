@@ -19,7 +19,8 @@ Leg load_leg_images(const std::filesystem::path& dir, const HyperboloidCamera& c
   if (!fs::is_directory(dir, ec)) throw_input_error(dir.string(), 0, "--images", "not a directory");
   std::vector<fs::path> files;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-    if (!entry.is_regular_file()) continue;
+    // Hidden files (such as another writer's temporary files) are not images of the leg.
+    if (!entry.is_regular_file() || entry.path().filename().string().front() == '.') continue;
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,7 +32,8 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("omninav_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("omninav_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -177,7 +180,8 @@ class ProcessTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // One rendered leg shared by the tests: 10 images over 1.25 m with a little heading drift.
-    dir_ = new fs::path(fs::temp_directory_path() / "omninav_process_test");
+    // One directory per process: ctest runs each test of this suite in its own process, in parallel.
+    dir_ = new fs::path(fs::temp_directory_path() / ("omninav_process_test_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     std::ofstream csv(*dir_ / "poses.csv");

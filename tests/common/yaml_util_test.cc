@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -43,7 +45,7 @@ TEST(YamlField, NumbersAreStrict) {
 
 TEST(AtomicWrite, LeavesNothingBehindOnFailure) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "omninav_atomic_test";
+  const fs::path dir = fs::temp_directory_path() / ("omninav_atomic_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path target = dir / "out.txt";
