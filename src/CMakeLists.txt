@@ -1,6 +1,6 @@
 # Modules link strictly downward:
-#   common -> geometry -> camera -> tracking -> motion -> pipeline (edges, planes, navigation
-#   and mapping join in later issues)
+#   common -> geometry -> camera -> tracking -> motion -> edges, planes, navigation -> pipeline
+#   (mapping and the closed loop join in the next issue)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
 #   perception side may depend on sim. app (the omninav CLI) sits on top.
 add_subdirectory(common)

@@ -50,6 +50,10 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   if (result.motion.status == MotionStatus::kOk) {
     write_text_atomically(edges_file, edges_ply(result.edges));
     write_text_atomically(planes_file, planes_ply(result));
+  } else {
+    // Files from an earlier run in the same directory would look like this leg's results.
+    std::filesystem::remove(edges_file, ec);
+    std::filesystem::remove(planes_file, ec);
   }
   write_text_atomically(decision_file, decision_json(result));
 

@@ -48,7 +48,10 @@ void YamlField::check_keys(std::initializer_list<std::string_view> required,
                            std::initializer_list<std::string_view> optional) const {
   expect_map();
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw_input_error(file_, line_of(kv.first, line_), path_, "keys must be plain names");
+    }
+    const std::string key = kv.first.Scalar();
     bool known = false;
     for (auto k : required) known = known || k == key;
     for (auto k : optional) known = known || k == key;

@@ -25,6 +25,7 @@ void EdgeOptions::check() const {
   if (!(min_score > -1.0 && min_score < 1.0)) bad("min_score", "must be in (-1, 1)");
   if (!(ambiguity_margin >= 0.0)) bad("ambiguity_margin", "must be >= 0");
   if (!(hypothesis_margin >= 0.0)) bad("hypothesis_margin", "must be >= 0");
+  if (!(ambiguity_separation_px > 0.0)) bad("ambiguity_separation_px", "must be > 0");
   if (max_hypotheses < 1) bad("max_hypotheses", "must be >= 1");
   if (!(min_edge_curve_angle_deg >= 0.0 && min_edge_curve_angle_deg < 90.0)) {
     bad("min_edge_curve_angle_deg", "must be in [0, 90)");
@@ -114,14 +115,20 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
   const double rho_min = 1.0 / (options.max_depth_m * units_per_metre);
   const double rho_max = 1.0 / (options.min_depth_m * units_per_metre);
 
-  std::vector<cv::Mat> frames(images.size());
+  // One grey 8-bit copy per frame (what Canny needs), and a float copy for the templates.
+  std::vector<cv::Mat> grays(images.size()), frames(images.size());
   for (size_t k = 0; k < images.size(); ++k) {
-    if (!images[k].empty()) images[k].convertTo(frames[k], CV_32F);
+    if (images[k].empty()) continue;
+    cv::Mat g = images[k];
+    if (g.channels() == 3) cv::cvtColor(g, g, cv::COLOR_BGR2GRAY);
+    if (g.channels() == 4) cv::cvtColor(g, g, cv::COLOR_BGRA2GRAY);
+    if (g.depth() != CV_8U) g.convertTo(g, CV_8U, g.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
+    grays[k] = g;
+    g.convertTo(frames[k], CV_32F);
   }
 
   // Canny edges of frame 0 and their gradient directions.
-  cv::Mat gray0 = images[0];
-  if (gray0.channels() != 1) cv::cvtColor(images[0], gray0, cv::COLOR_BGR2GRAY);
+  const cv::Mat& gray0 = grays[0];
   cv::Mat edges, gx, gy;
   cv::Canny(gray0, edges, options.canny_low, options.canny_high, 3, true);
   cv::Sobel(frames[0], gx, CV_32F, 1, 0, 3);

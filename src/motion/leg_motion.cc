@@ -37,6 +37,9 @@ void MotionOptions::check() const {
   if (!(max_direction_deviation_deg > 0.0 && max_direction_deviation_deg <= 180.0)) {
     throw_input_error("motion options", 0, "max_direction_deviation_deg", "must be in (0, 180]");
   }
+  if (!(unusable_stddev >= 0.0 && std::isfinite(unusable_stddev))) {
+    throw_input_error("motion options", 0, "unusable_stddev", "must be a number >= 0");
+  }
   if (!(outlier_angle_rad > 0.0)) {
     throw_input_error("motion options", 0, "outlier_angle_rad", "must be > 0");
   }
@@ -207,7 +210,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   const auto spanning_tracks = [&](int frame) {
     std::vector<int> ids;
     for (size_t i = 0; i < tracks.size(); ++i) {
-      if (tracks[i].first_frame() == 0 && tracks[i].spans(0, frame))
+      if (tracks[i].spans(0, frame))
         ids.push_back(static_cast<int>(i));
     }
     return ids;
@@ -377,6 +380,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Hyperbol
   BundleOptions bundle = options.bundle;
   bundle.last_frame_distance = scale;
   bundle.scale_frame = anchor;
+  out.scale_frame = anchor;
   build(rejected);
   if (options.bundle_adjustment && !problem.observations.empty()) {
     // Adjust, drop the tracks with any observation off by more than outlier_angle_rad, re-adjust.

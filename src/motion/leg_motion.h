@@ -79,6 +79,7 @@ struct LegMotion {
   int chosen_feature_count = 0;
   int anchor_frame = 0;            // the frame paired with frame 0 for the essential matrix;
                                    // -1: too few features for any pair, poses chained frame to frame
+  int scale_frame = 0;             // the frame held at its odometry distance (the scale gauge)
   int ransac_inliers = 0;          // of that pair
   BundleReport bundle;
   double tracking_ms = 0, ransac_ms = 0, bundle_adjustment_ms = 0;

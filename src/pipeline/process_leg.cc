@@ -8,6 +8,17 @@
 namespace omninav {
 
 namespace {
+
+// Plane options are lengths in metres; a unit-scale leg measures in its own units.
+PlaneOptions scaled(PlaneOptions o, double units_per_metre) {
+  o.max_side_m *= units_per_metre;
+  o.side_sample_m *= units_per_metre;
+  o.min_support_radius_m *= units_per_metre;
+  o.visibility_margin_m *= units_per_metre;
+  o.interpolation_spacing_m *= units_per_metre;
+  return o;  // support_radius_per_m and visibility_margin_per_m are ratios
+}
+
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -43,11 +54,11 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
-    // Without odometry the anchor frame is one unit from frame 0; assume a typical leg length for
-    // the depth range searched.
+    // Without odometry the scale frame is one unit from frame 0; assume a typical leg length for
+    // the metric tolerances (depth range, plane tolerances, search range).
     const double units_per_metre =
         result.motion.metric ? 1.0
-                             : 1.0 / (options.assumed_leg_length_m * result.motion.anchor_frame /
+                             : 1.0 / (options.assumed_leg_length_m * result.motion.scale_frame /
                                       (leg.images.size() - 1));
     result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
 
@@ -65,7 +76,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
         last = static_cast<int>(k);
       }
     }
-    result.planes = reconstruct_planes(result.plane_points, cameras, options.planes);
+    result.planes = reconstruct_planes(result.plane_points, cameras, scaled(options.planes, units_per_metre));
     result.planes_ms = ms_since(t_planes);
 
     // Plane points (the edge points on kept triangles' sides and the points sampled on them)

@@ -104,23 +104,48 @@ class DirectionGrid {
     }
   }
 
-  // Calls f(point) for the points whose direction falls in the angular bounding box of the
-  // triangle (a, b, c) seen from the centre; handles the azimuth wrap.
+  // Calls f(point) for the points whose direction may fall inside the triangle (a, b, c) seen
+  // from the centre: the angular bounding box of its vertices and edge midpoints (an edge bulges
+  // in elevation between its ends), with the azimuth wrap handled. When the centre's vertical
+  // passes under or over the triangle, its directions surround the pole: all azimuths are
+  // scanned from the pole to the lowest (or highest) elevation.
   template <typename F>
   void for_each_behind(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, F&& f) const {
-    Direction d[3] = {direction_of(a - centre_), direction_of(b - centre_), direction_of(c - centre_)};
-    double az[3] = {d[0].azimuth_deg, d[1].azimuth_deg, d[2].azimuth_deg};
-    if (std::max({az[0], az[1], az[2]}) - std::min({az[0], az[1], az[2]}) > 180.0) {
-      for (double& x : az) {
-        if (x < 0) x += 360.0;
-      }
+    const Eigen::Vector3d pts[6] = {a, b, c, 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)};
+    double az[6], el[6];
+    for (int i = 0; i < 6; ++i) {
+      const Direction d = direction_of(pts[i] - centre_);
+      az[i] = d.azimuth_deg;
+      el[i] = d.elevation_deg;
     }
-    const double az_lo = std::min({az[0], az[1], az[2]}), az_hi = std::max({az[0], az[1], az[2]});
-    if (az_hi - az_lo > 180.0) return;  // the camera is (nearly) inside the triangle's plane fan
-    const int r_lo = row(std::min({d[0].elevation_deg, d[1].elevation_deg, d[2].elevation_deg}));
-    const int r_hi = row(std::max({d[0].elevation_deg, d[1].elevation_deg, d[2].elevation_deg}));
-    const int c_lo = static_cast<int>(std::floor((az_lo + 180.0) * per_deg_));
-    const int c_hi = static_cast<int>(std::floor((az_hi + 180.0) * per_deg_));
+    const double el_lo = *std::min_element(el, el + 6), el_hi = *std::max_element(el, el + 6);
+    // Does the triangle's floor-plan footprint contain the centre (winding of the vertices)?
+    const auto cross = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+      return (p.x() - centre_.x()) * (q.y() - centre_.y()) - (p.y() - centre_.y()) * (q.x() - centre_.x());
+    };
+    const double s1 = cross(a, b), s2 = cross(b, c), s3 = cross(c, a);
+    const bool surrounds = (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
+    int c_lo = 0, c_hi = cols_ - 1, r_lo = row(el_lo), r_hi = row(el_hi);
+    if (surrounds) {
+      // Above the camera the triangle covers the zenith side, below it the nadir side.
+      if (el_hi > 0) r_hi = rows_ - 1;
+      if (el_lo < 0) r_lo = 0;
+    } else {
+      double lo = az[0], hi = az[0];
+      for (int i = 1; i < 3; ++i) {
+        lo = std::min(lo, az[i]);
+        hi = std::max(hi, az[i]);
+      }
+      if (hi - lo > 180.0) {
+        for (double& x : az) {
+          if (x < 0) x += 360.0;
+        }
+      }
+      lo = *std::min_element(az, az + 6);
+      hi = *std::max_element(az, az + 6);
+      c_lo = static_cast<int>(std::floor((lo + 180.0) * per_deg_));
+      c_hi = static_cast<int>(std::floor((hi + 180.0) * per_deg_));
+    }
     for (int r = r_lo; r <= r_hi; ++r) {
       for (int cc = c_lo; cc <= c_hi; ++cc) {
         const int wrapped = ((cc % cols_) + cols_) % cols_;

@@ -8,12 +8,13 @@
 
 namespace omninav {
 
+// Lengths are in the points' unit (metres for a metric leg; process_leg scales them otherwise).
 struct PlaneOptions {
   // Candidate triangles: Delaunay triangulations of the points' directions (azimuth, elevation)
   // seen from each listed camera, at each grid density: one point per cell of this many degrees
   // (0 = every point).
   std::vector<double> density_cells_deg = {0.0, 3.0, 8.0};
-  double max_side_m = 3.0;           // longer sides are not considered (leg units when not metric)
+  double max_side_m = 3.0;           // longer sides are not considered
   // Fit / density (seed 000 §II, §VI): a side is dense when at least `min_side_density` of the
   // samples along it (every `side_sample_m`) have an edge point within
   // max(min_support_radius_m, support_radius_per_m * distance from the camera).

@@ -10,7 +10,7 @@ namespace omninav::sim {
 
 // Errors of the simulated differential-drive base. The true motion deviates from the command
 // (wheel slip: distance scale error and a slow heading drift while driving straight); odometry
-// reports the commanded motion corrupted by its own, independent noise.
+// reports the executed motion corrupted by its own, independent noise.
 struct MotionNoiseOptions {
   double distance_sigma_fraction = 0.005;    // true distance = commanded * (1 + N(0, s))
   double drift_sigma_rad_per_m = 0.01;       // true heading drift per metre driven, N(0, s)

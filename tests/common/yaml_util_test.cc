@@ -67,3 +67,17 @@ TEST(AtomicWrite, LeavesNothingBehindOnFailure) {
 
 }  // namespace
 }  // namespace omninav
+
+namespace omninav {
+namespace {
+TEST(YamlField, ComplexKeysAreInputErrors) {
+  const YamlField root = load_yaml_string("? [a, b]\n: 1\n", "k.yaml");
+  try {
+    root.check_keys({"a"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("k.yaml:1"), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+}  // namespace omninav

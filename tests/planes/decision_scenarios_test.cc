@@ -49,6 +49,21 @@ TEST(DecisionScenarios, CorridorCentreHeadingStraight) {
   EXPECT_LT(std::abs(r.decision.heading_change_rad * kDeg), 15.0);
 }
 
+TEST(DecisionScenarios, WithoutOdometryAChainedLegStillDecides) {
+  // Unit scale (no distance) on a leg whose poses are chained (too few features from frame 0).
+  testing::LegSpec spec = testing::corridor_leg(0.0, 1.5, 90.0, 0.3);
+  spec.world = "corner";
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  Leg input;
+  input.images = leg.images;
+  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  ASSERT_EQ(r.motion.status, MotionStatus::kOk);
+  EXPECT_FALSE(r.motion.metric);
+  EXPECT_EQ(r.motion.anchor_frame, -1);
+  EXPECT_GT(r.edges.triangulated, 100);
+  EXPECT_EQ(r.decision.status, DecisionStatus::kOk);
+}
+
 TEST(DecisionScenarios, FacingAWallWithNoOpeningHasNoEmptyArea) {
   // A closed 2.0 m x 2.85 m room: the leg ends 1.25 m from the wall ahead, every wall within 2 m.
   testing::LegSpec spec = testing::corridor_leg(0.0, -1.1, 90.0, 0.0);
