@@ -1,5 +1,6 @@
 // Speed of the edge stage (issue 4 target: at most 150 ms for a 10-image 800x800 leg on the
-// 2-core reference machine), and of the whole per-stop pipeline for reference.
+// 2-core reference machine), of planes plus decision on that leg (issue 5: at most 100 ms), and
+// of the whole per-stop pipeline for reference.
 //   ./build/release/bench/edges_bench
 #include <benchmark/benchmark.h>
 
@@ -47,6 +48,28 @@ void BM_MeasureEdges(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_MeasureEdges)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Issue 5 target: planes plus decision for one leg at most 100 ms.
+void BM_PlanesAndDecision(benchmark::State& state) {
+  const LegData& d = leg();
+  const auto edges = omninav::measure_edges(d.images, d.calib.camera, d.poses, {});
+  const omninav::PipelineOptions options;
+  const auto points = omninav::plane_input_points(edges, d.calib, options, 1.0);
+  std::vector<omninav::Rigid3d> cameras;
+  for (const auto& p : d.poses) {
+    if (p) cameras.push_back(*p);
+  }
+  const omninav::Rigid3d robot_from_cam0 = d.calib.mount.robot_from_cam() * cameras.back().inverse();
+  for (auto _ : state) {
+    const auto planes = omninav::reconstruct_planes(points, cameras, options.planes);
+    std::vector<Eigen::Vector2d> floor;
+    for (int i : planes.support) floor.push_back((robot_from_cam0 * points[i]).head<2>());
+    for (const auto& p : planes.samples) floor.push_back((robot_from_cam0 * p).head<2>());
+    benchmark::DoNotOptimize(omninav::decide_heading(floor, options.decision).heading_change_rad);
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+}
+BENCHMARK(BM_PlanesAndDecision)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ProcessLeg(benchmark::State& state) {
   const LegData& d = leg();

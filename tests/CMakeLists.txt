@@ -27,7 +27,7 @@ target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_include
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
-  DEPS omninav::planes omninav::edges omninav::motion omninav_testing LABELS scenario)
+  DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
   DEPS omninav::navigation LABELS unit)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc

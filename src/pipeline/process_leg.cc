@@ -19,6 +19,32 @@ PlaneOptions scaled(PlaneOptions o, double units_per_metre) {
   return o;  // support_radius_per_m and visibility_margin_per_m are ratios
 }
 
+}  // namespace
+
+std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
+                                               const PipelineOptions& options, double units_per_metre,
+                                               int* floor_edge_points) {
+  std::vector<Eigen::Vector3d> points;
+  for (const EdgePoint& p : edges.points) {
+    if (p.depth_sigma <= options.planes_max_depth_sigma_m * units_per_metre) points.push_back(p.position);
+  }
+  int added = 0;
+  if (options.unmeasured_floor_edges) {
+    // The floor in frame 0 is z = -height (the camera is mounted z-up).
+    const double height = calib.mount.height_m * units_per_metre;
+    const double min_sin = std::sin(options.floor_edge_min_depression_deg * M_PI / 180.0);
+    for (const Eigen::Vector3d& r : edges.unmeasured_rays) {
+      if (-r.z() < min_sin) continue;
+      points.push_back(r * (height / -r.z()));
+      ++added;
+    }
+  }
+  if (floor_edge_points != nullptr) *floor_edge_points = added;
+  return points;
+}
+
+namespace {
+
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -63,11 +89,8 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
 
     const auto t_planes = std::chrono::steady_clock::now();
-    for (const EdgePoint& p : result.edges.points) {
-      if (p.depth_sigma <= options.planes_max_depth_sigma_m * units_per_metre) {
-        result.plane_points.push_back(p.position);
-      }
-    }
+    result.plane_points =
+        plane_input_points(result.edges, calib, options, units_per_metre, &result.floor_edge_points);
     std::vector<Rigid3d> cameras;
     int last = -1;
     for (size_t k = 0; k < poses.size(); ++k) {
@@ -89,16 +112,6 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     };
     for (int i : result.planes.support) add(result.plane_points[i]);
     for (const Eigen::Vector3d& p : result.planes.samples) add(p);
-    if (options.unmeasured_floor_edges) {
-      // The floor in frame 0 is z = -height (the camera is mounted z-up).
-      const double height = calib.mount.height_m * units_per_metre;
-      const double min_sin = std::sin(options.floor_edge_min_depression_deg * M_PI / 180.0);
-      for (const Eigen::Vector3d& r : result.edges.unmeasured_rays) {
-        if (-r.z() < min_sin) continue;
-        add(r * (height / -r.z()));
-        ++result.floor_edge_points;
-      }
-    }
     result.decision = decide_heading(result.floor_points, options.decision);
     result.decision_ms = ms_since(t_decision);
   } else {

@@ -31,9 +31,9 @@ struct PipelineOptions {
   DecisionOptions decision;
   // Extension to the seeds: edge pixels that gave no 3-D point (ambiguous or lost) and look down
   // at the floor (at least this far below the horizon) are placed where their ray meets the floor
-  // (the camera's height is known from the calibration) and count as obstacles in the decision.
-  // Driving parallel to a wall, its floor boundary is exactly such an edge and would otherwise
-  // leave the wall unseen.
+  // (the camera's height is known from the calibration) and join the edge points that planes are
+  // built from. Driving parallel to a wall, its floor boundary is exactly such an edge and would
+  // otherwise leave the wall unseen.
   bool unmeasured_floor_edges = true;
   double floor_edge_min_depression_deg = 10.0;
 
@@ -43,10 +43,10 @@ struct PipelineOptions {
 struct LegResult {
   LegMotion motion;
   EdgeResult edges;  // empty unless the motion was estimated
-  std::vector<Eigen::Vector3d> plane_points;  // edge points used for planes (first camera frame)
+  std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (first camera frame)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d> floor_points;  // plane points on the floor, robot frame at the last image, metres
-  int floor_edge_points = 0;                  // of which from unmeasured floor edges
+  int floor_edge_points = 0;                  // plane points from unmeasured floor edges
   HeadingDecision decision;
   double planes_ms = 0.0, decision_ms = 0.0;
   double total_ms = 0.0;
@@ -55,5 +55,11 @@ struct LegResult {
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the closed loop both call this.
 LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options);
+
+// The points planes are built from: the edge points whose depth is certain enough, and (with
+// `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, leg units.
+std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
+                                               const PipelineOptions& options, double units_per_metre,
+                                               int* floor_edge_points = nullptr);
 
 }  // namespace omninav

@@ -316,6 +316,10 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
       dense += supported >= options.min_side_density * n;
     }
     result.dense_ok[ti] = dense >= options.min_dense_sides;
+    if (!result.dense_ok[ti] && !options.test_every_candidate) {
+      result.visible_ok[ti] = 0;  // not tested: rejected already
+      continue;
+    }
     // Visibility (seed 000 §IV): no observed point may be seen through the triangle.
     bool visible_ok = true;
     for (const DirectionGrid& dg : direction_grids) {

@@ -29,6 +29,9 @@ struct PlaneOptions {
   double visibility_margin_per_m = 0.03;  // grows with the point's distance (depth uncertainty)
   int grid_cells_per_deg = 1;        // resolution of the direction grid used to find such points
   double interpolation_spacing_m = 0.05;  // sampling of kept triangles for the dense map
+  // Run the visibility test on every candidate, also those the density test already rejected
+  // (for statistics of each stage); otherwise only on the dense ones, which is faster.
+  bool test_every_candidate = false;
 
   void check() const;  // throws InputError naming the option
 };
@@ -42,6 +45,7 @@ struct Triangle {
 struct PlaneResult {
   std::vector<Triangle> candidates;         // after de-duplication
   std::vector<char> visible_ok;             // per candidate: passes the visibility constraint
+                                            // (0 when not tested, see test_every_candidate)
   std::vector<char> dense_ok;               // per candidate: passes the side-density test
   std::vector<Triangle> kept;               // both
   std::vector<Eigen::Vector3d> samples;     // points sampled on kept triangles (dense map)

@@ -6,6 +6,7 @@
 
 #include "edges/edge_points.h"
 #include "motion/leg_motion.h"
+#include "pipeline/process_leg.h"
 #include "support/evaluation.h"
 
 namespace omninav {
@@ -28,18 +29,16 @@ Measured measure(const testing::LegSpec& spec) {
     if (f.cam0_from_camk) m.cameras.push_back(*f.cam0_from_camk);
   }
   const EdgeResult edges = measure_edges(m.leg.images, m.leg.calib.camera, poses, EdgeOptions{});
-  for (const EdgePoint& p : edges.points) {
-    if (p.depth_sigma <= 0.03) m.points.push_back(p.position);
-  }
+  // The pipeline's own choice of plane input (certain edge points and unmeasured floor edges).
+  m.points = plane_input_points(edges, m.leg.calib, PipelineOptions{}, 1.0);
   return m;
 }
 
-// Recall is asserted on legs at an angle to the walls. Driving parallel to a wall, its floor
-// boundary lies on its own epipolar curves and is (rightly) dropped as ambiguous, so the plain
-// wall beside the robot has no 3-D edge points to make planes from (seed 000 Fig. 10).
-void check_leg(const testing::LegSpec& spec, bool check_recall) {
+void check_leg(const testing::LegSpec& spec) {
   const Measured m = measure(spec);
-  const PlaneResult planes = reconstruct_planes(m.points, m.cameras, PlaneOptions{});
+  PlaneOptions options;
+  options.test_every_candidate = true;  // statistics of every stage
+  const PlaneResult planes = reconstruct_planes(m.points, m.cameras, options);
   std::vector<Triangle> visible;
   for (size_t i = 0; i < planes.candidates.size(); ++i) {
     if (planes.visible_ok[i]) visible.push_back(planes.candidates[i]);
@@ -55,22 +54,20 @@ void check_leg(const testing::LegSpec& spec, bool check_recall) {
             << "), recall " << recall << ", " << planes.ms << " ms\n";
   EXPECT_GE(p_vis, p_all);  // the visibility constraint removes false planes, not true ones
   EXPECT_GE(p_kept, 0.95);
-  if (check_recall) {
-    EXPECT_GE(recall, 0.8);
-  }
+  EXPECT_GE(recall, 0.8);
 }
 
 TEST(Planes, CorridorLegs) {
-  check_leg(testing::corridor_leg(0.0, 2.0, 90.0, 0.5), false);
-  check_leg(testing::corridor_leg(0.25, 8.0, 80.0, -0.8), false);
-  check_leg(testing::corridor_leg(-0.3, 5.0, 70.0, 0.5), true);
-  check_leg(testing::corridor_leg(0.3, 12.0, 115.0, 0.5), true);
+  check_leg(testing::corridor_leg(0.0, 2.0, 90.0, 0.5));
+  check_leg(testing::corridor_leg(0.25, 8.0, 80.0, -0.8));
+  check_leg(testing::corridor_leg(-0.3, 5.0, 70.0, 0.5));
+  check_leg(testing::corridor_leg(0.3, 12.0, 115.0, 0.5));
 }
 
 TEST(Planes, CornerLegs) {
   testing::LegSpec a = testing::corridor_leg(0.0, 1.5, 90.0, 0.3);
   a.world = "corner";
-  check_leg(a, false);
+  check_leg(a);
 }
 
 }  // namespace
