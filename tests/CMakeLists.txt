@@ -32,3 +32,5 @@ omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
   DEPS omninav::navigation LABELS unit)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
+omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
+  DEPS omninav::report LABELS scenario)

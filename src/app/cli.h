@@ -27,5 +27,6 @@ void add_render_command(CLI::App& app, const Streams& io);
 void add_camera_command(CLI::App& app, const Streams& io);
 void add_worlds_command(CLI::App& app, const Streams& io);
 void add_process_command(CLI::App& app, const Streams& io);
+void add_run_command(CLI::App& app, const Streams& io);
 
 }  // namespace omninav::app

@@ -159,6 +159,14 @@ TEST_F(CliTest, CameraStdinAnswersLineByLine) {
   EXPECT_NE(bad.err.find("<stdin>:2: expected X,Y,Z"), std::string::npos) << bad.err;
 }
 
+TEST_F(CliTest, RunRejectsBadOptions) {
+  const std::string out = (dir_ / "run").string();
+  expect_one_line_error(run({"run", "--strategy", "zigzag", "--out", out}), "--strategy");
+  expect_one_line_error(run({"run", "--range-m", "-1", "--out", out}), "--range-m");
+  expect_one_line_error(run({"run", "--world", "nowhere.yaml", "--out", out}), "nowhere.yaml");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "run.json"));
+}
+
 TEST_F(CliTest, WorldsListAndShow) {
   const Result list = run({"worlds", "list"});
   EXPECT_EQ(list.status, 0);

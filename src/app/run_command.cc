@@ -1,0 +1,92 @@
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+
+#include "app/cli.h"
+#include "camera/calibration.h"
+#include "common/atomic_write.h"
+#include "common/error.h"
+#include "report/run_outputs.h"
+#include "report/sim_run.h"
+#include "sim/world_io.h"
+
+namespace omninav::app {
+namespace {
+
+struct RunArgs {
+  std::string world = "corridor_20m";
+  std::string calib = "default";
+  std::string out = "out/run";
+  std::string strategy = "sectors";
+  double range_m = DecisionOptions{}.range_m;
+  int max_stops = 0;
+  uint64_t seed = 0;
+};
+
+void run_run(const RunArgs& args, const Streams& io) {
+  sim::RunOptions options;
+  options.seed = args.seed;
+  options.max_stops = args.max_stops;
+  if (args.max_stops < 0) throw InputError("--max-stops: must be >= 0 (0: the world's max_stops)");
+  if (args.strategy == "sectors") {
+    options.navigator.pipeline.decision.strategy = DecisionStrategy::kSectors;
+  } else if (args.strategy == "lines") {
+    options.navigator.pipeline.decision.strategy = DecisionStrategy::kLines;
+  } else {
+    throw InputError("--strategy: expected sectors or lines, got '" + args.strategy + "'");
+  }
+  if (!(args.range_m > 0.0)) throw InputError("--range-m: must be > 0");
+  options.navigator.pipeline.decision.range_m = args.range_m;
+  options.navigator.check();
+
+  const sim::World world = sim::load_world(args.world);
+  const Calibration calib = load_calibration(args.calib);
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (!std::filesystem::is_directory(args.out)) {
+    throw InputError("--out: cannot create directory '" + args.out + "'");
+  }
+
+  const sim::RunResult run = sim::run_simulation(world, calib, options, [&](const sim::JudgedStop& s, int max) {
+    const StopRecord& r = s.stop;
+    io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": motion " << to_string(r.motion_status)
+           << ", " << r.edge_points << " edge points, decision " << to_string(r.decision_status) << ", turn "
+           << std::fixed << std::setprecision(1) << r.heading_change_rad * 180.0 / M_PI << " deg, at ("
+           << std::setprecision(2) << s.true_end.position_m.x() << ", " << s.true_end.position_m.y()
+           << ") estimated (" << s.estimated_end.position_m.x() << ", " << s.estimated_end.position_m.y()
+           << "), clearance " << s.clearance_m << " m, " << std::setprecision(0) << r.total_ms << " ms\n"
+           << std::flush;
+  });
+
+  const std::filesystem::path dir(args.out);
+  write_text_atomically(dir / "run.json", sim::run_json(run, options));
+  write_text_atomically(dir / "map.ply", sim::map_ply(run));
+  sim::write_topview_png(dir / "topview.png", run, world);
+  io.out << (run.success ? "success" : run.collision ? "collision" : "goal not reached") << ": "
+         << run.stops.size() << " stops, path " << std::setprecision(1) << std::fixed << run.path_length_m
+         << " m, min clearance " << std::setprecision(2) << run.min_clearance_m << " m, map drift "
+         << run.final_position_drift_m << " m / " << std::setprecision(1) << run.final_heading_drift_deg
+         << " deg, " << run.wall_time_s << " s\n";
+  io.out << "wrote " << (dir / "run.json").string() << ", " << (dir / "topview.png").string() << ", "
+         << (dir / "map.ply").string() << "\n";
+  if (!run.success) io.status = 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, const Streams& io) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Drive the simulated robot with the navigator (the closed loop)");
+  cmd->add_option("--world", args->world, "Built-in world name or world YAML file")->capture_default_str();
+  cmd->add_option("--calib", args->calib, "Calibration YAML file or built-in name")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the simulation (odometry and image noise)")->capture_default_str();
+  cmd->add_option("--out", args->out, "Run directory")->capture_default_str();
+  cmd->add_option("--strategy", args->strategy, "Empty-area strategy: sectors or lines")->capture_default_str();
+  cmd->add_option("--range-m", args->range_m, "Search range of the decision, metres")->capture_default_str();
+  cmd->add_option("--max-stops", args->max_stops, "Stops at most (0: the world's max_stops)")->capture_default_str();
+  cmd->callback([args, &io]() { run_run(*args, io); });
+}
+
+}  // namespace omninav::app

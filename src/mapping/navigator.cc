@@ -1,0 +1,121 @@
+#include "mapping/navigator.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace omninav {
+
+void NavigatorOptions::check() const {
+  pipeline.check();
+  if (!(leg_length_m > 0.0)) throw_input_error("navigator options", 0, "leg_length_m", "must be > 0");
+  if (images_per_leg < 3) throw_input_error("navigator options", 0, "images_per_leg", "must be >= 3");
+  if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
+    throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
+  }
+}
+
+Navigator::Navigator(Calibration calib, NavigatorOptions options)
+    : calib_(std::move(calib)), options_(std::move(options)) {
+  options_.check();
+}
+
+namespace {
+
+Pose2 compose(const Pose2& a, const Rigid3d& a_from_b) {
+  Pose2 out;
+  const double yaw = std::atan2(a_from_b.rotation(1, 0), a_from_b.rotation(0, 0));
+  const Eigen::Vector2d t = a_from_b.translation.head<2>();
+  out.position_m = a.position_m + Eigen::Rotation2Dd(a.heading_rad) * t;
+  out.heading_rad = wrap_angle(a.heading_rad + yaw);
+  return out;
+}
+
+}  // namespace
+
+const StopRecord& Navigator::step(Robot& robot) {
+  StopRecord rec;
+  rec.index = static_cast<int>(stops_.size());
+  rec.start_estimate = pose_;
+
+  // Advance capturing images at equal spacing; the first image is taken at the stop.
+  Leg leg;
+  const double start_odometry = robot.odometry_distance_m();
+  leg.images.push_back(robot.capture());
+  const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
+  for (int k = 1; k < options_.images_per_leg && !rec.bumped; ++k) {
+    rec.bumped = !robot.advance(spacing);
+    leg.images.push_back(robot.capture());
+  }
+  rec.odometry_distance_m = robot.odometry_distance_m() - start_odometry;
+  if (rec.odometry_distance_m > 0.01) leg.distance_m = rec.odometry_distance_m;
+
+  const LegResult result = process_leg(leg, calib_, options_.pipeline);
+  rec.motion_status = result.motion.status;
+  rec.decision = result.decision;
+  rec.decision_status = result.decision.status;
+  rec.edge_points = static_cast<int>(result.edges.points.size());
+  rec.kept_triangles = static_cast<int>(result.planes.kept.size());
+  rec.motion_ms = result.motion.tracking_ms + result.motion.ransac_ms + result.motion.bundle_adjustment_ms;
+  rec.edges_ms = result.edges.ms;
+  rec.planes_ms = result.planes_ms;
+  rec.decision_ms = result.decision_ms;
+  rec.total_ms = result.total_ms;
+
+  // The leg's motion in the robot frame: estimated when it could be, else odometry (straight).
+  const Rigid3d robot_from_cam = calib_.mount.robot_from_cam();
+  Rigid3d robot0_from_robot_end{Eigen::Matrix3d::Identity(),
+                                Eigen::Vector3d(rec.odometry_distance_m, 0.0, 0.0)};
+  const auto& last = result.motion.frames.back();
+  if (result.motion.status == MotionStatus::kOk && result.motion.metric && last.cam0_from_camk) {
+    robot0_from_robot_end = robot_from_cam * *last.cam0_from_camk * robot_from_cam.inverse();
+  }
+  rec.end_estimate = compose(pose_, robot0_from_robot_end);
+
+  // The map: this stop's points in the map frame, through the estimated start pose.
+  if (result.motion.status == MotionStatus::kOk && result.motion.metric) {
+    const Rigid3d map_from_cam0 = rec.start_estimate.world_from_robot() * robot_from_cam;
+    for (const EdgePoint& p : result.edges.points) {
+      map_.edge_points.push_back(map_from_cam0 * p.position);
+      map_.edge_stop.push_back(rec.index);
+    }
+    for (int i : result.planes.support) {
+      map_.plane_points.push_back(map_from_cam0 * result.plane_points[i]);
+      map_.plane_stop.push_back(rec.index);
+    }
+    for (const Eigen::Vector3d& p : result.planes.samples) {
+      map_.plane_points.push_back(map_from_cam0 * p);
+      map_.plane_stop.push_back(rec.index);
+    }
+  }
+
+  // The decision looks at this leg's plane points and at the map of the earlier stops around the
+  // robot: walls seen well from an earlier angle stay in view when the robot drives parallel to
+  // them now.
+  if (options_.decide_with_map && result.motion.status == MotionStatus::kOk && result.motion.metric) {
+    std::vector<Eigen::Vector2d> floor = result.floor_points;
+    const Rigid3d robot_from_map = rec.end_estimate.world_from_robot().inverse();
+    const double range2 = std::pow(options_.pipeline.decision.range_m + options_.leg_length_m, 2);
+    for (size_t i = 0; i < map_.plane_points.size(); ++i) {
+      if (map_.plane_stop[i] == rec.index) continue;  // already in this leg's points
+      const Eigen::Vector2d p = (robot_from_map * map_.plane_points[i]).head<2>();
+      if (p.squaredNorm() <= range2) floor.push_back(p);
+    }
+    rec.decision = decide_heading(floor, options_.pipeline.decision);
+    rec.decision_status = rec.decision.status;
+  }
+
+  // Turn: to the chosen heading, or by a fixed step to look again when there is no empty area.
+  const double turn = rec.decision_status == DecisionStatus::kOk
+                          ? rec.decision.heading_change_rad
+                          : options_.turn_step_deg * M_PI / 180.0;
+  const double before = robot.odometry_rotation_rad();
+  robot.rotate(turn);
+  rec.heading_change_rad = robot.odometry_rotation_rad() - before;
+  pose_ = rec.end_estimate;
+  pose_.heading_rad = wrap_angle(pose_.heading_rad + rec.heading_change_rad);
+  stops_.push_back(std::move(rec));
+  return stops_.back();
+}
+
+}  // namespace omninav

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "camera/calibration.h"
+#include "geometry/rigid3.h"
+#include "pipeline/process_leg.h"
+#include "robot/robot.h"
+
+namespace omninav {
+
+struct NavigatorOptions {
+  PipelineOptions pipeline;
+  double leg_length_m = 1.25;     // advance per stop (seed 000 §VI: 16 stops over 20 m)
+  int images_per_leg = 10;        // captured at equal spacing, the first at the stop
+  double turn_step_deg = 45.0;    // in-place turn when there is no empty area (then measure again)
+  bool decide_with_map = true;    // the decision also sees the map of earlier stops nearby
+
+  void check() const;  // throws InputError naming the option
+};
+
+// One stop of the loop: the leg just driven and what was decided at its end. Poses are the
+// navigator's estimates in its map frame (the start pose is the origin, x forward), never truth.
+struct StopRecord {
+  int index = 0;
+  Pose2 start_estimate;      // where the leg began
+  Pose2 end_estimate;        // where it ended (before the turn)
+  double odometry_distance_m = 0.0;
+  bool bumped = false;
+  MotionStatus motion_status = MotionStatus::kTooFewTracks;
+  DecisionStatus decision_status = DecisionStatus::kInsufficientData;
+  double heading_change_rad = 0.0;  // the turn executed after the leg
+  HeadingDecision decision;
+  int edge_points = 0, kept_triangles = 0;
+  double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
+};
+
+// The map: edge points and plane points of every stop in the map frame.
+struct EnvironmentMap {
+  std::vector<Eigen::Vector3d> edge_points;
+  std::vector<Eigen::Vector3d> plane_points;
+  std::vector<int> edge_stop, plane_stop;  // the stop each point comes from
+};
+
+// The closed loop of seed 000 §II on any Robot: advance capturing images, process the leg,
+// turn to the chosen heading (or by a fixed step when there is no empty area), and keep the map.
+class Navigator {
+ public:
+  Navigator(Calibration calib, NavigatorOptions options);
+
+  // Drives one stop: a leg and the turn after it.
+  const StopRecord& step(Robot& robot);
+
+  const std::vector<StopRecord>& stops() const { return stops_; }
+  const EnvironmentMap& map() const { return map_; }
+  const Pose2& pose_estimate() const { return pose_; }
+
+ private:
+  Calibration calib_;
+  NavigatorOptions options_;
+  Pose2 pose_;  // map frame: the start is the origin heading along +x
+  std::vector<StopRecord> stops_;
+  EnvironmentMap map_;
+};
+
+}  // namespace omninav

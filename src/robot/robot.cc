@@ -1,0 +1,7 @@
+#include "robot/robot.h"
+
+namespace omninav {
+
+Robot::~Robot() = default;
+
+}  // namespace omninav

@@ -1,0 +1,23 @@
+#include "sim/sim_robot_driver.h"
+
+#include <algorithm>
+
+namespace omninav::sim {
+
+SimRobotDriver::SimRobotDriver(const World& world, const Calibration& calib,
+                               const RenderOptions& render, const MotionNoiseOptions& noise,
+                               uint64_t seed)
+    : renderer_(world, calib, render),
+      robot_(world, noise, seed),
+      image_seed_(seed * 100003),
+      min_clearance_m_(clearance_m(world, world.start.position_m)),
+      world_(world) {}
+
+cv::Mat SimRobotDriver::capture() {
+  min_clearance_m_ = std::min(min_clearance_m_, clearance_m(world_, robot_.true_pose().position_m));
+  return renderer_.render(robot_.true_pose(), image_seed_++);
+}
+
+bool SimRobotDriver::advance(double distance_m) { return !robot_.advance(distance_m).collided; }
+
+}  // namespace omninav::sim

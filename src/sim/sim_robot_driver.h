@@ -1,0 +1,34 @@
+#pragma once
+
+#include "robot/robot.h"
+#include "sim/renderer.h"
+#include "sim/robot.h"
+
+namespace omninav::sim {
+
+// The simulated robot behind the navigator's Robot interface: images rendered from the true pose
+// (a fresh noise seed per image), odometry from SimRobot, advance stopped by collisions.
+class SimRobotDriver : public Robot {
+ public:
+  SimRobotDriver(const World& world, const Calibration& calib, const RenderOptions& render,
+                 const MotionNoiseOptions& noise, uint64_t seed);
+
+  cv::Mat capture() override;
+  double odometry_distance_m() const override { return robot_.odometry().distance_m; }
+  double odometry_rotation_rad() const override { return robot_.odometry().rotation_rad; }
+  bool advance(double distance_m) override;
+  void rotate(double angle_rad) override { robot_.rotate(angle_rad); }
+
+  // Ground truth, for the judge and the report only.
+  const SimRobot& truth() const { return robot_; }
+  double min_clearance_m() const { return min_clearance_m_; }  // at every image taken
+
+ private:
+  Renderer renderer_;
+  SimRobot robot_;
+  uint64_t image_seed_;
+  double min_clearance_m_;
+  World world_;
+};
+
+}  // namespace omninav::sim

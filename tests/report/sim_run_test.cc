@@ -1,0 +1,31 @@
+#include "report/sim_run.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "sim/world_io.h"
+
+namespace omninav::sim {
+namespace {
+
+// The closed loop on the default corridor: images, calibration and odometry only on the
+// navigator's side; the simulator judges.
+TEST(SimRun, Corridor20mReachesTheGoal) {
+  const World world = load_world("corridor_20m");
+  RunOptions options;
+  options.seed = 1;
+  const RunResult run = run_simulation(world, load_calibration("default"), options);
+  std::cout << "corridor_20m seed 1: " << (run.success ? "success" : "failure") << ", "
+            << run.stops.size() << " stops, min clearance " << run.min_clearance_m
+            << " m, drift " << run.final_position_drift_m << " m, " << run.wall_time_s << " s\n";
+  EXPECT_TRUE(run.success);
+  EXPECT_FALSE(run.collision);
+  EXPECT_LE(run.stops.size(), 20u);
+  EXPECT_GT(run.min_clearance_m, world.robot_radius_m);
+  EXPECT_LT(run.final_position_drift_m, 0.3);
+  EXPECT_FALSE(run.map_world.edge_points.empty());
+}
+
+}  // namespace
+}  // namespace omninav::sim
