@@ -98,8 +98,9 @@ const StopRecord& Navigator::step(Robot& robot) {
     const double range2 = std::pow(options_.pipeline.decision.range_m + options_.leg_length_m, 2);
     for (size_t i = 0; i < map_.plane_points.size(); ++i) {
       if (map_.plane_stop[i] == rec.index) continue;  // already in this leg's points
-      const Eigen::Vector2d p = (robot_from_map * map_.plane_points[i]).head<2>();
-      if (p.squaredNorm() <= range2) floor.push_back(p);
+      const Eigen::Vector3d p = robot_from_map * map_.plane_points[i];
+      if (p.z() > options_.pipeline.max_obstacle_height_m) continue;
+      if (p.head<2>().squaredNorm() <= range2) floor.push_back(p.head<2>());
     }
     rec.decision = decide_heading(floor, options_.pipeline.decision);
     rec.decision_status = rec.decision.status;

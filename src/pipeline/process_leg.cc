@@ -58,6 +58,9 @@ void PipelineOptions::check() const {
   if (!(floor_edge_min_depression_deg >= 0.0 && floor_edge_min_depression_deg < 90.0)) {
     throw_input_error("pipeline options", 0, "floor_edge_min_depression_deg", "must be in [0, 90)");
   }
+  if (!(max_obstacle_height_m > 0.0)) {
+    throw_input_error("pipeline options", 0, "max_obstacle_height_m", "must be > 0");
+  }
   if (!(planes_max_depth_sigma_m > 0.0)) {
     throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
   }
@@ -108,7 +111,8 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * poses[last]->inverse();
     const double metres_per_unit = 1.0 / units_per_metre;
     const auto add = [&](const Eigen::Vector3d& p_cam0) {
-      result.floor_points.push_back(metres_per_unit * (robot_from_cam0 * p_cam0).head<2>());
+      const Eigen::Vector3d p = metres_per_unit * (robot_from_cam0 * p_cam0);
+      if (p.z() <= options.max_obstacle_height_m) result.floor_points.push_back(p.head<2>());
     };
     for (int i : result.planes.support) add(result.plane_points[i]);
     for (const Eigen::Vector3d& p : result.planes.samples) add(p);

@@ -35,6 +35,9 @@ struct PipelineOptions {
   // built from. Driving parallel to a wall, its floor boundary is exactly such an edge and would
   // otherwise leave the wall unseen.
   bool unmeasured_floor_edges = true;
+  // Plane points higher than this above the floor cannot block the robot (ceiling, lamps' glare,
+  // the tops of walls) and are left out of the decision.
+  double max_obstacle_height_m = 1.5;
   double floor_edge_min_depression_deg = 10.0;
 
   void check() const;
