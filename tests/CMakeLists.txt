@@ -1,10 +1,14 @@
 include(GoogleTest)
+# Header-only helpers shared by the tests (no simulator).
+add_library(omninav_test_util INTERFACE)
+target_include_directories(omninav_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
 omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc
   DEPS omninav::common LABELS unit)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_camera_test.cc camera/calibration_test.cc
-  DEPS omninav::camera LABELS unit)
+  DEPS omninav::camera omninav_test_util LABELS unit)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/renderer_test.cc sim/robot_test.cc
-  DEPS omninav::sim LABELS unit)
+  DEPS omninav::sim omninav_test_util LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
   DEPS omninav::app opencv_imgcodecs LABELS unit)
 
@@ -16,12 +20,12 @@ target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::planes omnina
 omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(geometry_test SOURCES geometry/essential_test.cc
-  DEPS omninav::geometry LABELS unit)
+  DEPS omninav::geometry omninav_test_util LABELS unit)
 omninav_add_test(bundle_adjustment_test SOURCES motion/bundle_adjustment_test.cc
   DEPS omninav::motion LABELS unit)
 find_package(opengv REQUIRED)
 omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
-  DEPS omninav::geometry opengv LABELS unit)
+  DEPS omninav::geometry omninav_test_util opengv LABELS unit)
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc

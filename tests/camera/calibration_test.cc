@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "common/error.h"
+#include "support/test_util.h"
 
 namespace omninav {
 namespace {
@@ -19,23 +20,11 @@ distortion: [0.01, 0.0]
 mount: {height_m: 0.8, yaw_deg: 90.0}
 )";
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return text.replace(pos, from.size(), to);
-}
+using testing::replace_once;
 
 // The one-line error for a calibration text; fails the test if it parses.
 std::string error_of(const std::string& text) {
-  try {
-    parse_calibration(text, "calib.yaml");
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos);
-    return msg;
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
+  return testing::input_error_of([&] { parse_calibration(text, "calib.yaml"); });
 }
 
 TEST(Calibration, ParsesEveryField) {
@@ -64,7 +53,7 @@ TEST(Calibration, BuiltinDefaultLoads) {
 }
 
 TEST(Calibration, UnknownKeyNamesFileLineAndField) {
-  const std::string msg = error_of(replace(kValid, "mirror: {a: 0.030, b: 0.020}",
+  const std::string msg = error_of(replace_once(kValid, "mirror: {a: 0.030, b: 0.020}",
                                            "mirror: {a: 0.030, b: 0.020, c: 0.036}"));
   EXPECT_NE(msg.find("calib.yaml:3: mirror.c: unknown key"), std::string::npos) << msg;
   const std::string top = error_of(std::string(kValid) + "skew: 0\n");
@@ -72,26 +61,26 @@ TEST(Calibration, UnknownKeyNamesFileLineAndField) {
 }
 
 TEST(Calibration, MissingKeyIsAnError) {
-  const std::string msg = error_of(replace(kValid, "focal_px: 300.0\n", ""));
+  const std::string msg = error_of(replace_once(kValid, "focal_px: 300.0\n", ""));
   EXPECT_NE(msg.find("calib.yaml:1: focal_px: missing required key"), std::string::npos) << msg;
-  const std::string nested = error_of(replace(kValid, ", height: 480", ""));
+  const std::string nested = error_of(replace_once(kValid, ", height: 480", ""));
   EXPECT_NE(nested.find("calib.yaml:2: image.height: missing required key"), std::string::npos)
       << nested;
 }
 
 TEST(Calibration, ImpossibleValuesNameTheField) {
-  EXPECT_NE(error_of(replace(kValid, "a: 0.030", "a: -0.030")).find("calib.yaml:3: mirror.a: must be > 0"),
+  EXPECT_NE(error_of(replace_once(kValid, "a: 0.030", "a: -0.030")).find("calib.yaml:3: mirror.a: must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kValid, "focal_px: 300.0", "focal_px: abc")).find("calib.yaml:4: focal_px: expected a finite number"),
+  EXPECT_NE(error_of(replace_once(kValid, "focal_px: 300.0", "focal_px: abc")).find("calib.yaml:4: focal_px: expected a finite number"),
             std::string::npos);
   // a f / b = 450 px: an outer radius of 480 px looks past the mirror's asymptote.
-  EXPECT_NE(error_of(replace(kValid, "[40.0, 230.0]", "[40.0, 480.0]")).find("calib.yaml:6: valid_radius_px:"),
+  EXPECT_NE(error_of(replace_once(kValid, "[40.0, 230.0]", "[40.0, 480.0]")).find("calib.yaml:6: valid_radius_px:"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kValid, "[0.01, 0.0]", "[-3.0, 0.0]")).find("calib.yaml:7: distortion:"),
+  EXPECT_NE(error_of(replace_once(kValid, "[0.01, 0.0]", "[-3.0, 0.0]")).find("calib.yaml:7: distortion:"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kValid, "model: hyperboloid", "model: pinhole")).find("calib.yaml:1: model: unsupported"),
+  EXPECT_NE(error_of(replace_once(kValid, "model: hyperboloid", "model: pinhole")).find("calib.yaml:1: model: unsupported"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kValid, "[320.0, 240.0]", "[320.0]")).find("principal_point: expected [x, y]"),
+  EXPECT_NE(error_of(replace_once(kValid, "[320.0, 240.0]", "[320.0]")).find("principal_point: expected [x, y]"),
             std::string::npos);
 }
 

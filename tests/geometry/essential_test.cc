@@ -6,6 +6,7 @@
 
 #include "geometry/feature_count.h"
 #include "geometry/ransac.h"
+#include "support/test_util.h"
 
 namespace omninav {
 namespace {
@@ -16,10 +17,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return m;
 }
 
-Eigen::Vector3d random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
+using testing::random_unit;
 
 struct Problem {
   Rigid3d cam1_from_cam0;

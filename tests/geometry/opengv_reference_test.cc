@@ -13,14 +13,12 @@
 
 #include "geometry/essential.h"
 #include "geometry/ransac.h"
+#include "support/test_util.h"
 
 namespace omninav {
 namespace {
 
-Eigen::Vector3d random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
+using testing::random_unit;
 
 struct Problem {
   Rigid3d cam1_from_cam0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "support/test_util.h"
 
 namespace omninav::sim {
 namespace {
@@ -26,21 +27,10 @@ robot: {radius: 0.3}
 max_stops: 12
 )";
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return text.replace(pos, from.size(), to);
-}
+using testing::replace_once;
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_world(text, "w.yaml");
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
+  return testing::input_error_of([&] { parse_world(text, "w.yaml"); });
 }
 
 TEST(WorldIo, ParsesEveryField) {
@@ -92,29 +82,29 @@ TEST(WorldIo, YamlRoundTrip) {
 }
 
 TEST(WorldIo, ErrorsNameFileLineAndField) {
-  EXPECT_NE(error_of(replace(kWorld, "albedo: 0.7}", "albedo: 0.7, colour: red}"))
+  EXPECT_NE(error_of(replace_once(kWorld, "albedo: 0.7}", "albedo: 0.7, colour: red}"))
                 .find("w.yaml:5: walls[0].colour: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "max_stops: 12", "max_stop: 12")).find("w.yaml:17: max_stop: unknown key"),
+  EXPECT_NE(error_of(replace_once(kWorld, "max_stops: 12", "max_stop: 12")).find("w.yaml:17: max_stop: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "albedo: 0.7}", "albedo: 1.7}")).find("w.yaml:5: walls[0].albedo: must be in [0, 1]"),
+  EXPECT_NE(error_of(replace_once(kWorld, "albedo: 0.7}", "albedo: 1.7}")).find("w.yaml:5: walls[0].albedo: must be in [0, 1]"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "height: 2.0}", "height: 3.0}")).find("w.yaml:6: walls[1].height: exceeds the ceiling"),
+  EXPECT_NE(error_of(replace_once(kWorld, "height: 2.0}", "height: 3.0}")).find("w.yaml:6: walls[1].height: exceeds the ceiling"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "from: [-1.0, 2.0], to: [-1.0, 2.9]", "from: [-0.5, 2.0], to: [-0.5, 2.9]"))
+  EXPECT_NE(error_of(replace_once(kWorld, "from: [-1.0, 2.0], to: [-1.0, 2.9]", "from: [-0.5, 2.0], to: [-0.5, 2.9]"))
                 .find("w.yaml:10: panels[0]: does not lie on any wall"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "position: [0.0, 1.0]", "position: [0.9, 1.0]")).find("w.yaml:13: start.position: the robot disk"),
+  EXPECT_NE(error_of(replace_once(kWorld, "position: [0.0, 1.0]", "position: [0.9, 1.0]")).find("w.yaml:13: start.position: the robot disk"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "heading_deg: 90.0", "heading: 90.0")).find("w.yaml:13: start.heading: unknown key"),
+  EXPECT_NE(error_of(replace_once(kWorld, "heading_deg: 90.0", "heading: 90.0")).find("w.yaml:13: start.heading: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "{from: [ 1.0, 0.0], to: [ 1.0, 10.0], height: 2.0}", "{from: [ 1.0, 0.0], to: [ 1.0, 0.0]}"))
+  EXPECT_NE(error_of(replace_once(kWorld, "{from: [ 1.0, 0.0], to: [ 1.0, 10.0], height: 2.0}", "{from: [ 1.0, 0.0], to: [ 1.0, 0.0]}"))
                 .find("w.yaml:6: walls[1]: from and to must differ"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "size: [0.4, 0.6]", "size: [0.4, -0.6]")).find("w.yaml:8: boxes[0].size: both sizes must be > 0"),
+  EXPECT_NE(error_of(replace_once(kWorld, "size: [0.4, 0.6]", "size: [0.4, -0.6]")).find("w.yaml:8: boxes[0].size: both sizes must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "walls:\n", "walls: [\n")).find("w.yaml:"), std::string::npos);
-  EXPECT_NE(error_of(replace(kWorld, "name: test_world\n", "")).find("w.yaml:1: name: missing required key"),
+  EXPECT_NE(error_of(replace_once(kWorld, "walls:\n", "walls: [\n")).find("w.yaml:"), std::string::npos);
+  EXPECT_NE(error_of(replace_once(kWorld, "name: test_world\n", "")).find("w.yaml:1: name: missing required key"),
             std::string::npos);
 }
 

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "common/error.h"
+
+namespace omninav::testing {
+
+// `text` with its first occurrence of `from` replaced by `to` (a test failure if absent).
+inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return pos == std::string::npos ? text : text.replace(pos, from.size(), to);
+}
+
+// The one-line InputError message `parse` throws; a test failure if it throws none.
+inline std::string input_error_of(const std::function<void()>& parse) {
+  try {
+    parse();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    return msg;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+// A direction drawn uniformly on the unit sphere.
+inline Eigen::Vector3d random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+}
+
+}  // namespace omninav::testing
