@@ -7,7 +7,7 @@ omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_
   DEPS omninav::common LABELS unit)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_camera_test.cc camera/calibration_test.cc
   DEPS omninav::camera omninav_test_util LABELS unit)
-omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/renderer_test.cc sim/robot_test.cc
+omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
   DEPS omninav::sim omninav_test_util LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
   DEPS omninav::app opencv_imgcodecs LABELS unit)
@@ -28,7 +28,7 @@ omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
   DEPS omninav::geometry omninav_test_util opengv LABELS unit)
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
-omninav_add_test(edges_test SOURCES edges/edge_points_test.cc
+omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/floor_boundary_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)

@@ -1,14 +1,89 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <sstream>
 
 #include "app/cli.h"
 #include "camera/calibration.h"
+#include "common/atomic_write.h"
 #include "common/error.h"
+#include "sim/world_generator.h"
 #include "sim/world_io.h"
 
 namespace omninav::app {
+namespace {
+
+struct GenerateArgs {
+  int count = 10;
+  std::uint64_t seed = 0;
+  std::string out;
+};
+
+std::string kind_label(const sim::GeneratedWorld& g) {
+  if (g.kind != sim::CorridorKind::kLTurn) return std::string(sim::corridor_kind_name(g.kind));
+  return g.turns_left ? "L (left)" : "L (right)";
+}
+
+std::string joined(const std::vector<double>& values, const char* separator) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2);
+  for (size_t i = 0; i < values.size(); ++i) s << (i ? separator : "") << values[i];
+  return s.str();
+}
+
+// Writes worlds 0..count-1 of the seed as DIR/<name>.yaml, one line per world on `out`.
+void run_generate(const GenerateArgs& args, const Streams& io) {
+  constexpr int kMaxCount = 10000;
+  if (args.count < 1 || args.count > kMaxCount) {
+    throw InputError("worlds generate: --count: must be in [1, " + std::to_string(kMaxCount) +
+                     "] (got " + std::to_string(args.count) + ")");
+  }
+  if (args.out.empty()) throw InputError("worlds generate: --out DIR is required");
+  const std::filesystem::path dir(args.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError("worlds generate: --out: cannot create directory '" + args.out + "'");
+  }
+  std::map<std::string, int> kinds;
+  int with_boxes = 0;
+  double shortest = 0.0, longest = 0.0, sum = 0.0;
+  for (int i = 0; i < args.count; ++i) {
+    const sim::GeneratedWorld g = sim::generate_world(i, args.seed);
+    std::ostringstream header;
+    header << std::fixed << std::setprecision(2) << "# omninav worlds generate --seed " << args.seed
+           << ": world " << i << ", " << kind_label(g) << ", legs "
+           << joined(g.leg_lengths_m, " + ") << " m, widths " << joined(g.widths_m, " / ")
+           << " m, shortest free path " << g.shortest_path_m << " m\n";
+    write_text_atomically(dir / (g.world.name + ".yaml"),
+                          header.str() + sim::world_to_yaml(g.world));
+    std::ostringstream line;  // formatted apart, so that io.out keeps its flags
+    line << std::left << std::setw(12) << g.world.name << std::setw(11) << kind_label(g)
+         << std::setw(17) << ("length " + joined({g.length_m}, "") + " m") << std::setw(20)
+         << ("widths " + joined(g.widths_m, "/") + " m") << "boxes " << g.world.boxes.size()
+         << "  shortest free path " << joined({g.shortest_path_m}, "") << " m\n";
+    io.out << line.str();
+    ++kinds[std::string(sim::corridor_kind_name(g.kind))];
+    with_boxes += !g.world.boxes.empty();
+    shortest = i == 0 ? g.shortest_path_m : std::min(shortest, g.shortest_path_m);
+    longest = std::max(longest, g.shortest_path_m);
+    sum += g.shortest_path_m;
+  }
+  io.out << "wrote " << args.count << " worlds to " << args.out << " (seed " << args.seed
+         << "): " << kinds["straight"] << " straight, " << kinds["L"] << " L, " << kinds["T"]
+         << " T; " << with_boxes << " with boxes; shortest free paths " << joined({shortest}, "")
+         << "-" << joined({longest}, "") << " m, mean " << joined({sum / args.count}, "") << " m\n";
+}
+
+}  // namespace
 
 void add_worlds_command(CLI::App& app, const Streams& io) {
-  CLI::App* cmd = app.add_subcommand("worlds", "Built-in worlds: list, show, check");
+  CLI::App* cmd = app.add_subcommand(
+      "worlds",
+      "Worlds: list and show the built-in ones, check a world file, generate random ones");
   cmd->require_subcommand(1);
 
   cmd->add_subcommand("list", "List the built-in worlds")->callback([&io]() {
@@ -33,6 +108,19 @@ void add_worlds_command(CLI::App& app, const Streams& io) {
            << " boxes, " << world.panels.size() << " panels, " << world.lights.size()
            << (world.default_lighting ? " default" : "") << " lights)\n";
   });
+
+  auto gen = std::make_shared<GenerateArgs>();
+  CLI::App* generate = cmd->add_subcommand(
+      "generate", "Write random corridor worlds (straight, L turn, T junction) as DIR/<name>.yaml");
+  generate->add_option("--count", gen->count, "Number of worlds")->capture_default_str();
+  generate->add_option("--seed", gen->seed, "Seed; world i of a seed is always the same")
+      ->check([](const std::string& v) {  // an unsigned option would wrap "-3" around
+        return v.find('-') == std::string::npos ? std::string() : "must be >= 0 (got " + v + ")";
+      })
+      ->capture_default_str();
+  // --out is checked in run_generate (as render does), so a mistyped option is reported as such.
+  generate->add_option("--out", gen->out, "Output directory (created if missing)");
+  generate->callback([gen, &io]() { run_generate(*gen, io); });
 }
 
 }  // namespace omninav::app

@@ -33,6 +33,9 @@ void EdgeOptions::check() const {
   if (!(min_parallax_deg >= 0.0)) bad("min_parallax_deg", "must be >= 0");
   if (min_frames < 2) bad("min_frames", "must be >= 2");
   if (!(localization_sigma_px > 0.0)) bad("localization_sigma_px", "must be > 0");
+  if (!(motion_angle_sigma_deg >= 0.0 && motion_angle_sigma_deg < 90.0)) {
+    bad("motion_angle_sigma_deg", "must be in [0, 90)");
+  }
 }
 
 namespace {
@@ -90,7 +93,7 @@ struct FramePose {
   Rigid3d camk_from_cam0;
 };
 
-enum class Outcome { kKept, kAmbiguous, kLost, kLowParallax };
+using Outcome = EdgeOutcome;
 
 }  // namespace
 
@@ -180,7 +183,7 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
       if (!p_next) continue;
       const Eigen::Vector2d tangent = (*p_next - p0).normalized();
       if (std::abs(grad.dot(tangent)) < min_sin_edge_curve) {
-        outcome[c] = Outcome::kAmbiguous;
+        outcome[c] = Outcome::kAlongCurve;
         continue;
       }
 
@@ -337,17 +340,25 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
       point.gradient = grad;
       point.num_frames = matched + 1;
       point.score = last_score;
-      point.depth_sigma = options.localization_sigma_px / gain / (rho * rho);
       const Eigen::Vector3d from_last = point.position - cam0_from_camk[last_frame]->translation;
-      point.parallax_deg = angle_between(r0, from_last) * 180.0 / M_PI;
+      const double parallax = angle_between(r0, from_last);
+      point.parallax_deg = parallax * 180.0 / M_PI;
+      const double sigma_match = options.localization_sigma_px / gain / (rho * rho);
+      const double sigma_motion =
+          point.depth * (options.motion_angle_sigma_deg * M_PI / 180.0) / std::max(parallax, 1e-3);
+      point.depth_sigma = std::hypot(sigma_match, sigma_motion);
       outcome[c] = angle_between(r0, from_last) < min_parallax ? Outcome::kLowParallax : Outcome::kKept;
     }
   }
 
   for (size_t c = 0; c < candidates.size(); ++c) {
-    if (outcome[c] == Outcome::kAmbiguous) ++result.ambiguous;
+    if (outcome[c] == Outcome::kAmbiguous || outcome[c] == Outcome::kAlongCurve) ++result.ambiguous;
     if (outcome[c] != Outcome::kKept) {
-      if (const auto ray = camera.unproject(candidates[c].cast<double>())) result.unmeasured_rays.push_back(*ray);
+      if (const auto ray = camera.unproject(candidates[c].cast<double>())) {
+        result.unmeasured_rays.push_back(*ray);
+        result.unmeasured_pixels.push_back(candidates[c].cast<double>());
+        result.unmeasured_outcomes.push_back(outcome[c]);
+      }
     }
     if (outcome[c] == Outcome::kKept || outcome[c] == Outcome::kLowParallax) {
       if (found[c].num_frames > 0) ++result.matched;

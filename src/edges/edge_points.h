@@ -30,6 +30,10 @@ struct EdgeOptions {
   double min_parallax_deg = 1.0;    // between the first and the last supporting ray
   int min_frames = 3;               // frames a point must be followed through
   double localization_sigma_px = 0.3;  // matching precision, for the depth uncertainty
+  // Angular uncertainty of the estimated motion (rotation and direction of travel), also in the
+  // depth uncertainty: it shifts the parallax by about this much, a relative depth error of
+  // sigma / parallax, which dominates near the direction of travel and for far points.
+  double motion_angle_sigma_deg = 0.15;
 
   void check() const;  // throws InputError naming the option
 };
@@ -40,10 +44,20 @@ struct EdgePoint {
   Eigen::Vector2d pixel;           // where it was detected in frame 0
   Eigen::Vector2d gradient;        // unit image gradient direction there
   double depth = 0.0;              // along the frame-0 ray
-  double depth_sigma = 0.0;        // 1-sigma uncertainty of the depth (same unit)
+  double depth_sigma = 0.0;        // 1-sigma uncertainty of the depth (same unit): matching and
+                                   // the motion's direction
   double parallax_deg = 0.0;       // angle between the frame-0 ray and the last supporting ray
   float score = 0.0f;              // ZNCC of the last match
   int num_frames = 0;              // frames where the point was matched, including frame 0
+};
+
+// Why an edge pixel of frame 0 gave no 3-D point.
+enum class EdgeOutcome : unsigned char {
+  kKept,          // measured (not listed among the unmeasured)
+  kAlongCurve,    // the edge runs within min_edge_curve_angle_deg of its epipolar curve
+  kAmbiguous,     // matching could not tell two positions apart
+  kLost,          // not followed through min_frames frames
+  kLowParallax,   // followed, but with less than min_parallax_deg of parallax
 };
 
 struct EdgeResult {
@@ -52,6 +66,8 @@ struct EdgeResult {
   // something is there (typically a floor-wall boundary parallel to the motion, seed 000 Fig. 9),
   // its depth is unknown.
   std::vector<Eigen::Vector3d> unmeasured_rays;
+  std::vector<Eigen::Vector2d> unmeasured_pixels;  // the same edge pixels, in frame 0
+  std::vector<EdgeOutcome> unmeasured_outcomes;    // and why each gave no point
   int detected = 0;      // Canny edge pixels used (after pixel_step)
   int ambiguous = 0;     // dropped: the edge runs along its epipolar curve, or two matches score alike
   int matched = 0;       // followed through at least min_frames frames

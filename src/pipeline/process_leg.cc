@@ -64,6 +64,10 @@ void PipelineOptions::check() const {
   if (!(planes_max_depth_sigma_m > 0.0)) {
     throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
   }
+  floor_boundary.check();
+  if (!(unseen_floor_distance_m > 0.0)) {
+    throw_input_error("pipeline options", 0, "unseen_floor_distance_m", "must be > 0");
+  }
   if (!(assumed_leg_length_m > 0.0)) {
     throw_input_error("pipeline options", 0, "assumed_leg_length_m", "must be > 0");
   }
@@ -116,6 +120,17 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     };
     for (int i : result.planes.support) add(result.plane_points[i]);
     for (const Eigen::Vector3d& p : result.planes.samples) add(p);
+    if (!leg.images[last].empty()) {
+      result.floor_boundary = detect_floor_boundary(leg.images[last], calib, options.floor_boundary);
+    }
+    if (options.floor_boundary_in_decision && !result.floor_boundary.distance_m.empty()) {
+      const FloorBoundary& fb = result.floor_boundary;
+      for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+        const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+        const double dist = fb.distance_m[i] < 0.0 ? options.unseen_floor_distance_m : fb.distance_m[i];
+        result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));
+      }
+    }
     result.decision = decide_heading(result.floor_points, options.decision);
     result.decision_ms = ms_since(t_decision);
   } else {

@@ -8,6 +8,7 @@
 
 #include "camera/calibration.h"
 #include "edges/edge_points.h"
+#include "edges/floor_boundary.h"
 #include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
 #include "planes/plane_reconstruction.h"
@@ -39,6 +40,14 @@ struct PipelineOptions {
   // the tops of walls) and are left out of the decision.
   double max_obstacle_height_m = 1.5;
   double floor_edge_min_depression_deg = 10.0;
+  // Extension to the seeds: free means seen to be floor. The floor's boundary in the last image
+  // (edges/floor_boundary.h) joins the decision's points: one point per azimuth bin where the
+  // floor ends within the search range, and one at `unseen_floor_distance_m` where no floor
+  // boundary was seen at all. Without it, a closed door whose foot barely contrasts with the floor
+  // leaves a door-sized gap in the wall's planes that the decision takes for an opening.
+  bool floor_boundary_in_decision = true;
+  FloorBoundaryOptions floor_boundary;
+  double unseen_floor_distance_m = 0.5;
 
   void check() const;
 };
@@ -50,6 +59,7 @@ struct LegResult {
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d> floor_points;  // plane points on the floor, robot frame at the last image, metres
   int floor_edge_points = 0;                  // plane points from unmeasured floor edges
+  FloorBoundary floor_boundary;               // in the last image (robot frame there)
   HeadingDecision decision;
   double planes_ms = 0.0, decision_ms = 0.0;
   double total_ms = 0.0;

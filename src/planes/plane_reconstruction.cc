@@ -22,6 +22,7 @@ void PlaneOptions::check() const {
     if (!(d >= 0.0 && d <= 90.0)) bad("density_cells_deg", "each must be in [0, 90]");
   }
   if (!(max_side_m > 0.0)) bad("max_side_m", "must be > 0");
+  if (!(min_height_ratio >= 0.0 && min_height_ratio < 1.0)) bad("min_height_ratio", "must be in [0, 1)");
   if (!(side_sample_m > 0.0)) bad("side_sample_m", "must be > 0");
   if (!(min_support_radius_m > 0.0)) bad("min_support_radius_m", "must be > 0");
   if (!(support_radius_per_m >= 0.0)) bad("support_radius_per_m", "must be >= 0");
@@ -281,6 +282,8 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
     t.vertices = v;
     const Eigen::Vector3d n = (b - a).cross(c - a);
     t.area = 0.5 * n.norm();
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    if (2.0 * t.area < options.min_height_ratio * longest * longest) continue;  // a sliver
     t.normal = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     result.candidates.push_back(t);
   }

@@ -15,6 +15,9 @@ struct PlaneOptions {
   // (0 = every point).
   std::vector<double> density_cells_deg = {0.0, 3.0, 8.0};
   double max_side_m = 3.0;           // longer sides are not considered
+  // Slivers (three points of nearly one line, such as one door jamb) span no plane: a candidate
+  // whose height over its longest side is less than this fraction of that side is not considered.
+  double min_height_ratio = 0.0;  // 0: off (the default; slivers still carry the edges' lines)
   // Fit / density (seed 000 §II, §VI): a side is dense when at least `min_side_density` of the
   // samples along it (every `side_sample_m`) have an edge point within
   // max(min_support_radius_m, support_radius_per_m * distance from the camera).

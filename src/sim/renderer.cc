@@ -118,6 +118,33 @@ bool occluded(const Scene& scene, const Eigen::Vector3f& p, const Eigen::Vector3
   return false;
 }
 
+// The fraction of a lamp's square panel visible from p (soft shadows). The panel's four corners
+// are tested first; when they agree (the common case, fully lit or fully shadowed) that is the
+// answer, otherwise a 4 x 4 grid over the panel is.
+float lamp_visibility(const Scene& scene, const Eigen::Vector3f& p, const Light& light,
+                      int skip_quad, int skip_top) {
+  const Eigen::Vector3f centre = light.position.cast<float>();
+  if (light.size_m <= 0.0) return occluded(scene, p, centre - p, skip_quad, skip_top) ? 0.0f : 1.0f;
+  const float h = 0.5f * static_cast<float>(light.size_m);
+  int corners_visible = 0;
+  for (const auto& [cx, cy] : {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {-1.0f, 1.0f}, {1.0f, 1.0f}}) {
+    const Eigen::Vector3f q = centre + Eigen::Vector3f(cx * h, cy * h, 0.0f);
+    corners_visible += !occluded(scene, p, q - p, skip_quad, skip_top);
+  }
+  if (corners_visible == 0) return 0.0f;
+  if (corners_visible == 4) return 1.0f;
+  constexpr int kGrid = 4;
+  int visible = 0;
+  for (int j = 0; j < kGrid; ++j) {
+    for (int i = 0; i < kGrid; ++i) {
+      const Eigen::Vector3f q =
+          centre + Eigen::Vector3f((2.0f * (i + 0.5f) / kGrid - 1.0f) * h, (2.0f * (j + 0.5f) / kGrid - 1.0f) * h, 0.0f);
+      visible += !occluded(scene, p, q - p, skip_quad, skip_top);
+    }
+  }
+  return static_cast<float>(visible) / (kGrid * kGrid);
+}
+
 // Bakes irradiance (ambient + direct light with shadows) on a planar grid: texel (i, j) is at
 // world point origin + (i + 0.5) * du + (j + 0.5) * dv, with the given unit normal.
 void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, LightMap& map,
@@ -137,8 +164,9 @@ void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, 
         if (dist2 > kCutoff2 || dist2 < 1e-8f) continue;
         const float cos_in = normal.dot(d);
         if (cos_in <= 0.0f) continue;
-        if (occluded(scene, p, d, skip_quad, skip_top)) continue;
-        e += static_cast<float>(light.intensity) * cos_in / (dist2 * std::sqrt(dist2));
+        const float visible = lamp_visibility(scene, p, light, skip_quad, skip_top);
+        if (visible <= 0.0f) continue;
+        e += visible * static_cast<float>(light.intensity) * cos_in / (dist2 * std::sqrt(dist2));
       }
       map.irradiance[static_cast<size_t>(j) * map.nu + i] = e;
     }

@@ -26,8 +26,8 @@ struct RenderOptions {
 //
 // Every pixel of the mirror's annulus is sampled at `samples_per_pixel` sub-pixel positions; each
 // sample's ray (through the camera model, precomputed once) is intersected with the world's floor,
-// ceiling, walls, boxes and panels. Shading is Lambertian: albedo times irradiance from the point
-// lights (inverse-square, cosine, with shadows) plus ambient. Irradiance is baked once per world
+// ceiling, walls, boxes and panels. Shading is Lambertian: albedo times irradiance from the lamps
+// (inverse-square, cosine, with soft shadows from their square panels) plus ambient. Irradiance is baked once per world
 // into light maps (5 cm texels on walls, 10 cm on floor and ceiling) and looked up bilinearly,
 // so a frame costs one intersection test per surface per sample. Pixels outside the annulus are
 // black. Rendering is deterministic for a given pose and seed, whatever the thread count.

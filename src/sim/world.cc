@@ -72,6 +72,33 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> floor_plan_bounds(const World& world
   return {lo, hi};
 }
 
+namespace {
+
+// Whether walls surround p: a ray along each axis direction meets a wall or box edge.
+bool enclosed(const World& world, const Eigen::Vector2d& p) {
+  const std::vector<Segment2> segments = obstacle_segments(world);
+  for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
+                                    Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
+    bool hit = false;
+    for (const Segment2& s : segments) {
+      const Eigen::Vector2d e = s.b - s.a;
+      const double denom = dir.x() * e.y() - dir.y() * e.x();
+      if (std::abs(denom) < 1e-12) continue;
+      const Eigen::Vector2d w = s.a - p;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / denom;
+      const double u = (w.x() * dir.y() - w.y() * dir.x()) / denom;
+      if (t > 0.0 && u >= 0.0 && u <= 1.0) {
+        hit = true;
+        break;
+      }
+    }
+    if (!hit) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<Light> default_lights(const World& world) {
   const auto [lo, hi] = floor_plan_bounds(world);
   const Eigen::Vector2d extent = hi - lo;
@@ -84,7 +111,9 @@ std::vector<Light> default_lights(const World& world) {
     for (int i = 0; i < nx; ++i) {
       const double x = lo.x() + (i + 0.5) * extent.x() / nx;
       const double y = lo.y() + (j + 0.5) * extent.y() / ny;
-      lights.push_back({Eigen::Vector3d(x, y, z), 1.0});
+      const Eigen::Vector2d p(x, y);
+      if (clearance_m(world, p) < 0.3 || !enclosed(world, p)) continue;
+      lights.push_back({Eigen::Vector3d(x, y, z), 1.0, 0.6});
     }
   }
   return lights;

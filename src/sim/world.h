@@ -36,9 +36,12 @@ struct Panel {
   double albedo = 0.45;
 };
 
+// A ceiling lamp: a horizontal square panel of side `size_m` centred at `position` (0: a point
+// light). Its area softens the shadows it casts, as real lamps do.
 struct Light {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double intensity = 1.0;
+  double size_m = 0.6;
 };
 
 struct Goal {
@@ -79,7 +82,8 @@ double clearance_m(const World& world, const Eigen::Vector2d& p);
 std::pair<Eigen::Vector2d, Eigen::Vector2d> floor_plan_bounds(const World& world);
 
 // The lighting used when a world lists none: lamps 0.1 m below the ceiling on a grid of about
-// 2.5 m over the floor plan's bounds.
+// 2.5 m over the floor plan's bounds, keeping those inside the building (walls in all four
+// axis directions) and at least 0.3 m from any wall.
 std::vector<Light> default_lights(const World& world);
 
 double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -106,13 +106,14 @@ World parse_root(const YamlField& root) {
     const YamlField lights = root["lights"];
     for (size_t i = 0; i < lights.size(); ++i) {
       const YamlField l = lights.at(i);
-      l.check_keys({"position"}, {"intensity"});
+      l.check_keys({"position"}, {"intensity", "size"});
       Light light;
       light.position = l["position"].as_vec3();
       l["position"].require(light.position.z() > 0.0 &&
                                 light.position.z() <= world.ceiling_height_m + 1e-9,
                             "height must be between the floor and the ceiling");
       if (l.has("intensity")) light.intensity = l["intensity"].as_nonnegative();
+      if (l.has("size")) light.size_m = l["size"].as_nonnegative();
       world.lights.push_back(light);
     }
   }
@@ -223,7 +224,7 @@ std::string world_to_yaml(const World& world) {
     out << "lights:\n";
     for (const Light& l : world.lights) {
       out << "  - {position: [" << l.position.x() << ", " << l.position.y() << ", "
-          << l.position.z() << "], intensity: " << l.intensity << "}\n";
+          << l.position.z() << "], intensity: " << l.intensity << ", size: " << l.size_m << "}\n";
     }
   }
   out << "start: {position: " << v2(world.start.position_m)

@@ -178,6 +178,40 @@ TEST_F(CliTest, WorldsListAndShow) {
   expect_one_line_error(run({"worlds", "show", "nowhere"}), "nowhere");
 }
 
+TEST_F(CliTest, WorldsGenerateWritesLoadableWorlds) {
+  const fs::path out = dir_ / "gen";
+  const std::vector<std::string> args{"worlds", "generate", "--count", "3", "--seed", "5",
+                                      "--out", out.string()};
+  const Result r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4) << r.out;  // 3 worlds + summary
+  EXPECT_NE(r.out.find("wrote 3 worlds to"), std::string::npos) << r.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 3);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().extension(), ".yaml");
+    EXPECT_NE(r.out.find(entry.path().stem().string()), std::string::npos);
+    const Result check = run({"worlds", "check", entry.path().string()});
+    EXPECT_EQ(check.status, 0) << check.err;
+  }
+  // The same seed writes the same files.
+  const auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const fs::path first = fs::directory_iterator(out)->path();
+  const std::string before = text(first);
+  const Result again = run(args);
+  EXPECT_EQ(again.out, r.out);
+  EXPECT_EQ(text(first), before);
+  EXPECT_NE(before.find("max_stops:"), std::string::npos);
+  expect_one_line_error(
+      run({"worlds", "generate", "--count", "0", "--out", (dir_ / "none").string()}), "--count");
+  expect_one_line_error(run({"worlds", "generate", "--count", "2"}), "--out");
+  expect_one_line_error(
+      run({"worlds", "generate", "--seed", "-3", "--out", (dir_ / "none").string()}), "--seed");
+  EXPECT_FALSE(fs::exists(dir_ / "none"));
+}
+
 }  // namespace
 }  // namespace omninav::app
 

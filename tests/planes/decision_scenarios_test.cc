@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "pipeline/process_leg.h"
+#include "sim/ground_truth.h"
 #include "support/rendered_leg.h"
 
 namespace omninav {
@@ -41,6 +42,42 @@ TEST(DecisionScenarios, FacingTheCornersEndWallTurnsIntoTheOpenBranch) {
   // down the corridor.
   EXPECT_LT(r.decision.heading_change_rad * kDeg, -10.0);
   EXPECT_GT(r.decision.heading_change_rad * kDeg, -120.0);
+}
+
+// Free floor along a heading from a pose: the distance the robot's disk could drive, the least of
+// three rays (centre and both sides) at floor level, from the simulator's surfaces.
+double free_run_m(const sim::World& world, const Pose2& pose, double heading_change_rad) {
+  const double yaw = pose.heading_rad + heading_change_rad;
+  const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw)), side(-dir.y(), dir.x());
+  double run = 1e9;
+  for (double offset : {-world.robot_radius_m, 0.0, world.robot_radius_m}) {
+    const Eigen::Vector2d o = pose.position_m + offset * side;
+    const auto d = sim::ray_depth(world, Eigen::Vector3d(o.x(), o.y(), 0.1), Eigen::Vector3d(dir.x(), dir.y(), 0.0));
+    run = std::min(run, d ? *d : 1e9);
+  }
+  return run;
+}
+
+TEST(DecisionScenarios, BesideAClosedDoorDoesNotTurnIntoIt) {
+  // The corner's first leg toward the turn, ending 0.65 m from a closed door in the right wall
+  // (y 3.54-4.56) whose foot barely contrasts with the floor (grey 68 against 73), so the wall's
+  // planes may have a door-sized gap there. No empty area may point at the door or a wall.
+  testing::LegSpec spec = testing::corridor_leg(0.0, 2.75, 78.0, 0.0);
+  spec.world = "corner";
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  Leg input;
+  input.images = leg.images;
+  input.distance_m = leg.distance_m;
+  // The least free run over the centres of all empty areas the decision found.
+  const auto worst_area = [&](const HeadingDecision& d) {
+    double worst = 1e9;
+    for (const EmptyArea& a : d.empty_areas) worst = std::min(worst, free_run_m(leg.world, leg.poses.back(), a.centre_rad));
+    return worst;
+  };
+  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  EXPECT_GT(free_run_m(leg.world, leg.poses.back(), r.decision.heading_change_rad), 1.5);
+  EXPECT_GT(worst_area(r.decision), 1.5) << "an empty area points at a wall or the door";
 }
 
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {

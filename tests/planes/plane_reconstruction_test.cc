@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <iostream>
 
 #include "edges/edge_points.h"
@@ -65,9 +66,15 @@ TEST(Planes, CorridorLegs) {
 }
 
 TEST(Planes, CornerLegs) {
-  testing::LegSpec a = testing::corridor_leg(0.0, 1.5, 90.0, 0.3);
-  a.world = "corner";
-  check_leg(a);
+  // The first leg, an oblique leg toward the turn, and a leg in the second branch. (A leg that
+  // ends at the junction facing the end wall is not here: that wall lies at the direction of
+  // travel, where no parallax measures it; the closing note of issue 5 gives its figures.)
+  for (const auto& [x, y, heading, drift] : {std::array{0.0, 1.5, 90.0, 0.3}, {-0.2, 2.0, 60.0, 0.3},
+                                             {1.5, 6.0, 0.0, -0.4}}) {
+    testing::LegSpec spec = testing::corridor_leg(x, y, heading, drift);
+    spec.world = "corner";
+    check_leg(spec);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,80 @@
+#include "edges/floor_boundary.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace omninav {
+
+void FloorBoundaryOptions::check() const {
+  const auto bad = [](const char* field, const char* why) {
+    throw_input_error("floor boundary options", 0, field, why);
+  };
+  if (!(bin_deg > 0.0 && bin_deg <= 45.0)) bad("bin_deg", "must be in (0, 45]");
+  if (std::abs(std::remainder(360.0, bin_deg)) > 1e-9) bad("bin_deg", "must divide 360");
+  if (!(canny_low >= 0.0 && canny_high >= canny_low)) bad("canny_high", "must be >= canny_low >= 0");
+  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
+  if (!(min_depression_deg >= 0.0 && min_depression_deg < 90.0)) bad("min_depression_deg", "must be in [0, 90)");
+}
+
+int FloorBoundary::unseen_bins() const {
+  int n = 0;
+  for (double d : distance_m) n += d < 0.0;
+  return n;
+}
+
+FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,
+                                    const FloorBoundaryOptions& options) {
+  options.check();
+  const auto start = std::chrono::steady_clock::now();
+  FloorBoundary out;
+  const int bins = static_cast<int>(std::lround(360.0 / options.bin_deg));
+  out.bin_rad = 2.0 * M_PI / bins;
+  out.distance_m.assign(bins, -1.0);
+  if (image.empty()) return out;
+  cv::Mat gray = image;
+  if (gray.channels() == 3) cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
+  if (gray.channels() == 4) cv::cvtColor(gray, gray, cv::COLOR_BGRA2GRAY);
+  if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
+  cv::Mat edges;
+  cv::Canny(gray, edges, options.canny_low, options.canny_high, 3, true);
+
+  const HyperboloidCamera& camera = calib.camera;
+  const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
+  const double height = calib.mount.height_m;
+  const double r_in = camera.min_radius_px + options.mask_margin_px;
+  const double r_out = camera.max_radius_px - options.mask_margin_px;
+  const double min_sin = std::sin(options.min_depression_deg * M_PI / 180.0);
+  std::vector<Eigen::Vector2d> nearest(bins);
+  for (int row = 0; row < edges.rows; ++row) {
+    const unsigned char* e = edges.ptr<unsigned char>(row);
+    for (int col = 0; col < edges.cols; ++col) {
+      if (!e[col]) continue;
+      const Eigen::Vector2d px(col, row);
+      const double r = (px - camera.principal_point_px).norm();
+      if (r < r_in || r > r_out) continue;
+      const auto ray = camera.unproject(px);
+      if (!ray) continue;
+      const Eigen::Vector3d d = robot_from_cam.rotation * *ray;
+      if (-d.z() < min_sin) continue;  // at or above the horizon: not on the floor
+      const Eigen::Vector2d p = (robot_from_cam.translation + d * (height / -d.z())).head<2>();
+      const double az = std::atan2(p.y(), p.x());
+      const int i = std::clamp(static_cast<int>(std::floor((az + M_PI) / out.bin_rad)), 0, bins - 1);
+      const double dist = p.norm();
+      if (out.distance_m[i] < 0.0 || dist < out.distance_m[i]) {
+        out.distance_m[i] = dist;
+        nearest[i] = p;
+      }
+    }
+  }
+  for (int i = 0; i < bins; ++i) {
+    if (out.distance_m[i] >= 0.0) out.points.push_back(nearest[i]);
+  }
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace omninav

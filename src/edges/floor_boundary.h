@@ -1,0 +1,44 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "camera/calibration.h"
+
+namespace omninav {
+
+// The floor's boundary seen in one omnidirectional image (seed 000 Fig. 16, as an image-side
+// measurement): the floor is textureless, so looking outward from the robot along any azimuth
+// the floor ends at the first edge. For every azimuth bin this finds the nearest Canny edge pixel
+// below the horizon and places it where its ray meets the floor (the camera's height is known).
+// The distance is exact for an obstacle's foot and an over-estimate for an edge above the floor,
+// so it bounds the free floor from above: nothing is claimed free that was not seen to be floor.
+struct FloorBoundaryOptions {
+  double bin_deg = 1.0;           // azimuth resolution
+  double canny_low = 10.0;        // as the edge stage
+  double canny_high = 30.0;
+  double mask_margin_px = 6.0;    // edge pixels this close to the annulus edges are ignored
+  double min_depression_deg = 0.5;  // edges closer to the horizon than this are not floor evidence
+
+  void check() const;  // throws InputError naming the option
+};
+
+struct FloorBoundary {
+  double bin_rad = 0.0;
+  // Per azimuth bin i (robot frame, counter-clockwise from forward, bin i covers
+  // [-pi + i*bin, -pi + (i+1)*bin)): the floor distance of the nearest edge, metres, or a
+  // negative value when no edge below the horizon was seen in the bin (the floor's extent there
+  // is unknown: a closed door whose foot does not contrast with the floor, the image's blind spots).
+  std::vector<double> distance_m;
+  std::vector<Eigen::Vector2d> points;  // the seen boundary points, robot frame, metres
+  double ms = 0.0;
+
+  int unseen_bins() const;
+};
+
+FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,
+                                    const FloorBoundaryOptions& options = {});
+
+}  // namespace omninav

@@ -1,0 +1,414 @@
+#include "sim/world_generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "common/error.h"
+#include "sim/free_path.h"
+
+namespace omninav::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Door panels exactly as in worlds/corner.yaml, relative to the frame's start along the wall.
+constexpr double kFrameWidth = 1.02, kFrameTop = 2.06, kFrameAlbedo = 0.30;
+constexpr double kLeafFrom = 0.06, kLeafTo = 0.96, kLeafTop = 2.0, kLeafAlbedo = 0.45;
+constexpr double kHandleFrom = 0.78, kHandleTo = 0.90, kHandleBottom = 0.98, kHandleTop = 1.03;
+constexpr double kHandleAlbedo = 0.15;
+constexpr double kBaseboardTop = 0.08, kBaseboardAlbedo = 0.25;
+constexpr double kWallEndMargin = 0.2;  // wall end to the nearest door or poster
+constexpr double kItemGap = 0.3;        // between doors and posters on one wall
+constexpr double kMaxBoxWallOffset = 0.3;
+constexpr double kMinBoxSize = 0.3, kMaxBoxSize = 0.7;
+
+// Uniform draws of our own: std::uniform_real_distribution differs between standard libraries,
+// the engine's output does not.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  int integer(int lo, int hi) {  // in [lo, hi]
+    return lo + std::min(hi - lo, static_cast<int>(unit() * (hi - lo + 1)));
+  }
+  bool chance(double p) { return unit() < p; }
+
+ private:
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  std::mt19937_64 engine_;
+};
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// Drawn quantities are whole millimetres, derived coordinates whole tenths of a millimetre: both
+// print exactly in world_to_yaml's 10 digits, so the file reads back to the same doubles.
+double mm(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
+double fine(double v) {
+  return std::round(v * 10000.0) / 10000.0;
+}
+Eigen::Vector2d fine(const Eigen::Vector2d& v) {
+  return {fine(v.x()), fine(v.y())};
+}
+double hundredth(double v) {
+  return std::round(v * 100.0) / 100.0;
+}
+
+// A straight stretch of corridor along an axis: points origin + t dir + s left, t in
+// [0, length_m], |s| <= width_m / 2.
+struct Leg {
+  Eigen::Vector2d origin;
+  Eigen::Vector2d dir;
+  double length_m;
+  double width_m;
+};
+
+struct Rect {
+  Eigen::Vector2d lo;
+  Eigen::Vector2d hi;
+};
+
+Rect rect_of(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return {a.cwiseMin(b), a.cwiseMax(b)};
+}
+
+double rect_distance(const Rect& a, const Rect& b) {
+  const double dx = std::max({0.0, a.lo.x() - b.hi.x(), b.lo.x() - a.hi.x()});
+  const double dy = std::max({0.0, a.lo.y() - b.hi.y(), b.lo.y() - a.hi.y()});
+  return std::hypot(dx, dy);
+}
+
+struct Layout {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls;
+  std::vector<Leg> legs;
+  std::vector<Rect> junctions;
+  std::vector<Eigen::Vector2d> goals;
+};
+
+struct LegLengths {
+  double first;
+  std::vector<double> branches;
+};
+
+LegLengths draw_leg_lengths(Rng& rng, int branches, const WorldGeneratorOptions& o) {
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    LegLengths l{mm(rng.uniform(o.min_leg_length_m, o.max_leg_length_m)), {}};
+    double total = l.first;
+    for (int b = 0; b < branches; ++b) {
+      l.branches.push_back(mm(rng.uniform(o.min_leg_length_m, o.max_leg_length_m)));
+      total += l.branches.back();
+    }
+    if (total >= o.min_total_length_m - 1e-9 && total <= o.max_total_length_m + 1e-9) return l;
+  }
+  throw_input_error("world generator", 0, "min/max_total_length_m",
+                    "leaves almost no room for the leg lengths");
+}
+
+// Corridors with the start at the origin heading +y and the start end wall `behind` metres back.
+Layout straight_layout(double behind, double length, double w, double goal_back) {
+  const double h = w / 2, y0 = -behind, y1 = fine(length - behind);
+  Layout l;
+  l.walls = {{{-h, y0}, {-h, y1}}, {{h, y0}, {h, y1}}, {{-h, y0}, {h, y0}}, {{-h, y1}, {h, y1}}};
+  l.legs = {{{0.0, y0}, {0.0, 1.0}, length, w}};
+  l.goals = {{0.0, fine(y1 - goal_back)}};
+  return l;
+}
+
+// s = +1: the branch turns right (+x), -1: left. As worlds/corner.yaml, mirrored for s = -1.
+Layout l_layout(double behind, double first, double branch, double w1, double w2, double s,
+                double goal_back) {
+  const double h1 = w1 / 2, h2 = w2 / 2, y0 = -behind, yc = fine(first - behind);
+  const double xe = s * branch;
+  Layout l;
+  l.walls = {{{-s * h1, y0}, {-s * h1, fine(yc + h2)}},        // outer wall of the first leg
+             {{-s * h1, fine(yc + h2)}, {xe, fine(yc + h2)}},  // its end, outer wall of the branch
+             {{s * h1, y0}, {s * h1, fine(yc - h2)}},          // inner wall of the first leg
+             {{s * h1, fine(yc - h2)}, {xe, fine(yc - h2)}},   // inner wall of the branch
+             {{-h1, y0}, {h1, y0}},                            // start end wall
+             {{xe, fine(yc - h2)}, {xe, fine(yc + h2)}}};      // far end wall
+  l.legs = {{{0.0, y0}, {0.0, 1.0}, first, w1}, {{0.0, yc}, {s, 0.0}, branch, w2}};
+  l.junctions = {rect_of({-h1, fine(yc - h2)}, {h1, fine(yc + h2)})};
+  l.goals = {{fine(s * (branch - goal_back)), yc}};
+  return l;
+}
+
+Layout t_layout(double behind, double first, double left, double right, double w1, double w2,
+                double goal_back_left, double goal_back_right) {
+  const double h1 = w1 / 2, h2 = w2 / 2, y0 = -behind, yc = fine(first - behind);
+  const double yn = fine(yc - h2), yf = fine(yc + h2);
+  Layout l;
+  l.walls = {{{-h1, y0}, {-h1, yn}},     {{h1, y0}, {h1, yn}},         // the first leg
+             {{-h1, y0}, {h1, y0}},                                    // start end wall
+             {{-left, yf}, {right, yf}},                               // far wall of the crossing
+             {{-left, yn}, {-h1, yn}},   {{h1, yn}, {right, yn}},      // near walls of the crossing
+             {{-left, yn}, {-left, yf}}, {{right, yn}, {right, yf}}};  // end walls
+  l.legs = {{{0.0, y0}, {0.0, 1.0}, first, w1},
+            {{0.0, yc}, {-1.0, 0.0}, left, w2},
+            {{0.0, yc}, {1.0, 0.0}, right, w2}};
+  l.junctions = {rect_of({-h1, yn}, {h1, yf})};
+  l.goals = {{fine(-(left - goal_back_left)), yc}, {fine(right - goal_back_right), yc}};
+  return l;
+}
+
+void add_panel(World& world, const Wall& wall, double from, double to, double bottom, double top,
+               double albedo) {
+  const Eigen::Vector2d u = (wall.to - wall.from).normalized();  // exact: walls are axis-aligned
+  world.panels.push_back(
+      {fine(wall.from + from * u), fine(wall.from + to * u), bottom, top, albedo});
+}
+
+// Doors and posters at random non-overlapping places along the wall, and maybe a baseboard.
+void decorate_wall(World& world, const Wall& wall, Rng& rng, const WorldGeneratorOptions& o) {
+  const double length = (wall.to - wall.from).norm();
+  if (rng.chance(o.baseboard_probability)) {
+    const double stretch = mm(rng.uniform(std::min(1.0, length), length));
+    const double from = std::max(0.0, mm(rng.uniform(0.0, length - stretch)));
+    add_panel(world, wall, from, std::min(length, from + stretch), 0.0, kBaseboardTop,
+              kBaseboardAlbedo);
+  }
+  struct Item {
+    bool door;
+    double width;
+  };
+  std::vector<Item> items;
+  const int doors = rng.integer(0, o.max_doors_per_wall);
+  for (int k = 0; k < doors; ++k) items.push_back({true, kFrameWidth});
+  if (rng.chance(o.poster_probability)) {
+    items.insert(items.begin() + rng.integer(0, static_cast<int>(items.size())),
+                 {false, mm(rng.uniform(0.4, 1.0))});
+  }
+  const auto needed = [&] {
+    double sum =
+        2 * kWallEndMargin + kItemGap * std::max<int>(0, static_cast<int>(items.size()) - 1);
+    for (const Item& it : items) sum += it.width;
+    return sum;
+  };
+  while (!items.empty() && needed() > length) items.pop_back();
+  if (items.empty()) return;
+  // Uniformly random spacings: sorted uniform draws share the slack among the gaps.
+  const double slack = length - needed();
+  std::vector<double> shifts;
+  for (size_t k = 0; k < items.size(); ++k) shifts.push_back(rng.uniform(0.0, slack));
+  std::sort(shifts.begin(), shifts.end());
+  double cursor = kWallEndMargin;
+  for (size_t k = 0; k < items.size(); ++k) {
+    const double at = mm(cursor + shifts[k]);
+    const Item& it = items[k];
+    if (it.door) {
+      add_panel(world, wall, at, at + kFrameWidth, 0.0, kFrameTop, kFrameAlbedo);
+      add_panel(world, wall, at + kLeafFrom, at + kLeafTo, 0.0, kLeafTop, kLeafAlbedo);
+      add_panel(world, wall, at + kHandleFrom, at + kHandleTo, kHandleBottom, kHandleTop,
+                kHandleAlbedo);
+    } else {
+      const double bottom = mm(rng.uniform(0.9, 1.2));
+      const double top = mm(bottom + rng.uniform(0.5, 0.9));
+      add_panel(world, wall, at, at + it.width, bottom, top, hundredth(rng.uniform(0.3, 0.6)));
+    }
+    cursor += it.width + kItemGap;
+  }
+}
+
+// A box against (or near) a side wall of a random leg, or nothing when 100 draws find no place
+// that keeps the options' distances.
+std::optional<Box> place_box(const World& world, const Layout& layout, Rng& rng,
+                             const WorldGeneratorOptions& o) {
+  double total = 0.0;
+  for (const Leg& leg : layout.legs) total += leg.length_m;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    double pick = rng.uniform(0.0, total);
+    size_t li = 0;
+    while (li + 1 < layout.legs.size() && pick > layout.legs[li].length_m) {
+      pick -= layout.legs[li].length_m;
+      ++li;
+    }
+    const Leg& leg = layout.legs[li];
+    const double side = rng.chance(0.5) ? 1.0 : -1.0;
+    const double offset = mm(rng.uniform(
+        0.0, std::clamp(leg.width_m - o.min_box_passage_m - kMinBoxSize, 0.0, kMaxBoxWallOffset)));
+    const double max_across = std::min(kMaxBoxSize, leg.width_m - o.min_box_passage_m - offset);
+    const double along = mm(rng.uniform(kMinBoxSize, kMaxBoxSize));
+    const double across = mm(rng.uniform(kMinBoxSize, std::max(kMinBoxSize, max_across)));
+    const double t = rng.uniform(0.5 * along, leg.length_m - 0.5 * along);
+    const double height = mm(rng.uniform(0.4, 1.0));
+    const double albedo = hundredth(rng.uniform(0.4, 0.6));
+    if (across > max_across + 1e-9) continue;
+    const Eigen::Vector2d left(-leg.dir.y(), leg.dir.x());
+    Box box;
+    box.center =
+        fine(leg.origin + t * leg.dir + side * (0.5 * leg.width_m - offset - 0.5 * across) * left);
+    box.size_m =
+        leg.dir.x() != 0.0 ? Eigen::Vector2d(along, across) : Eigen::Vector2d(across, along);
+    box.height_m = height;
+    box.albedo = albedo;
+    const Rect r{box.center - 0.5 * box.size_m, box.center + 0.5 * box.size_m};
+    const auto far_from = [&](const Eigen::Vector2d& p, double d) {
+      return rect_distance(r, {p, p}) >= d;
+    };
+    bool ok = far_from(world.start.position_m, o.min_box_start_distance_m);
+    for (const Goal& g : world.goals) ok = ok && far_from(g.position, o.min_box_goal_distance_m);
+    for (const Rect& j : layout.junctions) {
+      ok = ok && rect_distance(r, j) >= o.min_box_junction_distance_m;
+    }
+    for (const Box& other : world.boxes) {
+      const Rect q{other.center - 0.5 * other.size_m, other.center + 0.5 * other.size_m};
+      ok = ok && rect_distance(r, q) >= o.min_box_passage_m - 1e-9;
+    }
+    // Only the box's own wall may be nearer than the passage width.
+    int near_walls = 0;
+    for (const Wall& w : world.walls) {
+      near_walls += rect_distance(r, rect_of(w.from, w.to)) < o.min_box_passage_m - 1e-9;
+    }
+    if (ok && near_walls == 1) return box;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view corridor_kind_name(CorridorKind kind) {
+  switch (kind) {
+    case CorridorKind::kStraight:
+      return "straight";
+    case CorridorKind::kLTurn:
+      return "L";
+    case CorridorKind::kTJunction:
+      return "T";
+  }
+  return "?";
+}
+
+void WorldGeneratorOptions::check() const {
+  const auto require = [](bool ok, const char* field, const std::string& problem) {
+    if (!ok) throw_input_error("world generator", 0, field, problem);
+  };
+  require(min_width_m > 2 * robot_radius_m && min_width_m <= max_width_m, "min_width_m",
+          "must exceed the robot's diameter and be <= max_width_m");
+  require(min_straight_length_m >= 4.0 && min_straight_length_m <= max_straight_length_m,
+          "min_straight_length_m", "must be >= 4 and <= max_straight_length_m");
+  require(min_leg_length_m >= max_width_m + 2.0 && min_leg_length_m <= max_leg_length_m,
+          "min_leg_length_m", "must be >= max_width_m + 2 and <= max_leg_length_m");
+  require(min_total_length_m <= max_total_length_m && 3 * min_leg_length_m <= max_total_length_m &&
+              min_total_length_m <= 2 * max_leg_length_m,
+          "min/max_total_length_m",
+          "must admit two and three legs (3 min_leg <= max_total, min_total <= 2 max_leg)");
+  require(min_ceiling_height_m > kFrameTop && min_ceiling_height_m <= max_ceiling_height_m,
+          "min_ceiling_height_m", "must exceed a door's 2.06 m and be <= max_ceiling_height_m");
+  require(max_doors_per_wall >= 0 && max_doors_per_wall <= 20, "max_doors_per_wall",
+          "must be in [0, 20]");
+  require(poster_probability >= 0 && poster_probability <= 1, "poster_probability",
+          "must be in [0, 1]");
+  require(baseboard_probability >= 0 && baseboard_probability <= 1, "baseboard_probability",
+          "must be in [0, 1]");
+  require(box_world_fraction >= 0 && box_world_fraction <= 1, "box_world_fraction",
+          "must be in [0, 1]");
+  require(max_boxes >= 1 && max_boxes <= 20, "max_boxes", "must be in [1, 20]");
+  require(min_box_passage_m > 2 * robot_radius_m, "min_box_passage_m",
+          "must exceed the robot's diameter");
+  require(min_box_start_distance_m >= 0 && min_box_goal_distance_m >= 0 &&
+              min_box_junction_distance_m >= 0,
+          "min_box_*_distance_m", "must be >= 0");
+  require(robot_radius_m > 0, "robot_radius_m", "must be > 0");
+  require(goal_radius_m > path_cell_m, "goal_radius_m", "must exceed path_cell_m");
+  require(max_stops_path_factor > 0 && stop_advance_m > 0 && max_stops_margin >= 0, "max_stops_*",
+          "factor and advance must be > 0, margin >= 0");
+  require(path_cell_m > 0 && path_cell_m <= 0.2, "path_cell_m", "must be in (0, 0.2]");
+}
+
+GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGeneratorOptions& o) {
+  o.check();
+  if (index < 0) throw_input_error("world generator", 0, "index", "must be >= 0");
+  Rng rng(splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(index))));
+
+  GeneratedWorld g;
+  const int kind = rng.integer(0, 2);
+  g.kind = static_cast<CorridorKind>(kind);
+  const double behind = mm(rng.uniform(0.5, 1.0));
+  const auto width = [&] { return mm(rng.uniform(o.min_width_m, o.max_width_m)); };
+  const auto goal_back = [&] { return mm(rng.uniform(1.0, 1.5)); };
+  Layout layout;
+  if (g.kind == CorridorKind::kStraight) {
+    const double length = mm(rng.uniform(o.min_straight_length_m, o.max_straight_length_m));
+    g.leg_lengths_m = {length};
+    g.widths_m = {width()};
+    layout = straight_layout(behind, length, g.widths_m[0], goal_back());
+  } else if (g.kind == CorridorKind::kLTurn) {
+    const LegLengths l = draw_leg_lengths(rng, 1, o);
+    g.turns_left = rng.chance(0.5);
+    g.leg_lengths_m = {l.first, l.branches[0]};
+    g.widths_m = {width(), width()};
+    layout = l_layout(behind, l.first, l.branches[0], g.widths_m[0], g.widths_m[1],
+                      g.turns_left ? -1.0 : 1.0, goal_back());
+  } else {
+    const LegLengths l = draw_leg_lengths(rng, 2, o);
+    g.leg_lengths_m = {l.first, l.branches[0], l.branches[1]};
+    g.widths_m = {width(), width()};
+    const double back_left = goal_back();
+    layout = t_layout(behind, l.first, l.branches[0], l.branches[1], g.widths_m[0], g.widths_m[1],
+                      back_left, goal_back());
+  }
+  for (double l : g.leg_lengths_m) g.length_m += l;
+
+  World& w = g.world;
+  std::ostringstream name;
+  name << "gen_" << std::setw(4) << std::setfill('0') << index << "_"
+       << (g.kind == CorridorKind::kStraight ? "S"
+           : g.kind == CorridorKind::kLTurn  ? "L"
+                                             : "T");
+  w.name = name.str();
+  w.source = "generated:seed=" + std::to_string(seed) + ":index=" + std::to_string(index);
+  w.floor_albedo = hundredth(rng.uniform(0.30, 0.40));
+  w.ceiling_height_m = mm(rng.uniform(o.min_ceiling_height_m, o.max_ceiling_height_m));
+  w.ceiling_albedo = hundredth(rng.uniform(0.80, 0.90));
+  const double shade = rng.uniform(0.65, 0.85);
+  for (const auto& [from, to] : layout.walls) {
+    const double albedo = hundredth(std::clamp(shade + rng.uniform(-0.03, 0.03), 0.65, 0.85));
+    w.walls.push_back({fine(from), fine(to), w.ceiling_height_m, albedo});
+  }
+  w.start.position_m = Eigen::Vector2d::Zero();
+  w.start.heading_rad = 90.0 * kDeg;  // as the loader converts "heading_deg: 90"
+  for (const Eigen::Vector2d& p : layout.goals) w.goals.push_back({fine(p), o.goal_radius_m});
+  w.robot_radius_m = o.robot_radius_m;
+
+  for (const Wall& wall : w.walls) decorate_wall(w, wall, rng, o);
+  if (rng.chance(o.box_world_fraction)) {
+    const int boxes = rng.integer(1, o.max_boxes);
+    for (int b = 0; b < boxes; ++b) {
+      if (const auto box = place_box(w, layout, rng, o)) w.boxes.push_back(*box);
+    }
+  }
+
+  const std::optional<double> path =
+      shortest_free_path_m(w, w.start.position_m, w.robot_radius_m, o.path_cell_m);
+  if (clearance_m(w, w.start.position_m) <= w.robot_radius_m || !path) {
+    throw std::logic_error("world generator: " + w.name + " (seed " + std::to_string(seed) +
+                           ") has no clear start or no reachable goal");
+  }
+  g.shortest_path_m = *path;
+  w.max_stops = static_cast<int>(std::ceil(o.max_stops_path_factor * *path / o.stop_advance_m)) +
+                o.max_stops_margin;
+  w.lights = default_lights(w);  // what the loader sets for a file without lights
+  w.default_lighting = true;
+  return g;
+}
+
+std::vector<World> generate_worlds(int count, std::uint64_t seed, const WorldGeneratorOptions& o) {
+  if (count < 0) throw_input_error("world generator", 0, "count", "must be >= 0");
+  std::vector<World> worlds;
+  worlds.reserve(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) worlds.push_back(generate_world(i, seed, o).world);
+  return worlds;
+}
+
+}  // namespace omninav::sim

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace omninav::sim {
+
+// Random corridor worlds for evaluation (`omninav worlds generate`; README.md, "World file").
+// Every world starts like the built-in ones: the robot at the origin in the middle of the first
+// leg, heading +y, 0.5-1.0 m in front of the closed start end wall. Lengths are centreline
+// lengths from end wall to end wall: the first leg of an L or T runs from the start end wall to
+// the centreline of the branch (crossing) corridor, a branch from the first leg's centreline to
+// its end wall. Goals (radius `goal_radius_m`) sit on the centreline 1.0-1.5 m before the far end
+// wall(s). Walls are the ceiling's height; albedos: walls 0.65-0.85 (one shade per world,
+// +-0.03 per wall), floor 0.30-0.40, ceiling 0.80-0.90. Lighting is the default one, exactly as
+// the loader produces it, so a world round-trips through world_to_yaml / parse_world. All
+// lengths are whole millimetres (derived points whole tenths of a millimetre).
+enum class CorridorKind {
+  kStraight,   // one corridor
+  kLTurn,      // a first leg, then a 90-degree turn left or right into a branch
+  kTJunction,  // the first leg ends in a crossing corridor going both left and right; a goal in
+               // each branch, either counts
+};
+
+std::string_view corridor_kind_name(CorridorKind kind);  // "straight", "L", "T"
+
+struct WorldGeneratorOptions {
+  // Corridor width, drawn per leg (first leg; the L's branch; the T's crossing corridor).
+  double min_width_m = 1.4;
+  double max_width_m = 3.0;
+  double min_straight_length_m = 10.0;
+  double max_straight_length_m = 30.0;
+  // L and T: each leg (the first leg and every branch) is drawn in [min, max]_leg_length_m,
+  // redrawn until the sum over all legs lies in [min, max]_total_length_m.
+  double min_leg_length_m = 5.0;
+  double max_leg_length_m = 15.0;
+  double min_total_length_m = 10.0;
+  double max_total_length_m = 30.0;
+  double min_ceiling_height_m = 2.4;
+  double max_ceiling_height_m = 3.0;
+
+  // Wall decoration. Doors are drawn as worlds/corner.yaml draws them: a frame (albedo 0.30,
+  // 1.02 m x 2.06 m), the leaf (0.45, 0.9 m x 2.0 m) and a handle (0.15); 0..max_doors_per_wall
+  // per wall segment and at most one poster (albedo 0.3-0.6, 0.4-1.0 m wide, bottom 0.9-1.2 m,
+  // 0.5-0.9 m tall), all at least 0.2 m from the wall's ends and 0.3 m from each other. A
+  // baseboard (0.08 m, albedo 0.25) runs along a random stretch of a wall (doors paint over it).
+  int max_doors_per_wall = 4;
+  double poster_probability = 0.25;     // per wall segment
+  double baseboard_probability = 0.35;  // per wall segment
+
+  // Free-standing boxes (0.3-0.7 m on a side, 0.4-1.0 m tall, albedo 0.4-0.6, axis-aligned)
+  // against or at most 0.3 m from a side wall. A box keeps at least min_box_passage_m from every
+  // other wall (so from the opposite wall) and from other boxes, min_box_start_distance_m from the
+  // start, min_box_goal_distance_m from goal centres and min_box_junction_distance_m from the
+  // square where legs meet. A box that finds no such place after 100 draws is left out.
+  double box_world_fraction = 1.0 / 3.0;  // share of worlds with 1..max_boxes boxes
+  int max_boxes = 2;
+  double min_box_passage_m = 1.1;
+  double min_box_start_distance_m = 2.0;
+  double min_box_goal_distance_m = 1.5;
+  double min_box_junction_distance_m = 1.0;
+
+  double robot_radius_m = 0.25;
+  double goal_radius_m = 0.75;
+  // max_stops = ceil(max_stops_path_factor * shortest path / stop_advance_m) + max_stops_margin.
+  double max_stops_path_factor = 2.0;
+  double stop_advance_m = 1.25;
+  int max_stops_margin = 10;
+  double path_cell_m = 0.05;  // grid of shortest_free_path_m
+
+  void check() const;  // InputError "world generator: <field>: <problem>" on impossible values
+};
+
+// One generated world and what it was drawn from.
+struct GeneratedWorld {
+  World world;  // named "gen_<index, 4 digits>_<S|L|T>", source "generated:seed=<s>:index=<i>"
+  CorridorKind kind = CorridorKind::kStraight;
+  bool turns_left = false;            // L only: the branch goes to -x
+  std::vector<double> leg_lengths_m;  // first leg, then the branch (L) or left, right (T)
+  std::vector<double> widths_m;       // first leg, then the branch / crossing corridor
+  double length_m = 0.0;              // sum of leg_lengths_m
+  double shortest_path_m = 0.0;       // shortest_free_path_m from the start to a goal
+};
+
+// World `index` of the set drawn from `seed`: a pure function of (index, seed, options), the
+// same with any standard library (own uniform draws on std::mt19937_64), so a set of N worlds is
+// a prefix of a set of M > N worlds. Every world has a clear start and a reachable goal (checked:
+// throws std::logic_error otherwise).
+GeneratedWorld generate_world(int index, std::uint64_t seed,
+                              const WorldGeneratorOptions& options = {});
+
+// Worlds 0..count-1 of `seed`; the kinds are drawn with equal probability.
+std::vector<World> generate_worlds(int count, std::uint64_t seed,
+                                   const WorldGeneratorOptions& options = {});
+
+}  // namespace omninav::sim

@@ -1,0 +1,66 @@
+#include "edges/floor_boundary.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "sim/ground_truth.h"
+#include "sim/renderer.h"
+#include "sim/world_io.h"
+
+namespace omninav {
+namespace {
+
+// The true free floor along a robot-frame azimuth: distance at floor level to the first wall.
+double true_floor_run(const sim::World& world, const Pose2& pose, double azimuth) {
+  const double yaw = pose.heading_rad + azimuth;
+  const auto d = sim::ray_depth(world, Eigen::Vector3d(pose.position_m.x(), pose.position_m.y(), 0.003),
+                                Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0));
+  return d ? *d : 1e9;
+}
+
+TEST(FloorBoundary, CorridorWallsFeetAtTheirDistance) {
+  const Calibration calib = load_calibration("default");
+  const sim::World world = sim::load_world("corridor_20m");
+  const sim::Renderer renderer(world, calib);
+  Pose2 pose;
+  pose.position_m = {0.2, 7.0};
+  pose.heading_rad = 88.0 * M_PI / 180.0;
+  const FloorBoundary fb = detect_floor_boundary(renderer.render(pose, 3), calib);
+  ASSERT_EQ(fb.distance_m.size(), 360u);
+  int checked = 0, close = 0;
+  for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+    const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+    const double truth = true_floor_run(world, pose, az);
+    if (truth > 4.0) continue;  // far along the corridor: the bin's width spans metres of wall
+    ++checked;
+    // Within 5 % (a 1-degree bin spans a range of distances on an oblique wall) and never beyond
+    // the wall: the floor is not claimed free where it is not.
+    if (fb.distance_m[i] >= 0.0 && std::abs(fb.distance_m[i] - truth) <= 0.05 * truth) ++close;
+  }
+  EXPECT_GT(checked, 200);
+  EXPECT_GE(close, 0.95 * checked) << close << " of " << checked;
+  // Straight ahead the corridor is open (the right wall is 20 m away): the boundary is far.
+  const int ahead = static_cast<int>(fb.distance_m.size() / 2);
+  EXPECT_GT(fb.distance_m[ahead], 5.0);
+  EXPECT_EQ(fb.points.size(), fb.distance_m.size() - fb.unseen_bins());
+}
+
+TEST(FloorBoundary, BlankImageSeesNoFloorAndBadOptionsAreNamed) {
+  const Calibration calib = load_calibration("default");
+  const cv::Mat blank(calib.camera.height_px, calib.camera.width_px, CV_8UC1, cv::Scalar(80));
+  const FloorBoundary fb = detect_floor_boundary(blank, calib);
+  EXPECT_EQ(fb.unseen_bins(), 360);  // nothing seen is nothing claimed free
+  FloorBoundaryOptions bad;
+  bad.bin_deg = 7.0;
+  try {
+    detect_floor_boundary(blank, calib, bad);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bin_deg"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace omninav
