@@ -18,6 +18,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   int status = 0;
   const Streams io{out, err, in, status};
   add_run_command(app, io);
+  add_eval_command(app, io);
   add_render_command(app, io);
   add_camera_command(app, io);
   add_process_command(app, io);

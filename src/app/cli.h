@@ -28,5 +28,6 @@ void add_camera_command(CLI::App& app, const Streams& io);
 void add_worlds_command(CLI::App& app, const Streams& io);
 void add_process_command(CLI::App& app, const Streams& io);
 void add_run_command(CLI::App& app, const Streams& io);
+void add_eval_command(CLI::App& app, const Streams& io);
 
 }  // namespace omninav::app

@@ -65,6 +65,9 @@ void PipelineOptions::check() const {
     throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
   }
   floor_boundary.check();
+  if (!(floor_boundary_range_m >= 0.0)) {
+    throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be >= 0");
+  }
   if (!(unseen_floor_distance_m > 0.0)) {
     throw_input_error("pipeline options", 0, "unseen_floor_distance_m", "must be > 0");
   }
@@ -125,8 +128,11 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     }
     if (options.floor_boundary_in_decision && !result.floor_boundary.distance_m.empty()) {
       const FloorBoundary& fb = result.floor_boundary;
+      const double reach =
+          options.floor_boundary_range_m > 0.0 ? options.floor_boundary_range_m : options.decision.range_m;
       for (size_t i = 0; i < fb.distance_m.size(); ++i) {
         const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+        if (fb.distance_m[i] > reach) continue;
         const double dist = fb.distance_m[i] < 0.0 ? options.unseen_floor_distance_m : fb.distance_m[i];
         result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));
       }

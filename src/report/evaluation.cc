@@ -1,0 +1,327 @@
+#include "report/evaluation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <iomanip>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "common/error.h"
+#include "sim/free_path.h"
+
+namespace omninav::sim {
+namespace {
+
+constexpr double kUnlimitedRangeM = 1000.0;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The direction (mod 180 deg) of the wall or box side nearest to p.
+std::optional<double> nearest_wall_direction(const std::vector<Segment2>& segments, const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<double> dir;
+  for (const Segment2& s : segments) {
+    const double d = distance_to_segment(p, s.a, s.b);
+    if (d < best) {
+      best = d;
+      dir = std::atan2(s.b.y() - s.a.y(), s.b.x() - s.a.x());
+    }
+  }
+  return dir;
+}
+
+double axial_difference_deg(double a, double b) {
+  double d = std::fmod(std::abs(a - b), M_PI);
+  return std::min(d, M_PI - d) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+std::string EvalConfig::label() const {
+  std::ostringstream s;
+  s << to_string(strategy) << "@";
+  if (range_m > 0.0) {
+    s << range_m << "m";
+  } else {
+    s << "unlimited";
+  }
+  return s.str();
+}
+
+void EvalOptions::check() const {
+  if (seeds < 1) throw InputError("--seeds: must be >= 1");
+  if (jobs < 1) throw InputError("--jobs: must be >= 1");
+  if (configs.empty()) throw InputError("--strategy: at least one configuration is needed");
+  if (!(parallel_tolerance_deg > 0.0 && parallel_tolerance_deg < 90.0)) {
+    throw InputError("parallel_tolerance_deg: must be in (0, 90)");
+  }
+}
+
+RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
+  RunOptions options;
+  options.seed = seed;
+  DecisionOptions& d = options.navigator.pipeline.decision;
+  d.strategy = config.strategy;
+  if (config.range_m > 0.0) {
+    d.range_m = config.range_m;
+  } else {
+    // Unlimited: every point counts; an empty area keeps the width the default range gives, and
+    // the floor must still be seen to the default range.
+    const DecisionOptions defaults;
+    d.min_width_deg = defaults.min_width_rad() * 180.0 / M_PI;
+    d.range_m = kUnlimitedRangeM;
+    options.navigator.pipeline.floor_boundary_range_m = defaults.range_m;
+  }
+  return options;
+}
+
+EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResult& run,
+                     double parallel_tolerance_deg) {
+  EvalRecord r;
+  r.world = world.name;
+  r.source = world.source;
+  r.seed = run.seed;
+  r.config = config;
+  r.success = run.success;
+  r.collision = run.collision;
+  r.stops = static_cast<int>(run.stops.size());
+  r.path_length_m = run.path_length_m;
+  r.min_clearance_m = run.min_clearance_m;
+  r.map_drift_m = run.final_position_drift_m;
+  r.wall_time_s = run.wall_time_s;
+  r.shortest_path_m = shortest_free_path_m(world, world.start.position_m, world.robot_radius_m);
+  if (r.success && r.shortest_path_m) {
+    r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
+  }
+  const std::vector<Segment2> segments = obstacle_segments(world);
+  std::vector<double> motion, edges, planes, decision, total;
+  for (size_t i = 0; i < run.stops.size(); ++i) {
+    const JudgedStop& s = run.stops[i];
+    motion.push_back(s.stop.motion_ms);
+    edges.push_back(s.stop.edges_ms);
+    planes.push_back(s.stop.planes_ms);
+    decision.push_back(s.stop.decision_ms);
+    total.push_back(s.stop.total_ms);
+    if (s.stop.decision_status != DecisionStatus::kOk) continue;
+    // The heading the robot took: where the next leg started, or the last turn's odometry.
+    const double heading = i + 1 < run.stops.size() ? run.stops[i + 1].true_start.heading_rad
+                                                    : s.true_end.heading_rad + s.stop.heading_change_rad;
+    const auto wall = nearest_wall_direction(segments, s.true_end.position_m);
+    if (!wall) continue;
+    ++r.decisions;
+    r.parallel_headings += axial_difference_deg(heading, *wall) <= parallel_tolerance_deg;
+  }
+  r.median_motion_ms = median(motion);
+  r.median_edges_ms = median(edges);
+  r.median_planes_ms = median(planes);
+  r.median_decision_ms = median(decision);
+  r.median_stop_ms = median(total);
+  return r;
+}
+
+std::vector<EvalRecord> run_evaluation(
+    const std::vector<World>& worlds, const Calibration& calib, const EvalOptions& options,
+    const std::function<void(int, int, const EvalRecord&)>& progress,
+    const std::function<void(const World&, const EvalRecord&, const RunResult&)>& on_run) {
+  options.check();
+  struct Task {
+    size_t world;
+    EvalConfig config;
+    uint64_t seed;
+  };
+  std::vector<Task> tasks;
+  for (size_t w = 0; w < worlds.size(); ++w) {
+    for (const EvalConfig& c : options.configs) {
+      for (int s = 0; s < options.seeds; ++s) tasks.push_back({w, c, static_cast<uint64_t>(s)});
+    }
+  }
+  std::vector<EvalRecord> records(tasks.size());
+  std::atomic<size_t> next{0};
+  std::mutex report_mutex;
+  int done = 0;
+  const auto worker = [&]() {
+    for (size_t i = next++; i < tasks.size(); i = next++) {
+      const Task& t = tasks[i];
+      const World& world = worlds[t.world];
+      EvalRecord record;
+      RunResult run;
+      try {
+        run = run_simulation(world, calib, run_options_for(t.config, t.seed));
+        record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
+      } catch (const std::exception& e) {
+        record.world = world.name;
+        record.source = world.source;
+        record.seed = t.seed;
+        record.config = t.config;
+        record.error = e.what();
+      }
+      records[i] = record;
+      const std::lock_guard<std::mutex> lock(report_mutex);
+      ++done;
+      if (on_run && record.error.empty()) on_run(world, record, run);
+      if (progress) progress(done, static_cast<int>(tasks.size()), record);
+    }
+  };
+  const int jobs = std::min<int>(options.jobs, std::max<size_t>(1, tasks.size()));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  return records;
+}
+
+std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records, const EvalOptions& options) {
+  std::vector<EvalSummary> out;
+  for (const EvalConfig& c : options.configs) {
+    EvalSummary s;
+    s.config = c;
+    std::vector<double> clearance, motion, edges, planes, decision, total;
+    double spl = 0.0, stops = 0.0;
+    int decisions = 0, parallel = 0;
+    s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
+    for (const EvalRecord& r : records) {
+      if (r.config.label() != c.label()) continue;
+      ++s.runs;
+      if (!r.error.empty()) {
+        ++s.errors;
+        continue;
+      }
+      s.successes += r.success;
+      s.collisions += r.collision;
+      spl += r.spl;
+      stops += r.stops;
+      decisions += r.decisions;
+      parallel += r.parallel_headings;
+      clearance.push_back(r.min_clearance_m);
+      s.worst_min_clearance_m = std::min(s.worst_min_clearance_m, r.min_clearance_m);
+      motion.push_back(r.median_motion_ms);
+      edges.push_back(r.median_edges_ms);
+      planes.push_back(r.median_planes_ms);
+      decision.push_back(r.median_decision_ms);
+      total.push_back(r.median_stop_ms);
+    }
+    if (s.runs > 0) {
+      s.success_rate = static_cast<double>(s.successes) / s.runs;
+      s.collision_rate = static_cast<double>(s.collisions) / s.runs;
+      s.mean_spl = spl / s.runs;
+      s.mean_stops = stops / std::max(1, s.runs - s.errors);
+    }
+    if (clearance.empty()) s.worst_min_clearance_m = 0.0;
+    s.parallel_heading_rate = decisions ? static_cast<double>(parallel) / decisions : 0.0;
+    s.median_min_clearance_m = median(clearance);
+    s.median_motion_ms = median(motion);
+    s.median_edges_ms = median(edges);
+    s.median_planes_ms = median(planes);
+    s.median_decision_ms = median(decision);
+    s.median_stop_ms = median(total);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string eval_csv(const std::vector<EvalRecord>& records) {
+  std::ostringstream o;
+  o << "world,source,config,strategy,range_m,seed,success,collision,stops,path_length_m,shortest_path_m,spl,"
+       "min_clearance_m,decisions,parallel_headings,median_motion_ms,median_edges_ms,median_planes_ms,"
+       "median_decision_ms,median_stop_ms,map_drift_m,wall_time_s,error\n";
+  o << std::setprecision(6);
+  for (const EvalRecord& r : records) {
+    std::string error = r.error;
+    std::replace(error.begin(), error.end(), ',', ';');
+    std::replace(error.begin(), error.end(), '\n', ' ');
+    o << r.world << "," << r.source << "," << r.config.label() << "," << to_string(r.config.strategy) << ","
+      << (r.config.range_m > 0 ? r.config.range_m : 0.0) << "," << r.seed << "," << r.success << ","
+      << r.collision << "," << r.stops << "," << r.path_length_m << ","
+      << (r.shortest_path_m ? std::to_string(*r.shortest_path_m) : "") << "," << r.spl << ","
+      << r.min_clearance_m << "," << r.decisions << "," << r.parallel_headings << "," << r.median_motion_ms
+      << "," << r.median_edges_ms << "," << r.median_planes_ms << "," << r.median_decision_ms << ","
+      << r.median_stop_ms << "," << r.map_drift_m << "," << r.wall_time_s << "," << error << "\n";
+  }
+  return o.str();
+}
+
+std::string eval_json(const std::vector<EvalRecord>& records, const std::vector<EvalSummary>& summary,
+                      const EvalOptions& options) {
+  using nlohmann::json;
+  json runs = json::array();
+  for (const EvalRecord& r : records) {
+    runs.push_back({{"world", r.world}, {"source", r.source}, {"config", r.config.label()},
+                    {"seed", r.seed}, {"success", r.success}, {"collision", r.collision},
+                    {"stops", r.stops}, {"path_length_m", r.path_length_m},
+                    {"shortest_path_m", r.shortest_path_m ? json(*r.shortest_path_m) : json(nullptr)},
+                    {"spl", r.spl}, {"min_clearance_m", r.min_clearance_m}, {"decisions", r.decisions},
+                    {"parallel_headings", r.parallel_headings},
+                    {"median_ms", {{"motion", r.median_motion_ms}, {"edges", r.median_edges_ms},
+                                   {"planes", r.median_planes_ms}, {"decision", r.median_decision_ms},
+                                   {"stop", r.median_stop_ms}}},
+                    {"map_drift_m", r.map_drift_m}, {"wall_time_s", r.wall_time_s}, {"error", r.error}});
+  }
+  json configs = json::array();
+  for (const EvalSummary& s : summary) {
+    configs.push_back({{"config", s.config.label()}, {"strategy", to_string(s.config.strategy)},
+                       {"range_m", s.config.range_m > 0 ? json(s.config.range_m) : json("unlimited")},
+                       {"runs", s.runs}, {"successes", s.successes}, {"collisions", s.collisions},
+                       {"errors", s.errors}, {"success_rate", s.success_rate},
+                       {"collision_rate", s.collision_rate}, {"mean_spl", s.mean_spl},
+                       {"mean_stops", s.mean_stops}, {"median_min_clearance_m", s.median_min_clearance_m},
+                       {"worst_min_clearance_m", s.worst_min_clearance_m},
+                       {"parallel_heading_rate", s.parallel_heading_rate},
+                       {"median_ms", {{"motion", s.median_motion_ms}, {"edges", s.median_edges_ms},
+                                      {"planes", s.median_planes_ms}, {"decision", s.median_decision_ms},
+                                      {"stop", s.median_stop_ms}}}});
+  }
+  json doc;
+  doc["seeds"] = options.seeds;
+  doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
+  doc["summary"] = configs;
+  doc["runs"] = runs;
+  return doc.dump(2) + "\n";
+}
+
+std::string eval_markdown(const std::vector<EvalSummary>& summary, const std::vector<EvalRecord>& records,
+                          const EvalOptions& options) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "# omninav evaluation\n\n" << records.size() << " runs, seeds 0-" << options.seeds - 1
+    << " per world and configuration. SPL: Anderson et al. 2018 (success x shortest free path / max(path, "
+       "shortest)). Parallel headings: chosen headings within "
+    << std::setprecision(0) << options.parallel_tolerance_deg
+    << " deg of the nearest wall's direction (seed 000 Fig. 11). Times: medians of the runs' per-stop medians.\n\n";
+  o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median / worst (m) "
+       "| parallel headings | motion ms | edges ms | planes ms | decision ms | stop ms |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const EvalSummary& s : summary) {
+    o << "| " << s.config.label() << " | " << s.runs << " | " << std::setprecision(1) << 100 * s.success_rate
+      << " % | " << 100 * s.collision_rate << " % | " << s.errors << " | " << std::setprecision(3) << s.mean_spl
+      << " | " << std::setprecision(1) << s.mean_stops << " | " << std::setprecision(2)
+      << s.median_min_clearance_m << " / " << s.worst_min_clearance_m << " | " << std::setprecision(1)
+      << 100 * s.parallel_heading_rate << " % | " << std::setprecision(0) << s.median_motion_ms << " | "
+      << s.median_edges_ms << " | " << s.median_planes_ms << " | " << std::setprecision(1)
+      << s.median_decision_ms << " | " << std::setprecision(0) << s.median_stop_ms << " |\n";
+  }
+  bool header = false;
+  for (const EvalRecord& r : records) {
+    if (r.success) continue;
+    if (!header) {
+      o << "\n## Runs that did not reach a goal\n\n| world | configuration | seed | outcome | stops | min clearance (m) |\n|---|---|---|---|---|---|\n";
+      header = true;
+    }
+    o << "| " << r.world << " | " << r.config.label() << " | " << r.seed << " | "
+      << (!r.error.empty() ? "error: " + r.error : r.collision ? std::string("collision") : std::string("stops used up"))
+      << " | " << r.stops << " | " << std::setprecision(2) << r.min_clearance_m << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace omninav::sim

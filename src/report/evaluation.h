@@ -1,0 +1,85 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "navigation/heading_decision.h"
+#include "report/sim_run.h"
+#include "sim/world.h"
+
+namespace omninav::sim {
+
+// One configuration the harness compares: a decision strategy at a search range.
+struct EvalConfig {
+  DecisionStrategy strategy = DecisionStrategy::kSectors;
+  double range_m = 2.0;  // <= 0: unlimited (every point counts; empty areas keep the 2 m width)
+  std::string label() const;  // "sectors@2m", "lines@unlimited"
+};
+
+struct EvalOptions {
+  int seeds = 2;                 // seeds 0 .. seeds-1 per world and configuration
+  int jobs = 1;                  // runs in parallel
+  std::vector<EvalConfig> configs = {EvalConfig{}};
+  double parallel_tolerance_deg = 10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction
+  void check() const;            // throws InputError naming the option
+};
+
+// One run of the harness, judged.
+struct EvalRecord {
+  std::string world;             // the world's name
+  std::string source;            // its file
+  uint64_t seed = 0;
+  EvalConfig config;
+  bool success = false, collision = false;
+  int stops = 0;
+  double path_length_m = 0.0;
+  std::optional<double> shortest_path_m;  // the shortest free path (sim::shortest_free_path_m)
+  double spl = 0.0;              // success * shortest / max(path, shortest) (Anderson et al. 2018)
+  double min_clearance_m = 0.0;
+  int decisions = 0;             // stops whose decision chose a heading
+  int parallel_headings = 0;     // ... within parallel_tolerance_deg of the nearest wall's direction
+  double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
+         median_stop_ms = 0;
+  double map_drift_m = 0.0;
+  double wall_time_s = 0.0;
+  std::string error;             // a run that threw (reported, never hidden)
+};
+
+// A configuration's figures over all its runs.
+struct EvalSummary {
+  EvalConfig config;
+  int runs = 0, successes = 0, collisions = 0, errors = 0;
+  double success_rate = 0, collision_rate = 0, mean_spl = 0, mean_stops = 0;
+  double median_min_clearance_m = 0, worst_min_clearance_m = 0;
+  double parallel_heading_rate = 0;  // over all decisions
+  double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
+         median_stop_ms = 0;
+};
+
+// The options a configuration runs with (the navigator's defaults otherwise).
+RunOptions run_options_for(const EvalConfig& config, uint64_t seed);
+
+// Judges one finished run (SPL, Fig. 11 parallel headings, median stage times).
+EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResult& run,
+                     double parallel_tolerance_deg);
+
+// Runs every world x configuration x seed, `jobs` at a time; `progress(done, total, record)` is
+// called as each run finishes (from the worker threads, serialised). Records come back in a
+// fixed order whatever the jobs.
+std::vector<EvalRecord> run_evaluation(
+    const std::vector<World>& worlds, const Calibration& calib, const EvalOptions& options,
+    const std::function<void(int, int, const EvalRecord&)>& progress = {},
+    const std::function<void(const World&, const EvalRecord&, const RunResult&)>& on_run = {});
+
+std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records, const EvalOptions& options);
+
+std::string eval_csv(const std::vector<EvalRecord>& records);
+std::string eval_json(const std::vector<EvalRecord>& records, const std::vector<EvalSummary>& summary,
+                      const EvalOptions& options);
+std::string eval_markdown(const std::vector<EvalSummary>& summary, const std::vector<EvalRecord>& records,
+                          const EvalOptions& options);
+
+}  // namespace omninav::sim
