@@ -51,7 +51,12 @@ void run_run(const RunArgs& args, const Streams& io) {
 
   const sim::RunResult run = sim::run_simulation(world, calib, options, [&](const sim::JudgedStop& s, int max) {
     const StopRecord& r = s.stop;
-    io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": motion " << to_string(r.motion_status)
+    io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": ";
+    if (std::abs(r.pre_turn_rad) > 0.0) {
+      io.out << "path not seen free, turned " << std::fixed << std::setprecision(1) << r.pre_turn_rad * 180.0 / M_PI
+             << " deg first, ";
+    }
+    io.out << "motion " << to_string(r.motion_status)
            << ", " << r.edge_points << " edge points, decision " << to_string(r.decision_status) << ", turn "
            << std::fixed << std::setprecision(1) << r.heading_change_rad * 180.0 / M_PI << " deg, at ("
            << std::setprecision(2) << s.true_end.position_m.x() << ", " << s.true_end.position_m.y()
@@ -64,13 +69,16 @@ void run_run(const RunArgs& args, const Streams& io) {
   write_text_atomically(dir / "run.json", sim::run_json(run, options));
   write_text_atomically(dir / "map.ply", sim::map_ply(run));
   sim::write_topview_png(dir / "topview.png", run, world);
+  write_text_atomically(dir / "topview.svg", sim::topview_svg(run, world));
+  write_text_atomically(dir / "floor_boundary.csv", sim::floor_boundary_csv(run));
+  sim::write_floor_boundary_png(dir / "floor_boundary.png", run, world);
   io.out << (run.success ? "success" : run.collision ? "collision" : "goal not reached") << ": "
          << run.stops.size() << " stops, path " << std::setprecision(1) << std::fixed << run.path_length_m
          << " m, min clearance " << std::setprecision(2) << run.min_clearance_m << " m, map drift "
          << run.final_position_drift_m << " m / " << std::setprecision(1) << run.final_heading_drift_deg
          << " deg, " << run.wall_time_s << " s\n";
-  io.out << "wrote " << (dir / "run.json").string() << ", " << (dir / "topview.png").string() << ", "
-         << (dir / "map.ply").string() << "\n";
+  io.out << "wrote " << (dir / "run.json").string() << ", topview.png, topview.svg, floor_boundary.csv, "
+         << "floor_boundary.png, map.ply\n";
   if (!run.success) io.status = 1;
 }
 

@@ -26,6 +26,29 @@ int FloorBoundary::unseen_bins() const {
   return n;
 }
 
+std::vector<double> FloorBoundary::filled_distance_m(double fallback_m) const {
+  const int n = static_cast<int>(distance_m.size());
+  std::vector<double> out = distance_m;
+  int first_seen = -1;
+  for (int i = 0; i < n && first_seen < 0; ++i) {
+    if (distance_m[i] >= 0.0) first_seen = i;
+  }
+  if (first_seen < 0) {
+    std::fill(out.begin(), out.end(), fallback_m);
+    return out;
+  }
+  // Walk once around the circle from a seen bin; each unseen run is bounded by seen bins.
+  int prev = first_seen;
+  for (int k = 1; k <= n; ++k) {
+    const int i = (first_seen + k) % n;
+    if (distance_m[i] < 0.0) continue;
+    const double fill = std::min(distance_m[prev], distance_m[i]);
+    for (int j = (prev + 1) % n; j != i; j = (j + 1) % n) out[j] = fill;
+    prev = i;
+  }
+  return out;
+}
+
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,
                                     const FloorBoundaryOptions& options) {
   options.check();

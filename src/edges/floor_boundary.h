@@ -36,6 +36,10 @@ struct FloorBoundary {
   double ms = 0.0;
 
   int unseen_bins() const;
+  // Every bin's distance with the unseen ones filled: a run of unseen bins takes the nearer of the
+  // distances seen at its two ends (a wall whose foot did not show continues between its seen
+  // parts, as a closed door between its jambs); `fallback_m` when no bin was seen.
+  std::vector<double> filled_distance_m(double fallback_m) const;
 };
 
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,

@@ -10,6 +10,11 @@ void NavigatorOptions::check() const {
   pipeline.check();
   if (!(leg_length_m > 0.0)) throw_input_error("navigator options", 0, "leg_length_m", "must be > 0");
   if (images_per_leg < 3) throw_input_error("navigator options", 0, "images_per_leg", "must be >= 3");
+  if (!(path_margin_m >= 0.0)) throw_input_error("navigator options", 0, "path_margin_m", "must be >= 0");
+  if (!(path_scan_step_deg > 0.0 && path_scan_step_deg <= 180.0)) {
+    throw_input_error("navigator options", 0, "path_scan_step_deg", "must be in (0, 180]");
+  }
+  if (max_path_checks < 1) throw_input_error("navigator options", 0, "max_path_checks", "must be >= 1");
   if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
     throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
   }
@@ -31,17 +36,81 @@ Pose2 compose(const Pose2& a, const Rigid3d& a_from_b) {
   return out;
 }
 
+// Whether the floor boundary (robot frame; unseen bins filled, FloorBoundary::filled_distance_m)
+// leaves the swept rectangle ahead of a heading free.
+bool path_free(const FloorBoundary& fb, double heading_rad, double length_m, double half_width_m, double unseen_m) {
+  const Eigen::Rotation2Dd to_path(-heading_rad);
+  const std::vector<double> filled = fb.filled_distance_m(unseen_m);
+  for (size_t i = 0; i < filled.size(); ++i) {
+    const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+    const Eigen::Vector2d p = to_path * Eigen::Vector2d(filled[i] * std::cos(az), filled[i] * std::sin(az));
+    if (p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const StopRecord& Navigator::step(Robot& robot) {
   StopRecord rec;
   rec.index = static_cast<int>(stops_.size());
-  rec.start_estimate = pose_;
 
   // Advance capturing images at equal spacing; the first image is taken at the stop.
   Leg leg;
+  cv::Mat first = robot.capture();
+  if (options_.check_path_before_leg) {
+    // Look before driving: the leg's path must be seen to be floor; else turn to the nearest
+    // heading that is, and look again from there.
+    const double length = options_.leg_length_m + options_.pipeline.decision.robot_radius_m;
+    const double half_width = options_.pipeline.decision.robot_radius_m + options_.path_margin_m;
+    const double unseen = options_.pipeline.unseen_floor_distance_m;
+    const double step = options_.path_scan_step_deg * M_PI / 180.0;
+    for (int check = 0; check < options_.max_path_checks; ++check) {
+      ++rec.path_checks;
+      const FloorBoundary fb = detect_floor_boundary(first, calib_, options_.pipeline.floor_boundary);
+      if (path_free(fb, 0.0, length, half_width, unseen)) {
+        rec.path_clear = true;
+        break;
+      }
+      rec.path_clear = false;
+      double turn = options_.turn_step_deg * M_PI / 180.0;
+      for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
+        if (path_free(fb, k * step, length, half_width, unseen)) {
+          turn = k * step;
+          break;
+        }
+        if (path_free(fb, -k * step, length, half_width, unseen)) {
+          turn = -k * step;
+          break;
+        }
+      }
+      const double before = robot.odometry_rotation_rad();
+      robot.rotate(turn);
+      const double turned = robot.odometry_rotation_rad() - before;
+      rec.pre_turn_rad += turned;
+      pose_.heading_rad = wrap_angle(pose_.heading_rad + turned);
+      first = robot.capture();
+    }
+    if (!rec.path_clear) {
+      rec.path_clear = path_free(detect_floor_boundary(first, calib_, options_.pipeline.floor_boundary), 0.0,
+                                 length, half_width, unseen);
+    }
+  }
+  rec.start_estimate = pose_;
+  if (!rec.path_clear) {
+    // Nowhere to go that the images show free: stay, and turn by the fixed step for the next look.
+    rec.end_estimate = pose_;
+    rec.motion_status = MotionStatus::kInsufficientTranslation;
+    rec.decision_status = DecisionStatus::kNoEmptyArea;
+    const double before = robot.odometry_rotation_rad();
+    robot.rotate(options_.turn_step_deg * M_PI / 180.0);
+    rec.heading_change_rad = robot.odometry_rotation_rad() - before;
+    pose_.heading_rad = wrap_angle(pose_.heading_rad + rec.heading_change_rad);
+    stops_.push_back(std::move(rec));
+    return stops_.back();
+  }
   const double start_odometry = robot.odometry_distance_m();
-  leg.images.push_back(robot.capture());
+  leg.images.push_back(first);
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   for (int k = 1; k < options_.images_per_leg && !rec.bumped; ++k) {
     rec.bumped = !robot.advance(spacing);
@@ -86,6 +155,15 @@ const StopRecord& Navigator::step(Robot& robot) {
     for (const Eigen::Vector3d& p : result.planes.samples) {
       map_.plane_points.push_back(map_from_cam0 * p);
       map_.plane_stop.push_back(rec.index);
+    }
+  }
+
+  // The floor boundary of the leg's last image, placed by the estimated end pose.
+  if (result.motion.status == MotionStatus::kOk && result.motion.metric) {
+    const Eigen::Rotation2Dd map_from_robot_rotation(rec.end_estimate.heading_rad);
+    for (const Eigen::Vector2d& p : result.floor_boundary.points) {
+      map_.floor_boundary.push_back(rec.end_estimate.position_m + map_from_robot_rotation * p);
+      map_.floor_boundary_stop.push_back(rec.index);
     }
   }
 

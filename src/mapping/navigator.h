@@ -15,7 +15,19 @@ struct NavigatorOptions {
   double leg_length_m = 1.25;     // advance per stop (seed 000 §VI: 16 stops over 20 m)
   int images_per_leg = 10;        // captured at equal spacing, the first at the stop
   double turn_step_deg = 45.0;    // in-place turn when there is no empty area (then measure again)
-  bool decide_with_map = true;    // the decision also sees the map of earlier stops nearby
+  // The decision also sees the map of earlier stops nearby. Off by default: far observations
+  // from earlier stops are the least accurate points, and once they come within range they block
+  // open ways (the floor boundary now covers walls the current leg drives parallel to).
+  bool decide_with_map = false;
+  // Extension to the seeds: before each leg, the floor boundary of the image at the stop must show
+  // free floor over the leg's swept path (the robot's width plus `path_margin_m` a side, the leg's
+  // length plus the radius). When it does not, the robot turns to the nearest heading, in steps
+  // of `path_scan_step_deg` either way, whose path is free, and looks again; with none it turns by
+  // `turn_step_deg`. A heading the decision chose is never driven into a wall the image shows.
+  bool check_path_before_leg = true;
+  double path_margin_m = 0.05;
+  double path_scan_step_deg = 15.0;
+  int max_path_checks = 4;          // images looked at before a leg at most
 
   void check() const;  // throws InputError naming the option
 };
@@ -31,6 +43,9 @@ struct StopRecord {
   MotionStatus motion_status = MotionStatus::kTooFewTracks;
   DecisionStatus decision_status = DecisionStatus::kInsufficientData;
   double heading_change_rad = 0.0;  // the turn executed after the leg
+  double pre_turn_rad = 0.0;        // turns before the leg because its path was not seen free
+  int path_checks = 0;              // images checked before the leg
+  bool path_clear = true;           // the leg's path was seen free before it was driven
   HeadingDecision decision;
   int edge_points = 0, kept_triangles = 0;
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
@@ -41,6 +56,9 @@ struct EnvironmentMap {
   std::vector<Eigen::Vector3d> edge_points;
   std::vector<Eigen::Vector3d> plane_points;
   std::vector<int> edge_stop, plane_stop;  // the stop each point comes from
+  // The floor's boundary seen in the last image of each stop (seed 000 Fig. 16), on the floor.
+  std::vector<Eigen::Vector2d> floor_boundary;
+  std::vector<int> floor_boundary_stop;
 };
 
 // The closed loop of seed 000 §II on any Robot: advance capturing images, process the leg,

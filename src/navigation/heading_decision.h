@@ -18,7 +18,7 @@ struct DecisionOptions {
   double sector_width_deg = 5.0;     // sectors strategy
   int empty_sector_max_points = 3;   // a sector with at most this many points is empty (Fig. 6)
   double robot_radius_m = 0.25;
-  double clearance_margin_m = 0.15;  // on each side of the robot
+  double clearance_margin_m = 0.08;  // on each side of the robot (19 deg at 2 m: four 5-deg sectors)
   // Minimum width of an empty area; <= 0 derives it: the angle the robot's width plus margins
   // subtends at the search range, 2 asin((radius + margin) / range).
   double min_width_deg = 0.0;

@@ -130,10 +130,11 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
       const FloorBoundary& fb = result.floor_boundary;
       const double reach =
           options.floor_boundary_range_m > 0.0 ? options.floor_boundary_range_m : options.decision.range_m;
-      for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+      const std::vector<double> filled = fb.filled_distance_m(options.unseen_floor_distance_m);
+      for (size_t i = 0; i < filled.size(); ++i) {
         const double az = -M_PI + (i + 0.5) * fb.bin_rad;
-        if (fb.distance_m[i] > reach) continue;
-        const double dist = fb.distance_m[i] < 0.0 ? options.unseen_floor_distance_m : fb.distance_m[i];
+        if (filled[i] > reach) continue;
+        const double dist = filled[i];
         result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));
       }
     }

@@ -42,8 +42,8 @@ struct PipelineOptions {
   double floor_edge_min_depression_deg = 10.0;
   // Extension to the seeds: free means seen to be floor. The floor's boundary in the last image
   // (edges/floor_boundary.h) joins the decision's points: one point per azimuth bin where the
-  // floor ends within the search range, and one at `unseen_floor_distance_m` where no floor
-  // boundary was seen at all. Without it, a closed door whose foot barely contrasts with the floor
+  // floor ends within the search range; bins where no boundary was seen take the nearer distance
+  // seen at the ends of their run (`unseen_floor_distance_m` when nothing was seen at all). Without it, a closed door whose foot barely contrasts with the floor
   // leaves a door-sized gap in the wall's planes that the decision takes for an opening.
   bool floor_boundary_in_decision = true;
   FloorBoundaryOptions floor_boundary;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,6 +15,47 @@ namespace omninav::sim {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
+
+// The drawing's frame: world bounds padded by 0.5 m, scaled to about 1000 px, y up.
+struct Canvas {
+  Eigen::Vector2d lo, hi;
+  double scale = 1.0;
+  int width = 0, height = 0;
+
+  explicit Canvas(const World& world) {
+    std::tie(lo, hi) = floor_plan_bounds(world);
+    lo -= Eigen::Vector2d(0.5, 0.5);
+    hi += Eigen::Vector2d(0.5, 0.5);
+    scale = std::min(1000.0 / (hi.x() - lo.x()), 1000.0 / (hi.y() - lo.y()));
+    width = static_cast<int>((hi.x() - lo.x()) * scale);
+    height = static_cast<int>((hi.y() - lo.y()) * scale);
+  }
+  Eigen::Vector2d to_px(const Eigen::Vector2d& p) const {
+    return {(p.x() - lo.x()) * scale, (hi.y() - p.y()) * scale};
+  }
+  cv::Point pt(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d q = to_px(p);
+    return cv::Point(static_cast<int>(q.x()), static_cast<int>(q.y()));
+  }
+};
+
+// One point per cell of `cell_m`, for drawings that would otherwise hold every map point.
+template <typename Points>
+std::vector<Eigen::Vector2d> thinned(const Points& points, double cell_m) {
+  std::set<std::pair<long, long>> seen;
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : points) {
+    const Eigen::Vector2d q = p.template head<2>();
+    if (seen.insert({std::lround(q.x() / cell_m), std::lround(q.y() / cell_m)}).second) out.push_back(q);
+  }
+  return out;
+}
+
+cv::Scalar stop_colour_bgr(int stop) {
+  static const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214},
+                                        {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {34, 189, 188}};
+  return kColours[stop % 8];
+}
 
 nlohmann::json pose_json(const Pose2& p) {
   return {{"x", p.position_m.x()}, {"y", p.position_m.y()}, {"heading_deg", p.heading_rad * kDeg}};
@@ -45,6 +87,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                                    {"points_in_range", r.decision.points_in_range},
                                    {"empty_areas", areas}}},
                      {"turn_deg", r.heading_change_rad * kDeg},
+                     {"path_check", {{"images", r.path_checks}, {"clear", r.path_clear},
+                                     {"turn_before_leg_deg", r.pre_turn_rad * kDeg}}},
                      {"edge_points", r.edge_points},
                      {"kept_triangles", r.kept_triangles},
                      {"clearance_m", s.clearance_m},
@@ -122,6 +166,84 @@ void write_topview_png(const std::filesystem::path& file, const RunResult& run, 
     cv::rectangle(img, e - cv::Point(7, 7), e + cv::Point(7, 7), cv::Scalar(0, 0, 0), cv::FILLED);
   }
   for (const Goal& g : world.goals) cv::circle(img, px(g.position), static_cast<int>(g.radius_m * scale), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+  write_file_atomically(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
+}
+
+}  // namespace omninav::sim
+
+namespace omninav::sim {
+
+std::string topview_svg(const RunResult& run, const World& world) {
+  const Canvas c(world);
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << c.width << "\" height=\"" << c.height
+    << "\" viewBox=\"0 0 " << c.width << " " << c.height << "\">\n"
+    << "<title>omninav run: " << world.name << ", seed " << run.seed << "</title>\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"#c8c8c8\" stroke-width=\"2\">\n";
+  const auto line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* colour, double width) {
+    const Eigen::Vector2d p = c.to_px(a), q = c.to_px(b);
+    o << "<line x1=\"" << p.x() << "\" y1=\"" << p.y() << "\" x2=\"" << q.x() << "\" y2=\"" << q.y() << "\"";
+    if (colour) o << " stroke=\"" << colour << "\" stroke-width=\"" << width << "\"";
+    o << "/>\n";
+  };
+  for (const Segment2& s : obstacle_segments(world)) line(s.a, s.b, nullptr, 0);
+  o << "</g>\n";
+  const auto dots = [&](const std::vector<Eigen::Vector2d>& points, const char* colour, const char* name) {
+    o << "<g fill=\"" << colour << "\"><desc>" << name << "</desc>\n";
+    for (const Eigen::Vector2d& p : points) {
+      const Eigen::Vector2d q = c.to_px(p);
+      o << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"1.2\"/>\n";
+    }
+    o << "</g>\n";
+  };
+  dots(thinned(run.map_world.plane_points, 0.02), "#fa9620", "plane points");
+  dots(thinned(run.map_world.edge_points, 0.02), "#285ae6", "3-D edge points");
+  const double arrow = 0.6;
+  for (const JudgedStop& s : run.stops) {
+    const Pose2& e = s.estimated_end;
+    const double chosen = e.heading_rad + s.stop.heading_change_rad;
+    line(s.estimated_start.position_m, e.position_m, "#787878", 1);
+    line(e.position_m, e.position_m + arrow * e.forward(), "#00aa00", 2.5);
+    line(e.position_m, e.position_m + arrow * Eigen::Vector2d(std::cos(chosen), std::sin(chosen)), "#dc0000", 2.5);
+  }
+  if (!run.stops.empty()) {
+    const Eigen::Vector2d s = c.to_px(run.stops.front().estimated_start.position_m);
+    const Eigen::Vector2d e = c.to_px(run.stops.back().estimated_end.position_m);
+    o << "<polygon points=\"" << s.x() << "," << s.y() - 9 << " " << s.x() - 8 << "," << s.y() + 6 << " "
+      << s.x() + 8 << "," << s.y() + 6 << "\" fill=\"black\"><title>start</title></polygon>\n";
+    o << "<rect x=\"" << e.x() - 7 << "\" y=\"" << e.y() - 7 << "\" width=\"14\" height=\"14\" fill=\"black\"><title>end</title></rect>\n";
+  }
+  for (const Goal& g : world.goals) {
+    const Eigen::Vector2d q = c.to_px(g.position);
+    o << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"" << g.radius_m * c.scale
+      << "\" fill=\"none\" stroke=\"#00c800\"><title>goal</title></circle>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::string floor_boundary_csv(const RunResult& run) {
+  std::ostringstream o;
+  o << "stop,x_m,y_m\n" << std::fixed << std::setprecision(4);
+  const auto& m = run.map_world;
+  for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
+    o << m.floor_boundary_stop[i] << "," << m.floor_boundary[i].x() << "," << m.floor_boundary[i].y() << "\n";
+  }
+  return o.str();
+}
+
+void write_floor_boundary_png(const std::filesystem::path& file, const RunResult& run, const World& world) {
+  const Canvas c(world);
+  cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (const Segment2& s : obstacle_segments(world)) cv::line(img, c.pt(s.a), c.pt(s.b), cv::Scalar(210, 210, 210), 2, cv::LINE_AA);
+  const auto& m = run.map_world;
+  for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
+    cv::circle(img, c.pt(m.floor_boundary[i]), 2, stop_colour_bgr(m.floor_boundary_stop[i]), -1, cv::LINE_AA);
+  }
+  for (const JudgedStop& s : run.stops) {
+    cv::circle(img, c.pt(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2, cv::LINE_AA);
+  }
   write_file_atomically(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
 }
 

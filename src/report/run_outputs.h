@@ -14,5 +14,13 @@ std::string map_ply(const RunResult& run);
 // topview.png in the style of seed 000 Fig. 15/17: map points, stops, current (green) and chosen
 // (red) headings, start (triangle) and end (square), the true walls faintly. Written atomically.
 void write_topview_png(const std::filesystem::path& file, const RunResult& run, const World& world);
+// topview.svg: the same drawing as vectors (map points thinned to one per 2 cm cell), metres in
+// the world frame scaled to about 1000 px; opens in any browser or Inkscape.
+std::string topview_svg(const RunResult& run, const World& world);
+// floor_boundary.csv: the floor boundary seen at each stop (seed 000 Fig. 16), world frame,
+// one row "stop,x_m,y_m" per point, after a header line.
+std::string floor_boundary_csv(const RunResult& run);
+// floor_boundary.png: those points coloured by stop over the faint true walls, with the stops.
+void write_floor_boundary_png(const std::filesystem::path& file, const RunResult& run, const World& world);
 
 }  // namespace omninav::sim

@@ -65,6 +65,9 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   result.map_world = map;
   for (auto& p : result.map_world.edge_points) p = world_from_map3 * p;
   for (auto& p : result.map_world.plane_points) p = world_from_map3 * p;
+  for (auto& p : result.map_world.floor_boundary) {
+    p = world_from_map.position_m + Eigen::Rotation2Dd(world_from_map.heading_rad) * p;
+  }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;
 }

@@ -65,8 +65,11 @@ TEST(HeadingDecision, EnclosedGivesNoEmptyArea) {
 
 TEST(HeadingDecision, SectorsTolerateAFewFalsePlanePoints) {
   std::vector<Eigen::Vector2d> points = corridor(0.0, 0.0);
-  points.push_back({1.5, 0.02});  // two stray points straight ahead (seed 000 Fig. 6)
+  points.push_back({1.5, 0.02});  // stray points spread ahead, one per sector (seed 000 Fig. 6)
   points.push_back({1.4, -0.03});
+  points.push_back({1.6, 0.25});
+  points.push_back({1.5, 0.35});
+  points.push_back({1.5, -0.35});
   DecisionOptions o;
   const HeadingDecision d = decide_heading(points, o);
   ASSERT_EQ(d.status, DecisionStatus::kOk);
@@ -93,7 +96,7 @@ TEST(HeadingDecision, RangeLimitsWhatCounts) {
 
 TEST(HeadingDecision, DefaultMinimumWidthFromRobotSize) {
   DecisionOptions o;
-  EXPECT_NEAR(o.min_width_rad(), 2 * std::asin(0.4 / 2.0), 1e-12);
+  EXPECT_NEAR(o.min_width_rad(), 2 * std::asin((0.25 + 0.08) / 2.0), 1e-12);  // radius + margin at 2 m
   o.min_width_deg = 30;
   EXPECT_NEAR(o.min_width_rad(), 30 * kDeg, 1e-12);
   o.sector_width_deg = 7;
