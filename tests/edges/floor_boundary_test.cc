@@ -62,5 +62,16 @@ TEST(FloorBoundary, BlankImageSeesNoFloorAndBadOptionsAreNamed) {
   }
 }
 
+TEST(FloorBoundary, UnseenRunsTakeTheNearerSeenEnd) {
+  FloorBoundary fb;
+  fb.bin_rad = 2 * M_PI / 8;
+  fb.distance_m = {1.0, -1, -1, 3.0, 2.0, -1, 4.0, -1};  // the last run wraps to bin 0
+  const std::vector<double> filled = fb.filled_distance_m(0.5);
+  const std::vector<double> expected = {1.0, 1.0, 1.0, 3.0, 2.0, 2.0, 4.0, 1.0};
+  EXPECT_EQ(filled, expected);
+  fb.distance_m.assign(8, -1.0);
+  EXPECT_EQ(fb.filled_distance_m(0.5), std::vector<double>(8, 0.5));
+}
+
 }  // namespace
 }  // namespace omninav

@@ -1,0 +1,99 @@
+#include "report/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "sim/world_io.h"
+
+namespace omninav::sim {
+namespace {
+
+EvalRecord record(const EvalConfig& c, bool success, bool collision, double spl, double clearance, int stops) {
+  EvalRecord r;
+  r.world = "w";
+  r.config = c;
+  r.success = success;
+  r.collision = collision;
+  r.spl = spl;
+  r.min_clearance_m = clearance;
+  r.stops = stops;
+  r.decisions = 4;
+  r.parallel_headings = success ? 3 : 1;
+  r.median_stop_ms = 100.0 * stops;
+  return r;
+}
+
+TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
+  EvalOptions options;
+  const EvalConfig sectors{DecisionStrategy::kSectors, 2.0}, lines{DecisionStrategy::kLines, 2.0};
+  options.configs = {sectors, lines};
+  std::vector<EvalRecord> records = {record(sectors, true, false, 0.9, 0.5, 10), record(sectors, true, false, 0.7, 0.3, 12),
+                                     record(sectors, false, true, 0.0, 0.25, 3), record(lines, true, false, 0.8, 0.6, 9)};
+  EvalRecord failed = record(lines, false, false, 0.0, 0.0, 0);
+  failed.error = "world.yaml:3: walls: bad";
+  records.push_back(failed);
+  const std::vector<EvalSummary> s = summarize(records, options);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].runs, 3);
+  EXPECT_EQ(s[0].successes, 2);
+  EXPECT_EQ(s[0].collisions, 1);
+  EXPECT_NEAR(s[0].success_rate, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s[0].mean_spl, (0.9 + 0.7) / 3.0, 1e-12);  // a failure counts as SPL 0
+  EXPECT_NEAR(s[0].median_min_clearance_m, 0.3, 1e-12);
+  EXPECT_NEAR(s[0].worst_min_clearance_m, 0.25, 1e-12);
+  EXPECT_NEAR(s[0].parallel_heading_rate, 7.0 / 12.0, 1e-12);
+  EXPECT_NEAR(s[0].median_stop_ms, 1000.0, 1e-9);
+  // An error is a run that counts as not successful, never a hidden one.
+  EXPECT_EQ(s[1].runs, 2);
+  EXPECT_EQ(s[1].errors, 1);
+  EXPECT_NEAR(s[1].success_rate, 0.5, 1e-12);
+
+  const std::string csv = eval_csv(records);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);  // header + 5 runs
+  EXPECT_NE(csv.find("world.yaml:3: walls: bad"), std::string::npos);
+  const nlohmann::json doc = nlohmann::json::parse(eval_json(records, s, options));
+  EXPECT_EQ(doc["summary"].size(), 2u);
+  EXPECT_EQ(doc["runs"].size(), 5u);
+  EXPECT_EQ(doc["summary"][0]["config"], "sectors@2m");
+  const std::string md = eval_markdown(s, records, options);
+  EXPECT_NE(md.find("| sectors@2m | 3 | 66.7 % | 33.3 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("collision"), std::string::npos);
+}
+
+TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
+  const RunOptions o = run_options_for({DecisionStrategy::kSectors, 0.0}, 3);
+  EXPECT_EQ(o.seed, 3u);
+  EXPECT_GT(o.navigator.pipeline.decision.range_m, 100.0);
+  EXPECT_NEAR(o.navigator.pipeline.decision.min_width_rad(), DecisionOptions{}.min_width_rad(), 1e-12);
+  EXPECT_DOUBLE_EQ(o.navigator.pipeline.floor_boundary_range_m, DecisionOptions{}.range_m);
+  EXPECT_EQ((EvalConfig{DecisionStrategy::kLines, 0.0}.label()), "lines@unlimited");
+}
+
+TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
+  const World world = load_world("corridor_20m");
+  RunResult run;
+  run.success = true;
+  run.path_length_m = 25.0;
+  const EvalRecord r = judge_run(world, EvalConfig{}, run, 10.0);
+  ASSERT_TRUE(r.shortest_path_m.has_value());
+  EXPECT_NEAR(*r.shortest_path_m, 18.75, 0.1);  // start to the goal disk's edge
+  EXPECT_NEAR(r.spl, *r.shortest_path_m / 25.0, 1e-12);
+  run.success = false;
+  EXPECT_EQ(judge_run(world, EvalConfig{}, run, 10.0).spl, 0.0);
+}
+
+TEST(Evaluation, BadOptionsAreNamed) {
+  EvalOptions o;
+  o.seeds = 0;
+  try {
+    o.check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--seeds"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace omninav::sim
