@@ -23,10 +23,8 @@ double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
 
 double squared_distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                                    const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).squaredNorm();
+  const double d = distance_to_segment(p, a, b);
+  return d * d;
 }
 
 // Distance between segments ab and cd: 0 when they cross properly, otherwise attained at one of

@@ -18,6 +18,14 @@ cv::Mat SimRobotDriver::capture() {
   return renderer_.render(robot_.true_pose(), image_seed_++);
 }
 
-bool SimRobotDriver::advance(double distance_m) { return !robot_.advance(distance_m).collided; }
+bool SimRobotDriver::advance(double distance_m) {
+  const Eigen::Vector2d before = robot_.true_pose().position_m;
+  const bool ok = !robot_.advance(distance_m).collided;
+  const Eigen::Vector2d after = robot_.true_pose().position_m;
+  for (const Goal& g : world_.goals) {
+    goal_reached_ = goal_reached_ || distance_to_segment(g.position, before, after) <= g.radius_m;
+  }
+  return ok;
+}
 
 }  // namespace omninav::sim

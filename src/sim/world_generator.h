@@ -13,8 +13,10 @@ namespace omninav::sim {
 // leg, heading +y, 0.5-1.0 m in front of the closed start end wall. Lengths are centreline
 // lengths from end wall to end wall: the first leg of an L or T runs from the start end wall to
 // the centreline of the branch (crossing) corridor, a branch from the first leg's centreline to
-// its end wall. Goals (radius `goal_radius_m`) sit on the centreline 1.0-1.5 m before the far end
-// wall(s). Walls are the ceiling's height; albedos: walls 0.65-0.85 (one shade per world,
+// its end wall. Goals (radius `goal_radius_m`) sit on the centreline `goal_setback_min_m` to
+// `goal_setback_max_m` before the far end wall(s): a robot that stops 1.25 m apart and turns back
+// when the end wall is within its 2 m search range passes through such a region wherever its
+// stops fall. Walls are the ceiling's height; albedos: walls 0.65-0.85 (one shade per world,
 // +-0.03 per wall), floor 0.30-0.40, ceiling 0.80-0.90. Lighting is the default one, exactly as
 // the loader produces it, so a world round-trips through world_to_yaml / parse_world. All
 // lengths are whole millimetres (derived points whole tenths of a millimetre).
@@ -64,7 +66,9 @@ struct WorldGeneratorOptions {
   double min_box_junction_distance_m = 1.0;
 
   double robot_radius_m = 0.25;
-  double goal_radius_m = 0.75;
+  double goal_radius_m = 1.0;
+  double goal_setback_min_m = 1.3;
+  double goal_setback_max_m = 1.7;
   // max_stops = ceil(max_stops_path_factor * shortest path / stop_advance_m) + max_stops_margin.
   double max_stops_path_factor = 2.0;
   double stop_advance_m = 1.25;

@@ -154,13 +154,13 @@ TEST_F(GeneratedSet, StartGoalsAndRoundTrip) {
     EXPECT_DOUBLE_EQ(w.robot_radius_m, 0.25);
     ASSERT_EQ(w.goals.size(), g.kind == CorridorKind::kTJunction ? 2u : 1u);
     for (const Goal& goal : w.goals) {
-      EXPECT_DOUBLE_EQ(goal.radius_m, 0.75);
-      // 1.0-1.5 m before the end wall it faces, on the centreline.
+      EXPECT_DOUBLE_EQ(goal.radius_m, 1.0);
+      // 1.3-1.7 m before the end wall it faces, on the centreline.
       const double back = g.kind == CorridorKind::kStraight ? hi.y() - goal.position.y()
                           : goal.position.x() > 0.0         ? hi.x() - goal.position.x()
                                                             : goal.position.x() - lo.x();
-      EXPECT_GE(back, 1.0 - 1e-6);
-      EXPECT_LE(back, 1.5 + 1e-6);
+      EXPECT_GE(back, 1.3 - 1e-6);
+      EXPECT_LE(back, 1.7 + 1e-6);
       EXPECT_GT(clearance_m(w, goal.position), 0.69);
     }
     EXPECT_TRUE(w.default_lighting);
