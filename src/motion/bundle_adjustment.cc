@@ -2,10 +2,12 @@
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+#include <glog/logging.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
+#include <mutex>
 
 #include "common/error.h"
 #include "geometry/bearing.h"
@@ -136,6 +138,10 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
     if (k == last) ceres_problem.SetManifold(positions[k].data(), &sphere_manifold);
   }
 
+  // Ceres reports a degenerate step (a leg whose rays barely constrain a pose) as a glog warning
+  // on stderr; the caller gets the outcome in the summary, so keep the library quiet below errors.
+  static std::once_flag quiet_glog;
+  std::call_once(quiet_glog, [] { FLAGS_minloglevel = google::GLOG_ERROR; });
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;
   solver_options.max_num_iterations = options.max_iterations;
