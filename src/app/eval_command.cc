@@ -8,7 +8,6 @@
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
-#include "common/text_parse.h"
 #include "report/evaluation.h"
 #include "report/run_outputs.h"
 #include "sim/world_io.h"
@@ -28,6 +27,19 @@ struct EvalArgs {
   bool keep_runs = true;
 };
 
+// "a,,b" -> {"a", "", "b"}.
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> items(1);
+  for (char c : text) {
+    if (c == ',') {
+      items.emplace_back();
+    } else {
+      items.back() += c;
+    }
+  }
+  return items;
+}
+
 // The worlds: every *.yaml of a directory (in name order), or a comma-separated list of files and
 // built-in names.
 std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
@@ -39,14 +51,8 @@ std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
     std::sort(names.begin(), names.end());
     if (names.empty()) throw InputError("--worlds: no .yaml world files in directory '" + spec + "'");
   } else {
-    std::string item;
-    for (char c : spec + ",") {
-      if (c == ',') {
-        if (!item.empty()) names.push_back(item);
-        item.clear();
-      } else {
-        item += c;
-      }
+    for (const std::string& item : split_commas(spec)) {
+      if (!item.empty()) names.push_back(item);
     }
     if (names.empty()) throw InputError("--worlds: expected a directory, world files or built-in names");
   }
@@ -62,23 +68,17 @@ std::vector<sim::EvalConfig> parse_configs(const std::string& strategy, const st
   if (strategy == "lines" || strategy == "both") strategies.push_back(DecisionStrategy::kLines);
   if (strategies.empty()) throw InputError("--strategy: expected sectors, lines or both, got '" + strategy + "'");
   std::vector<double> values;
-  std::string item;
-  for (char c : ranges + ",") {
-    if (c != ',') {
-      item += c;
-      continue;
-    }
+  for (const std::string& item : split_commas(ranges)) {
     if (item == "unlimited") {
       values.push_back(0.0);
-    } else {
-      char* end = nullptr;
-      const double v = std::strtod(item.c_str(), &end);
-      if (item.empty() || *end != '\0' || !(v > 0.0)) {
-        throw InputError("--range-m: expected positive metres or 'unlimited', got '" + item + "'");
-      }
-      values.push_back(v);
+      continue;
     }
-    item.clear();
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(v > 0.0)) {
+      throw InputError("--range-m: expected positive metres or 'unlimited', got '" + item + "'");
+    }
+    values.push_back(v);
   }
   std::vector<sim::EvalConfig> configs;
   for (DecisionStrategy s : strategies) {

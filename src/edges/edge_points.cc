@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "camera/image.h"
 #include "common/error.h"
 #include "geometry/bearing.h"
 
@@ -122,12 +123,8 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const HyperboloidCa
   std::vector<cv::Mat> grays(images.size()), frames(images.size());
   for (size_t k = 0; k < images.size(); ++k) {
     if (images[k].empty()) continue;
-    cv::Mat g = images[k];
-    if (g.channels() == 3) cv::cvtColor(g, g, cv::COLOR_BGR2GRAY);
-    if (g.channels() == 4) cv::cvtColor(g, g, cv::COLOR_BGRA2GRAY);
-    if (g.depth() != CV_8U) g.convertTo(g, CV_8U, g.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
-    grays[k] = g;
-    g.convertTo(frames[k], CV_32F);
+    grays[k] = to_gray8(images[k]);
+    grays[k].convertTo(frames[k], CV_32F);
   }
 
   // Canny edges of frame 0 and their gradient directions.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "camera/image.h"
 #include "common/error.h"
 
 namespace omninav {
@@ -58,12 +59,8 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
   out.bin_rad = 2.0 * M_PI / bins;
   out.distance_m.assign(bins, -1.0);
   if (image.empty()) return out;
-  cv::Mat gray = image;
-  if (gray.channels() == 3) cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
-  if (gray.channels() == 4) cv::cvtColor(gray, gray, cv::COLOR_BGRA2GRAY);
-  if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
   cv::Mat edges;
-  cv::Canny(gray, edges, options.canny_low, options.canny_high, 3, true);
+  cv::Canny(to_gray8(image), edges, options.canny_low, options.canny_high, 3, true);
 
   const HyperboloidCamera& camera = calib.camera;
   const Rigid3d robot_from_cam = calib.mount.robot_from_cam();

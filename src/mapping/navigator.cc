@@ -36,14 +36,14 @@ Pose2 compose(const Pose2& a, const Rigid3d& a_from_b) {
   return out;
 }
 
-// Whether the floor boundary (robot frame; unseen bins filled, FloorBoundary::filled_distance_m)
-// leaves the swept rectangle ahead of a heading free.
-bool path_free(const FloorBoundary& fb, double heading_rad, double length_m, double half_width_m, double unseen_m) {
+// Whether the floor's boundary (robot frame; per bin of `bin_rad`, unseen bins filled as in
+// FloorBoundary::filled_distance_m) leaves the swept rectangle ahead of a heading free.
+bool path_free(const std::vector<double>& floor_m, double bin_rad, double heading_rad, double length_m,
+               double half_width_m) {
   const Eigen::Rotation2Dd to_path(-heading_rad);
-  const std::vector<double> filled = fb.filled_distance_m(unseen_m);
-  for (size_t i = 0; i < filled.size(); ++i) {
-    const double az = -M_PI + (i + 0.5) * fb.bin_rad;
-    const Eigen::Vector2d p = to_path * Eigen::Vector2d(filled[i] * std::cos(az), filled[i] * std::sin(az));
+  for (size_t i = 0; i < floor_m.size(); ++i) {
+    const double az = -M_PI + (i + 0.5) * bin_rad;
+    const Eigen::Vector2d p = to_path * Eigen::Vector2d(floor_m[i] * std::cos(az), floor_m[i] * std::sin(az));
     if (p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m) return false;
   }
   return true;
@@ -58,54 +58,14 @@ const StopRecord& Navigator::step(Robot& robot) {
   // Advance capturing images at equal spacing; the first image is taken at the stop.
   Leg leg;
   cv::Mat first = robot.capture();
-  if (options_.check_path_before_leg) {
-    // Look before driving: the leg's path must be seen to be floor; else turn to the nearest
-    // heading that is, and look again from there.
-    const double length = options_.leg_length_m + options_.pipeline.decision.robot_radius_m;
-    const double half_width = options_.pipeline.decision.robot_radius_m + options_.path_margin_m;
-    const double unseen = options_.pipeline.unseen_floor_distance_m;
-    const double step = options_.path_scan_step_deg * M_PI / 180.0;
-    for (int check = 0; check < options_.max_path_checks; ++check) {
-      ++rec.path_checks;
-      const FloorBoundary fb = detect_floor_boundary(first, calib_, options_.pipeline.floor_boundary);
-      if (path_free(fb, 0.0, length, half_width, unseen)) {
-        rec.path_clear = true;
-        break;
-      }
-      rec.path_clear = false;
-      double turn = options_.turn_step_deg * M_PI / 180.0;
-      for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
-        if (path_free(fb, k * step, length, half_width, unseen)) {
-          turn = k * step;
-          break;
-        }
-        if (path_free(fb, -k * step, length, half_width, unseen)) {
-          turn = -k * step;
-          break;
-        }
-      }
-      const double before = robot.odometry_rotation_rad();
-      robot.rotate(turn);
-      const double turned = robot.odometry_rotation_rad() - before;
-      rec.pre_turn_rad += turned;
-      pose_.heading_rad = wrap_angle(pose_.heading_rad + turned);
-      first = robot.capture();
-    }
-    if (!rec.path_clear) {
-      rec.path_clear = path_free(detect_floor_boundary(first, calib_, options_.pipeline.floor_boundary), 0.0,
-                                 length, half_width, unseen);
-    }
-  }
+  if (options_.check_path_before_leg) look_before_leg(robot, &first, &rec);
   rec.start_estimate = pose_;
   if (!rec.path_clear) {
     // Nowhere to go that the images show free: stay, and turn by the fixed step for the next look.
     rec.end_estimate = pose_;
     rec.motion_status = MotionStatus::kInsufficientTranslation;
     rec.decision_status = DecisionStatus::kNoEmptyArea;
-    const double before = robot.odometry_rotation_rad();
-    robot.rotate(options_.turn_step_deg * M_PI / 180.0);
-    rec.heading_change_rad = robot.odometry_rotation_rad() - before;
-    pose_.heading_rad = wrap_angle(pose_.heading_rad + rec.heading_change_rad);
+    rec.heading_change_rad = turn_in_place(robot, options_.turn_step_deg * M_PI / 180.0);
     stops_.push_back(std::move(rec));
     return stops_.back();
   }
@@ -188,13 +148,46 @@ const StopRecord& Navigator::step(Robot& robot) {
   const double turn = rec.decision_status == DecisionStatus::kOk
                           ? rec.decision.heading_change_rad
                           : options_.turn_step_deg * M_PI / 180.0;
-  const double before = robot.odometry_rotation_rad();
-  robot.rotate(turn);
-  rec.heading_change_rad = robot.odometry_rotation_rad() - before;
   pose_ = rec.end_estimate;
-  pose_.heading_rad = wrap_angle(pose_.heading_rad + rec.heading_change_rad);
+  rec.heading_change_rad = turn_in_place(robot, turn);
   stops_.push_back(std::move(rec));
   return stops_.back();
+}
+
+double Navigator::turn_in_place(Robot& robot, double angle_rad) {
+  const double before = robot.odometry_rotation_rad();
+  robot.rotate(angle_rad);
+  const double turned = robot.odometry_rotation_rad() - before;
+  pose_.heading_rad = wrap_angle(pose_.heading_rad + turned);
+  return turned;
+}
+
+void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
+  const double length = options_.leg_length_m + options_.pipeline.decision.robot_radius_m;
+  const double half_width = options_.pipeline.decision.robot_radius_m + options_.path_margin_m;
+  const double step = options_.path_scan_step_deg * M_PI / 180.0;
+  // After max_path_checks turns the last image decides: drive if it shows the path free.
+  for (int check = 0;; ++check) {
+    ++rec->path_checks;
+    const FloorBoundary fb = detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
+    const std::vector<double> floor = fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m);
+    rec->path_clear = path_free(floor, fb.bin_rad, 0.0, length, half_width);
+    if (rec->path_clear || check == options_.max_path_checks) return;
+    // The nearest heading whose path is free, either way; the fixed step when there is none.
+    double turn = options_.turn_step_deg * M_PI / 180.0;
+    for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
+      if (path_free(floor, fb.bin_rad, k * step, length, half_width)) {
+        turn = k * step;
+        break;
+      }
+      if (path_free(floor, fb.bin_rad, -k * step, length, half_width)) {
+        turn = -k * step;
+        break;
+      }
+    }
+    rec->pre_turn_rad += turn_in_place(robot, turn);
+    *image = robot.capture();
+  }
 }
 
 }  // namespace omninav

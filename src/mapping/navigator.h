@@ -27,7 +27,7 @@ struct NavigatorOptions {
   bool check_path_before_leg = true;
   double path_margin_m = 0.05;
   double path_scan_step_deg = 15.0;
-  int max_path_checks = 4;          // images looked at before a leg at most
+  int max_path_checks = 4;          // turns before a leg at most (the image after the last decides)
 
   void check() const;  // throws InputError naming the option
 };
@@ -75,6 +75,12 @@ class Navigator {
   const Pose2& pose_estimate() const { return pose_; }
 
  private:
+  // Rotates in place and keeps the estimate's heading by the odometry's rotation; returns it.
+  double turn_in_place(Robot& robot, double angle_rad);
+  // Look before driving (check_path_before_leg): until the leg's path is seen free in `*image`,
+  // turns to the nearest free heading and captures again. Fills the record's path fields.
+  void look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec);
+
   Calibration calib_;
   NavigatorOptions options_;
   Pose2 pose_;  // map frame: the start is the origin heading along +x

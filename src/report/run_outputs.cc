@@ -136,15 +136,9 @@ std::string map_ply(const RunResult& run) {
 }
 
 void write_topview_png(const std::filesystem::path& file, const RunResult& run, const World& world) {
-  auto [lo, hi] = floor_plan_bounds(world);
-  lo -= Eigen::Vector2d(0.5, 0.5);
-  hi += Eigen::Vector2d(0.5, 0.5);
-  const double scale = std::min(1000.0 / (hi.x() - lo.x()), 1000.0 / (hi.y() - lo.y()));
-  const int w = static_cast<int>((hi.x() - lo.x()) * scale), h = static_cast<int>((hi.y() - lo.y()) * scale);
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto px = [&](const Eigen::Vector2d& p) {
-    return cv::Point(static_cast<int>((p.x() - lo.x()) * scale), static_cast<int>((hi.y() - p.y()) * scale));
-  };
+  const Canvas c(world);
+  cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto px = [&](const Eigen::Vector2d& p) { return c.pt(p); };
   for (const Segment2& s : obstacle_segments(world)) cv::line(img, px(s.a), px(s.b), cv::Scalar(200, 200, 200), 2, cv::LINE_AA);
   for (const auto& p : run.map_world.edge_points) cv::circle(img, px(p.head<2>()), 1, cv::Scalar(230, 90, 40), -1);
   for (const auto& p : run.map_world.plane_points) cv::circle(img, px(p.head<2>()), 1, cv::Scalar(30, 150, 250), -1);
@@ -165,7 +159,7 @@ void write_topview_png(const std::filesystem::path& file, const RunResult& run, 
     const cv::Point e = px(run.stops.back().estimated_end.position_m);
     cv::rectangle(img, e - cv::Point(7, 7), e + cv::Point(7, 7), cv::Scalar(0, 0, 0), cv::FILLED);
   }
-  for (const Goal& g : world.goals) cv::circle(img, px(g.position), static_cast<int>(g.radius_m * scale), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+  for (const Goal& g : world.goals) cv::circle(img, px(g.position), static_cast<int>(g.radius_m * c.scale), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
   write_file_atomically(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
 }
 

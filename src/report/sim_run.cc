@@ -49,9 +49,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
       result.collision = true;
       break;
     }
-    bool arrived = robot.goal_reached();
-    for (const Goal& g : world.goals) arrived = arrived || (judged.true_end.position_m - g.position).norm() <= g.radius_m;
-    if (arrived) {
+    if (robot.goal_reached()) {  // judged along every advance, the leg's end included
       result.success = true;
       break;
     }

@@ -11,7 +11,11 @@ SimRobotDriver::SimRobotDriver(const World& world, const Calibration& calib,
       robot_(world, noise, seed),
       image_seed_(seed * 100003),
       min_clearance_m_(clearance_m(world, world.start.position_m)),
-      world_(world) {}
+      world_(world) {
+  for (const Goal& g : world_.goals) {
+    goal_reached_ = goal_reached_ || (world_.start.position_m - g.position).norm() <= g.radius_m;
+  }
+}
 
 cv::Mat SimRobotDriver::capture() {
   min_clearance_m_ = std::min(min_clearance_m_, clearance_m(world_, robot_.true_pose().position_m));

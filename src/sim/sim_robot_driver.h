@@ -22,8 +22,8 @@ class SimRobotDriver : public Robot {
   // Ground truth, for the judge and the report only.
   const SimRobot& truth() const { return robot_; }
   double min_clearance_m() const { return min_clearance_m_; }  // at every image taken
-  // Whether the robot's true path has passed through a goal region (checked along every advance,
-  // not only at the stops: the robot reaches a goal it drives through).
+  // Whether the robot's true path has passed through a goal region (the start and every advance,
+  // not only the stops: the robot reaches a goal it drives through).
   bool goal_reached() const { return goal_reached_; }
 
  private:

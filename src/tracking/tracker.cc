@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "camera/image.h"
 #include "common/error.h"
 
 namespace omninav {
@@ -48,16 +49,6 @@ cv::Mat annulus_mask(const HyperboloidCamera& cam, double margin) {
     }
   }
   return mask;
-}
-
-cv::Mat to_gray8(const cv::Mat& image) {
-  cv::Mat gray = image;
-  if (gray.channels() == 3) cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
-  if (gray.channels() == 4) cv::cvtColor(gray, gray, cv::COLOR_BGRA2GRAY);
-  if (gray.depth() != CV_8U) {
-    gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
-  }
-  return gray;
 }
 
 }  // namespace

@@ -12,12 +12,16 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-LegResult run(const testing::LegSpec& spec) {
-  const testing::RenderedLeg leg = testing::render_leg(spec);
+// The pipeline on a rendered leg, with its odometry distance unless `with_odometry` is false.
+LegResult process(const testing::RenderedLeg& leg, bool with_odometry = true) {
   Leg input;
   input.images = leg.images;
-  input.distance_m = leg.distance_m;
-  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  if (with_odometry) input.distance_m = leg.distance_m;
+  return process_leg(input, leg.calib, PipelineOptions{});
+}
+
+LegResult run(const testing::LegSpec& spec) {
+  const LegResult r = process(testing::render_leg(spec));
   std::cout << spec.world << " from (" << spec.start.position_m.transpose() << ") heading "
             << spec.start.heading_rad * kDeg << ": motion " << to_string(r.motion.status)
             << ", decision " << to_string(r.decision.status) << " "
@@ -65,16 +69,13 @@ TEST(DecisionScenarios, BesideAClosedDoorDoesNotTurnIntoIt) {
   testing::LegSpec spec = testing::corridor_leg(0.0, 2.75, 78.0, 0.0);
   spec.world = "corner";
   const testing::RenderedLeg leg = testing::render_leg(spec);
-  Leg input;
-  input.images = leg.images;
-  input.distance_m = leg.distance_m;
   // The least free run over the centres of all empty areas the decision found.
   const auto worst_area = [&](const HeadingDecision& d) {
     double worst = 1e9;
     for (const EmptyArea& a : d.empty_areas) worst = std::min(worst, free_run_m(leg.world, leg.poses.back(), a.centre_rad));
     return worst;
   };
-  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  const LegResult r = process(leg);
   ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
   EXPECT_GT(free_run_m(leg.world, leg.poses.back(), r.decision.heading_change_rad), 1.5);
   EXPECT_GT(worst_area(r.decision), 1.5) << "an empty area points at a wall or the door";
@@ -90,10 +91,7 @@ TEST(DecisionScenarios, WithoutOdometryAChainedLegStillDecides) {
   // Unit scale (no distance) on a leg whose poses are chained (too few features from frame 0).
   testing::LegSpec spec = testing::corridor_leg(0.0, 1.5, 90.0, 0.3);
   spec.world = "corner";
-  const testing::RenderedLeg leg = testing::render_leg(spec);
-  Leg input;
-  input.images = leg.images;
-  const LegResult r = process_leg(input, leg.calib, PipelineOptions{});
+  const LegResult r = process(testing::render_leg(spec), /*with_odometry=*/false);
   ASSERT_EQ(r.motion.status, MotionStatus::kOk);
   EXPECT_FALSE(r.motion.metric);
   EXPECT_EQ(r.motion.anchor_frame, -1);

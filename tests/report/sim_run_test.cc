@@ -11,14 +11,19 @@ namespace {
 
 // The closed loop on the default corridor: images, calibration and odometry only on the
 // navigator's side; the simulator judges.
-TEST(SimRun, Corridor20mReachesTheGoal) {
-  const World world = load_world("corridor_20m");
+RunResult run_seed_1(const World& world) {
   RunOptions options;
   options.seed = 1;
   const RunResult run = run_simulation(world, load_calibration("default"), options);
-  std::cout << "corridor_20m seed 1: " << (run.success ? "success" : "failure") << ", "
+  std::cout << world.name << " seed 1: " << (run.success ? "success" : "failure") << ", "
             << run.stops.size() << " stops, min clearance " << run.min_clearance_m
             << " m, drift " << run.final_position_drift_m << " m, " << run.wall_time_s << " s\n";
+  return run;
+}
+
+TEST(SimRun, Corridor20mReachesTheGoal) {
+  const World world = load_world("corridor_20m");
+  const RunResult run = run_seed_1(world);
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
   EXPECT_LE(run.stops.size(), 20u);
@@ -31,12 +36,7 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
 // and pass the closed doors beside the way without turning into them.
 TEST(SimRun, CornerTurnsIntoTheBranchAndReachesTheGoal) {
   const World world = load_world("corner");
-  RunOptions options;
-  options.seed = 1;
-  const RunResult run = run_simulation(world, load_calibration("default"), options);
-  std::cout << "corner seed 1: " << (run.success ? "success" : "failure") << ", " << run.stops.size()
-            << " stops, min clearance " << run.min_clearance_m << " m, drift " << run.final_position_drift_m
-            << " m, " << run.wall_time_s << " s\n";
+  const RunResult run = run_seed_1(world);
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
   EXPECT_LE(run.stops.size(), 12u);
