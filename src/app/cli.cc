@@ -81,3 +81,16 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 }
 
 }  // namespace omninav::app
+
+namespace omninav::app {
+
+void apply_motion_flag(const std::string& value, MotionOptions* options) {
+  const auto solver = parse_relative_pose_solver(value);
+  if (!solver) {
+    throw InputError("--motion: expected auto, planar or 8point, got '" + value + "'");
+  }
+  options->solver = *solver;
+  options->floor_prior = *solver != RelativePoseSolver::kEightPoint;
+}
+
+}  // namespace omninav::app

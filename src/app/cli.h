@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "motion/leg_motion.h"
+
 namespace CLI {
 class App;
 }
@@ -31,5 +33,13 @@ void add_run_command(CLI::App& app, const Streams& io);
 void add_eval_command(CLI::App& app, const Streams& io);
 void add_inspect_command(CLI::App& app, const Streams& io);
 void add_calibrate_command(CLI::App& app, const Streams& io);
+
+// `--motion NAME` (process, run, eval) applied to motion options: auto or planar (the solver,
+// with the floor prior in bundle adjustment) or 8point (the seeds' path: the 8-point and
+// adjustment on the rays alone). InputError naming the flag for anything else.
+void apply_motion_flag(const std::string& value, MotionOptions* options);
+inline constexpr const char* kMotionFlagHelp =
+    "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
+    "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
 
 }  // namespace omninav::app

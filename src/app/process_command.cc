@@ -19,9 +19,12 @@ struct ProcessArgs {
   std::string out;
   double distance = std::nan("");
   uint64_t seed = 0;
+  std::string motion = "auto";
 };
 
 void run_process(const ProcessArgs& args, const Streams& io) {
+  PipelineOptions options;
+  apply_motion_flag(args.motion, &options.motion);
   if (args.images.empty()) throw InputError("process: --images DIR is required");
   if (args.out.empty()) throw InputError("process: --out DIR is required");
   if (!std::isnan(args.distance) && !(args.distance > 0.0 && std::isfinite(args.distance))) {
@@ -30,7 +33,6 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   const Calibration calib = load_calibration(args.calib);
   Leg leg = load_leg_images(args.images, calib.camera);
   if (!std::isnan(args.distance)) leg.distance_m = args.distance;
-  PipelineOptions options;
   options.motion.ransac.seed = args.seed;
 
   io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
@@ -94,6 +96,7 @@ void add_process_command(CLI::App& app, const Streams& io) {
                   "Odometry: metres driven from the first to the last image (metric scale)");
   cmd->add_option("--out", args->out, "Output directory (motion.json, ...)");
   cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
+  cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
   cmd->callback([args, &io]() { run_process(*args, io); });
 }
 

@@ -5,6 +5,7 @@
 #include <glog/logging.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -14,7 +15,23 @@
 
 namespace omninav {
 
+void FloorPrior::check() const {
+  if (!(up.norm() > 0.0) || !up.allFinite()) {
+    throw_input_error("bundle options", 0, "floor_prior.up", "must be a non-zero vector");
+  }
+  if (!(tilt_sigma_rad > 0.0)) {
+    throw_input_error("bundle options", 0, "floor_prior.tilt_sigma_rad", "must be > 0");
+  }
+  if (!(height_sigma > 0.0)) {
+    throw_input_error("bundle options", 0, "floor_prior.height_sigma", "must be > 0");
+  }
+  if (!(ray_sigma_rad > 0.0)) {
+    throw_input_error("bundle options", 0, "floor_prior.ray_sigma_rad", "must be > 0");
+  }
+}
+
 void BundleOptions::check() const {
+  if (floor_prior) floor_prior->check();
   if (!(last_frame_distance > 0.0)) {
     throw_input_error("bundle options", 0, "last_frame_distance", "must be > 0");
   }
@@ -67,11 +84,51 @@ struct RayResidualFrame0 {
   RayResidual ray;
 };
 
+// FloorPrior on one frame: its camk_from_cam0 rotation maps the vertical onto itself (tilt,
+// 3 components, the one along the vertical of second order) and its centre (position_scale *
+// position, frame 0) has no height; each scaled to ray-equivalent radians.
+struct FloorPriorResidual {
+  FloorPriorResidual(const FloorPrior& prior, double position_scale)
+      : up(prior.up.normalized()),
+        tilt_weight(prior.ray_sigma_rad / prior.tilt_sigma_rad),
+        height_weight(prior.ray_sigma_rad / prior.height_sigma),
+        scale(position_scale) {}
+
+  template <typename T>
+  bool operator()(const T* rotation_wxyz, const T* position, T* residual) const {
+    const T u[3] = {T(up.x()), T(up.y()), T(up.z())};
+    T up_k[3];
+    ceres::QuaternionRotatePoint(rotation_wxyz, u, up_k);
+    for (int i = 0; i < 3; ++i) residual[i] = T(tilt_weight) * (up_k[i] - u[i]);
+    residual[3] =
+        T(height_weight * scale) * (u[0] * position[0] + u[1] * position[1] + u[2] * position[2]);
+    return true;
+  }
+
+  Eigen::Vector3d up;
+  double tilt_weight, height_weight, scale;
+};
+
 double rms(const std::vector<double>& residuals) {
   if (residuals.empty()) return 0.0;
   double s = 0;
   for (double r : residuals) s += r * r;
   return std::sqrt(s / residuals.size());
+}
+
+// The prior on every frame the rays constrain (height relative to the leg: per unit of the scale
+// frame's distance).
+void add_floor_prior(const FloorPrior& prior, const BundleOptions& options, int scale_frame,
+                     std::vector<std::array<double, 4>>* rotations,
+                     std::vector<std::array<double, 3>>* positions, ceres::Problem* problem) {
+  for (size_t k = 1; k < rotations->size(); ++k) {
+    if (!problem->HasParameterBlock((*rotations)[k].data())) continue;
+    const double position_scale =
+        static_cast<int>(k) == scale_frame ? 1.0 : 1.0 / options.last_frame_distance;
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<FloorPriorResidual, 4, 4, 3>(
+                                  new FloorPriorResidual(prior, position_scale)),
+                              nullptr, (*rotations)[k].data(), (*positions)[k].data());
+  }
 }
 
 }  // namespace
@@ -134,6 +191,8 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
                                      positions[obs.frame].data(), point);
     }
   }
+  if (options.floor_prior)
+    add_floor_prior(*options.floor_prior, options, last, &rotations, &positions, &ceres_problem);
   for (int k = 1; k < num_frames; ++k) {
     if (!ceres_problem.HasParameterBlock(rotations[k].data())) continue;
     ceres_problem.SetManifold(rotations[k].data(), &quaternion_manifold);

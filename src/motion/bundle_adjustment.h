@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,18 @@ struct BundleProblem {
   std::vector<BundleObservation> observations;
 };
 
+// The robot drives on a floor: every camera of a leg stays level with frame 0 and at its height.
+// Soft priors (Gaussian, no robust loss) added to the rays' residuals, each weighted as a ray
+// observation of `ray_sigma_rad` noise would be at one sigma of the prior.
+struct FloorPrior {
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the vertical in the camera frame
+  double tilt_sigma_rad = 0.5 * M_PI / 180.0;     // 1 sigma of a frame's tilt from frame 0
+  double height_sigma = 0.01;   // 1 sigma of its height above frame 0, per last_frame_distance
+  double ray_sigma_rad = 1e-3;  // the rays' expected noise (the gate's expected_noise_rad)
+
+  void check() const;
+};
+
 struct BundleOptions {
   // Scale gauge: the last frame's position is held at this distance from frame 0 (odometry);
   // 1 when no distance is known (translation then is a unit direction).
@@ -32,6 +45,7 @@ struct BundleOptions {
   // measured converge (README, "The quality gate").
   int max_iterations = 200;
   int num_threads = 1;
+  std::optional<FloorPrior> floor_prior;  // unset: rays alone (the seeds' adjustment)
 
   void check() const;
 };

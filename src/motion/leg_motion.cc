@@ -64,6 +64,22 @@ void MotionOptions::check() const {
   if (!(max_lateral_error > 0.0)) {
     throw_input_error("motion options", 0, "max_lateral_error", "must be > 0");
   }
+  if (!(floor_tilt_sigma_deg > 0.0)) {
+    throw_input_error("motion options", 0, "floor_tilt_sigma_deg", "must be > 0");
+  }
+  if (!(floor_height_sigma > 0.0)) {
+    throw_input_error("motion options", 0, "floor_height_sigma", "must be > 0");
+  }
+  relative_pose_options(*this).check();
+}
+
+RelativePoseOptions relative_pose_options(const MotionOptions& options) {
+  RelativePoseOptions out;
+  out.solver = options.solver;
+  out.ransac = options.ransac;
+  out.up_cam = options.up_direction;
+  out.eight_point_min_inliers = options.eight_point_min_inliers;
+  return out;
 }
 
 std::string to_string(MotionStatus status) {
@@ -116,6 +132,16 @@ double median(std::vector<double> v) {
   return v[mid];
 }
 
+// The relative pose of two frames by the chosen solver (MotionOptions::solver).
+std::optional<RelativePose> two_view_motion(const Bearings& r0, const Bearings& r1,
+                                            const MotionOptions& options,
+                                            RelativePoseSolver* used = nullptr) {
+  auto solved = estimate_relative_pose(r0, r1, relative_pose_options(options));
+  if (!solved) return std::nullopt;
+  if (used) *used = solved->used;
+  return std::move(solved->pose);
+}
+
 // Bearing pairs of the given tracks between frames a and b.
 void pairs_between(const std::vector<Track>& tracks, const std::vector<int>& ids, int a, int b,
                    Bearings* ra, Bearings* rb) {
@@ -164,7 +190,7 @@ bool chained_initialization(const std::vector<Track>& tracks, const std::vector<
     if (ids.size() < 8) return false;
     Bearings a, b;
     pairs_between(tracks, ids, prev, k, &a, &b);
-    const auto rel = ransac_relative_pose(a, b, options.ransac);
+    const auto rel = two_view_motion(a, b, options);
     if (!rel) return false;
     const Eigen::Matrix3d prev_from_k = rel->cam1_from_cam0.rotation.transpose();
     if (median_parallax_deg(*rel, a, b) >= 0.5 * options.min_parallax_deg) {
@@ -190,6 +216,11 @@ double rms(const std::vector<double>& values) {
   return values.empty() ? 0.0 : std::sqrt(sum / values.size());
 }
 
+// The tracks' angular noise: their precision in pixels over the camera's median resolution.
+double expected_noise_rad(const Camera& camera, const MotionOptions& options) {
+  return options.track_precision_px / camera.median_pixels_per_radian();
+}
+
 // RMS angle between unit rays and the plane through the centre that fits them best: the smallest
 // eigenvalue of their second-moment matrix is the least mean squared sine of that angle. Small
 // when the rays bunch in one direction or one great circle (points nearly coplanar with the
@@ -211,7 +242,7 @@ MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& prob
                               const std::vector<double>& residuals, const Camera& camera, int last,
                               double leg_length, const MotionOptions& options) {
   MotionQuality q;
-  q.expected_noise_rad = options.track_precision_px / camera.median_pixels_per_radian();
+  q.expected_noise_rad = expected_noise_rad(camera, options);
   q.rms_rad = rms(residuals);
   q.rms_noise_ratio = q.rms_rad / q.expected_noise_rad;
   if (motion.bundle.initial_rms_rad > 0.0) q.rms_growth = q.rms_rad / motion.bundle.initial_rms_rad;
@@ -342,7 +373,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
     if (static_cast<int>(spanning.size()) < options.min_tracks) return false;
     Bearings a, b;
     pairs_between(tracks, spanning, 0, anchor, &a, &b);
-    const auto rel = ransac_relative_pose(a, b, options.ransac);
+    const auto rel = two_view_motion(a, b, options);
     return rel && rel->report.num_inliers >= options.min_tracks &&
            consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
   }();
@@ -363,7 +394,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
       for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
         const std::vector<int> first(spanning.begin(), spanning.begin() + count);
         pairs_between(tracks, first, 0, anchor, &r0, &rl);
-        const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+        const auto rel = two_view_motion(r0, rl, options);
         out.feature_counts.push_back(count);
         out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
       }
@@ -374,11 +405,13 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
     out.chosen_feature_count = chosen;
     const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
     pairs_between(tracks, used, 0, anchor, &r0, &rl);
-    const auto rel = ransac_relative_pose(r0, rl, options.ransac);
+    RelativePoseSolver used_solver;
+    const auto rel = two_view_motion(r0, rl, options, &used_solver);
     if (!rel || rel->report.num_inliers < options.min_tracks) {
       out.ransac_ms = ms_since(t_ransac);
       return out;
     }
+    out.anchor_solver = used_solver;
     out.ransac_inliers = rel->report.num_inliers;
     for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
     // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
@@ -434,7 +467,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
       if (static_cast<int>(ids.size()) < options.min_tracks) continue;
       Bearings a, b;
       pairs_between(tracks, ids, 0, k, &a, &b);
-      const auto rel_k = ransac_relative_pose(a, b, options.ransac);
+      const auto rel_k = two_view_motion(a, b, options);
       if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
       const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
       init[k].rotation = cam0_from_k.rotation;
@@ -482,6 +515,11 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   };
 
   BundleOptions bundle = options.bundle;
+  if (options.floor_prior) {
+    bundle.floor_prior =
+        FloorPrior{options.up_direction, options.floor_tilt_sigma_deg * M_PI / 180.0,
+                   options.floor_height_sigma, expected_noise_rad(camera, options)};
+  }
   bundle.last_frame_distance = scale;
   bundle.scale_frame = anchor;
   out.scale_frame = anchor;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "geometry/planar_motion.h"
 #include "geometry/ransac.h"
 #include "geometry/rigid3.h"
 #include "motion/bundle_adjustment.h"
@@ -27,6 +28,20 @@ struct FeatureCountOptions {
 struct MotionOptions {
   TrackerOptions tracker;
   RansacOptions ransac;
+  // Two-view motion (geometry/planar_motion.h, `--motion`): kAuto draws planar 2-point hypotheses
+  // (the robot drives on a floor) and refits six degrees of freedom with the 8-point on their
+  // inliers when there are at least eight_point_min_inliers; kEightPoint is the seeds' path.
+  RelativePoseSolver solver = RelativePoseSolver::kAuto;
+  int eight_point_min_inliers = 30;
+  // The vertical in the camera frame (the camera is mounted z-up; process_leg sets it from the
+  // mount), the axis of the planar solver's rotation.
+  Eigen::Vector3d up_direction = Eigen::Vector3d::UnitZ();
+  // Bundle adjustment knows the robot drives on a floor (motion/bundle_adjustment.h FloorPrior):
+  // every frame level with frame 0 and at its height, within these 1-sigma tolerances. Legs with
+  // few features otherwise tilt: with mei_640x480, 1.1 deg of tilt on a leg angled toward a wall.
+  bool floor_prior = true;
+  double floor_tilt_sigma_deg = 0.2;
+  double floor_height_sigma = 0.01;  // per unit of the scale frame's distance from frame 0
   FeatureCountOptions feature_count;
   BundleOptions bundle;
   int min_tracks = 12;            // spanning frame 0 and the anchor frame
@@ -66,6 +81,9 @@ struct MotionOptions {
 
   void check() const;
 };
+
+// The two-view solver's options within MotionOptions.
+RelativePoseOptions relative_pose_options(const MotionOptions& options);
 
 enum class MotionStatus {
   kOk,
@@ -123,6 +141,9 @@ struct LegMotion {
                            // -1: too few features for any pair, poses chained frame to frame
   int scale_frame = 0;     // the frame held at its odometry distance (the scale gauge)
   int ransac_inliers = 0;  // of that pair
+  // The solver whose estimate of that pair was used (kAuto resolves to kPlanar or kEightPoint);
+  // unset when the pair gave none (chained initialisation, or no estimate).
+  std::optional<RelativePoseSolver> anchor_solver;
   BundleReport bundle;
   MotionQuality quality;
   double tracking_ms = 0, ransac_ms = 0, bundle_adjustment_ms = 0;

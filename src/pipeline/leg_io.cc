@@ -85,6 +85,7 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
   doc["points"] = m.points.size();
   doc["anchor_frame"] = m.anchor_frame;
   doc["ransac_inliers"] = m.ransac_inliers;
+  doc["solver"] = m.anchor_solver ? json(to_string(*m.anchor_solver)) : json(nullptr);
   doc["feature_count"] = {{"chosen", m.chosen_feature_count}, {"curve", curve}};
   doc["bundle_adjustment"] = {{"initial_rms_rad", m.bundle.initial_rms_rad},
                               {"final_rms_rad", m.bundle.final_rms_rad},

@@ -88,6 +88,9 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     motion_options.forward_direction =
         calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
   }
+  // The planar solver's axis: the robot's vertical in the camera frame.
+  motion_options.up_direction =
+      calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
   result.motion = estimate_leg_motion(leg.images, calib.camera, leg.distance_m, motion_options);
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;
