@@ -24,6 +24,11 @@ find_package(Ceres 2.1 REQUIRED)
 
 add_subdirectory(src)
 
+# Rendered legs with ground truth, shared by the tests and the benchmarks (evaluation code).
+if(OMNINAV_BUILD_TESTS OR OMNINAV_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)
+endif()
+
 if(OMNINAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

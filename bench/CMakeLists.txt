@@ -6,7 +6,7 @@ find_package(opengv REQUIRED)
 add_executable(relpose_bench relpose_bench.cc)
 target_link_libraries(relpose_bench PRIVATE
   omninav::sim omninav::tracking omninav::geometry omninav::motion omninav::camera opengv
-  omninav_warnings)
+  Threads::Threads omninav_warnings)
 # OpenGV's headers are not warning-clean; keep them out of the project's zero-warning build.
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(relpose_bench SYSTEM PRIVATE ${opengv_includes})
@@ -21,3 +21,10 @@ target_link_libraries(edge_angle_study PRIVATE
 
 add_executable(planes_bench planes_bench.cc)
 target_link_libraries(planes_bench PRIVATE omninav::planes omninav::navigation benchmark::benchmark omninav_warnings)
+
+# Issue 11's motion figures: rendered legs of several cameras and scenarios through process_leg,
+# judged against the ground truth (omninav_testing). Markdown tables, --csv one row per leg.
+add_executable(motion_study motion_study.cc)
+target_link_libraries(motion_study PRIVATE
+  omninav::pipeline omninav_testing OpenMP::OpenMP_CXX Threads::Threads omninav_warnings)
+target_compile_definitions(motion_study PRIVATE OMNINAV_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -18,6 +18,8 @@ omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/cal
   DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
   DEPS omninav::sim omninav_test_util LABELS unit)
+omninav_add_test(render_conditions_test SOURCES sim/render_conditions_test.cc
+  DEPS omninav::sim omninav_test_util opencv_imgproc LABELS unit)
 omninav_add_test(camera_cli_test SOURCES app/camera_cli_test.cc
   DEPS omninav::app opencv_ccalib LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
@@ -25,10 +27,7 @@ omninav_add_test(app_test SOURCES app/cli_test.cc
 omninav_add_test(inspect_test SOURCES app/inspect_test.cc
   DEPS omninav::app omninav_test_util opencv_imgcodecs LABELS unit)
 
-# Test support: rendered legs with ground truth (links the simulator; tests are evaluation code).
-add_library(omninav_testing STATIC support/rendered_leg.cc support/evaluation.cc)
-target_include_directories(omninav_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(omninav_testing PUBLIC omninav::sim omninav::planes omninav::geometry opencv_imgcodecs opencv_imgproc omninav_warnings)
+# omninav_testing (rendered legs with ground truth): tests/support, added by the top level.
 
 omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)

@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include "app/cli.h"
+#include "app/conditions_flag.h"
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
@@ -24,6 +25,7 @@ struct EvalArgs {
   int jobs = 1;
   int limit = 0;
   bool keep_runs = true;
+  std::string conditions = "clean";
 };
 
 // "a,,b" -> {"a", "", "b"}.
@@ -96,6 +98,8 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   options.jobs = args.jobs;
   options.configs = parse_configs(args.strategy, args.ranges);
   if (args.limit < 0) throw InputError("--limit: must be >= 0 (0: all worlds)");
+  conditions_flag(sim::RenderOptions{}, args.conditions);  // bad names: an error naming the flag
+  options.conditions = args.conditions;
   options.check();
   const Calibration calib = load_calibration(args.calib);
   const std::vector<sim::World> worlds = load_worlds(args.worlds, args.limit);
@@ -169,6 +173,7 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--out", args->out, "Output directory (eval.csv, eval.json, eval.md, runs/)")
       ->capture_default_str();
   cmd->add_flag("!--no-runs", args->keep_runs, "Do not write each run's run.json and topview.png");
+  cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->callback([args, &io]() { run_eval(*args, io); });
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/cli.h"
+#include "app/conditions_flag.h"
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
@@ -29,6 +30,8 @@ struct RenderArgs {
   double blur = sim::RenderOptions{}.blur_sigma_px;
   int spp = sim::RenderOptions{}.samples_per_pixel;
   uint64_t seed = 0;
+  std::string conditions = "clean";
+  bool noise_given = false;  // --noise on the line: it overrides the conditions' noise
 };
 
 Pose2 pose_from_numbers(const std::vector<double>& v) {
@@ -70,8 +73,8 @@ void run_render(const RenderArgs& args, const Streams& io) {
   if (args.pose.empty() == args.poses_csv.empty()) {
     throw InputError("render: give exactly one of --pose X,Y,HEADING_DEG or --poses FILE.csv");
   }
-  sim::RenderOptions options;
-  options.noise_sigma = args.noise;
+  sim::RenderOptions options = conditions_flag(sim::RenderOptions{}, args.conditions);
+  if (args.noise_given) options.noise_sigma = args.noise;
   options.blur_sigma_px = args.blur;
   options.samples_per_pixel = args.spp;
   try {
@@ -138,14 +141,20 @@ void add_render_command(CLI::App& app, const Streams& io) {
   // --out is checked in run_render rather than marked required, so that a mistyped option is
   // reported as such instead of as a missing --out.
   cmd->add_option("--out", args->out, "Output .png (with --pose) or directory (with --poses)");
-  cmd->add_option("--noise", args->noise, "Gaussian sensor noise sigma, grey levels (0 = off)")
+  cmd->add_option(
+         "--noise", args->noise,
+         "Gaussian sensor noise sigma, grey levels (0 = off; wins over --conditions noise)")
       ->capture_default_str();
   cmd->add_option("--blur", args->blur, "Gaussian optical blur sigma, pixels (0 = off)")
       ->capture_default_str();
   cmd->add_option("--spp", args->spp, "Samples per pixel: 1, 4 or 16")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Noise seed (image i of --poses uses seed + i)")
       ->capture_default_str();
-  cmd->callback([args, &io]() { run_render(*args, io); });
+  cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
+  cmd->callback([args, cmd, &io]() {
+    args->noise_given = cmd->count("--noise") > 0;
+    run_render(*args, io);
+  });
 }
 
 }  // namespace omninav::app

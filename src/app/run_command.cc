@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include "app/cli.h"
+#include "app/conditions_flag.h"
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
@@ -22,6 +23,7 @@ struct RunArgs {
   double range_m = DecisionOptions{}.range_m;
   int max_stops = 0;
   uint64_t seed = 0;
+  std::string conditions = "clean";
 };
 
 void run_run(const RunArgs& args, const Streams& io) {
@@ -39,6 +41,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   if (!(args.range_m > 0.0)) throw InputError("--range-m: must be > 0");
   options.navigator.pipeline.decision.range_m = args.range_m;
   options.navigator.check();
+  options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
 
   const sim::World world = sim::load_world(args.world);
   const Calibration calib = load_calibration(args.calib);
@@ -105,6 +108,7 @@ void add_run_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_option("--max-stops", args->max_stops, "Stops at most (0: the world's max_stops)")
       ->capture_default_str();
+  cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->callback([args, &io]() { run_run(*args, io); });
 }
 

@@ -13,6 +13,7 @@
 
 #include "common/error.h"
 #include "sim/free_path.h"
+#include "sim/render_conditions.h"
 
 namespace omninav::sim {
 namespace {
@@ -66,6 +67,7 @@ void EvalOptions::check() const {
   if (!(parallel_tolerance_deg > 0.0 && parallel_tolerance_deg < 90.0)) {
     throw InputError("parallel_tolerance_deg: must be in (0, 90)");
   }
+  apply_conditions(RenderOptions{}, conditions);  // throws naming "conditions"
 }
 
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
@@ -147,6 +149,7 @@ std::vector<EvalRecord> run_evaluation(
       for (int s = 0; s < options.seeds; ++s) tasks.push_back({w, c, static_cast<uint64_t>(s)});
     }
   }
+  const RenderOptions render = apply_conditions(RenderOptions{}, options.conditions);
   std::vector<EvalRecord> records(tasks.size());
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
@@ -158,7 +161,9 @@ std::vector<EvalRecord> run_evaluation(
       EvalRecord record;
       RunResult run;
       try {
-        run = run_simulation(world, calib, run_options_for(t.config, t.seed));
+        RunOptions run_options = run_options_for(t.config, t.seed);
+        run_options.render = render;
+        run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
         record.world = world.name;
@@ -312,6 +317,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   json doc;
   doc["seeds"] = options.seeds;
   doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
+  doc["conditions"] = options.conditions;
   doc["summary"] = configs;
   doc["runs"] = runs;
   return doc.dump(2) + "\n";
@@ -329,6 +335,7 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
     << std::setprecision(0) << options.parallel_tolerance_deg
     << " deg of the nearest wall's direction (seed 000 Fig. 11). Times: medians of the runs' "
        "per-stop medians.\n\n";
+  if (options.conditions != "clean") o << "Imaging conditions: " << options.conditions << ".\n\n";
   o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median "
        "/ worst (m) "
        "| parallel headings | motion ms | edges ms | planes ms | decision ms | stop ms |\n";

@@ -27,7 +27,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   NavigatorOptions nav_options = options.navigator;
   nav_options.pipeline.decision.robot_radius_m = world.robot_radius_m;  // the robot's own size
   Navigator navigator(calib, nav_options);
-  SimRobotDriver robot(world, calib, RenderOptions{}, MotionNoiseOptions{}, options.seed);
+  SimRobotDriver robot(world, calib, options.render, MotionNoiseOptions{}, options.seed);
   const int max_stops = options.max_stops > 0 ? options.max_stops : world.max_stops;
   result.min_clearance_m = clearance_m(world, world.start.position_m);
   // The map frame is the robot at its start; the judge knows where that is in the world.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mapping/navigator.h"
+#include "sim/renderer.h"
 #include "sim/world.h"
 
 namespace omninav::sim {
@@ -14,6 +15,7 @@ struct RunOptions {
   NavigatorOptions navigator;
   int max_stops = 0;  // 0: the world's max_stops
   uint64_t seed = 0;
+  RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
 };
 
 // What the judge saw at one stop (truth), beside what the navigator estimated.

@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,19 @@ void RenderOptions::check() const {
   if (!(blur_sigma_px >= 0.0 && blur_sigma_px < 20.0)) bad("blur_sigma_px", "must be in [0, 20)");
   if (!(ambient >= 0.0 && ambient <= 10.0)) bad("ambient", "must be in [0, 10]");
   if (!(exposure > 0.0 && exposure <= 100.0)) bad("exposure", "must be in (0, 100]");
+  if (!(exposure_jitter >= 0.0 && exposure_jitter < 1.0))
+    bad("exposure_jitter", "must be in [0, 1)");
+  if (!(vignetting >= 0.0 && vignetting <= 1.0)) bad("vignetting", "must be in [0, 1]");
+  if (!(motion_blur_m >= 0.0 && motion_blur_m <= 0.5)) {
+    bad("motion_blur_m", "must be in [0, 0.5] metres");
+  }
+  if (jpeg_quality < 0 || jpeg_quality > 100) {
+    bad("jpeg_quality", "must be 0 (off) or 1-100 (got " + std::to_string(jpeg_quality) + ")");
+  }
+  if (!(texture_contrast >= 0.0 && texture_contrast <= 1.0)) {
+    bad("texture_contrast", "must be in [0, 1]");
+  }
+  if (!(floor_gloss >= 0.0 && floor_gloss <= 1.0)) bad("floor_gloss", "must be in [0, 1]");
 }
 
 namespace {
@@ -309,6 +324,63 @@ Scene build_scene(const World& world, const RenderOptions& options) {
   return scene;
 }
 
+// The effects of RenderOptions that act on shading (0: off).
+struct SurfaceEffects {
+  float texture_contrast = 0.0f;
+  float pixel_angle_rad = 0.0f;  // one pixel's angular size, for the texture's footprint
+  float floor_gloss = 0.0f;
+};
+
+inline uint32_t lattice_hash(int x, int y, uint32_t octave) {
+  uint32_t h = octave * 0x9E3779B9u ^ static_cast<uint32_t>(x) * 0x8DA6B343u ^
+               static_cast<uint32_t>(y) * 0xD8163841u;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return h;
+}
+
+// Value noise in [-1, 1] on the unit lattice of the plane: random values at the lattice points,
+// interpolated with the quintic fade (continuous first and second derivatives: no creases).
+inline float value_noise(float x, float y, uint32_t octave) {
+  // floor() by truncation (std::floor is a library call without SSE4.1).
+  const auto lattice = [](float t) {
+    const int i = static_cast<int>(t);
+    return i - (t < static_cast<float>(i));
+  };
+  const int ix = lattice(x), iy = lattice(y);
+  const auto fade = [](float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); };
+  const float u = fade(x - ix), v = fade(y - iy);
+  const auto at = [&](int dx, int dy) {
+    return static_cast<float>(lattice_hash(ix + dx, iy + dy, octave)) * (2.0f / 4294967295.0f) -
+           1.0f;
+  };
+  const float bottom = at(0, 0) + u * (at(1, 0) - at(0, 0));
+  const float top = at(0, 1) + u * (at(1, 1) - at(0, 1));
+  return bottom + v * (top - bottom);
+}
+
+// 1 + c * n(p), n a sum of value-noise octaves (weights summing to 1, so n stays in [-1, 1]) of
+// the surface point p in the surface's plane: (a, b) = A p, A a 2 x 3 map from the world that
+// depends on the plane only (shade() below), so planes that coincide share one texture and
+// parallel ones get unrelated ones. An octave fades out where the pixel's footprint on the
+// surface exceeds a quarter of its wavelength (gone at half of it), so distant and grazing
+// surfaces do not shimmer from frame to frame.
+inline float texture_factor(float contrast, float a, float b, float footprint_m) {
+  constexpr float kWavelength[] = {0.20f, 0.07f, 0.025f};
+  constexpr float kWeight[] = {0.5f, 0.3f, 0.2f};
+  float n = 0.0f;
+  for (int o = 0; o < 3; ++o) {
+    const float keep = std::clamp(2.0f - 4.0f * footprint_m / kWavelength[o], 0.0f, 1.0f);
+    if (keep <= 0.0f) continue;
+    const float inv = 1.0f / kWavelength[o];
+    n += kWeight[o] * keep * value_noise(a * inv, b * inv, static_cast<uint32_t>(o));
+  }
+  return 1.0f + contrast * n;
+}
+
 // Nearest intersection of the ray o + t d (t > 0) with the scene.
 inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, float dy, float dz) {
   Hit hit;
@@ -354,16 +426,29 @@ inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, flo
   return hit;
 }
 
-// Radiance (albedo times irradiance) at a hit; `quad_side` says which side of each quad the
-// camera is on.
+// Radiance (albedo times irradiance) at a hit of the unit ray o + t d; `quad_side` says which
+// side of each quad o is on (nullptr: decided here from o). `path_m` is the distance the ray
+// travelled before o (a reflection's), for the texture's footprint.
 inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float oz, float dx,
-                   float dy, float dz, const unsigned char* quad_side) {
+                   float dy, float dz, const unsigned char* quad_side, const SurfaceEffects& fx,
+                   float path_m = 0.0f) {
   const float x = ox + hit.t * dx, y = oy + hit.t * dy;
+  // The texture at plane coordinates (a, b) and, to tell parallel planes apart, the plane's
+  // offset along its normal. The pixel's footprint on the surface is its angular size times the
+  // distance, stretched by the obliquity (capped at 20x).
+  const auto texture = [&](float a, float b, float plane_offset, float cos_incidence) {
+    if (fx.texture_contrast <= 0.0f) return 1.0f;
+    const float footprint =
+        (path_m + hit.t) * fx.pixel_angle_rad / std::max(std::abs(cos_incidence), 0.05f);
+    return texture_factor(fx.texture_contrast, a + 7.3f * plane_offset, b + 11.9f * plane_offset,
+                          footprint);
+  };
   switch (hit.kind) {
     case kFloor:
-      return scene.floor_albedo * scene.floor_map.sample(x, y);
+      return scene.floor_albedo * texture(x, y, 0.0f, dz) * scene.floor_map.sample(x, y);
     case kCeiling:
-      return scene.ceiling_albedo * scene.ceiling_map.sample(x, y);
+      return scene.ceiling_albedo * texture(x, y, scene.ceiling_z, dz) *
+             scene.ceiling_map.sample(x, y);
     case kQuad: {
       const Quad& q = scene.quads[hit.index];
       const float z = oz + hit.t * dz;
@@ -372,17 +457,43 @@ inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float
         const Decal& p = scene.decals[k];
         if (hit.s >= p.s0 && hit.s <= p.s1 && z >= p.z0 && z <= p.z1) albedo = p.albedo;
       }
-      return albedo * scene.maps[q.lightmap[quad_side[hit.index]]].sample(hit.s, z);
+      if (fx.texture_contrast > 0.0f) {
+        // Plane coordinates: along the quad's direction and up; offset: the plane's distance
+        // from the origin (its left normal).
+        const float inv_length = 1.0f / q.length;
+        const float along = (x * q.ex + y * q.ey) * inv_length;
+        const float offset = (q.p0y * q.ex - q.p0x * q.ey) * inv_length;
+        albedo *= texture(along, z, offset, (dx * q.ey - dy * q.ex) * inv_length);
+      }
+      const int side = quad_side != nullptr
+                           ? quad_side[hit.index]
+                           : ((q.ex * (oy - q.p0y) - q.ey * (ox - q.p0x)) > 0.0f ? 0 : 1);
+      return albedo * scene.maps[q.lightmap[side]].sample(hit.s, z);
     }
     case kTop: {
       const TopRect& r = scene.tops[hit.index];
       const float lx = x - r.x, ly = y - r.y;
-      return r.albedo *
+      return r.albedo * texture(x, y, r.z, dz) *
              scene.maps[r.lightmap].sample(r.cx * lx + r.sx * ly, -r.sx * lx + r.cx * ly);
     }
     default:
       return 0.0f;
   }
+}
+
+// The radiance a sample sees: the surface it hits and, on a glossy floor, `floor_gloss` times
+// what the ray mirrored about the floor plane sees from the hit point (a mirror reflection,
+// anti-aliased by the pixel's samples only).
+inline float sample_radiance(const Scene& scene, float ox, float oy, float oz, float dx, float dy,
+                             float dz, const unsigned char* quad_side, const SurfaceEffects& fx) {
+  const Hit hit = trace(scene, ox, oy, oz, dx, dy, dz);
+  float v = shade(scene, hit, ox, oy, oz, dx, dy, dz, quad_side, fx);
+  if (fx.floor_gloss > 0.0f && hit.kind == kFloor) {
+    const float hx = ox + hit.t * dx, hy = oy + hit.t * dy;
+    const Hit mirrored = trace(scene, hx, hy, 0.0f, dx, dy, -dz);
+    v += fx.floor_gloss * shade(scene, mirrored, hx, hy, 0.0f, dx, dy, -dz, nullptr, fx, hit.t);
+  }
+  return v;
 }
 
 // Sub-pixel sample offsets (pixel units, around the pixel centre).
@@ -424,6 +535,13 @@ struct Renderer::Impl {
   std::vector<int> pixel_col;
   std::vector<int> sample_begin;
   std::vector<Eigen::Vector3f> rays;
+  std::vector<float> vignette;  // per annulus pixel; empty when vignetting is off
+  SurfaceEffects effects;
+  int blur_steps = 1;  // sub-poses of the motion blur
+  int traces = 1;      // per pixel: max(blur_steps, samples_per_pixel)
+
+  // The radiance image with the exposure multiplied by `exposure_factor`.
+  cv::Mat radiance(const Pose2& world_from_robot, double exposure_factor) const;
 };
 
 Renderer::Renderer(const World& world, const Calibration& calib, const RenderOptions& options)
@@ -453,6 +571,40 @@ Renderer::Renderer(const World& world, const Calibration& calib, const RenderOpt
   }
   impl_->row_begin[cam.height_px()] = static_cast<int>(impl_->pixel_col.size());
   impl_->sample_begin.push_back(static_cast<int>(impl_->rays.size()));
+
+  if (options.vignetting > 0.0) {
+    const Eigen::Vector2d centre = cam.center_px();
+    const double r_max =
+        cam.annulus() ? cam.annulus()->outer_px : 0.5 * std::hypot(cam.width_px(), cam.height_px());
+    impl_->vignette.resize(impl_->pixel_col.size());
+    for (int row = 0; row < cam.height_px(); ++row) {
+      for (int p = impl_->row_begin[row]; p < impl_->row_begin[row + 1]; ++p) {
+        const double r = (Eigen::Vector2d(impl_->pixel_col[p], row) - centre).norm() / r_max;
+        impl_->vignette[p] = static_cast<float>(std::max(0.0, 1.0 - options.vignetting * r * r));
+      }
+    }
+  }
+  const double pixels_per_radian = cam.median_pixels_per_radian();
+  impl_->effects.texture_contrast = static_cast<float>(options.texture_contrast);
+  impl_->effects.pixel_angle_rad =
+      pixels_per_radian > 0.0 ? static_cast<float>(1.0 / pixels_per_radian) : 0.0f;
+  impl_->effects.floor_gloss = static_cast<float>(options.floor_gloss);
+  if (options.motion_blur_m > 0.0) {
+    // Steps of at most 0.5 px for a surface 1 m away (RenderOptions::motion_blur_m).
+    const double motion_px = options.motion_blur_m * pixels_per_radian / 1.0;
+    int steps = std::clamp(1 + static_cast<int>(std::ceil(2.0 * motion_px)), 2, 16);
+    // One of the steps and one of the sample positions per trace (distributed ray tracing, Cook
+    // et al. 1984): steps and samples_per_pixel must divide one another so that every step and
+    // every sample position gets the same number of traces.
+    const int spp = options.samples_per_pixel;
+    if (steps >= spp) {
+      steps = (steps + spp - 1) / spp * spp;
+    } else {
+      while (spp % steps != 0) ++steps;
+    }
+    impl_->blur_steps = steps;
+  }
+  impl_->traces = std::max(impl_->blur_steps, options.samples_per_pixel);
 }
 
 Renderer::~Renderer() = default;
@@ -464,40 +616,65 @@ const RenderOptions& Renderer::options() const {
 }
 
 cv::Mat Renderer::render_radiance(const Pose2& world_from_robot) const {
-  const Impl& im = *impl_;
-  const Camera& cam = im.calib.camera;
-  const Rigid3d world_from_cam =
-      world_from_robot.world_from_robot() * im.calib.mount.robot_from_cam();
-  // The camera is mounted z-up, so world_from_cam's rotation is a rotation about z.
-  const float cos_yaw = static_cast<float>(world_from_cam.rotation(0, 0));
-  const float sin_yaw = static_cast<float>(world_from_cam.rotation(1, 0));
-  const float ox = static_cast<float>(world_from_cam.translation.x());
-  const float oy = static_cast<float>(world_from_cam.translation.y());
-  const float oz = static_cast<float>(world_from_cam.translation.z());
+  return impl_->radiance(world_from_robot, 1.0);
+}
 
-  std::vector<unsigned char> quad_side(im.scene.quads.size());
-  for (size_t i = 0; i < im.scene.quads.size(); ++i) {
-    const Quad& q = im.scene.quads[i];
-    quad_side[i] = (q.ex * (oy - q.p0y) - q.ey * (ox - q.p0x)) > 0.0f ? 0 : 1;
+cv::Mat Renderer::Impl::radiance(const Pose2& world_from_robot, double exposure_factor) const {
+  const Camera& cam = calib.camera;
+  // The sub-poses of the motion blur: the centres of blur_steps equal parts of
+  // [-L/2, +L/2] along the robot's +x (one sub-pose, the pose itself, without blur).
+  struct Origin {
+    float x, y, z;
+    std::vector<unsigned char> quad_side;  // which side of each quad the camera is on
+  };
+  std::vector<Origin> origins;
+  float cos_yaw = 1.0f, sin_yaw = 0.0f;
+  for (int step = 0; step < blur_steps; ++step) {
+    Pose2 sub = world_from_robot;
+    if (blur_steps > 1) {
+      const double along = options.motion_blur_m * ((step + 0.5) / blur_steps - 0.5);
+      sub.position_m +=
+          along * Eigen::Vector2d(std::cos(sub.heading_rad), std::sin(sub.heading_rad));
+    }
+    const Rigid3d world_from_cam = sub.world_from_robot() * calib.mount.robot_from_cam();
+    // The camera is mounted z-up, so world_from_cam's rotation is a rotation about z.
+    cos_yaw = static_cast<float>(world_from_cam.rotation(0, 0));
+    sin_yaw = static_cast<float>(world_from_cam.rotation(1, 0));
+    Origin o{static_cast<float>(world_from_cam.translation.x()),
+             static_cast<float>(world_from_cam.translation.y()),
+             static_cast<float>(world_from_cam.translation.z()),
+             std::vector<unsigned char>(scene.quads.size())};
+    for (size_t i = 0; i < scene.quads.size(); ++i) {
+      const Quad& q = scene.quads[i];
+      o.quad_side[i] = (q.ex * (o.y - q.p0y) - q.ey * (o.x - q.p0x)) > 0.0f ? 0 : 1;
+    }
+    origins.push_back(std::move(o));
   }
 
   cv::Mat out(cam.height_px(), cam.width_px(), CV_32FC1, cv::Scalar(0));
-  const float gain = static_cast<float>(255.0 * im.options.exposure / im.options.samples_per_pixel);
-  const Eigen::Vector3f* rays = im.rays.data();
+  const float gain = static_cast<float>(255.0 * options.exposure * exposure_factor / traces);
+  const Eigen::Vector3f* ray_data = rays.data();
 #pragma omp parallel for schedule(dynamic, 8)
   for (int row = 0; row < cam.height_px(); ++row) {
     float* dst = out.ptr<float>(row);
-    for (int p = im.row_begin[row]; p < im.row_begin[row + 1]; ++p) {
+    for (int p = row_begin[row]; p < row_begin[row + 1]; ++p) {
+      // Trace j: sample position j mod samples_per_pixel (a pixel at the annulus' rim may have
+      // fewer valid ones: the missing ones count as black, coverage) at step j mod blur_steps.
       float sum = 0.0f;
-      for (int k = im.sample_begin[p]; k < im.sample_begin[p + 1]; ++k) {
-        const Eigen::Vector3f& r = rays[k];
+      const int samples = sample_begin[p + 1] - sample_begin[p];
+      for (int j = 0; j < traces; ++j) {
+        const int k = j % options.samples_per_pixel;
+        if (k >= samples) continue;
+        const Origin& o = origins[j % blur_steps];
+        const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
         const float dx = cos_yaw * r.x() - sin_yaw * r.y();
         const float dy = sin_yaw * r.x() + cos_yaw * r.y();
         const float dz = r.z();
-        const Hit hit = trace(im.scene, ox, oy, oz, dx, dy, dz);
-        sum += shade(im.scene, hit, ox, oy, oz, dx, dy, dz, quad_side.data());
+        sum += sample_radiance(scene, o.x, o.y, o.z, dx, dy, dz, o.quad_side.data(), effects);
       }
-      dst[im.pixel_col[p]] = std::min(255.0f, gain * sum);
+      float v = gain * sum;
+      if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor
+      dst[pixel_col[p]] = std::min(255.0f, v);
     }
   }
   return out;
@@ -505,7 +682,14 @@ cv::Mat Renderer::render_radiance(const Pose2& world_from_robot) const {
 
 cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
   const Impl& im = *impl_;
-  cv::Mat radiance = render_radiance(world_from_robot);
+  double exposure_factor = 1.0;
+  if (im.options.exposure_jitter > 0.0) {
+    // The frame's automatic exposure, from its own stream of the seed (apart from the noise's).
+    uint64_t state = seed ^ 0x6A09E667F3BCC909ull;
+    const double u = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
+    exposure_factor = 1.0 + im.options.exposure_jitter * (2.0 * u - 1.0);
+  }
+  cv::Mat radiance = im.radiance(world_from_robot, exposure_factor);
   if (im.options.blur_sigma_px > 0.0) {
     cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), im.options.blur_sigma_px);
   }
@@ -542,6 +726,14 @@ cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
       }
       dst[col] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
     }
+  }
+  if (im.options.jpeg_quality > 0) {
+    std::vector<unsigned char> jpeg;
+    if (!cv::imencode(".jpg", out, jpeg, {cv::IMWRITE_JPEG_QUALITY, im.options.jpeg_quality})) {
+      throw std::runtime_error("renderer: JPEG encoding failed");
+    }
+    out = cv::imdecode(jpeg, cv::IMREAD_GRAYSCALE);
+    if (out.empty()) throw std::runtime_error("renderer: JPEG decoding failed");
   }
   return out;
 }

@@ -17,6 +17,36 @@ struct RenderOptions {
   double ambient = 0.35;       // irradiance reaching every surface by inter-reflection
   double exposure = 1.4;       // grey level = 255 * exposure * albedo * irradiance, clipped
 
+  // What real cameras do (README.md, "Imaging conditions"; named presets: render_conditions.h).
+  // Every one is off at its default, and then the image is exactly what it was without it.
+  //
+  // Automatic exposure changing between frames: render(pose, seed) multiplies the exposure by a
+  // factor drawn uniformly in [1 - j, 1 + j] from the seed. render_radiance is never jittered.
+  double exposure_jitter = 0.0;
+  // Radial fall-off of brightness: radiance *= 1 - v * (r / r_max)^2, r the distance from the
+  // camera's centre (Camera::center_px), r_max the annulus' outer radius (the image's half
+  // diagonal when the camera has no annulus). Applied before clipping, as in a lens.
+  double vignetting = 0.0;
+  // Distance the camera travels along the robot's forward axis (+x) during the exposure, metres:
+  // the radiance is the mean over sub-poses at the centres of N equal parts of [-L/2, +L/2]
+  // around the pose. N = 1 + ceil(2 * L * median_pixels_per_radian / 1 m), clamped to [2, 16]
+  // (steps of at most 0.5 px for a surface 1 m away: the floor below the camera, corridor walls)
+  // and rounded up to a multiple or divisor of samples_per_pixel; each of a pixel's
+  // max(N, samples_per_pixel) rays takes one sample position and one sub-pose in turn, so a
+  // blurred frame costs about N / samples_per_pixel clean ones (8 / 4 at the preset).
+  double motion_blur_m = 0.0;
+  // 0: off; 1-100: the final 8-bit image is JPEG-encoded and decoded at this quality.
+  int jpeg_quality = 0;
+  // Slight surface texture: every surface's albedo is multiplied by 1 + c * n(p), n in [-1, 1] a
+  // smooth value noise of the world point p in its surface's plane (three octaves, wavelengths
+  // 20, 7 and 2.5 cm; an octave fades out where a pixel's footprint on the surface exceeds a
+  // quarter of it, so far and grazing surfaces do not shimmer).
+  double texture_contrast = 0.0;
+  // Glossy floor: samples hitting the floor add gloss times the radiance seen along the ray
+  // mirrored about the floor (walls, boxes, ceiling and the lamps' bright ceiling spots, shaded
+  // as usual, with the same texture).
+  double floor_gloss = 0.0;
+
   // Throws InputError naming the option when a value is impossible.
   void check() const;
 };
@@ -41,7 +71,8 @@ class Renderer {
   // 8-bit grey image (CV_8UC1, calibration size).
   cv::Mat render(const Pose2& world_from_robot, uint64_t seed = 0) const;
 
-  // The same image before blur, noise and quantisation (CV_32FC1, grey levels).
+  // The same image before exposure jitter, blur, noise, quantisation and JPEG (CV_32FC1, grey
+  // levels, clipped to 255): motion blur, vignetting, texture and gloss are in it.
   cv::Mat render_radiance(const Pose2& world_from_robot) const;
 
   const RenderOptions& options() const;

@@ -127,6 +127,37 @@ TEST_F(CliTest, ImpossibleParametersAndUsageErrors) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// --conditions: named imaging conditions; a bad name is a one-line error naming the flag and the
+// item, before anything is written; --noise on the line wins over the `noise` condition.
+TEST_F(CliTest, ConditionsAreNamedPresetsAndBadNamesAreOneLineErrors) {
+  const std::string out = (dir_ / "a.png").string();
+  expect_one_line_error(run({"render", "--pose", "0,2,90", "--out", out, "--conditions", "bogus"}),
+                        "--conditions: unknown condition 'bogus'");
+  expect_one_line_error(
+      run({"run", "--conditions", "noise,bogus", "--out", (dir_ / "run").string()}),
+      "--conditions: unknown condition 'bogus'");
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--conditions", "noise,,jpeg",
+                             "--out", (dir_ / "eval").string()}),
+                        "--conditions: empty condition name");
+  EXPECT_TRUE(fs::is_empty(dir_));
+
+  const auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    const std::string file = (dir_ / name).string();
+    std::vector<std::string> args = {"render", "--pose", "0,2,90", "--spp", "1", "--out", file};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return cv::imread(file, cv::IMREAD_UNCHANGED);
+  };
+  const cv::Mat clean = render("clean.png", {"--noise", "0"});
+  const cv::Mat noisy = render("noisy.png", {"--conditions", "noise"});
+  const cv::Mat quiet = render("quiet.png", {"--conditions", "noise", "--noise", "0"});
+  ASSERT_FALSE(clean.empty());
+  ASSERT_EQ(noisy.type(), CV_8UC1);
+  EXPECT_GT(cv::norm(clean, noisy, cv::NORM_INF), 5.0);
+  EXPECT_EQ(cv::norm(clean, quiet, cv::NORM_INF), 0.0);
+}
+
 TEST_F(CliTest, CameraProjectAndUnprojectAreInverse) {
   const Result un = run({"camera", "unproject", "--pixel", "600.25,380.5"});
   ASSERT_EQ(un.status, 0) << un.err;

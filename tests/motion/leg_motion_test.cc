@@ -6,8 +6,6 @@
 #include <iostream>
 #include <random>
 
-#include "sim/renderer.h"
-#include "sim/world_io.h"
 #include "support/rendered_leg.h"
 
 namespace omninav {
@@ -208,35 +206,6 @@ TEST(LegMotion, CornerLegs) {
 namespace omninav {
 namespace {
 
-// render_leg with another camera (testing::render_leg uses the default calibration).
-testing::RenderedLeg render_leg_with(const testing::LegSpec& spec, const Calibration& calib) {
-  testing::RenderedLeg leg;
-  leg.calib = calib;
-  leg.world = sim::load_world(spec.world);
-  sim::RenderOptions render;
-  render.noise_sigma = spec.noise_sigma;
-  const sim::Renderer renderer(leg.world, leg.calib, render);
-  const double step = spec.length_m / (spec.num_images - 1);
-  const double dtheta = spec.drift_deg * M_PI / 180.0 / (spec.num_images - 1);
-  Pose2 pose = spec.start;
-  const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
-  Rigid3d cam0_from_world;
-  for (int k = 0; k < spec.num_images; ++k) {
-    if (k > 0) {
-      pose.heading_rad += 0.5 * dtheta;
-      pose.position_m += step * pose.forward();
-      pose.heading_rad += 0.5 * dtheta;
-      leg.distance_m += step;
-    }
-    leg.poses.push_back(pose);
-    leg.images.push_back(renderer.render(pose, spec.seed * 1000 + k));
-    const Rigid3d world_from_cam = pose.world_from_robot() * robot_from_cam;
-    if (k == 0) cam0_from_world = world_from_cam.inverse();
-    leg.cam0_from_camk.push_back(cam0_from_world * world_from_cam);
-  }
-  return leg;
-}
-
 // As process_leg sets them: the robot drives along its x axis.
 MotionOptions gate_options(const Calibration& calib) {
   MotionOptions options;
@@ -299,7 +268,7 @@ mount: {height_m: 1.0, yaw_deg: 0.0}
                                                corridor_leg(-0.35, 6.0, 115.0, 0.0), corner};
   for (const auto& [name, calib] : cameras) {
     for (const testing::LegSpec& spec : specs) {
-      const testing::RenderedLeg leg = render_leg_with(spec, calib);
+      const testing::RenderedLeg leg = render_leg(spec, calib);
       const LegMotion m =
           estimate_leg_motion(leg.images, calib.camera, leg.distance_m, gate_options(calib));
       const std::string what =
@@ -349,15 +318,15 @@ TEST(LegMotionGate, EachCheckHasItsStatus) {
   }
 }
 
-TEST(LegMotionGate, NearlyBlankLegIsNotOk) {
-  const testing::RenderedLeg leg = base_leg();
-  // Only a 40 deg wedge of azimuths keeps the scene; elsewhere flat grey and sensor noise.
+// Only a wedge of azimuths (width_deg, around 17 deg) keeps the scene; elsewhere flat grey and
+// sensor noise.
+std::vector<cv::Mat> keep_wedge(const testing::RenderedLeg& leg, double width_deg) {
   const Camera& camera = leg.calib.camera;
   cv::Mat keep(camera.height_px(), camera.width_px(), CV_8UC1, cv::Scalar(0));
   for (int row = 0; row < keep.rows; ++row) {
     for (int col = 0; col < keep.cols; ++col) {
       const auto ray = camera.unproject(Eigen::Vector2d(col, row));
-      if (ray && std::abs(std::atan2(ray->y(), ray->x()) - 0.3) < 20.0 * M_PI / 180.0) {
+      if (ray && std::abs(std::atan2(ray->y(), ray->x()) - 0.3) < 0.5 * width_deg * M_PI / 180.0) {
         keep.at<unsigned char>(row, col) = 255;
       }
     }
@@ -371,8 +340,34 @@ TEST(LegMotionGate, NearlyBlankLegIsNotOk) {
     image.copyTo(blank, keep);
     images.push_back(blank);
   }
+  return images;
+}
+
+TEST(LegMotionGate, NearlyBlankLegIsRefusedOrRight) {
+  const testing::RenderedLeg leg = base_leg();
   const MotionOptions options = gate_options(leg.calib);
-  expect_refused(estimate_leg_motion(images, camera, leg.distance_m, options), "40 deg wedge");
+  // A 20 deg wedge: too little to tell.
+  expect_refused(
+      estimate_leg_motion(keep_wedge(leg, 20.0), leg.calib.camera, leg.distance_m, options),
+      "20 deg wedge");
+  // A 40 deg wedge (the seeds' 8-point alone refused it): with the planar solver and the floor
+  // prior it may be estimated, then right.
+  const LegMotion m =
+      estimate_leg_motion(keep_wedge(leg, 40.0), leg.calib.camera, leg.distance_m, options);
+  print_quality("40 deg wedge", m);
+  if (m.status == MotionStatus::kOk) {
+    const Rigid3d& last = *m.frames.back().cam0_from_camk;
+    EXPECT_LT(testing::rotation_error_deg(last, leg.cam0_from_camk.back()), 1.0);
+    EXPECT_LT(testing::translation_direction_error_deg(last, leg.cam0_from_camk.back()), 5.0);
+  } else {
+    expect_refused(m, "40 deg wedge");
+  }
+  MotionOptions seeds = options;
+  seeds.solver = RelativePoseSolver::kEightPoint;
+  seeds.floor_prior = false;
+  expect_refused(
+      estimate_leg_motion(keep_wedge(leg, 40.0), leg.calib.camera, leg.distance_m, seeds),
+      "40 deg wedge, the seeds' path");
 }
 
 TEST(LegMotionGate, PureRotationIsNotOkAndMakesUpNoTranslation) {

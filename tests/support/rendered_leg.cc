@@ -17,12 +17,14 @@ LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg) {
 }
 
 RenderedLeg render_leg(const LegSpec& spec) {
+  return render_leg(spec, load_calibration(spec.calib));
+}
+
+RenderedLeg render_leg(const LegSpec& spec, const Calibration& calib) {
   RenderedLeg leg;
-  leg.calib = load_calibration("default");
+  leg.calib = calib;
   leg.world = sim::load_world(spec.world);
-  sim::RenderOptions options;
-  options.noise_sigma = spec.noise_sigma;
-  const sim::Renderer renderer(leg.world, leg.calib, options);
+  const sim::Renderer renderer(leg.world, leg.calib, spec.render);
   // Drive along a gentle arc: the heading turns by drift_deg over the leg.
   const double step = spec.length_m / (spec.num_images - 1);
   const double dtheta = spec.drift_deg * M_PI / 180.0 / (spec.num_images - 1);

@@ -6,6 +6,7 @@
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "sim/renderer.h"
 #include "sim/world.h"
 
 namespace omninav::testing {
@@ -21,18 +22,21 @@ struct RenderedLeg {
 };
 
 struct LegSpec {
-  std::string world = "corridor_20m";
+  std::string world = "corridor_20m";  // a built-in name or a world file
+  std::string calib = "default";       // a built-in name or a calibration file, as --calib
   Pose2 start;
   double length_m = 1.25;
   int num_images = 10;
   double drift_deg = 0.5;  // heading change spread evenly over the leg ("a little heading drift")
-  double noise_sigma = 1.0;
+  sim::RenderOptions render;
   uint64_t seed = 1;
 };
 
 LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg = 0.5);
 
 RenderedLeg render_leg(const LegSpec& spec);
+// The same with a calibration already loaded (or made in memory); spec.calib is not used.
+RenderedLeg render_leg(const LegSpec& spec, const Calibration& calib);
 
 double rotation_error_deg(const Rigid3d& estimate, const Rigid3d& truth);
 double translation_direction_error_deg(const Rigid3d& estimate, const Rigid3d& truth);

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <string>
+
+#include "common/error.h"
+#include "sim/render_conditions.h"
+
+namespace omninav::app {
+
+// `--conditions LIST` (render, run, eval): sim::apply_conditions, its InputError naming the flag.
+inline sim::RenderOptions conditions_flag(const sim::RenderOptions& base, const std::string& list) {
+  try {
+    return sim::apply_conditions(base, list);
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    const std::string library = "render options: conditions: ";
+    if (what.rfind(library, 0) == 0) what = what.substr(library.size());
+    throw InputError("--conditions: " + what);
+  }
+}
+
+// The help text of --conditions.
+inline std::string conditions_flag_help() {
+  std::string names;
+  for (const std::string& n : sim::condition_names()) names += (names.empty() ? "" : ", ") + n;
+  return "Imaging conditions of real cameras, comma-separated: " + names +
+         " (real = all; README \"Imaging conditions\")";
+}
+
+}  // namespace omninav::app
