@@ -48,6 +48,7 @@ int planar_minimal(const PlanarEntries& u0, const PlanarEntries& u1,
   const PlanarEntries n1 = svd.matrixV().col(2), n2 = svd.matrixV().col(3);
   // e = alpha n1 + beta n2 on the constraint: q11 alpha^2 + 2 q12 alpha beta + q22 beta^2 = 0.
   const double q11 = planar_form(n1, n1), q12 = planar_form(n1, n2), q22 = planar_form(n2, n2);
+  if (std::max(std::abs(q11), std::abs(q22)) < 1e-15) return 0;  // degenerate pairs
   const double disc = q12 * q12 - q11 * q22;
   if (disc < 0.0) return 0;  // noise moved the pairs off every planar motion
   const double root = std::sqrt(disc);
@@ -137,33 +138,6 @@ std::vector<int> inlier_indices(const RansacReport& report) {
     if (report.inlier_mask[i]) inliers.push_back(static_cast<int>(i));
   }
   return inliers;
-}
-
-// kAuto's six-degree-of-freedom step: the 8-point fit on the planar inliers, re-selected over all
-// pairs, kept when it loses none of them.
-std::optional<RelativePose> eight_point_refit(const Bearings& r0, const Bearings& r1,
-                                              const RelativePose& planar,
-                                              const RansacOptions& options) {
-  Eigen::Matrix3d E;
-  if (essential_8pt(r0, r1, inlier_indices(planar.report), &E) != 1) return std::nullopt;
-  RelativePose refit;
-  refit.E = E;
-  refit.report.inlier_mask.assign(r0.size(), 0);
-  for (size_t i = 0; i < r0.size(); ++i) {
-    const double r = options.residual == EpipolarResidual::kAngular
-                         ? angular_residual(E, r0[i], r1[i])
-                         : algebraic_residual(E, r0[i], r1[i]);
-    if (r < options.threshold) {
-      refit.report.inlier_mask[i] = 1;
-      ++refit.report.num_inliers;
-    }
-  }
-  refit.report.iterations = planar.report.iterations;
-  if (refit.report.num_inliers < planar.report.num_inliers) return std::nullopt;
-  if (pose_from_essential(E, r0, r1, inlier_indices(refit.report), &refit.cam1_from_cam0) < 1) {
-    return std::nullopt;
-  }
-  return refit;
 }
 
 }  // namespace
@@ -278,6 +252,9 @@ void RelativePoseOptions::check() const {
   if (eight_point_min_inliers < 8) {
     throw_input_error("relative pose options", 0, "eight_point_min_inliers", "must be >= 8");
   }
+  if (!(eight_point_min_gain >= 0.0)) {
+    throw_input_error("relative pose options", 0, "eight_point_min_gain", "must be >= 0");
+  }
 }
 
 std::optional<SolvedRelativePose> estimate_relative_pose(const Bearings& r0, const Bearings& r1,
@@ -289,13 +266,17 @@ std::optional<SolvedRelativePose> estimate_relative_pose(const Bearings& r0, con
     return SolvedRelativePose{std::move(*pose), RelativePoseSolver::kEightPoint};
   }
   auto planar = ransac_planar_relative_pose(r0, r1, options.up_cam, options.ransac);
-  if (!planar) return std::nullopt;
   if (options.solver == RelativePoseSolver::kAuto &&
-      planar->report.num_inliers >= options.eight_point_min_inliers) {
-    if (auto refit = eight_point_refit(r0, r1, *planar, options.ransac)) {
-      return SolvedRelativePose{std::move(*refit), RelativePoseSolver::kEightPoint};
+      static_cast<int>(r0.size()) >= options.eight_point_min_inliers) {
+    // Six degrees of freedom when the pairs are enough for them and they explain clearly more
+    // pairs than the planar model: the motion was not planar about up_cam.
+    auto general = ransac_relative_pose(r0, r1, options.ransac);
+    if (general && (!planar || general->report.num_inliers >= (1.0 + options.eight_point_min_gain) *
+                                                                  planar->report.num_inliers)) {
+      return SolvedRelativePose{std::move(*general), RelativePoseSolver::kEightPoint};
     }
   }
+  if (!planar) return std::nullopt;
   return SolvedRelativePose{std::move(*planar), RelativePoseSolver::kPlanar};
 }
 

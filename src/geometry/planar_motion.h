@@ -50,9 +50,12 @@ std::optional<RelativePose> ransac_planar_relative_pose(const Bearings& r0, cons
 // How a relative pose is estimated (MotionOptions::solver, `--motion`):
 //   kEightPoint: the seeds' 8-point RANSAC (six degrees of freedom).
 //   kPlanar: the planar 2-point RANSAC; the motion is exactly planar.
-//   kAuto: planar 2-point hypotheses (few samples, robust with few features), then the 8-point
-//     refit on their inliers where there are enough of them to fix six degrees of freedom
-//     (`eight_point_min_inliers`) and the refit keeps them; planar otherwise.
+//   kAuto: the planar RANSAC (few samples, robust with few features) and, with at least
+//     `eight_point_min_inliers` pairs, the 8-point RANSAC too; the 8-point estimate is used when
+//     it explains clearly more pairs (`eight_point_min_gain`: the motion was not planar about
+//     up_cam, e.g. a tilted mount), the planar one otherwise (with more freedom the 8-point
+//     always fits noise a little better, and on planar motion the planar estimate is the more
+//     accurate).
 enum class RelativePoseSolver { kEightPoint, kPlanar, kAuto };
 std::string to_string(RelativePoseSolver solver);
 // "8point", "planar" or "auto"; nullopt for anything else.
@@ -62,7 +65,8 @@ struct RelativePoseOptions {
   RelativePoseSolver solver = RelativePoseSolver::kAuto;
   RansacOptions ransac;
   Eigen::Vector3d up_cam = Eigen::Vector3d::UnitZ();  // the vertical in the camera frame
-  int eight_point_min_inliers = 30;                   // kAuto: fewer keep the planar solution
+  int eight_point_min_inliers = 30;                   // kAuto: fewer pairs: planar only
+  double eight_point_min_gain = 0.1;  // kAuto: the 8-point's inliers over the planar's, minus 1
 
   void check() const;
 };

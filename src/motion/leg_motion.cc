@@ -79,6 +79,7 @@ RelativePoseOptions relative_pose_options(const MotionOptions& options) {
   out.ransac = options.ransac;
   out.up_cam = options.up_direction;
   out.eight_point_min_inliers = options.eight_point_min_inliers;
+  out.eight_point_min_gain = options.eight_point_min_gain;
   return out;
 }
 

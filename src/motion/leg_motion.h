@@ -30,9 +30,12 @@ struct MotionOptions {
   RansacOptions ransac;
   // Two-view motion (geometry/planar_motion.h, `--motion`): kAuto draws planar 2-point hypotheses
   // (the robot drives on a floor) and refits six degrees of freedom with the 8-point on their
-  // inliers when there are at least eight_point_min_inliers; kEightPoint is the seeds' path.
+  // inliers when there are at least eight_point_min_inliers, kept when it explains at least
+  // eight_point_min_gain more of the pairs (the motion was not planar); kEightPoint is the seeds'
+  // path.
   RelativePoseSolver solver = RelativePoseSolver::kAuto;
   int eight_point_min_inliers = 30;
+  double eight_point_min_gain = 0.1;
   // The vertical in the camera frame (the camera is mounted z-up; process_leg sets it from the
   // mount), the axis of the planar solver's rotation.
   Eigen::Vector3d up_direction = Eigen::Vector3d::UnitZ();

@@ -156,29 +156,44 @@ TEST(PlanarMotion, RefusesMotionThatIsNotPlanar) {
   EXPECT_TRUE(ransac_relative_pose(r0, r1, options).has_value());
 }
 
-TEST(RelativePoseSolver, AutoRefitsSixDegreesOfFreedomOnlyWithEnoughInliers) {
+TEST(RelativePoseSolver, AutoKeepsPlanarUnlessTheMotionIsNot) {
   RelativePoseOptions options;
   options.solver = RelativePoseSolver::kAuto;
+  // Planar motion, many pairs: the planar estimate stays (the 8-point gains nothing real).
   const Problem many = make_planar(100, 11, 5e-4, 0.1);
   const auto a = estimate_relative_pose(many.r0, many.r1, options);
   ASSERT_TRUE(a);
-  EXPECT_EQ(a->used, RelativePoseSolver::kEightPoint);
+  EXPECT_EQ(a->used, RelativePoseSolver::kPlanar);
   EXPECT_LT(rotation_error_deg(a->pose.cam1_from_cam0, many.cam1_from_cam0), 0.2);
 
-  const Problem few = make_planar(20, 11, 5e-4, 0.1);
-  const auto b = estimate_relative_pose(few.r0, few.r1, options);
+  // A camera tilted 3 deg that nobody told about: the motion is not planar about z; the 8-point
+  // refit explains more pairs and is used.
+  const Eigen::Vector3d tilted_up =
+      Eigen::AngleAxisd(3.0 * kDeg, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
+  const Problem tilted = make_planar(100, 12, 5e-4, 0.1, tilted_up);
+  options.ransac.threshold = 0.003;
+  const auto b = estimate_relative_pose(tilted.r0, tilted.r1, options);
   ASSERT_TRUE(b);
-  EXPECT_EQ(b->used, RelativePoseSolver::kPlanar);
-  EXPECT_LT(rotation_error_deg(b->pose.cam1_from_cam0, few.cam1_from_cam0), 0.3);
+  EXPECT_EQ(b->used, RelativePoseSolver::kEightPoint);
+  EXPECT_LT(rotation_error_deg(b->pose.cam1_from_cam0, tilted.cam1_from_cam0), 0.2);
+
+  // Fewer pairs than eight_point_min_inliers: planar, even when tilted.
+  const Problem few = make_planar(20, 11, 5e-4, 0.1);
+  const auto c = estimate_relative_pose(few.r0, few.r1, options);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->used, RelativePoseSolver::kPlanar);
+  EXPECT_LT(rotation_error_deg(c->pose.cam1_from_cam0, few.cam1_from_cam0), 0.3);
 
   options.solver = RelativePoseSolver::kEightPoint;
-  const auto c = estimate_relative_pose(many.r0, many.r1, options);
-  ASSERT_TRUE(c);
-  EXPECT_EQ(c->used, RelativePoseSolver::kEightPoint);
-  options.solver = RelativePoseSolver::kPlanar;
   const auto d = estimate_relative_pose(many.r0, many.r1, options);
   ASSERT_TRUE(d);
-  EXPECT_EQ(d->used, RelativePoseSolver::kPlanar);
+  EXPECT_EQ(d->used, RelativePoseSolver::kEightPoint);
+  options.solver = RelativePoseSolver::kPlanar;
+  const auto e = estimate_relative_pose(tilted.r0, tilted.r1, options);
+  if (e) {
+    EXPECT_EQ(e->used, RelativePoseSolver::kPlanar);
+    EXPECT_LT(e->pose.report.num_inliers, b->pose.report.num_inliers);
+  }
 }
 
 TEST(RelativePoseSolver, NamesRoundTripAndBadOptionsAreRefused) {
@@ -192,6 +207,9 @@ TEST(RelativePoseSolver, NamesRoundTripAndBadOptionsAreRefused) {
   EXPECT_THROW(options.check(), InputError);
   options = {};
   options.eight_point_min_inliers = 7;
+  EXPECT_THROW(options.check(), InputError);
+  options = {};
+  options.eight_point_min_gain = -0.1;
   EXPECT_THROW(options.check(), InputError);
 }
 
