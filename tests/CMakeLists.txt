@@ -18,6 +18,8 @@ omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/cal
   DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
   DEPS omninav::sim omninav_test_util LABELS unit)
+omninav_add_test(tracker_test SOURCES tracking/tracker_test.cc
+  DEPS omninav::tracking omninav::sim LABELS unit)
 omninav_add_test(render_conditions_test SOURCES sim/render_conditions_test.cc
   DEPS omninav::sim omninav_test_util opencv_imgproc LABELS unit)
 omninav_add_test(camera_cli_test SOURCES app/camera_cli_test.cc

@@ -24,6 +24,7 @@ struct RunArgs {
   int max_stops = 0;
   uint64_t seed = 0;
   std::string conditions = "clean";
+  std::string motion = "auto";
 };
 
 void run_run(const RunArgs& args, const Streams& io) {
@@ -40,6 +41,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   }
   if (!(args.range_m > 0.0)) throw InputError("--range-m: must be > 0");
   options.navigator.pipeline.decision.range_m = args.range_m;
+  apply_motion_flag(args.motion, &options.navigator.pipeline.motion);
   options.navigator.check();
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
 
@@ -109,6 +111,7 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--max-stops", args->max_stops, "Stops at most (0: the world's max_stops)")
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
+  cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
   cmd->callback([args, &io]() { run_run(*args, io); });
 }
 

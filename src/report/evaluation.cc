@@ -163,6 +163,7 @@ std::vector<EvalRecord> run_evaluation(
       try {
         RunOptions run_options = run_options_for(t.config, t.seed);
         run_options.render = render;
+        run_options.navigator.pipeline.motion = options.motion;
         run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
@@ -318,6 +319,8 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   doc["seeds"] = options.seeds;
   doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
   doc["conditions"] = options.conditions;
+  doc["motion"] = {{"solver", to_string(options.motion.solver)},
+                   {"floor_prior", options.motion.floor_prior}};
   doc["summary"] = configs;
   doc["runs"] = runs;
   return doc.dump(2) + "\n";
@@ -336,6 +339,9 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
     << " deg of the nearest wall's direction (seed 000 Fig. 11). Times: medians of the runs' "
        "per-stop medians.\n\n";
   if (options.conditions != "clean") o << "Imaging conditions: " << options.conditions << ".\n\n";
+  if (options.motion.solver != RelativePoseSolver::kAuto) {
+    o << "Motion solver: " << to_string(options.motion.solver) << ".\n\n";
+  }
   o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median "
        "/ worst (m) "
        "| parallel headings | motion ms | edges ms | planes ms | decision ms | stop ms |\n";

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
 #include "report/sim_run.h"
 #include "sim/world.h"
@@ -20,8 +21,9 @@ struct EvalConfig {
 };
 
 struct EvalOptions {
-  int seeds = 2;  // seeds 0 .. seeds-1 per world and configuration
-  int jobs = 1;   // runs in parallel
+  MotionOptions motion;  // the motion stage of every run (solver, floor prior, ...)
+  int seeds = 2;         // seeds 0 .. seeds-1 per world and configuration
+  int jobs = 1;          // runs in parallel
   std::vector<EvalConfig> configs = {EvalConfig{}};
   double parallel_tolerance_deg =
       10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction

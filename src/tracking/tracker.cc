@@ -25,6 +25,9 @@ void TrackerOptions::check() const {
   if (!(max_forward_backward_px > 0.0)) bad("max_forward_backward_px", "must be > 0");
   if (subpixel_window_px < 0) bad("subpixel_window_px", "must be >= 0");
   if (!(max_subpixel_shift_px > 0.0)) bad("max_subpixel_shift_px", "must be > 0");
+  if (!(exposure_compensation_threshold >= 0.0)) {
+    bad("exposure_compensation_threshold", "must be >= 0");
+  }
 }
 
 TrackerOptions TrackerOptions::at_scale(double s) const {
@@ -42,6 +45,24 @@ int Track::index_of(int frame) const {
   return it != frames.end() && *it == frame ? static_cast<int>(it - frames.begin()) : -1;
 }
 
+namespace {
+
+// The frame scaled to the previous frame's mean grey level over the mask, when they differ by
+// more than the options' threshold (an automatic exposure change); otherwise unchanged.
+cv::Mat match_exposure(const cv::Mat& gray, const cv::Mat& prev, const cv::Mat& mask,
+                       const TrackerOptions& options) {
+  if (!(options.exposure_compensation_threshold > 0.0)) return gray;
+  const double mean = cv::mean(gray, mask)[0], prev_mean = cv::mean(prev, mask)[0];
+  if (!(mean > 0.0)) return gray;
+  const double gain = prev_mean / mean;
+  if (std::abs(gain - 1.0) <= options.exposure_compensation_threshold) return gray;
+  cv::Mat scaled;
+  gray.convertTo(scaled, CV_8U, gain);
+  return scaled;
+}
+
+}  // namespace
+
 TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
                               const Camera& camera, const TrackerOptions& reference_options) {
   reference_options.check();
@@ -58,7 +79,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
   for (size_t k = 0; k < images.size(); ++k) {
     const bool ok_frame = !images[k].empty() && (usable.empty() || usable[k]);
     if (!ok_frame) continue;  // bridge it: the next usable frame is tracked from `prev`
-    const cv::Mat gray = to_gray8(images[k]);
+    cv::Mat gray = to_gray8(images[k]);
     if (gray.cols != camera.width_px() || gray.rows != camera.height_px()) {
       throw_input_error("image " + std::to_string(k), 0, "",
                         "size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
@@ -67,6 +88,7 @@ TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vec
                             std::to_string(camera.height_px()));
     }
 
+    if (!prev.empty()) gray = match_exposure(gray, prev, mask, options);
     if (!prev.empty() && !live_points.empty()) {
       std::vector<cv::Point2f> next, back;
       std::vector<unsigned char> status, status_back;

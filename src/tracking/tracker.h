@@ -22,6 +22,11 @@ struct TrackerOptions {
   bool replenish = true;                 // detect new corners where tracks died
   int subpixel_window_px = 5;  // > 0: refine every position with cv::cornerSubPix (half window)
   double max_subpixel_shift_px = 1.0;  // a refinement moving a point further ends its track
+  // Automatic exposure: Lucas-Kanade assumes constant brightness, so a frame whose mean grey
+  // level over the valid region differs from the previous (compensated) frame's by more than
+  // this fraction is scaled to it before tracking (0: never). The scene's own change over a
+  // step of a leg is well under 1 %.
+  double exposure_compensation_threshold = 0.02;
 
   void check() const;  // throws InputError naming the option
   // The options for a camera of this pixel scale: extents scaled, precisions unchanged.

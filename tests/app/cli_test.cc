@@ -158,6 +158,22 @@ TEST_F(CliTest, ConditionsAreNamedPresetsAndBadNamesAreOneLineErrors) {
   EXPECT_EQ(cv::norm(clean, quiet, cv::NORM_INF), 0.0);
 }
 
+TEST_F(CliTest, MotionSolverIsNamedAndBadNamesAreOneLineErrors) {
+  const std::string images = (dir_ / "images").string();
+  fs::create_directories(images);
+  expect_one_line_error(
+      run({"process", "--images", images, "--out", (dir_ / "p").string(), "--motion", "5point"}),
+      "--motion: expected auto, planar or 8point, got '5point'");
+  expect_one_line_error(run({"run", "--motion", "Planar", "--out", (dir_ / "run").string()}),
+                        "--motion: expected auto, planar or 8point, got 'Planar'");
+  expect_one_line_error(
+      run({"eval", "--worlds", "corridor_20m", "--motion", "", "--out", (dir_ / "eval").string()}),
+      "--motion: expected auto, planar or 8point, got ''");
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "eval"));
+}
+
 TEST_F(CliTest, CameraProjectAndUnprojectAreInverse) {
   const Result un = run({"camera", "unproject", "--pixel", "600.25,380.5"});
   ASSERT_EQ(un.status, 0) << un.err;
