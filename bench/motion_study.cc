@@ -400,7 +400,8 @@ std::vector<LegOutcome> run_all(const std::vector<Job>& work, const PipelineOpti
       outcomes[i] = run_leg(work[i], options);
       const std::lock_guard<std::mutex> lock(log);
       std::cerr << "[" << ++done << "/" << work.size() << "] " << work[i].camera->name << " "
-                << work[i].scenario << " leg " << work[i].leg << ": " << outcomes[i].status;
+                << work[i].scenario << " " << work[i].condition << " leg " << work[i].leg << ": "
+                << outcomes[i].status;
       if (outcomes[i].ok) {
         std::cerr << ", rot " << outcomes[i].rotation_err_deg << " deg, dir "
                   << outcomes[i].direction_err_deg << " deg";

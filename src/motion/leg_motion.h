@@ -41,7 +41,8 @@ struct MotionOptions {
   Eigen::Vector3d up_direction = Eigen::Vector3d::UnitZ();
   // Bundle adjustment knows the robot drives on a floor (motion/bundle_adjustment.h FloorPrior):
   // every frame level with frame 0 and at its height, within these 1-sigma tolerances. Legs with
-  // few features otherwise tilt: with mei_640x480, 1.1 deg of tilt on a leg angled toward a wall.
+  // few features otherwise tilt (a mei_640x480 leg angled toward a wall: 0.79 deg off, 0.78 of it
+  // tilt). A robot driving straight on an indoor floor pitches and rolls far less within a leg.
   bool floor_prior = true;
   double floor_tilt_sigma_deg = 0.2;
   double floor_height_sigma = 0.01;  // per unit of the scale frame's distance from frame 0
