@@ -42,6 +42,8 @@ omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
   DEPS omninav::geometry omninav_test_util opengv LABELS unit)
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
+omninav_add_test(canny_test SOURCES edges/canny_test.cc
+  DEPS omninav::edges opencv_imgproc LABELS unit)
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/floor_boundary_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc

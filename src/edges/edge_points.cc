@@ -153,7 +153,8 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
 
   // Canny edges of frame 0 and their gradient directions.
   const cv::Mat& gray0 = grays[0];
-  const cv::Mat edges = canny_edge_map(gray0, options.canny_low, options.canny_high);
+  const cv::Mat edges =
+      canny_edge_map(gray0, options.canny_low, options.canny_high, camera.valid_mask());
   cv::Mat gx, gy;
   cv::Sobel(frames[0], gx, CV_32F, 1, 0, 3);
   cv::Sobel(frames[0], gy, CV_32F, 0, 1, 3);

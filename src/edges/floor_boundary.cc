@@ -19,6 +19,7 @@ void FloorBoundaryOptions::check() const {
   if (!(canny_low >= 0.0 && canny_high >= canny_low))
     bad("canny_high", "must be >= canny_low >= 0");
   if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
+  if (min_edge_pixels < 1) bad("min_edge_pixels", "must be >= 1");
   if (!(min_depression_deg >= 0.0 && min_depression_deg < 90.0))
     bad("min_depression_deg", "must be in [0, 90)");
 }
@@ -26,6 +27,7 @@ void FloorBoundaryOptions::check() const {
 FloorBoundaryOptions FloorBoundaryOptions::at_scale(double s) const {
   FloorBoundaryOptions o = *this;
   o.mask_margin_px = scale_px(mask_margin_px, s);
+  o.min_edge_pixels = static_cast<int>(std::lround(scale_px(min_edge_pixels, s)));
   return o;
 }
 
@@ -75,7 +77,9 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
                           std::to_string(calib.camera.width_px()) + "x" +
                           std::to_string(calib.camera.height_px()));
   }
-  const cv::Mat edges = canny_edge_map(image, options.canny_low, options.canny_high);
+  const cv::Mat edges = without_short_chains(
+      canny_edge_map(image, options.canny_low, options.canny_high, calib.camera.valid_mask()),
+      options.min_edge_pixels);
 
   const Camera& camera = calib.camera;
   const Rigid3d robot_from_cam = calib.mount.robot_from_cam();

@@ -18,8 +18,13 @@ struct FloorBoundaryOptions {
   double bin_deg = 1.0;     // azimuth resolution
   double canny_low = 10.0;  // as the edge stage
   double canny_high = 30.0;
-  double mask_margin_px = 6.0;      // edge pixels this close to the annulus edges are ignored
+  double mask_margin_px = 10.0;     // edge pixels this close to the annulus edges are ignored
   double min_depression_deg = 0.5;  // edges closer to the horizon than this are not floor evidence
+  // Edge chains (8-connected) of fewer pixels (at the reference 300 px/rad: about 6 deg of
+  // curve) are not floor evidence: a wall's foot or an obstacle's outline is a long curve;
+  // specks are noise, compression blotches or floor texture (with noise of 3 grey levels and
+  // JPEG at quality 75 their chains reach 25 px: at 20, 27 of 308 floor bins were seen too near).
+  int min_edge_pixels = 30;
 
   void check() const;                                       // throws InputError naming the option
   FloorBoundaryOptions at_scale(double pixel_scale) const;  // the margin scaled (pixel_scale.h)

@@ -34,7 +34,7 @@ ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
   // boundary uses the same map with its options, whose defaults are the same.
   // tests/app/inspect_test.cc checks that they agree.
   const EdgeOptions edge_options = options.edges.at_scale(camera.pixel_scale());
-  stage.edges = canny_edge_map(image, edge_options.canny_low, edge_options.canny_high,
+  stage.edges = canny_edge_map(image, edge_options.canny_low, edge_options.canny_high, stage.valid,
                                camera.valid_mask(edge_options.mask_margin_px));
   stage.edge_pixels = cv::countNonZero(stage.edges);
 

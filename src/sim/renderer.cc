@@ -698,9 +698,12 @@ cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
   const float sigma = static_cast<float>(im.options.noise_sigma);
 #pragma omp parallel for schedule(static)
   for (int row = 0; row < cam.height_px(); ++row) {
-    // One generator per row, seeded from (seed, row): the same image for any thread count.
-    uint64_t state =
-        seed * 0x2545F4914F6CDD1Dull + static_cast<uint64_t>(row) * 0x9E3779B97F4A7C15ull;
+    // One generator per row, seeded from (seed, row): the same image for any thread count. The
+    // seed is hashed: seeded with a plain (seed, row) sum, row r + 1's sequence would be row r's
+    // one draw later (splitmix64 steps by the same constant), noise correlated along the rows.
+    uint64_t mix =
+        seed * 0x2545F4914F6CDD1Dull + static_cast<uint64_t>(row) * 0xD1B54A32D192ED03ull;
+    uint64_t state = splitmix64(mix);
     const float* src = radiance.ptr<float>(row);
     unsigned char* dst = out.ptr<unsigned char>(row);
     float spare = 0.0f;

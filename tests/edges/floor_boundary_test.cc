@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <string>
 
 #include "common/error.h"
 #include "sim/ground_truth.h"
+#include "sim/render_conditions.h"
 #include "sim/renderer.h"
 #include "sim/world_io.h"
 
@@ -46,6 +49,34 @@ TEST(FloorBoundary, CorridorWallsFeetAtTheirDistance) {
   const int ahead = static_cast<int>(fb.distance_m.size() / 2);
   EXPECT_GT(fb.distance_m[ahead], 5.0);
   EXPECT_EQ(fb.points.size(), fb.distance_m.size() - fb.unseen_bins());
+}
+
+// Stronger sensor noise (3 grey levels) and JPEG compression (quality 75, blocks ringing at the
+// mirror's inner rim) must not put obstacles on a free floor: the Canny thresholds follow the
+// measured noise, and the rim margin exceeds a JPEG block.
+TEST(FloorBoundary, CorridorUnderNoiseAndJpeg) {
+  const Calibration calib = load_calibration("default");
+  const sim::World world = sim::load_world("corridor_20m");
+  Pose2 pose;
+  pose.position_m = {0.2, 7.0};
+  pose.heading_rad = 88.0 * M_PI / 180.0;
+  for (const std::string condition : {"noise", "jpeg", "noise,jpeg"}) {
+    const sim::Renderer renderer(world, calib, sim::apply_conditions({}, condition));
+    const FloorBoundary fb = detect_floor_boundary(renderer.render(pose, 3), calib);
+    int checked = 0, close = 0, too_near = 0;
+    for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+      const double truth = true_floor_run(world, pose, -M_PI + (i + 0.5) * fb.bin_rad);
+      if (truth > 4.0) continue;
+      ++checked;
+      if (fb.distance_m[i] >= 0.0 && std::abs(fb.distance_m[i] - truth) <= 0.05 * truth) ++close;
+      if (fb.distance_m[i] >= 0.0 && fb.distance_m[i] < 0.8 * truth) ++too_near;
+    }
+    std::cout << condition << ": " << close << " of " << checked << " bins within 5 %, " << too_near
+              << " too near\n";
+    EXPECT_GE(close, 0.9 * checked) << condition;
+    EXPECT_LE(too_near, 0.02 * checked) << condition;
+    EXPECT_GT(fb.distance_m[fb.distance_m.size() / 2], 5.0) << condition;  // open ahead
+  }
 }
 
 TEST(FloorBoundary, BlankImageSeesNoFloorAndBadOptionsAreNamed) {
