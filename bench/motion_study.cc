@@ -498,15 +498,17 @@ std::string quality_table(const std::string& key_name,
 std::string condition_table(const std::vector<std::pair<std::string, Summary>>& rows) {
   std::ostringstream s;
   s << "| condition | legs | estimated | rejected | wrong (> 1 deg or > 5 deg) | rot median / p95 "
-       "(deg) | dir median / p95 (deg) |\n"
-    << "|---|---:|---:|---:|---:|---:|---:|\n";
+       "(deg) | dir median / p95 (deg) | edge median (cm) | edge > 10 cm |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [key, m] : rows) {
     const double n = m.legs;
     s << "| " << key << " | " << m.legs << " | " << fmt(100.0 * m.estimated / n, 0) << " % | "
       << fmt(100.0 * (m.legs - m.estimated) / n, 0) << " % | " << fmt(100.0 * m.wrong / n, 0)
       << " % | " << fmt(median(m.rotation_deg), 3) << " / "
       << fmt(percentile(m.rotation_deg, 0.95), 3) << " | " << fmt(median(m.direction_deg), 2)
-      << " / " << fmt(percentile(m.direction_deg, 0.95), 2) << " |\n";
+      << " / " << fmt(percentile(m.direction_deg, 0.95), 2) << " | "
+      << fmt(100.0 * median(m.edge_m), 2) << " | "
+      << fmt(100.0 * share_beyond(m.edge_m, kFarEdgeM), 1) << " % |\n";
   }
   return s.str();
 }
