@@ -83,17 +83,23 @@ bool triangulate_depths(const Rigid3d& cam1_from_cam0, const Eigen::Vector3d& r0
   return true;
 }
 
+int count_in_front(const Rigid3d& cam1_from_cam0, const Bearings& r0, const Bearings& r1,
+                   const std::vector<int>& subset) {
+  int in_front = 0;
+  for_each_index(subset, r0.size(), [&](int i) {
+    double d0, d1;
+    if (triangulate_depths(cam1_from_cam0, r0[i], r1[i], &d0, &d1) && d0 > 0.0 && d1 > 0.0) {
+      ++in_front;
+    }
+  });
+  return in_front;
+}
+
 int pose_from_essential(const Eigen::Matrix3d& E, const Bearings& r0, const Bearings& r1,
                         const std::vector<int>& subset, Rigid3d* cam1_from_cam0) {
   int best = -1;
   for (const Rigid3d& candidate : decompose_essential(E)) {
-    int in_front = 0;
-    for_each_index(subset, r0.size(), [&](int i) {
-      double d0, d1;
-      if (triangulate_depths(candidate, r0[i], r1[i], &d0, &d1) && d0 > 0.0 && d1 > 0.0) {
-        ++in_front;
-      }
-    });
+    const int in_front = count_in_front(candidate, r0, r1, subset);
     if (in_front > best) {
       best = in_front;
       *cam1_from_cam0 = candidate;

@@ -35,6 +35,11 @@ std::array<Rigid3d, 4> decompose_essential(const Eigen::Matrix3d& E);
 bool triangulate_depths(const Rigid3d& cam1_from_cam0, const Eigen::Vector3d& r0,
                         const Eigen::Vector3d& r1, double* d0, double* d1);
 
+// How many of the pairs `subset` (all when empty) triangulate in front of both cameras (positive
+// depth along both rays) under the motion.
+int count_in_front(const Rigid3d& cam1_from_cam0, const Bearings& r0, const Bearings& r1,
+                   const std::vector<int>& subset);
+
 // Resolves the four-fold ambiguity of E by cheirality: the decomposition that puts the most
 // triangulated points in front of both cameras (positive depth along both rays). Uses `subset`
 // (all when empty). Returns that count; *cam1_from_cam0 receives the motion (|t| = 1).

@@ -122,8 +122,7 @@ class PlanarEstimator {
   }
 
   double residual(const Model& E, int i) const {
-    return residual_ == EpipolarResidual::kAngular ? angular_residual(E, r0_[i], r1_[i])
-                                                   : algebraic_residual(E, r0_[i], r1_[i]);
+    return epipolar_residual(residual_, E, r0_[i], r1_[i]);
   }
 
  private:
@@ -176,15 +175,7 @@ int pose_from_planar_essential(const Eigen::Matrix3d& E, const Bearings& r0, con
   int best = -1;
   for (const double sign : {1.0, -1.0}) {
     const Rigid3d candidate{R, sign * Eigen::Vector3d(tx, ty, 0.0)};
-    int in_front = 0;
-    const size_t count = subset.empty() ? r0.size() : subset.size();
-    for (size_t j = 0; j < count; ++j) {
-      const int i = subset.empty() ? static_cast<int>(j) : subset[j];
-      double d0, d1;
-      if (triangulate_depths(candidate, r0[i], r1[i], &d0, &d1) && d0 > 0.0 && d1 > 0.0) {
-        ++in_front;
-      }
-    }
+    const int in_front = count_in_front(candidate, r0, r1, subset);
     if (in_front > best) {
       best = in_front;
       *cam1_from_cam0 = candidate;

@@ -19,6 +19,12 @@ void RansacOptions::check() const {
   if (refine_rounds < 0) bad("refine_rounds", "must be >= 0");
 }
 
+double epipolar_residual(EpipolarResidual kind, const Eigen::Matrix3d& E, const Eigen::Vector3d& r0,
+                         const Eigen::Vector3d& r1) {
+  return kind == EpipolarResidual::kAngular ? angular_residual(E, r0, r1)
+                                            : algebraic_residual(E, r0, r1);
+}
+
 namespace {
 
 // RANSAC estimator for the essential matrix from bearing pairs (8-point, seed Eq. (3)-(5)).
@@ -42,8 +48,7 @@ class EssentialEstimator {
   }
 
   double residual(const Model& E, int i) const {
-    return residual_ == EpipolarResidual::kAngular ? angular_residual(E, r0_[i], r1_[i])
-                                                   : algebraic_residual(E, r0_[i], r1_[i]);
+    return epipolar_residual(residual_, E, r0_[i], r1_[i]);
   }
 
  private:

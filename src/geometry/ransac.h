@@ -15,6 +15,11 @@ enum class EpipolarResidual {
   kAngular,    // mean angle to the epipolar planes < threshold; threshold in radians
 };
 
+// A pair's residual under E by the chosen measure (essential.h: algebraic_residual,
+// angular_residual).
+double epipolar_residual(EpipolarResidual kind, const Eigen::Matrix3d& E, const Eigen::Vector3d& r0,
+                         const Eigen::Vector3d& r1);
+
 struct RansacOptions {
   int max_iterations = 1000;
   int min_iterations = 20;
