@@ -99,15 +99,10 @@ int planar_least_squares(const Eigen::Matrix4d& M, std::vector<Eigen::Matrix3d>*
 }
 
 // RANSAC estimator for the planar essential matrix (level-frame bearings).
-class PlanarEstimator {
+class PlanarEstimator : public EpipolarEstimatorBase {
  public:
-  using Model = Eigen::Matrix3d;
   static constexpr int kSampleSize = 2;
-
-  PlanarEstimator(const Bearings& r0, const Bearings& r1, EpipolarResidual residual)
-      : r0_(r0), r1_(r1), residual_(residual) {}
-
-  int num_data() const { return static_cast<int>(r0_.size()); }
+  using EpipolarEstimatorBase::EpipolarEstimatorBase;
 
   void fit_minimal(const std::vector<int>& sample, std::vector<Model>* models) const {
     essential_planar(r0_, r1_, sample, models);
@@ -120,24 +115,7 @@ class PlanarEstimator {
     *model = fits.front();
     return true;
   }
-
-  double residual(const Model& E, int i) const {
-    return epipolar_residual(residual_, E, r0_[i], r1_[i]);
-  }
-
- private:
-  const Bearings& r0_;
-  const Bearings& r1_;
-  EpipolarResidual residual_;
 };
-
-std::vector<int> inlier_indices(const RansacReport& report) {
-  std::vector<int> inliers;
-  for (size_t i = 0; i < report.inlier_mask.size(); ++i) {
-    if (report.inlier_mask[i]) inliers.push_back(static_cast<int>(i));
-  }
-  return inliers;
-}
 
 }  // namespace
 
@@ -204,8 +182,8 @@ std::optional<RelativePose> ransac_planar_relative_pose(const Bearings& r0, cons
   result.report = ransac(estimator, options, &E_level);
   if (result.report.num_inliers < min_inliers) return std::nullopt;
   Rigid3d level1_from_level0;
-  if (pose_from_planar_essential(E_level, l0, l1, inlier_indices(result.report),
-                                 &level1_from_level0) < 1) {
+  if (pose_from_planar_essential(E_level, l0, l1, result.report.inliers(), &level1_from_level0) <
+      1) {
     return std::nullopt;
   }
   // In the camera frame: cam1_from_cam0 = L^T level1_from_level0 L, and E likewise.

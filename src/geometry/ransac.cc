@@ -19,6 +19,14 @@ void RansacOptions::check() const {
   if (refine_rounds < 0) bad("refine_rounds", "must be >= 0");
 }
 
+std::vector<int> RansacReport::inliers() const {
+  std::vector<int> indices;
+  for (size_t i = 0; i < inlier_mask.size(); ++i) {
+    if (inlier_mask[i]) indices.push_back(static_cast<int>(i));
+  }
+  return indices;
+}
+
 double epipolar_residual(EpipolarResidual kind, const Eigen::Matrix3d& E, const Eigen::Vector3d& r0,
                          const Eigen::Vector3d& r1) {
   return kind == EpipolarResidual::kAngular ? angular_residual(E, r0, r1)
@@ -28,15 +36,10 @@ double epipolar_residual(EpipolarResidual kind, const Eigen::Matrix3d& E, const 
 namespace {
 
 // RANSAC estimator for the essential matrix from bearing pairs (8-point, seed Eq. (3)-(5)).
-class EssentialEstimator {
+class EssentialEstimator : public EpipolarEstimatorBase {
  public:
-  using Model = Eigen::Matrix3d;
   static constexpr int kSampleSize = 8;
-
-  EssentialEstimator(const Bearings& r0, const Bearings& r1, EpipolarResidual residual)
-      : r0_(r0), r1_(r1), residual_(residual) {}
-
-  int num_data() const { return static_cast<int>(r0_.size()); }
+  using EpipolarEstimatorBase::EpipolarEstimatorBase;
 
   void fit_minimal(const std::vector<int>& sample, std::vector<Model>* models) const {
     Model E;
@@ -46,15 +49,6 @@ class EssentialEstimator {
   bool fit_nonminimal(const std::vector<int>& inliers, Model* model) const {
     return essential_8pt(r0_, r1_, inliers, model) == 1;
   }
-
-  double residual(const Model& E, int i) const {
-    return epipolar_residual(residual_, E, r0_[i], r1_[i]);
-  }
-
- private:
-  const Bearings& r0_;
-  const Bearings& r1_;
-  EpipolarResidual residual_;
 };
 
 }  // namespace
@@ -67,11 +61,7 @@ std::optional<RelativePose> ransac_relative_pose(const Bearings& r0, const Beari
   RelativePose result;
   result.report = ransac(estimator, options, &result.E);
   if (result.report.num_inliers < 8) return std::nullopt;
-  std::vector<int> inliers;
-  for (size_t i = 0; i < r0.size(); ++i) {
-    if (result.report.inlier_mask[i]) inliers.push_back(static_cast<int>(i));
-  }
-  if (pose_from_essential(result.E, r0, r1, inliers, &result.cam1_from_cam0) < 1) {
+  if (pose_from_essential(result.E, r0, r1, result.report.inliers(), &result.cam1_from_cam0) < 1) {
     return std::nullopt;
   }
   return result;

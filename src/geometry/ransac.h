@@ -37,6 +37,8 @@ struct RansacReport {
   int iterations = 0;
   int num_inliers = 0;
   std::vector<char> inlier_mask;  // one per correspondence
+
+  std::vector<int> inliers() const;  // the indices where inlier_mask is set
 };
 
 struct RelativePose {

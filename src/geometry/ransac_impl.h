@@ -11,6 +11,26 @@
 
 namespace omninav {
 
+// What every two-view epipolar estimator shares: the pairs and the residual (RansacOptions::
+// residual). Estimators add kSampleSize, fit_minimal and fit_nonminimal.
+class EpipolarEstimatorBase {
+ public:
+  using Model = Eigen::Matrix3d;
+
+  EpipolarEstimatorBase(const Bearings& r0, const Bearings& r1, EpipolarResidual residual)
+      : r0_(r0), r1_(r1), residual_(residual) {}
+
+  int num_data() const { return static_cast<int>(r0_.size()); }
+  double residual(const Model& E, int i) const {
+    return epipolar_residual(residual_, E, r0_[i], r1_[i]);
+  }
+
+ protected:
+  const Bearings& r0_;
+  const Bearings& r1_;
+  EpipolarResidual residual_;
+};
+
 // The one generic robust loop (after PoseLib's ransac_impl.h). An Estimator provides
 //   using Model = ...;
 //   static constexpr int kSampleSize;

@@ -25,10 +25,16 @@ struct BundleProblem {
 // The robot drives on a floor: every camera of a leg stays level with frame 0 and at its height.
 // Soft priors (Gaussian, no robust loss) added to the rays' residuals, each weighted as a ray
 // observation of `ray_sigma_rad` noise would be at one sigma of the prior.
+// The default tolerances: a robot driving straight on an indoor floor pitches and rolls far less
+// than 0.2 deg within a leg.
+inline constexpr double kFloorTiltSigmaDeg = 0.2;
+inline constexpr double kFloorHeightSigma = 0.01;
+
 struct FloorPrior {
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the vertical in the camera frame
-  double tilt_sigma_rad = 0.5 * M_PI / 180.0;     // 1 sigma of a frame's tilt from frame 0
-  double height_sigma = 0.01;   // 1 sigma of its height above frame 0, per last_frame_distance
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();              // the vertical in the camera frame
+  double tilt_sigma_rad = kFloorTiltSigmaDeg * M_PI / 180.0;  // 1 sigma of a frame's tilt
+  double height_sigma = kFloorHeightSigma;  // 1 sigma of its height above frame 0, per
+                                            // last_frame_distance
   double ray_sigma_rad = 1e-3;  // the rays' expected noise (the gate's expected_noise_rad)
 
   void check() const;

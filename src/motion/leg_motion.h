@@ -44,8 +44,8 @@ struct MotionOptions {
   // few features otherwise tilt (a mei_640x480 leg angled toward a wall: 0.79 deg off, 0.78 of it
   // tilt). A robot driving straight on an indoor floor pitches and rolls far less within a leg.
   bool floor_prior = true;
-  double floor_tilt_sigma_deg = 0.2;
-  double floor_height_sigma = 0.01;  // per unit of the scale frame's distance from frame 0
+  double floor_tilt_sigma_deg = kFloorTiltSigmaDeg;
+  double floor_height_sigma = kFloorHeightSigma;  // per unit of the scale frame's distance
   FeatureCountOptions feature_count;
   BundleOptions bundle;
   int min_tracks = 12;            // spanning frame 0 and the anchor frame
