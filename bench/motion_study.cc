@@ -19,9 +19,10 @@
 // bench/worlds/*.yaml. Legs of a scenario have the same poses for every camera.
 //
 // ./build/release/bench/motion_study [--cameras a,b,...] [--scenarios a,b,...] [--legs N]
-//     [--jobs N] [--csv FILE] [--motion NAME] [--conditions LIST]
+//     [--jobs N] [--csv FILE] [--motion NAME] [--conditions LIST] [--tilt DEG]
 //
-// --motion sets MotionOptions::solver (8point, planar, auto); --conditions renders every leg once
+// --motion sets MotionOptions::solver (8point, planar, auto); --tilt makes every leg's robot
+// pitch and roll by up to DEG (LegSpec::tilt_wobble_deg); --conditions renders every leg once
 // per listed condition (sim::apply_conditions; '+' combines names, e.g. clean,noise,jpeg+gloss)
 // and tabulates them per condition. --csv: one row per leg.
 //
@@ -84,6 +85,7 @@ struct Args {
   int jobs = 2;
   std::string csv;
   std::string motion;
+  double tilt_deg = 0.0;  // LegSpec::tilt_wobble_deg of every leg
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -115,7 +117,7 @@ int parse_positive(const std::string& opt, const std::string& value) {
 void print_usage() {
   std::cout << "usage: motion_study [--cameras a,b,...] [--scenarios a,b,...] [--legs N] "
                "[--jobs N]\n"
-               "                    [--csv FILE] [--motion NAME] [--conditions LIST]\n"
+               "                    [--csv FILE] [--motion NAME] [--conditions LIST] [--tilt DEG]\n"
                "cameras: built-in names, calibration files, or names of bench/cameras/*.yaml\n";
 }
 
@@ -135,6 +137,13 @@ Args parse_args(int argc, char** argv) {
       args.scenarios = split_list(value);
     } else if (opt == "--conditions") {
       args.conditions = split_list(value);
+    } else if (opt == "--tilt") {
+      try {
+        args.tilt_deg = std::stod(value);
+      } catch (const std::logic_error&) {
+        fail("--tilt: invalid value '" + value + "'");
+      }
+      if (!(args.tilt_deg >= 0.0 && args.tilt_deg <= 10.0)) fail("--tilt: must be in [0, 10]");
     } else if (opt == "--legs") {
       args.legs = parse_positive(opt, value);
     } else if (opt == "--jobs") {
@@ -266,6 +275,16 @@ std::vector<Scenario> all_scenarios() {
        .toward_wall_deg = 25.0,
        .heading_jitter_deg = 2.0,
        .max_drift_deg = 0.5},
+      {.name = "angled_door",
+       .world = worlds + "plain_2m_door.yaml",
+       .what = "25 deg toward a wall, plain 2 m corridor with a door on each wall",
+       .y_min_m = 7.0,
+       .y_max_m = 13.0,
+       .x_min_m = -0.4,
+       .x_max_m = -0.1,
+       .toward_wall_deg = 25.0,
+       .heading_jitter_deg = 2.0,
+       .max_drift_deg = 0.5},
       {.name = "l_turn",
        .world = worlds + "l_turn.yaml",
        .what = "first stretch of a generated L corridor",
@@ -323,6 +342,9 @@ struct LegOutcome {
   std::string status;
   bool ok = false;
   double rotation_err_deg = NAN, direction_err_deg = NAN;
+  double yaw_err_deg = NAN;  // signed, about the robot's vertical (the rest of the error is tilt)
+  std::string floor_model;   // the bundle adjustment's (level or free)
+  double level_free_rms_ratio = NAN;     // the level model's final RMS over the free one's
   std::vector<double> edge_distances_m;  // edge points within kEdgeRangeM of camera 0
   double process_ms = 0.0;
 
@@ -377,9 +399,17 @@ LegOutcome run_leg(const Job& job, const PipelineOptions& options) {
   out.status = to_string(result.motion.status);
   out.ok = result.motion.status == MotionStatus::kOk;
   out.process_ms = result.total_ms;
+  out.floor_model = to_string(result.motion.floor_model);
+  if (result.motion.free_rms_rad > 0.0) {
+    out.level_free_rms_ratio = result.motion.level_rms_rad / result.motion.free_rms_rad;
+  }
   if (!out.ok) return out;
   const Rigid3d& estimate = *result.motion.frames.back().cam0_from_camk;
   out.rotation_err_deg = testing::rotation_error_deg(estimate, leg.cam0_from_camk.back());
+  const Eigen::AngleAxisd error(estimate.rotation * leg.cam0_from_camk.back().rotation.transpose());
+  const Eigen::Vector3d up_cam =
+      leg.calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
+  out.yaw_err_deg = error.angle() * error.axis().dot(up_cam) * 180.0 / M_PI;
   out.direction_err_deg =
       testing::translation_direction_error_deg(estimate, leg.cam0_from_camk.back());
   out.edge_distances_m = edge_distances(result.edges, leg);
@@ -583,25 +613,28 @@ void write_csv(const std::string& file, const std::vector<Job>& work,
                const std::vector<LegOutcome>& outcomes) {
   std::ofstream out(file);
   if (!out) fail(file + ": cannot write");
-  out << "camera,scenario,leg,status,rot_err_deg,dir_err_deg,edge_median_m,edge_beyond_10cm,"
-         "n_edge_points,condition,world,x_m,y_m,heading_deg,drift_deg,seed,process_ms\n";
+  out << "camera,scenario,leg,status,rot_err_deg,dir_err_deg,yaw_err_deg,edge_median_m,edge_beyond_"
+         "10cm,"
+         "n_edge_points,condition,world,x_m,y_m,heading_deg,drift_deg,seed,process_ms,"
+         "floor_model,level_free_rms_ratio\n";
   for (size_t i = 0; i < work.size(); ++i) {
     const Job& j = work[i];
     const LegOutcome& o = outcomes[i];
     const auto cell = [&](double v, int digits) { return o.ok ? fmt(v, digits) : std::string(); };
     out << j.camera->name << ',' << j.scenario << ',' << j.leg << ',' << o.status << ','
         << cell(o.rotation_err_deg, 4) << ',' << cell(o.direction_err_deg, 4) << ','
-        << cell(median(o.edge_distances_m), 4) << ','
+        << cell(o.yaw_err_deg, 4) << ',' << cell(median(o.edge_distances_m), 4) << ','
         << cell(share_beyond(o.edge_distances_m, kFarEdgeM), 4) << ',' << o.edge_distances_m.size()
         << ',' << j.condition << ',' << j.spec.world << ',' << fmt(j.spec.start.position_m.x(), 3)
         << ',' << fmt(j.spec.start.position_m.y(), 3) << ','
         << fmt(j.spec.start.heading_rad * 180.0 / M_PI, 2) << ',' << fmt(j.spec.drift_deg, 3) << ','
-        << j.spec.seed << ',' << fmt(o.process_ms, 0) << '\n';
+        << j.spec.seed << ',' << fmt(o.process_ms, 0) << ',' << o.floor_model << ','
+        << fmt(o.level_free_rms_ratio, 4) << '\n';
   }
 }
 
 std::vector<Job> make_jobs(const std::vector<CameraCase>& cams, const std::vector<Scenario>& scens,
-                           const std::vector<std::string>& conds, int legs) {
+                           const std::vector<std::string>& conds, int legs, double tilt_deg) {
   const std::vector<Scenario> all = all_scenarios();
   std::vector<Job> work;
   for (const CameraCase& camera : cams) {
@@ -614,6 +647,7 @@ std::vector<Job> make_jobs(const std::vector<CameraCase>& cams, const std::vecto
       for (const std::string& condition : conds) {
         for (int leg = 0; leg < legs; ++leg) {
           testing::LegSpec spec = leg_spec(scenario, index, leg);
+          spec.tilt_wobble_deg = tilt_deg;
           spec.render = render_options(condition);
           work.push_back({&camera, scenario.name, condition, leg, spec});
         }
@@ -633,7 +667,7 @@ int main(int argc, char** argv) {
     const std::vector<CameraCase> cams = cameras(args);
     const std::vector<Scenario> scens = scenarios(args);
     const std::vector<std::string> conds = conditions(args);
-    const std::vector<Job> work = make_jobs(cams, scens, conds, args.legs);
+    const std::vector<Job> work = make_jobs(cams, scens, conds, args.legs, args.tilt_deg);
     const std::vector<LegOutcome> outcomes = run_all(work, options, args.jobs);
 
     std::cout << "## Scenarios (" << args.legs << " legs each per camera and condition; motion "

@@ -70,6 +70,15 @@ void MotionOptions::check() const {
   if (!(floor_height_sigma > 0.0)) {
     throw_input_error("motion options", 0, "floor_height_sigma", "must be > 0");
   }
+  if (!(level_tilt_sigma_deg > 0.0)) {
+    throw_input_error("motion options", 0, "level_tilt_sigma_deg", "must be > 0");
+  }
+  if (!(level_height_sigma > 0.0)) {
+    throw_input_error("motion options", 0, "level_height_sigma", "must be > 0");
+  }
+  if (!(level_max_rms_excess >= 0.0)) {
+    throw_input_error("motion options", 0, "level_max_rms_excess", "must be >= 0");
+  }
   relative_pose_options(*this).check();
 }
 
@@ -105,6 +114,18 @@ std::string to_string(MotionStatus status) {
       return "poor_coverage";
     case MotionStatus::kScaleInconsistent:
       return "scale_inconsistent";
+  }
+  return "unknown";
+}
+
+std::string to_string(FloorModel model) {
+  switch (model) {
+    case FloorModel::kNone:
+      return "none";
+    case FloorModel::kFree:
+      return "free";
+    case FloorModel::kLevel:
+      return "level";
   }
   return "unknown";
 }
@@ -276,6 +297,122 @@ MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& prob
         180.0 / M_PI;
   }
   return q;
+}
+
+// The leg's bundle problem: every track seen in two or more frames (not `skip`ped, ending by
+// frame `last`), triangulated from its first and last frames with the poses `cam0_from_camk`;
+// tracks that do not triangulate in front of both cameras with some parallax, or whose rays the
+// triangulated point misses by far in any frame, are left out. `point_track[p]` is point p's track.
+struct LegProblem {
+  BundleProblem problem;
+  std::vector<int> point_track;
+};
+
+LegProblem build_problem(const std::vector<Track>& tracks, const std::vector<char>& skip,
+                         const std::vector<Rigid3d>& cam0_from_camk, int last, double scale,
+                         const MotionOptions& options) {
+  constexpr double kMinParallaxRad = 0.25 * M_PI / 180.0;  // below, the depth is mostly noise
+  constexpr double kMaxDepthPerScale = 50.0;               // farther: no parallax to speak of
+  constexpr double kMaxInitialMiss = 4.0;  // x outlier_angle_rad: the initial poses are rough
+  LegProblem out;
+  out.problem.cam0_from_camk = cam0_from_camk;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const Track& t = tracks[i];
+    if (skip[i] || t.pixels.size() < 2 || t.last_frame() > last) continue;
+    const int a = t.first_frame(), b = t.last_frame();
+    const Rigid3d b_from_a = cam0_from_camk[b].inverse() * cam0_from_camk[a];
+    double da, db;
+    if (!triangulate_depths(b_from_a, t.bearings.front(), t.bearings.back(), &da, &db)) continue;
+    const double parallax =
+        angle_between(t.bearings.back(), b_from_a.rotation * t.bearings.front());
+    if (!(da > 0.0 && db > 0.0) || parallax < kMinParallaxRad || da > kMaxDepthPerScale * scale) {
+      continue;
+    }
+    const Eigen::Vector3d x0 = cam0_from_camk[a] * (da * t.bearings.front());
+    bool consistent = true;
+    for (size_t j = 0; j < t.bearings.size() && consistent; ++j) {
+      const Eigen::Vector3d p = cam0_from_camk[t.frames[j]].inverse() * x0;
+      consistent = angle_between(p, t.bearings[j]) < kMaxInitialMiss * options.outlier_angle_rad;
+    }
+    if (!consistent) continue;
+    const int id = static_cast<int>(out.problem.points.size());
+    out.problem.points.push_back(x0);
+    out.point_track.push_back(static_cast<int>(i));
+    for (size_t j = 0; j < t.bearings.size(); ++j) {
+      out.problem.observations.push_back({t.frames[j], id, t.bearings[j]});
+    }
+  }
+  return out;
+}
+
+// The floor prior at the given tolerances, or none.
+std::optional<FloorPrior> floor_prior(const MotionOptions& options, const Camera& camera,
+                                      double tilt_sigma_deg, double height_sigma) {
+  if (!options.floor_prior) return std::nullopt;
+  return FloorPrior{options.up_direction, tilt_sigma_deg * M_PI / 180.0, height_sigma,
+                    expected_noise_rad(camera, options)};
+}
+
+struct AdjustedLeg : LegProblem {
+  BundleReport report;
+  bool adjusted = false;  // false: bundle adjustment off, or nothing to adjust
+};
+
+// Bundle adjustment of the leg from the initial poses: adjust (with the free floor prior, if
+// any), drop the tracks with any observation off by more than outlier_angle_rad, rebuild the
+// problem from the adjusted poses and adjust again. With the floor prior, the second adjustment
+// runs twice on the same observations: free (MotionOptions::floor_*) and level (level_*, a
+// planar motion); the level one is kept unless the free one's final RMS is lower by more than
+// level_max_rms_excess: the rays then say the camera really tilted.
+AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>& rejected,
+                       const std::vector<Rigid3d>& init, int last, double scale, int scale_frame,
+                       const Camera& camera, const MotionOptions& options, LegMotion* out) {
+  BundleOptions bundle = options.bundle;
+  bundle.last_frame_distance = scale;
+  bundle.scale_frame = scale_frame;
+  out->scale_frame = scale_frame;
+  bundle.floor_prior =
+      floor_prior(options, camera, options.floor_tilt_sigma_deg, options.floor_height_sigma);
+  out->floor_model = bundle.floor_prior ? FloorModel::kFree : FloorModel::kNone;
+
+  AdjustedLeg free;
+  static_cast<LegProblem&>(free) = build_problem(tracks, rejected, init, last, scale, options);
+  if (!options.bundle_adjustment || free.problem.observations.empty()) return free;
+  free.adjusted = true;
+  free.report = bundle_adjust(&free.problem, bundle);
+  const std::vector<double> residuals = angular_residuals(free.problem);
+  std::vector<char> skip = rejected;
+  for (size_t o = 0; o < residuals.size(); ++o) {
+    if (residuals[o] > options.outlier_angle_rad) {
+      skip[free.point_track[free.problem.observations[o].point]] = 1;
+    }
+  }
+  const std::vector<Rigid3d> adjusted_poses = free.problem.cam0_from_camk;
+  static_cast<LegProblem&>(free) =
+      build_problem(tracks, skip, adjusted_poses, last, scale, options);
+  AdjustedLeg level = free;
+  const auto finish = [&](AdjustedLeg* leg) {
+    const BundleReport second = bundle_adjust(&leg->problem, bundle);
+    leg->report.converged = second.converged;
+    leg->report.iterations += second.iterations;
+    leg->report.final_rms_rad = second.final_rms_rad;
+  };
+  finish(&free);
+  out->bundle = free.report;
+  if (!bundle.floor_prior || !options.level_model) return free;
+
+  bundle.floor_prior =
+      floor_prior(options, camera, options.level_tilt_sigma_deg, options.level_height_sigma);
+  finish(&level);
+  out->level_rms_rad = level.report.final_rms_rad;
+  out->free_rms_rad = free.report.final_rms_rad;
+  if (level.report.converged && level.report.final_rms_rad <= (1.0 + options.level_max_rms_excess) *
+                                                                  free.report.final_rms_rad) {
+    out->floor_model = FloorModel::kLevel;
+    out->bundle = level.report;
+    return level;
+  }
+  return free;
 }
 
 // The gate's verdict: the first check the leg fails, or kOk.
@@ -479,69 +616,11 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   }
   out.ransac_ms = ms_since(t_ransac);
 
-  // Points: every track seen in two or more frames, triangulated from its first and last frames
-  // with the initial poses; tracks whose initial residuals are far off are left out.
   const auto t_ba = Clock::now();
-  BundleProblem problem;
-  problem.cam0_from_camk = init;
-  std::vector<int> point_track;
-  const auto build = [&](const std::vector<char>& skip) {
-    problem.points.clear();
-    problem.observations.clear();
-    point_track.clear();
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      const Track& t = tracks[i];
-      if (skip[i] || t.pixels.size() < 2 || t.last_frame() > last) continue;
-      const int a = t.first_frame(), b = t.last_frame();
-      const Rigid3d b_from_a = problem.cam0_from_camk[b].inverse() * problem.cam0_from_camk[a];
-      double da, db;
-      if (!triangulate_depths(b_from_a, t.bearings.front(), t.bearings.back(), &da, &db)) continue;
-      const double parallax =
-          angle_between(t.bearings.back(), b_from_a.rotation * t.bearings.front());
-      if (!(da > 0.0 && db > 0.0) || parallax < 0.25 * M_PI / 180.0 || da > 50.0 * scale) continue;
-      const Eigen::Vector3d x0 = problem.cam0_from_camk[a] * (da * t.bearings.front());
-      bool consistent = true;
-      for (size_t j = 0; j < t.bearings.size() && consistent; ++j) {
-        const Eigen::Vector3d p = problem.cam0_from_camk[t.frames[j]].inverse() * x0;
-        consistent = angle_between(p, t.bearings[j]) < 4.0 * options.outlier_angle_rad;
-      }
-      if (!consistent) continue;
-      const int id = static_cast<int>(problem.points.size());
-      problem.points.push_back(x0);
-      point_track.push_back(static_cast<int>(i));
-      for (size_t j = 0; j < t.bearings.size(); ++j) {
-        problem.observations.push_back({t.frames[j], id, t.bearings[j]});
-      }
-    }
-  };
-
-  BundleOptions bundle = options.bundle;
-  if (options.floor_prior) {
-    bundle.floor_prior =
-        FloorPrior{options.up_direction, options.floor_tilt_sigma_deg * M_PI / 180.0,
-                   options.floor_height_sigma, expected_noise_rad(camera, options)};
-  }
-  bundle.last_frame_distance = scale;
-  bundle.scale_frame = anchor;
-  out.scale_frame = anchor;
-  build(rejected);
-  const bool adjusted = options.bundle_adjustment && !problem.observations.empty();
-  if (adjusted) {
-    // Adjust, drop the tracks with any observation off by more than outlier_angle_rad, re-adjust.
-    out.bundle = bundle_adjust(&problem, bundle);
-    const std::vector<double> residuals = angular_residuals(problem);
-    std::vector<char> skip = rejected;
-    for (size_t o = 0; o < residuals.size(); ++o) {
-      if (residuals[o] > options.outlier_angle_rad) {
-        skip[point_track[problem.observations[o].point]] = 1;
-      }
-    }
-    build(skip);
-    const BundleReport second = bundle_adjust(&problem, bundle);
-    out.bundle.converged = second.converged;
-    out.bundle.iterations += second.iterations;
-    out.bundle.final_rms_rad = second.final_rms_rad;
-  }
+  const AdjustedLeg adjusted =
+      adjust_leg(tracks, rejected, init, last, scale, anchor, camera, options, &out);
+  const BundleProblem& problem = adjusted.problem;
+  const std::vector<int>& point_track = adjusted.point_track;
   out.bundle_adjustment_ms = ms_since(t_ba);
 
   std::vector<int> support(n, 0);
@@ -569,7 +648,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
     const double leg_length = scale * (n - 1) / anchor;
     out.quality = measure_quality(out, problem, angular_residuals(problem), camera, last,
                                   leg_length, options);
-    out.status = judge_leg(out.quality, out.bundle, adjusted, options);
+    out.status = judge_leg(out.quality, out.bundle, adjusted.adjusted, options);
   }
   // A wrong solution is worse than none: report it, keep no poses.
   if (out.status != MotionStatus::kOk) withdraw_poses(&out);

@@ -46,6 +46,16 @@ struct MotionOptions {
   bool floor_prior = true;
   double floor_tilt_sigma_deg = kFloorTiltSigmaDeg;
   double floor_height_sigma = kFloorHeightSigma;  // per unit of the scale frame's distance
+  // With the floor prior, the leg is also adjusted as a planar motion (every frame level and at
+  // height within these much tighter tolerances), and that level model is kept unless the free
+  // one (the tolerances above) lowers the final RMS by more than level_max_rms_excess. Tracks
+  // sliding along edges (the aperture problem; corridor corners and door frames) pull the free
+  // model's tilt by tenths of a degree for a few percent of RMS; a camera that really tilted
+  // leaves the level model's residuals far above its noise.
+  bool level_model = true;
+  double level_tilt_sigma_deg = 0.02;
+  double level_height_sigma = 0.001;
+  double level_max_rms_excess = 0.1;
   FeatureCountOptions feature_count;
   BundleOptions bundle;
   int min_tracks = 12;            // spanning frame 0 and the anchor frame
@@ -131,6 +141,10 @@ struct MotionQuality {
   double direction_deviation_deg = 0.0;  // last frame's translation from forward_direction
 };
 
+// Which floor model the leg's bundle adjustment kept (MotionOptions::level_model).
+enum class FloorModel { kNone, kFree, kLevel };
+std::string to_string(FloorModel model);
+
 struct LegMotion {
   MotionStatus status = MotionStatus::kTooFewTracks;
   bool metric = false;  // translation in metres (odometry given) or a unit direction
@@ -149,6 +163,8 @@ struct LegMotion {
   // unset when the pair gave none (chained initialisation, or no estimate).
   std::optional<RelativePoseSolver> anchor_solver;
   BundleReport bundle;
+  FloorModel floor_model = FloorModel::kNone;
+  double level_rms_rad = 0.0, free_rms_rad = 0.0;  // both models' final RMS, when both ran
   MotionQuality quality;
   double tracking_ms = 0, ransac_ms = 0, bundle_adjustment_ms = 0;
 };

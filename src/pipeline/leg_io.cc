@@ -90,7 +90,12 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
   doc["bundle_adjustment"] = {{"initial_rms_rad", m.bundle.initial_rms_rad},
                               {"final_rms_rad", m.bundle.final_rms_rad},
                               {"iterations", m.bundle.iterations},
-                              {"converged", m.bundle.converged}};
+                              {"converged", m.bundle.converged},
+                              {"floor_model", to_string(m.floor_model)}};
+  if (m.floor_model != FloorModel::kNone && m.free_rms_rad > 0.0) {
+    doc["bundle_adjustment"]["level_rms_rad"] = m.level_rms_rad;
+    doc["bundle_adjustment"]["free_rms_rad"] = m.free_rms_rad;
+  }
   // The quality gate's measurements (motion/leg_motion.h, MotionQuality): why a leg was refused.
   const MotionQuality& q = m.quality;
   doc["quality"] = {{"expected_noise_rad", q.expected_noise_rad},

@@ -541,7 +541,7 @@ struct Renderer::Impl {
   int traces = 1;      // per pixel: max(blur_steps, samples_per_pixel)
 
   // The radiance image with the exposure multiplied by `exposure_factor`.
-  cv::Mat radiance(const Pose2& world_from_robot, double exposure_factor) const;
+  cv::Mat radiance(const Rigid3d& world_from_robot, double exposure_factor) const;
 };
 
 Renderer::Renderer(const World& world, const Calibration& calib, const RenderOptions& options)
@@ -616,10 +616,10 @@ const RenderOptions& Renderer::options() const {
 }
 
 cv::Mat Renderer::render_radiance(const Pose2& world_from_robot) const {
-  return impl_->radiance(world_from_robot, 1.0);
+  return impl_->radiance(world_from_robot.world_from_robot(), 1.0);
 }
 
-cv::Mat Renderer::Impl::radiance(const Pose2& world_from_robot, double exposure_factor) const {
+cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposure_factor) const {
   const Camera& cam = calib.camera;
   // The sub-poses of the motion blur: the centres of blur_steps equal parts of
   // [-L/2, +L/2] along the robot's +x (one sub-pose, the pose itself, without blur).
@@ -628,18 +628,15 @@ cv::Mat Renderer::Impl::radiance(const Pose2& world_from_robot, double exposure_
     std::vector<unsigned char> quad_side;  // which side of each quad the camera is on
   };
   std::vector<Origin> origins;
-  float cos_yaw = 1.0f, sin_yaw = 0.0f;
+  Eigen::Matrix3f world_from_cam_rotation = Eigen::Matrix3f::Identity();
   for (int step = 0; step < blur_steps; ++step) {
-    Pose2 sub = world_from_robot;
+    Rigid3d sub = world_from_robot;
     if (blur_steps > 1) {
       const double along = options.motion_blur_m * ((step + 0.5) / blur_steps - 0.5);
-      sub.position_m +=
-          along * Eigen::Vector2d(std::cos(sub.heading_rad), std::sin(sub.heading_rad));
+      sub.translation += along * world_from_robot.rotation.col(0);
     }
-    const Rigid3d world_from_cam = sub.world_from_robot() * calib.mount.robot_from_cam();
-    // The camera is mounted z-up, so world_from_cam's rotation is a rotation about z.
-    cos_yaw = static_cast<float>(world_from_cam.rotation(0, 0));
-    sin_yaw = static_cast<float>(world_from_cam.rotation(1, 0));
+    const Rigid3d world_from_cam = sub * calib.mount.robot_from_cam();
+    world_from_cam_rotation = world_from_cam.rotation.cast<float>();
     Origin o{static_cast<float>(world_from_cam.translation.x()),
              static_cast<float>(world_from_cam.translation.y()),
              static_cast<float>(world_from_cam.translation.z()),
@@ -667,10 +664,9 @@ cv::Mat Renderer::Impl::radiance(const Pose2& world_from_robot, double exposure_
         if (k >= samples) continue;
         const Origin& o = origins[j % blur_steps];
         const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
-        const float dx = cos_yaw * r.x() - sin_yaw * r.y();
-        const float dy = sin_yaw * r.x() + cos_yaw * r.y();
-        const float dz = r.z();
-        sum += sample_radiance(scene, o.x, o.y, o.z, dx, dy, dz, o.quad_side.data(), effects);
+        const Eigen::Vector3f d = world_from_cam_rotation * r;
+        sum +=
+            sample_radiance(scene, o.x, o.y, o.z, d.x(), d.y(), d.z(), o.quad_side.data(), effects);
       }
       float v = gain * sum;
       if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor
@@ -681,6 +677,10 @@ cv::Mat Renderer::Impl::radiance(const Pose2& world_from_robot, double exposure_
 }
 
 cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
+  return render(world_from_robot.world_from_robot(), seed);
+}
+
+cv::Mat Renderer::render(const Rigid3d& world_from_robot, uint64_t seed) const {
   const Impl& im = *impl_;
   double exposure_factor = 1.0;
   if (im.options.exposure_jitter > 0.0) {

@@ -70,6 +70,9 @@ class Renderer {
 
   // 8-bit grey image (CV_8UC1, calibration size).
   cv::Mat render(const Pose2& world_from_robot, uint64_t seed = 0) const;
+  // The same from a full 3-D robot pose (a robot pitching or rolling on an uneven floor; its
+  // x axis forward, z up). Motion blur runs along its x axis.
+  cv::Mat render(const Rigid3d& world_from_robot, uint64_t seed = 0) const;
 
   // The same image before exposure jitter, blur, noise, quantisation and JPEG (CV_32FC1, grey
   // levels, clipped to 255): motion blur, vignetting, texture and gloss are in it.

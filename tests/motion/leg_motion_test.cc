@@ -420,3 +420,49 @@ TEST(LegMotionGate, HalfTheFramesFromAnotherPlaceAreNotOk) {
 
 }  // namespace
 }  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// The floor models (MotionOptions::level_model). A robot on a flat floor keeps the level model.
+// One that pitches and rolls on an uneven floor (0.5 deg of pitch and 0.25 of roll at the last
+// frame, 0.56 deg in all) is adjusted free, and right, where the level model, forced, is off by
+// half the tilt and several times the free model's error.
+TEST(LegMotionFloorModel, LevelLegStaysLevelTiltingLegGoesFree) {
+  testing::LegSpec spec = corridor_leg(0.1, 7.0, 92.0, 0.4);
+  const testing::RenderedLeg level = render_leg(spec);
+  const MotionOptions options;
+  const LegMotion level_motion =
+      estimate_leg_motion(level.images, level.calib.camera, level.distance_m, options);
+  ASSERT_EQ(level_motion.status, MotionStatus::kOk);
+  EXPECT_EQ(level_motion.floor_model, FloorModel::kLevel);
+  EXPECT_LT(errors_of(level_motion, level).max_rotation_deg, 0.2);
+
+  spec.tilt_wobble_deg = 0.5;
+  const testing::RenderedLeg tilted = render_leg(spec);
+  const LegMotion free_motion =
+      estimate_leg_motion(tilted.images, tilted.calib.camera, tilted.distance_m, options);
+  std::cout << "tilting leg: level rms " << free_motion.level_rms_rad << ", free rms "
+            << free_motion.free_rms_rad << "\n";
+  ASSERT_EQ(free_motion.status, MotionStatus::kOk);
+  EXPECT_EQ(free_motion.floor_model, FloorModel::kFree);
+  const double free_error = errors_of(free_motion, tilted).max_rotation_deg;
+  EXPECT_LT(free_error, 0.3);
+
+  MotionOptions forced = options;
+  forced.level_max_rms_excess = 1e9;  // always the level model
+  const LegMotion forced_motion =
+      estimate_leg_motion(tilted.images, tilted.calib.camera, tilted.distance_m, forced);
+  EXPECT_EQ(forced_motion.floor_model, FloorModel::kLevel);
+  if (forced_motion.status == MotionStatus::kOk) {
+    const Rigid3d& last = *forced_motion.frames.back().cam0_from_camk;
+    const double forced_error = testing::rotation_error_deg(last, tilted.cam0_from_camk.back());
+    std::cout << "tilting leg: rotation error free " << free_error << " deg, level forced "
+              << forced_error << " deg\n";
+    EXPECT_GT(forced_error, 0.25);
+    EXPECT_GT(forced_error, 2.0 * free_error);
+  }
+}
+
+}  // namespace
+}  // namespace omninav

@@ -1,5 +1,6 @@
 #include "support/rendered_leg.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "geometry/bearing.h"
@@ -15,6 +16,24 @@ LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg) {
   spec.drift_deg = drift_deg;
   return spec;
 }
+
+namespace {
+
+// The wobble of frame k (LegSpec::tilt_wobble_deg): a rotation about the robot's y (pitch) and
+// x (roll) axes.
+Rigid3d tilt(const LegSpec& spec, int k) {
+  const double a = spec.tilt_wobble_deg * M_PI / 180.0;
+  const double phase = static_cast<double>(k) / (spec.num_images - 1);
+  const double pitch = a * std::sin(2.5 * M_PI * phase);
+  const double roll = 0.5 * a * std::sin(1.5 * M_PI * phase);
+  Rigid3d out;
+  out.rotation = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  return out;
+}
+
+}  // namespace
 
 RenderedLeg render_leg(const LegSpec& spec) {
   return render_leg(spec, load_calibration(spec.calib));
@@ -39,8 +58,9 @@ RenderedLeg render_leg(const LegSpec& spec, const Calibration& calib) {
       leg.distance_m += step;
     }
     leg.poses.push_back(pose);
-    leg.images.push_back(renderer.render(pose, spec.seed * 1000 + k));
-    const Rigid3d world_from_cam = pose.world_from_robot() * robot_from_cam;
+    const Rigid3d world_from_robot = pose.world_from_robot() * tilt(spec, k);
+    leg.images.push_back(renderer.render(world_from_robot, spec.seed * 1000 + k));
+    const Rigid3d world_from_cam = world_from_robot * robot_from_cam;
     if (k == 0) cam0_from_world = world_from_cam.inverse();
     leg.cam0_from_camk.push_back(cam0_from_world * world_from_cam);
   }

@@ -28,6 +28,10 @@ struct LegSpec {
   double length_m = 1.25;
   int num_images = 10;
   double drift_deg = 0.5;  // heading change spread evenly over the leg ("a little heading drift")
+  // A robot pitching and rolling on an uneven floor: frame k (of n) pitches by
+  // A sin(2.5 pi k / (n - 1)) and rolls by A/2 sin(1.5 pi k / (n - 1)), A this amplitude (the
+  // last frame: pitch A, roll -A/2).
+  double tilt_wobble_deg = 0.0;
   sim::RenderOptions render;
   uint64_t seed = 1;
 };
