@@ -34,6 +34,7 @@ omninav_add_test(inspect_test SOURCES app/inspect_test.cc
 omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(geometry_test SOURCES geometry/essential_test.cc geometry/planar_motion_test.cc
+  geometry/rigid3_test.cc
   DEPS omninav::geometry omninav_test_util LABELS unit)
 omninav_add_test(bundle_adjustment_test SOURCES motion/bundle_adjustment_test.cc
   DEPS omninav::motion LABELS unit)

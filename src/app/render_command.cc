@@ -12,13 +12,12 @@
 #include "common/atomic_write.h"
 #include "common/error.h"
 #include "common/text_parse.h"
+#include "common/units.h"
 #include "sim/renderer.h"
 #include "sim/world_io.h"
 
 namespace omninav::app {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 struct RenderArgs {
   std::string world = "corridor_20m";
@@ -37,7 +36,7 @@ struct RenderArgs {
 Pose2 pose_from_numbers(const std::vector<double>& v) {
   Pose2 pose;
   pose.position_m = {v[0], v[1]};
-  pose.heading_rad = v[2] * kDeg;
+  pose.heading_rad = v[2] * kRadPerDeg;
   return pose;
 }
 

@@ -24,6 +24,19 @@ Rigid3d Pose2::world_from_robot() const {
   return {rotation_z(heading_rad), Eigen::Vector3d(position_m.x(), position_m.y(), 0.0)};
 }
 
+Pose2 Pose2::operator*(const Pose2& b_from_c) const {
+  return {*this * b_from_c.position_m, wrap_angle(heading_rad + b_from_c.heading_rad)};
+}
+
+Eigen::Vector2d Pose2::operator*(const Eigen::Vector2d& point) const {
+  return position_m + Eigen::Rotation2Dd(heading_rad) * point;
+}
+
+Pose2 Pose2::planar_part(const Rigid3d& a_from_b) {
+  return {a_from_b.translation.head<2>(),
+          std::atan2(a_from_b.rotation(1, 0), a_from_b.rotation(0, 0))};
+}
+
 Eigen::Vector2d Pose2::forward() const {
   return {std::cos(heading_rad), std::sin(heading_rad)};
 }

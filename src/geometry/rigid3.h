@@ -42,6 +42,13 @@ struct Pose2 {
 
   Rigid3d world_from_robot() const;
   Eigen::Vector2d forward() const;  // unit heading direction in the world
+
+  // Composition, read as frames: (a_from_b * b_from_c) is a_from_c.
+  Pose2 operator*(const Pose2& b_from_c) const;
+  // A point given in this pose's frame, in the frame the pose is given in.
+  Eigen::Vector2d operator*(const Eigen::Vector2d& point) const;
+  // The planar part of a transform between z-up frames: its translation's x, y and its yaw.
+  static Pose2 planar_part(const Rigid3d& a_from_b);
 };
 
 }  // namespace omninav

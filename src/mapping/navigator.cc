@@ -31,15 +31,6 @@ Navigator::Navigator(Calibration calib, NavigatorOptions options)
 
 namespace {
 
-Pose2 compose(const Pose2& a, const Rigid3d& a_from_b) {
-  Pose2 out;
-  const double yaw = std::atan2(a_from_b.rotation(1, 0), a_from_b.rotation(0, 0));
-  const Eigen::Vector2d t = a_from_b.translation.head<2>();
-  out.position_m = a.position_m + Eigen::Rotation2Dd(a.heading_rad) * t;
-  out.heading_rad = wrap_angle(a.heading_rad + yaw);
-  return out;
-}
-
 // Whether the floor's boundary (robot frame; per bin of `bin_rad`, unseen bins filled as in
 // FloorBoundary::filled_distance_m) leaves the swept rectangle ahead of a heading free.
 bool path_free(const std::vector<double>& floor_m, double bin_rad, double heading_rad,
@@ -105,7 +96,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (result.motion.status == MotionStatus::kOk && result.motion.metric && last.cam0_from_camk) {
     robot0_from_robot_end = robot_from_cam * *last.cam0_from_camk * robot_from_cam.inverse();
   }
-  rec.end_estimate = compose(pose_, robot0_from_robot_end);
+  rec.end_estimate = pose_ * Pose2::planar_part(robot0_from_robot_end);
 
   // The map: this stop's points in the map frame, through the estimated start pose.
   if (result.motion.status == MotionStatus::kOk && result.motion.metric) {

@@ -193,6 +193,10 @@ bool consistent_with_forward(const Eigen::Vector3d& translation, const MotionOpt
          options.max_direction_deviation_deg * M_PI / 180.0;
 }
 
+// Pairs a chained step's two-view motion needs (the 8-point's minimum; the planar solver's RANSAC
+// asks as many inliers).
+constexpr int kMinChainPairs = 8;
+
 // Fallback initialisation when too few features survive from frame 0 to any anchor frame (very
 // textureless stretches): chain the relative rotations of consecutive usable frames, which share
 // many more tracks, and place the cameras along the mean of the step directions at constant speed.
@@ -209,7 +213,7 @@ bool chained_initialization(const std::vector<Track>& tracks, const std::vector<
     for (size_t i = 0; i < tracks.size(); ++i) {
       if (tracks[i].spans(prev, k)) ids.push_back(static_cast<int>(i));
     }
-    if (ids.size() < 8) return false;
+    if (static_cast<int>(ids.size()) < kMinChainPairs) return false;
     Bearings a, b;
     pairs_between(tracks, ids, prev, k, &a, &b);
     const auto rel = two_view_motion(a, b, options);
@@ -444,6 +448,180 @@ void withdraw_poses(LegMotion* motion) {
 
 }  // namespace
 
+namespace {
+
+// A frame's pose rests on at least this many rays of adjusted points (fewer hardly fix its six
+// degrees of freedom against the points' own).
+constexpr int kMinFrameSupport = 8;
+// Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
+constexpr int kMinRotationRays = 3;
+
+// Which frames carry motion information; unusable ones get their status in `out`.
+std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,
+                                const MotionOptions& options, LegMotion* out) {
+  const cv::Mat annulus = camera.valid_mask();
+  std::vector<char> usable(images.size());
+  for (size_t k = 0; k < images.size(); ++k) {
+    usable[k] = frame_usable(images[k], annulus, options.unusable_stddev);
+    if (!usable[k]) out->frames[k].status = MotionStatus::kUnusableFrame;
+  }
+  return usable;
+}
+
+// The tracks seen in frames 0 and `frame`, strongest (at detection) first.
+std::vector<int> spanning_tracks(const std::vector<Track>& tracks, int frame) {
+  std::vector<int> ids;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(ids.begin(), ids.end(),
+                   [&](int a, int b) { return tracks[a].strength_rank < tracks[b].strength_rank; });
+  return ids;
+}
+
+// The frame paired with frame 0 for the two-view motion: the last usable frame, or, when too few
+// features survive that long (textureless stretches), the farthest usable frame in the second
+// half of the leg that keeps min_tracks of them; with the tracks spanning the pair (empty when
+// no frame keeps enough).
+struct Anchor {
+  int frame = 0;
+  std::vector<int> spanning;
+};
+
+Anchor choose_anchor(const std::vector<Track>& tracks, const std::vector<char>& usable, int last,
+                     const MotionOptions& options) {
+  Anchor out{last, {}};
+  for (int m = last; m >= 1 && 2 * m >= last; --m) {
+    if (!usable[m]) continue;
+    std::vector<int> ids = spanning_tracks(tracks, m);
+    if (static_cast<int>(ids.size()) >= options.min_tracks) return {m, std::move(ids)};
+  }
+  return out;
+}
+
+// Whether the anchor pair gives a model that enough of its features support and that points the
+// way the robot drove; otherwise the poses are chained frame to frame.
+bool anchor_model_holds(const std::vector<Track>& tracks, const Anchor& anchor,
+                        const MotionOptions& options) {
+  if (static_cast<int>(anchor.spanning.size()) < options.min_tracks) return false;
+  Bearings a, b;
+  pairs_between(tracks, anchor.spanning, 0, anchor.frame, &a, &b);
+  const auto rel = two_view_motion(a, b, options);
+  return rel && rel->report.num_inliers >= options.min_tracks &&
+         consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
+}
+
+// Seed 001 §3.3: how many of the strongest spanning features to use, from the slope of the
+// outlier count (Eq. (5)-(6)); all of them when the curve is too short or gives no choice. The
+// sampled curve goes to `out`.
+int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
+                  const MotionOptions& options, LegMotion* out) {
+  const int available = static_cast<int>(anchor.spanning.size());
+  const FeatureCountOptions& fc = options.feature_count;
+  if (!fc.automatic || available < fc.window_a + fc.step) return available;
+  Bearings r0, rl;
+  for (int count = fc.step; count <= available; count += fc.step) {
+    const std::vector<int> first(anchor.spanning.begin(), anchor.spanning.begin() + count);
+    pairs_between(tracks, first, 0, anchor.frame, &r0, &rl);
+    const auto rel = two_view_motion(r0, rl, options);
+    out->feature_counts.push_back(count);
+    out->outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
+  }
+  const auto choice =
+      choose_feature_count(out->feature_counts, out->outlier_counts, fc.window_a, fc.slope_t);
+  return choice && *choice >= options.min_tracks ? *choice : available;
+}
+
+// No measurable translation: every usable frame's rotation (Kabsch on the rays of the anchor
+// pair's inliers it sees), and no made-up translation.
+void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<int>& inlier_tracks,
+                          const std::vector<char>& usable, LegMotion* out) {
+  for (size_t k = 1; k < usable.size(); ++k) {
+    if (!usable[k]) continue;
+    std::vector<int> ids;
+    for (int id : inlier_tracks) {
+      if (tracks[id].spans(0, static_cast<int>(k))) ids.push_back(id);
+    }
+    if (static_cast<int>(ids.size()) < kMinRotationRays) continue;
+    Bearings a, b;
+    pairs_between(tracks, ids, 0, static_cast<int>(k), &a, &b);
+    const Eigen::Matrix3d camk_from_cam0 = rotation_from_bearings(a, b, {});
+    out->frames[k] = {Rigid3d{camk_from_cam0.transpose(), Eigen::Vector3d::Zero()},
+                      static_cast<int>(ids.size()), MotionStatus::kInsufficientTranslation};
+  }
+  out->status = MotionStatus::kInsufficientTranslation;
+}
+
+// Initial poses from the anchor's: frames interpolated along the leg at constant speed (beyond
+// the anchor, extrapolated), each replaced by its own two-view motion with frame 0 where enough
+// unrejected frame-0 tracks support one (its translation only with measurable parallax).
+std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
+                                   const std::vector<char>& rejected,
+                                   const std::vector<char>& usable, int last, int anchor,
+                                   const Rigid3d& cam0_from_anchor, double scale,
+                                   const MotionOptions& options) {
+  const int n = static_cast<int>(usable.size());
+  std::vector<Rigid3d> init(n);
+  init[anchor] = cam0_from_anchor;
+  const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
+  for (int k = 1; k < n; ++k) {
+    if (k == anchor) continue;
+    const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
+    init[k].rotation =
+        Eigen::Quaterniond::Identity().slerp(std::min(fraction, 1.0), q_anchor).toRotationMatrix();
+    init[k].translation = fraction * cam0_from_anchor.translation;
+    if (!usable[k] || k > last) continue;
+    std::vector<int> ids;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
+        ids.push_back(static_cast<int>(i));
+      }
+    }
+    if (static_cast<int>(ids.size()) < options.min_tracks) continue;
+    Bearings a, b;
+    pairs_between(tracks, ids, 0, k, &a, &b);
+    const auto rel_k = two_view_motion(a, b, options);
+    if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
+    const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
+    init[k].rotation = cam0_from_k.rotation;
+    if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
+      init[k].translation = fraction * scale * cam0_from_k.translation;
+    }
+  }
+  return init;
+}
+
+// The adjusted leg into `out`: a pose for every usable frame up to `last` that kMinFrameSupport
+// rays support (kNoEstimate otherwise), the points, and the leg's status before the gate (kOk
+// when the last usable frame has a pose).
+void publish_adjusted(const AdjustedLeg& adjusted, const std::vector<char>& usable, int last,
+                      LegMotion* out) {
+  const BundleProblem& problem = adjusted.problem;
+  const int n = static_cast<int>(usable.size());
+  std::vector<int> support(n, 0);
+  std::vector<int> frames_of_point(problem.points.size(), 0);
+  for (const BundleObservation& obs : problem.observations) {
+    ++support[obs.frame];
+    ++frames_of_point[obs.point];
+  }
+  for (int k = 1; k < n; ++k) {
+    if (!usable[k] || k > last) continue;
+    if (support[k] >= kMinFrameSupport) {
+      out->frames[k] = {problem.cam0_from_camk[k], support[k], MotionStatus::kOk};
+    } else {
+      out->frames[k] = {std::nullopt, support[k], MotionStatus::kNoEstimate};
+    }
+  }
+  out->frames[0].inliers = support[0];
+  for (size_t p = 0; p < problem.points.size(); ++p) {
+    out->points.push_back({problem.points[p], adjusted.point_track[p], frames_of_point[p]});
+  }
+  out->status = out->frames[last].status == MotionStatus::kOk ? MotionStatus::kOk
+                                                              : MotionStatus::kTooFewTracks;
+}
+
+}  // namespace
+
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options) {
   options.check();
@@ -456,12 +634,7 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   out.metric = distance_m.has_value();
   if (n < 2) return out;
 
-  const cv::Mat annulus = camera.valid_mask();
-  std::vector<char> usable(n);
-  for (int k = 0; k < n; ++k) {
-    usable[k] = frame_usable(images[k], annulus, options.unusable_stddev);
-    if (!usable[k]) out.frames[k].status = MotionStatus::kUnusableFrame;
-  }
+  const std::vector<char> usable = usable_frames(images, camera, options, &out);
   if (!usable[0]) {
     out.status = MotionStatus::kUnusableFrame;  // frame 0 is the reference: nothing to anchor to
     return out;
@@ -478,176 +651,68 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   if (last == 0) return out;  // too few tracks: no second usable frame
 
   const auto t_ransac = Clock::now();
-  // The anchor frame pairs with frame 0 for the essential matrix: the last usable frame, or, when
-  // too few features survive that long (textureless stretches), the farthest usable frame in the
-  // second half of the leg that keeps enough of them.
-  const auto spanning_tracks = [&](int frame) {
-    std::vector<int> ids;
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      if (tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
-    }
-    return ids;
-  };
-  int anchor = last;
-  std::vector<int> spanning;
-  for (int m = last; m >= 1 && 2 * m >= last; --m) {
-    if (!usable[m]) continue;
-    std::vector<int> ids = spanning_tracks(m);
-    if (static_cast<int>(ids.size()) >= options.min_tracks) {
-      anchor = m;
-      spanning = std::move(ids);
-      break;
-    }
-  }
-  out.anchor_frame = anchor;
-  std::stable_sort(spanning.begin(), spanning.end(),
-                   [&](int a, int b) { return tracks[a].strength_rank < tracks[b].strength_rank; });
+  const auto stop_ransac = [&] { out.ransac_ms = ms_since(t_ransac); };
+  Anchor anchor = choose_anchor(tracks, usable, last, options);
+  out.anchor_frame = anchor.frame;
   std::vector<Rigid3d> init(n);
   std::vector<char> rejected(tracks.size(), 0);
+  // Scale: odometry gives the distance between the first and the last image; images are taken
+  // at equal spacing, so frame k is k / (n - 1) of that distance from frame 0.
+  const auto distance_to = [&](int k) { return distance_m ? *distance_m * k / (n - 1) : 1.0; };
   double scale = 1.0;
-  // The anchor pair must give a model supported by enough of its features; otherwise the poses
-  // are chained frame to frame.
-  const bool anchored = [&] {
-    if (static_cast<int>(spanning.size()) < options.min_tracks) return false;
-    Bearings a, b;
-    pairs_between(tracks, spanning, 0, anchor, &a, &b);
-    const auto rel = two_view_motion(a, b, options);
-    return rel && rel->report.num_inliers >= options.min_tracks &&
-           consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
-  }();
-  if (!anchored) {
-    anchor = last;
+  if (!anchor_model_holds(tracks, anchor, options)) {
+    anchor.frame = last;
     out.anchor_frame = -1;  // chained initialisation
-    scale = distance_m ? *distance_m * last / (n - 1) : 1.0;
+    scale = distance_to(last);
     if (!chained_initialization(tracks, usable, last, scale, options, &init)) {
-      out.ransac_ms = ms_since(t_ransac);
+      stop_ransac();
       return out;
     }
   } else {
-    Bearings r0, rl;
-    // Seed 001 §3.3: the number of features from the outlier-count slope (Eq. (5)-(6)).
-    int chosen = static_cast<int>(spanning.size());
-    const FeatureCountOptions& fc = options.feature_count;
-    if (fc.automatic && static_cast<int>(spanning.size()) >= fc.window_a + fc.step) {
-      for (int count = fc.step; count <= static_cast<int>(spanning.size()); count += fc.step) {
-        const std::vector<int> first(spanning.begin(), spanning.begin() + count);
-        pairs_between(tracks, first, 0, anchor, &r0, &rl);
-        const auto rel = two_view_motion(r0, rl, options);
-        out.feature_counts.push_back(count);
-        out.outlier_counts.push_back(rel ? count - rel->report.num_inliers : count);
-      }
-      const auto choice =
-          choose_feature_count(out.feature_counts, out.outlier_counts, fc.window_a, fc.slope_t);
-      if (choice && *choice >= options.min_tracks) chosen = *choice;
-    }
+    const int chosen = feature_count(tracks, anchor, options, &out);
     out.chosen_feature_count = chosen;
-    const std::vector<int> used(spanning.begin(), spanning.begin() + chosen);
-    pairs_between(tracks, used, 0, anchor, &r0, &rl);
+    const std::vector<int> used(anchor.spanning.begin(), anchor.spanning.begin() + chosen);
+    Bearings r0, rl;
+    pairs_between(tracks, used, 0, anchor.frame, &r0, &rl);
     RelativePoseSolver used_solver;
     const auto rel = two_view_motion(r0, rl, options, &used_solver);
     if (!rel || rel->report.num_inliers < options.min_tracks) {
-      out.ransac_ms = ms_since(t_ransac);
+      stop_ransac();
       return out;
     }
     out.anchor_solver = used_solver;
     out.ransac_inliers = rel->report.num_inliers;
     for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
     // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
-    for (size_t i = chosen; i < spanning.size(); ++i) rejected[spanning[i]] = 1;
+    for (size_t i = chosen; i < anchor.spanning.size(); ++i) rejected[anchor.spanning[i]] = 1;
 
     if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
-      // No measurable translation: report rotations (Kabsch on the inlier rays), not a made-up
-      // translation.
       std::vector<int> inlier_tracks;
       for (size_t i = 0; i < used.size(); ++i) {
         if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
       }
-      for (int k = 1; k < n; ++k) {
-        if (!usable[k]) continue;
-        std::vector<int> ids;
-        for (int id : inlier_tracks) {
-          if (tracks[id].spans(0, k)) ids.push_back(id);
-        }
-        if (ids.size() < 3) continue;
-        Bearings a, b;
-        pairs_between(tracks, ids, 0, k, &a, &b);
-        const Eigen::Matrix3d camk_from_cam0 = rotation_from_bearings(a, b, {});
-        out.frames[k] = {Rigid3d{camk_from_cam0.transpose(), Eigen::Vector3d::Zero()},
-                         static_cast<int>(ids.size()), MotionStatus::kInsufficientTranslation};
-      }
-      out.status = MotionStatus::kInsufficientTranslation;
-      out.ransac_ms = ms_since(t_ransac);
+      rotation_only_frames(tracks, inlier_tracks, usable, &out);
+      stop_ransac();
       return out;
     }
-
-    // Scale: odometry gives the distance between the first and the last image; images are taken
-    // at equal spacing, so the anchor frame k is k / (n - 1) of that distance from frame 0.
-    scale = distance_m ? *distance_m * anchor / (n - 1) : 1.0;
+    scale = distance_to(anchor.frame);
     const Rigid3d cam0_from_anchor =
         Rigid3d{rel->cam1_from_cam0.rotation, scale * rel->cam1_from_cam0.translation}.inverse();
-    init[anchor] = cam0_from_anchor;
-    const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
-    for (int k = 1; k < n; ++k) {
-      if (k == anchor) continue;
-      const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
-      // Default: interpolate along the leg (the robot drives at constant speed).
-      init[k].rotation = Eigen::Quaterniond::Identity()
-                             .slerp(std::min(fraction, 1.0), q_anchor)
-                             .toRotationMatrix();
-      init[k].translation = fraction * cam0_from_anchor.translation;
-      if (!usable[k] || k > last) continue;
-      std::vector<int> ids;
-      for (size_t i = 0; i < tracks.size(); ++i) {
-        if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
-          ids.push_back(static_cast<int>(i));
-        }
-      }
-      if (static_cast<int>(ids.size()) < options.min_tracks) continue;
-      Bearings a, b;
-      pairs_between(tracks, ids, 0, k, &a, &b);
-      const auto rel_k = two_view_motion(a, b, options);
-      if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
-      const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
-      init[k].rotation = cam0_from_k.rotation;
-      if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
-        init[k].translation = fraction * scale * cam0_from_k.translation;
-      }
-    }
+    init = initial_poses(tracks, rejected, usable, last, anchor.frame, cam0_from_anchor, scale,
+                         options);
   }
-  out.ransac_ms = ms_since(t_ransac);
+  stop_ransac();
 
   const auto t_ba = Clock::now();
   const AdjustedLeg adjusted =
-      adjust_leg(tracks, rejected, init, last, scale, anchor, camera, options, &out);
-  const BundleProblem& problem = adjusted.problem;
-  const std::vector<int>& point_track = adjusted.point_track;
+      adjust_leg(tracks, rejected, init, last, scale, anchor.frame, camera, options, &out);
   out.bundle_adjustment_ms = ms_since(t_ba);
-
-  std::vector<int> support(n, 0);
-  std::vector<int> frames_of_point(problem.points.size(), 0);
-  for (const BundleObservation& obs : problem.observations) {
-    ++support[obs.frame];
-    ++frames_of_point[obs.point];
-  }
-  for (int k = 1; k < n; ++k) {
-    if (!usable[k] || k > last) continue;
-    if (support[k] >= 8) {
-      out.frames[k] = {problem.cam0_from_camk[k], support[k], MotionStatus::kOk};
-    } else {
-      out.frames[k] = {std::nullopt, support[k], MotionStatus::kNoEstimate};
-    }
-  }
-  out.frames[0].inliers = support[0];
-  for (size_t p = 0; p < problem.points.size(); ++p) {
-    out.points.push_back({problem.points[p], point_track[p], frames_of_point[p]});
-  }
-  out.status = out.frames[last].status == MotionStatus::kOk ? MotionStatus::kOk
-                                                            : MotionStatus::kTooFewTracks;
+  publish_adjusted(adjusted, usable, last, &out);
   if (out.status == MotionStatus::kOk) {
     // The scale frame lies scale_frame / (n - 1) of the leg from frame 0, at `scale`.
-    const double leg_length = scale * (n - 1) / anchor;
-    out.quality = measure_quality(out, problem, angular_residuals(problem), camera, last,
-                                  leg_length, options);
+    const double leg_length = scale * (n - 1) / anchor.frame;
+    out.quality = measure_quality(out, adjusted.problem, angular_residuals(adjusted.problem),
+                                  camera, last, leg_length, options);
     out.status = judge_leg(out.quality, out.bundle, adjusted.adjusted, options);
   }
   // A wrong solution is worse than none: report it, keep no poses.

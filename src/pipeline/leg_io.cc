@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/units.h"
 
 namespace omninav {
 
@@ -155,19 +156,18 @@ std::string planes_ply(const LegResult& result) {
 
 std::string decision_json(const LegResult& result) {
   using nlohmann::json;
-  constexpr double kDeg = 180.0 / M_PI;
   const HeadingDecision& d = result.decision;
   json sectors = json::array();
   for (const Sector& s : d.sectors)
-    sectors.push_back({{"start_deg", s.start_rad * kDeg}, {"count", s.count}});
+    sectors.push_back({{"start_deg", s.start_rad * kDegPerRad}, {"count", s.count}});
   json areas = json::array();
   for (const EmptyArea& a : d.empty_areas) {
-    areas.push_back({{"start_deg", a.start_rad * kDeg},
-                     {"end_deg", a.end_rad * kDeg},
-                     {"centre_deg", a.centre_rad * kDeg}});
+    areas.push_back({{"start_deg", a.start_rad * kDegPerRad},
+                     {"end_deg", a.end_rad * kDegPerRad},
+                     {"centre_deg", a.centre_rad * kDegPerRad}});
   }
   json doc;
-  doc["heading_change_deg"] = d.heading_change_rad * kDeg;
+  doc["heading_change_deg"] = d.heading_change_rad * kDegPerRad;
   doc["status"] = to_string(d.status);
   doc["strategy"] = to_string(d.strategy);
   doc["range_m"] = d.range_m;

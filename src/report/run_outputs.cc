@@ -9,11 +9,10 @@
 #include <sstream>
 
 #include "common/atomic_write.h"
+#include "common/units.h"
 
 namespace omninav::sim {
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // The drawing's frame: world bounds padded by 0.5 m, scaled to about 1000 px, y up.
 struct Canvas {
@@ -59,7 +58,9 @@ cv::Scalar stop_colour_bgr(int stop) {
 }
 
 nlohmann::json pose_json(const Pose2& p) {
-  return {{"x", p.position_m.x()}, {"y", p.position_m.y()}, {"heading_deg", p.heading_rad * kDeg}};
+  return {{"x", p.position_m.x()},
+          {"y", p.position_m.y()},
+          {"heading_deg", p.heading_rad * kDegPerRad}};
 }
 
 }  // namespace
@@ -71,9 +72,9 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
     const StopRecord& r = s.stop;
     json areas = json::array();
     for (const EmptyArea& a : r.decision.empty_areas) {
-      areas.push_back({{"start_deg", a.start_rad * kDeg},
-                       {"end_deg", a.end_rad * kDeg},
-                       {"centre_deg", a.centre_rad * kDeg}});
+      areas.push_back({{"start_deg", a.start_rad * kDegPerRad},
+                       {"end_deg", a.end_rad * kDegPerRad},
+                       {"centre_deg", a.centre_rad * kDegPerRad}});
     }
     stops.push_back({{"index", r.index},
                      {"estimated_start", pose_json(s.estimated_start)},
@@ -85,16 +86,16 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                      {"motion_status", to_string(r.motion_status)},
                      {"decision",
                       {{"status", to_string(r.decision_status)},
-                       {"heading_change_deg", r.decision.heading_change_rad * kDeg},
+                       {"heading_change_deg", r.decision.heading_change_rad * kDegPerRad},
                        {"strategy", to_string(r.decision.strategy)},
                        {"range_m", r.decision.range_m},
                        {"points_in_range", r.decision.points_in_range},
                        {"empty_areas", areas}}},
-                     {"turn_deg", r.heading_change_rad * kDeg},
+                     {"turn_deg", r.heading_change_rad * kDegPerRad},
                      {"path_check",
                       {{"images", r.path_checks},
                        {"clear", r.path_clear},
-                       {"turn_before_leg_deg", r.pre_turn_rad * kDeg}}},
+                       {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
                      {"edge_points", r.edge_points},
                      {"kept_triangles", r.kept_triangles},
                      {"clearance_m", s.clearance_m},

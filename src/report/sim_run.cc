@@ -6,18 +6,6 @@
 #include "sim/sim_robot_driver.h"
 
 namespace omninav::sim {
-namespace {
-
-Pose2 place(const Pose2& world_from_map, const Pose2& in_map) {
-  Pose2 out;
-  out.position_m = world_from_map.position_m +
-                   Eigen::Rotation2Dd(world_from_map.heading_rad) * in_map.position_m;
-  out.heading_rad = wrap_angle(world_from_map.heading_rad + in_map.heading_rad);
-  return out;
-}
-
-}  // namespace
-
 RunResult run_simulation(const World& world, const Calibration& calib, const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
   const auto start_time = std::chrono::steady_clock::now();
@@ -39,8 +27,8 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
     const Eigen::Vector2d before = robot.truth().true_pose().position_m;
     judged.stop = navigator.step(robot);
     judged.true_end = robot.truth().true_pose();
-    judged.estimated_start = place(world_from_map, judged.stop.start_estimate);
-    judged.estimated_end = place(world_from_map, judged.stop.end_estimate);
+    judged.estimated_start = world_from_map * judged.stop.start_estimate;
+    judged.estimated_end = world_from_map * judged.stop.end_estimate;
     judged.clearance_m = clearance_m(world, judged.true_end.position_m);
     result.path_length_m += (judged.true_end.position_m - before).norm();
     result.min_clearance_m =
@@ -56,7 +44,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
       break;
     }
   }
-  const Pose2 estimate = place(world_from_map, navigator.pose_estimate());
+  const Pose2 estimate = world_from_map * navigator.pose_estimate();
   const Pose2 truth = robot.truth().true_pose();
   result.final_position_drift_m = (estimate.position_m - truth.position_m).norm();
   result.final_heading_drift_deg =
@@ -67,7 +55,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   for (auto& p : result.map_world.edge_points) p = world_from_map3 * p;
   for (auto& p : result.map_world.plane_points) p = world_from_map3 * p;
   for (auto& p : result.map_world.floor_boundary) {
-    p = world_from_map.position_m + Eigen::Rotation2Dd(world_from_map.heading_rad) * p;
+    p = world_from_map * p;
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();

@@ -10,12 +10,11 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "sim/free_path.h"
 
 namespace omninav::sim {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Door panels exactly as in worlds/corner.yaml, relative to the frame's start along the wall.
 constexpr double kFrameWidth = 1.02, kFrameTop = 2.06, kFrameAlbedo = 0.30;
@@ -381,7 +380,7 @@ GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGenerato
     w.walls.push_back({fine(from), fine(to), w.ceiling_height_m, albedo});
   }
   w.start.position_m = Eigen::Vector2d::Zero();
-  w.start.heading_rad = 90.0 * kDeg;  // as the loader converts "heading_deg: 90"
+  w.start.heading_rad = 90.0 * kRadPerDeg;  // as the loader converts "heading_deg: 90"
   for (const Eigen::Vector2d& p : layout.goals) w.goals.push_back({fine(p), o.goal_radius_m});
   w.robot_radius_m = o.robot_radius_m;
 

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "common/yaml_util.h"
 
 namespace omninav {
@@ -16,8 +17,6 @@ extern const std::vector<std::pair<std::string_view, std::string_view>> kBuiltin
 
 namespace omninav::sim {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 double optional_fraction(const YamlField& map, std::string_view key, double fallback) {
   return map.has(key) ? map[key].as_fraction() : fallback;
@@ -76,7 +75,7 @@ World parse_root(const YamlField& root) {
       box.height_m = b["height"].as_positive();
       b["height"].require(box.height_m <= world.ceiling_height_m + 1e-9,
                           "exceeds the ceiling height");
-      if (b.has("yaw_deg")) box.yaw_rad = b["yaw_deg"].as_double() * kDeg;
+      if (b.has("yaw_deg")) box.yaw_rad = b["yaw_deg"].as_double() * kRadPerDeg;
       box.albedo = optional_fraction(b, "albedo", box.albedo);
       world.boxes.push_back(box);
     }
@@ -127,7 +126,7 @@ World parse_root(const YamlField& root) {
   const YamlField start = root["start"];
   start.check_keys({"position", "heading_deg"});
   world.start.position_m = start["position"].as_vec2();
-  world.start.heading_rad = start["heading_deg"].as_double() * kDeg;
+  world.start.heading_rad = start["heading_deg"].as_double() * kRadPerDeg;
   start["position"].require(clearance_m(world, world.start.position_m) > world.robot_radius_m,
                             "the robot disk (radius " + std::to_string(world.robot_radius_m) +
                                 " m) overlaps a wall or box here");
@@ -209,7 +208,7 @@ std::string world_to_yaml(const World& world) {
     out << "boxes:\n";
     for (const Box& b : world.boxes) {
       out << "  - {center: " << v2(b.center) << ", size: " << v2(b.size_m)
-          << ", height: " << b.height_m << ", yaw_deg: " << b.yaw_rad / kDeg
+          << ", height: " << b.height_m << ", yaw_deg: " << b.yaw_rad / kRadPerDeg
           << ", albedo: " << b.albedo << "}\n";
     }
   }
@@ -228,7 +227,7 @@ std::string world_to_yaml(const World& world) {
     }
   }
   out << "start: {position: " << v2(world.start.position_m)
-      << ", heading_deg: " << world.start.heading_rad / kDeg << "}\n";
+      << ", heading_deg: " << world.start.heading_rad / kRadPerDeg << "}\n";
   if (!world.goals.empty()) {
     out << "goals:\n";
     for (const Goal& g : world.goals) {

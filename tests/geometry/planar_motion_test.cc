@@ -5,6 +5,7 @@
 #include <random>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "geometry/essential.h"
 #include "support/test_util.h"
 
@@ -12,8 +13,6 @@ namespace omninav {
 namespace {
 
 using testing::random_unit;
-
-constexpr double kDeg = M_PI / 180.0;
 
 struct Problem {
   Rigid3d cam1_from_cam0;
@@ -26,8 +25,9 @@ struct Problem {
 Problem make_planar(int n, uint32_t seed, double noise_rad, double outliers = 0.0,
                     const Eigen::Vector3d& up_cam = Eigen::Vector3d::UnitZ()) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> depth(1.0, 6.0), yaw(-20.0 * kDeg, 20.0 * kDeg),
-      heading(-M_PI, M_PI), step(0.1, 1.0), unit(0.0, 1.0);
+  std::uniform_real_distribution<double> depth(1.0, 6.0),
+      yaw(-20.0 * kRadPerDeg, 20.0 * kRadPerDeg), heading(-M_PI, M_PI), step(0.1, 1.0),
+      unit(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, noise_rad);
   const Eigen::Matrix3d cam_from_level = level_from_cam(up_cam).transpose();
   const double h = heading(rng);
@@ -53,11 +53,11 @@ Problem make_planar(int n, uint32_t seed, double noise_rad, double outliers = 0.
 }
 
 double rotation_error_deg(const Rigid3d& a, const Rigid3d& b) {
-  return Eigen::AngleAxisd(a.rotation.transpose() * b.rotation).angle() / kDeg;
+  return Eigen::AngleAxisd(a.rotation.transpose() * b.rotation).angle() / kRadPerDeg;
 }
 
 double direction_error_deg(const Rigid3d& a, const Rigid3d& b) {
-  return angle_between(a.translation, b.translation) / kDeg;
+  return angle_between(a.translation, b.translation) / kRadPerDeg;
 }
 
 TEST(PlanarMotion, MinimalSolverIsExactOnTwoNoiseFreePairs) {
@@ -169,7 +169,7 @@ TEST(RelativePoseSolver, AutoKeepsPlanarUnlessTheMotionIsNot) {
   // A camera tilted 3 deg that nobody told about: the motion is not planar about z; the 8-point
   // refit explains more pairs and is used.
   const Eigen::Vector3d tilted_up =
-      Eigen::AngleAxisd(3.0 * kDeg, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
+      Eigen::AngleAxisd(3.0 * kRadPerDeg, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
   const Problem tilted = make_planar(100, 12, 5e-4, 0.1, tilted_up);
   options.ransac.threshold = 0.003;
   const auto b = estimate_relative_pose(tilted.r0, tilted.r1, options);

@@ -3,14 +3,13 @@
 
 #include <iostream>
 
+#include "common/units.h"
 #include "pipeline/process_leg.h"
 #include "sim/ground_truth.h"
 #include "support/rendered_leg.h"
 
 namespace omninav {
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // The pipeline on a rendered leg, with its odometry distance unless `with_odometry` is false.
 LegResult process(const testing::RenderedLeg& leg, bool with_odometry = true) {
@@ -23,9 +22,9 @@ LegResult process(const testing::RenderedLeg& leg, bool with_odometry = true) {
 LegResult run(const testing::LegSpec& spec) {
   const LegResult r = process(testing::render_leg(spec));
   std::cout << spec.world << " from (" << spec.start.position_m.transpose() << ") heading "
-            << spec.start.heading_rad * kDeg << ": motion " << to_string(r.motion.status)
+            << spec.start.heading_rad * kDegPerRad << ": motion " << to_string(r.motion.status)
             << ", decision " << to_string(r.decision.status) << " "
-            << r.decision.heading_change_rad * kDeg << " deg, " << r.decision.points_in_range
+            << r.decision.heading_change_rad * kDegPerRad << " deg, " << r.decision.points_in_range
             << " points in range, " << r.planes_ms << "+" << r.decision_ms << " ms\n";
   return r;
 }
@@ -34,7 +33,7 @@ TEST(DecisionScenarios, NearAWallAndAngledTowardItTurnsAway) {
   // 0.45 m right of the centre line, heading 25 deg toward the right wall (clockwise of +y).
   const LegResult r = run(testing::corridor_leg(0.35, 6.0, 65.0, 0.0));
   ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
-  EXPECT_GT(r.decision.heading_change_rad * kDeg, 10.0);  // counter-clockwise: away from it
+  EXPECT_GT(r.decision.heading_change_rad * kDegPerRad, 10.0);  // counter-clockwise: away from it
 }
 
 TEST(DecisionScenarios, FacingTheCornersEndWallTurnsIntoTheOpenBranch) {
@@ -44,8 +43,8 @@ TEST(DecisionScenarios, FacingTheCornersEndWallTurnsIntoTheOpenBranch) {
   ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
   // The open branch is to the right (world +x), i.e. clockwise: a negative change, and not back
   // down the corridor.
-  EXPECT_LT(r.decision.heading_change_rad * kDeg, -10.0);
-  EXPECT_GT(r.decision.heading_change_rad * kDeg, -120.0);
+  EXPECT_LT(r.decision.heading_change_rad * kDegPerRad, -10.0);
+  EXPECT_GT(r.decision.heading_change_rad * kDegPerRad, -120.0);
 }
 
 // Free floor along a heading from a pose: the distance the robot's disk could drive, the least of
@@ -86,7 +85,7 @@ TEST(DecisionScenarios, BesideAClosedDoorDoesNotTurnIntoIt) {
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {
   const LegResult r = run(testing::corridor_leg(0.0, 7.0, 90.0, 0.3));
   ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
-  EXPECT_LT(std::abs(r.decision.heading_change_rad * kDeg), 15.0);
+  EXPECT_LT(std::abs(r.decision.heading_change_rad * kDegPerRad), 15.0);
 }
 
 TEST(DecisionScenarios, WithoutOdometryAChainedLegStillDecides) {
