@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "common/stats.h"
 #include "geometry/bearing.h"
 #include "geometry/essential.h"
 #include "geometry/feature_count.h"
@@ -145,13 +146,6 @@ bool frame_usable(const cv::Mat& image, const cv::Mat& annulus, double min_stdde
   cv::Scalar mean, stddev;
   cv::meanStdDev(gray, mean, stddev, annulus);
   return stddev[0] >= min_stddev;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
 }
 
 // The relative pose of two frames by the chosen solver (MotionOptions::solver).

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/stats.h"
 #include "sim/free_path.h"
 #include "sim/render_conditions.h"
 
@@ -19,13 +20,6 @@ namespace omninav::sim {
 namespace {
 
 constexpr double kUnlimitedRangeM = 1000.0;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The direction (mod 180 deg) of the wall or box side nearest to p.
 std::optional<double> nearest_wall_direction(const std::vector<Segment2>& segments,
