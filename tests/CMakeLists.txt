@@ -60,3 +60,6 @@ omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc
   LABELS scenario)
+
+omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
+  DEPS omninav::mapping LABELS unit)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/units.h"
 
 namespace omninav {
 
@@ -50,106 +51,110 @@ bool path_free(const std::vector<double>& floor_m, double bin_rad, double headin
 const StopRecord& Navigator::step(Robot& robot) {
   StopRecord rec;
   rec.index = static_cast<int>(stops_.size());
-
-  // Advance capturing images at equal spacing; the first image is taken at the stop.
-  Leg leg;
   cv::Mat first = robot.capture();
   if (options_.check_path_before_leg) look_before_leg(robot, &first, &rec);
   rec.start_estimate = pose_;
-  if (!rec.path_clear) {
-    // Nowhere to go that the images show free: stay, and turn by the fixed step for the next look.
-    rec.end_estimate = pose_;
-    rec.motion_status = MotionStatus::kInsufficientTranslation;
-    rec.decision_status = DecisionStatus::kNoEmptyArea;
-    rec.heading_change_rad = turn_in_place(robot, options_.turn_step_deg * M_PI / 180.0);
-    stops_.push_back(std::move(rec));
-    return stops_.back();
-  }
-  const double start_odometry = robot.odometry_distance_m();
-  leg.images.push_back(first);
-  const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
-  for (int k = 1; k < options_.images_per_leg && !rec.bumped; ++k) {
-    rec.bumped = !robot.advance(spacing);
-    leg.images.push_back(robot.capture());
-  }
-  rec.odometry_distance_m = robot.odometry_distance_m() - start_odometry;
-  if (rec.odometry_distance_m > 0.01) leg.distance_m = rec.odometry_distance_m;
+  if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
+  const Leg leg = drive_leg(robot, std::move(first), &rec);
   const LegResult result = process_leg(leg, calib_, options_.pipeline);
-  rec.motion_status = result.motion.status;
-  rec.decision = result.decision;
-  rec.decision_status = result.decision.status;
-  rec.edge_points = static_cast<int>(result.edges.points.size());
-  rec.kept_triangles = static_cast<int>(result.planes.kept.size());
-  rec.motion_ms =
-      result.motion.tracking_ms + result.motion.ransac_ms + result.motion.bundle_adjustment_ms;
-  rec.edges_ms = result.edges.ms;
-  rec.planes_ms = result.planes_ms;
-  rec.decision_ms = result.decision_ms;
-  rec.total_ms = result.total_ms;
-
-  // The leg's motion in the robot frame: estimated when it could be, else odometry (straight).
-  const Rigid3d robot_from_cam = calib_.mount.robot_from_cam();
-  Rigid3d robot0_from_robot_end{Eigen::Matrix3d::Identity(),
-                                Eigen::Vector3d(rec.odometry_distance_m, 0.0, 0.0)};
-  const auto& last = result.motion.frames.back();
-  if (result.motion.status == MotionStatus::kOk && result.motion.metric && last.cam0_from_camk) {
-    robot0_from_robot_end = robot_from_cam * *last.cam0_from_camk * robot_from_cam.inverse();
+  record_result(result, &rec);
+  // A leg's points and poses are metric and trusted only with a good motion and odometry.
+  const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
+  rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
+  if (trusted) {
+    add_to_map(result, rec);
+    if (options_.decide_with_map) decide_with_map(result, &rec);
   }
-  rec.end_estimate = pose_ * Pose2::planar_part(robot0_from_robot_end);
-
-  // The map: this stop's points in the map frame, through the estimated start pose.
-  if (result.motion.status == MotionStatus::kOk && result.motion.metric) {
-    const Rigid3d map_from_cam0 = rec.start_estimate.world_from_robot() * robot_from_cam;
-    for (const EdgePoint& p : result.edges.points) {
-      map_.edge_points.push_back(map_from_cam0 * p.position);
-      map_.edge_stop.push_back(rec.index);
-    }
-    for (int i : result.planes.support) {
-      map_.plane_points.push_back(map_from_cam0 * result.plane_points[i]);
-      map_.plane_stop.push_back(rec.index);
-    }
-    for (const Eigen::Vector3d& p : result.planes.samples) {
-      map_.plane_points.push_back(map_from_cam0 * p);
-      map_.plane_stop.push_back(rec.index);
-    }
-  }
-
-  // The floor boundary of the leg's last image, placed by the estimated end pose.
-  if (result.motion.status == MotionStatus::kOk && result.motion.metric) {
-    const Eigen::Rotation2Dd map_from_robot_rotation(rec.end_estimate.heading_rad);
-    for (const Eigen::Vector2d& p : result.floor_boundary.points) {
-      map_.floor_boundary.push_back(rec.end_estimate.position_m + map_from_robot_rotation * p);
-      map_.floor_boundary_stop.push_back(rec.index);
-    }
-  }
-
-  // The decision looks at this leg's plane points and at the map of the earlier stops around the
-  // robot: walls seen well from an earlier angle stay in view when the robot drives parallel to
-  // them now.
-  if (options_.decide_with_map && result.motion.status == MotionStatus::kOk &&
-      result.motion.metric) {
-    std::vector<Eigen::Vector2d> floor = result.floor_points;
-    const Rigid3d robot_from_map = rec.end_estimate.world_from_robot().inverse();
-    const double range2 = std::pow(options_.pipeline.decision.range_m + options_.leg_length_m, 2);
-    for (size_t i = 0; i < map_.plane_points.size(); ++i) {
-      if (map_.plane_stop[i] == rec.index) continue;  // already in this leg's points
-      const Eigen::Vector3d p = robot_from_map * map_.plane_points[i];
-      if (p.z() > options_.pipeline.max_obstacle_height_m) continue;
-      if (p.head<2>().squaredNorm() <= range2) floor.push_back(p.head<2>());
-    }
-    rec.decision = decide_heading(floor, options_.pipeline.decision);
-    rec.decision_status = rec.decision.status;
-  }
-
   // Turn: to the chosen heading, or by a fixed step to look again when there is no empty area.
   const double turn = rec.decision_status == DecisionStatus::kOk
                           ? rec.decision.heading_change_rad
-                          : options_.turn_step_deg * M_PI / 180.0;
+                          : options_.turn_step_deg * kRadPerDeg;
   pose_ = rec.end_estimate;
   rec.heading_change_rad = turn_in_place(robot, turn);
   stops_.push_back(std::move(rec));
   return stops_.back();
+}
+
+const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
+  rec.end_estimate = pose_;
+  rec.motion_status = MotionStatus::kInsufficientTranslation;
+  rec.decision_status = DecisionStatus::kNoEmptyArea;
+  rec.heading_change_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
+  stops_.push_back(std::move(rec));
+  return stops_.back();
+}
+
+Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const {
+  Leg leg;
+  const double start_odometry = robot.odometry_distance_m();
+  leg.images.push_back(std::move(first));
+  const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
+  for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
+    rec->bumped = !robot.advance(spacing);
+    leg.images.push_back(robot.capture());
+  }
+  rec->odometry_distance_m = robot.odometry_distance_m() - start_odometry;
+  // Below a centimetre the odometry says the robot did not move: no scale to give.
+  constexpr double kMinOdometryDistanceM = 0.01;
+  if (rec->odometry_distance_m > kMinOdometryDistanceM) leg.distance_m = rec->odometry_distance_m;
+  return leg;
+}
+
+void Navigator::record_result(const LegResult& result, StopRecord* rec) {
+  rec->motion_status = result.motion.status;
+  rec->decision = result.decision;
+  rec->decision_status = result.decision.status;
+  rec->edge_points = static_cast<int>(result.edges.points.size());
+  rec->kept_triangles = static_cast<int>(result.planes.kept.size());
+  rec->motion_ms =
+      result.motion.tracking_ms + result.motion.ransac_ms + result.motion.bundle_adjustment_ms;
+  rec->edges_ms = result.edges.ms;
+  rec->planes_ms = result.planes_ms;
+  rec->decision_ms = result.decision_ms;
+  rec->total_ms = result.total_ms;
+}
+
+Rigid3d Navigator::leg_motion(const LegResult& result, const StopRecord& rec, bool trusted) const {
+  const auto& last = result.motion.frames.back();
+  if (trusted && last.cam0_from_camk) {
+    const Rigid3d robot_from_cam = calib_.mount.robot_from_cam();
+    return robot_from_cam * *last.cam0_from_camk * robot_from_cam.inverse();
+  }
+  return {Eigen::Matrix3d::Identity(), Eigen::Vector3d(rec.odometry_distance_m, 0.0, 0.0)};
+}
+
+void Navigator::add_to_map(const LegResult& result, const StopRecord& rec) {
+  const Rigid3d map_from_cam0 =
+      rec.start_estimate.world_from_robot() * calib_.mount.robot_from_cam();
+  for (const EdgePoint& p : result.edges.points) {
+    map_.edge_points.push_back(map_from_cam0 * p.position);
+    map_.edge_stop.push_back(rec.index);
+  }
+  const auto add_plane_point = [&](const Eigen::Vector3d& p_cam0) {
+    map_.plane_points.push_back(map_from_cam0 * p_cam0);
+    map_.plane_stop.push_back(rec.index);
+  };
+  for (int i : result.planes.support) add_plane_point(result.plane_points[i]);
+  for (const Eigen::Vector3d& p : result.planes.samples) add_plane_point(p);
+  // The floor boundary of the leg's last image, placed by the estimated end pose.
+  for (const Eigen::Vector2d& p : result.floor_boundary.points) {
+    map_.floor_boundary.push_back(rec.end_estimate * p);
+    map_.floor_boundary_stop.push_back(rec.index);
+  }
+}
+
+void Navigator::decide_with_map(const LegResult& result, StopRecord* rec) const {
+  std::vector<Eigen::Vector2d> floor = result.floor_points;
+  const Rigid3d robot_from_map = rec->end_estimate.world_from_robot().inverse();
+  const double range2 = std::pow(options_.pipeline.decision.range_m + options_.leg_length_m, 2);
+  for (size_t i = 0; i < map_.plane_points.size(); ++i) {
+    if (map_.plane_stop[i] == rec->index) continue;  // already in this leg's points
+    const auto p = obstacle_point(robot_from_map * map_.plane_points[i], options_.pipeline);
+    if (p && p->squaredNorm() <= range2) floor.push_back(*p);
+  }
+  rec->decision = decide_heading(floor, options_.pipeline.decision);
+  rec->decision_status = rec->decision.status;
 }
 
 double Navigator::turn_in_place(Robot& robot, double angle_rad) {
@@ -163,7 +168,7 @@ double Navigator::turn_in_place(Robot& robot, double angle_rad) {
 void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
   const double length = options_.leg_length_m + options_.pipeline.decision.robot_radius_m;
   const double half_width = options_.pipeline.decision.robot_radius_m + options_.path_margin_m;
-  const double step = options_.path_scan_step_deg * M_PI / 180.0;
+  const double step = options_.path_scan_step_deg * kRadPerDeg;
   // After max_path_checks turns the last image decides: drive if it shows the path free.
   for (int check = 0;; ++check) {
     ++rec->path_checks;
@@ -174,7 +179,7 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
     rec->path_clear = path_free(floor, fb.bin_rad, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
     // The nearest heading whose path is free, either way; the fixed step when there is none.
-    double turn = options_.turn_step_deg * M_PI / 180.0;
+    double turn = options_.turn_step_deg * kRadPerDeg;
     for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
       if (path_free(floor, fb.bin_rad, k * step, length, half_width)) {
         turn = k * step;

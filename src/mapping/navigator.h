@@ -80,6 +80,18 @@ class Navigator {
   // Look before driving (check_path_before_leg): until the leg's path is seen free in `*image`,
   // turns to the nearest free heading and captures again. Fills the record's path fields.
   void look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec);
+  // The path was not seen free: no leg; turn by turn_step_deg to look again.
+  const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
+  // Advances the leg capturing images at equal spacing (the first, `first`, at the stop); stops
+  // at a bump. Fills the record's odometry and bump fields.
+  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const;
+  static void record_result(const LegResult& result, StopRecord* rec);
+  // The leg's motion in the robot frame: estimated when `trusted`, else odometry, straight.
+  Rigid3d leg_motion(const LegResult& result, const StopRecord& rec, bool trusted) const;
+  // This stop's edge, plane and floor-boundary points in the map frame.
+  void add_to_map(const LegResult& result, const StopRecord& rec);
+  // decide_with_map: the decision again, with the earlier stops' plane points nearby.
+  void decide_with_map(const LegResult& result, StopRecord* rec) const;
 
   Calibration calib_;
   NavigatorOptions options_;

@@ -78,6 +78,12 @@ void PipelineOptions::check() const {
   }
 }
 
+std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point,
+                                              const PipelineOptions& options) {
+  if (robot_point.z() > options.max_obstacle_height_m) return std::nullopt;
+  return robot_point.head<2>();
+}
+
 LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options) {
   options.check();
   const auto start = std::chrono::steady_clock::now();
@@ -125,7 +131,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     const double metres_per_unit = 1.0 / units_per_metre;
     const auto add = [&](const Eigen::Vector3d& p_cam0) {
       const Eigen::Vector3d p = metres_per_unit * (robot_from_cam0 * p_cam0);
-      if (p.z() <= options.max_obstacle_height_m) result.floor_points.push_back(p.head<2>());
+      if (const auto q = obstacle_point(p, options)) result.floor_points.push_back(*q);
     };
     for (int i : result.planes.support) add(result.plane_points[i]);
     for (const Eigen::Vector3d& p : result.planes.samples) add(p);

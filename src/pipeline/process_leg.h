@@ -70,6 +70,11 @@ struct LegResult {
   double total_ms = 0.0;
 };
 
+// A plane point (robot frame, metres) as the decision sees it: on the floor plan, or none when it
+// is too high to block the robot (PipelineOptions::max_obstacle_height_m).
+std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point,
+                                              const PipelineOptions& options);
+
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the
 // closed loop both call this.
