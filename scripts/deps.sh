@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopengv-dev
+  clang-format
 )
 
 missing=()

@@ -63,3 +63,7 @@ omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
 
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
   DEPS omninav::mapping LABELS unit)
+
+# The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format_check PROPERTIES LABELS unit)
