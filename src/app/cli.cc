@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/error.h"
+#include "common/text_parse.h"
 
 namespace omninav::app {
 
@@ -91,6 +92,30 @@ void apply_motion_flag(const std::string& value, MotionOptions* options) {
   }
   options->solver = *solver;
   options->floor_prior = *solver != RelativePoseSolver::kEightPoint;
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](const std::string& value) -> std::string {
+        return parse_numbers(value, 1) ? ""
+                                       : "expected a finite decimal number, got '" + value + "'";
+      },
+      "NUMBER");
+}
+
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](const std::string& value) -> std::string {
+        const std::string max = "18446744073709551615";  // 2^64 - 1
+        const bool digits =
+            !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+        const std::string trimmed =
+            digits ? value.substr(std::min(value.find_first_not_of('0'), value.size() - 1)) : value;
+        const bool fits = digits && (trimmed.size() < max.size() ||
+                                     (trimmed.size() == max.size() && trimmed <= max));
+        return fits ? "" : "expected a seed from 0 to " + max + ", got '" + value + "'";
+      },
+      "UINT64");
 }
 
 }  // namespace omninav::app

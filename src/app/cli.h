@@ -8,7 +8,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace omninav::app {
 
@@ -41,5 +42,11 @@ void apply_motion_flag(const std::string& value, MotionOptions* options);
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
     "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
+
+// Strict flag values. CLI11's own conversions accept "nan", "inf" and hex floats for doubles and
+// wrap "-1" to 2^64 - 1 for unsigned types; these validators (option->check(...)) refuse them:
+// a finite decimal number, and a seed of decimal digits within 64 bits.
+CLI::Validator finite_number();
+CLI::Validator seed_value();
 
 }  // namespace omninav::app

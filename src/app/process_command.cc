@@ -93,9 +93,10 @@ void add_process_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--images", args->images,
                   "Directory of the leg's images (PNG/JPEG/PGM, in file-name order)");
   cmd->add_option("--distance", args->distance,
-                  "Odometry: metres driven from the first to the last image (metric scale)");
+                  "Odometry: metres driven from the first to the last image (metric scale)")
+      ->check(finite_number());
   cmd->add_option("--out", args->out, "Output directory (motion.json, ...)");
-  cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "RANSAC seed")->check(seed_value())->capture_default_str();
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
   cmd->callback([args, &io]() { run_process(*args, io); });
 }

@@ -148,6 +148,7 @@ void add_render_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_option("--spp", args->spp, "Samples per pixel: 1, 4 or 16")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Noise seed (image i of --poses uses seed + i)")
+      ->check(seed_value())
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->callback([args, cmd, &io]() {

@@ -102,6 +102,7 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--calib", args->calib, "Calibration YAML file or built-in name")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the simulation (odometry and image noise)")
+      ->check(seed_value())
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Run directory")->capture_default_str();
   cmd->add_option("--strategy", args->strategy, "Empty-area strategy: sectors or lines")

@@ -114,9 +114,7 @@ void add_worlds_command(CLI::App& app, const Streams& io) {
       "generate", "Write random corridor worlds (straight, L turn, T junction) as DIR/<name>.yaml");
   generate->add_option("--count", gen->count, "Number of worlds")->capture_default_str();
   generate->add_option("--seed", gen->seed, "Seed; world i of a seed is always the same")
-      ->check([](const std::string& v) {  // an unsigned option would wrap "-3" around
-        return v.find('-') == std::string::npos ? std::string() : "must be >= 0 (got " + v + ")";
-      })
+      ->check(seed_value())
       ->capture_default_str();
   // --out is checked in run_generate (as render does), so a mistyped option is reported as such.
   generate->add_option("--out", gen->out, "Output directory (created if missing)");

@@ -53,6 +53,29 @@ class CliTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// CLI11's conversions would take "nan", "inf" and hex floats as numbers and wrap "-1" and 2^64
+// into 64-bit seeds; each is a one-line error naming the flag, and nothing is written.
+TEST_F(CliTest, StrictNumbersAndSeeds) {
+  const std::string out = (dir_ / "x.png").string();
+  for (const std::string bad : {"nan", "NaN", "inf", "0x1p0", "1e", ""}) {
+    expect_one_line_error(
+        run({"process", "--images", dir_.string(), "--out", out, "--distance", bad}), "--distance");
+  }
+  for (const std::string bad : {"-1", "18446744073709551616", "1.5", "0x10", "+3", " 1"}) {
+    for (const std::string command : {"render", "run", "process"}) {
+      std::vector<std::string> args = {command, "--seed", bad, "--out", out};
+      if (command == "render") args.insert(args.end(), {"--pose", "0,2,90"});
+      if (command == "process") args.insert(args.end(), {"--images", dir_.string()});
+      expect_one_line_error(run(args), "--seed");
+    }
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // The largest seed is a seed.
+  const Result r = run(
+      {"render", "--pose", "0,2,90", "--out", out, "--seed", "18446744073709551615", "--spp", "1"});
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 TEST_F(CliTest, RendersOneImage) {
   const std::string out = (dir_ / "a.png").string();
   const Result r = run({"render", "--world", "corridor_20m", "--pose", "0,2,90", "--out", out});
