@@ -16,8 +16,11 @@ void write_file_atomically(const std::filesystem::path& target,
   if (!fs::is_directory(dir, ec)) {
     throw_input_error(target.string(), 0, "", "output directory does not exist: " + dir.string());
   }
-  const fs::path tmp = dir / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                              target.extension().string());
+  std::string tmp_name = ".";  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + string
+  tmp_name += target.stem().string();
+  tmp_name += ".tmp" + std::to_string(::getpid());
+  tmp_name += target.extension().string();
+  const fs::path tmp = dir / tmp_name;
   bool ok = false;
   try {
     ok = write(tmp);
@@ -31,8 +34,9 @@ void write_file_atomically(const std::filesystem::path& target,
   }
   fs::rename(tmp, target, ec);
   if (ec) {
+    const std::string why = ec.message();  // before remove() reuses ec
     fs::remove(tmp, ec);
-    throw_input_error(target.string(), 0, "", "cannot write file: " + ec.message());
+    throw_input_error(target.string(), 0, "", "cannot write file: " + why);
   }
 }
 

@@ -189,6 +189,30 @@ void write_topview_png(const std::filesystem::path& file, const RunResult& run,
 }  // namespace omninav::sim
 
 namespace omninav::sim {
+namespace {
+
+// Text for an XML element: & < > escaped (a world's name is free text).
+std::string xml_text(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string topview_svg(const RunResult& run, const World& world) {
   const Canvas c(world);
@@ -196,7 +220,7 @@ std::string topview_svg(const RunResult& run, const World& world) {
   o << std::fixed << std::setprecision(1);
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << c.width << "\" height=\"" << c.height
     << "\" viewBox=\"0 0 " << c.width << " " << c.height << "\">\n"
-    << "<title>omninav run: " << world.name << ", seed " << run.seed << "</title>\n"
+    << "<title>omninav run: " << xml_text(world.name) << ", seed " << run.seed << "</title>\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"#c8c8c8\" "
        "stroke-width=\"2\">\n";
   const auto line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* colour,

@@ -68,6 +68,19 @@ TEST(AtomicWrite, LeavesNothingBehindOnFailure) {
   EXPECT_EQ(text, "done");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   EXPECT_THROW(write_text_atomically(dir / "missing" / "x.txt", "x"), InputError);
+  // The rename fails (the target is a directory holding a file): the message says why, not
+  // "Success" (the error code was once cleared before it was printed), and no temporary is left.
+  fs::create_directories(dir / "taken");
+  std::ofstream(dir / "taken" / "f") << "x";
+  try {
+    write_text_atomically(dir / "taken", "x");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot write file: "), std::string::npos) << what;
+    EXPECT_EQ(what.find("Success"), std::string::npos) << what;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
   fs::remove_all(dir);
 }
 

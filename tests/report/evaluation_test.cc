@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "report/run_outputs.h"
 #include "sim/world_io.h"
 
 namespace omninav::sim {
@@ -85,6 +86,15 @@ TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
   EXPECT_NEAR(r.spl, *r.shortest_path_m / 25.0, 1e-12);
   run.success = false;
   EXPECT_EQ(judge_run(world, EvalConfig{}, run, 10.0).spl, 0.0);
+}
+
+// A world's name is free text: in the SVG's title it is escaped, so the file stays XML.
+TEST(TopViewSvg, EscapesTheWorldsName) {
+  World world = load_world("corridor_20m");
+  world.name = "hall <B> & co";
+  const std::string svg = topview_svg(RunResult{}, world);
+  EXPECT_NE(svg.find("hall &lt;B&gt; &amp; co"), std::string::npos);
+  EXPECT_EQ(svg.find("<B>"), std::string::npos);
 }
 
 TEST(Evaluation, BadOptionsAreNamed) {
