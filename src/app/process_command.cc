@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 #include "app/cli.h"
 #include "camera/calibration.h"
@@ -27,22 +28,28 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   apply_motion_flag(args.motion, &options.motion);
   if (args.images.empty()) throw InputError("process: --images DIR is required");
   if (args.out.empty()) throw InputError("process: --out DIR is required");
-  if (!std::isnan(args.distance) && !(args.distance > 0.0 && std::isfinite(args.distance))) {
-    throw InputError("--distance: must be a positive number of metres");
+  // A leg shorter than a millimetre has no parallax to measure (the seeds' legs are 1.25 m).
+  constexpr double kMinDistanceM = 1e-3;
+  if (!std::isnan(args.distance) &&
+      !(args.distance >= kMinDistanceM && std::isfinite(args.distance))) {
+    std::ostringstream got;
+    got << args.distance;
+    throw InputError("--distance: must be at least 0.001 metres, got " + got.str());
   }
   const Calibration calib = load_calibration(args.calib);
   Leg leg = load_leg_images(args.images, calib.camera);
   if (!std::isnan(args.distance)) leg.distance_m = args.distance;
   options.motion.ransac.seed = args.seed;
-
-  io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
-  const LegResult result = process_leg(leg, calib, options);
-
+  // The output directory before the work: a bad --out is reported before the pipeline runs.
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (!std::filesystem::is_directory(args.out)) {
     throw InputError("--out: cannot create directory '" + args.out + "'");
   }
+
+  io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
+  const LegResult result = process_leg(leg, calib, options);
+
   const std::filesystem::path motion_file = std::filesystem::path(args.out) / "motion.json";
   write_text_atomically(motion_file, motion_json(leg, result));
   const std::filesystem::path edges_file = std::filesystem::path(args.out) / "edges.ply";

@@ -43,10 +43,20 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t c
 std::string read_text_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw_input_error(file.string(), 0, "", "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in chunks up to the limit: /dev/zero or a mistaken multi-gigabyte file would otherwise
+  // be read until memory runs out.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes) {
+      throw_input_error(file.string(), 0, "",
+                        "larger than " + std::to_string(kMaxTextFileBytes >> 20) +
+                            " MiB: not a calibration, world or list file");
+    }
+  }
   if (in.bad()) throw_input_error(file.string(), 0, "", "cannot read file");
-  return ss.str();
+  return text;
 }
 
 }  // namespace omninav

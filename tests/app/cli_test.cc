@@ -76,6 +76,26 @@ TEST_F(CliTest, StrictNumbersAndSeeds) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+// Impossible values for process, each refused before any work, in one line naming the field.
+TEST_F(CliTest, ProcessRefusesBeforeWorking) {
+  const std::string images = (dir_ / "leg").string();
+  fs::create_directories(images);
+  for (int k = 0; k < 3; ++k) {
+    cv::imwrite((dir_ / "leg" / ("im" + std::to_string(k) + ".png")).string(),
+                cv::Mat(800, 800, CV_8UC1, cv::Scalar(100)));
+  }
+  const std::string out = (dir_ / "out").string();
+  expect_one_line_error(run({"process", "--images", images, "--out", out, "--distance", "1e-300"}),
+                        "--distance");
+  const std::string file = write("a_file", "x");
+  expect_one_line_error(run({"process", "--images", images, "--out", file}), "--out");
+  if (fs::exists("/dev/zero")) {
+    expect_one_line_error(
+        run({"process", "--images", images, "--out", out, "--calib", "/dev/zero"}), "/dev/zero");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(CliTest, RendersOneImage) {
   const std::string out = (dir_ / "a.png").string();
   const Result r = run({"render", "--world", "corridor_20m", "--pose", "0,2,90", "--out", out});
