@@ -407,8 +407,7 @@ LegOutcome run_leg(const Job& job, const PipelineOptions& options) {
   const Rigid3d& estimate = *result.motion.frames.back().cam0_from_camk;
   out.rotation_err_deg = testing::rotation_error_deg(estimate, leg.cam0_from_camk.back());
   const Eigen::AngleAxisd error(estimate.rotation * leg.cam0_from_camk.back().rotation.transpose());
-  const Eigen::Vector3d up_cam =
-      leg.calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up_cam = leg.calib.mount.up_in_cam();
   out.yaw_err_deg = error.angle() * error.axis().dot(up_cam) * 180.0 / M_PI;
   out.direction_err_deg =
       testing::translation_direction_error_deg(estimate, leg.cam0_from_camk.back());

@@ -1,6 +1,8 @@
 #include "app/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cstdint>
 #include <iostream>
 
 #include "common/error.h"
@@ -106,14 +108,12 @@ CLI::Validator finite_number() {
 CLI::Validator seed_value() {
   return CLI::Validator(
       [](const std::string& value) -> std::string {
-        const std::string max = "18446744073709551615";  // 2^64 - 1
-        const bool digits =
-            !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
-        const std::string trimmed =
-            digits ? value.substr(std::min(value.find_first_not_of('0'), value.size() - 1)) : value;
-        const bool fits = digits && (trimmed.size() < max.size() ||
-                                     (trimmed.size() == max.size() && trimmed <= max));
-        return fits ? "" : "expected a seed from 0 to " + max + ", got '" + value + "'";
+        uint64_t seed = 0;
+        const char* end = value.data() + value.size();
+        // from_chars takes decimal digits only (no sign, blank or prefix) and reports overflow.
+        const auto [ptr, ec] = std::from_chars(value.data(), end, seed);
+        if (!value.empty() && ec == std::errc() && ptr == end) return "";
+        return "expected a seed from 0 to " + std::to_string(UINT64_MAX) + ", got '" + value + "'";
       },
       "UINT64");
 }

@@ -25,6 +25,14 @@ Rigid3d CameraMount::robot_from_cam() const {
   return {rotation_z(yaw_rad), Eigen::Vector3d(0.0, 0.0, height_m)};
 }
 
+Eigen::Vector3d CameraMount::forward_in_cam() const {
+  return robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
+}
+
+Eigen::Vector3d CameraMount::up_in_cam() const {
+  return robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
+}
+
 std::string builtin_calibration_text(const std::string& name) {
   for (const auto& [stem, text] : kBuiltinCalibrations) {
     if (stem == name) return std::string(text);

@@ -15,6 +15,9 @@ struct CameraMount {
   double yaw_rad = 0.0;
 
   Rigid3d robot_from_cam() const;
+  // The robot's forward (+x) and up (+z) axes in the camera frame.
+  Eigen::Vector3d forward_in_cam() const;
+  Eigen::Vector3d up_in_cam() const;
 };
 
 struct Calibration {

@@ -462,21 +462,19 @@ std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera
   return usable;
 }
 
-// The tracks seen in frames 0 and `frame`, strongest (at detection) first.
+// The tracks seen in frames 0 and `frame`.
 std::vector<int> spanning_tracks(const std::vector<Track>& tracks, int frame) {
   std::vector<int> ids;
   for (size_t i = 0; i < tracks.size(); ++i) {
     if (tracks[i].spans(0, frame)) ids.push_back(static_cast<int>(i));
   }
-  std::stable_sort(ids.begin(), ids.end(),
-                   [&](int a, int b) { return tracks[a].strength_rank < tracks[b].strength_rank; });
   return ids;
 }
 
 // The frame paired with frame 0 for the two-view motion: the last usable frame, or, when too few
 // features survive that long (textureless stretches), the farthest usable frame in the second
-// half of the leg that keeps min_tracks of them; with the tracks spanning the pair (empty when
-// no frame keeps enough).
+// half of the leg that keeps min_tracks of them; with the tracks spanning the pair, strongest (at
+// detection) first (empty when no frame keeps enough).
 struct Anchor {
   int frame = 0;
   std::vector<int> spanning;
@@ -488,7 +486,11 @@ Anchor choose_anchor(const std::vector<Track>& tracks, const std::vector<char>& 
   for (int m = last; m >= 1 && 2 * m >= last; --m) {
     if (!usable[m]) continue;
     std::vector<int> ids = spanning_tracks(tracks, m);
-    if (static_cast<int>(ids.size()) >= options.min_tracks) return {m, std::move(ids)};
+    if (static_cast<int>(ids.size()) < options.min_tracks) continue;
+    std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) {
+      return tracks[a].strength_rank < tracks[b].strength_rank;
+    });
+    return {m, std::move(ids)};
   }
   return out;
 }

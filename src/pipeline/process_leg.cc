@@ -91,12 +91,10 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   MotionOptions motion_options = options.motion;
   if (!motion_options.forward_direction) {
     // The robot drives along its x axis; in the camera frame that is the mount's inverse.
-    motion_options.forward_direction =
-        calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
+    motion_options.forward_direction = calib.mount.forward_in_cam();
   }
   // The planar solver's axis: the robot's vertical in the camera frame.
-  motion_options.up_direction =
-      calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
+  motion_options.up_direction = calib.mount.up_in_cam();
   result.motion = estimate_leg_motion(leg.images, calib.camera, leg.distance_m, motion_options);
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;

@@ -628,7 +628,9 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
     std::vector<unsigned char> quad_side;  // which side of each quad the camera is on
   };
   std::vector<Origin> origins;
-  Eigen::Matrix3f world_from_cam_rotation = Eigen::Matrix3f::Identity();
+  // Motion blur only translates the camera: one rotation for every sub-pose.
+  const Eigen::Matrix3f world_from_cam_rotation =
+      (world_from_robot.rotation * calib.mount.robot_from_cam().rotation).cast<float>();
   for (int step = 0; step < blur_steps; ++step) {
     Rigid3d sub = world_from_robot;
     if (blur_steps > 1) {
@@ -636,7 +638,6 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
       sub.translation += along * world_from_robot.rotation.col(0);
     }
     const Rigid3d world_from_cam = sub * calib.mount.robot_from_cam();
-    world_from_cam_rotation = world_from_cam.rotation.cast<float>();
     Origin o{static_cast<float>(world_from_cam.translation.x()),
              static_cast<float>(world_from_cam.translation.y()),
              static_cast<float>(world_from_cam.translation.z()),

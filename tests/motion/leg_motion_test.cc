@@ -209,8 +209,7 @@ namespace {
 // As process_leg sets them: the robot drives along its x axis.
 MotionOptions gate_options(const Calibration& calib) {
   MotionOptions options;
-  options.forward_direction =
-      calib.mount.robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
+  options.forward_direction = calib.mount.forward_in_cam();
   return options;
 }
 
