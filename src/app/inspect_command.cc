@@ -6,6 +6,7 @@
 
 #include "app/cli.h"
 #include "camera/calibration.h"
+#include "camera/image.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
 #include "report/image_overlay.h"
@@ -23,10 +24,7 @@ struct InspectArgs {
 
 // The image as `process` reads it (pipeline/leg_io.cc: 8-bit grey), checked against the camera.
 cv::Mat load_image(const std::string& path, const Camera& camera) {
-  if (!std::filesystem::is_regular_file(path))
-    throw_input_error(path, 0, "--image", "no such file");
-  const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw_input_error(path, 0, "--image", "cannot decode image");
+  const cv::Mat image = read_grey_image(path);
   if (image.cols != camera.width_px() || image.rows != camera.height_px()) {
     throw_input_error(path, 0, "--image",
                       "the image is " + std::to_string(image.cols) + "x" +

@@ -14,6 +14,7 @@
 #include <thread>
 #include <tuple>
 
+#include "camera/image.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
 
@@ -106,8 +107,7 @@ CalibrationImages load_calibration_images(const std::string& dir) {
   images.dir = dir;
   for (const std::string& name : names) {
     const std::string path = (fs::path(dir) / name).string();
-    cv::Mat gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) throw_input_error(path, 0, "", "cannot decode image");
+    cv::Mat gray = read_grey_image(path);
     if (!images.grays.empty() && gray.size() != images.grays.front().size()) {
       throw_input_error(path, 0, "",
                         "image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +

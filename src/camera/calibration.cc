@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "camera/foreign_calibration.h"
+#include "camera/image.h"
 #include "common/error.h"
 #include "common/text_parse.h"
+#include "common/units.h"
 #include "common/yaml_util.h"
 
 namespace omninav {
@@ -63,13 +65,20 @@ struct ImageRegion {
   cv::Mat mask;                          // 255 = usable
 };
 
+constexpr double kMaxMountHeightM = 100.0;
+
 CameraMount parse_mount(const YamlField& root) {
   CameraMount mount;
   if (!root.has("mount")) return mount;
   const YamlField m = root["mount"];
   m.check_keys({"height_m"}, {"yaw_deg"});
   mount.height_m = m["height_m"].as_positive();
-  if (m.has("yaw_deg")) mount.yaw_rad = m["yaw_deg"].as_double() * M_PI / 180.0;
+  m["height_m"].require(mount.height_m <= kMaxMountHeightM, "at most 100 m");
+  if (m.has("yaw_deg")) {
+    const double yaw_deg = m["yaw_deg"].as_double();
+    m["yaw_deg"].require(std::abs(yaw_deg) <= 360.0, "magnitude at most 360 degrees");
+    mount.yaw_rad = yaw_deg * kRadPerDeg;
+  }
   return mount;
 }
 
@@ -77,10 +86,10 @@ std::optional<ImageSize> parse_image_size(const YamlField& root) {
   if (!root.has("image")) return std::nullopt;
   const YamlField image = root["image"];
   image.check_keys({"width", "height"});
-  ImageSize size{image["width"].as_int(), image["height"].as_int()};
-  image["width"].require(size.width_px > 0, "must be > 0");
-  image["height"].require(size.height_px > 0, "must be > 0");
-  return size;
+  const double width = image["width"].as_double(), height = image["height"].as_double();
+  const std::string problem = image_size_problem(width, height);
+  image.require(problem.empty(), problem);
+  return ImageSize{static_cast<int>(width), static_cast<int>(height)};
 }
 
 cv::Mat parse_mask(const YamlField& root, const std::string& base_dir) {
@@ -91,8 +100,12 @@ cv::Mat parse_mask(const YamlField& root, const std::string& base_dir) {
   const YamlField field = root["mask"];
   const std::string path = resolve(base_dir, field.as_string());
   if (!fs::exists(path)) field.fail("no such file '" + path + "'");
-  cv::Mat mask = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (mask.empty()) field.fail("cannot read image '" + path + "'");
+  cv::Mat mask;
+  try {
+    mask = read_grey_image(path);
+  } catch (const InputError& e) {
+    field.fail(std::string("cannot read the mask: ") + e.what());
+  }
   bool usable_white = true;
   if (root.has("mask_usable")) {
     const YamlField usable = root["mask_usable"];
@@ -383,7 +396,7 @@ std::string format_calibration_yaml(const Calibration& calib, const std::string&
   }
   if (!mask_file.empty()) out << "mask: " << mask_file << "\n";
   out << "mount: {height_m: " << calib.mount.height_m
-      << ", yaw_deg: " << calib.mount.yaw_rad * 180.0 / M_PI << "}\n";
+      << ", yaw_deg: " << calib.mount.yaw_rad * kDegPerRad << "}\n";
   return out.str();
 }
 

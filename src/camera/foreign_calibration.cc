@@ -10,7 +10,30 @@
 #include "common/text_parse.h"
 
 namespace omninav {
+std::string image_size_problem(double width_px, double height_px) {
+  if (!(width_px > 0 && height_px > 0)) return "width and height must be > 0";
+  if (width_px != std::floor(width_px) || height_px != std::floor(height_px)) {
+    return "width and height must be whole pixels";
+  }
+  std::ostringstream out;
+  if (width_px > kMaxImageSidePx || height_px > kMaxImageSidePx) {
+    out << "at most " << kMaxImageSidePx << " px a side (got " << width_px << " x " << height_px
+        << ")";
+  } else if (width_px * height_px > kMaxImagePixels) {
+    out << "at most " << kMaxImagePixels / (1024 * 1024) << " Mpx (got " << width_px << " x "
+        << height_px << ")";
+  }
+  return out.str();
+}
+
 namespace {
+
+ImageSize checked_image_size(double width_px, double height_px, const std::string& file, int line,
+                             const std::string& field) {
+  const std::string problem = image_size_problem(width_px, height_px);
+  if (!problem.empty()) throw_input_error(file, line, field, problem);
+  return {static_cast<int>(width_px), static_cast<int>(height_px)};
+}
 
 // The numbers of one whitespace-separated line; nullopt when a token is not a finite number.
 std::optional<std::vector<double>> numbers_of(const std::string& line) {
@@ -108,16 +131,12 @@ OpencvOmnidirFile read_opencv_omnidir_file(const std::string& path) {
   m.p2 = D.at<double>(3);
   m.xi = xi.at<double>(0);
   if (!fs["image_width"].empty() || !fs["image_height"].empty()) {
-    ImageSize size{static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])};
-    if (size.width_px <= 0) throw_input_error(path, 0, "image_width", "must be > 0");
-    if (size.height_px <= 0) throw_input_error(path, 0, "image_height", "must be > 0");
-    out.image = size;
+    out.image = checked_image_size(static_cast<double>(fs["image_width"]),
+                                   static_cast<double>(fs["image_height"]), path, 0,
+                                   "image_width, image_height");
   } else if (!fs["imageSize"].empty()) {
     const cv::Mat s = read_matrix(fs, path, "imageSize", 1, 2);
-    out.image = ImageSize{static_cast<int>(s.at<double>(0)), static_cast<int>(s.at<double>(1))};
-    if (out.image->width_px <= 0 || out.image->height_px <= 0) {
-      throw_input_error(path, 0, "imageSize", "must be > 0");
-    }
+    out.image = checked_image_size(s.at<double>(0), s.at<double>(1), path, 0, "imageSize");
   }
   if (const auto problem = m.find_problem()) {
     const std::string& f = problem->field;
@@ -184,11 +203,8 @@ OcamFile parse_ocam_text(const std::string& text, const std::string& display_nam
   m.d = lines[3].numbers[1];
   m.e = lines[3].numbers[2];
   exactly(lines[4], 2, "image size");
-  out.image.height_px = static_cast<int>(lines[4].numbers[0]);
-  out.image.width_px = static_cast<int>(lines[4].numbers[1]);
-  if (out.image.width_px <= 0 || out.image.height_px <= 0) {
-    throw_input_error(display_name, lines[4].line, "image size", "height and width must be > 0");
-  }
+  out.image = checked_image_size(lines[4].numbers[1], lines[4].numbers[0], display_name,
+                                 lines[4].line, "image size");
   if (const auto problem = m.find_problem()) {
     const int at = problem->field == "ocam.ss"       ? 0
                    : problem->field == "ocam.invpol" ? 1

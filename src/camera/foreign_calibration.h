@@ -13,6 +13,15 @@ struct ImageSize {
   int height_px = 0;
 };
 
+// The largest image omninav takes: 16384 px a side and 64 Mpx in all (beyond it an image of
+// 2e9 px would be allocated, not refused).
+inline constexpr double kMaxImageSidePx = 16384;
+inline constexpr double kMaxImagePixels = 64.0 * 1024 * 1024;
+
+// Why width x height, as read from a file, cannot be an image size ("" when it can): not whole
+// numbers, not > 0, or beyond the limits above.
+std::string image_size_problem(double width_px, double height_px);
+
 // A Mei calibration as OpenCV writes it (cv::FileStorage, YAML or XML): `camera_matrix` (3x3),
 // `distortion_coefficients` (k1 k2 p1 p2), `xi`, and optionally `image_width` / `image_height`
 // (or `imageSize`). What OpenCV's omnidir calibration sample writes.

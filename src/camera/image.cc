@@ -1,6 +1,15 @@
 #include "camera/image.h"
 
+#include <zlib.h>
+
+#include <cstdint>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <vector>
+
+#include "common/error.h"
 
 namespace omninav {
 
@@ -11,6 +20,98 @@ cv::Mat to_gray8(const cv::Mat& image) {
   if (gray.depth() != CV_8U)
     gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
   return gray;
+}
+
+namespace {
+
+uint32_t big_endian_u32(std::string_view bytes, size_t at) {
+  uint32_t v = 0;
+  for (size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+  return v;
+}
+
+// PNG: the signature, then chunks (length, type, data, CRC over type and data) up to IEND.
+std::string png_problem(std::string_view bytes) {
+  size_t at = 8;
+  while (true) {
+    if (at + 8 > bytes.size()) return "truncated PNG (it ends before its IEND chunk)";
+    const uint32_t length = big_endian_u32(bytes, at);
+    const std::string type(bytes.substr(at + 4, 4));
+    if (length > 0x7FFFFFFFu || at + 12 + length > bytes.size()) {
+      return "truncated PNG (it ends inside its '" + type + "' chunk)";
+    }
+    const auto* data = reinterpret_cast<const Bytef*>(bytes.data() + at + 4);
+    const uLong crc = crc32(crc32(0L, Z_NULL, 0), data, length + 4);
+    if (crc != big_endian_u32(bytes, at + 8 + length)) {
+      return "damaged PNG (the CRC of its '" + type + "' chunk does not match)";
+    }
+    if (type == "IEND") return "";
+    at += 12 + length;
+  }
+}
+
+// JPEG: the end-of-image marker, possibly followed by a little padding.
+std::string jpeg_problem(std::string_view bytes) {
+  constexpr size_t kMaxTrailingBytes = 4096;
+  const size_t from = bytes.size() > kMaxTrailingBytes ? bytes.size() - kMaxTrailingBytes : 0;
+  const size_t eoi = bytes.rfind("\xFF\xD9");
+  if (eoi == std::string_view::npos || eoi < from) {
+    return "truncated JPEG (no end-of-image marker)";
+  }
+  return "";
+}
+
+// Binary PGM (P5): "P5 width height maxval" and one whitespace byte, then the pixels.
+std::string pgm_problem(std::string_view bytes) {
+  std::istringstream header{std::string(bytes.substr(0, 256))};
+  std::string magic;
+  long width = 0, height = 0, maxval = 0;
+  header >> magic >> width >> height >> maxval;
+  if (!header || width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) {
+    return "malformed PGM header (expected 'P5 width height maxval')";
+  }
+  const auto pixels_at = static_cast<size_t>(header.tellg()) + 1;
+  const size_t pixel_bytes = static_cast<size_t>(width) * height * (maxval > 255 ? 2 : 1);
+  if (bytes.size() < pixels_at + pixel_bytes) return "truncated PGM (fewer pixels than its header)";
+  return "";
+}
+
+}  // namespace
+
+std::string image_bytes_problem(std::string_view bytes) {
+  if (bytes.empty()) return "empty file";
+  if (bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)) return png_problem(bytes);
+  if (bytes.substr(0, 2) == "\xFF\xD8") return jpeg_problem(bytes);
+  if (bytes.substr(0, 2) == "P5") return pgm_problem(bytes);
+  return "";
+}
+
+cv::Mat read_grey_image(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw_input_error(name, 0, "", "no such file");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) throw_input_error(name, 0, "", "cannot read file: " + ec.message());
+  if (size > kMaxImageFileBytes) {
+    throw_input_error(
+        name, 0, "",
+        "larger than " + std::to_string(kMaxImageFileBytes >> 20) + " MiB: not a camera image");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::vector<char> bytes(static_cast<size_t>(size));
+  if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
+    throw_input_error(name, 0, "", "cannot read file");
+  }
+  const std::string problem = image_bytes_problem({bytes.data(), bytes.size()});
+  if (!problem.empty()) throw_input_error(name, 0, "", problem);
+  cv::Mat image;
+  try {
+    image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    image.release();  // OpenCV refuses some malformed headers by throwing
+  }
+  if (image.empty()) throw_input_error(name, 0, "", "cannot decode image");
+  return image;
 }
 
 }  // namespace omninav

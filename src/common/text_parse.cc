@@ -40,6 +40,51 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t c
   return values;
 }
 
+namespace {
+
+// The length of the UTF-8 sequence starting at text[i], or 0 when it is not valid UTF-8
+// (overlong forms, surrogates and code points above U+10FFFF included).
+size_t utf8_sequence_length(std::string_view text, size_t i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;
+    if (b0 == 0xED) hi = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;
+    if (b0 == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+void check_plain_text(std::string_view text, const std::string& display_name) {
+  int line = 1;
+  for (size_t i = 0; i < text.size();) {
+    if (text[i] == '\0') {
+      throw_input_error(display_name, line, "", "contains a NUL byte: not a text file");
+    }
+    if (text[i] == '\n') ++line;
+    const size_t n = utf8_sequence_length(text, i);
+    if (n == 0) throw_input_error(display_name, line, "", "not UTF-8 text");
+    i += n;
+  }
+}
+
 std::string read_text_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw_input_error(file.string(), 0, "", "cannot open file");
@@ -56,6 +101,7 @@ std::string read_text_file(const std::filesystem::path& file) {
     }
   }
   if (in.bad()) throw_input_error(file.string(), 0, "", "cannot read file");
+  check_plain_text(text, file.string());
   return text;
 }
 

@@ -12,8 +12,12 @@ namespace omninav {
 // std::nullopt on anything else. Used for CLI values like --pose X,Y,H and CSV lines.
 std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t count);
 
-// The whole content of a file; a missing or unreadable file, or one larger than
-// kMaxTextFileBytes, is an InputError naming it ("cannot open file" / "cannot read file").
+// Text a user wrote must be UTF-8 without NUL bytes (a NUL would silently cut a YAML scalar; a
+// stray byte would reach the JSON writer); otherwise an InputError naming the file and line.
+void check_plain_text(std::string_view text, const std::string& display_name);
+
+// The whole content of a file; a missing or unreadable file, one larger than kMaxTextFileBytes,
+// or one that is not plain text (check_plain_text) is an InputError naming it.
 inline constexpr size_t kMaxTextFileBytes = size_t{64} << 20;  // 64 MiB
 std::string read_text_file(const std::filesystem::path& file);
 

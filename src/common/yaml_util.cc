@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "common/error.h"
@@ -26,6 +27,32 @@ std::string describe(const YAML::Node& node) {
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
   return "nothing";
+}
+
+// yaml-cpp keeps both entries of a key given twice and answers lookups with the first: a user
+// who overrides a value further down the file would silently get the old one. Refuse it.
+void reject_duplicate_keys(const YAML::Node& node, const std::string& display_name,
+                           const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      reject_duplicate_keys(node[i], display_name, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const int line = line_of(kv.first, 0);
+      const auto [it, inserted] = first_line.emplace(kv.first.Scalar(), line);
+      if (!inserted) {
+        throw_input_error(display_name, line, join(path, kv.first.Scalar()),
+                          "key given twice (first at line " + std::to_string(it->second) + ")");
+      }
+    }
+    reject_duplicate_keys(kv.second, display_name,
+                          kv.first.IsScalar() ? join(path, kv.first.Scalar()) : path);
+  }
 }
 
 }  // namespace
@@ -149,6 +176,7 @@ double YamlField::as_fraction() const {
 }
 
 YamlField load_yaml_string(const std::string& text, const std::string& display_name) {
+  check_plain_text(text, display_name);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -158,6 +186,7 @@ YamlField load_yaml_string(const std::string& text, const std::string& display_n
   }
   YamlField field(root, display_name, "", 1);
   if (!root.IsMap()) field.fail("the document must be a YAML map");
+  reject_duplicate_keys(root, display_name, "");
   return field;
 }
 

@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "camera/image.h"
 #include "common/error.h"
+#include "common/json_text.h"
 #include "common/units.h"
 
 namespace omninav {
@@ -37,8 +39,7 @@ Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   }
   Leg leg;
   for (const fs::path& file : files) {
-    cv::Mat image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-    if (image.empty()) throw_input_error(file.string(), 0, "", "cannot decode image");
+    cv::Mat image = read_grey_image(file);
     if (image.cols != camera.width_px() || image.rows != camera.height_px()) {
       throw_input_error(
           file.string(), 0, "",
@@ -119,7 +120,7 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
                        {"planes", result.planes_ms},
                        {"decision", result.decision_ms},
                        {"total", result.total_ms}};
-  return doc.dump(2) + "\n";
+  return json_text(doc);
 }
 
 std::string edges_ply(const EdgeResult& edges) {
@@ -181,7 +182,7 @@ std::string decision_json(const LegResult& result) {
                            {"unseen_bins", result.floor_boundary.unseen_bins()},
                            {"ms", result.floor_boundary.ms}};
   doc["timings_ms"] = {{"planes", result.planes_ms}, {"decision", result.decision_ms}};
-  return doc.dump(2) + "\n";
+  return json_text(doc);
 }
 
 }  // namespace omninav

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/json_text.h"
 #include "common/stats.h"
 #include "sim/free_path.h"
 #include "sim/render_conditions.h"
@@ -317,7 +318,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
                    {"floor_prior", options.motion.floor_prior}};
   doc["summary"] = configs;
   doc["runs"] = runs;
-  return doc.dump(2) + "\n";
+  return json_text(doc);
 }
 
 std::string eval_markdown(const std::vector<EvalSummary>& summary,

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/atomic_write.h"
+#include "common/json_text.h"
 #include "common/units.h"
 
 namespace omninav::sim {
@@ -125,7 +126,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                       {"heading_deg", run.final_heading_drift_deg}};
   doc["wall_time_s"] = run.wall_time_s;
   doc["per_stop"] = stops;
-  return doc.dump(2) + "\n";
+  return json_text(doc);
 }
 
 std::string map_ply(const RunResult& run) {

@@ -48,9 +48,14 @@ struct LightMap {
   int nu = 1, nv = 1;
   std::vector<float> irradiance;
 
+  // Texel coordinate clamped to [0, n - 1]; a NaN (a point at infinity) maps to 0.
+  static float texel_coordinate(float t, int n) {
+    return t > 0.0f ? std::min(t, static_cast<float>(n - 1)) : 0.0f;
+  }
+
   float sample(float u, float v) const {
-    const float fu = std::clamp((u - u0) * inv_texel, 0.0f, static_cast<float>(nu - 1));
-    const float fv = std::clamp((v - v0) * inv_texel, 0.0f, static_cast<float>(nv - 1));
+    const float fu = texel_coordinate((u - u0) * inv_texel, nu);
+    const float fv = texel_coordinate((v - v0) * inv_texel, nv);
     const int iu = std::min(static_cast<int>(fu), nu - 2 < 0 ? 0 : nu - 2);
     const int iv = std::min(static_cast<int>(fv), nv - 2 < 0 ? 0 : nv - 2);
     const float wu = nu > 1 ? fu - iu : 0.0f;
@@ -161,12 +166,62 @@ float lamp_visibility(const Scene& scene, const Eigen::Vector3f& p, const Light&
   return static_cast<float>(visible) / (kGrid * kGrid);
 }
 
+constexpr float kLampCutoffM = 12.0f;  // lamps farther than 12 m contribute < 1 %
+
+// The lamps binned on a floor-plan grid of kLampCutoffM cells, so that a point gathers only the
+// lamps of the 3 x 3 cells around it (a 200 m hall has thousands of lamps).
+class LampGrid {
+ public:
+  explicit LampGrid(const std::vector<Light>& lights) : lights_(lights) {
+    if (lights.empty()) return;
+    Eigen::Vector2f lo = lights[0].position.head<2>().cast<float>(), hi = lo;
+    for (const Light& l : lights) {
+      lo = lo.cwiseMin(l.position.head<2>().cast<float>());
+      hi = hi.cwiseMax(l.position.head<2>().cast<float>());
+    }
+    x0_ = lo.x();
+    y0_ = lo.y();
+    nx_ = static_cast<int>((hi.x() - lo.x()) / kLampCutoffM) + 1;
+    ny_ = static_cast<int>((hi.y() - lo.y()) / kLampCutoffM) + 1;
+    cells_.resize(static_cast<size_t>(nx_) * ny_);
+    for (size_t k = 0; k < lights.size(); ++k) {
+      const auto [cx, cy] = cell_of(lights[k].position.x(), lights[k].position.y());
+      cells_[static_cast<size_t>(cy) * nx_ + cx].push_back(static_cast<int>(k));
+    }
+  }
+
+  // Calls f(light) for every lamp in the cells around (x, y): all those within kLampCutoffM.
+  template <typename F>
+  void for_each_near(float x, float y, F&& f) const {
+    if (cells_.empty()) return;
+    const auto [cx, cy] = cell_of(x, y);
+    for (int j = std::max(0, cy - 1); j <= std::min(ny_ - 1, cy + 1); ++j) {
+      for (int i = std::max(0, cx - 1); i <= std::min(nx_ - 1, cx + 1); ++i) {
+        for (int k : cells_[static_cast<size_t>(j) * nx_ + i]) f(lights_[k]);
+      }
+    }
+  }
+
+ private:
+  std::pair<int, int> cell_of(double x, double y) const {
+    const auto index = [](double t, int n) {
+      return t > 0.0 ? static_cast<int>(std::min(t / kLampCutoffM, n - 1.0)) : 0;
+    };
+    return {index(x - x0_, nx_), index(y - y0_, ny_)};
+  }
+
+  const std::vector<Light>& lights_;
+  float x0_ = 0, y0_ = 0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<int>> cells_;
+};
+
 // Bakes irradiance (ambient + direct light with shadows) on a planar grid: texel (i, j) is at
 // world point origin + (i + 0.5) * du + (j + 0.5) * dv, with the given unit normal.
-void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, LightMap& map,
+void bake(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& map,
           const Eigen::Vector3f& origin, const Eigen::Vector3f& du, const Eigen::Vector3f& dv,
           const Eigen::Vector3f& normal, int skip_quad, int skip_top) {
-  constexpr float kCutoff2 = 12.0f * 12.0f;  // lamps farther than 12 m contribute < 1 %
+  constexpr float kCutoff2 = kLampCutoffM * kLampCutoffM;
   map.irradiance.assign(static_cast<size_t>(map.nu) * map.nv, 0.0f);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < map.nv; ++j) {
@@ -174,16 +229,16 @@ void bake(const Scene& scene, const std::vector<Light>& lights, double ambient, 
       const Eigen::Vector3f p =
           origin + (i + 0.5f) * du + (j + 0.5f) * dv + 1e-3f * normal;  // off the surface
       float e = static_cast<float>(ambient);
-      for (const Light& light : lights) {
+      lamps.for_each_near(p.x(), p.y(), [&](const Light& light) {
         const Eigen::Vector3f d = light.position.cast<float>() - p;
         const float dist2 = d.squaredNorm();
-        if (dist2 > kCutoff2 || dist2 < 1e-8f) continue;
+        if (dist2 > kCutoff2 || dist2 < 1e-8f) return;
         const float cos_in = normal.dot(d);
-        if (cos_in <= 0.0f) continue;
+        if (cos_in <= 0.0f) return;
         const float visible = lamp_visibility(scene, p, light, skip_quad, skip_top);
-        if (visible <= 0.0f) continue;
+        if (visible <= 0.0f) return;
         e += visible * static_cast<float>(light.intensity) * cos_in / (dist2 * std::sqrt(dist2));
-      }
+      });
       map.irradiance[static_cast<size_t>(j) * map.nu + i] = e;
     }
   }
@@ -286,7 +341,7 @@ Scene build_scene(const World& world, const RenderOptions& options) {
   const float flat_texel = std::max(0.10f, std::sqrt(fxl * fyl / 1.0e6f));
   const float wall_texel = 0.05f;
   const double ambient = options.ambient;
-  const std::vector<Light>& lights = world.lights;
+  const LampGrid lights(world.lights);
 
   scene.floor_map = make_grid(fx0, fy0, fxl, fyl, flat_texel);
   bake(scene, lights, ambient, scene.floor_map, {fx0, fy0, 0.0f},

@@ -103,9 +103,12 @@ bool enclosed(const World& world, const Eigen::Vector2d& p) {
 std::vector<Light> default_lights(const World& world) {
   const auto [lo, hi] = floor_plan_bounds(world);
   const Eigen::Vector2d extent = hi - lo;
-  const double spacing = 2.5;
-  const int nx = std::max(1, static_cast<int>(std::lround(extent.x() / spacing)));
-  const int ny = std::max(1, static_cast<int>(std::lround(extent.y() / spacing)));
+  // A lamp every 2.5 m, sparser on floor plans so large that this would exceed kMaxLights.
+  double spacing = 2.5;
+  const auto count = [&](double e) { return std::max(1L, std::lround(e / spacing)); };
+  while (count(extent.x()) * count(extent.y()) > static_cast<long>(kMaxLights)) spacing *= 1.05;
+  const int nx = static_cast<int>(count(extent.x()));
+  const int ny = static_cast<int>(count(extent.y()));
   std::vector<Light> lights;
   const double z = std::max(0.1, world.ceiling_height_m - 0.1);
   for (int j = 0; j < ny; ++j) {

@@ -49,6 +49,20 @@ struct Goal {
   double radius_m = 0.75;
 };
 
+// What the simulator handles in bounded time and memory (README "World file", "Limits"): a world
+// file beyond them is refused, naming the field and the limit.
+inline constexpr double kMaxWorldSpanM = 1000.0;  // the walls' floor plan, along each axis
+inline constexpr double kMaxCeilingM = 100.0;
+inline constexpr double kMaxRobotRadiusM = 5.0;
+inline constexpr double kMaxLampSizeM = 10.0;
+inline constexpr double kMaxAngleDeg = 360.0;
+inline constexpr size_t kMaxWalls = 2000;
+inline constexpr size_t kMaxBoxes = 500;
+inline constexpr size_t kMaxPanels = 10000;
+inline constexpr size_t kMaxLights = 2000;  // the default lighting too (its spacing grows)
+inline constexpr size_t kMaxGoals = 100;
+inline constexpr int kMaxStops = 10000;
+
 struct World {
   std::string name;
   std::string source;  // file path or "builtin:<name>"

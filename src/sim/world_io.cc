@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -22,6 +23,51 @@ double optional_fraction(const YamlField& map, std::string_view key, double fall
   return map.has(key) ? map[key].as_fraction() : fallback;
 }
 
+// A list of at most `limit` elements (the simulator's bounds, world.h).
+size_t bounded_size(const YamlField& list, size_t limit) {
+  const size_t n = list.size();
+  list.require(n <= limit,
+               "at most " + std::to_string(limit) + " elements (got " + std::to_string(n) + ")");
+  return n;
+}
+
+// "0.25 m", "1000 m along each axis", "10000".
+std::string quantity(double value, const char* unit) {
+  std::ostringstream out;
+  out << value << (*unit ? " " : "") << unit;
+  return out.str();
+}
+
+std::string at_most(double limit, const char* unit) {
+  return "at most " + quantity(limit, unit);
+}
+
+double angle_deg(const YamlField& field) {
+  const double deg = field.as_double();
+  field.require(std::abs(deg) <= kMaxAngleDeg, "magnitude " + at_most(kMaxAngleDeg, "degrees"));
+  return deg;
+}
+
+// The world's extent so far: each position read grows it, and the field that would take it
+// beyond kMaxWorldSpanM along either axis is named (a start at 2e9 m would make the default
+// lighting and the light maps unbounded).
+class WorldExtent {
+ public:
+  void include(const YamlField& field, const Eigen::Vector2d& p) {
+    lo_ = lo_.cwiseMin(p);
+    hi_ = hi_.cwiseMax(p);
+    if ((hi_ - lo_).maxCoeff() <= kMaxWorldSpanM) return;
+    std::ostringstream out;
+    out << "the world would span x [" << lo_.x() << ", " << hi_.x() << "], y [" << lo_.y() << ", "
+        << hi_.y() << "]: " << at_most(kMaxWorldSpanM, "m along each axis");
+    field.fail(out.str());
+  }
+
+ private:
+  Eigen::Vector2d lo_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi_ = -lo_;
+};
+
 // A panel lies on a wall when both its ends are within 1 cm of the wall's segment.
 bool panel_on_wall(const Panel& p, const Wall& w) {
   constexpr double kTolerance = 0.01;
@@ -29,13 +75,7 @@ bool panel_on_wall(const Panel& p, const Wall& w) {
          distance_to_segment(p.to, w.from, w.to) <= kTolerance;
 }
 
-World parse_root(const YamlField& root) {
-  root.check_keys({"name", "floor", "ceiling", "walls", "start"},
-                  {"boxes", "panels", "lights", "goals", "robot", "max_stops"});
-  World world;
-  world.name = root["name"].as_string();
-  world.source = root.file();
-
+void parse_surfaces(const YamlField& root, World& world) {
   const YamlField floor = root["floor"];
   floor.check_keys({}, {"albedo"});
   world.floor_albedo = optional_fraction(floor, "albedo", world.floor_albedo);
@@ -43,16 +83,20 @@ World parse_root(const YamlField& root) {
   const YamlField ceiling = root["ceiling"];
   ceiling.check_keys({"height"}, {"albedo"});
   world.ceiling_height_m = ceiling["height"].as_positive();
+  ceiling["height"].require(world.ceiling_height_m <= kMaxCeilingM, at_most(kMaxCeilingM, "m"));
   world.ceiling_albedo = optional_fraction(ceiling, "albedo", world.ceiling_albedo);
+}
 
-  const YamlField walls = root["walls"];
+void parse_walls(const YamlField& walls, WorldExtent& extent, World& world) {
   walls.require(walls.size() > 0, "a world needs at least one wall");
-  for (size_t i = 0; i < walls.size(); ++i) {
+  for (size_t i = 0, n = bounded_size(walls, kMaxWalls); i < n; ++i) {
     const YamlField w = walls.at(i);
     w.check_keys({"from", "to"}, {"albedo", "height"});
     Wall wall;
     wall.from = w["from"].as_vec2();
     wall.to = w["to"].as_vec2();
+    extent.include(w["from"], wall.from);
+    extent.include(w["to"], wall.to);
     w.require((wall.to - wall.from).norm() > 1e-3, "from and to must differ");
     wall.albedo = optional_fraction(w, "albedo", wall.albedo);
     wall.height_m = w.has("height") ? w["height"].as_positive() : world.ceiling_height_m;
@@ -62,93 +106,120 @@ World parse_root(const YamlField& root) {
     }
     world.walls.push_back(wall);
   }
+}
 
-  if (root.has("boxes")) {
-    const YamlField boxes = root["boxes"];
-    for (size_t i = 0; i < boxes.size(); ++i) {
-      const YamlField b = boxes.at(i);
-      b.check_keys({"center", "size", "height"}, {"yaw_deg", "albedo"});
-      Box box;
-      box.center = b["center"].as_vec2();
-      box.size_m = b["size"].as_vec2();
-      b["size"].require(box.size_m.minCoeff() > 0.0, "both sizes must be > 0");
-      box.height_m = b["height"].as_positive();
-      b["height"].require(box.height_m <= world.ceiling_height_m + 1e-9,
-                          "exceeds the ceiling height");
-      if (b.has("yaw_deg")) box.yaw_rad = b["yaw_deg"].as_double() * kRadPerDeg;
-      box.albedo = optional_fraction(b, "albedo", box.albedo);
-      world.boxes.push_back(box);
-    }
+void parse_boxes(const YamlField& boxes, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(boxes, kMaxBoxes); i < n; ++i) {
+    const YamlField b = boxes.at(i);
+    b.check_keys({"center", "size", "height"}, {"yaw_deg", "albedo"});
+    Box box;
+    box.center = b["center"].as_vec2();
+    extent.include(b["center"], box.center);
+    box.size_m = b["size"].as_vec2();
+    b["size"].require(box.size_m.minCoeff() > 0.0, "both sizes must be > 0");
+    b["size"].require(box.size_m.maxCoeff() <= kMaxWorldSpanM, at_most(kMaxWorldSpanM, "m"));
+    box.height_m = b["height"].as_positive();
+    b["height"].require(box.height_m <= world.ceiling_height_m + 1e-9,
+                        "exceeds the ceiling height");
+    if (b.has("yaw_deg")) box.yaw_rad = angle_deg(b["yaw_deg"]) * kRadPerDeg;
+    for (const Eigen::Vector2d& corner : box.corners()) extent.include(b["size"], corner);
+    box.albedo = optional_fraction(b, "albedo", box.albedo);
+    world.boxes.push_back(box);
   }
+}
 
-  if (root.has("panels")) {
-    const YamlField panels = root["panels"];
-    for (size_t i = 0; i < panels.size(); ++i) {
-      const YamlField p = panels.at(i);
-      p.check_keys({"from", "to", "bottom", "top"}, {"albedo"});
-      Panel panel;
-      panel.from = p["from"].as_vec2();
-      panel.to = p["to"].as_vec2();
-      p.require((panel.to - panel.from).norm() > 1e-3, "from and to must differ");
-      panel.bottom_m = p["bottom"].as_nonnegative();
-      panel.top_m = p["top"].as_positive();
-      p["top"].require(panel.top_m > panel.bottom_m, "must be above bottom");
-      panel.albedo = optional_fraction(p, "albedo", panel.albedo);
-      bool on_wall = false;
-      for (const Wall& w : world.walls) on_wall = on_wall || panel_on_wall(panel, w);
-      p.require(on_wall, "does not lie on any wall (both ends must be within 1 cm of one wall)");
-      world.panels.push_back(panel);
-    }
+void parse_panels(const YamlField& panels, World& world) {
+  for (size_t i = 0, n = bounded_size(panels, kMaxPanels); i < n; ++i) {
+    const YamlField p = panels.at(i);
+    p.check_keys({"from", "to", "bottom", "top"}, {"albedo"});
+    Panel panel;
+    panel.from = p["from"].as_vec2();
+    panel.to = p["to"].as_vec2();
+    p.require((panel.to - panel.from).norm() > 1e-3, "from and to must differ");
+    panel.bottom_m = p["bottom"].as_nonnegative();
+    panel.top_m = p["top"].as_positive();
+    p["top"].require(panel.top_m > panel.bottom_m, "must be above bottom");
+    panel.albedo = optional_fraction(p, "albedo", panel.albedo);
+    bool on_wall = false;
+    for (const Wall& w : world.walls) on_wall = on_wall || panel_on_wall(panel, w);
+    p.require(on_wall, "does not lie on any wall (both ends must be within 1 cm of one wall)");
+    world.panels.push_back(panel);
   }
+}
 
-  if (root.has("lights")) {
-    const YamlField lights = root["lights"];
-    for (size_t i = 0; i < lights.size(); ++i) {
-      const YamlField l = lights.at(i);
-      l.check_keys({"position"}, {"intensity", "size"});
-      Light light;
-      light.position = l["position"].as_vec3();
-      l["position"].require(
-          light.position.z() > 0.0 && light.position.z() <= world.ceiling_height_m + 1e-9,
-          "height must be between the floor and the ceiling");
-      if (l.has("intensity")) light.intensity = l["intensity"].as_nonnegative();
-      if (l.has("size")) light.size_m = l["size"].as_nonnegative();
-      world.lights.push_back(light);
+void parse_lights(const YamlField& lights, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(lights, kMaxLights); i < n; ++i) {
+    const YamlField l = lights.at(i);
+    l.check_keys({"position"}, {"intensity", "size"});
+    Light light;
+    light.position = l["position"].as_vec3();
+    extent.include(l["position"], light.position.head<2>());
+    l["position"].require(
+        light.position.z() > 0.0 && light.position.z() <= world.ceiling_height_m + 1e-9,
+        "height must be between the floor and the ceiling");
+    if (l.has("intensity")) light.intensity = l["intensity"].as_nonnegative();
+    if (l.has("size")) {
+      light.size_m = l["size"].as_nonnegative();
+      l["size"].require(light.size_m <= kMaxLampSizeM, at_most(kMaxLampSizeM, "m"));
     }
+    world.lights.push_back(light);
   }
+}
 
+void parse_start(const YamlField& start, WorldExtent& extent, World& world) {
+  start.check_keys({"position", "heading_deg"});
+  world.start.position_m = start["position"].as_vec2();
+  extent.include(start["position"], world.start.position_m);
+  world.start.heading_rad = angle_deg(start["heading_deg"]) * kRadPerDeg;
+  start["position"].require(clearance_m(world, world.start.position_m) > world.robot_radius_m,
+                            "the robot disk (radius " + quantity(world.robot_radius_m, "m") +
+                                ") overlaps a wall or box here");
+}
+
+void parse_goals(const YamlField& goals, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(goals, kMaxGoals); i < n; ++i) {
+    const YamlField g = goals.at(i);
+    g.check_keys({"position"}, {"radius"});
+    Goal goal;
+    goal.position = g["position"].as_vec2();
+    extent.include(g["position"], goal.position);
+    if (g.has("radius")) {
+      goal.radius_m = g["radius"].as_positive();
+      g["radius"].require(goal.radius_m <= kMaxWorldSpanM, at_most(kMaxWorldSpanM, "m"));
+    }
+    world.goals.push_back(goal);
+  }
+}
+
+World parse_root(const YamlField& root) {
+  root.check_keys({"name", "floor", "ceiling", "walls", "start"},
+                  {"boxes", "panels", "lights", "goals", "robot", "max_stops"});
+  World world;
+  world.name = root["name"].as_string();
+  world.source = root.file();
+  parse_surfaces(root, world);
+  WorldExtent extent;
+  parse_walls(root["walls"], extent, world);
+  if (root.has("boxes")) parse_boxes(root["boxes"], extent, world);
+  if (root.has("panels")) parse_panels(root["panels"], world);
+  if (root.has("lights")) parse_lights(root["lights"], extent, world);
   if (root.has("robot")) {
     const YamlField robot = root["robot"];
     robot.check_keys({}, {"radius"});
-    if (robot.has("radius")) world.robot_radius_m = robot["radius"].as_positive();
-  }
-
-  const YamlField start = root["start"];
-  start.check_keys({"position", "heading_deg"});
-  world.start.position_m = start["position"].as_vec2();
-  world.start.heading_rad = start["heading_deg"].as_double() * kRadPerDeg;
-  start["position"].require(clearance_m(world, world.start.position_m) > world.robot_radius_m,
-                            "the robot disk (radius " + std::to_string(world.robot_radius_m) +
-                                " m) overlaps a wall or box here");
-
-  if (root.has("goals")) {
-    const YamlField goals = root["goals"];
-    for (size_t i = 0; i < goals.size(); ++i) {
-      const YamlField g = goals.at(i);
-      g.check_keys({"position"}, {"radius"});
-      Goal goal;
-      goal.position = g["position"].as_vec2();
-      if (g.has("radius")) goal.radius_m = g["radius"].as_positive();
-      world.goals.push_back(goal);
+    if (robot.has("radius")) {
+      world.robot_radius_m = robot["radius"].as_positive();
+      robot["radius"].require(world.robot_radius_m <= kMaxRobotRadiusM,
+                              at_most(kMaxRobotRadiusM, "m"));
     }
   }
-
+  parse_start(root["start"], extent, world);
+  if (root.has("goals")) parse_goals(root["goals"], extent, world);
   if (root.has("max_stops")) {
     const YamlField m = root["max_stops"];
     world.max_stops = m.as_int();
-    m.require(world.max_stops >= 1, "must be >= 1");
+    m.require(world.max_stops >= 1 && world.max_stops <= kMaxStops,
+              "must be >= 1 and " + at_most(kMaxStops, ""));
   }
-
   world.default_lighting = world.lights.empty();
   if (world.default_lighting) world.lights = default_lights(world);
   return world;

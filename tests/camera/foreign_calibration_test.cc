@@ -412,7 +412,7 @@ TEST_F(ForeignCalibrationTest, OcamBadInput) {
   }
   {
     const std::string file = write("zero_size.txt", replace_once(good, size_line, "0 748"));
-    EXPECT_EQ(error_of_file(file), file + ":19: image size: height and width must be > 0");
+    EXPECT_EQ(error_of_file(file), file + ":19: image size: width and height must be > 0");
   }
 }
 
