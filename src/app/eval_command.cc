@@ -137,17 +137,21 @@ void run_eval(const EvalArgs& args, const Streams& io) {
     const std::filesystem::path run_dir =
         dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
-    write_text_atomically(run_dir / "run.json",
-                          sim::run_json(run, sim::run_options_for(r.config, r.seed)));
-    sim::write_topview_png(run_dir / "topview.png", run, world);
+    OutputBatch outputs;
+    outputs.add_text(run_dir / "run.json",
+                     sim::run_json(run, sim::run_options_for(r.config, r.seed)));
+    sim::add_topview_png(outputs, run_dir / "topview.png", run, world);
+    outputs.commit();
   };
   const std::vector<sim::EvalRecord> records =
       sim::run_evaluation(worlds, calib, options, progress, on_run);
   const std::vector<sim::EvalSummary> summary = sim::summarize(records, options);
-  write_text_atomically(dir / "eval.csv", sim::eval_csv(records));
-  write_text_atomically(dir / "eval.json", sim::eval_json(records, summary, options));
   const std::string md = sim::eval_markdown(summary, records, options);
-  write_text_atomically(dir / "eval.md", md);
+  OutputBatch outputs;
+  outputs.add_text(dir / "eval.csv", sim::eval_csv(records));
+  outputs.add_text(dir / "eval.json", sim::eval_json(records, summary, options));
+  outputs.add_text(dir / "eval.md", md);
+  outputs.commit();
   io.out << md << "wrote " << (dir / "eval.csv").string() << ", " << (dir / "eval.json").string()
          << ", " << (dir / "eval.md").string() << "\n";
 }

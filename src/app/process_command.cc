@@ -50,20 +50,18 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
   const LegResult result = process_leg(leg, calib, options);
 
-  const std::filesystem::path motion_file = std::filesystem::path(args.out) / "motion.json";
-  write_text_atomically(motion_file, motion_json(leg, result));
-  const std::filesystem::path edges_file = std::filesystem::path(args.out) / "edges.ply";
-  const std::filesystem::path planes_file = std::filesystem::path(args.out) / "planes.ply";
-  const std::filesystem::path decision_file = std::filesystem::path(args.out) / "decision.json";
+  const std::filesystem::path out(args.out);
+  OutputBatch outputs;
+  outputs.add_text(out / "motion.json", motion_json(leg, result));
   if (result.motion.status == MotionStatus::kOk) {
-    write_text_atomically(edges_file, edges_ply(result.edges));
-    write_text_atomically(planes_file, planes_ply(result));
+    outputs.add_text(out / "edges.ply", edges_ply(result.edges));
+    outputs.add_text(out / "planes.ply", planes_ply(result));
   } else {
-    // Files from an earlier run in the same directory would look like this leg's results.
-    std::filesystem::remove(edges_file, ec);
-    std::filesystem::remove(planes_file, ec);
+    outputs.remove_stale(out / "edges.ply");
+    outputs.remove_stale(out / "planes.ply");
   }
-  write_text_atomically(decision_file, decision_json(result));
+  outputs.add_text(out / "decision.json", decision_json(result));
+  outputs.commit();
 
   const LegMotion& m = result.motion;
   int estimated = 0;
@@ -80,10 +78,12 @@ void run_process(const ProcessArgs& args, const Streams& io) {
            << result.planes.kept.size() << " kept\n";
     io.out << "decision: " << to_string(result.decision.status) << ", heading change "
            << std::setprecision(1) << result.decision.heading_change_rad * 180.0 / M_PI << " deg\n";
-    io.out << "wrote " << motion_file.string() << ", " << edges_file.string() << ", "
-           << planes_file.string() << ", " << decision_file.string() << "\n";
+    io.out << "wrote " << (out / "motion.json").string() << ", " << (out / "edges.ply").string()
+           << ", " << (out / "planes.ply").string() << ", " << (out / "decision.json").string()
+           << "\n";
   } else {
-    io.out << "wrote " << motion_file.string() << "\n";
+    io.out << "wrote " << (out / "motion.json").string() << ", " << (out / "decision.json").string()
+           << "\n";
   }
   // A leg whose motion could not be estimated is a failed run of the command, not bad input.
   if (m.status != MotionStatus::kOk) io.status = 1;

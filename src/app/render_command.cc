@@ -62,9 +62,9 @@ std::vector<Pose2> read_poses_csv(const std::string& file) {
   return poses;
 }
 
-void write_png(const std::filesystem::path& file, const cv::Mat& image) {
-  write_file_atomically(
-      file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
+void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
+  batch.add(file,
+            [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
 }
 
 void run_render(const RenderArgs& args, const Streams& io) {
@@ -104,7 +104,9 @@ void run_render(const RenderArgs& args, const Streams& io) {
   const sim::Renderer renderer(world, calib, options);
 
   if (!args.pose.empty()) {
-    write_png(args.out, renderer.render(poses[0], args.seed));
+    OutputBatch outputs;
+    add_png(outputs, args.out, renderer.render(poses[0], args.seed));
+    outputs.commit();
     io.out << "wrote " << args.out << "\n";
     return;
   }
@@ -113,14 +115,16 @@ void run_render(const RenderArgs& args, const Streams& io) {
   if (!std::filesystem::is_directory(args.out)) {
     throw InputError("--out: cannot create directory '" + args.out + "'");
   }
+  OutputBatch outputs;  // all the images or none
   for (size_t i = 0; i < poses.size(); ++i) {
     std::ostringstream name;
     name << std::setw(6) << std::setfill('0') << i << ".png";
     // Each image gets its own noise; the sequence is reproducible from --seed.
-    write_png(std::filesystem::path(args.out) / name.str(),
-              renderer.render(poses[i], args.seed + i));
+    add_png(outputs, std::filesystem::path(args.out) / name.str(),
+            renderer.render(poses[i], args.seed + i));
     io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
   }
+  outputs.commit();
   io.err << "\n";
   io.out << "wrote " << poses.size() << " images to " << args.out << "\n";
 }

@@ -72,12 +72,14 @@ void run_run(const RunArgs& args, const Streams& io) {
       });
 
   const std::filesystem::path dir(args.out);
-  write_text_atomically(dir / "run.json", sim::run_json(run, options));
-  write_text_atomically(dir / "map.ply", sim::map_ply(run));
-  sim::write_topview_png(dir / "topview.png", run, world);
-  write_text_atomically(dir / "topview.svg", sim::topview_svg(run, world));
-  write_text_atomically(dir / "floor_boundary.csv", sim::floor_boundary_csv(run));
-  sim::write_floor_boundary_png(dir / "floor_boundary.png", run, world);
+  OutputBatch outputs;
+  outputs.add_text(dir / "run.json", sim::run_json(run, options));
+  outputs.add_text(dir / "map.ply", sim::map_ply(run));
+  sim::add_topview_png(outputs, dir / "topview.png", run, world);
+  outputs.add_text(dir / "topview.svg", sim::topview_svg(run, world));
+  outputs.add_text(dir / "floor_boundary.csv", sim::floor_boundary_csv(run));
+  sim::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, world);
+  outputs.commit();
   io.out << (run.success     ? "success"
              : run.collision ? "collision"
                              : "goal not reached")

@@ -397,30 +397,16 @@ void write_calibration_outputs(const CalibrationRun& run, const std::string& yam
   if (!cv::imencode(".png", run.report, png)) {
     throw_input_error(report_path, 0, "", "cannot encode the report");
   }
-  // Both or neither: the report is renamed into place inside the YAML's write, so a failed report
-  // leaves no YAML; a YAML that then fails to land takes the report away again.
-  bool report_written = false;
-  try {
-    write_file_atomically(yaml_path, [&](const fs::path& tmp) {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      out.close();
-      if (!out) return false;
-      write_file_atomically(report_path, [&](const fs::path& report_tmp) {
-        std::ofstream report(report_tmp, std::ios::binary);
-        report.write(reinterpret_cast<const char*>(png.data()),
-                     static_cast<std::streamsize>(png.size()));
-        report.close();
-        return static_cast<bool>(report);
-      });
-      report_written = true;
-      return true;
-    });
-  } catch (...) {
-    std::error_code ec;
-    if (report_written) fs::remove(report_path, ec);
-    throw;
-  }
+  OutputBatch outputs;  // both or neither
+  outputs.add_text(yaml_path, text);
+  outputs.add(report_path, [&](const fs::path& tmp) {
+    std::ofstream report(tmp, std::ios::binary);
+    report.write(reinterpret_cast<const char*>(png.data()),
+                 static_cast<std::streamsize>(png.size()));
+    report.close();
+    return static_cast<bool>(report);
+  });
+  outputs.commit();
 }
 
 }  // namespace omninav

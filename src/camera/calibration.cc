@@ -104,7 +104,7 @@ cv::Mat parse_mask(const YamlField& root, const std::string& base_dir) {
   try {
     mask = read_grey_image(path);
   } catch (const InputError& e) {
-    field.fail(std::string("cannot read the mask: ") + e.what());
+    field.fail(std::string("cannot read image ") + e.what());
   }
   bool usable_white = true;
   if (root.has("mask_usable")) {

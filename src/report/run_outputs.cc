@@ -150,8 +150,8 @@ std::string map_ply(const RunResult& run) {
   return out.str();
 }
 
-void write_topview_png(const std::filesystem::path& file, const RunResult& run,
-                       const World& world) {
+void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
+                     const World& world) {
   const Canvas c(world);
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto px = [&](const Eigen::Vector2d& p) { return c.pt(p); };
@@ -183,8 +183,7 @@ void write_topview_png(const std::filesystem::path& file, const RunResult& run,
   for (const Goal& g : world.goals)
     cv::circle(img, px(g.position), static_cast<int>(g.radius_m * c.scale), cv::Scalar(0, 200, 0),
                1, cv::LINE_AA);
-  write_file_atomically(
-      file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
+  batch.add(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
 }
 
 }  // namespace omninav::sim
@@ -283,8 +282,8 @@ std::string floor_boundary_csv(const RunResult& run) {
   return o.str();
 }
 
-void write_floor_boundary_png(const std::filesystem::path& file, const RunResult& run,
-                              const World& world) {
+void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
+                            const RunResult& run, const World& world) {
   const Canvas c(world);
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
   for (const Segment2& s : obstacle_segments(world))
@@ -298,8 +297,7 @@ void write_floor_boundary_png(const std::filesystem::path& file, const RunResult
     cv::circle(img, c.pt(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2,
                cv::LINE_AA);
   }
-  write_file_atomically(
-      file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
+  batch.add(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
 }
 
 }  // namespace omninav::sim

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/atomic_write.h"
 #include "report/sim_run.h"
 
 namespace omninav::sim {
@@ -12,8 +13,9 @@ std::string run_json(const RunResult& run, const RunOptions& options);
 // map.ply: the map's edge points (blue) and plane points (orange), world frame, ASCII PLY.
 std::string map_ply(const RunResult& run);
 // topview.png in the style of seed 000 Fig. 15/17: map points, stops, current (green) and chosen
-// (red) headings, start (triangle) and end (square), the true walls faintly. Written atomically.
-void write_topview_png(const std::filesystem::path& file, const RunResult& run, const World& world);
+// (red) headings, start (triangle) and end (square), the true walls faintly.
+void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
+                     const World& world);
 // topview.svg: the same drawing as vectors (map points thinned to one per 2 cm cell), metres in
 // the world frame scaled to about 1000 px; opens in any browser or Inkscape.
 std::string topview_svg(const RunResult& run, const World& world);
@@ -21,7 +23,7 @@ std::string topview_svg(const RunResult& run, const World& world);
 // one row "stop,x_m,y_m" per point, after a header line.
 std::string floor_boundary_csv(const RunResult& run);
 // floor_boundary.png: those points coloured by stop over the faint true walls, with the stops.
-void write_floor_boundary_png(const std::filesystem::path& file, const RunResult& run,
-                              const World& world);
+void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
+                            const RunResult& run, const World& world);
 
 }  // namespace omninav::sim

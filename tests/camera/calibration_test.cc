@@ -95,6 +95,25 @@ TEST(Calibration, ImpossibleValuesNameTheField) {
             std::string::npos);
 }
 
+// Sizes and angles a camera cannot have are refused before anything is allocated (a 2e9-pixel
+// image went to OpenCV's allocator as an internal error; issue 14 §3).
+TEST(Calibration, ImpossibleSizesAndAnglesAreRefused) {
+  const auto expect = [](const std::string& text, const std::string& needle) {
+    const std::string msg = error_of(text);
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  };
+  expect(replace_once(kValid, "width: 640", "width: 2000000000"),
+         "image: at most 16384 px a side (got 2e+09 x 480)");
+  expect(replace_once(kValid, "width: 640, height: 480", "width: 16000, height: 16000"),
+         "image: at most 64 Mpx (got 16000 x 16000)");
+  expect(replace_once(kValid, "width: 640", "width: 640.5"),
+         "image: width and height must be whole pixels");
+  expect(replace_once(kValid, "width: 640", "width: 0"), "image: width and height must be > 0");
+  expect(replace_once(kValid, "yaw_deg: 90.0", "yaw_deg: 1e308"),
+         "mount.yaw_deg: magnitude at most 360 degrees");
+  expect(replace_once(kValid, "height_m: 0.8", "height_m: 1e9"), "mount.height_m: at most 100 m");
+}
+
 TEST(Calibration, MalformedYamlAndMissingFile) {
   const std::string msg = error_of("model: hyperboloid\nimage: {width: 640, height: 480\n");
   EXPECT_TRUE(std::regex_search(msg, std::regex("^calib\\.yaml:[0-9]+: malformed YAML"))) << msg;

@@ -8,6 +8,7 @@
 
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/text_parse.h"
 
 namespace omninav {
 namespace {
@@ -98,5 +99,83 @@ TEST(YamlField, ComplexKeysAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("k.yaml:1"), std::string::npos) << e.what();
   }
 }
+}  // namespace
+}  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key and answers with the first: an override further
+// down a file would silently lose. Refused wherever it occurs, with both lines.
+TEST(YamlField, KeyGivenTwiceIsRefused) {
+  EXPECT_EQ(message_of([] { load_yaml_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml:3: a: key given twice (first at line 1)");
+  EXPECT_EQ(message_of([] { load_yaml_string("m:\n  r: 0.25\n  s: 1\n  r: 0.3\n", "d.yaml"); }),
+            "d.yaml:4: m.r: key given twice (first at line 2)");
+  EXPECT_EQ(message_of([] { load_yaml_string("l:\n  - {x: 1, x: 2}\n", "d.yaml"); }),
+            "d.yaml:2: l[0].x: key given twice (first at line 2)");
+  EXPECT_EQ(load_yaml_string("l:\n  - {x: 1}\n  - {x: 2}\n", "d.yaml")["l"].size(), 2u);
+}
+
+// Text a user writes is UTF-8 without NUL bytes: a NUL once cut a scalar in two silently, and a
+// stray byte in a world's name reached the JSON writer as an internal error.
+TEST(PlainText, NulBytesAndBrokenUtf8AreRefusedWithTheirLine) {
+  EXPECT_EQ(message_of([] { load_yaml_string(std::string("a: 1\nb: x\0y\n", 11), "t.yaml"); }),
+            "t.yaml:2: contains a NUL byte: not a text file");
+  for (const char* bad : {"\xff", "\xc3", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80",
+                          "\xf4\x90\x80\x80", "\xf8\x88\x80\x80\x80", "\x80"}) {
+    SCOPED_TRACE(::testing::PrintToString(std::string(bad)));
+    EXPECT_EQ(message_of([&] { check_plain_text("ok\nname: x" + std::string(bad) + "\n", "t"); }),
+              "t:2: not UTF-8 text");
+  }
+  // Real UTF-8 (two, three and four bytes) is text.
+  EXPECT_NO_THROW(check_plain_text("name: Café ☃ 𝄞 über\n", "t"));
+  EXPECT_EQ(load_yaml_string("name: Café ☃\n", "t")["name"].as_string(), "Café ☃");
+}
+
+// A batch of outputs lands all or nothing: a failure on its second file leaves the first
+// target as the previous run wrote it, and no temporary behind.
+TEST(OutputBatch, AllOrNothing) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("omninav_batch_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto read = [](const fs::path& f) {
+    std::ifstream in(f);
+    std::string s;
+    std::getline(in, s);
+    return s;
+  };
+  write_text_atomically(dir / "a.txt", "old a");
+  write_text_atomically(dir / "stale.txt", "old stale");
+  {
+    OutputBatch batch;
+    batch.add_text(dir / "a.txt", "new a");
+    EXPECT_THROW(batch.add(dir / "b.txt",
+                           [](const fs::path& tmp) {
+                             std::ofstream(tmp) << "partial";
+                             return false;
+                           }),
+                 InputError);
+  }
+  EXPECT_EQ(read(dir / "a.txt"), "old a");
+  EXPECT_FALSE(fs::exists(dir / "b.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
+  {
+    OutputBatch batch;
+    batch.add_text(dir / "a.txt", "new a");
+    batch.add_text(dir / "b.txt", "new b");
+    batch.remove_stale(dir / "stale.txt");
+    EXPECT_EQ(read(dir / "a.txt"), "old a");  // nothing lands before commit()
+    batch.commit();
+  }
+  EXPECT_EQ(read(dir / "a.txt"), "new a");
+  EXPECT_EQ(read(dir / "b.txt"), "new b");
+  EXPECT_FALSE(fs::exists(dir / "stale.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace omninav

@@ -102,6 +102,38 @@ TEST(Renderer, FloorWallBoundaryWithinOnePixelOfProjectedLine) {
   }
 }
 
+// A 200 m hall, a real building's size, renders lit from its default lamps (before the lamps
+// were gathered from a grid this took 23 s; issue 14 §3), with lamps and walls in view.
+TEST(Renderer, DrawsALargeHall) {
+  const World world = parse_world(R"(name: hall
+floor: {albedo: 0.35}
+ceiling: {height: 2.6}
+walls:
+  - {from: [-100, -100], to: [100, -100]}
+  - {from: [100, -100], to: [100, 100]}
+  - {from: [100, 100], to: [-100, 100]}
+  - {from: [-100, 100], to: [-100, -100]}
+start: {position: [0.0, 0.0], heading_deg: 90.0}
+)",
+                                  "hall.yaml");
+  const Calibration calib = load_calibration("default");
+  const cv::Mat image = Renderer(world, calib).render(pose(3.0, 2.0, 90.0), 1);
+  const Annulus& annulus = *calib.camera.annulus();
+  int inside = 0, dark = 0, bright = 0;
+  for (int row = 0; row < image.rows; ++row) {
+    for (int col = 0; col < image.cols; ++col) {
+      const double r = (Eigen::Vector2d(col, row) - annulus.center_px).norm();
+      if (r > annulus.outer_px - 1.0 || r < annulus.inner_px + 1.0) continue;
+      const int v = image.at<unsigned char>(row, col);
+      ++inside;
+      dark += v < 10;
+      bright += v > 240;  // the lamps above the horizon
+    }
+  }
+  EXPECT_LT(dark, inside / 100);
+  EXPECT_GT(bright, inside / 1000);
+}
+
 TEST(Renderer, BlackOutsideTheAnnulusAndLitInside) {
   const World world = load_world("corridor_20m");
   const Calibration calib = load_calibration("default");

@@ -118,6 +118,76 @@ TEST(WorldIo, ErrorsNameFileLineAndField) {
             std::string::npos);
 }
 
+// A world beyond what the simulator handles in bounded time and memory is refused, naming the
+// field and the limit (issue 14 §3: these crashed with SIGSEGV or hung before).
+TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
+  const auto expect = [](const std::string& text, const std::string& needle) {
+    const std::string msg = error_of(text);
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  };
+  for (const char* v : {"1e308", "-1e308", "2e9", "1e12"}) {
+    SCOPED_TRACE(v);
+    const std::string far = std::string(v);
+    expect(replace_once(kWorld, "start: {position: [0.0, 1.0]",
+                        "start: {position: [" + far + ", 1.0]"),
+           "w.yaml:13: start.position: the world would span x [");
+    expect(replace_once(kWorld, "{position: [0.0, 9.0], radius: 0.5}",
+                        "{position: [" + far + ", 9.0], radius: 0.5}"),
+           "goals[0].position: the world would span");
+    expect(replace_once(kWorld, "center: [0.3, 5.0]", "center: [" + far + ", 5.0]"),
+           "boxes[0].center: the world would span");
+    expect(replace_once(kWorld, "to: [-1.0, 10.0]", "to: [-1.0, " + far + "]"),
+           "walls[0].to: the world would span");
+    expect(replace_once(kWorld, "[0.0, 5.0, 2.4]", "[" + far + ", 5.0, 2.4]"),
+           "lights[0].position: the world would span");
+  }
+  expect(replace_once(kWorld, "size: [0.4, 0.6]", "size: [1e308, 0.6]"),
+         "boxes[0].size: at most 1000 m");
+  expect(replace_once(kWorld, "size: [0.4, 0.6]", "size: [900, 900]"),
+         "boxes[0].size: the world would span");
+  expect(replace_once(kWorld, "yaw_deg: 30.0", "yaw_deg: 1e308"),
+         "boxes[0].yaw_deg: magnitude at most 360 degrees");
+  expect(replace_once(kWorld, "heading_deg: 90.0", "heading_deg: -1e308"),
+         "start.heading_deg: magnitude at most 360 degrees");
+  expect(replace_once(kWorld, "height: 2.5,", "height: 1e300,"), "ceiling.height: at most 100 m");
+  expect(replace_once(kWorld, "robot: {radius: 0.3}", "robot: {radius: 1e9}"),
+         "robot.radius: at most 5 m");
+  expect(replace_once(kWorld, "max_stops: 12", "max_stops: 1000000"),
+         "max_stops: must be >= 1 and at most 10000");
+  std::string many_lights = "lights:\n";
+  for (int i = 0; i <= static_cast<int>(kMaxLights); ++i)
+    many_lights += "  - {position: [0, 5, 2]}\n";
+  expect(replace_once(kWorld, "lights:\n  - {position: [0.0, 5.0, 2.4], intensity: 2.0}\n",
+                      many_lights),
+         "lights: at most 2000 elements (got 2001)");
+  std::string many_walls = "walls:\n";
+  for (int i = 0; i <= static_cast<int>(kMaxWalls); ++i) {
+    many_walls +=
+        "  - {from: [2, " + std::to_string(i) + "], to: [2, " + std::to_string(i + 1) + ".5]}\n";
+  }
+  expect(replace_once(kWorld, "walls:\n", many_walls), "walls: at most 2000 elements (got 2003)");
+}
+
+// A square hall 1000 m on a side is within bounds and loads (the renderer draws a 200 m one:
+// renderer_test).
+TEST(WorldIo, AcceptsAKilometreHall) {
+  const World w = parse_world(R"(name: hall
+floor: {albedo: 0.35}
+ceiling: {height: 2.6}
+walls:
+  - {from: [-500, -500], to: [500, -500]}
+  - {from: [500, -500], to: [500, 500]}
+  - {from: [500, 500], to: [-500, 500]}
+  - {from: [-500, 500], to: [-500, -500]}
+start: {position: [0.0, 0.0], heading_deg: 90.0}
+)",
+                              "hall.yaml");
+  EXPECT_EQ(w.walls.size(), 4u);
+  // The default lighting thins out to stay within the lamp limit, but still covers the hall.
+  EXPECT_LE(w.lights.size(), kMaxLights);
+  EXPECT_GT(w.lights.size(), kMaxLights / 2);
+}
+
 TEST(WorldIo, UnknownNameOrMissingFile) {
   try {
     load_world("no_such_world");

@@ -1,0 +1,122 @@
+#include "camera/image.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/error.h"
+
+namespace omninav {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string encoded(const cv::Mat& image, const std::string& ext) {
+  std::vector<uchar> bytes;
+  EXPECT_TRUE(cv::imencode(ext, image, bytes));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+cv::Mat gradient(int type) {
+  cv::Mat m(48, 64, type);
+  for (int r = 0; r < m.rows; ++r) {
+    for (int c = 0; c < m.cols; ++c) {
+      if (type == CV_8UC1) m.at<uchar>(r, c) = static_cast<uchar>(3 * r + c);
+      if (type == CV_16UC1) m.at<uint16_t>(r, c) = static_cast<uint16_t>(1000 * r + 7 * c);
+      if (type == CV_8UC3) m.at<cv::Vec3b>(r, c) = cv::Vec3b(r, c, 100);
+    }
+  }
+  return m;
+}
+
+class ImageFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("omninav_image_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& bytes) const {
+    std::ofstream(dir_ / name, std::ios::binary) << bytes;
+    return dir_ / name;
+  }
+  std::string error_of(const fs::path& file) const {
+    try {
+      read_grey_image(file);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
+// Every prefix of a PNG is refused by omninav before libpng sees it (libpng printed its own
+// "libpng error: Read Error" line on stderr, and a PNG header alone was "cannot decode").
+TEST_F(ImageFile, EveryTruncatedPngIsNamedAsSuch) {
+  const std::string png = encoded(gradient(CV_8UC1), ".png");
+  ASSERT_EQ(image_bytes_problem(png), "");
+  for (size_t n = 1; n < png.size(); ++n) {
+    const std::string problem = image_bytes_problem(png.substr(0, n));
+    if (n < 8) continue;  // not even the signature: the decoder's "cannot decode"
+    EXPECT_EQ(problem.rfind("truncated PNG", 0), 0u) << n << ": " << problem;
+  }
+  const fs::path header_only = write("header.png", png.substr(0, 8));
+  EXPECT_EQ(error_of(header_only),
+            header_only.string() + ": truncated PNG (it ends before its IEND chunk)");
+}
+
+TEST_F(ImageFile, DamagedPngChunkIsACrcError) {
+  std::string png = encoded(gradient(CV_8UC1), ".png");
+  const size_t idat = png.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  png[idat + 10] = static_cast<char>(png[idat + 10] ^ 0x40);
+  EXPECT_EQ(image_bytes_problem(png), "damaged PNG (the CRC of its 'IDAT' chunk does not match)");
+}
+
+TEST_F(ImageFile, TruncatedJpegAndPgmAreRefused) {
+  const std::string jpeg = encoded(gradient(CV_8UC1), ".jpg");
+  EXPECT_EQ(image_bytes_problem(jpeg), "");
+  EXPECT_EQ(image_bytes_problem(jpeg.substr(0, jpeg.size() / 2)),
+            "truncated JPEG (no end-of-image marker)");
+  const std::string pgm = encoded(gradient(CV_8UC1), ".pgm");
+  EXPECT_EQ(image_bytes_problem(pgm), "");
+  EXPECT_EQ(image_bytes_problem(pgm.substr(0, pgm.size() - 1)),
+            "truncated PGM (fewer pixels than its header)");
+  EXPECT_EQ(image_bytes_problem("P5 64 x 255\n"),
+            "malformed PGM header (expected 'P5 width height maxval')");
+}
+
+TEST_F(ImageFile, OneLineErrorsForWhatIsNotAnImage) {
+  EXPECT_EQ(error_of(dir_ / "missing.png"), (dir_ / "missing.png").string() + ": no such file");
+  EXPECT_EQ(error_of(write("empty.png", "")), (dir_ / "empty.png").string() + ": empty file");
+  EXPECT_EQ(error_of(write("text.png", "hello\n")),
+            (dir_ / "text.png").string() + ": cannot decode image");
+  EXPECT_EQ(error_of(dir_), dir_.string() + ": no such file");  // a directory
+}
+
+std::string file_name_for(int type) {
+  std::string name = "g";  // appended piecewise: GCC 12 warns (-Wrestrict) on "g" + string
+  name += std::to_string(type);
+  name += ".png";
+  return name;
+}
+
+// Grey, 16-bit and colour files all arrive as 8-bit grey.
+TEST_F(ImageFile, ReadsGreySixteenBitAndColourAsEightBitGrey) {
+  for (const int type : {CV_8UC1, CV_16UC1, CV_8UC3}) {
+    const fs::path file = write(file_name_for(type), encoded(gradient(type), ".png"));
+    const cv::Mat image = read_grey_image(file);
+    EXPECT_EQ(image.type(), CV_8UC1);
+    EXPECT_EQ(image.cols, 64);
+    EXPECT_EQ(image.rows, 48);
+  }
+  const cv::Mat sixteen = read_grey_image(dir_ / file_name_for(CV_16UC1));
+  EXPECT_EQ(sixteen.at<uchar>(47, 63), (1000 * 47 + 7 * 63) >> 8);
+}
+
+}  // namespace
+}  // namespace omninav
