@@ -68,3 +68,23 @@ omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
 # The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format_check PROPERTIES LABELS unit)
+
+# Deterministic mutation fuzzing of the input parsers (tests/fuzz/fuzz_inputs.cc): a bounded
+# number of cases per parser, in every build; under the asan preset with the sanitizers.
+add_executable(fuzz_inputs fuzz/fuzz_inputs.cc)
+target_link_libraries(fuzz_inputs PRIVATE omninav::sim omninav::camera CLI11::CLI11
+                                          opencv_imgcodecs omninav_warnings)
+# omninav_add_fuzz_test(<target> <cases> <driver arguments>...): a calibration case builds a whole
+# camera (its domain mask, about 40 ms), so those targets run fewer cases.
+function(omninav_add_fuzz_test target cases)
+  add_test(NAME fuzz_${target} COMMAND fuzz_inputs --target ${target} --cases ${cases} ${ARGN})
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS "unit;fuzz")
+endfunction()
+set(S ${PROJECT_SOURCE_DIR})
+omninav_add_fuzz_test(world 1500 --seed-file ${S}/worlds/corner.yaml ${S}/worlds/corridor_20m.yaml
+  ${S}/bench/worlds/t_junction.yaml ${S}/tests/data/closed_room.yaml)
+omninav_add_fuzz_test(calibration 400 --seed-file ${S}/calib/default.yaml ${S}/calib/mei_640x480.yaml
+  ${S}/calib/ocam_1024x768.yaml ${S}/tests/fuzz/corpus/opencv_omnidir.yaml)
+omninav_add_fuzz_test(ocam 200 --seed-file ${S}/tests/data/ocam/calib_results.txt)
+omninav_add_fuzz_test(poses 1500 --seed-file ${S}/tests/fuzz/corpus/poses.csv)
+omninav_add_fuzz_test(image 1500)

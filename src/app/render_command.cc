@@ -33,35 +33,6 @@ struct RenderArgs {
   bool noise_given = false;  // --noise on the line: it overrides the conditions' noise
 };
 
-Pose2 pose_from_numbers(const std::vector<double>& v) {
-  Pose2 pose;
-  pose.position_m = {v[0], v[1]};
-  pose.heading_rad = v[2] * kRadPerDeg;
-  return pose;
-}
-
-// Reads "x,y,heading_deg" lines; blank lines, '#' comments and a header line are skipped.
-std::vector<Pose2> read_poses_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw_input_error(file, 0, "--poses", "cannot open file");
-  std::vector<Pose2> poses;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (poses.empty() && line.find_first_of("0123456789") > line.find_first_of("xXhH")) {
-      continue;  // header such as "x,y,heading_deg"
-    }
-    const auto v = parse_numbers(line, 3);
-    if (!v) throw_input_error(file, line_no, "", "expected 'x,y,heading_deg', got '" + line + "'");
-    poses.push_back(pose_from_numbers(*v));
-  }
-  if (poses.empty()) throw_input_error(file, 0, "", "no poses in file");
-  return poses;
-}
-
 void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
   batch.add(file,
             [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
@@ -84,14 +55,12 @@ void run_render(const RenderArgs& args, const Streams& io) {
 
   std::vector<Pose2> poses;
   if (!args.pose.empty()) {
-    const auto v = parse_numbers(args.pose, 3);
-    if (!v) throw InputError("--pose: expected X,Y,HEADING_DEG, got '" + args.pose + "'");
-    poses.push_back(pose_from_numbers(*v));
+    poses.push_back(sim::parse_pose(args.pose, "", 0, "--pose"));
     const std::filesystem::path out(args.out);
     if (out.extension() != ".png")
       throw InputError("--out: expected a .png file, got '" + args.out + "'");
   } else {
-    poses = read_poses_csv(args.poses_csv);
+    poses = sim::parse_poses_csv(read_text_file(args.poses_csv), args.poses_csv);
   }
 
   const sim::World world = sim::load_world(args.world);

@@ -105,16 +105,10 @@ CalibrationKind detect_calibration_kind(const std::string& text) {
   return CalibrationKind::kOmninavYaml;
 }
 
-OpencvOmnidirFile read_opencv_omnidir_file(const std::string& path) {
-  const std::string text = read_text_file(path);  // a clear error for a missing file first
-  cv::FileStorage fs;
-  try {
-    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-  } catch (const cv::Exception&) {
-    throw_input_error(path, 0, "", "not a readable OpenCV FileStorage file (YAML or XML)");
-  }
-  if (!fs.isOpened())
-    throw_input_error(path, 0, "", "not a readable OpenCV FileStorage file (YAML or XML)");
+namespace {
+
+OpencvOmnidirFile parse_opencv_omnidir(const cv::FileStorage& fs, const std::string& path) {
+  if (!fs.root().isMap()) throw_input_error(path, 0, "", "expected a map of named values");
   OpencvOmnidirFile out;
   const cv::Mat K = read_matrix(fs, path, "camera_matrix", 3, 3);
   const cv::Mat D = read_matrix(fs, path, "distortion_coefficients", 1, 4);
@@ -146,6 +140,25 @@ OpencvOmnidirFile read_opencv_omnidir_file(const std::string& path) {
     throw_input_error(path, 0, field, problem->reason);
   }
   return out;
+}
+
+}  // namespace
+
+OpencvOmnidirFile read_opencv_omnidir_file(const std::string& path) {
+  const std::string text = read_text_file(path);  // a clear error for a missing file first
+  const std::string unreadable = "not a readable OpenCV FileStorage file (YAML or XML)";
+  // OpenCV's parser answers malformed input with assertions (cv::Exception) and, for some,
+  // std::length_error from its own string handling: all of them are this file's fault.
+  try {
+    cv::FileStorage fs;
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!fs.isOpened()) throw_input_error(path, 0, "", unreadable);
+    return parse_opencv_omnidir(fs, path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw_input_error(path, 0, "", unreadable);
+  }
 }
 
 OcamFile parse_ocam_text(const std::string& text, const std::string& display_name) {

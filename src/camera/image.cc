@@ -6,9 +6,11 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "camera/foreign_calibration.h"
 #include "common/error.h"
 
 namespace omninav {
@@ -30,8 +32,20 @@ uint32_t big_endian_u32(std::string_view bytes, size_t at) {
   return v;
 }
 
-// PNG: the signature, then chunks (length, type, data, CRC over type and data) up to IEND.
+// Dimensions read from a header, before anything is allocated for the pixels.
+std::string size_problem(const char* format, double width_px, double height_px) {
+  const std::string problem = image_size_problem(width_px, height_px);
+  return problem.empty() ? "" : std::string(format) + " image size: " + problem;
+}
+
+// PNG: the signature, then chunks (length, type, data, CRC over type and data) up to IEND; the
+// first is IHDR, whose first 8 bytes are the width and height.
 std::string png_problem(std::string_view bytes) {
+  if (bytes.size() >= 24 && bytes.substr(12, 4) == "IHDR") {
+    const std::string problem =
+        size_problem("PNG", big_endian_u32(bytes, 16), big_endian_u32(bytes, 20));
+    if (!problem.empty()) return problem;
+  }
   size_t at = 8;
   while (true) {
     if (at + 8 > bytes.size()) return "truncated PNG (it ends before its IEND chunk)";
@@ -50,8 +64,30 @@ std::string png_problem(std::string_view bytes) {
   }
 }
 
-// JPEG: the end-of-image marker, possibly followed by a little padding.
+// A JPEG's frame size, from its first start-of-frame segment (markers C0-CF but for C4, C8, CC:
+// length, precision, height, width); nullopt when the segments end before one.
+std::optional<std::pair<double, double>> jpeg_frame_size(std::string_view bytes) {
+  const auto u8 = [&](size_t k) { return static_cast<unsigned char>(bytes[k]); };
+  size_t at = 2;
+  while (at + 9 <= bytes.size() && u8(at) == 0xFF) {
+    const unsigned char marker = u8(at + 1);
+    const size_t length = (u8(at + 2) << 8) | u8(at + 3);
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+      return std::pair<double, double>((u8(at + 7) << 8) | u8(at + 8),
+                                       (u8(at + 5) << 8) | u8(at + 6));
+    }
+    at += 2 + length;
+  }
+  return std::nullopt;
+}
+
+// JPEG: a frame size within bounds, and the end-of-image marker, possibly followed by a little
+// padding.
 std::string jpeg_problem(std::string_view bytes) {
+  if (const auto size = jpeg_frame_size(bytes)) {
+    const std::string problem = size_problem("JPEG", size->first, size->second);
+    if (!problem.empty()) return problem;
+  }
   constexpr size_t kMaxTrailingBytes = 4096;
   const size_t from = bytes.size() > kMaxTrailingBytes ? bytes.size() - kMaxTrailingBytes : 0;
   const size_t eoi = bytes.rfind("\xFF\xD9");
@@ -70,6 +106,8 @@ std::string pgm_problem(std::string_view bytes) {
   if (!header || width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) {
     return "malformed PGM header (expected 'P5 width height maxval')";
   }
+  const std::string problem = size_problem("PGM", width, height);
+  if (!problem.empty()) return problem;
   const auto pixels_at = static_cast<size_t>(header.tellg()) + 1;
   const size_t pixel_bytes = static_cast<size_t>(width) * height * (maxval > 255 ? 2 : 1);
   if (bytes.size() < pixels_at + pixel_bytes) return "truncated PGM (fewer pixels than its header)";
@@ -102,15 +140,21 @@ cv::Mat read_grey_image(const std::filesystem::path& file) {
   if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
     throw_input_error(name, 0, "", "cannot read file");
   }
-  const std::string problem = image_bytes_problem({bytes.data(), bytes.size()});
-  if (!problem.empty()) throw_input_error(name, 0, "", problem);
+  return decode_grey_image({bytes.data(), bytes.size()}, name);
+}
+
+cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_name) {
+  const std::string problem = image_bytes_problem(bytes);
+  if (!problem.empty()) throw_input_error(display_name, 0, "", problem);
   cv::Mat image;
   try {
-    image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                         const_cast<char*>(bytes.data()));
+    image = cv::imdecode(buffer, cv::IMREAD_GRAYSCALE);
   } catch (const cv::Exception&) {
     image.release();  // OpenCV refuses some malformed headers by throwing
   }
-  if (image.empty()) throw_input_error(name, 0, "", "cannot decode image");
+  if (image.empty()) throw_input_error(display_name, 0, "", "cannot decode image");
   return image;
 }
 

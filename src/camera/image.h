@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <string>
 #include <string_view>
 
 namespace omninav {
@@ -19,6 +20,8 @@ cv::Mat to_gray8(const cv::Mat& image);
 // stderr (and a truncated JPEG is not decoded into a half-grey image).
 inline constexpr size_t kMaxImageFileBytes = size_t{256} << 20;  // 256 MiB
 cv::Mat read_grey_image(const std::filesystem::path& file);
+// The same from an image file's bytes already in memory; `display_name` names it in errors.
+cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_name);
 
 // The structural problem of an image file's bytes ("" when none is found); exposed for tests.
 std::string image_bytes_problem(std::string_view bytes);

@@ -7,9 +7,11 @@ namespace omninav {
 std::string input_error_message(const std::string& file, int line, const std::string& field,
                                 const std::string& problem) {
   std::ostringstream out;
-  out << file;
-  if (line > 0) out << ':' << line;
-  out << ": ";
+  if (!file.empty()) {  // a command-line value has no file
+    out << file;
+    if (line > 0) out << ':' << line;
+    out << ": ";
+  }
   if (!field.empty()) out << field << ": ";
   out << problem;
   std::string msg = out.str();

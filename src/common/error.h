@@ -14,7 +14,8 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Formats "<file>:<line>: <field>: <problem>"; line <= 0 omits the line.
+// Formats "<file>:<line>: <field>: <problem>"; line <= 0 omits the line, an empty file or field
+// omits it.
 std::string input_error_message(const std::string& file, int line, const std::string& field,
                                 const std::string& problem);
 

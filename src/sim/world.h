@@ -51,7 +51,8 @@ struct Goal {
 
 // What the simulator handles in bounded time and memory (README "World file", "Limits"): a world
 // file beyond them is refused, naming the field and the limit.
-inline constexpr double kMaxWorldSpanM = 1000.0;  // the walls' floor plan, along each axis
+inline constexpr double kMaxWorldSpanM = 1000.0;    // the world's extent, along each axis
+inline constexpr double kMaxCoordinateM = 10000.0;  // |x|, |y| (the renderer works in floats)
 inline constexpr double kMaxCeilingM = 100.0;
 inline constexpr double kMaxRobotRadiusM = 5.0;
 inline constexpr double kMaxLampSizeM = 10.0;
@@ -62,6 +63,7 @@ inline constexpr size_t kMaxPanels = 10000;
 inline constexpr size_t kMaxLights = 2000;  // the default lighting too (its spacing grows)
 inline constexpr size_t kMaxGoals = 100;
 inline constexpr int kMaxStops = 10000;
+inline constexpr size_t kMaxPoses = 100000;  // render --poses
 
 struct World {
   std::string name;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/text_parse.h"
 #include "common/units.h"
 #include "common/yaml_util.h"
 
@@ -54,6 +55,8 @@ double angle_deg(const YamlField& field) {
 class WorldExtent {
  public:
   void include(const YamlField& field, const Eigen::Vector2d& p) {
+    field.require(p.cwiseAbs().maxCoeff() <= kMaxCoordinateM,
+                  "coordinates must be within +-" + quantity(kMaxCoordinateM, "m"));
     lo_ = lo_.cwiseMin(p);
     hi_ = hi_.cwiseMax(p);
     if ((hi_ - lo_).maxCoeff() <= kMaxWorldSpanM) return;
@@ -226,6 +229,48 @@ World parse_root(const YamlField& root) {
 }
 
 }  // namespace
+
+Pose2 parse_pose(std::string_view text, const std::string& file, int line,
+                 const std::string& field) {
+  const auto v = parse_numbers(text, 3);
+  if (!v) {
+    throw_input_error(file, line, field,
+                      "expected 'x,y,heading_deg', got '" + std::string(text) + "'");
+  }
+  if (std::max(std::abs((*v)[0]), std::abs((*v)[1])) > kMaxCoordinateM) {
+    throw_input_error(file, line, field,
+                      "x and y must be within +-" + quantity(kMaxCoordinateM, "m"));
+  }
+  if (std::abs((*v)[2]) > kMaxAngleDeg) {
+    throw_input_error(file, line, field, "heading magnitude " + at_most(kMaxAngleDeg, "degrees"));
+  }
+  Pose2 pose;
+  pose.position_m = {(*v)[0], (*v)[1]};
+  pose.heading_rad = (*v)[2] * kRadPerDeg;
+  return pose;
+}
+
+std::vector<Pose2> parse_poses_csv(const std::string& text, const std::string& display_name) {
+  check_plain_text(text, display_name);
+  std::vector<Pose2> poses;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (poses.empty() && line.find_first_of("0123456789") > line.find_first_of("xXhH")) {
+      continue;  // header such as "x,y,heading_deg"
+    }
+    if (poses.size() == kMaxPoses) {
+      throw_input_error(display_name, line_no, "", at_most(kMaxPoses, "poses"));
+    }
+    poses.push_back(parse_pose(line, display_name, line_no, ""));
+  }
+  if (poses.empty()) throw_input_error(display_name, 0, "", "no poses in file");
+  return poses;
+}
 
 std::vector<std::string> builtin_world_names() {
   std::vector<std::string> names;

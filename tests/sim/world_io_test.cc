@@ -125,21 +125,24 @@ TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
     const std::string msg = error_of(text);
     EXPECT_NE(msg.find(needle), std::string::npos) << msg;
   };
-  for (const char* v : {"1e308", "-1e308", "2e9", "1e12"}) {
+  // Far coordinates (beyond what the renderer's floats resolve) and a world too wide.
+  for (const char* v : {"1e308", "-1e308", "2e9", "1e12", "5000"}) {
     SCOPED_TRACE(v);
     const std::string far = std::string(v);
+    const std::string problem =
+        far == "5000" ? ": the world would span x [" : ": coordinates must be within +-10000 m";
     expect(replace_once(kWorld, "start: {position: [0.0, 1.0]",
                         "start: {position: [" + far + ", 1.0]"),
-           "w.yaml:13: start.position: the world would span x [");
+           "w.yaml:13: start.position" + problem);
     expect(replace_once(kWorld, "{position: [0.0, 9.0], radius: 0.5}",
                         "{position: [" + far + ", 9.0], radius: 0.5}"),
-           "goals[0].position: the world would span");
+           "goals[0].position" + problem);
     expect(replace_once(kWorld, "center: [0.3, 5.0]", "center: [" + far + ", 5.0]"),
-           "boxes[0].center: the world would span");
-    expect(replace_once(kWorld, "to: [-1.0, 10.0]", "to: [-1.0, " + far + "]"),
-           "walls[0].to: the world would span");
+           "boxes[0].center" + problem);
+    expect(replace_once(kWorld, "to: [-1.0, 10.0]", "to: [" + far + ", 10.0]"),
+           "walls[0].to" + problem);
     expect(replace_once(kWorld, "[0.0, 5.0, 2.4]", "[" + far + ", 5.0, 2.4]"),
-           "lights[0].position: the world would span");
+           "lights[0].position" + problem);
   }
   expect(replace_once(kWorld, "size: [0.4, 0.6]", "size: [1e308, 0.6]"),
          "boxes[0].size: at most 1000 m");
@@ -186,6 +189,24 @@ start: {position: [0.0, 0.0], heading_deg: 90.0}
   // The default lighting thins out to stay within the lamp limit, but still covers the hall.
   EXPECT_LE(w.lights.size(), kMaxLights);
   EXPECT_GT(w.lights.size(), kMaxLights / 2);
+}
+
+TEST(WorldIo, PosesCsvAndTheirBounds) {
+  const std::vector<Pose2> poses =
+      parse_poses_csv("x,y,heading_deg\n# a comment\n\n0, 1.5, 90\n0.1 1.6 -45\n", "p.csv");
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(poses[1].position_m.y(), 1.6);
+  EXPECT_NEAR(poses[1].heading_rad, -M_PI / 4, 1e-15);
+  const auto error = [](const std::string& text) {
+    return testing::input_error_of([&] { parse_poses_csv(text, "p.csv"); });
+  };
+  EXPECT_EQ(error("0,1,90\n1e308,0,0\n"), "p.csv:2: x and y must be within +-10000 m");
+  EXPECT_EQ(error("0,1,1e308\n"), "p.csv:1: heading magnitude at most 360 degrees");
+  EXPECT_EQ(error("0,1\n"), "p.csv:1: expected 'x,y,heading_deg', got '0,1'");
+  EXPECT_EQ(error("# nothing\n"), "p.csv: no poses in file");
+  EXPECT_EQ(error(std::string("0,1,\0\n", 7)), "p.csv:1: contains a NUL byte: not a text file");
+  EXPECT_EQ(testing::input_error_of([] { parse_pose("1,2", "", 0, "--pose"); }),
+            "--pose: expected 'x,y,heading_deg', got '1,2'");
 }
 
 TEST(WorldIo, UnknownNameOrMissingFile) {

@@ -1,0 +1,329 @@
+// Deterministic mutation fuzzing of every parser a user feeds (issue 14 §3): calibration files
+// (omninav YAML, OpenCV FileStorage, OCamCalib's calib_results.txt), world YAML, poses CSV and
+// image files. Each case mutates one seed input a few times and hands it to the parser in
+// process. The only acceptable outcomes are a parse or an InputError whose message is one line
+// naming the input; anything else (another exception, a crash, a sanitizer report, a case
+// running past --case-timeout) fails the run with the case's number, so that
+//   fuzz_inputs --target T --seed S --first N --cases 1 --keep DIR
+// reproduces it and keeps its input. Built in every preset; the asan preset's ctest runs it
+// under AddressSanitizer and UndefinedBehaviorSanitizer.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "camera/calibration.h"
+#include "camera/image.h"
+#include "common/error.h"
+#include "common/text_parse.h"
+#include "sim/renderer.h"
+#include "sim/world_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using omninav::InputError;
+
+// The case being run, for the crash and timeout handlers (async-signal-safe output only).
+volatile std::sig_atomic_t g_case = -1;
+char g_target[64] = "";
+
+void write_case_and_exit(const char* what) {
+  char line[160];
+  const int n = std::snprintf(line, sizeof line, "\nfuzz_inputs: %s in target %s, case %d\n", what,
+                              g_target, static_cast<int>(g_case));
+  if (n > 0) [[maybe_unused]]
+    auto ignored = ::write(2, line, static_cast<size_t>(n));
+  ::_exit(1);
+}
+
+void on_alarm(int) {
+  write_case_and_exit("case timed out");
+}
+void on_crash(int sig) {
+  write_case_and_exit(sig == SIGSEGV ? "SIGSEGV" : sig == SIGABRT ? "SIGABRT" : "fatal signal");
+}
+
+// Tokens that have broken parsers: extreme and non-finite numbers, YAML structure, bytes that
+// are not text.
+const std::vector<std::string> kTokens = {"1e308",
+                                          "-1e308",
+                                          "nan",
+                                          ".nan",
+                                          "inf",
+                                          "-.inf",
+                                          "0x1p0",
+                                          "2e9",
+                                          "46341",
+                                          "-1",
+                                          "0",
+                                          "1e-300",
+                                          "99999999999999999999",
+                                          "[",
+                                          "]",
+                                          "{",
+                                          "}",
+                                          "[[1, 2], 3]",
+                                          ", ",
+                                          ": ",
+                                          "- ",
+                                          "\n  - ",
+                                          "\n",
+                                          "&a ",
+                                          "*a",
+                                          "!!binary ",
+                                          "~",
+                                          "null",
+                                          "'",
+                                          "\"",
+                                          "#",
+                                          "\t",
+                                          "\xff",
+                                          std::string(1, '\0'),
+                                          "\xc3",
+                                          "%YAML:1.0\n",
+                                          "!!opencv-matrix",
+                                          "data: [",
+                                          "rows: 9",
+                                          "width: ",
+                                          "height: ",
+                                          "valid_radius_px: ",
+                                          "walls:",
+                                          "boxes:",
+                                          "lights:",
+                                          "position: ",
+                                          "IDAT",
+                                          "IEND",
+                                          "\xff\xd9",
+                                          "P5 ",
+                                          "65535"};
+
+class Mutator {
+ public:
+  explicit Mutator(uint64_t seed) : rng_(seed) {}
+
+  std::string mutate(std::string s) {
+    const int ops = 1 + pick(3);
+    for (int i = 0; i < ops; ++i) apply(s);
+    return s;
+  }
+
+ private:
+  size_t pick(size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(rng_);
+  }
+
+  // The span of the number at or after `at` (digits, sign, point, exponent), or npos.
+  std::pair<size_t, size_t> number_near(const std::string& s, size_t at) const {
+    const size_t begin = s.find_first_of("0123456789", at);
+    if (begin == std::string::npos) return {std::string::npos, 0};
+    size_t b = begin, e = begin;
+    while (b > 0 && std::strchr("-+.", s[b - 1]) != nullptr) --b;
+    while (e < s.size() && std::strchr("0123456789.eE+-", s[e]) != nullptr) ++e;
+    return {b, e - b};
+  }
+
+  void apply(std::string& s) {
+    const size_t at = pick(s.size() + 1);
+    switch (pick(8)) {
+      case 0:  // flip a bit
+        if (!s.empty()) s[pick(s.size())] ^= static_cast<char>(1u << pick(8));
+        break;
+      case 1:  // a random byte
+        if (!s.empty()) s[pick(s.size())] = static_cast<char>(pick(256));
+        break;
+      case 2:  // delete a range
+        if (at < s.size()) s.erase(at, 1 + pick(16));
+        break;
+      case 3: {  // duplicate a range elsewhere
+        if (s.empty()) break;
+        const size_t from = pick(s.size());
+        const std::string piece = s.substr(from, 1 + pick(64));
+        s.insert(pick(s.size() + 1), piece);
+        break;
+      }
+      case 4:  // insert a token
+        s.insert(at, kTokens[pick(kTokens.size())]);
+        break;
+      case 5:  // truncate
+        s.resize(at);
+        break;
+      default: {  // replace a number by a token: reaches the semantic checks
+        const auto [b, n] = number_near(s, at);
+        if (b != std::string::npos) s.replace(b, n, kTokens[pick(11)]);
+        break;
+      }
+    }
+  }
+
+  std::mt19937_64 rng_;
+};
+
+std::string read_file(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Images the driver encodes itself: 8-bit grey, 16-bit and colour PNG, JPEG and binary PGM.
+std::vector<std::string> image_seeds() {
+  cv::Mat grey(40, 56, CV_8UC1), deep(40, 56, CV_16UC1), colour(40, 56, CV_8UC3);
+  for (int r = 0; r < grey.rows; ++r) {
+    for (int c = 0; c < grey.cols; ++c) {
+      grey.at<uchar>(r, c) = static_cast<uchar>((r * 5 + c * 3) % 256);
+      deep.at<uint16_t>(r, c) = static_cast<uint16_t>(r * 1000 + c);
+      colour.at<cv::Vec3b>(r, c) = cv::Vec3b(r * 6, c * 4, 128);
+    }
+  }
+  std::vector<std::string> seeds;
+  for (const auto& [image, ext] : {std::pair{grey, ".png"},
+                                   {deep, ".png"},
+                                   {colour, ".png"},
+                                   {grey, ".jpg"},
+                                   {colour, ".jpg"},
+                                   {grey, ".pgm"}}) {
+    std::vector<uchar> bytes;
+    cv::imencode(ext, image, bytes);
+    seeds.emplace_back(bytes.begin(), bytes.end());
+  }
+  return seeds;
+}
+
+struct Target {
+  std::string extension;  // of the temporary file a case is written to
+  std::function<void(const fs::path& file, const std::string& bytes)> parse;
+};
+
+// A small camera for rendering accepted worlds cheaply.
+const omninav::Calibration& tiny_camera() {
+  static const omninav::Calibration calib = omninav::parse_calibration(
+      "model: hyperboloid\nimage: {width: 48, height: 48}\nmirror: {a: 0.030, b: 0.020}\n"
+      "focal_px: 27.0\nprincipal_point: [23.5, 23.5]\nvalid_radius_px: [3.0, 23.0]\n"
+      "distortion: [0.0, 0.0]\nmount: {height_m: 1.0}\n",
+      "tiny");
+  return calib;
+}
+
+Target make_target(const std::string& name, int render_every) {
+  if (name == "world") {
+    return {".yaml", [render_every, n = 0](const fs::path& file, const std::string& bytes) mutable {
+              const omninav::sim::World world = omninav::sim::parse_world(bytes, file.string());
+              // Render some accepted worlds: the renderer's light maps were the crash site.
+              if (render_every > 0 && n++ % render_every == 0) {
+                omninav::sim::RenderOptions options;
+                options.samples_per_pixel = 1;
+                const omninav::sim::Renderer renderer(world, tiny_camera(), options);
+                renderer.render(world.start, 1);
+              }
+            }};
+  }
+  if (name == "calibration") {
+    return {".yaml", [](const fs::path& file, const std::string&) {
+              omninav::load_calibration(file.string());
+            }};
+  }
+  if (name == "ocam") {
+    return {".txt", [](const fs::path& file, const std::string&) {
+              omninav::load_calibration(file.string());
+            }};
+  }
+  if (name == "poses") {
+    return {".csv", [](const fs::path& file, const std::string&) {
+              omninav::sim::parse_poses_csv(omninav::read_text_file(file), file.string());
+            }};
+  }
+  if (name == "image") {
+    return {".png",
+            [](const fs::path& file, const std::string&) { omninav::read_grey_image(file); }};
+  }
+  throw std::runtime_error("unknown target '" + name + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Deterministic mutation fuzzing of omninav's input parsers"};
+  std::string target_name;
+  std::vector<std::string> seed_files;
+  uint64_t seed = 1;
+  int first = 0, cases = 1000, render_every = 25, case_timeout_s = 20;
+  std::string keep;
+  app.add_option("--target", target_name, "world, calibration, ocam, poses or image")->required();
+  app.add_option("--seed-file", seed_files, "Seed inputs (the image target encodes its own)");
+  app.add_option("--seed", seed, "Mutation seed");
+  app.add_option("--first", first, "First case number");
+  app.add_option("--cases", cases, "Number of cases");
+  app.add_option("--render-every", render_every, "world: render one accepted world in N (0: none)");
+  app.add_option("--case-timeout", case_timeout_s, "Seconds a case may take");
+  app.add_option("--keep", keep, "Directory to keep every case's input in");
+  CLI11_PARSE(app, argc, argv);
+
+  std::snprintf(g_target, sizeof g_target, "%s", target_name.c_str());
+  std::signal(SIGALRM, on_alarm);
+  std::signal(SIGABRT, on_crash);  // a sanitizer report ends in abort(): the case number follows
+#ifndef __SANITIZE_ADDRESS__
+  std::signal(SIGSEGV, on_crash);  // AddressSanitizer reports a SEGV itself, with its stack
+#endif
+
+  const Target target = make_target(target_name, render_every);
+  std::vector<std::string> seeds =
+      target_name == "image" ? image_seeds() : std::vector<std::string>{};
+  for (const std::string& f : seed_files) seeds.push_back(read_file(f));
+  if (seeds.empty()) {
+    std::cerr << "fuzz_inputs: no seed inputs\n";
+    return 2;
+  }
+  const fs::path dir = fs::temp_directory_path() /
+                       ("omninav_fuzz_" + target_name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  if (!keep.empty()) fs::create_directories(keep);
+
+  int accepted = 0, rejected = 0, failures = 0;
+  for (int i = first; i < first + cases; ++i) {
+    g_case = i;
+    Mutator mutator(seed * 1000003u + static_cast<uint64_t>(i));
+    const std::string& base = seeds[static_cast<size_t>(i) % seeds.size()];
+    // Case 0 of each seed is the seed itself: the seeds must parse.
+    const bool pristine = i < static_cast<int>(seeds.size());
+    const std::string input = pristine ? base : mutator.mutate(base);
+    const fs::path file = dir / ("case" + target.extension);
+    std::ofstream(file, std::ios::binary) << input;
+    if (!keep.empty())
+      std::ofstream(fs::path(keep) / ("case_" + std::to_string(i) + target.extension),
+                    std::ios::binary)
+          << input;
+    ::alarm(static_cast<unsigned>(case_timeout_s));
+    try {
+      target.parse(file, input);
+      ++accepted;
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      if (pristine || msg.empty() || msg.find('\n') != std::string::npos ||
+          msg.rfind(file.string(), 0) != 0) {
+        std::cerr << "fuzz_inputs: case " << i << ": "
+                  << (pristine ? "a seed input is refused"
+                               : "not a one-line error naming the input")
+                  << ": " << msg << "\n";
+        ++failures;
+      }
+      ++rejected;
+    } catch (const std::exception& e) {
+      std::cerr << "fuzz_inputs: case " << i << ": not an InputError: " << e.what() << "\n";
+      ++failures;
+    }
+    ::alarm(0);
+  }
+  fs::remove_all(dir);
+  std::cout << "fuzz_inputs " << target_name << ": " << cases << " cases from " << seeds.size()
+            << " seeds, " << accepted << " accepted, " << rejected
+            << " refused with an input error, " << failures << " failures\n";
+  return failures == 0 ? 0 : 1;
+}
