@@ -27,7 +27,25 @@ function(omninav_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main omninav_warnings)
   target_compile_definitions(${name} PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              OMNINAV_REALDATA_DIR="${OMNINAV_REALDATA_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # One label per test: gtest_discover_tests writes PROPERTIES into a generated script, where a
+  # second label would be read as a property name.
+  list(LENGTH ARG_LABELS n_labels)
+  if(NOT n_labels EQUAL 1)
+    message(FATAL_ERROR "omninav_add_test(${name}): exactly one label, got '${ARG_LABELS}'")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABELS})
+  foreach(label ${ARG_LABELS})
+    set_property(GLOBAL APPEND PROPERTY OMNINAV_TESTS_${label} ${name})
+  endforeach()
+endfunction()
+
+# omninav_add_label_target(<label>): a target <label>_tests building the test executables of
+# every omninav_add_test() with that label (plus EXTRA ones), so that a partial build (the asan
+# preset's) compiles only what its tests run.
+function(omninav_add_label_target label)
+  cmake_parse_arguments(ARG "" "" "EXTRA" ${ARGN})
+  get_property(tests GLOBAL PROPERTY OMNINAV_TESTS_${label})
+  add_custom_target(${label}_tests DEPENDS ${tests} ${ARG_EXTRA})
 endfunction()
 
 # omninav_embed_text(<output.cc> <namespace-qualified table name> <file>...)

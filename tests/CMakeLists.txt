@@ -1,4 +1,7 @@
 include(GoogleTest)
+# Labels (one per test): unit (seconds), unit_asan (unit tests of the modules below the pipeline
+# and the fuzz cases, which CI also runs under the sanitizers: scripts/asan.sh; `ctest -L unit`
+# selects both), scenario (rendered legs and runs, minutes in all).
 # Real catadioptric images made by others (README "Real images"): not in the repository; tests
 # that need them fail loudly when the folder is missing.
 if(NOT DEFINED OMNINAV_REALDATA_DIR)
@@ -12,17 +15,17 @@ add_library(omninav_test_util INTERFACE)
 target_include_directories(omninav_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
 omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc
-  DEPS omninav::common LABELS unit)
+  DEPS omninav::common LABELS unit_asan)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/calibration_test.cc
                               camera/camera_models_test.cc camera/foreign_calibration_test.cc
                               camera/image_test.cc
-  DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit)
+  DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit_asan)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
-  DEPS omninav::sim omninav_test_util LABELS unit)
+  DEPS omninav::sim omninav_test_util LABELS unit_asan)
 omninav_add_test(tracker_test SOURCES tracking/tracker_test.cc
-  DEPS omninav::tracking omninav::sim LABELS unit)
+  DEPS omninav::tracking omninav::sim LABELS unit_asan)
 omninav_add_test(render_conditions_test SOURCES sim/render_conditions_test.cc
-  DEPS omninav::sim omninav_test_util opencv_imgproc LABELS unit)
+  DEPS omninav::sim omninav_test_util opencv_imgproc LABELS unit_asan)
 omninav_add_test(camera_cli_test SOURCES app/camera_cli_test.cc
   DEPS omninav::app opencv_ccalib LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
@@ -36,7 +39,7 @@ omninav_add_test(motion_test SOURCES motion/leg_motion_test.cc
   DEPS omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(geometry_test SOURCES geometry/essential_test.cc geometry/planar_motion_test.cc
   geometry/rigid3_test.cc
-  DEPS omninav::geometry omninav_test_util LABELS unit)
+  DEPS omninav::geometry omninav_test_util LABELS unit_asan)
 omninav_add_test(bundle_adjustment_test SOURCES motion/bundle_adjustment_test.cc
   DEPS omninav::motion LABELS unit)
 find_package(opengv REQUIRED)
@@ -45,13 +48,13 @@ omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
 get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
 omninav_add_test(canny_test SOURCES edges/canny_test.cc
-  DEPS omninav::edges opencv_imgproc LABELS unit)
+  DEPS omninav::edges opencv_imgproc LABELS unit_asan)
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/floor_boundary_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
-  DEPS omninav::navigation LABELS unit)
+  DEPS omninav::navigation LABELS unit_asan)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
@@ -78,7 +81,7 @@ target_link_libraries(fuzz_inputs PRIVATE omninav::sim omninav::camera CLI11::CL
 # camera (its domain mask, about 40 ms), so those targets run fewer cases.
 function(omninav_add_fuzz_test target cases)
   add_test(NAME fuzz_${target} COMMAND fuzz_inputs --target ${target} --cases ${cases} ${ARGN})
-  set_tests_properties(fuzz_${target} PROPERTIES LABELS "unit;fuzz")
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS "unit_asan;fuzz")
 endfunction()
 set(S ${PROJECT_SOURCE_DIR})
 omninav_add_fuzz_test(world 1500 --seed-file ${S}/worlds/corner.yaml ${S}/worlds/corridor_20m.yaml
@@ -88,3 +91,6 @@ omninav_add_fuzz_test(calibration 400 --seed-file ${S}/calib/default.yaml ${S}/c
 omninav_add_fuzz_test(ocam 200 --seed-file ${S}/tests/data/ocam/calib_results.txt)
 omninav_add_fuzz_test(poses 1500 --seed-file ${S}/tests/fuzz/corpus/poses.csv)
 omninav_add_fuzz_test(image 1500)
+
+omninav_add_label_target(unit_asan EXTRA fuzz_inputs)
+omninav_add_label_target(unit EXTRA fuzz_inputs)

@@ -66,6 +66,18 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
     }
     m = cv::Mat(values, true).reshape(1, 1);
   } else {
+    // The header first: OpenCV would allocate what `rows` and `cols` say before reading `data`
+    // (cols: 1e9 took seconds and gigabytes to be refused).
+    const auto dimension = [&](const char* name) {
+      const cv::FileNode d = node[name];
+      return d.isInt() ? static_cast<int>(d) : -1;
+    };
+    if (!node.isMap() || dimension("rows") * static_cast<long>(dimension("cols")) != rows * cols ||
+        dimension("rows") < 1) {
+      throw_input_error(
+          path, 0, key,
+          "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix");
+    }
     try {
       node >> m;
     } catch (const cv::Exception&) {

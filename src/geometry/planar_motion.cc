@@ -1,6 +1,5 @@
 #include "geometry/planar_motion.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
@@ -41,10 +40,12 @@ bool planar_matrix(const PlanarEntries& e, Eigen::Matrix3d* E) {
 
 int planar_minimal(const PlanarEntries& u0, const PlanarEntries& u1,
                    std::vector<Eigen::Matrix3d>* Es) {
-  Eigen::Matrix<double, 2, 4> A;
+  // The two rows padded to a square matrix: the same right singular vectors, and a square
+  // JacobiSVD needs no QR preconditioner (a 2 x 4 one costs seconds of compile time).
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
   A.row(0) = u0.transpose();
   A.row(1) = u1.transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 2, 4>> svd(A, Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix4d, Eigen::NoQRPreconditioner> svd(A, Eigen::ComputeFullV);
   const PlanarEntries n1 = svd.matrixV().col(2), n2 = svd.matrixV().col(3);
   // e = alpha n1 + beta n2 on the constraint: q11 alpha^2 + 2 q12 alpha beta + q22 beta^2 = 0.
   const double q11 = planar_form(n1, n1), q12 = planar_form(n1, n2), q22 = planar_form(n2, n2);
@@ -71,8 +72,10 @@ int planar_minimal(const PlanarEntries& u0, const PlanarEntries& u1,
 // fixed), from the smallest eigenvector of M = sum u u^T with each half normalised, by Newton on
 // (a, b).
 int planar_least_squares(const Eigen::Matrix4d& M, std::vector<Eigen::Matrix3d>* Es) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
-  const PlanarEntries e0 = eig.eigenvectors().col(0);
+  // M is symmetric positive semi-definite: its singular vectors are its eigenvectors, the last
+  // one the smallest's (the same square JacobiSVD as planar_minimal's: compiled once).
+  const Eigen::JacobiSVD<Eigen::Matrix4d, Eigen::NoQRPreconditioner> svd(M, Eigen::ComputeFullV);
+  const PlanarEntries e0 = svd.matrixV().col(3);
   if (!(e0.head<2>().norm() > 1e-12 && e0.tail<2>().norm() > 1e-12)) return 0;
   Eigen::Vector2d angles(std::atan2(e0(1), e0(0)), std::atan2(e0(3), e0(2)));
   const auto entries = [](const Eigen::Vector2d& x) {
@@ -119,9 +122,17 @@ class PlanarEstimator : public EpipolarEstimatorBase {
 
 }  // namespace
 
+// The shortest rotation taking up_cam to +z, about their cross product (Quaternion::
+// FromTwoVectors instantiates a 2 x 3 SVD for the opposite case: seconds of compile time).
 Eigen::Matrix3d level_from_cam(const Eigen::Vector3d& up_cam) {
-  return Eigen::Quaterniond::FromTwoVectors(up_cam.normalized(), Eigen::Vector3d::UnitZ())
-      .toRotationMatrix();
+  const Eigen::Vector3d u = up_cam.normalized();
+  const Eigen::Vector3d axis = u.cross(Eigen::Vector3d::UnitZ());
+  const double sin_angle = axis.norm(), cos_angle = u.z();
+  if (sin_angle < 1e-12) {  // already up, or upside down: half a turn about x
+    return cos_angle > 0.0 ? Eigen::Matrix3d::Identity()
+                           : Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  }
+  return Eigen::AngleAxisd(std::atan2(sin_angle, cos_angle), axis / sin_angle).toRotationMatrix();
 }
 
 int essential_planar(const Bearings& r0, const Bearings& r1, const std::vector<int>& subset,

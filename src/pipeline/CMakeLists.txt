@@ -3,4 +3,5 @@
 omninav_add_library(pipeline
   SOURCES process_leg.cc leg_io.cc
   DEPS omninav::navigation omninav::planes omninav::edges omninav::motion omninav::camera omninav::common opencv_core
-  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json)
+       nlohmann_json::nlohmann_json
+  PRIVATE_DEPS opencv_imgcodecs)

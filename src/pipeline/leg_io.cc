@@ -155,9 +155,8 @@ std::string planes_ply(const LegResult& result) {
   return out.str();
 }
 
-std::string decision_json(const LegResult& result) {
+nlohmann::json heading_decision_json(const HeadingDecision& d) {
   using nlohmann::json;
-  const HeadingDecision& d = result.decision;
   json sectors = json::array();
   for (const Sector& s : d.sectors)
     sectors.push_back({{"start_deg", s.start_rad * kDegPerRad}, {"count", s.count}});
@@ -175,6 +174,11 @@ std::string decision_json(const LegResult& result) {
   doc["points_in_range"] = d.points_in_range;
   doc["sectors"] = sectors;
   doc["empty_areas"] = areas;
+  return doc;
+}
+
+std::string decision_json(const LegResult& result) {
+  nlohmann::json doc = heading_decision_json(result.decision);
   doc["planes"] = {{"input_points", result.plane_points.size()},
                    {"candidates", result.planes.candidates.size()},
                    {"kept", result.planes.kept.size()}};

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "pipeline/process_leg.h"
@@ -27,5 +28,8 @@ std::string planes_ply(const LegResult& result);
 
 // decision.json (README.md, "Output files"): the heading change and how it was found.
 std::string decision_json(const LegResult& result);
+// The decision itself (status, heading change, strategy, range, points in range, sectors with
+// their counts, empty areas; degrees): decision.json's core and each stop's in run.json.
+nlohmann::json heading_decision_json(const HeadingDecision& decision);
 
 }  // namespace omninav

@@ -11,6 +11,7 @@
 #include "common/atomic_write.h"
 #include "common/json_text.h"
 #include "common/units.h"
+#include "pipeline/leg_io.h"
 
 namespace omninav::sim {
 namespace {
@@ -71,12 +72,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
   json stops = json::array();
   for (const JudgedStop& s : run.stops) {
     const StopRecord& r = s.stop;
-    json areas = json::array();
-    for (const EmptyArea& a : r.decision.empty_areas) {
-      areas.push_back({{"start_deg", a.start_rad * kDegPerRad},
-                       {"end_deg", a.end_rad * kDegPerRad},
-                       {"centre_deg", a.centre_rad * kDegPerRad}});
-    }
+    json decision = heading_decision_json(r.decision);
+    decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
     stops.push_back({{"index", r.index},
                      {"estimated_start", pose_json(s.estimated_start)},
                      {"estimated_end", pose_json(s.estimated_end)},
@@ -85,13 +82,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                      {"odometry_distance_m", r.odometry_distance_m},
                      {"bumped", r.bumped},
                      {"motion_status", to_string(r.motion_status)},
-                     {"decision",
-                      {{"status", to_string(r.decision_status)},
-                       {"heading_change_deg", r.decision.heading_change_rad * kDegPerRad},
-                       {"strategy", to_string(r.decision.strategy)},
-                       {"range_m", r.decision.range_m},
-                       {"points_in_range", r.decision.points_in_range},
-                       {"empty_areas", areas}}},
+                     {"decision", decision},
                      {"turn_deg", r.heading_change_rad * kDegPerRad},
                      {"path_check",
                       {{"images", r.path_checks},

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <tuple>
 
+#include "report/run_outputs.h"
 #include "sim/world_io.h"
 
 namespace omninav::sim {
@@ -33,6 +35,19 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
   EXPECT_GT(run.min_clearance_m, world.robot_radius_m);
   EXPECT_LT(run.final_position_drift_m, 0.3);
   EXPECT_FALSE(run.map_world.edge_points.empty());
+  // run.json keeps each stop's whole decision: the sectors' counts add up to the points in range
+  // (so a closed mouth can be told from the report, issue 13's gen_0022_T).
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  int with_sectors = 0;
+  for (const auto& stop : doc["per_stop"]) {
+    const auto& d = stop["decision"];
+    if (d["sectors"].empty()) continue;
+    ++with_sectors;
+    int sum = 0;
+    for (const auto& sector : d["sectors"]) sum += sector["count"].get<int>();
+    EXPECT_EQ(sum, d["points_in_range"].get<int>());
+  }
+  EXPECT_GT(with_sectors, 0);
 }
 
 // The L-shaped corner of seed 000 Fig. 14: the robot must find the turn (the branch to the right)
