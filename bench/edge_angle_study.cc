@@ -213,7 +213,7 @@ Trial run_trial(const omninav::sim::Renderer& renderer, const omninav::Calibrati
   const auto poses = leg_poses(theta_deg, t.lateral_offset_m, t.drift_deg);
 
   omninav::Leg leg;
-  leg.distance_m = kLegLengthM;
+  leg.odometry_m = omninav::equally_spaced_odometry(kLegLengthM, static_cast<int>(poses.size()));
   for (int k = 0; k < kImagesPerLeg; ++k) {
     const uint64_t seed = 100000ULL * static_cast<uint64_t>(angle_index + 1) +
                           100ULL * static_cast<uint64_t>(trial_index) + static_cast<uint64_t>(k);

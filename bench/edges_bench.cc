@@ -76,7 +76,7 @@ void BM_ProcessLeg(benchmark::State& state) {
   const LegData& d = leg();
   omninav::Leg input;
   input.images = d.images;
-  input.distance_m = 1.25;
+  input.odometry_m = omninav::equally_spaced_odometry(1.25, static_cast<int>(input.images.size()));
   for (auto _ : state) {
     const auto result = omninav::process_leg(input, d.calib, {});
     benchmark::DoNotOptimize(result.edges.points.size());

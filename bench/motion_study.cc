@@ -391,7 +391,7 @@ LegOutcome run_leg(const Job& job, const PipelineOptions& options) {
   const testing::RenderedLeg leg = testing::render_leg(job.spec, job.camera->calib);
   Leg input;
   input.images = leg.images;
-  input.distance_m = leg.distance_m;
+  input.odometry_m = leg.odometry_m;
   for (size_t k = 0; k < leg.images.size(); ++k) input.names.push_back(std::to_string(k));
   const LegResult result = process_leg(input, leg.calib, options);
 

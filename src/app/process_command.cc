@@ -38,7 +38,9 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   }
   const Calibration calib = load_calibration(args.calib);
   Leg leg = load_leg_images(args.images, calib.camera);
-  if (!std::isnan(args.distance)) leg.distance_m = args.distance;
+  if (!std::isnan(args.distance)) {
+    leg.odometry_m = equally_spaced_odometry(args.distance, static_cast<int>(leg.images.size()));
+  }
   options.motion.ransac.seed = args.seed;
   // The output directory before the work: a bad --out is reported before the pipeline runs.
   std::error_code ec;

@@ -88,16 +88,20 @@ const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
 Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const {
   Leg leg;
   const double start_odometry = robot.odometry_distance_m();
+  std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     rec->bumped = !robot.advance(spacing);
     leg.images.push_back(robot.capture());
+    // Where this image was taken (a bump cuts the last step short); never behind the previous
+    // image on a forward leg, whatever the odometry's jitter.
+    odometry_m.push_back(std::max(odometry_m.back(), robot.odometry_distance_m() - start_odometry));
   }
-  rec->odometry_distance_m = robot.odometry_distance_m() - start_odometry;
+  rec->odometry_distance_m = odometry_m.back();
   // Below a centimetre the odometry says the robot did not move: no scale to give.
   constexpr double kMinOdometryDistanceM = 0.01;
-  if (rec->odometry_distance_m > kMinOdometryDistanceM) leg.distance_m = rec->odometry_distance_m;
+  if (rec->odometry_distance_m > kMinOdometryDistanceM) leg.odometry_m = std::move(odometry_m);
   return leg;
 }
 

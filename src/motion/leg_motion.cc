@@ -190,13 +190,17 @@ bool consistent_with_forward(const Eigen::Vector3d& translation, const MotionOpt
 // Pairs a chained step's two-view motion needs (the 8-point's minimum; the planar solver's RANSAC
 // asks as many inliers).
 constexpr int kMinChainPairs = 8;
+// A scale frame closer to frame 0 than this fraction of the leg (by the odometry) has no
+// baseline to scale the motion by: the robot stopped (a bump) before reaching it.
+constexpr double kMinAlongFraction = 1e-3;
 
 // Fallback initialisation when too few features survive from frame 0 to any anchor frame (very
 // textureless stretches): chain the relative rotations of consecutive usable frames, which share
-// many more tracks, and place the cameras along the mean of the step directions at constant speed.
+// many more tracks, and place the cameras along the mean of the step directions where the
+// odometry puts them.
 bool chained_initialization(const std::vector<Track>& tracks, const std::vector<char>& usable,
-                            int last, double scale, const MotionOptions& options,
-                            std::vector<Rigid3d>* init) {
+                            int last, double scale, const std::vector<double>& along,
+                            const MotionOptions& options, std::vector<Rigid3d>* init) {
   Eigen::Matrix3d cam0_from_prev = Eigen::Matrix3d::Identity();
   Eigen::Vector3d direction_sum = Eigen::Vector3d::Zero();
   std::vector<Eigen::Matrix3d> rotations(init->size(), Eigen::Matrix3d::Identity());
@@ -225,7 +229,7 @@ bool chained_initialization(const std::vector<Track>& tracks, const std::vector<
   const Eigen::Vector3d direction = direction_sum.normalized();
   for (int k = 1; k < static_cast<int>(init->size()); ++k) {
     (*init)[k].rotation = rotations[std::min(k, last)];
-    (*init)[k].translation = (static_cast<double>(k) / last) * scale * direction;
+    (*init)[k].translation = (along[k] / along[last]) * scale * direction;
   }
   return true;
 }
@@ -257,10 +261,11 @@ double ray_spread_deg(const Bearings& rays) {
 
 // The quality gate's measurements on an estimated leg (issue 11 §1). `residuals` are the final
 // problem's angular residuals; `leg_length` is the distance from frame 0 to frame n - 1 in the
-// leg's units.
+// leg's units, `along[k]` where frame k was as a fraction of it (LegPositions).
 MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& problem,
                               const std::vector<double>& residuals, const Camera& camera, int last,
-                              double leg_length, const MotionOptions& options) {
+                              double leg_length, const std::vector<double>& along,
+                              const MotionOptions& options) {
   MotionQuality q;
   q.expected_noise_rad = expected_noise_rad(camera, options);
   q.rms_rad = rms(residuals);
@@ -277,12 +282,12 @@ MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& prob
   q.last_frame_inliers = static_cast<int>(last_inliers.size());
   q.ray_spread_deg = ray_spread_deg(last_inliers);
 
-  // Where the odometry puts frame k: k / (n - 1) of the leg along the forward direction.
+  // Where the odometry puts frame k: along[k] of the leg along the forward direction.
   const int n = static_cast<int>(motion.frames.size());
   for (int k = 1; k < n; ++k) {
     if (!motion.frames[k].cam0_from_camk) continue;
     const Eigen::Vector3d& t = motion.frames[k].cam0_from_camk->translation;
-    const double expected = leg_length * k / (n - 1);
+    const double expected = leg_length * along[k];
     q.progress_error = std::max(q.progress_error, std::abs(t.norm() - expected) / leg_length);
     if (options.forward_direction) {
       const Eigen::Vector3d f = options.forward_direction->normalized();
@@ -555,14 +560,14 @@ std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
                                    const std::vector<char>& rejected,
                                    const std::vector<char>& usable, int last, int anchor,
                                    const Rigid3d& cam0_from_anchor, double scale,
-                                   const MotionOptions& options) {
+                                   const std::vector<double>& along, const MotionOptions& options) {
   const int n = static_cast<int>(usable.size());
   std::vector<Rigid3d> init(n);
   init[anchor] = cam0_from_anchor;
   const Eigen::Quaterniond q_anchor(cam0_from_anchor.rotation);
   for (int k = 1; k < n; ++k) {
     if (k == anchor) continue;
-    const double fraction = static_cast<double>(k) / anchor;  // > 1 beyond the anchor
+    const double fraction = along[k] / along[anchor];  // > 1 beyond the anchor
     init[k].rotation =
         Eigen::Quaterniond::Identity().slerp(std::min(fraction, 1.0), q_anchor).toRotationMatrix();
     init[k].translation = fraction * cam0_from_anchor.translation;
@@ -616,18 +621,65 @@ void publish_adjusted(const AdjustedLeg& adjusted, const std::vector<char>& usab
                                                               : MotionStatus::kTooFewTracks;
 }
 
+// Where each image was taken along the leg, as fractions of the whole leg (0 at frame 0, 1 at
+// the last): from the odometry per image, or equal spacing without it (unit scale).
+struct LegPositions {
+  std::vector<double> along;
+  bool metric = false;
+  double length_m = 0.0;  // the odometry's distance from the first image to the last
+};
+
+LegPositions leg_positions(const std::vector<double>& odometry_m, int n) {
+  LegPositions p;
+  if (odometry_m.empty()) {
+    for (int k = 0; k < n; ++k) p.along.push_back(n > 1 ? static_cast<double>(k) / (n - 1) : 0.0);
+    return p;
+  }
+  const auto bad = [](const std::string& problem) {
+    throw_input_error("odometry", 0, "distance per image", problem);
+  };
+  if (static_cast<int>(odometry_m.size()) != n) bad("one value per image");
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(odometry_m[k])) bad("must be finite");
+    if (k > 0 && odometry_m[k] < odometry_m[k - 1]) bad("must not decrease (a forward leg)");
+  }
+  p.metric = true;
+  p.length_m = odometry_m.back() - odometry_m.front();
+  if (!(p.length_m > 0.0)) bad("the last image must be farther than the first");
+  for (double d : odometry_m) p.along.push_back((d - odometry_m.front()) / p.length_m);
+  return p;
+}
+
 }  // namespace
 
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options) {
-  options.check();
   if (distance_m && !(*distance_m > 0.0)) {
     throw_input_error("odometry", 0, "distance", "must be > 0");
   }
-  LegMotion out;
   const int n = static_cast<int>(images.size());
+  const std::vector<double> odometry_m =
+      distance_m && n >= 2 ? equally_spaced_odometry(*distance_m, n) : std::vector<double>{};
+  return estimate_leg_motion(images, camera, odometry_m, options);
+}
+
+std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {
+  std::vector<double> odometry_m;
+  for (int k = 0; k < num_images; ++k) {
+    odometry_m.push_back(num_images > 1 ? distance_m * k / (num_images - 1) : 0.0);
+  }
+  return odometry_m;
+}
+
+LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
+                              const std::vector<double>& odometry_m, const MotionOptions& options) {
+  options.check();
+  const int n = static_cast<int>(images.size());
+  const LegPositions positions = leg_positions(odometry_m, n);
+  const std::vector<double>& along = positions.along;
+  LegMotion out;
   out.frames.resize(n);
-  out.metric = distance_m.has_value();
+  out.metric = positions.metric;
   if (n < 2) return out;
 
   const std::vector<char> usable = usable_frames(images, camera, options, &out);
@@ -652,15 +704,19 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   out.anchor_frame = anchor.frame;
   std::vector<Rigid3d> init(n);
   std::vector<char> rejected(tracks.size(), 0);
-  // Scale: odometry gives the distance between the first and the last image; images are taken
-  // at equal spacing, so frame k is k / (n - 1) of that distance from frame 0.
-  const auto distance_to = [&](int k) { return distance_m ? *distance_m * k / (n - 1) : 1.0; };
+  // Scale: the odometry's distance from frame 0 to the scale frame (1 without odometry). A scale
+  // frame the odometry puts at frame 0's place (the robot did not move) gives no scale.
+  const auto distance_to = [&](int k) {
+    return positions.metric ? positions.length_m * along[k] : 1.0;
+  };
+  const auto placed = [&](int k) { return along[k] > kMinAlongFraction; };
   double scale = 1.0;
   if (!anchor_model_holds(tracks, anchor, options)) {
     anchor.frame = last;
     out.anchor_frame = -1;  // chained initialisation
     scale = distance_to(last);
-    if (!chained_initialization(tracks, usable, last, scale, options, &init)) {
+    if (!placed(last) ||
+        !chained_initialization(tracks, usable, last, scale, along, options, &init)) {
       stop_ransac();
       return out;
     }
@@ -691,11 +747,15 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
       stop_ransac();
       return out;
     }
+    if (!placed(anchor.frame)) {
+      stop_ransac();
+      return out;
+    }
     scale = distance_to(anchor.frame);
     const Rigid3d cam0_from_anchor =
         Rigid3d{rel->cam1_from_cam0.rotation, scale * rel->cam1_from_cam0.translation}.inverse();
     init = initial_poses(tracks, rejected, usable, last, anchor.frame, cam0_from_anchor, scale,
-                         options);
+                         along, options);
   }
   stop_ransac();
 
@@ -705,10 +765,10 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   out.bundle_adjustment_ms = ms_since(t_ba);
   publish_adjusted(adjusted, usable, last, &out);
   if (out.status == MotionStatus::kOk) {
-    // The scale frame lies scale_frame / (n - 1) of the leg from frame 0, at `scale`.
-    const double leg_length = scale * (n - 1) / anchor.frame;
+    // The scale frame lies along[scale frame] of the leg from frame 0, at `scale`.
+    const double leg_length = scale / along[anchor.frame];
     out.quality = measure_quality(out, adjusted.problem, angular_residuals(adjusted.problem),
-                                  camera, last, leg_length, options);
+                                  camera, last, leg_length, along, options);
     out.status = judge_leg(out.quality, out.bundle, adjusted.adjusted, options);
   }
   // A wrong solution is worse than none: report it, keep no poses.

@@ -171,13 +171,21 @@ struct LegMotion {
 
 // Camera motion over one leg: frames cam0_from_camk for every image (frame 0 = identity), from
 // tracked features, the 8-point algorithm with RANSAC between the first and last usable frames,
-// per-frame initial estimates, and bundle adjustment over the whole leg. With `distance_m`
-// (odometry: distance driven between the first and the last image) translations are metric,
-// otherwise the last frame's translation is a unit vector. Degenerate input gives a status; so
+// per-frame initial estimates, and bundle adjustment over the whole leg. With `odometry_m` (per
+// image, the distance driven since the first one: metres, not decreasing, the last farther than
+// the first) translations are metric and each frame's place along the leg is known (a bump cuts
+// the last step short); empty, the images are taken as equally spaced and the scale frame's
+// translation is a unit vector. Degenerate input gives a status; so
 // does an estimate failing the quality gate (MotionOptions), checked in this order: bundle
 // adjustment converged, residuals (kResidualTooLarge), coverage, direction of travel and line of
 // travel (kInconsistentMotion), spacing (kScaleInconsistent). A leg that is not kOk keeps no
 // poses, except kInsufficientTranslation (rotations only).
+LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
+                              const std::vector<double>& odometry_m, const MotionOptions& options);
+// Odometry for images taken at equal spacing over `distance_m` (first to last image).
+std::vector<double> equally_spaced_odometry(double distance_m, int num_images);
+// The same with images equally spaced over `distance_m` (driven from the first image to the
+// last), or at unit scale without it.
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options);
 

@@ -95,7 +95,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   }
   // The planar solver's axis: the robot's vertical in the camera frame.
   motion_options.up_direction = calib.mount.up_in_cam();
-  result.motion = estimate_leg_motion(leg.images, calib.camera, leg.distance_m, motion_options);
+  result.motion = estimate_leg_motion(leg.images, calib.camera, leg.odometry_m, motion_options);
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);

@@ -19,7 +19,9 @@ namespace omninav {
 struct Leg {
   std::vector<cv::Mat> images;
   std::vector<std::string> names;
-  std::optional<double> distance_m;
+  // Per image, the odometry's distance driven since the first image (metres; see
+  // estimate_leg_motion); empty without odometry (unit scale, images taken as equally spaced).
+  std::vector<double> odometry_m;
 };
 
 struct PipelineOptions {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 
+#include "common/error.h"
 #include "support/rendered_leg.h"
 
 namespace omninav {
@@ -461,6 +462,49 @@ TEST(LegMotionFloorModel, LevelLegStaysLevelTiltingLegGoesFree) {
     EXPECT_GT(forced_error, 0.25);
     EXPECT_GT(forced_error, 2.0 * free_error);
   }
+}
+
+}  // namespace
+}  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// A bump stops the robot just as it starts its last step (issue 14 §1): the last image is taken
+// where the one before was. The odometry of each image says so and the motion follows it: every
+// frame lies where the truth is, to 2 cm. Taken as equally spaced over the same distance, frame 8
+// would be expected 11 % of the leg short of where it is, and the quality gate would refuse a
+// good leg (kScaleInconsistent: progress off by more than 10 %), as the navigator's legs cut short
+// by a bump once were.
+TEST(LegMotion, OdometryPerImageScalesALegCutShortByABump) {
+  testing::LegSpec spec = corridor_leg(0.0, 4.0, 90.0, 0.3);
+  spec.last_step_fraction = 0.0;
+  const testing::RenderedLeg leg = render_leg(spec);
+  ASSERT_EQ(leg.odometry_m.size(), leg.images.size());
+  const LegMotion motion =
+      estimate_leg_motion(leg.images, leg.calib.camera, leg.odometry_m, MotionOptions{});
+  ASSERT_EQ(motion.status, MotionStatus::kOk) << to_string(motion.status);
+  ASSERT_TRUE(motion.metric);
+  EXPECT_LT(motion.quality.progress_error, 0.03);
+  double worst_m = 0.0;
+  for (size_t k = 1; k < leg.images.size(); ++k) {
+    ASSERT_TRUE(motion.frames[k].cam0_from_camk.has_value()) << k;
+    const double truth = leg.cam0_from_camk[k].translation.norm();
+    worst_m =
+        std::max(worst_m, std::abs(motion.frames[k].cam0_from_camk->translation.norm() - truth));
+  }
+  EXPECT_LT(worst_m, 0.02);
+  const LegMotion equal =
+      estimate_leg_motion(leg.images, leg.calib.camera, leg.distance_m, MotionOptions{});
+  EXPECT_EQ(equal.status, MotionStatus::kScaleInconsistent) << to_string(equal.status);
+  // The odometry a caller gives is checked: one value per image, not decreasing.
+  std::vector<double> short_list(leg.odometry_m.begin(), leg.odometry_m.end() - 1);
+  EXPECT_THROW(estimate_leg_motion(leg.images, leg.calib.camera, short_list, MotionOptions{}),
+               InputError);
+  std::vector<double> backwards = leg.odometry_m;
+  backwards[3] = backwards[5];
+  EXPECT_THROW(estimate_leg_motion(leg.images, leg.calib.camera, backwards, MotionOptions{}),
+               InputError);
 }
 
 }  // namespace

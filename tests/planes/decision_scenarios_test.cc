@@ -15,7 +15,7 @@ namespace {
 LegResult process(const testing::RenderedLeg& leg, bool with_odometry = true) {
   Leg input;
   input.images = leg.images;
-  if (with_odometry) input.distance_m = leg.distance_m;
+  if (with_odometry) input.odometry_m = leg.odometry_m;
   return process_leg(input, leg.calib, PipelineOptions{});
 }
 

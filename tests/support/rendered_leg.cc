@@ -52,11 +52,13 @@ RenderedLeg render_leg(const LegSpec& spec, const Calibration& calib) {
   Rigid3d cam0_from_world;
   for (int k = 0; k < spec.num_images; ++k) {
     if (k > 0) {
+      const double this_step = k == spec.num_images - 1 ? step * spec.last_step_fraction : step;
       pose.heading_rad += 0.5 * dtheta;
-      pose.position_m += step * pose.forward();
+      pose.position_m += this_step * pose.forward();
       pose.heading_rad += 0.5 * dtheta;
-      leg.distance_m += step;
+      leg.distance_m += this_step;
     }
+    leg.odometry_m.push_back(leg.distance_m);
     leg.poses.push_back(pose);
     const Rigid3d world_from_robot = pose.world_from_robot() * tilt(spec, k);
     leg.images.push_back(renderer.render(world_from_robot, spec.seed * 1000 + k));

@@ -19,6 +19,7 @@ struct RenderedLeg {
   std::vector<cv::Mat> images;
   std::vector<Rigid3d> cam0_from_camk;  // true camera motion
   double distance_m = 0.0;              // true path length from the first to the last image
+  std::vector<double> odometry_m;       // per image, the true path length since the first
 };
 
 struct LegSpec {
@@ -32,6 +33,8 @@ struct LegSpec {
   // A sin(2.5 pi k / (n - 1)) and rolls by A/2 sin(1.5 pi k / (n - 1)), A this amplitude (the
   // last frame: pitch A, roll -A/2).
   double tilt_wobble_deg = 0.0;
+  // The last image taken after this fraction of a regular step (a bump stopped the robot).
+  double last_step_fraction = 1.0;
   sim::RenderOptions render;
   uint64_t seed = 1;
 };
