@@ -8,6 +8,7 @@
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/units.h"
 #include "report/run_outputs.h"
 #include "report/sim_run.h"
 #include "sim/world_io.h"
@@ -59,11 +60,11 @@ void run_run(const RunArgs& args, const Streams& io) {
         io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": ";
         if (std::abs(r.pre_turn_rad) > 0.0) {
           io.out << "path not seen free, turned " << std::fixed << std::setprecision(1)
-                 << r.pre_turn_rad * 180.0 / M_PI << " deg first, ";
+                 << r.pre_turn_rad * kDegPerRad << " deg first, ";
         }
         io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
                << " edge points, decision " << to_string(r.decision_status) << ", turn "
-               << std::fixed << std::setprecision(1) << r.heading_change_rad * 180.0 / M_PI
+               << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad
                << " deg, at (" << std::setprecision(2) << s.true_end.position_m.x() << ", "
                << s.true_end.position_m.y() << ") estimated (" << s.estimated_end.position_m.x()
                << ", " << s.estimated_end.position_m.y() << "), clearance " << s.clearance_m

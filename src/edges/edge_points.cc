@@ -7,6 +7,7 @@
 
 #include "camera/image.h"
 #include "common/error.h"
+#include "common/units.h"
 #include "edges/canny.h"
 #include "geometry/bearing.h"
 
@@ -110,6 +111,25 @@ EdgeOptions EdgeOptions::at_scale(double s) const {
   o.ambiguity_separation_px = scale_px(ambiguity_separation_px, s);
   return o;
 }
+
+// The epipolar search's fixed choices, each with its reason.
+// The curve's length in pixels, from this many chords: enough to size the sampling of a curve
+// that bends across a mirror image.
+constexpr int kCurveLengthChords = 8;
+// Samples along one search window: at least three (a peak needs two neighbours), at most 800 (a
+// whole-range search on a long curve; beyond it the spacing grows instead).
+constexpr int kMinCurveSamples = 3;
+constexpr int kMaxCurveSamples = 800;
+// A score below any ZNCC (which lies in [-1, 1]): no sample at this place of the curve.
+constexpr double kNoScore = -2.0;
+// The relative step in inverse depth at which a match's pixels-per-inverse-depth gain is measured.
+constexpr double kGainStep = 1e-3;
+// Two hypotheses followed equally far whose inverse depths differ by more than this fraction are
+// different edges: the data cannot tell which one this pixel sees.
+constexpr double kDistinctDepthFraction = 0.1;
+// The smallest parallax (radians) the depth's motion term divides by: a point seen along the
+// baseline has an unbounded depth uncertainty, capped here (and refused by min_parallax_deg).
+constexpr double kMinParallaxForSigmaRad = 1e-3;
 
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
@@ -236,15 +256,16 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
         const auto pixel_at = [&](double rr) { return camera.project(a + rr * t); };
         double length = 0.0;
         std::optional<Eigen::Vector2d> prev_q;
-        for (int i = 0; i <= 8; ++i) {
-          const auto q = pixel_at(lo + (hi - lo) * i / 8.0);
+        for (int i = 0; i <= kCurveLengthChords; ++i) {
+          const auto q = pixel_at(lo + (hi - lo) * i / kCurveLengthChords);
           if (q && prev_q) length += (*q - *prev_q).norm();
           if (q) prev_q = q;
         }
         const int n =
-            std::clamp(static_cast<int>(std::ceil(length / options.sample_spacing_px)) + 1, 3, 800);
+            std::clamp(static_cast<int>(std::ceil(length / options.sample_spacing_px)) + 1,
+                       kMinCurveSamples, kMaxCurveSamples);
         rhos.resize(n);
-        scores.assign(n, -2.0);
+        scores.assign(n, kNoScore);
         pixels.resize(n);
         for (int i = 0; i < n; ++i) {
           rhos[i] = lo + (hi - lo) * i / (n - 1);
@@ -258,7 +279,7 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
           if ((i > 0 && scores[i - 1] > scores[i]) || (i + 1 < n && scores[i + 1] >= scores[i]))
             continue;
           double refined = rhos[i];
-          if (i > 0 && i < n - 1 && scores[i - 1] > -2 && scores[i + 1] > -2) {
+          if (i > 0 && i < n - 1 && scores[i - 1] > kNoScore && scores[i + 1] > kNoScore) {
             const double sm = scores[i - 1], s0 = scores[i], sp = scores[i + 1];
             const double denom = sm - 2 * s0 + sp;
             if (denom < 0)
@@ -276,9 +297,10 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
         const Eigen::Vector3d a = fp.camk_from_cam0.rotation * r0;
         const Eigen::Vector3d& t = fp.camk_from_cam0.translation;
         const auto q = camera.project(a + peak.rho * t);
-        const auto q_gain = camera.project(a + (peak.rho * 1.001 + 1e-9) * t);
+        const double step = peak.rho * kGainStep + 1e-9;  // never zero
+        const auto q_gain = camera.project(a + (peak.rho + step) * t);
         if (!q || !q_gain || !h->templ.sample(frames[fp.frame], *q)) return false;
-        h->gain = (*q_gain - *q).norm() / (peak.rho * 0.001 + 1e-9);
+        h->gain = (*q_gain - *q).norm() / step;
         h->rho = peak.rho;
         h->score = peak.score;
         h->last_frame = fp.frame;
@@ -346,7 +368,7 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
       if (!ambiguous && winner) {
         for (const Hypothesis& h : hyps) {
           if (&h != winner && h.matched == winner->matched &&
-              std::abs(h.rho - winner->rho) > 0.1 * winner->rho) {
+              std::abs(h.rho - winner->rho) > kDistinctDepthFraction * winner->rho) {
             ambiguous = true;
           }
         }
@@ -372,8 +394,8 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
       const double parallax = angle_between(r0, from_last);
       point.parallax_deg = parallax * 180.0 / M_PI;
       const double sigma_match = options.localization_sigma_px / gain / (rho * rho);
-      const double sigma_motion =
-          point.depth * (options.motion_angle_sigma_deg * M_PI / 180.0) / std::max(parallax, 1e-3);
+      const double sigma_motion = point.depth * (options.motion_angle_sigma_deg * kRadPerDeg) /
+                                  std::max(parallax, kMinParallaxForSigmaRad);
       point.depth_sigma = std::hypot(sigma_match, sigma_motion);
       outcome[c] =
           angle_between(r0, from_last) < min_parallax ? Outcome::kLowParallax : Outcome::kKept;

@@ -71,7 +71,7 @@ const StopRecord& Navigator::step(Robot& robot) {
                           ? rec.decision.heading_change_rad
                           : options_.turn_step_deg * kRadPerDeg;
   pose_ = rec.end_estimate;
-  rec.heading_change_rad = turn_in_place(robot, turn);
+  rec.executed_turn_rad = turn_in_place(robot, turn);
   stops_.push_back(std::move(rec));
   return stops_.back();
 }
@@ -80,7 +80,7 @@ const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
   rec.end_estimate = pose_;
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
-  rec.heading_change_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
+  rec.executed_turn_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
   stops_.push_back(std::move(rec));
   return stops_.back();
 }

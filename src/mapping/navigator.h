@@ -42,10 +42,10 @@ struct StopRecord {
   bool bumped = false;
   MotionStatus motion_status = MotionStatus::kTooFewTracks;
   DecisionStatus decision_status = DecisionStatus::kInsufficientData;
-  double heading_change_rad = 0.0;  // the turn executed after the leg
-  double pre_turn_rad = 0.0;        // turns before the leg because its path was not seen free
-  int path_checks = 0;              // images checked before the leg
-  bool path_clear = true;           // the leg's path was seen free before it was driven
+  double executed_turn_rad = 0.0;  // the turn executed after the leg (decision: the chosen one)
+  double pre_turn_rad = 0.0;       // turns before the leg because its path was not seen free
+  int path_checks = 0;             // images checked before the leg
+  bool path_clear = true;          // the leg's path was seen free before it was driven
   HeadingDecision decision;
   int edge_points = 0, kept_triangles = 0;
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;

@@ -114,7 +114,7 @@ EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResu
     // The heading the robot took: where the next leg started, or the last turn's odometry.
     const double heading = i + 1 < run.stops.size()
                                ? run.stops[i + 1].true_start.heading_rad
-                               : s.true_end.heading_rad + s.stop.heading_change_rad;
+                               : s.true_end.heading_rad + s.stop.executed_turn_rad;
     const auto wall = nearest_wall_direction(segments, s.true_end.position_m);
     if (!wall) continue;
     ++r.decisions;

@@ -83,7 +83,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                      {"bumped", r.bumped},
                      {"motion_status", to_string(r.motion_status)},
                      {"decision", decision},
-                     {"turn_deg", r.heading_change_rad * kDegPerRad},
+                     {"turn_deg", r.executed_turn_rad * kDegPerRad},
                      {"path_check",
                       {{"images", r.path_checks},
                        {"clear", r.path_clear},
@@ -156,7 +156,7 @@ void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, cons
   for (const JudgedStop& s : run.stops) {
     const Pose2& e = s.estimated_end;
     const Eigen::Vector2d current = e.position_m + arrow * e.forward();
-    const double chosen_heading = e.heading_rad + s.stop.heading_change_rad;
+    const double chosen_heading = e.heading_rad + s.stop.executed_turn_rad;
     const Eigen::Vector2d chosen =
         e.position_m + arrow * Eigen::Vector2d(std::cos(chosen_heading), std::sin(chosen_heading));
     cv::line(img, px(s.estimated_start.position_m), px(e.position_m), cv::Scalar(120, 120, 120), 1,
@@ -238,7 +238,7 @@ std::string topview_svg(const RunResult& run, const World& world) {
   const double arrow = 0.6;
   for (const JudgedStop& s : run.stops) {
     const Pose2& e = s.estimated_end;
-    const double chosen = e.heading_rad + s.stop.heading_change_rad;
+    const double chosen = e.heading_rad + s.stop.executed_turn_rad;
     line(s.estimated_start.position_m, e.position_m, "#787878", 1);
     line(e.position_m, e.position_m + arrow * e.forward(), "#00aa00", 2.5);
     line(e.position_m, e.position_m + arrow * Eigen::Vector2d(std::cos(chosen), std::sin(chosen)),

@@ -95,7 +95,7 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   EXPECT_TRUE(navigator.map().edge_points.empty());
   ASSERT_EQ(robot.rotations.size(), 1u);
   EXPECT_NEAR(robot.rotations[0], options.turn_step_deg * kRadPerDeg, 1e-12);
-  EXPECT_NEAR(rec.heading_change_rad, 0.8 * options.turn_step_deg * kRadPerDeg, 1e-12);
+  EXPECT_NEAR(rec.executed_turn_rad, 0.8 * options.turn_step_deg * kRadPerDeg, 1e-12);
   EXPECT_NEAR(navigator.pose_estimate().heading_rad, 0.8 * options.turn_step_deg * kRadPerDeg,
               1e-12);
 
