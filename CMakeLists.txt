@@ -21,6 +21,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG chunk CRCs (camera/image.cc)
+find_package(JPEG REQUIRED)  # strict JPEG decoding (camera/image.cc)
 find_package(Ceres 2.1 REQUIRED)
 
 add_subdirectory(src)

@@ -179,13 +179,7 @@ OcamFile parse_ocam_text(const std::string& text, const std::string& display_nam
     std::vector<double> numbers;
   };
   std::vector<DataLine> lines;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+  for (const auto& [line_no, line] : data_lines(text)) {
     const auto numbers = numbers_of(line);
     if (!numbers)
       throw_input_error(display_name, line_no, "", "expected numbers, got '" + line + "'");

@@ -1,7 +1,9 @@
 #include "camera/image.h"
 
+#include <jpeglib.h>
 #include <zlib.h>
 
+#include <csetjmp>
 #include <cstdint>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -114,6 +116,58 @@ std::string pgm_problem(std::string_view bytes) {
   return "";
 }
 
+// libjpeg decodes a damaged JPEG with a warning on stderr and grey where its data is missing: a
+// camera image partly made up. Decoded here with an error manager that keeps libjpeg's message
+// and refuses the image at its first warning or error.
+struct JpegErrors {
+  jpeg_error_mgr mgr;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX] = "";
+};
+
+[[noreturn]] void jpeg_fail(j_common_ptr cinfo) {
+  auto* errors = reinterpret_cast<JpegErrors*>(cinfo->err);
+  (*cinfo->err->format_message)(cinfo, errors->message);
+  std::longjmp(errors->jump, 1);
+}
+
+void jpeg_message(j_common_ptr cinfo, int level) {
+  if (level < 0) jpeg_fail(cinfo);  // a warning: corrupt data that libjpeg would paper over
+}
+
+void jpeg_silent(j_common_ptr) {}
+
+// The JPEG as 8-bit grey; empty with `problem` set when libjpeg finds anything wrong.
+cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
+  JpegErrors errors;
+  jpeg_decompress_struct cinfo;
+  cinfo.err = jpeg_std_error(&errors.mgr);
+  errors.mgr.error_exit = jpeg_fail;
+  errors.mgr.emit_message = jpeg_message;
+  errors.mgr.output_message = jpeg_silent;
+  cv::Mat image;
+  if (setjmp(errors.jump)) {
+    jpeg_destroy_decompress(&cinfo);
+    *problem = std::string("damaged JPEG (") + errors.message + ")";
+    return {};
+  }
+  jpeg_create_decompress(&cinfo);
+  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()),
+               static_cast<unsigned long>(bytes.size()));
+  jpeg_read_header(&cinfo, TRUE);
+  cinfo.out_color_space = JCS_GRAYSCALE;
+  jpeg_start_decompress(&cinfo);
+  image.create(static_cast<int>(cinfo.output_height), static_cast<int>(cinfo.output_width),
+               CV_8UC1);
+  while (cinfo.output_scanline < cinfo.output_height) {
+    JSAMPROW row = image.ptr<unsigned char>(static_cast<int>(cinfo.output_scanline));
+    jpeg_read_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_decompress(&cinfo);
+  jpeg_destroy_decompress(&cinfo);
+  return image;
+}
+
 }  // namespace
 
 std::string image_bytes_problem(std::string_view bytes) {
@@ -146,6 +200,12 @@ cv::Mat read_grey_image(const std::filesystem::path& file) {
 cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_name) {
   const std::string problem = image_bytes_problem(bytes);
   if (!problem.empty()) throw_input_error(display_name, 0, "", problem);
+  if (bytes.substr(0, 2) == "\xFF\xD8") {  // JPEG: decoded strictly (decode_jpeg_grey)
+    std::string jpeg_problem;
+    cv::Mat jpeg = decode_jpeg_grey(bytes, &jpeg_problem);
+    if (jpeg.empty()) throw_input_error(display_name, 0, "", jpeg_problem);
+    return jpeg;
+  }
   cv::Mat image;
   try {
     const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,

@@ -14,8 +14,9 @@ cv::Mat to_gray8(const cv::Mat& image);
 
 // An image file a user gave (PNG, JPEG, PGM, ... anything OpenCV decodes), as 8-bit grey. Every
 // failure is an InputError naming the file: missing, empty, larger than kMaxImageFileBytes, a
-// PNG that is truncated or fails a chunk's CRC, a JPEG without its end marker, a binary PGM
-// shorter than its header says, or anything the decoder refuses. The structural checks come
+// PNG that is truncated or fails a chunk's CRC, a JPEG without its end marker or with any data
+// libjpeg finds corrupt (it would fill the gap with grey), a binary PGM shorter than its header
+// says, or anything the decoder refuses. The structural checks come
 // first so that a damaged file is reported by omninav in one line, not by libpng or libjpeg on
 // stderr (and a truncated JPEG is not decoded into a half-grey image).
 inline constexpr size_t kMaxImageFileBytes = size_t{256} << 20;  // 256 MiB

@@ -72,6 +72,20 @@ size_t utf8_sequence_length(std::string_view text, size_t i) {
 
 }  // namespace
 
+std::vector<TextLine> data_lines(const std::string& text) {
+  std::vector<TextLine> lines;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    lines.push_back({number, line});
+  }
+  return lines;
+}
+
 void check_plain_text(std::string_view text, const std::string& display_name) {
   int line = 1;
   for (size_t i = 0; i < text.size();) {

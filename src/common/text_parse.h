@@ -12,6 +12,14 @@ namespace omninav {
 // std::nullopt on anything else. Used for CLI values like --pose X,Y,H and CSV lines.
 std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t count);
 
+// The lines of a text file that hold data: blank lines and lines starting with '#' (after blanks)
+// are skipped; each line comes with its 1-based number.
+struct TextLine {
+  int number = 0;
+  std::string text;
+};
+std::vector<TextLine> data_lines(const std::string& text);
+
 // Text a user wrote must be UTF-8 without NUL bytes (a NUL would silently cut a YAML scalar; a
 // stray byte would reach the JSON writer); otherwise an InputError naming the file and line.
 void check_plain_text(std::string_view text, const std::string& display_name);

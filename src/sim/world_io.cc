@@ -253,13 +253,7 @@ Pose2 parse_pose(std::string_view text, const std::string& file, int line,
 std::vector<Pose2> parse_poses_csv(const std::string& text, const std::string& display_name) {
   check_plain_text(text, display_name);
   std::vector<Pose2> poses;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+  for (const auto& [line_no, line] : data_lines(text)) {
     if (poses.empty() && line.find_first_of("0123456789") > line.find_first_of("xXhH")) {
       continue;  // header such as "x,y,heading_deg"
     }

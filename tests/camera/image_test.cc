@@ -90,6 +90,28 @@ TEST_F(ImageFile, TruncatedJpegAndPgmAreRefused) {
             "malformed PGM header (expected 'P5 width height maxval')");
 }
 
+// A JPEG whose scan data is damaged is refused with libjpeg's reason, not decoded with grey in
+// the gap (and libjpeg's "Corrupt JPEG data" warning no longer reaches stderr).
+TEST_F(ImageFile, DamagedJpegIsRefusedNotPapered) {
+  const std::string jpeg = encoded(gradient(CV_8UC3), ".jpg");
+  EXPECT_EQ(decode_grey_image(jpeg, "ok.jpg").type(), CV_8UC1);
+  std::string damaged = jpeg;
+  const size_t scan = damaged.find("\xFF\xDA");
+  ASSERT_NE(scan, std::string::npos);
+  // Markers inside the entropy-coded data: libjpeg skips them with a warning.
+  for (size_t k = scan + 40; k < scan + 60 && k + 1 < damaged.size() - 2; k += 4) {
+    damaged[k] = '\xFF';
+    damaged[k + 1] = '\xC4';
+  }
+  ASSERT_EQ(image_bytes_problem(damaged), "");  // structurally still a JPEG
+  try {
+    decode_grey_image(damaged, "bad.jpg");
+    ADD_FAILURE() << "a damaged JPEG was decoded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.jpg: damaged JPEG (", 0), 0u) << e.what();
+  }
+}
+
 TEST_F(ImageFile, OneLineErrorsForWhatIsNotAnImage) {
   EXPECT_EQ(error_of(dir_ / "missing.png"), (dir_ / "missing.png").string() + ": no such file");
   EXPECT_EQ(error_of(write("empty.png", "")), (dir_ / "empty.png").string() + ": empty file");
