@@ -86,6 +86,11 @@ endfunction()
 set(S ${PROJECT_SOURCE_DIR})
 omninav_add_fuzz_test(world 1500 --seed-file ${S}/worlds/corner.yaml ${S}/worlds/corridor_20m.yaml
   ${S}/bench/worlds/t_junction.yaml ${S}/tests/data/closed_room.yaml)
+# The same worlds with only their numbers changed: most stay valid and are rendered (1 in 5).
+add_test(NAME fuzz_world_numbers
+         COMMAND fuzz_inputs --target world --numbers-only --cases 600 --render-every 5
+                 --seed-file ${S}/worlds/corner.yaml ${S}/tests/data/closed_room.yaml)
+set_tests_properties(fuzz_world_numbers PROPERTIES LABELS "unit_asan;fuzz")
 omninav_add_fuzz_test(calibration 400 --seed-file ${S}/calib/default.yaml ${S}/calib/mei_640x480.yaml
   ${S}/calib/ocam_1024x768.yaml ${S}/tests/fuzz/corpus/opencv_omnidir.yaml)
 omninav_add_fuzz_test(ocam 200 --seed-file ${S}/tests/data/ocam/calib_results.txt)

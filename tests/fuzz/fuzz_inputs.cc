@@ -18,6 +18,7 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -109,11 +110,13 @@ const std::vector<std::string> kTokens = {"1e308",
 
 class Mutator {
  public:
-  explicit Mutator(uint64_t seed) : rng_(seed) {}
+  // `numbers_only`: every mutation changes one number of the input and nothing else, so that
+  // most cases stay well-formed and reach what runs after the parser (the renderer).
+  Mutator(uint64_t seed, bool numbers_only) : rng_(seed), numbers_only_(numbers_only) {}
 
   std::string mutate(std::string s) {
     const int ops = 1 + pick(3);
-    for (int i = 0; i < ops; ++i) apply(s);
+    for (int i = 0; i < ops; ++i) numbers_only_ ? change_number(s) : apply(s);
     return s;
   }
 
@@ -130,6 +133,36 @@ class Mutator {
     while (b > 0 && std::strchr("-+.", s[b - 1]) != nullptr) --b;
     while (e < s.size() && std::strchr("0123456789.eE+-", s[e]) != nullptr) ++e;
     return {b, e - b};
+  }
+
+  // One number scaled, negated, nudged, zeroed or replaced by an extreme value.
+  void change_number(std::string& s) {
+    const auto [b, n] = number_near(s, pick(s.size() + 1));
+    if (b == std::string::npos) return;
+    double v = std::strtod(s.substr(b, n).c_str(), nullptr);
+    switch (pick(6)) {
+      case 0:
+        v *= 10.0;
+        break;
+      case 1:
+        v /= 10.0;
+        break;
+      case 2:
+        v = -v;
+        break;
+      case 3:
+        v += 0.5;
+        break;
+      case 4:
+        v = 0.0;
+        break;
+      default:
+        s.replace(b, n, kTokens[pick(11)]);
+        return;
+    }
+    std::ostringstream out;
+    out << v;
+    s.replace(b, n, out.str());
   }
 
   void apply(std::string& s) {
@@ -166,6 +199,7 @@ class Mutator {
   }
 
   std::mt19937_64 rng_;
+  bool numbers_only_ = false;
 };
 
 std::string read_file(const fs::path& f) {
@@ -256,6 +290,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   int first = 0, cases = 1000, render_every = 25, case_timeout_s = 20;
   std::string keep;
+  bool numbers_only = false;
   app.add_option("--target", target_name, "world, calibration, ocam, poses or image")->required();
   app.add_option("--seed-file", seed_files, "Seed inputs (the image target encodes its own)");
   app.add_option("--seed", seed, "Mutation seed");
@@ -264,6 +299,7 @@ int main(int argc, char** argv) {
   app.add_option("--render-every", render_every, "world: render one accepted world in N (0: none)");
   app.add_option("--case-timeout", case_timeout_s, "Seconds a case may take");
   app.add_option("--keep", keep, "Directory to keep every case's input in");
+  app.add_flag("--numbers-only", numbers_only, "Mutate only numbers (well-formed cases)");
   CLI11_PARSE(app, argc, argv);
 
   std::snprintf(g_target, sizeof g_target, "%s", target_name.c_str());
@@ -289,7 +325,7 @@ int main(int argc, char** argv) {
   int accepted = 0, rejected = 0, failures = 0;
   for (int i = first; i < first + cases; ++i) {
     g_case = i;
-    Mutator mutator(seed * 1000003u + static_cast<uint64_t>(i));
+    Mutator mutator(seed * 1000003u + static_cast<uint64_t>(i), numbers_only);
     const std::string& base = seeds[static_cast<size_t>(i) % seeds.size()];
     // Case 0 of each seed is the seed itself: the seeds must parse.
     const bool pristine = i < static_cast<int>(seeds.size());
