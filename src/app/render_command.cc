@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/text_parse.h"
 #include "common/units.h"
+#include "report/run_outputs.h"
 #include "sim/renderer.h"
 #include "sim/world_io.h"
 
@@ -32,11 +33,6 @@ struct RenderArgs {
   std::string conditions = "clean";
   bool noise_given = false;  // --noise on the line: it overrides the conditions' noise
 };
-
-void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
-  batch.add(file,
-            [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
-}
 
 void run_render(const RenderArgs& args, const Streams& io) {
   if (args.out.empty()) throw InputError("render: --out is required");
@@ -74,7 +70,7 @@ void run_render(const RenderArgs& args, const Streams& io) {
 
   if (!args.pose.empty()) {
     OutputBatch outputs;
-    add_png(outputs, args.out, renderer.render(poses[0], args.seed));
+    sim::add_png(outputs, args.out, renderer.render(poses[0], args.seed));
     outputs.commit();
     io.out << "wrote " << args.out << "\n";
     return;
@@ -89,8 +85,8 @@ void run_render(const RenderArgs& args, const Streams& io) {
     std::ostringstream name;
     name << std::setw(6) << std::setfill('0') << i << ".png";
     // Each image gets its own noise; the sequence is reproducible from --seed.
-    add_png(outputs, std::filesystem::path(args.out) / name.str(),
-            renderer.render(poses[i], args.seed + i));
+    sim::add_png(outputs, std::filesystem::path(args.out) / name.str(),
+                 renderer.render(poses[i], args.seed + i));
     io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
   }
   outputs.commit();

@@ -28,6 +28,10 @@ cv::Mat to_gray8(const cv::Mat& image) {
 
 namespace {
 
+bool is_jpeg(std::string_view bytes) {
+  return bytes.substr(0, 2) == "\xFF\xD8";
+}
+
 uint32_t big_endian_u32(std::string_view bytes, size_t at) {
   uint32_t v = 0;
   for (size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
@@ -173,7 +177,7 @@ cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
 std::string image_bytes_problem(std::string_view bytes) {
   if (bytes.empty()) return "empty file";
   if (bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)) return png_problem(bytes);
-  if (bytes.substr(0, 2) == "\xFF\xD8") return jpeg_problem(bytes);
+  if (is_jpeg(bytes)) return jpeg_problem(bytes);
   if (bytes.substr(0, 2) == "P5") return pgm_problem(bytes);
   return "";
 }
@@ -200,7 +204,7 @@ cv::Mat read_grey_image(const std::filesystem::path& file) {
 cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_name) {
   const std::string problem = image_bytes_problem(bytes);
   if (!problem.empty()) throw_input_error(display_name, 0, "", problem);
-  if (bytes.substr(0, 2) == "\xFF\xD8") {  // JPEG: decoded strictly (decode_jpeg_grey)
+  if (is_jpeg(bytes)) {  // JPEG: decoded strictly (decode_jpeg_grey)
     std::string jpeg_problem;
     cv::Mat jpeg = decode_jpeg_grey(bytes, &jpeg_problem);
     if (jpeg.empty()) throw_input_error(display_name, 0, "", jpeg_problem);

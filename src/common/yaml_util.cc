@@ -175,8 +175,10 @@ double YamlField::as_fraction() const {
   return v;
 }
 
-YamlField load_yaml_string(const std::string& text, const std::string& display_name) {
-  check_plain_text(text, display_name);
+namespace {
+
+// The document of text already known to be plain text (check_plain_text).
+YamlField parse_yaml(const std::string& text, const std::string& display_name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -190,8 +192,15 @@ YamlField load_yaml_string(const std::string& text, const std::string& display_n
   return field;
 }
 
+}  // namespace
+
+YamlField load_yaml_string(const std::string& text, const std::string& display_name) {
+  check_plain_text(text, display_name);
+  return parse_yaml(text, display_name);
+}
+
 YamlField load_yaml_file(const std::filesystem::path& file) {
-  return load_yaml_string(read_text_file(file), file.string());
+  return parse_yaml(read_text_file(file), file.string());  // read_text_file checked the text
 }
 
 }  // namespace omninav

@@ -67,6 +67,11 @@ nlohmann::json pose_json(const Pose2& p) {
 
 }  // namespace
 
+void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
+  batch.add(file,
+            [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
+}
+
 std::string run_json(const RunResult& run, const RunOptions& options) {
   using nlohmann::json;
   json stops = json::array();
@@ -174,7 +179,7 @@ void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, cons
   for (const Goal& g : world.goals)
     cv::circle(img, px(g.position), static_cast<int>(g.radius_m * c.scale), cv::Scalar(0, 200, 0),
                1, cv::LINE_AA);
-  batch.add(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
+  add_png(batch, file, img);
 }
 
 }  // namespace omninav::sim
@@ -288,7 +293,7 @@ void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& fil
     cv::circle(img, c.pt(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2,
                cv::LINE_AA);
   }
-  batch.add(file, [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
+  add_png(batch, file, img);
 }
 
 }  // namespace omninav::sim

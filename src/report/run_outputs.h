@@ -1,12 +1,16 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "common/atomic_write.h"
 #include "report/sim_run.h"
 
 namespace omninav::sim {
+
+// A PNG file in `batch`.
+void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image);
 
 // run.json (README.md, "Run outputs").
 std::string run_json(const RunResult& run, const RunOptions& options);

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "sim/world_io.h"
+#include "support/test_util.h"
 
 namespace omninav::sim {
 namespace {
@@ -105,17 +106,7 @@ TEST(Renderer, FloorWallBoundaryWithinOnePixelOfProjectedLine) {
 // A 200 m hall, a real building's size, renders lit from its default lamps (before the lamps
 // were gathered from a grid this took 23 s; issue 14 §3), with lamps and walls in view.
 TEST(Renderer, DrawsALargeHall) {
-  const World world = parse_world(R"(name: hall
-floor: {albedo: 0.35}
-ceiling: {height: 2.6}
-walls:
-  - {from: [-100, -100], to: [100, -100]}
-  - {from: [100, -100], to: [100, 100]}
-  - {from: [100, 100], to: [-100, 100]}
-  - {from: [-100, 100], to: [-100, -100]}
-start: {position: [0.0, 0.0], heading_deg: 90.0}
-)",
-                                  "hall.yaml");
+  const World world = parse_world(omninav::testing::square_hall_yaml(100), "hall.yaml");
   const Calibration calib = load_calibration("default");
   const cv::Mat image = Renderer(world, calib).render(pose(3.0, 2.0, 90.0), 1);
   const Annulus& annulus = *calib.camera.annulus();

@@ -174,17 +174,7 @@ TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
 // A square hall 1000 m on a side is within bounds and loads (the renderer draws a 200 m one:
 // renderer_test).
 TEST(WorldIo, AcceptsAKilometreHall) {
-  const World w = parse_world(R"(name: hall
-floor: {albedo: 0.35}
-ceiling: {height: 2.6}
-walls:
-  - {from: [-500, -500], to: [500, -500]}
-  - {from: [500, -500], to: [500, 500]}
-  - {from: [500, 500], to: [-500, 500]}
-  - {from: [-500, 500], to: [-500, -500]}
-start: {position: [0.0, 0.0], heading_deg: 90.0}
-)",
-                              "hall.yaml");
+  const World w = parse_world(omninav::testing::square_hall_yaml(500), "hall.yaml");
   EXPECT_EQ(w.walls.size(), 4u);
   // The default lighting thins out to stay within the lamp limit, but still covers the hall.
   EXPECT_LE(w.lights.size(), kMaxLights);

@@ -32,6 +32,26 @@ inline std::string input_error_of(const std::function<void()>& parse) {
   return {};
 }
 
+// A world file: a square hall of the given half-width (metres) around the origin, its start at
+// the centre heading +y, the default lighting.
+inline std::string square_hall_yaml(int half_width_m) {
+  const std::string h = std::to_string(half_width_m);
+  return "name: hall\nfloor: {albedo: 0.35}\nceiling: {height: 2.6}\nwalls:\n"
+         "  - {from: [-" +
+         h + ", -" + h + "], to: [" + h + ", -" + h +
+         "]}\n"
+         "  - {from: [" +
+         h + ", -" + h + "], to: [" + h + ", " + h +
+         "]}\n"
+         "  - {from: [" +
+         h + ", " + h + "], to: [-" + h + ", " + h +
+         "]}\n"
+         "  - {from: [-" +
+         h + ", " + h + "], to: [-" + h + ", -" + h +
+         "]}\n"
+         "start: {position: [0.0, 0.0], heading_deg: 90.0}\n";
+}
+
 // A direction drawn uniformly on the unit sphere.
 inline Eigen::Vector3d random_unit(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
