@@ -21,6 +21,7 @@ omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/cal
                               camera/image_test.cc
   DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit_asan)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
+                           sim/faults_test.cc
   DEPS omninav::sim omninav_test_util LABELS unit_asan)
 omninav_add_test(tracker_test SOURCES tracking/tracker_test.cc
   DEPS omninav::tracking omninav::sim LABELS unit_asan)
@@ -65,6 +66,8 @@ omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc
   LABELS scenario)
 
+omninav_add_test(floor_check_test SOURCES pipeline/floor_check_test.cc
+  DEPS omninav::pipeline LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
   DEPS omninav::mapping LABELS unit)
 

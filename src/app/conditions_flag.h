@@ -3,6 +3,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "sim/faults.h"
 #include "sim/render_conditions.h"
 
 namespace omninav::app {
@@ -26,5 +27,10 @@ inline std::string conditions_flag_help() {
   return "Imaging conditions of real cameras, comma-separated: " + names +
          " (real = all; README \"Imaging conditions\")";
 }
+
+// `--faults SPEC` (run, eval): sim::parse_fault_spec.
+inline constexpr const char* kFaultsFlagHelp =
+    "Faults to inject, name=probability,...: drop, black, freeze, blur, exposure (per image), "
+    "slip (per leg), odom_spike, bump (per step); e.g. drop=0.05,slip=0.05";
 
 }  // namespace omninav::app

@@ -26,6 +26,7 @@ struct EvalArgs {
   int limit = 0;
   bool keep_runs = true;
   std::string conditions = "clean";
+  std::string faults;
   std::string motion = "auto";
 };
 
@@ -101,6 +102,7 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   if (args.limit < 0) throw InputError("--limit: must be >= 0 (0: all worlds)");
   conditions_flag(sim::RenderOptions{}, args.conditions);  // bad names: an error naming the flag
   options.conditions = args.conditions;
+  options.faults = sim::parse_fault_spec(args.faults, "--faults");
   apply_motion_flag(args.motion, &options.motion);
   options.check();
   const Calibration calib = load_calibration(args.calib);
@@ -180,6 +182,7 @@ void add_eval_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_flag("!--no-runs", args->keep_runs, "Do not write each run's run.json and topview.png");
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
+  cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
   cmd->callback([args, &io]() { run_eval(*args, io); });
 }

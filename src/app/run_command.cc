@@ -25,6 +25,7 @@ struct RunArgs {
   int max_stops = 0;
   uint64_t seed = 0;
   std::string conditions = "clean";
+  std::string faults;
   std::string motion = "auto";
 };
 
@@ -45,6 +46,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   apply_motion_flag(args.motion, &options.navigator.pipeline.motion);
   options.navigator.check();
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
+  options.faults = sim::parse_fault_spec(args.faults, "--faults");
 
   const sim::World world = sim::load_world(args.world);
   const Calibration calib = load_calibration(args.calib);
@@ -62,6 +64,11 @@ void run_run(const RunArgs& args, const Streams& io) {
           io.out << "path not seen free, turned " << std::fixed << std::setprecision(1)
                  << r.pre_turn_rad * kDegPerRad << " deg first, ";
         }
+        if (!r.image_events.empty()) io.out << r.image_events.size() << " unusable images, ";
+        if (!r.odometry_events.empty()) {
+          io.out << r.odometry_events.size() << " odometry readings disbelieved, ";
+        }
+        if (r.bumped) io.out << "bumped, ";
         io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
                << " edge points, decision " << to_string(r.decision_status) << ", turn "
                << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad
@@ -88,6 +95,13 @@ void run_run(const RunArgs& args, const Streams& io) {
          << run.path_length_m << " m, min clearance " << std::setprecision(2) << run.min_clearance_m
          << " m, map drift " << run.final_position_drift_m << " m / " << std::setprecision(1)
          << run.final_heading_drift_deg << " deg, " << run.wall_time_s << " s\n";
+  if (options.faults.any()) {
+    int noticed = 0;
+    for (const sim::JudgedFault& f : run.faults) noticed += f.noticed;
+    io.out << "faults: " << run.faults.size() << " injected (" << options.faults.text() << "), "
+           << noticed << " noticed by the navigator; " << run.wrong_trusted_legs
+           << " trusted legs wrong (run.json \"faults\")\n";
+  }
   io.out << "wrote " << (dir / "run.json").string()
          << ", topview.png, topview.svg, floor_boundary.csv, "
          << "floor_boundary.png, map.ply\n";
@@ -115,6 +129,7 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--max-stops", args->max_stops, "Stops at most (0: the world's max_stops)")
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
+  cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
   cmd->callback([args, &io]() { run_run(*args, io); });
 }

@@ -28,6 +28,10 @@ Pose2 Pose2::operator*(const Pose2& b_from_c) const {
   return {*this * b_from_c.position_m, wrap_angle(heading_rad + b_from_c.heading_rad)};
 }
 
+Pose2 Pose2::inverse() const {
+  return {Eigen::Rotation2Dd(-heading_rad) * -position_m, wrap_angle(-heading_rad)};
+}
+
 Eigen::Vector2d Pose2::operator*(const Eigen::Vector2d& point) const {
   return position_m + Eigen::Rotation2Dd(heading_rad) * point;
 }

@@ -45,6 +45,7 @@ struct Pose2 {
 
   // Composition, read as frames: (a_from_b * b_from_c) is a_from_c.
   Pose2 operator*(const Pose2& b_from_c) const;
+  Pose2 inverse() const;  // b_from_a of this a_from_b
   // A point given in this pose's frame, in the frame the pose is given in.
   Eigen::Vector2d operator*(const Eigen::Vector2d& point) const;
   // The planar part of a transform between z-up frames: its translation's x, y and its yaw.

@@ -51,7 +51,8 @@ bool path_free(const std::vector<double>& floor_m, double bin_rad, double headin
 const StopRecord& Navigator::step(Robot& robot) {
   StopRecord rec;
   rec.index = static_cast<int>(stops_.size());
-  cv::Mat first = robot.capture();
+  rec.first_capture = captures_ + 1;
+  cv::Mat first = capture(robot, &rec);
   if (options_.check_path_before_leg) look_before_leg(robot, &first, &rec);
   rec.start_estimate = pose_;
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
@@ -72,6 +73,7 @@ const StopRecord& Navigator::step(Robot& robot) {
                           : options_.turn_step_deg * kRadPerDeg;
   pose_ = rec.end_estimate;
   rec.executed_turn_rad = turn_in_place(robot, turn);
+  rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
   return stops_.back();
 }
@@ -81,11 +83,46 @@ const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
   rec.executed_turn_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
+  rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
   return stops_.back();
 }
 
-Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const {
+cv::Mat Navigator::capture(Robot& robot, StopRecord* rec) {
+  const double min_stddev = options_.pipeline.motion.unusable_stddev;
+  cv::Mat image;
+  for (int attempt = 0; attempt <= kMaxRetakes; ++attempt) {
+    image = robot.capture();
+    ++captures_;
+    const auto problem = image_problem(image, last_image_, calib_.camera, min_stddev);
+    if (!problem) break;
+    rec->image_events.push_back({captures_, *problem, attempt < kMaxRetakes});
+  }
+  if (!image.empty()) last_image_ = image;
+  return image;
+}
+
+double Navigator::read_odometry(Robot& robot, double previous_m, double commanded_m,
+                                StopRecord* rec) const {
+  // Odometry's own jitter is far below a centimetre per step.
+  constexpr double kToleranceM = 0.02;
+  const auto believable = [&](double reading) {
+    const double step = reading - previous_m;
+    return step >= -kToleranceM && step <= kMaxOdometryStepRatio * commanded_m + kToleranceM;
+  };
+  double reading = robot.odometry_distance_m();
+  if (!believable(reading)) {
+    OdometryEvent event{captures_ + 1, reading - previous_m, commanded_m, false};
+    for (int attempt = 0; attempt < kMaxRetakes && !event.reread_ok; ++attempt) {
+      reading = robot.odometry_distance_m();
+      event.reread_ok = believable(reading);
+    }
+    rec->odometry_events.push_back(event);
+  }
+  return std::max(previous_m, reading);
+}
+
+Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
   Leg leg;
   const double start_odometry = robot.odometry_distance_m();
   std::vector<double> odometry_m = {0.0};  // per image, since the first
@@ -93,10 +130,10 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const {
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     rec->bumped = !robot.advance(spacing);
-    leg.images.push_back(robot.capture());
-    // Where this image was taken (a bump cuts the last step short); never behind the previous
-    // image on a forward leg, whatever the odometry's jitter.
-    odometry_m.push_back(std::max(odometry_m.back(), robot.odometry_distance_m() - start_odometry));
+    // Where this image was taken (a bump cuts the last step short).
+    const double reading = read_odometry(robot, start_odometry + odometry_m.back(), spacing, rec);
+    leg.images.push_back(capture(robot, rec));
+    odometry_m.push_back(reading - start_odometry);
   }
   rec->odometry_distance_m = odometry_m.back();
   // Below a centimetre the odometry says the robot did not move: no scale to give.
@@ -176,6 +213,10 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
   // After max_path_checks turns the last image decides: drive if it shows the path free.
   for (int check = 0;; ++check) {
     ++rec->path_checks;
+    if (image->empty()) {  // no image after the retakes: nothing is seen free
+      rec->path_clear = false;
+      return;
+    }
     const FloorBoundary fb =
         detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
     const std::vector<double> floor =
@@ -195,7 +236,7 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
       }
     }
     rec->pre_turn_rad += turn_in_place(robot, turn);
-    *image = robot.capture();
+    *image = capture(robot, rec);
   }
 }
 

@@ -32,6 +32,24 @@ struct NavigatorOptions {
   void check() const;  // throws InputError naming the option
 };
 
+// An image the navigator found unusable (image_problem) and what it did: retook it (the robot
+// stands where the image was taken) or, after kMaxRetakes, went on without a good one.
+struct ImageEvent {
+  int capture = 0;  // the navigator's image count, 1-based
+  ImageProblem problem = ImageProblem::kMissing;
+  bool retaken = false;
+};
+
+// An odometry reading the navigator did not believe: a step longer than the wheels can drive
+// (kMaxOdometryStepRatio of the step commanded) or backwards on a forward leg. It reads again;
+// `reread_ok` says whether a believable reading came.
+struct OdometryEvent {
+  int capture = 0;      // the image the reading belongs to
+  double step_m = 0.0;  // the disbelieved step
+  double commanded_m = 0.0;
+  bool reread_ok = false;
+};
+
 // One stop of the loop: the leg just driven and what was decided at its end. Poses are the
 // navigator's estimates in its map frame (the start pose is the origin, x forward), never truth.
 struct StopRecord {
@@ -47,6 +65,9 @@ struct StopRecord {
   int path_checks = 0;             // images checked before the leg
   bool path_clear = true;          // the leg's path was seen free before it was driven
   HeadingDecision decision;
+  int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
+  std::vector<ImageEvent> image_events;
+  std::vector<OdometryEvent> odometry_events;
   int edge_points = 0, kept_triangles = 0;
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
 };
@@ -67,6 +88,11 @@ class Navigator {
  public:
   Navigator(Calibration calib, NavigatorOptions options);
 
+  // Retakes of an unusable image before going on with it.
+  static constexpr int kMaxRetakes = 2;
+  // A wheel odometry step longer than this times the step commanded is not believed.
+  static constexpr double kMaxOdometryStepRatio = 1.5;
+
   // Drives one stop: a leg and the turn after it.
   const StopRecord& step(Robot& robot);
 
@@ -75,6 +101,12 @@ class Navigator {
   const Pose2& pose_estimate() const { return pose_; }
 
  private:
+  // Captures an image; an unusable one (missing, flat, a repeat of the last) is retaken up to
+  // kMaxRetakes times. Records what it found in `rec`.
+  cv::Mat capture(Robot& robot, StopRecord* rec);
+  // The odometry distance after a step of `commanded_m` from `previous_m`, read again when not
+  // believable (OdometryEvent); never behind `previous_m`.
+  double read_odometry(Robot& robot, double previous_m, double commanded_m, StopRecord* rec) const;
   // Rotates in place and keeps the estimate's heading by the odometry's rotation; returns it.
   double turn_in_place(Robot& robot, double angle_rad);
   // Look before driving (check_path_before_leg): until the leg's path is seen free in `*image`,
@@ -84,7 +116,7 @@ class Navigator {
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop); stops
   // at a bump. Fills the record's odometry and bump fields.
-  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) const;
+  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec);
   static void record_result(const LegResult& result, StopRecord* rec);
   // The leg's motion in the robot frame: estimated when `trusted`, else odometry, straight.
   Rigid3d leg_motion(const LegResult& result, const StopRecord& rec, bool trusted) const;
@@ -98,6 +130,8 @@ class Navigator {
   Pose2 pose_;  // map frame: the start is the origin heading along +x
   std::vector<StopRecord> stops_;
   EnvironmentMap map_;
+  int captures_ = 0;
+  cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
 };
 
 }  // namespace omninav

@@ -113,6 +113,8 @@ std::string to_string(MotionStatus status) {
       return "residual_too_large";
     case MotionStatus::kPoorCoverage:
       return "poor_coverage";
+    case MotionStatus::kPointsBelowFloor:
+      return "points_below_floor";
     case MotionStatus::kScaleInconsistent:
       return "scale_inconsistent";
   }
@@ -131,6 +133,36 @@ std::string to_string(FloorModel model) {
   return "unknown";
 }
 
+std::string to_string(ImageProblem problem) {
+  switch (problem) {
+    case ImageProblem::kMissing:
+      return "missing";
+    case ImageProblem::kFlat:
+      return "flat";
+    case ImageProblem::kRepeated:
+      return "repeated";
+  }
+  return "unknown";
+}
+
+namespace {
+bool same_pixels(const cv::Mat& a, const cv::Mat& b);
+}  // namespace
+
+std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& previous,
+                                          const Camera& camera, double min_stddev) {
+  if (image.empty()) return ImageProblem::kMissing;
+  const cv::Mat annulus = camera.valid_mask();
+  if (image.size() != annulus.size()) return ImageProblem::kMissing;
+  cv::Mat gray = image;
+  if (gray.channels() != 1) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev, annulus);
+  if (stddev[0] < min_stddev) return ImageProblem::kFlat;
+  if (same_pixels(image, previous)) return ImageProblem::kRepeated;
+  return std::nullopt;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -138,14 +170,11 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Missing, blank or flat frames (a black image, a covered lens) carry no motion information.
-bool frame_usable(const cv::Mat& image, const cv::Mat& annulus, double min_stddev) {
-  if (image.empty() || image.size() != annulus.size()) return false;
-  cv::Mat gray = image;
-  if (gray.channels() != 1) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(gray, mean, stddev, annulus);
-  return stddev[0] >= min_stddev;
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.empty() || b.empty() || a.size() != b.size() || a.type() != b.type()) return false;
+  cv::Mat differ;
+  cv::compare(a.reshape(1), b.reshape(1), differ, cv::CMP_NE);
+  return cv::countNonZero(differ) == 0;
 }
 
 // The relative pose of two frames by the chosen solver (MotionOptions::solver).
@@ -455,13 +484,14 @@ constexpr int kMinFrameSupport = 8;
 // Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
 constexpr int kMinRotationRays = 3;
 
-// Which frames carry motion information; unusable ones get their status in `out`.
+// Which frames carry motion information (image_problem, each against the frame before it);
+// unusable ones get their status in `out`.
 std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,
                                 const MotionOptions& options, LegMotion* out) {
-  const cv::Mat annulus = camera.valid_mask();
   std::vector<char> usable(images.size());
   for (size_t k = 0; k < images.size(); ++k) {
-    usable[k] = frame_usable(images[k], annulus, options.unusable_stddev);
+    const cv::Mat& previous = k > 0 ? images[k - 1] : cv::Mat();
+    usable[k] = !image_problem(images[k], previous, camera, options.unusable_stddev);
     if (!usable[k]) out->frames[k].status = MotionStatus::kUnusableFrame;
   }
   return usable;
@@ -661,6 +691,11 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   const std::vector<double> odometry_m =
       distance_m && n >= 2 ? equally_spaced_odometry(*distance_m, n) : std::vector<double>{};
   return estimate_leg_motion(images, camera, odometry_m, options);
+}
+
+void reject_leg_motion(LegMotion* motion, MotionStatus status) {
+  motion->status = status;
+  withdraw_poses(motion);
 }
 
 std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {

@@ -103,7 +103,7 @@ enum class MotionStatus {
   kOk,
   kTooFewTracks,             // not enough features survive from the first to the last frame
   kInsufficientTranslation,  // no measurable parallax: rotation only, translation unknown
-  kUnusableFrame,            // this frame was missing or blank (per frame)
+  kUnusableFrame,            // this frame was missing, blank or repeated (per frame; image_problem)
   kNoEstimate,               // this frame had no observations (per frame)
   kInconsistentMotion,       // the estimate contradicts the odometry (not driving forward, or a
                              // frame off the line of travel)
@@ -112,6 +112,9 @@ enum class MotionStatus {
   kResidualTooLarge,   // final RMS too large for the noise, or above its start
   kPoorCoverage,       // the last frame has too few inlier rays, or all near one plane
   kScaleInconsistent,  // a frame's distance from frame 0 contradicts the odometry spacing
+  // Set by the pipeline after the edges (pipeline/floor_check.h): the leg's points lie below the
+  // floor, so the odometry counted more distance than was driven (wheel slip).
+  kPointsBelowFloor,
 };
 std::string to_string(MotionStatus status);
 
@@ -169,6 +172,15 @@ struct LegMotion {
   double tracking_ms = 0, ransac_ms = 0, bundle_adjustment_ms = 0;
 };
 
+// Why an image carries no motion information: missing (empty), flat (the valid region's
+// grey-level spread below `min_stddev`: black, covered, saturated), or repeated (the very pixels
+// of `previous`: a stuck camera driver hands out its last image again; two real exposures never
+// agree in every pixel, sensor noise sees to that). nullopt: the image is usable.
+enum class ImageProblem { kMissing, kFlat, kRepeated };
+std::string to_string(ImageProblem problem);
+std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& previous,
+                                          const Camera& camera, double min_stddev);
+
 // Camera motion over one leg: frames cam0_from_camk for every image (frame 0 = identity), from
 // tracked features, the 8-point algorithm with RANSAC between the first and last usable frames,
 // per-frame initial estimates, and bundle adjustment over the whole leg. With `odometry_m` (per
@@ -182,6 +194,9 @@ struct LegMotion {
 // poses, except kInsufficientTranslation (rotations only).
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               const std::vector<double>& odometry_m, const MotionOptions& options);
+// A later stage's verdict on an estimated leg: `status` (not kOk) and no poses, as a leg the
+// quality gate rejects.
+void reject_leg_motion(LegMotion* motion, MotionStatus status);
 // Odometry for images taken at equal spacing over `distance_m` (first to last image).
 std::vector<double> equally_spaced_odometry(double distance_m, int num_images);
 // The same with images equally spaced over `distance_m` (driven from the first image to the

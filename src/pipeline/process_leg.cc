@@ -67,6 +67,7 @@ void PipelineOptions::check() const {
     throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
   }
   floor_boundary.check();
+  floor_check.check();
   if (!(floor_boundary_range_m >= 0.0)) {
     throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be >= 0");
   }
@@ -96,17 +97,27 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   // The planar solver's axis: the robot's vertical in the camera frame.
   motion_options.up_direction = calib.mount.up_in_cam();
   result.motion = estimate_leg_motion(leg.images, calib.camera, leg.odometry_m, motion_options);
+  std::vector<std::optional<Rigid3d>> poses;
+  double units_per_metre = 1.0;
   if (result.motion.status == MotionStatus::kOk) {
-    std::vector<std::optional<Rigid3d>> poses;
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
     // Without odometry the scale frame is one unit from frame 0; assume a typical leg length for
     // the metric tolerances (depth range, plane tolerances, search range).
-    const double units_per_metre =
-        result.motion.metric ? 1.0
-                             : 1.0 / (options.assumed_leg_length_m * result.motion.scale_frame /
-                                      (leg.images.size() - 1));
+    units_per_metre = result.motion.metric
+                          ? 1.0
+                          : 1.0 / (options.assumed_leg_length_m * result.motion.scale_frame /
+                                   (leg.images.size() - 1));
     result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
-
+    if (result.motion.metric) {
+      result.floor_check = check_floor(result.edges.points, calib.mount.height_m,
+                                       options.planes_max_depth_sigma_m, options.floor_check);
+      if (!result.floor_check.passed) {
+        reject_leg_motion(&result.motion, MotionStatus::kPointsBelowFloor);
+        result.edges = {};
+      }
+    }
+  }
+  if (result.motion.status == MotionStatus::kOk) {  // still, after the floor check
     const auto t_planes = std::chrono::steady_clock::now();
     result.plane_points = plane_input_points(result.edges, calib, options, units_per_metre,
                                              &result.floor_edge_points);

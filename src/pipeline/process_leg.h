@@ -10,6 +10,7 @@
 #include "edges/floor_boundary.h"
 #include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
+#include "pipeline/floor_check.h"
 #include "planes/plane_reconstruction.h"
 
 namespace omninav {
@@ -54,6 +55,9 @@ struct PipelineOptions {
   // search range the floor's boundary is always somewhere; the seed's 2 m is then the sensible
   // reach of this test.)
   double floor_boundary_range_m = 0.0;
+  // Extension to the seeds: a metric leg whose points lie below the floor is rejected
+  // (kPointsBelowFloor): its odometry counted distance that was not driven.
+  FloorCheckOptions floor_check;
 
   void check() const;
 };
@@ -61,6 +65,7 @@ struct PipelineOptions {
 struct LegResult {
   LegMotion motion;
   EdgeResult edges;                           // empty unless the motion was estimated
+  FloorCheck floor_check;                     // of a metric leg's edges
   std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (first camera frame)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d>

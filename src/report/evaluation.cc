@@ -97,6 +97,8 @@ EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResu
   r.min_clearance_m = run.min_clearance_m;
   r.map_drift_m = run.final_position_drift_m;
   r.wall_time_s = run.wall_time_s;
+  r.wrong_trusted_legs = run.wrong_trusted_legs;
+  r.faults = run.faults;
   r.shortest_path_m = shortest_free_path_m(world, world.start.position_m, world.robot_radius_m);
   if (r.success && r.shortest_path_m) {
     r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
@@ -105,6 +107,7 @@ EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResu
   std::vector<double> motion, edges, planes, decision, total;
   for (size_t i = 0; i < run.stops.size(); ++i) {
     const JudgedStop& s = run.stops[i];
+    r.trusted_legs += s.trusted;
     motion.push_back(s.stop.motion_ms);
     edges.push_back(s.stop.edges_ms);
     planes.push_back(s.stop.planes_ms);
@@ -159,6 +162,7 @@ std::vector<EvalRecord> run_evaluation(
         RunOptions run_options = run_options_for(t.config, t.seed);
         run_options.render = render;
         run_options.navigator.pipeline.motion = options.motion;
+        run_options.faults = options.faults;
         run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
@@ -206,6 +210,15 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
       stops += r.stops;
       decisions += r.decisions;
       parallel += r.parallel_headings;
+      s.trusted_legs += r.trusted_legs;
+      s.wrong_trusted_legs += r.wrong_trusted_legs;
+      for (const JudgedFault& f : r.faults) {
+        FaultTally& t = s.faults[static_cast<int>(f.fault.kind)];
+        ++t.injected;
+        t.noticed += f.noticed;
+        t.trusted += f.trusted;
+        t.wrong += f.wrong;
+      }
       clearance.push_back(r.min_clearance_m);
       s.worst_min_clearance_m = std::min(s.worst_min_clearance_m, r.min_clearance_m);
       motion.push_back(r.median_motion_ms);
@@ -232,6 +245,48 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
   }
   return out;
 }
+
+namespace {
+
+nlohmann::json fault_tally_json(const EvalSummary& s) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int k = 0; k < kNumFaultKinds; ++k) {
+    const FaultTally& t = s.faults[k];
+    if (t.injected == 0) continue;
+    out[to_string(static_cast<FaultKind>(k))] = {{"injected", t.injected},
+                                                 {"noticed", t.noticed},
+                                                 {"leg_trusted", t.trusted},
+                                                 {"leg_wrong", t.wrong}};
+  }
+  return out;
+}
+
+// Per configuration and fault: how often it struck, how often the navigator noticed it, how
+// often the leg it struck was trusted nonetheless, and how often such a leg was wrong.
+std::string fault_markdown(const std::vector<EvalSummary>& summary, const EvalOptions& options) {
+  std::ostringstream o;
+  o << "\n## Faults\n\nInjected: " << options.faults.text()
+    << ". Noticed: the navigator recorded the fault (an unusable image retaken, an odometry "
+       "reading read again, a bump); trusted: the leg it struck was still taken as good; wrong: "
+       "such a leg's estimate was off by more than "
+    << kWrongLegPositionM * 100 << " cm + " << kWrongLegFraction * 100 << " % of the leg or "
+    << kWrongLegHeadingDeg << " deg.\n\n"
+    << "| configuration | fault | injected | noticed | leg trusted | leg wrong |\n"
+    << "|---|---|---|---|---|---|\n";
+  for (const EvalSummary& s : summary) {
+    for (int k = 0; k < kNumFaultKinds; ++k) {
+      const FaultTally& t = s.faults[k];
+      if (options.faults.probability[k] <= 0.0) continue;
+      o << "| " << s.config.label() << " | " << to_string(static_cast<FaultKind>(k)) << " | "
+        << t.injected << " | " << t.noticed << " | " << t.trusted << " | " << t.wrong << " |\n";
+    }
+    o << "| " << s.config.label() << " | all legs | | | " << s.trusted_legs << " | "
+      << s.wrong_trusted_legs << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace
 
 std::string eval_csv(const std::vector<EvalRecord>& records) {
   std::ostringstream o;
@@ -284,6 +339,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
            {"stop", r.median_stop_ms}}},
          {"map_drift_m", r.map_drift_m},
          {"wall_time_s", r.wall_time_s},
+         {"trusted_legs", r.trusted_legs},
+         {"wrong_trusted_legs", r.wrong_trusted_legs},
+         {"faults_injected", r.faults.size()},
          {"error", r.error}});
   }
   json configs = json::array();
@@ -303,6 +361,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
          {"median_min_clearance_m", s.median_min_clearance_m},
          {"worst_min_clearance_m", s.worst_min_clearance_m},
          {"parallel_heading_rate", s.parallel_heading_rate},
+         {"trusted_legs", s.trusted_legs},
+         {"wrong_trusted_legs", s.wrong_trusted_legs},
+         {"faults", fault_tally_json(s)},
          {"median_ms",
           {{"motion", s.median_motion_ms},
            {"edges", s.median_edges_ms},
@@ -314,6 +375,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   doc["seeds"] = options.seeds;
   doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
   doc["conditions"] = options.conditions;
+  doc["faults"] = options.faults.text();
   doc["motion"] = {{"solver", to_string(options.motion.solver)},
                    {"floor_prior", options.motion.floor_prior}};
   doc["summary"] = configs;
@@ -351,6 +413,7 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
       << " | " << s.median_planes_ms << " | " << std::setprecision(1) << s.median_decision_ms
       << " | " << std::setprecision(0) << s.median_stop_ms << " |\n";
   }
+  if (options.faults.any()) o << fault_markdown(summary, options);
   bool header = false;
   for (const EvalRecord& r : records) {
     if (r.success) continue;

@@ -29,6 +29,7 @@ struct EvalOptions {
       10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction
   // The imaging conditions of every run (sim::apply_conditions on the default RenderOptions).
   std::string conditions = "clean";
+  FaultSpec faults;    // injected in every run (sim/faults.h)
   void check() const;  // throws InputError naming the option
 };
 
@@ -50,7 +51,14 @@ struct EvalRecord {
          median_stop_ms = 0;
   double map_drift_m = 0.0;
   double wall_time_s = 0.0;
-  std::string error;  // a run that threw (reported, never hidden)
+  int trusted_legs = 0, wrong_trusted_legs = 0;  // JudgedStop::trusted, ::wrong
+  std::vector<JudgedFault> faults;               // injected, with the navigator's response
+  std::string error;                             // a run that threw (reported, never hidden)
+};
+
+// The faults of one kind over a configuration's runs.
+struct FaultTally {
+  int injected = 0, noticed = 0, trusted = 0, wrong = 0;  // as JudgedFault counts them
 };
 
 // A configuration's figures over all its runs.
@@ -60,6 +68,8 @@ struct EvalSummary {
   double success_rate = 0, collision_rate = 0, mean_spl = 0, mean_stops = 0;
   double median_min_clearance_m = 0, worst_min_clearance_m = 0;
   double parallel_heading_rate = 0;  // over all decisions
+  int trusted_legs = 0, wrong_trusted_legs = 0;
+  FaultTally faults[kNumFaultKinds];
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
 };

@@ -65,6 +65,43 @@ nlohmann::json pose_json(const Pose2& p) {
           {"heading_deg", p.heading_rad * kDegPerRad}};
 }
 
+nlohmann::json image_events_json(const StopRecord& r) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const ImageEvent& e : r.image_events) {
+    events.push_back({{"image", e.capture},
+                      {"problem", to_string(e.problem)},
+                      {"action", e.retaken ? "retaken" : "went on without a good image"}});
+  }
+  return events;
+}
+
+nlohmann::json odometry_events_json(const StopRecord& r) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const OdometryEvent& e : r.odometry_events) {
+    events.push_back({{"image", e.capture},
+                      {"step_m", e.step_m},
+                      {"commanded_m", e.commanded_m},
+                      {"action", e.reread_ok ? "read again" : "no believable reading"}});
+  }
+  return events;
+}
+
+// The faults injected (ground truth of the simulation) and what the navigator did about each.
+nlohmann::json faults_json(const RunResult& run, const FaultSpec& spec) {
+  nlohmann::json injected = nlohmann::json::array();
+  for (const JudgedFault& f : run.faults) {
+    injected.push_back({{"fault", to_string(f.fault.kind)},
+                        {"image", f.fault.capture},
+                        {"stop", f.stop},
+                        {"value", f.fault.value},
+                        {"noticed", f.noticed},
+                        {"leg_trusted", f.trusted},
+                        {"leg_wrong", f.wrong},
+                        {"response", f.response}});
+  }
+  return {{"spec", spec.text()}, {"injected", injected}};
+}
+
 }  // namespace
 
 void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
@@ -96,6 +133,14 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                      {"edge_points", r.edge_points},
                      {"kept_triangles", r.kept_triangles},
                      {"clearance_m", s.clearance_m},
+                     {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
+                     {"image_events", image_events_json(r)},
+                     {"odometry_events", odometry_events_json(r)},
+                     {"judged_leg",
+                      {{"trusted", s.trusted},
+                       {"wrong", s.trusted && s.wrong()},
+                       {"position_error_m", s.leg_position_error_m},
+                       {"heading_error_deg", s.leg_heading_error_deg}}},
                      {"timings_ms",
                       {{"motion", r.motion_ms},
                        {"edges", r.edges_ms},
@@ -121,6 +166,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
   doc["map_drift"] = {{"position_m", run.final_position_drift_m},
                       {"heading_deg", run.final_heading_drift_deg}};
   doc["wall_time_s"] = run.wall_time_s;
+  doc["wrong_trusted_legs"] = run.wrong_trusted_legs;
+  doc["faults"] = faults_json(run, options.faults);
   doc["per_stop"] = stops;
   return json_text(doc);
 }

@@ -1,11 +1,112 @@
 #include "report/sim_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
+#include "common/units.h"
 #include "sim/sim_robot_driver.h"
 
 namespace omninav::sim {
+
+bool JudgedStop::wrong() const {
+  const double leg_m = (true_end.position_m - true_start.position_m).norm();
+  return leg_position_error_m > kWrongLegPositionM + kWrongLegFraction * leg_m ||
+         leg_heading_error_deg > kWrongLegHeadingDeg;
+}
+
+namespace {
+
+// The stop's estimated motion against the true one, start_from_end, the turns before and after
+// the leg included: the navigator's pose when the stop began and when it ended.
+void judge_leg(const Pose2& estimate_before, const Pose2& estimate_after, JudgedStop* s) {
+  const Pose2 truth = s->true_start.inverse() * s->true_end;
+  const Pose2 estimate = estimate_before.inverse() * estimate_after;
+  s->leg_position_error_m = (estimate.position_m - truth.position_m).norm();
+  s->leg_heading_error_deg =
+      std::abs(wrap_angle(estimate.heading_rad - truth.heading_rad)) * kDegPerRad;
+  s->trusted = s->stop.motion_status == MotionStatus::kOk;
+}
+
+std::string leg_outcome(const JudgedStop& s) {
+  std::ostringstream out;
+  out << "leg motion " << to_string(s.stop.motion_status);
+  if (s.trusted) {
+    out << (s.wrong() ? ", trusted but WRONG by " : ", trusted, right to ") << std::fixed
+        << std::setprecision(3) << s.leg_position_error_m << " m";
+  } else {
+    out << " (not trusted: pose from odometry)";
+  }
+  return out.str();
+}
+
+// Whether the navigator recorded the fault: its own event at the fault's image.
+bool noticed(const InjectedFault& f, const StopRecord& r) {
+  switch (f.kind) {
+    case FaultKind::kDrop:
+    case FaultKind::kBlack:
+    case FaultKind::kFreeze:
+      return std::any_of(r.image_events.begin(), r.image_events.end(),
+                         [&](const ImageEvent& e) { return e.capture == f.capture; });
+    case FaultKind::kOdomSpike:
+      return std::any_of(r.odometry_events.begin(), r.odometry_events.end(),
+                         [&](const OdometryEvent& e) { return e.capture == f.capture; });
+    case FaultKind::kBump:
+      return r.bumped;
+    case FaultKind::kBlur:
+    case FaultKind::kExposure:
+    case FaultKind::kSlip:
+      return false;  // nothing to notice but the leg's outcome
+  }
+  return false;
+}
+
+std::string fault_response(const InjectedFault& f, const JudgedStop& s) {
+  const StopRecord& r = s.stop;
+  std::string what;
+  for (const ImageEvent& e : r.image_events) {
+    if (e.capture == f.capture) {
+      what = "image found " + to_string(e.problem) +
+             (e.retaken ? ", retaken" : ", went on without a good one");
+    }
+  }
+  for (const OdometryEvent& e : r.odometry_events) {
+    if (e.capture == f.capture) {
+      what = std::string("odometry reading disbelieved, ") +
+             (e.reread_ok ? "read again" : "no believable reading");
+    }
+  }
+  if (f.kind == FaultKind::kBump && r.bumped) what = "bump: leg ended early";
+  const bool silent =
+      f.kind == FaultKind::kBlur || f.kind == FaultKind::kExposure || f.kind == FaultKind::kSlip;
+  if (what.empty() && !silent) what = "not noticed";
+  return what.empty() ? leg_outcome(s) : what + "; " + leg_outcome(s);
+}
+
+std::vector<JudgedFault> judge_faults(const std::vector<InjectedFault>& log,
+                                      const std::vector<JudgedStop>& stops) {
+  std::vector<JudgedFault> judged;
+  for (const InjectedFault& f : log) {
+    JudgedFault j;
+    j.fault = f;
+    j.response = "after the last stop";
+    for (const JudgedStop& s : stops) {
+      if (f.capture < s.stop.first_capture || f.capture > s.stop.last_capture) continue;
+      j.stop = s.stop.index;
+      j.noticed = noticed(f, s.stop);
+      j.trusted = s.trusted;
+      j.wrong = s.trusted && s.wrong();
+      j.response = fault_response(f, s);
+    }
+    judged.push_back(std::move(j));
+  }
+  return judged;
+}
+
+}  // namespace
+
 RunResult run_simulation(const World& world, const Calibration& calib, const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
   const auto start_time = std::chrono::steady_clock::now();
@@ -16,6 +117,9 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   nav_options.pipeline.decision.robot_radius_m = world.robot_radius_m;  // the robot's own size
   Navigator navigator(calib, nav_options);
   SimRobotDriver robot(world, calib, options.render, MotionNoiseOptions{}, options.seed);
+  // Faults have a stream of their own: the same seed with and without them renders alike.
+  FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);
+  Robot& navigated = options.faults.any() ? static_cast<Robot&>(faulty) : robot;
   const int max_stops = options.max_stops > 0 ? options.max_stops : world.max_stops;
   result.min_clearance_m = clearance_m(world, world.start.position_m);
   // The map frame is the robot at its start; the judge knows where that is in the world.
@@ -25,11 +129,14 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
     JudgedStop judged;
     judged.true_start = robot.truth().true_pose();
     const Eigen::Vector2d before = robot.truth().true_pose().position_m;
-    judged.stop = navigator.step(robot);
+    const Pose2 estimate_before = navigator.pose_estimate();
+    judged.stop = navigator.step(navigated);
     judged.true_end = robot.truth().true_pose();
     judged.estimated_start = world_from_map * judged.stop.start_estimate;
     judged.estimated_end = world_from_map * judged.stop.end_estimate;
     judged.clearance_m = clearance_m(world, judged.true_end.position_m);
+    judge_leg(estimate_before, navigator.pose_estimate(), &judged);
+    if (judged.trusted && judged.wrong()) ++result.wrong_trusted_legs;
     result.path_length_m += (judged.true_end.position_m - before).norm();
     result.min_clearance_m =
         std::min({result.min_clearance_m, judged.clearance_m, robot.min_clearance_m()});
@@ -44,6 +151,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
       break;
     }
   }
+  result.faults = judge_faults(faulty.log(), result.stops);
   const Pose2 estimate = world_from_map * navigator.pose_estimate();
   const Pose2 truth = robot.truth().true_pose();
   result.final_position_drift_m = (estimate.position_m - truth.position_m).norm();

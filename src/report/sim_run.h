@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mapping/navigator.h"
+#include "sim/faults.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 
@@ -16,6 +17,7 @@ struct RunOptions {
   int max_stops = 0;  // 0: the world's max_stops
   uint64_t seed = 0;
   RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
+  FaultSpec faults;      // injected between the robot and the navigator (sim/faults.h)
 };
 
 // What the judge saw at one stop (truth), beside what the navigator estimated.
@@ -24,6 +26,28 @@ struct JudgedStop {
   Pose2 true_start, true_end;            // world frame
   Pose2 estimated_start, estimated_end;  // the navigator's map frame placed at the true start
   double clearance_m = 0.0;              // at the end of the leg
+  // The navigator's estimate of the leg's motion (start to end, before the turn) against the
+  // truth: position error in metres, heading error in degrees. `trusted` when the navigator took
+  // the estimate as good (motion ok): such a leg is wrong when the error exceeds
+  // kWrongLegPositionM + kWrongLegFraction of the leg, or kWrongLegHeadingDeg.
+  double leg_position_error_m = 0.0, leg_heading_error_deg = 0.0;
+  bool trusted = false;
+  bool wrong() const;
+};
+
+constexpr double kWrongLegPositionM = 0.05;
+constexpr double kWrongLegFraction = 0.05;
+constexpr double kWrongLegHeadingDeg = 3.0;
+
+// A fault the simulation injected (FaultyRobot's log), the stop it struck and what the navigator
+// did about it, in words for the report.
+struct JudgedFault {
+  InjectedFault fault;
+  int stop = -1;         // -1: after the last stop
+  bool noticed = false;  // the navigator saw it (an image or odometry event, a bump)
+  bool trusted = false;  // the stop's leg was trusted nonetheless
+  bool wrong = false;    // ... and its estimate was wrong
+  std::string response;
 };
 
 struct RunResult {
@@ -36,7 +60,9 @@ struct RunResult {
   double min_clearance_m = 0.0;
   double final_position_drift_m = 0.0;
   double final_heading_drift_deg = 0.0;
-  EnvironmentMap map_world;  // the navigator's map, placed in the world by the true start pose
+  std::vector<JudgedFault> faults;
+  int wrong_trusted_legs = 0;  // legs the navigator trusted whose estimate was wrong (JudgedStop)
+  EnvironmentMap map_world;    // the navigator's map, placed in the world by the true start pose
   double wall_time_s = 0.0;
 };
 

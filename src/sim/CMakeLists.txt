@@ -4,6 +4,6 @@ omninav_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds.cc kBuiltinWorlds
   ${PROJECT_SOURCE_DIR}/worlds/corridor_20m.yaml
   ${PROJECT_SOURCE_DIR}/worlds/corner.yaml)
 omninav_add_library(sim
-  SOURCES world.cc world_io.cc world_generator.cc free_path.cc renderer.cc render_conditions.cc robot.cc ground_truth.cc sim_robot_driver.cc ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds.cc
+  SOURCES world.cc world_io.cc world_generator.cc free_path.cc renderer.cc render_conditions.cc robot.cc ground_truth.cc sim_robot_driver.cc faults.cc ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds.cc
   DEPS omninav::robot omninav::camera omninav::geometry omninav::common opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs OpenMP::OpenMP_CXX)

@@ -8,6 +8,17 @@ namespace omninav {
 namespace {
 
 // Pose2 composition agrees with the 3-D transforms it stands for.
+TEST(Pose2, InverseUndoesIt) {
+  const Pose2 a_from_b{Eigen::Vector2d(1.5, -0.7), 2.8};
+  const Pose2 b_from_a = a_from_b.inverse();
+  const Pose2 identity = a_from_b * b_from_a;
+  EXPECT_NEAR(identity.position_m.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(identity.heading_rad, 0.0, 1e-12);
+  const Eigen::Vector2d p(0.3, 4.0);
+  EXPECT_NEAR((b_from_a * (a_from_b * p) - p).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((b_from_a * a_from_b).position_m.norm(), 0.0, 1e-12);
+}
+
 TEST(Pose2, ComposesAsItsRigidTransforms) {
   const Pose2 a_from_b{{1.0, 2.0}, 170.0 * M_PI / 180.0};
   const Pose2 b_from_c{{-0.5, 0.25}, 30.0 * M_PI / 180.0};

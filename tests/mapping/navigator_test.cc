@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "camera/calibration.h"
@@ -12,7 +13,8 @@ namespace omninav {
 namespace {
 
 // A robot that shows a flat grey image (no floor boundary, no features: every leg fails and no
-// path is ever seen free), records what it was told, turns `turn_gain` of each commanded angle
+// path is ever seen free; the navigator takes each such image 1 + kMaxRetakes times, as it does
+// a black one), records what it was told, turns `turn_gain` of each commanded angle
 // and bumps at advance number `bump_at` (1-based; 0: never), covering half of that step.
 class FakeRobot : public Robot {
  public:
@@ -86,7 +88,17 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   for (double d : robot.advances) {
     EXPECT_NEAR(d, options.leg_length_m / (options.images_per_leg - 1), 1e-12);
   }
-  EXPECT_EQ(robot.captures, options.images_per_leg);
+  // Every flat image was retaken kMaxRetakes times, then the leg went on with it.
+  constexpr int kTakes = 1 + Navigator::kMaxRetakes;
+  EXPECT_EQ(robot.captures, kTakes * options.images_per_leg);
+  ASSERT_EQ(rec.image_events.size(), static_cast<size_t>(robot.captures));
+  for (size_t i = 0; i < rec.image_events.size(); ++i) {
+    EXPECT_EQ(rec.image_events[i].capture, static_cast<int>(i) + 1);
+    EXPECT_EQ(rec.image_events[i].problem, ImageProblem::kFlat);
+    EXPECT_EQ(rec.image_events[i].retaken, (i + 1) % kTakes != 0);
+  }
+  EXPECT_EQ(rec.first_capture, 1);
+  EXPECT_EQ(rec.last_capture, robot.captures);
   EXPECT_NE(rec.motion_status, MotionStatus::kOk);
   EXPECT_FALSE(rec.bumped);
   EXPECT_NEAR(rec.odometry_distance_m, options.leg_length_m, 1e-9);
@@ -119,9 +131,93 @@ TEST(Navigator, BumpEndsTheLegWhereOdometrySaysItStopped) {
   const double spacing = options.leg_length_m / (options.images_per_leg - 1);
   EXPECT_TRUE(rec.bumped);
   EXPECT_EQ(robot.advances.size(), 4u);
-  EXPECT_EQ(robot.captures, 5);
+  EXPECT_EQ(robot.captures, 5 * (1 + Navigator::kMaxRetakes));
   EXPECT_NEAR(rec.odometry_distance_m, 3.5 * spacing, 1e-12);
   EXPECT_NEAR(rec.end_estimate.position_m.x(), 3.5 * spacing, 1e-12);
+}
+
+// A robot whose images are fresh noise (no two alike; no motion to find in them), with scripted
+// faults: captures in `missing` come back empty, captures in `repeated` repeat the last image,
+// and the first odometry reading after advance `spike_at` (1-based) is 0.3 m too far.
+class ScriptedRobot : public Robot {
+ public:
+  ScriptedRobot(const Calibration& calib, std::set<int> missing, std::set<int> repeated,
+                int spike_at = 0)
+      : size_(calib.camera.width_px(), calib.camera.height_px()),
+        missing_(std::move(missing)),
+        repeated_(std::move(repeated)),
+        spike_at_(spike_at) {}
+
+  cv::Mat capture() override {
+    ++captures;
+    if (missing_.count(captures)) return cv::Mat();
+    if (!repeated_.count(captures) || last_.empty()) {
+      last_.create(size_, CV_8UC1);
+      cv::randu(last_, 120, 132);  // faint: usable, but little for the pipeline to chew on
+    }
+    return last_.clone();
+  }
+  double odometry_distance_m() const override {
+    const double reading = distance_ + spike_m_;
+    spike_m_ = 0.0;
+    return reading;
+  }
+  double odometry_rotation_rad() const override { return 0.0; }
+  bool advance(double distance_m) override {
+    distance_ += distance_m;
+    if (++advances == spike_at_) spike_m_ = 0.3;
+    return true;
+  }
+  void rotate(double) override {}
+
+  int captures = 0, advances = 0;
+
+ private:
+  cv::Size size_;
+  std::set<int> missing_, repeated_;
+  int spike_at_;
+  cv::Mat last_;
+  double distance_ = 0.0;
+  mutable double spike_m_ = 0.0;
+};
+
+// A missing image and a repeated one are each retaken once (the robot stands where they were
+// taken); the leg gets one good image per place.
+TEST(Navigator, RetakesMissingAndRepeatedImages) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options = without_path_check();
+  options.images_per_leg = 5;
+  Navigator navigator(calib, options);
+  ScriptedRobot robot(calib, {2}, {5});
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_EQ(robot.captures, options.images_per_leg + 2);
+  ASSERT_EQ(rec.image_events.size(), 2u);
+  EXPECT_EQ(rec.image_events[0].capture, 2);
+  EXPECT_EQ(rec.image_events[0].problem, ImageProblem::kMissing);
+  EXPECT_TRUE(rec.image_events[0].retaken);
+  EXPECT_EQ(rec.image_events[1].capture, 5);
+  EXPECT_EQ(rec.image_events[1].problem, ImageProblem::kRepeated);
+  EXPECT_TRUE(rec.image_events[1].retaken);
+  EXPECT_TRUE(rec.odometry_events.empty());
+}
+
+// An odometry reading three steps too far is not believed; read again, it is right, and the
+// leg's distance is the true one.
+TEST(Navigator, RereadsAnUnbelievableOdometryStep) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options = without_path_check();
+  options.images_per_leg = 5;
+  Navigator navigator(calib, options);
+  ScriptedRobot robot(calib, {}, {}, 3);
+  const StopRecord& rec = navigator.step(robot);
+  const double spacing = options.leg_length_m / (options.images_per_leg - 1);
+  ASSERT_EQ(rec.odometry_events.size(), 1u);
+  const OdometryEvent& e = rec.odometry_events[0];
+  EXPECT_EQ(e.capture, 4);  // the image after the third advance
+  EXPECT_NEAR(e.step_m, spacing + 0.3, 1e-9);
+  EXPECT_NEAR(e.commanded_m, spacing, 1e-12);
+  EXPECT_TRUE(e.reread_ok);
+  EXPECT_NEAR(rec.odometry_distance_m, options.leg_length_m, 1e-9);
 }
 
 }  // namespace

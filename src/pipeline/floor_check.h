@@ -1,0 +1,42 @@
+#pragma once
+
+#include <vector>
+
+#include "edges/edge_points.h"
+
+namespace omninav {
+
+// A second metric reference beside the odometry: the camera's height above the floor. Nothing
+// the robot sees lies below the floor, so a leg whose well-measured points below the horizon
+// reach far beneath it was scaled too large: the odometry counted more distance than was driven
+// (the wheels slipped, or the robot was held back). The test is one-sided: too small a scale
+// lifts the points off the floor, which is also what a scene without edges at floor level gives.
+struct FloorCheckOptions {
+  bool enabled = true;
+  // A point is below the floor when it lies more than this fraction of the camera's height
+  // beneath it (the depth of a well-measured point is good to a few per cent).
+  double tolerance = 0.15;
+  // The leg fails when more than this fraction of the points looking down is below the floor
+  // (a stray mismatch or two must not fail a leg; a scale 1.5 times too large sinks a third of
+  // them in the corridors measured).
+  double max_below_fraction = 0.1;
+  int min_points = 20;  // fewer points looking down: the test cannot tell
+  // Points at least this far below the horizon are the ones that can reach the floor.
+  double min_depression_deg = 10.0;
+
+  void check() const;  // throws InputError naming the option
+};
+
+struct FloorCheck {
+  int points = 0;        // well-measured points looking down
+  int below = 0;         // ... of those below the floor
+  bool checked = false;  // enough points to tell
+  bool passed = true;    // not checked, or not too many below the floor
+};
+
+// The test on the leg's edge points (frame 0 of a z-up camera, metres), counting those whose
+// depth sigma is at most `max_depth_sigma_m`.
+FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_height_m,
+                       double max_depth_sigma_m, const FloorCheckOptions& options);
+
+}  // namespace omninav
