@@ -23,6 +23,9 @@ struct FloorCheckOptions {
   int min_points = 20;  // fewer points looking down: the test cannot tell
   // Points at least this far below the horizon are the ones that can reach the floor.
   double min_depression_deg = 10.0;
+  // Only points whose depth sigma is at most this fraction of their distance count: relative, so
+  // that a wrong scale, which scales the sigmas too, does not hide its own points.
+  double max_relative_sigma = 0.05;
 
   void check() const;  // throws InputError naming the option
 };
@@ -34,9 +37,8 @@ struct FloorCheck {
   bool passed = true;    // not checked, or not too many below the floor
 };
 
-// The test on the leg's edge points (frame 0 of a z-up camera, metres), counting those whose
-// depth sigma is at most `max_depth_sigma_m`.
+// The test on the leg's edge points (frame 0 of a z-up camera, metres).
 FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_height_m,
-                       double max_depth_sigma_m, const FloorCheckOptions& options);
+                       const FloorCheckOptions& options);
 
 }  // namespace omninav

@@ -109,8 +109,8 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
                                    (leg.images.size() - 1));
     result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
     if (result.motion.metric) {
-      result.floor_check = check_floor(result.edges.points, calib.mount.height_m,
-                                       options.planes_max_depth_sigma_m, options.floor_check);
+      result.floor_check =
+          check_floor(result.edges.points, calib.mount.height_m, options.floor_check);
       if (!result.floor_check.passed) {
         reject_leg_motion(&result.motion, MotionStatus::kPointsBelowFloor);
         result.edges = {};

@@ -33,7 +33,7 @@ std::vector<EdgePoint> corridor_points(double scale) {
 }
 
 TEST(FloorCheck, PassesTheTrueScale) {
-  const FloorCheck c = check_floor(corridor_points(1.0), kHeightM, 0.03, FloorCheckOptions{});
+  const FloorCheck c = check_floor(corridor_points(1.0), kHeightM, FloorCheckOptions{});
   EXPECT_TRUE(c.checked);
   EXPECT_TRUE(c.passed);
   EXPECT_EQ(c.points, 40);
@@ -43,7 +43,7 @@ TEST(FloorCheck, PassesTheTrueScale) {
 // The odometry counted more than was driven (a slip): the points sink below the floor.
 TEST(FloorCheck, FailsAScaleTooLarge) {
   for (double scale : {1.3, 2.0}) {
-    const FloorCheck c = check_floor(corridor_points(scale), kHeightM, 0.03, FloorCheckOptions{});
+    const FloorCheck c = check_floor(corridor_points(scale), kHeightM, FloorCheckOptions{});
     EXPECT_TRUE(c.checked);
     EXPECT_FALSE(c.passed) << scale;
     EXPECT_GE(c.below, 20) << scale;
@@ -53,17 +53,17 @@ TEST(FloorCheck, FailsAScaleTooLarge) {
 // One-sided: a scale too small lifts the points off the floor, as a scene without floor edges
 // does; the test passes it (it cannot tell).
 TEST(FloorCheck, CannotTellAScaleTooSmall) {
-  EXPECT_TRUE(check_floor(corridor_points(0.5), kHeightM, 0.03, FloorCheckOptions{}).passed);
+  EXPECT_TRUE(check_floor(corridor_points(0.5), kHeightM, FloorCheckOptions{}).passed);
 }
 
 TEST(FloorCheck, CountsOnlyWellMeasuredPointsLookingDown) {
   std::vector<EdgePoint> points = corridor_points(2.0);
-  for (EdgePoint& p : points) p.depth_sigma = 0.5;  // uncertain: not counted
+  for (EdgePoint& p : points) p.depth_sigma = 0.1 * p.position.norm();  // uncertain
   for (int i = 0; i < 30; ++i) {
     points.push_back(point(3.0, 0.1 * i, 0.2));   // above the horizon
     points.push_back(point(8.0, 0.1 * i, -1.3));  // 9 deg below it: could be anything
   }
-  const FloorCheck c = check_floor(points, kHeightM, 0.03, FloorCheckOptions{});
+  const FloorCheck c = check_floor(points, kHeightM, FloorCheckOptions{});
   EXPECT_EQ(c.points, 0);
   EXPECT_FALSE(c.checked);
   EXPECT_TRUE(c.passed);
@@ -72,7 +72,7 @@ TEST(FloorCheck, CountsOnlyWellMeasuredPointsLookingDown) {
 TEST(FloorCheck, AStrayPointDoesNotFailALeg) {
   std::vector<EdgePoint> points = corridor_points(1.0);
   points.push_back(point(1.0, 1.0, -2.5));  // a mismatch, far below
-  EXPECT_TRUE(check_floor(points, kHeightM, 0.03, FloorCheckOptions{}).passed);
+  EXPECT_TRUE(check_floor(points, kHeightM, FloorCheckOptions{}).passed);
 }
 
 TEST(ImageProblem, MissingFlatRepeatedOrUsable) {

@@ -65,6 +65,50 @@ TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
   EXPECT_NE(md.find("collision"), std::string::npos);
 }
 
+// Faults are tallied per kind over a configuration's runs, and the markdown shows each kind that
+// was asked for.
+TEST(Evaluation, FaultsTalliedPerKind) {
+  EvalOptions options;
+  options.faults = parse_fault_spec("drop=0.1,slip=0.05,bump=0.01", "faults");
+  const EvalConfig c;
+  const auto fault = [](FaultKind kind, bool noticed, bool trusted, bool wrong) {
+    JudgedFault f;
+    f.fault.kind = kind;
+    f.noticed = noticed;
+    f.trusted = trusted;
+    f.wrong = wrong;
+    return f;
+  };
+  EvalRecord a = record(c, true, false, 0.9, 0.5, 10), b = record(c, true, false, 0.8, 0.5, 11);
+  a.faults = {fault(FaultKind::kDrop, true, true, false),
+              fault(FaultKind::kSlip, false, true, true)};
+  b.faults = {fault(FaultKind::kDrop, true, false, false),
+              fault(FaultKind::kSlip, false, false, false)};
+  a.trusted_legs = 9;
+  a.wrong_trusted_legs = 1;
+  b.trusted_legs = 10;
+  const std::vector<EvalSummary> s = summarize({a, b}, options);
+  ASSERT_EQ(s.size(), 1u);
+  const FaultTally& drop = s[0].faults[static_cast<int>(FaultKind::kDrop)];
+  const FaultTally& slip = s[0].faults[static_cast<int>(FaultKind::kSlip)];
+  EXPECT_EQ(drop.injected, 2);
+  EXPECT_EQ(drop.noticed, 2);
+  EXPECT_EQ(drop.trusted, 1);
+  EXPECT_EQ(slip.injected, 2);
+  EXPECT_EQ(slip.wrong, 1);
+  EXPECT_EQ(s[0].trusted_legs, 19);
+  EXPECT_EQ(s[0].wrong_trusted_legs, 1);
+  const std::string md = eval_markdown(s, {a, b}, options);
+  EXPECT_NE(md.find("| sectors@2m | drop | 2 | 2 | 1 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sectors@2m | slip | 2 | 0 | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sectors@2m | bump | 0 | 0 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sectors@2m | all legs | | | 19 | 1 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| black |"), std::string::npos) << md;
+  const nlohmann::json doc = nlohmann::json::parse(eval_json({a, b}, s, options));
+  EXPECT_EQ(doc["faults"], "drop=0.1,slip=0.05,bump=0.01");
+  EXPECT_EQ(doc["summary"][0]["faults"]["slip"]["leg_wrong"], 1);
+}
+
 TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
   const RunOptions o = run_options_for({DecisionStrategy::kSectors, 0.0}, 3);
   EXPECT_EQ(o.seed, 3u);

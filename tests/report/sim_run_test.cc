@@ -65,6 +65,54 @@ TEST(SimRun, CornerTurnsIntoTheBranchAndReachesTheGoal) {
   EXPECT_EQ(run.map_world.floor_boundary.size(), run.map_world.floor_boundary_stop.size());
 }
 
+RunResult run_with_faults(const std::string& spec, int stops) {
+  RunOptions options;
+  options.seed = 3;
+  options.max_stops = stops;
+  options.faults = parse_fault_spec(spec, "faults");
+  return run_simulation(load_world("corridor_20m"), load_calibration("default"), options);
+}
+
+// Every leg slips (the robot drives half of what odometry says): the points sink below the floor
+// and the navigator trusts none of those legs; never a wrong leg taken as good.
+TEST(SimRunFaults, SlippingLegsAreNeverTrusted) {
+  const RunResult run = run_with_faults("slip=1", 3);
+  ASSERT_EQ(run.stops.size(), 3u);
+  EXPECT_FALSE(run.collision);
+  EXPECT_EQ(run.wrong_trusted_legs, 0);
+  int slips = 0;
+  for (const JudgedFault& f : run.faults) {
+    if (f.fault.kind != FaultKind::kSlip) continue;
+    ++slips;
+    EXPECT_FALSE(f.trusted) << f.response;
+  }
+  EXPECT_GE(slips, 1);
+  for (const JudgedStop& s : run.stops) {
+    if (s.stop.odometry_distance_m > 0.0) {
+      EXPECT_EQ(s.stop.motion_status, MotionStatus::kPointsBelowFloor);
+    }
+  }
+}
+
+// Missing, black and frozen images are all noticed and retaken; the legs stay right; run.json
+// lists every fault with the navigator's response.
+TEST(SimRunFaults, BadImagesAreNoticedAndRetaken) {
+  const RunResult run = run_with_faults("drop=0.15,black=0.1,freeze=0.15", 3);
+  EXPECT_FALSE(run.collision);
+  EXPECT_EQ(run.wrong_trusted_legs, 0);
+  ASSERT_GE(run.faults.size(), 3u);
+  for (const JudgedFault& f : run.faults) {
+    EXPECT_TRUE(f.noticed) << to_string(f.fault.kind) << " at image " << f.fault.capture;
+  }
+  int trusted = 0;
+  for (const JudgedStop& s : run.stops) trusted += s.trusted;
+  EXPECT_GE(trusted, 2);
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  EXPECT_EQ(doc["faults"]["injected"].size(), run.faults.size());
+  EXPECT_NE(doc["faults"]["injected"][0]["response"].get<std::string>().find("retaken"),
+            std::string::npos);
+}
+
 // Every camera drives (issue 10 §4): the renderer draws the user's own camera model and the
 // navigator runs on it with the same defaults. A 1280x960 Mei camera with distortion and a
 // 1024x768 OCamCalib camera with another field of view (calib/*.yaml), in both worlds.
