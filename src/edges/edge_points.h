@@ -82,7 +82,8 @@ struct EdgeResult {
 // Measures 3-D edge points of one leg (seed 000 §III.B): Canny edges of frame 0, each followed
 // frame by frame along its epipolar curve (the rays of its epipolar plane, projected through the
 // camera model, sampled in inverse depth) by ZNCC template matching against its appearance in the
-// previous frame, refined to sub-pixel, then triangulated. `cam0_from_camk[k]` is the leg's
+// previous frame, refined to sub-pixel, then triangulated (the steps: edges/edge_steps.h).
+// `cam0_from_camk[k]` is the leg's
 // motion; frames without one are skipped. `units_per_metre` converts the depth range: 1 for a
 // metric leg; for a unit-scale leg, 1 / (an assumed leg length in metres).
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
