@@ -54,7 +54,7 @@ void BM_PlanesAndDecision(benchmark::State& state) {
   const LegData& d = leg();
   const auto edges = omninav::measure_edges(d.images, d.calib.camera, d.poses, {});
   const omninav::PipelineOptions options;
-  const auto points = omninav::plane_input_points(edges, d.calib, options, 1.0);
+  const auto points = omninav::plane_input_points(edges, d.calib, options);
   std::vector<omninav::Rigid3d> cameras;
   for (const auto& p : d.poses) {
     if (p) cameras.push_back(*p);

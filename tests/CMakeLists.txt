@@ -57,6 +57,8 @@ omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
   DEPS omninav::navigation LABELS unit_asan)
+omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
+  DEPS omninav::pipeline LABELS unit)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc

@@ -7,7 +7,6 @@
 
 #include "camera/image.h"
 #include "common/error.h"
-#include "common/units.h"
 #include "edges/canny.h"
 #include "edges/edge_steps.h"
 
@@ -198,11 +197,9 @@ void tally(const std::vector<Eigen::Vector2i>& candidates, const std::vector<Edg
 
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
-                         const EdgeOptions& reference_options, double units_per_metre) {
+                         const EdgeOptions& reference_options) {
   reference_options.check();
   const EdgeOptions options = reference_options.at_scale(camera.pixel_scale());
-  if (!(units_per_metre > 0.0))
-    throw_input_error("edge options", 0, "units_per_metre", "must be > 0");
   const auto start = std::chrono::steady_clock::now();
   EdgeResult result;
   if (images.empty() || images[0].empty() || cam0_from_camk.size() != images.size()) return result;
@@ -225,8 +222,8 @@ EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camer
                        gx,
                        gy,
                        baseline,
-                       1.0 / (options.max_depth_m * units_per_metre),
-                       1.0 / (options.min_depth_m * units_per_metre),
+                       1.0 / options.max_depth_m,
+                       1.0 / options.min_depth_m,
                        std::sin(options.min_edge_curve_angle_deg * M_PI / 180.0),
                        options.min_parallax_deg * M_PI / 180.0,
                        options};

@@ -44,7 +44,7 @@ struct EdgeOptions {
 
 // A measured 3-D edge point, in the first camera's frame (frame 0 of the leg).
 struct EdgePoint {
-  Eigen::Vector3d position;   // metres when the leg's motion is metric
+  Eigen::Vector3d position;   // in the unit of the motion's translations (metres)
   Eigen::Vector2d pixel;      // where it was detected in frame 0
   Eigen::Vector2d gradient;   // unit image gradient direction there
   double depth = 0.0;         // along the frame-0 ray
@@ -84,10 +84,10 @@ struct EdgeResult {
 // camera model, sampled in inverse depth) by ZNCC template matching against its appearance in the
 // previous frame, refined to sub-pixel, then triangulated (the steps: edges/edge_steps.h).
 // `cam0_from_camk[k]` is the leg's
-// motion; frames without one are skipped. `units_per_metre` converts the depth range: 1 for a
-// metric leg; for a unit-scale leg, 1 / (an assumed leg length in metres).
+// motion, translations in metres (process_leg scales a leg without odometry to an assumed
+// length); frames without one are skipped.
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
-                         const EdgeOptions& options, double units_per_metre = 1.0);
+                         const EdgeOptions& options);
 
 }  // namespace omninav

@@ -42,7 +42,7 @@ struct FramePose {
 };
 
 // The epipolar curve of a frame-0 ray in frame k: the pixels of R r0 + rho t over inverse depth
-// rho (in the leg's length unit). It bends (a mirror's image of a line of sight), so it is
+// rho (1 / metres). It bends (a mirror's image of a line of sight), so it is
 // sampled rather than intersected.
 class EpipolarCurve {
  public:

@@ -7,32 +7,17 @@
 
 namespace omninav {
 
-namespace {
-
-// Plane options are lengths in metres; a unit-scale leg measures in its own units.
-PlaneOptions scaled(PlaneOptions o, double units_per_metre) {
-  o.max_side_m *= units_per_metre;
-  o.side_sample_m *= units_per_metre;
-  o.min_support_radius_m *= units_per_metre;
-  o.visibility_margin_m *= units_per_metre;
-  o.interpolation_spacing_m *= units_per_metre;
-  return o;  // support_radius_per_m and visibility_margin_per_m are ratios
-}
-
-}  // namespace
-
 std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
                                                 const PipelineOptions& options,
-                                                double units_per_metre, int* floor_edge_points) {
+                                                int* floor_edge_points) {
   std::vector<Eigen::Vector3d> points;
   for (const EdgePoint& p : edges.points) {
-    if (p.depth_sigma <= options.planes_max_depth_sigma_m * units_per_metre)
-      points.push_back(p.position);
+    if (p.depth_sigma <= options.planes_max_depth_sigma_m) points.push_back(p.position);
   }
   int added = 0;
   if (options.unmeasured_floor_edges) {
     // The floor in frame 0 is z = -height (the camera is mounted z-up).
-    const double height = calib.mount.height_m * units_per_metre;
+    const double height = calib.mount.height_m;
     const double min_sin = std::sin(options.floor_edge_min_depression_deg * M_PI / 180.0);
     for (const Eigen::Vector3d& r : edges.unmeasured_rays) {
       if (-r.z() < min_sin) continue;
@@ -42,6 +27,15 @@ std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const C
   }
   if (floor_edge_points != nullptr) *floor_edge_points = added;
   return points;
+}
+
+void assume_leg_length(double assumed_leg_length_m, int num_images, LegMotion* motion) {
+  if (motion->metric || motion->status != MotionStatus::kOk || num_images < 2) return;
+  const double metres_per_unit = assumed_leg_length_m * motion->scale_frame / (num_images - 1);
+  for (FrameMotion& f : motion->frames) {
+    if (f.cam0_from_camk) f.cam0_from_camk->translation *= metres_per_unit;
+  }
+  for (MotionPoint& p : motion->points) p.position_cam0 *= metres_per_unit;
 }
 
 namespace {
@@ -96,20 +90,17 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
   // The planar solver's axis: the robot's vertical in the camera frame.
   motion_options.up_direction = calib.mount.up_in_cam();
   result.motion = estimate_leg_motion(leg.images, calib.camera, leg.odometry_m, motion_options);
+  // From here on every stage measures in metres, assumed ones without odometry.
+  assume_leg_length(options.assumed_leg_length_m, static_cast<int>(leg.images.size()),
+                    &result.motion);
   if (result.motion.status == MotionStatus::kOk) {
     std::vector<std::optional<Rigid3d>> poses;
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
-    // Without odometry the scale frame is one unit from frame 0; assume a typical leg length for
-    // the metric tolerances (depth range, plane tolerances, search range).
-    const double units_per_metre =
-        result.motion.metric ? 1.0
-                             : 1.0 / (options.assumed_leg_length_m * result.motion.scale_frame /
-                                      (leg.images.size() - 1));
-    result.edges = measure_edges(leg.images, calib.camera, poses, options.edges, units_per_metre);
+    result.edges = measure_edges(leg.images, calib.camera, poses, options.edges);
 
     const auto t_planes = std::chrono::steady_clock::now();
-    result.plane_points = plane_input_points(result.edges, calib, options, units_per_metre,
-                                             &result.floor_edge_points);
+    result.plane_points =
+        plane_input_points(result.edges, calib, options, &result.floor_edge_points);
     std::vector<Rigid3d> cameras;
     int last = -1;
     for (size_t k = 0; k < poses.size(); ++k) {
@@ -118,18 +109,16 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
         last = static_cast<int>(k);
       }
     }
-    result.planes =
-        reconstruct_planes(result.plane_points, cameras, scaled(options.planes, units_per_metre));
+    result.planes = reconstruct_planes(result.plane_points, cameras, options.planes);
     result.planes_ms = ms_since(t_planes);
 
     // Plane points (the edge points on kept triangles' sides and the points sampled on them)
     // on the floor around the robot at the last image, heights dropped (seed 000 §V).
     const auto t_decision = std::chrono::steady_clock::now();
     const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * poses[last]->inverse();
-    const double metres_per_unit = 1.0 / units_per_metre;
     const auto add = [&](const Eigen::Vector3d& p_cam0) {
-      const Eigen::Vector3d p = metres_per_unit * (robot_from_cam0 * p_cam0);
-      if (const auto q = obstacle_point(p, options)) result.floor_points.push_back(*q);
+      if (const auto q = obstacle_point(robot_from_cam0 * p_cam0, options))
+        result.floor_points.push_back(*q);
     };
     for (int i : result.planes.support) add(result.plane_points[i]);
     for (const Eigen::Vector3d& p : result.planes.samples) add(p);

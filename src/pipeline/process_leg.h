@@ -20,14 +20,17 @@ struct Leg {
   std::vector<cv::Mat> images;
   std::vector<std::string> names;
   // Per image, the odometry's distance driven since the first image (metres; see
-  // estimate_leg_motion); empty without odometry (unit scale, images taken as equally spaced).
+  // estimate_leg_motion); empty without odometry (the images taken as equally spaced over
+  // assumed_leg_length_m).
   std::vector<double> odometry_m;
 };
 
 struct PipelineOptions {
   MotionOptions motion;
   EdgeOptions edges;
-  double assumed_leg_length_m = 1.25;  // scale of the depth search when no odometry is given
+  // A leg without odometry is taken to be this long: its translations are scaled to it, so that
+  // every stage measures in (assumed) metres.
+  double assumed_leg_length_m = 1.25;
   PlaneOptions planes;
   double planes_max_depth_sigma_m = 0.03;  // edge points less certain than this do not make planes
   DecisionOptions decision;
@@ -61,7 +64,7 @@ struct PipelineOptions {
 struct LegResult {
   LegMotion motion;
   EdgeResult edges;                           // empty unless the motion was estimated
-  std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (first camera frame)
+  std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (frame 0, metres)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d>
       floor_points;              // plane points on the floor, robot frame at the last image, metres
@@ -83,10 +86,17 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
 LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options);
 
 // The points planes are built from: the edge points whose depth is certain enough, and (with
-// `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, leg units.
+// `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, metres.
 std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
                                                 const PipelineOptions& options,
-                                                double units_per_metre,
                                                 int* floor_edge_points = nullptr);
+
+// A leg estimated without odometry has unit scale (its scale frame's translation is a unit
+// vector). This scales it to metres once, right after the motion, by assuming the leg was
+// `assumed_leg_length_m` long from the first image to the last, the images equally spaced (the
+// scale frame k of n then lies k / (n - 1) of that from frame 0): every frame's translation and
+// every motion point. `metric` stays false, so that callers know the scale was assumed, not
+// measured. A metric leg, or one that is not kOk, is left as it is.
+void assume_leg_length(double assumed_leg_length_m, int num_images, LegMotion* motion);
 
 }  // namespace omninav

@@ -39,6 +39,10 @@ void PlaneOptions::check() const {
 
 namespace {
 
+// The cell of the hash grid that support queries search, in metres: a few support radii
+// (min_support_radius_m, support_radius_per_m * a few metres), so that a query visits few cells.
+constexpr double kPointGridCellM = 0.1;
+
 struct Direction {
   double azimuth_deg;
   double elevation_deg;
@@ -307,7 +311,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   const size_t m = result.candidates.size();
   result.visible_ok.assign(m, 1);
   result.dense_ok.assign(m, 0);
-  const PointGrid grid(points, 0.1);
+  const PointGrid grid(points, kPointGridCellM);
   std::vector<DirectionGrid> direction_grids;
   for (const Eigen::Vector3d& c : centres)
     direction_grids.emplace_back(points, c, options.grid_cells_per_deg);

@@ -8,7 +8,8 @@
 
 namespace omninav {
 
-// Lengths are in the points' unit (metres for a metric leg; process_leg scales them otherwise).
+// Lengths are in metres, the points' unit (process_leg scales a leg without odometry to metres
+// before any stage measures).
 struct PlaneOptions {
   // Candidate triangles: Delaunay triangulations of the points' directions (azimuth, elevation)
   // seen from each listed camera, at each grid density: one point per cell of this many degrees

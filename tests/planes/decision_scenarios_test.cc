@@ -1,6 +1,7 @@
 // The heading decision on rendered legs (issue 5): the whole per-stop pipeline on images.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "common/units.h"
@@ -98,6 +99,45 @@ TEST(DecisionScenarios, WithoutOdometryAChainedLegStillDecides) {
   EXPECT_EQ(r.motion.anchor_frame, -1);
   EXPECT_GT(r.edges.triangulated, 100);
   EXPECT_EQ(r.decision.status, DecisionStatus::kOk);
+}
+
+// Median depth of a leg's edge points (metres once process_leg has scaled the leg).
+double median_depth(const EdgeResult& edges) {
+  std::vector<double> d;
+  for (const EdgePoint& p : edges.points) d.push_back(p.depth);
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+TEST(DecisionScenarios, WithoutOdometryTheAssumedLegLengthGivesMetres) {
+  // Metres once (issue 14 §2): without odometry the leg is scaled to assumed_leg_length_m right
+  // after the motion, so with the true length assumed every later stage sees what the metric
+  // run sees.
+  const testing::RenderedLeg leg = testing::render_leg(testing::corridor_leg(0.0, 7.0, 90.0, 0.3));
+  const LegResult metric = process(leg);
+  Leg input;
+  input.images = leg.images;
+  PipelineOptions options;
+  options.assumed_leg_length_m = leg.distance_m;
+  const LegResult assumed = process_leg(input, leg.calib, options);
+  ASSERT_EQ(metric.motion.status, MotionStatus::kOk);
+  ASSERT_EQ(assumed.motion.status, MotionStatus::kOk);
+  EXPECT_TRUE(metric.motion.metric);
+  EXPECT_FALSE(assumed.motion.metric);  // still reported as not measured
+  const auto& last = assumed.motion.frames.back().cam0_from_camk;
+  ASSERT_TRUE(last.has_value());
+  EXPECT_NEAR(last->translation.norm(), leg.distance_m, 0.05 * leg.distance_m);
+  const double d_metric = median_depth(metric.edges), d_assumed = median_depth(assumed.edges);
+  std::cout << "median edge depth: metric " << d_metric << " m, assumed length " << d_assumed
+            << " m; triangulated " << metric.edges.triangulated << " / "
+            << assumed.edges.triangulated << "; decision " << to_string(assumed.decision.status)
+            << " " << assumed.decision.heading_change_rad * kDegPerRad << " deg\n";
+  EXPECT_NEAR(d_assumed, d_metric, 0.05 * d_metric);
+  EXPECT_NEAR(assumed.edges.triangulated, metric.edges.triangulated,
+              0.1 * metric.edges.triangulated);
+  ASSERT_EQ(assumed.decision.status, DecisionStatus::kOk);
+  EXPECT_LT(std::abs(assumed.decision.heading_change_rad * kDegPerRad), 15.0);
 }
 
 TEST(DecisionScenarios, FacingAWallWithNoOpeningHasNoEmptyArea) {

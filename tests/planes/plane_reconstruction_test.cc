@@ -32,7 +32,7 @@ Measured measure(const testing::LegSpec& spec) {
   }
   const EdgeResult edges = measure_edges(m.leg.images, m.leg.calib.camera, poses, EdgeOptions{});
   // The pipeline's own choice of plane input (certain edge points and unmeasured floor edges).
-  m.points = plane_input_points(edges, m.leg.calib, PipelineOptions{}, 1.0);
+  m.points = plane_input_points(edges, m.leg.calib, PipelineOptions{});
   return m;
 }
 

@@ -1,0 +1,64 @@
+#include "pipeline/process_leg.h"
+
+#include <gtest/gtest.h>
+
+#include "geometry/rigid3.h"
+
+namespace omninav {
+namespace {
+
+// A unit-scale leg of five images whose scale frame is frame 3: its translation is a unit vector.
+LegMotion unit_scale_leg() {
+  LegMotion m;
+  m.status = MotionStatus::kOk;
+  m.metric = false;
+  m.scale_frame = 3;
+  for (int k = 0; k < 5; ++k) {
+    FrameMotion f;
+    f.status = MotionStatus::kOk;
+    if (k != 2) {  // frame 2 has no estimate
+      f.cam0_from_camk = Rigid3d{rotation_z(0.01 * k), Eigen::Vector3d(k / 3.0, 0.01 * k, 0.0)};
+    }
+    m.frames.push_back(f);
+  }
+  m.points.push_back({Eigen::Vector3d(1.0, 2.0, -0.5), 0, 3});
+  return m;
+}
+
+TEST(AssumeLegLength, UnitScaleLegIsScaledToTheAssumedLength) {
+  LegMotion m = unit_scale_leg();
+  const LegMotion before = m;
+  assume_leg_length(1.25, 5, &m);
+  // Frame 3 of 5 lies 3/4 of the 1.25 m leg from frame 0.
+  const double metres_per_unit = 1.25 * 3.0 / 4.0;
+  EXPECT_NEAR(m.frames[3].cam0_from_camk->translation.norm(),
+              metres_per_unit * before.frames[3].cam0_from_camk->translation.norm(), 1e-12);
+  for (size_t k = 0; k < m.frames.size(); ++k) {
+    ASSERT_EQ(m.frames[k].cam0_from_camk.has_value(), before.frames[k].cam0_from_camk.has_value());
+    if (!m.frames[k].cam0_from_camk) continue;
+    EXPECT_TRUE(m.frames[k].cam0_from_camk->translation.isApprox(
+        metres_per_unit * before.frames[k].cam0_from_camk->translation));
+    EXPECT_EQ(m.frames[k].cam0_from_camk->rotation, before.frames[k].cam0_from_camk->rotation);
+  }
+  EXPECT_TRUE(m.points[0].position_cam0.isApprox(metres_per_unit * before.points[0].position_cam0));
+  EXPECT_FALSE(m.metric);  // the scale is assumed, not measured
+}
+
+TEST(AssumeLegLength, MetricOrFailedLegsAreLeftAlone) {
+  const LegMotion before = unit_scale_leg();
+  LegMotion metric = before;
+  metric.metric = true;
+  assume_leg_length(1.25, 5, &metric);
+  EXPECT_EQ(metric.frames[3].cam0_from_camk->translation,
+            before.frames[3].cam0_from_camk->translation);
+  EXPECT_EQ(metric.points[0].position_cam0, before.points[0].position_cam0);
+
+  LegMotion failed = before;
+  failed.status = MotionStatus::kResidualTooLarge;
+  assume_leg_length(1.25, 5, &failed);
+  EXPECT_EQ(failed.frames[3].cam0_from_camk->translation,
+            before.frames[3].cam0_from_camk->translation);
+}
+
+}  // namespace
+}  // namespace omninav
