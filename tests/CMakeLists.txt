@@ -50,12 +50,16 @@ get_target_property(opengv_includes opengv INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(opengv_reference_test SYSTEM PRIVATE ${opengv_includes})
 omninav_add_test(canny_test SOURCES edges/canny_test.cc
   DEPS omninav::edges opencv_imgproc LABELS unit_asan)
+omninav_add_test(edge_steps_test SOURCES edges/edge_steps_test.cc
+  DEPS omninav::edges LABELS unit_asan)
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/floor_boundary_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
   DEPS omninav::navigation LABELS unit_asan)
+omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
+  DEPS omninav::pipeline LABELS unit)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
