@@ -67,7 +67,8 @@ std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
   return worlds;
 }
 
-std::vector<sim::EvalConfig> parse_configs(const std::string& strategy, const std::string& ranges) {
+std::vector<report::EvalConfig> parse_configs(const std::string& strategy,
+                                              const std::string& ranges) {
   std::vector<DecisionStrategy> strategies;
   if (strategy == "sectors" || strategy == "both") strategies.push_back(DecisionStrategy::kSectors);
   if (strategy == "lines" || strategy == "both") strategies.push_back(DecisionStrategy::kLines);
@@ -86,7 +87,7 @@ std::vector<sim::EvalConfig> parse_configs(const std::string& strategy, const st
     }
     values.push_back(v);
   }
-  std::vector<sim::EvalConfig> configs;
+  std::vector<report::EvalConfig> configs;
   for (DecisionStrategy s : strategies) {
     for (double r : values) configs.push_back({s, r});
   }
@@ -94,7 +95,7 @@ std::vector<sim::EvalConfig> parse_configs(const std::string& strategy, const st
 }
 
 void run_eval(const EvalArgs& args, const Streams& io) {
-  sim::EvalOptions options;
+  report::EvalOptions options;
   options.seeds = args.seeds;
   options.jobs = args.jobs;
   options.configs = parse_configs(args.strategy, args.ranges);
@@ -117,7 +118,7 @@ void run_eval(const EvalArgs& args, const Streams& io) {
          << options.jobs << " at a time\n"
          << std::flush;
   int successes = 0;
-  const auto progress = [&](int done, int n, const sim::EvalRecord& r) {
+  const auto progress = [&](int done, int n, const report::EvalRecord& r) {
     successes += r.success;
     const int width = 30, filled = width * done / n;
     io.out << "[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
@@ -131,25 +132,25 @@ void run_eval(const EvalArgs& args, const Streams& io) {
            << " s (" << successes << " successes so far)\n"
            << std::flush;
   };
-  const auto on_run = [&](const sim::World& world, const sim::EvalRecord& r,
-                          const sim::RunResult& run) {
+  const auto on_run = [&](const sim::World& world, const report::EvalRecord& r,
+                          const report::RunResult& run) {
     if (!args.keep_runs) return;
     const std::filesystem::path run_dir =
         dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
     OutputBatch outputs;
     outputs.add_text(run_dir / "run.json",
-                     sim::run_json(run, sim::run_options_for(r.config, r.seed)));
-    sim::add_topview_png(outputs, run_dir / "topview.png", run, world);
+                     report::run_json(run, report::run_options_for(r.config, r.seed)));
+    report::add_topview_png(outputs, run_dir / "topview.png", run, world);
     outputs.commit();
   };
-  const std::vector<sim::EvalRecord> records =
-      sim::run_evaluation(worlds, calib, options, progress, on_run);
-  const std::vector<sim::EvalSummary> summary = sim::summarize(records, options);
-  const std::string md = sim::eval_markdown(summary, records, options);
+  const std::vector<report::EvalRecord> records =
+      report::run_evaluation(worlds, calib, options, progress, on_run);
+  const std::vector<report::EvalSummary> summary = report::summarize(records, options);
+  const std::string md = report::eval_markdown(summary, records, options);
   OutputBatch outputs;
-  outputs.add_text(dir / "eval.csv", sim::eval_csv(records));
-  outputs.add_text(dir / "eval.json", sim::eval_json(records, summary, options));
+  outputs.add_text(dir / "eval.csv", report::eval_csv(records));
+  outputs.add_text(dir / "eval.json", report::eval_json(records, summary, options));
   outputs.add_text(dir / "eval.md", md);
   outputs.commit();
   io.out << md << "wrote " << (dir / "eval.csv").string() << ", " << (dir / "eval.json").string()

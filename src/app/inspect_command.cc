@@ -49,7 +49,7 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   if (args.max_width != 0 && args.max_width < 64) {
     throw InputError("--max-width: must be 0 (full size) or at least 64 pixels");
   }
-  OverlayOptions overlay;
+  report::OverlayOptions overlay;
   overlay.max_width_px = args.max_width;
   overlay.check();
 
@@ -57,8 +57,8 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   if (!std::isnan(args.mount_height)) calib.mount.height_m = args.mount_height;
   const cv::Mat image = load_image(args.image, calib.camera);
 
-  const ImageStage stage = run_image_stage(image, calib, PipelineOptions{});
-  const cv::Mat drawing = draw_image_overlay(image, stage, overlay);
+  const report::ImageStage stage = report::run_image_stage(image, calib, PipelineOptions{});
+  const cv::Mat drawing = report::draw_image_overlay(image, stage, overlay);
   write_file_atomically(args.out, [&](const std::filesystem::path& tmp) {
     return cv::imwrite(tmp.string(), drawing, {cv::IMWRITE_PNG_COMPRESSION, 9});
   });

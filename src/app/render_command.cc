@@ -70,7 +70,7 @@ void run_render(const RenderArgs& args, const Streams& io) {
 
   if (!args.pose.empty()) {
     OutputBatch outputs;
-    sim::add_png(outputs, args.out, renderer.render(poses[0], args.seed));
+    report::add_png(outputs, args.out, renderer.render(poses[0], args.seed));
     outputs.commit();
     io.out << "wrote " << args.out << "\n";
     return;
@@ -85,8 +85,8 @@ void run_render(const RenderArgs& args, const Streams& io) {
     std::ostringstream name;
     name << std::setw(6) << std::setfill('0') << i << ".png";
     // Each image gets its own noise; the sequence is reproducible from --seed.
-    sim::add_png(outputs, std::filesystem::path(args.out) / name.str(),
-                 renderer.render(poses[i], args.seed + i));
+    report::add_png(outputs, std::filesystem::path(args.out) / name.str(),
+                    renderer.render(poses[i], args.seed + i));
     io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
   }
   outputs.commit();

@@ -29,7 +29,7 @@ struct RunArgs {
 };
 
 void run_run(const RunArgs& args, const Streams& io) {
-  sim::RunOptions options;
+  report::RunOptions options;
   options.seed = args.seed;
   options.max_stops = args.max_stops;
   if (args.max_stops < 0) throw InputError("--max-stops: must be >= 0 (0: the world's max_stops)");
@@ -54,8 +54,8 @@ void run_run(const RunArgs& args, const Streams& io) {
     throw InputError("--out: cannot create directory '" + args.out + "'");
   }
 
-  const sim::RunResult run =
-      sim::run_simulation(world, calib, options, [&](const sim::JudgedStop& s, int max) {
+  const report::RunResult run =
+      report::run_simulation(world, calib, options, [&](const report::JudgedStop& s, int max) {
         const StopRecord& r = s.stop;
         io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": ";
         if (std::abs(r.pre_turn_rad) > 0.0) {
@@ -74,12 +74,12 @@ void run_run(const RunArgs& args, const Streams& io) {
 
   const std::filesystem::path dir(args.out);
   OutputBatch outputs;
-  outputs.add_text(dir / "run.json", sim::run_json(run, options));
-  outputs.add_text(dir / "map.ply", sim::map_ply(run));
-  sim::add_topview_png(outputs, dir / "topview.png", run, world);
-  outputs.add_text(dir / "topview.svg", sim::topview_svg(run, world));
-  outputs.add_text(dir / "floor_boundary.csv", sim::floor_boundary_csv(run));
-  sim::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, world);
+  outputs.add_text(dir / "run.json", report::run_json(run, options));
+  outputs.add_text(dir / "map.ply", report::map_ply(run));
+  report::add_topview_png(outputs, dir / "topview.png", run, world);
+  outputs.add_text(dir / "topview.svg", report::topview_svg(run, world));
+  outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
+  report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, world);
   outputs.commit();
   io.out << (run.success     ? "success"
              : run.collision ? "collision"

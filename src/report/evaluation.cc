@@ -17,18 +17,18 @@
 #include "sim/free_path.h"
 #include "sim/render_conditions.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 constexpr double kUnlimitedRangeM = 1000.0;
 
 // The direction (mod 180 deg) of the wall or box side nearest to p.
-std::optional<double> nearest_wall_direction(const std::vector<Segment2>& segments,
+std::optional<double> nearest_wall_direction(const std::vector<sim::Segment2>& segments,
                                              const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   std::optional<double> dir;
-  for (const Segment2& s : segments) {
-    const double d = distance_to_segment(p, s.a, s.b);
+  for (const sim::Segment2& s : segments) {
+    const double d = sim::distance_to_segment(p, s.a, s.b);
     if (d < best) {
       best = d;
       dir = std::atan2(s.b.y() - s.a.y(), s.b.x() - s.a.x());
@@ -62,7 +62,7 @@ void EvalOptions::check() const {
   if (!(parallel_tolerance_deg > 0.0 && parallel_tolerance_deg < 90.0)) {
     throw InputError("parallel_tolerance_deg: must be in (0, 90)");
   }
-  apply_conditions(RenderOptions{}, conditions);  // throws naming "conditions"
+  sim::apply_conditions(sim::RenderOptions{}, conditions);  // throws naming "conditions"
 }
 
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
@@ -83,7 +83,7 @@ RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
   return options;
 }
 
-EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResult& run,
+EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const RunResult& run,
                      double parallel_tolerance_deg) {
   EvalRecord r;
   r.world = world.name;
@@ -97,11 +97,12 @@ EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResu
   r.min_clearance_m = run.min_clearance_m;
   r.map_drift_m = run.final_position_drift_m;
   r.wall_time_s = run.wall_time_s;
-  r.shortest_path_m = shortest_free_path_m(world, world.start.position_m, world.robot_radius_m);
+  r.shortest_path_m =
+      sim::shortest_free_path_m(world, world.start.position_m, world.robot_radius_m);
   if (r.success && r.shortest_path_m) {
     r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
   }
-  const std::vector<Segment2> segments = obstacle_segments(world);
+  const std::vector<sim::Segment2> segments = sim::obstacle_segments(world);
   std::vector<double> motion, edges, planes, decision, total;
   for (size_t i = 0; i < run.stops.size(); ++i) {
     const JudgedStop& s = run.stops[i];
@@ -129,9 +130,9 @@ EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResu
 }
 
 std::vector<EvalRecord> run_evaluation(
-    const std::vector<World>& worlds, const Calibration& calib, const EvalOptions& options,
+    const std::vector<sim::World>& worlds, const Calibration& calib, const EvalOptions& options,
     const std::function<void(int, int, const EvalRecord&)>& progress,
-    const std::function<void(const World&, const EvalRecord&, const RunResult&)>& on_run) {
+    const std::function<void(const sim::World&, const EvalRecord&, const RunResult&)>& on_run) {
   options.check();
   struct Task {
     size_t world;
@@ -144,7 +145,7 @@ std::vector<EvalRecord> run_evaluation(
       for (int s = 0; s < options.seeds; ++s) tasks.push_back({w, c, static_cast<uint64_t>(s)});
     }
   }
-  const RenderOptions render = apply_conditions(RenderOptions{}, options.conditions);
+  const sim::RenderOptions render = sim::apply_conditions(sim::RenderOptions{}, options.conditions);
   std::vector<EvalRecord> records(tasks.size());
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
@@ -152,7 +153,7 @@ std::vector<EvalRecord> run_evaluation(
   const auto worker = [&]() {
     for (size_t i = next++; i < tasks.size(); i = next++) {
       const Task& t = tasks[i];
-      const World& world = worlds[t.world];
+      const sim::World& world = worlds[t.world];
       EvalRecord record;
       RunResult run;
       try {
@@ -368,4 +369,4 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   return o.str();
 }
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

@@ -11,7 +11,7 @@
 #include "report/sim_run.h"
 #include "sim/world.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 // One configuration the harness compares: a decision strategy at a search range.
 struct EvalConfig {
@@ -68,16 +68,16 @@ struct EvalSummary {
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed);
 
 // Judges one finished run (SPL, Fig. 11 parallel headings, median stage times).
-EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResult& run,
+EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const RunResult& run,
                      double parallel_tolerance_deg);
 
 // Runs every world x configuration x seed, `jobs` at a time; `progress(done, total, record)` is
 // called as each run finishes (from the worker threads, serialised). Records come back in a
 // fixed order whatever the jobs.
 std::vector<EvalRecord> run_evaluation(
-    const std::vector<World>& worlds, const Calibration& calib, const EvalOptions& options,
+    const std::vector<sim::World>& worlds, const Calibration& calib, const EvalOptions& options,
     const std::function<void(int, int, const EvalRecord&)>& progress = {},
-    const std::function<void(const World&, const EvalRecord&, const RunResult&)>& on_run = {});
+    const std::function<void(const sim::World&, const EvalRecord&, const RunResult&)>& on_run = {});
 
 std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
                                    const EvalOptions& options);
@@ -88,4 +88,4 @@ std::string eval_json(const std::vector<EvalRecord>& records,
 std::string eval_markdown(const std::vector<EvalSummary>& summary,
                           const std::vector<EvalRecord>& records, const EvalOptions& options);
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

@@ -13,7 +13,7 @@
 #include "common/error.h"
 #include "edges/canny.h"
 
-namespace omninav {
+namespace omninav::report {
 
 ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
                            const PipelineOptions& options) {
@@ -202,4 +202,4 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
   return canvas;
 }
 
-}  // namespace omninav
+}  // namespace omninav::report

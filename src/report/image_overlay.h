@@ -8,7 +8,7 @@
 #include "edges/floor_boundary.h"
 #include "pipeline/process_leg.h"
 
-namespace omninav {
+namespace omninav::report {
 
 // The first, image-only stage of `omninav process` on one image, kept for looking at: where the
 // camera sees, the Canny edges the edge stage starts from, and the floor boundary
@@ -49,4 +49,4 @@ struct OverlayOptions {
 cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
                            const OverlayOptions& options = {});
 
-}  // namespace omninav
+}  // namespace omninav::report

@@ -13,7 +13,7 @@
 #include "common/units.h"
 #include "pipeline/leg_io.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 // The drawing's frame: world bounds padded by 0.5 m, scaled to about 1000 px, y up.
@@ -22,8 +22,8 @@ struct Canvas {
   double scale = 1.0;
   int width = 0, height = 0;
 
-  explicit Canvas(const World& world) {
-    std::tie(lo, hi) = floor_plan_bounds(world);
+  explicit Canvas(const sim::World& world) {
+    std::tie(lo, hi) = sim::floor_plan_bounds(world);
     lo -= Eigen::Vector2d(0.5, 0.5);
     hi += Eigen::Vector2d(0.5, 0.5);
     scale = std::min(1000.0 / (hi.x() - lo.x()), 1000.0 / (hi.y() - lo.y()));
@@ -147,11 +147,11 @@ std::string map_ply(const RunResult& run) {
 }
 
 void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
-                     const World& world) {
+                     const sim::World& world) {
   const Canvas c(world);
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto px = [&](const Eigen::Vector2d& p) { return c.pt(p); };
-  for (const Segment2& s : obstacle_segments(world))
+  for (const sim::Segment2& s : sim::obstacle_segments(world))
     cv::line(img, px(s.a), px(s.b), cv::Scalar(200, 200, 200), 2, cv::LINE_AA);
   for (const auto& p : run.map_world.edge_points)
     cv::circle(img, px(p.head<2>()), 1, cv::Scalar(230, 90, 40), -1);
@@ -176,15 +176,15 @@ void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, cons
     const cv::Point e = px(run.stops.back().estimated_end.position_m);
     cv::rectangle(img, e - cv::Point(7, 7), e + cv::Point(7, 7), cv::Scalar(0, 0, 0), cv::FILLED);
   }
-  for (const Goal& g : world.goals)
+  for (const sim::Goal& g : world.goals)
     cv::circle(img, px(g.position), static_cast<int>(g.radius_m * c.scale), cv::Scalar(0, 200, 0),
                1, cv::LINE_AA);
   add_png(batch, file, img);
 }
 
-}  // namespace omninav::sim
+}  // namespace omninav::report
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 // Text for an XML element: & < > escaped (a world's name is free text).
@@ -210,7 +210,7 @@ std::string xml_text(const std::string& text) {
 
 }  // namespace
 
-std::string topview_svg(const RunResult& run, const World& world) {
+std::string topview_svg(const RunResult& run, const sim::World& world) {
   const Canvas c(world);
   std::ostringstream o;
   o << std::fixed << std::setprecision(1);
@@ -227,7 +227,7 @@ std::string topview_svg(const RunResult& run, const World& world) {
     if (colour) o << " stroke=\"" << colour << "\" stroke-width=\"" << width << "\"";
     o << "/>\n";
   };
-  for (const Segment2& s : obstacle_segments(world)) line(s.a, s.b, nullptr, 0);
+  for (const sim::Segment2& s : sim::obstacle_segments(world)) line(s.a, s.b, nullptr, 0);
   o << "</g>\n";
   const auto dots = [&](const std::vector<Eigen::Vector2d>& points, const char* colour,
                         const char* name) {
@@ -258,7 +258,7 @@ std::string topview_svg(const RunResult& run, const World& world) {
     o << "<rect x=\"" << e.x() - 7 << "\" y=\"" << e.y() - 7
       << "\" width=\"14\" height=\"14\" fill=\"black\"><title>end</title></rect>\n";
   }
-  for (const Goal& g : world.goals) {
+  for (const sim::Goal& g : world.goals) {
     const Eigen::Vector2d q = c.to_px(g.position);
     o << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"" << g.radius_m * c.scale
       << "\" fill=\"none\" stroke=\"#00c800\"><title>goal</title></circle>\n";
@@ -279,10 +279,10 @@ std::string floor_boundary_csv(const RunResult& run) {
 }
 
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
-                            const RunResult& run, const World& world) {
+                            const RunResult& run, const sim::World& world) {
   const Canvas c(world);
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (const Segment2& s : obstacle_segments(world))
+  for (const sim::Segment2& s : sim::obstacle_segments(world))
     cv::line(img, c.pt(s.a), c.pt(s.b), cv::Scalar(210, 210, 210), 2, cv::LINE_AA);
   const auto& m = run.map_world;
   for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
@@ -296,4 +296,4 @@ void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& fil
   add_png(batch, file, img);
 }
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

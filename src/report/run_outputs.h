@@ -7,7 +7,7 @@
 #include "common/atomic_write.h"
 #include "report/sim_run.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 // A PNG file in `batch`.
 void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image);
@@ -19,15 +19,15 @@ std::string map_ply(const RunResult& run);
 // topview.png in the style of seed 000 Fig. 15/17: map points, stops, current (green) and chosen
 // (red) headings, start (triangle) and end (square), the true walls faintly.
 void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
-                     const World& world);
+                     const sim::World& world);
 // topview.svg: the same drawing as vectors (map points thinned to one per 2 cm cell), metres in
 // the world frame scaled to about 1000 px; opens in any browser or Inkscape.
-std::string topview_svg(const RunResult& run, const World& world);
+std::string topview_svg(const RunResult& run, const sim::World& world);
 // floor_boundary.csv: the floor boundary seen at each stop (seed 000 Fig. 16), world frame,
 // one row "stop,x_m,y_m" per point, after a header line.
 std::string floor_boundary_csv(const RunResult& run);
 // floor_boundary.png: those points coloured by stop over the faint true walls, with the stops.
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
-                            const RunResult& run, const World& world);
+                            const RunResult& run, const sim::World& world);
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

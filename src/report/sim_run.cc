@@ -5,8 +5,9 @@
 
 #include "sim/sim_robot_driver.h"
 
-namespace omninav::sim {
-RunResult run_simulation(const World& world, const Calibration& calib, const RunOptions& options,
+namespace omninav::report {
+RunResult run_simulation(const sim::World& world, const Calibration& calib,
+                         const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
   const auto start_time = std::chrono::steady_clock::now();
   RunResult result;
@@ -15,9 +16,9 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   NavigatorOptions nav_options = options.navigator;
   nav_options.pipeline.decision.robot_radius_m = world.robot_radius_m;  // the robot's own size
   Navigator navigator(calib, nav_options);
-  SimRobotDriver robot(world, calib, options.render, MotionNoiseOptions{}, options.seed);
+  sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
   const int max_stops = options.max_stops > 0 ? options.max_stops : world.max_stops;
-  result.min_clearance_m = clearance_m(world, world.start.position_m);
+  result.min_clearance_m = sim::clearance_m(world, world.start.position_m);
   // The map frame is the robot at its start; the judge knows where that is in the world.
   const Pose2 world_from_map = world.start;
 
@@ -29,7 +30,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
     judged.true_end = robot.truth().true_pose();
     judged.estimated_start = world_from_map * judged.stop.start_estimate;
     judged.estimated_end = world_from_map * judged.stop.end_estimate;
-    judged.clearance_m = clearance_m(world, judged.true_end.position_m);
+    judged.clearance_m = sim::clearance_m(world, judged.true_end.position_m);
     result.path_length_m += (judged.true_end.position_m - before).norm();
     result.min_clearance_m =
         std::min({result.min_clearance_m, judged.clearance_m, robot.min_clearance_m()});
@@ -62,4 +63,4 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   return result;
 }
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

@@ -9,13 +9,13 @@
 #include "sim/renderer.h"
 #include "sim/world.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 struct RunOptions {
   NavigatorOptions navigator;
   int max_stops = 0;  // 0: the world's max_stops
   uint64_t seed = 0;
-  RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
+  sim::RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
 };
 
 // What the judge saw at one stop (truth), beside what the navigator estimated.
@@ -43,7 +43,7 @@ struct RunResult {
 // Drives the simulated robot with the navigator until a goal is reached, a collision happens or
 // the stops run out. `progress` (optional) is called after every stop.
 RunResult run_simulation(
-    const World& world, const Calibration& calib, const RunOptions& options,
+    const sim::World& world, const Calibration& calib, const RunOptions& options,
     const std::function<void(const JudgedStop&, int max_stops)>& progress = {});
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

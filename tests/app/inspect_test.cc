@@ -145,7 +145,7 @@ TEST_F(InspectTest, StageIsThePipelinesFloorBoundaryOnItsEdges) {
   const Calibration calib = load_calibration("default");
   const cv::Mat image = cv::imread(render_corridor(), cv::IMREAD_GRAYSCALE);
   const PipelineOptions options;
-  const ImageStage stage = run_image_stage(image, calib, options);
+  const report::ImageStage stage = report::run_image_stage(image, calib, options);
   const FloorBoundary direct = detect_floor_boundary(image, calib, options.floor_boundary);
   ASSERT_EQ(stage.floor_boundary.distance_m, direct.distance_m);
   ASSERT_EQ(stage.boundary_pixels.size(), direct.points.size());
@@ -228,7 +228,7 @@ TEST_F(RealHypercatTest, ValidRegionIsTheMaskRingAndEdgesStayInIt) {
   const Calibration calib = load_calibration(calib_file_);
   const cv::Mat image = cv::imread(image_, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(image.empty());
-  const ImageStage stage = run_image_stage(image, calib);
+  const report::ImageStage stage = report::run_image_stage(image, calib);
   const cv::Mat ring = cv::imread(mask_, cv::IMREAD_GRAYSCALE) <= 127;  // black = usable
   EXPECT_EQ(cv::countNonZero(stage.valid != ring), 0);
   EXPECT_GT(stage.valid_pixels, 1000000);

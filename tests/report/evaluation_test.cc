@@ -8,7 +8,7 @@
 #include "report/run_outputs.h"
 #include "sim/world_io.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 EvalRecord record(const EvalConfig& c, bool success, bool collision, double spl, double clearance,
@@ -76,7 +76,7 @@ TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
 }
 
 TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
-  const World world = load_world("corridor_20m");
+  const sim::World world = sim::load_world("corridor_20m");
   RunResult run;
   run.success = true;
   run.path_length_m = 25.0;
@@ -90,7 +90,7 @@ TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
 
 // A world's name is free text: in the SVG's title it is escaped, so the file stays XML.
 TEST(TopViewSvg, EscapesTheWorldsName) {
-  World world = load_world("corridor_20m");
+  sim::World world = sim::load_world("corridor_20m");
   world.name = "hall <B> & co";
   const std::string svg = topview_svg(RunResult{}, world);
   EXPECT_NE(svg.find("hall &lt;B&gt; &amp; co"), std::string::npos);
@@ -109,4 +109,4 @@ TEST(Evaluation, BadOptionsAreNamed) {
 }
 
 }  // namespace
-}  // namespace omninav::sim
+}  // namespace omninav::report

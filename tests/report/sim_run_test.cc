@@ -10,12 +10,12 @@
 #include "report/run_outputs.h"
 #include "sim/world_io.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 // The closed loop on the default corridor: images, calibration and odometry only on the
 // navigator's side; the simulator judges.
-RunResult run_seed_1(const World& world, const std::string& calib = "default") {
+RunResult run_seed_1(const sim::World& world, const std::string& calib = "default") {
   RunOptions options;
   options.seed = 1;
   const RunResult run = run_simulation(world, load_calibration(calib), options);
@@ -27,7 +27,7 @@ RunResult run_seed_1(const World& world, const std::string& calib = "default") {
 }
 
 TEST(SimRun, Corridor20mReachesTheGoal) {
-  const World world = load_world("corridor_20m");
+  const sim::World world = sim::load_world("corridor_20m");
   const RunResult run = run_seed_1(world);
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
@@ -53,7 +53,7 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
 // The L-shaped corner of seed 000 Fig. 14: the robot must find the turn (the branch to the right)
 // and pass the closed doors beside the way without turning into them.
 TEST(SimRun, CornerTurnsIntoTheBranchAndReachesTheGoal) {
-  const World world = load_world("corner");
+  const sim::World world = sim::load_world("corner");
   const RunResult run = run_seed_1(world);
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
@@ -72,7 +72,7 @@ class OtherCameras : public ::testing::TestWithParam<std::tuple<const char*, con
 
 TEST_P(OtherCameras, ReachTheGoal) {
   const auto [world_name, calib] = GetParam();
-  const World world = load_world(world_name);
+  const sim::World world = sim::load_world(world_name);
   const RunResult run = run_seed_1(world, calib);
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
@@ -89,4 +89,4 @@ INSTANTIATE_TEST_SUITE_P(SimRun, OtherCameras,
                          });
 
 }  // namespace
-}  // namespace omninav::sim
+}  // namespace omninav::report
