@@ -59,7 +59,7 @@ omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
   DEPS omninav::report LABELS scenario)
-omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc
+omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc report/top_view_test.cc
   DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json LABELS unit)
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc

@@ -5,52 +5,16 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <set>
 #include <sstream>
 
 #include "common/atomic_write.h"
 #include "common/json_text.h"
 #include "common/units.h"
 #include "pipeline/leg_io.h"
+#include "report/top_view.h"
 
 namespace omninav::report {
 namespace {
-
-// The drawing's frame: world bounds padded by 0.5 m, scaled to about 1000 px, y up.
-struct Canvas {
-  Eigen::Vector2d lo, hi;
-  double scale = 1.0;
-  int width = 0, height = 0;
-
-  explicit Canvas(const sim::World& world) {
-    std::tie(lo, hi) = sim::floor_plan_bounds(world);
-    lo -= Eigen::Vector2d(0.5, 0.5);
-    hi += Eigen::Vector2d(0.5, 0.5);
-    scale = std::min(1000.0 / (hi.x() - lo.x()), 1000.0 / (hi.y() - lo.y()));
-    width = static_cast<int>((hi.x() - lo.x()) * scale);
-    height = static_cast<int>((hi.y() - lo.y()) * scale);
-  }
-  Eigen::Vector2d to_px(const Eigen::Vector2d& p) const {
-    return {(p.x() - lo.x()) * scale, (hi.y() - p.y()) * scale};
-  }
-  cv::Point pt(const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d q = to_px(p);
-    return cv::Point(static_cast<int>(q.x()), static_cast<int>(q.y()));
-  }
-};
-
-// One point per cell of `cell_m`, for drawings that would otherwise hold every map point.
-template <typename Points>
-std::vector<Eigen::Vector2d> thinned(const Points& points, double cell_m) {
-  std::set<std::pair<long, long>> seen;
-  std::vector<Eigen::Vector2d> out;
-  for (const auto& p : points) {
-    const Eigen::Vector2d q = p.template head<2>();
-    if (seen.insert({std::lround(q.x() / cell_m), std::lround(q.y() / cell_m)}).second)
-      out.push_back(q);
-  }
-  return out;
-}
 
 cv::Scalar stop_colour_bgr(int stop) {
   static const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255},  {44, 160, 44},
@@ -135,136 +99,28 @@ std::string map_ply(const RunResult& run) {
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int "
          "stop\nend_header\n";
   out << std::setprecision(6);
+  const auto rgb = [](const Rgb& c) {
+    return " " + std::to_string(c.r) + " " + std::to_string(c.g) + " " + std::to_string(c.b) + " ";
+  };
+  const std::string edge_rgb = rgb(kEdgePointRgb), plane_rgb = rgb(kPlanePointRgb);
   for (size_t i = 0; i < m.edge_points.size(); ++i) {
     const auto& p = m.edge_points[i];
-    out << p.x() << " " << p.y() << " " << p.z() << " 40 90 230 " << m.edge_stop[i] << "\n";
+    out << p.x() << " " << p.y() << " " << p.z() << edge_rgb << m.edge_stop[i] << "\n";
   }
   for (size_t i = 0; i < m.plane_points.size(); ++i) {
     const auto& p = m.plane_points[i];
-    out << p.x() << " " << p.y() << " " << p.z() << " 250 150 30 " << m.plane_stop[i] << "\n";
+    out << p.x() << " " << p.y() << " " << p.z() << plane_rgb << m.plane_stop[i] << "\n";
   }
   return out.str();
 }
 
 void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
                      const sim::World& world) {
-  const Canvas c(world);
-  cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto px = [&](const Eigen::Vector2d& p) { return c.pt(p); };
-  for (const sim::Segment2& s : sim::obstacle_segments(world))
-    cv::line(img, px(s.a), px(s.b), cv::Scalar(200, 200, 200), 2, cv::LINE_AA);
-  for (const auto& p : run.map_world.edge_points)
-    cv::circle(img, px(p.head<2>()), 1, cv::Scalar(230, 90, 40), -1);
-  for (const auto& p : run.map_world.plane_points)
-    cv::circle(img, px(p.head<2>()), 1, cv::Scalar(30, 150, 250), -1);
-  const double arrow = 0.6;
-  for (const JudgedStop& s : run.stops) {
-    const Pose2& e = s.estimated_end;
-    const Eigen::Vector2d current = e.position_m + arrow * e.forward();
-    const double chosen_heading = e.heading_rad + s.stop.executed_turn_rad;
-    const Eigen::Vector2d chosen =
-        e.position_m + arrow * Eigen::Vector2d(std::cos(chosen_heading), std::sin(chosen_heading));
-    cv::line(img, px(s.estimated_start.position_m), px(e.position_m), cv::Scalar(120, 120, 120), 1,
-             cv::LINE_AA);
-    cv::line(img, px(e.position_m), px(current), cv::Scalar(0, 170, 0), 2, cv::LINE_AA);
-    cv::line(img, px(e.position_m), px(chosen), cv::Scalar(0, 0, 220), 2, cv::LINE_AA);
-  }
-  if (!run.stops.empty()) {
-    const cv::Point s = px(run.stops.front().estimated_start.position_m);
-    std::vector<cv::Point> tri = {s + cv::Point(0, -9), s + cv::Point(-8, 6), s + cv::Point(8, 6)};
-    cv::fillConvexPoly(img, tri, cv::Scalar(0, 0, 0), cv::LINE_AA);
-    const cv::Point e = px(run.stops.back().estimated_end.position_m);
-    cv::rectangle(img, e - cv::Point(7, 7), e + cv::Point(7, 7), cv::Scalar(0, 0, 0), cv::FILLED);
-  }
-  for (const sim::Goal& g : world.goals)
-    cv::circle(img, px(g.position), static_cast<int>(g.radius_m * c.scale), cv::Scalar(0, 200, 0),
-               1, cv::LINE_AA);
-  add_png(batch, file, img);
+  add_png(batch, file, draw_topview_png(topview_scene(run, world)));
 }
-
-}  // namespace omninav::report
-
-namespace omninav::report {
-namespace {
-
-// Text for an XML element: & < > escaped (a world's name is free text).
-std::string xml_text(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string topview_svg(const RunResult& run, const sim::World& world) {
-  const Canvas c(world);
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(1);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << c.width << "\" height=\"" << c.height
-    << "\" viewBox=\"0 0 " << c.width << " " << c.height << "\">\n"
-    << "<title>omninav run: " << xml_text(world.name) << ", seed " << run.seed << "</title>\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"#c8c8c8\" "
-       "stroke-width=\"2\">\n";
-  const auto line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* colour,
-                        double width) {
-    const Eigen::Vector2d p = c.to_px(a), q = c.to_px(b);
-    o << "<line x1=\"" << p.x() << "\" y1=\"" << p.y() << "\" x2=\"" << q.x() << "\" y2=\"" << q.y()
-      << "\"";
-    if (colour) o << " stroke=\"" << colour << "\" stroke-width=\"" << width << "\"";
-    o << "/>\n";
-  };
-  for (const sim::Segment2& s : sim::obstacle_segments(world)) line(s.a, s.b, nullptr, 0);
-  o << "</g>\n";
-  const auto dots = [&](const std::vector<Eigen::Vector2d>& points, const char* colour,
-                        const char* name) {
-    o << "<g fill=\"" << colour << "\"><desc>" << name << "</desc>\n";
-    for (const Eigen::Vector2d& p : points) {
-      const Eigen::Vector2d q = c.to_px(p);
-      o << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"1.2\"/>\n";
-    }
-    o << "</g>\n";
-  };
-  dots(thinned(run.map_world.plane_points, 0.02), "#fa9620", "plane points");
-  dots(thinned(run.map_world.edge_points, 0.02), "#285ae6", "3-D edge points");
-  const double arrow = 0.6;
-  for (const JudgedStop& s : run.stops) {
-    const Pose2& e = s.estimated_end;
-    const double chosen = e.heading_rad + s.stop.executed_turn_rad;
-    line(s.estimated_start.position_m, e.position_m, "#787878", 1);
-    line(e.position_m, e.position_m + arrow * e.forward(), "#00aa00", 2.5);
-    line(e.position_m, e.position_m + arrow * Eigen::Vector2d(std::cos(chosen), std::sin(chosen)),
-         "#dc0000", 2.5);
-  }
-  if (!run.stops.empty()) {
-    const Eigen::Vector2d s = c.to_px(run.stops.front().estimated_start.position_m);
-    const Eigen::Vector2d e = c.to_px(run.stops.back().estimated_end.position_m);
-    o << "<polygon points=\"" << s.x() << "," << s.y() - 9 << " " << s.x() - 8 << "," << s.y() + 6
-      << " " << s.x() + 8 << "," << s.y() + 6
-      << "\" fill=\"black\"><title>start</title></polygon>\n";
-    o << "<rect x=\"" << e.x() - 7 << "\" y=\"" << e.y() - 7
-      << "\" width=\"14\" height=\"14\" fill=\"black\"><title>end</title></rect>\n";
-  }
-  for (const sim::Goal& g : world.goals) {
-    const Eigen::Vector2d q = c.to_px(g.position);
-    o << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"" << g.radius_m * c.scale
-      << "\" fill=\"none\" stroke=\"#00c800\"><title>goal</title></circle>\n";
-  }
-  o << "</svg>\n";
-  return o.str();
+  return draw_topview_svg(topview_scene(run, world));
 }
 
 std::string floor_boundary_csv(const RunResult& run) {
@@ -280,17 +136,17 @@ std::string floor_boundary_csv(const RunResult& run) {
 
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
                             const RunResult& run, const sim::World& world) {
-  const Canvas c(world);
-  cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const TopViewFrame c(world);
+  cv::Mat img(c.height_px, c.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
   for (const sim::Segment2& s : sim::obstacle_segments(world))
-    cv::line(img, c.pt(s.a), c.pt(s.b), cv::Scalar(210, 210, 210), 2, cv::LINE_AA);
+    cv::line(img, c.pixel(s.a), c.pixel(s.b), cv::Scalar(210, 210, 210), 2, cv::LINE_AA);
   const auto& m = run.map_world;
   for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
-    cv::circle(img, c.pt(m.floor_boundary[i]), 2, stop_colour_bgr(m.floor_boundary_stop[i]), -1,
+    cv::circle(img, c.pixel(m.floor_boundary[i]), 2, stop_colour_bgr(m.floor_boundary_stop[i]), -1,
                cv::LINE_AA);
   }
   for (const JudgedStop& s : run.stops) {
-    cv::circle(img, c.pt(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2,
+    cv::circle(img, c.pixel(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2,
                cv::LINE_AA);
   }
   add_png(batch, file, img);

@@ -16,12 +16,11 @@ void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Ma
 std::string run_json(const RunResult& run, const RunOptions& options);
 // map.ply: the map's edge points (blue) and plane points (orange), world frame, ASCII PLY.
 std::string map_ply(const RunResult& run);
-// topview.png in the style of seed 000 Fig. 15/17: map points, stops, current (green) and chosen
-// (red) headings, start (triangle) and end (square), the true walls faintly.
+// topview.png: the run's top view (report/top_view.h, topview_scene) drawn by draw_topview_png.
 void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run,
                      const sim::World& world);
-// topview.svg: the same drawing as vectors (map points thinned to one per 2 cm cell), metres in
-// the world frame scaled to about 1000 px; opens in any browser or Inkscape.
+// topview.svg: the same scene as vectors (draw_topview_svg: map points thinned to one per 2 cm
+// cell), metres in the world frame scaled to about 1000 px; opens in any browser or Inkscape.
 std::string topview_svg(const RunResult& run, const sim::World& world);
 // floor_boundary.csv: the floor boundary seen at each stop (seed 000 Fig. 16), world frame,
 // one row "stop,x_m,y_m" per point, after a header line.
