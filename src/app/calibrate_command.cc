@@ -74,7 +74,12 @@ void add_calibrate_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--model", args->model, "Camera model: mei or hyperboloid")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Calibration YAML to write; FILE.report.png goes beside it");
-  cmd->callback([args, &io]() { run_calibrate(*args, io); });
+  cmd->callback([args, &io]() {
+    naming_flags({{"", "images folder", "--images"},
+                  {"board", "cols x rows", "--board"},
+                  {"board", "square_m", "--square"}},
+                 [&] { run_calibrate(*args, io); });
+  });
 }
 
 }  // namespace omninav::app

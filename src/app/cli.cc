@@ -96,6 +96,16 @@ void apply_motion_flag(const std::string& value, MotionOptions* options) {
   options->floor_prior = *solver != RelativePoseSolver::kEightPoint;
 }
 
+void rethrow_naming_flag(const InputError& e, std::initializer_list<FlagOf> flags) {
+  for (const FlagOf& f : flags) {
+    const bool options_field = *f.source != '\0';
+    if (e.field() != f.field || (options_field && e.file() != f.source)) continue;
+    throw_input_error(options_field ? "" : e.file(), options_field ? 0 : e.line(), f.flag,
+                      e.problem());
+  }
+  throw;  // the error being handled, unchanged
+}
+
 CLI::Validator finite_number() {
   return CLI::Validator(
       [](const std::string& value) -> std::string {

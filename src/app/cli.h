@@ -1,9 +1,11 @@
 #pragma once
 
+#include <initializer_list>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "motion/leg_motion.h"
 
 namespace CLI {
@@ -42,6 +44,31 @@ void apply_motion_flag(const std::string& value, MotionOptions* options);
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
     "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
+
+// The library names its own inputs, the CLI its flags: which flag sets a library field. `source`
+// is the library's name for the options holding the field ("eval options", "board"), dropped
+// from the message since the flag says it all; or "" for a field of any file, whose name (the
+// user's path) stays.
+struct FlagOf {
+  const char* source;
+  const char* field;
+  const char* flag;
+};
+
+// Rethrows the InputError being handled naming the flag of its field, if `flags` has it, e.g.
+// "leg: images folder: not a directory" -> "leg: --images: not a directory"; as it is otherwise.
+// Only for use inside a catch block (naming_flags).
+[[noreturn]] void rethrow_naming_flag(const InputError& e, std::initializer_list<FlagOf> flags);
+
+// Runs a command's body, its InputErrors naming the command's flags.
+template <typename Body>
+auto naming_flags(std::initializer_list<FlagOf> flags, Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    rethrow_naming_flag(e, flags);
+  }
+}
 
 // Strict flag values. CLI11's own conversions accept "nan", "inf" and hex floats for doubles and
 // wrap "-1" to 2^64 - 1 for unsigned types; these validators (option->check(...)) refuse them:

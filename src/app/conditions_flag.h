@@ -2,21 +2,15 @@
 
 #include <string>
 
-#include "common/error.h"
+#include "app/cli.h"
 #include "sim/render_conditions.h"
 
 namespace omninav::app {
 
 // `--conditions LIST` (render, run, eval): sim::apply_conditions, its InputError naming the flag.
 inline sim::RenderOptions conditions_flag(const sim::RenderOptions& base, const std::string& list) {
-  try {
-    return sim::apply_conditions(base, list);
-  } catch (const InputError& e) {
-    std::string what = e.what();
-    const std::string library = "render options: conditions: ";
-    if (what.rfind(library, 0) == 0) what = what.substr(library.size());
-    throw InputError("--conditions: " + what);
-  }
+  return naming_flags({{"render options", "conditions", "--conditions"}},
+                      [&] { return sim::apply_conditions(base, list); });
 }
 
 // The help text of --conditions.

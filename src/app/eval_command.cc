@@ -182,7 +182,12 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_flag("!--no-runs", args->keep_runs, "Do not write each run's run.json and topview.png");
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
-  cmd->callback([args, &io]() { run_eval(*args, io); });
+  cmd->callback([args, &io]() {
+    naming_flags({{"eval options", "seeds", "--seeds"},
+                  {"eval options", "jobs", "--jobs"},
+                  {"eval options", "configs", "--strategy"}},
+                 [&] { run_eval(*args, io); });
+  });
 }
 
 }  // namespace omninav::app

@@ -107,7 +107,9 @@ void add_process_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--out", args->out, "Output directory (motion.json, ...)");
   cmd->add_option("--seed", args->seed, "RANSAC seed")->check(seed_value())->capture_default_str();
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
-  cmd->callback([args, &io]() { run_process(*args, io); });
+  cmd->callback([args, &io]() {
+    naming_flags({{"", "images folder", "--images"}}, [&] { run_process(*args, io); });
+  });
 }
 
 }  // namespace omninav::app

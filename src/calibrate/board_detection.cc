@@ -11,12 +11,12 @@ namespace omninav {
 void BoardSpec::check() const {
   // findChessboardCornersSB needs at least 3 x 3 inner corners to tell the board's axes apart.
   if (cols < 3 || rows < 3) {
-    throw_input_error("--board", 0, "",
+    throw_input_error("board", 0, "cols x rows",
                       "needs at least 3x3 inner corners (got " + std::to_string(cols) + "x" +
                           std::to_string(rows) + ")");
   }
   if (!(square_m > 0.0) || !std::isfinite(square_m)) {
-    throw_input_error("--square", 0, "", "must be a square size > 0 in metres");
+    throw_input_error("board", 0, "square_m", "must be a square size > 0 in metres");
   }
 }
 

@@ -16,7 +16,7 @@ struct BoardSpec {
   int rows = 0;
   double square_m = 0.0;
 
-  void check() const;  // InputError naming board / square
+  void check() const;  // InputError naming "board" and cols x rows or square_m
   int corner_count() const { return cols * rows; }
   std::vector<Eigen::Vector3d> corners_in_board() const;
 };

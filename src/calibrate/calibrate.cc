@@ -92,16 +92,17 @@ bool natural_less(const std::string& a, const std::string& b) {
 
 CalibrationImages load_calibration_images(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw_input_error(dir, 0, "--images", "not a directory");
+  if (!fs::is_directory(dir, ec)) throw_input_error(dir, 0, "images folder", "not a directory");
   std::vector<std::string> names;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     if (entry.is_regular_file() && is_calibration_image(entry.path())) {
       names.push_back(entry.path().filename().string());
     }
   }
-  if (ec) throw_input_error(dir, 0, "--images", "cannot list directory: " + ec.message());
+  if (ec) throw_input_error(dir, 0, "images folder", "cannot list directory: " + ec.message());
   if (names.empty())
-    throw_input_error(dir, 0, "--images", "no JPEG, PNG, BMP, TIFF or PGM image in the folder");
+    throw_input_error(dir, 0, "images folder",
+                      "no JPEG, PNG, BMP, TIFF or PGM image in the folder");
   std::sort(names.begin(), names.end(), natural_less);
   CalibrationImages images;
   images.dir = dir;
@@ -295,15 +296,17 @@ std::string hyperboloid_step(const std::vector<BoardView>& views, const Calibrat
   return "";
 }
 
-// Too few boards is the input's fault (wrong --board, or the board out of view): an InputError.
+// Too few boards is the input's fault (a wrong board size, or the board out of view): an
+// InputError.
 void check_enough_views(const CalibrationImages& images, size_t views,
                         const CalibrateOptions& options) {
   if (static_cast<int>(views) >= options.min_views) return;
-  throw_input_error(images.dir, 0, "--images",
+  throw_input_error(images.dir, 0, "images folder",
                     "only " + std::to_string(views) + " of " + std::to_string(images.grays.size()) +
                         " images show the whole " + std::to_string(options.board.cols) + "x" +
                         std::to_string(options.board.rows) + " board (need at least " +
-                        std::to_string(options.min_views) + "; check --board)");
+                        std::to_string(options.min_views) +
+                        "; check the board's inner corner count)");
 }
 
 }  // namespace

@@ -22,9 +22,17 @@ std::string input_error_message(const std::string& file, int line, const std::st
   return msg;
 }
 
+InputError::InputError(const std::string& file, int line, const std::string& field,
+                       const std::string& problem)
+    : std::runtime_error(input_error_message(file, line, field, problem)),
+      file_(file),
+      line_(line),
+      field_(field),
+      problem_(problem) {}
+
 void throw_input_error(const std::string& file, int line, const std::string& field,
                        const std::string& problem) {
-  throw InputError(input_error_message(file, line, field, problem));
+  throw InputError(file, line, field, problem);
 }
 
 }  // namespace omninav

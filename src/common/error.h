@@ -9,9 +9,27 @@ namespace omninav {
 // impossible parameter. The message is one line and names the file and field (and the line when
 // known), e.g. "calib.yaml:4: mirror.a: must be > 0 (got -0.03)". The CLI prints it and exits 2.
 // Geometric failure is never an InputError: it is a return value of the algorithm.
+//
+// The library names its own inputs (a file, an options struct, a field such as "images folder");
+// the CLI, which knows its flags, may rethrow an error about one of them naming the flag instead
+// (app/cli.h, naming_flags), from the parts kept here.
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  using std::runtime_error::runtime_error;  // a message given whole: its parts are empty
+  // "<file>:<line>: <field>: <problem>" as input_error_message formats it.
+  InputError(const std::string& file, int line, const std::string& field,
+             const std::string& problem);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string file_;
+  int line_ = 0;
+  std::string field_;
+  std::string problem_;
 };
 
 // Formats "<file>:<line>: <field>: <problem>"; line <= 0 omits the line, an empty file or field

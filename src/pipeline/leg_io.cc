@@ -18,7 +18,8 @@ namespace omninav {
 Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw_input_error(dir.string(), 0, "--images", "not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw_input_error(dir.string(), 0, "images folder", "not a directory");
   std::vector<fs::path> files;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     // Hidden files (such as another writer's temporary files) are not images of the leg.
@@ -29,12 +30,13 @@ Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm")
       files.push_back(entry.path());
   }
-  if (ec) throw_input_error(dir.string(), 0, "--images", "cannot list directory: " + ec.message());
+  if (ec)
+    throw_input_error(dir.string(), 0, "images folder", "cannot list directory: " + ec.message());
   std::sort(files.begin(), files.end(),
             [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
   if (files.size() < 2) {
     throw_input_error(
-        dir.string(), 0, "--images",
+        dir.string(), 0, "images folder",
         "needs at least two PNG, JPEG or PGM images (found " + std::to_string(files.size()) + ")");
   }
   Leg leg;

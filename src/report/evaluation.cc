@@ -56,11 +56,13 @@ std::string EvalConfig::label() const {
 }
 
 void EvalOptions::check() const {
-  if (seeds < 1) throw InputError("--seeds: must be >= 1");
-  if (jobs < 1) throw InputError("--jobs: must be >= 1");
-  if (configs.empty()) throw InputError("--strategy: at least one configuration is needed");
+  if (seeds < 1) throw_input_error("eval options", 0, "seeds", "must be >= 1");
+  if (jobs < 1) throw_input_error("eval options", 0, "jobs", "must be >= 1");
+  if (configs.empty()) {
+    throw_input_error("eval options", 0, "configs", "at least one configuration is needed");
+  }
   if (!(parallel_tolerance_deg > 0.0 && parallel_tolerance_deg < 90.0)) {
-    throw InputError("parallel_tolerance_deg: must be in (0, 90)");
+    throw_input_error("eval options", 0, "parallel_tolerance_deg", "must be in (0, 90)");
   }
   sim::apply_conditions(sim::RenderOptions{}, conditions);  // throws naming "conditions"
 }

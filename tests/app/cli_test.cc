@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -215,6 +216,44 @@ TEST_F(CliTest, MotionSolverIsNamedAndBadNamesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "p"));
   EXPECT_FALSE(fs::exists(dir_ / "run"));
   EXPECT_FALSE(fs::exists(dir_ / "eval"));
+}
+
+// The library names its own fields (EvalOptions' "seeds", a leg's "images folder"); the CLI
+// names the flag that sets them, keeping the user's path.
+TEST_F(CliTest, LibraryFieldsAreNamedByTheirFlags) {
+  const std::string out = (dir_ / "eval").string();
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--seeds", "0", "--out", out}),
+                        "omninav: error: --seeds: must be >= 1\n");
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--jobs", "0", "--out", out}),
+                        "omninav: error: --jobs: must be >= 1\n");
+  EXPECT_FALSE(fs::exists(dir_ / "eval"));
+  const std::string nowhere = (dir_ / "nowhere").string();
+  expect_one_line_error(run({"process", "--images", nowhere, "--out", (dir_ / "p").string()}),
+                        "omninav: error: " + nowhere + ": --images: not a directory\n");
+}
+
+// The mapping itself: only the named field of the named source is renamed, with the problem
+// (and, for a file, its name and line) kept; any other error passes unchanged.
+TEST(NamingFlags, RenamesOnlyTheMappedField) {
+  const auto message = [](const std::function<void()>& body) -> std::string {
+    try {
+      naming_flags({{"eval options", "seeds", "--seeds"}, {"", "images folder", "--images"}}, body);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(message([] { throw_input_error("eval options", 0, "seeds", "must be >= 1"); }),
+            "--seeds: must be >= 1");
+  EXPECT_EQ(message([] { throw_input_error("legs", 3, "images folder", "not a directory"); }),
+            "legs:3: --images: not a directory");
+  EXPECT_EQ(message([] { throw_input_error("run options", 0, "seeds", "must be >= 1"); }),
+            "run options: seeds: must be >= 1");  // another struct's field of the same name
+  EXPECT_EQ(message([] { throw_input_error("eval options", 0, "jobs", "must be >= 1"); }),
+            "eval options: jobs: must be >= 1");
+  EXPECT_EQ(message([] { throw InputError("calib.yaml: bad"); }), "calib.yaml: bad");
+  EXPECT_EQ(message([] {}), "no error");
+  EXPECT_EQ(naming_flags({}, [] { return 7; }), 7);
 }
 
 TEST_F(CliTest, CameraProjectAndUnprojectAreInverse) {

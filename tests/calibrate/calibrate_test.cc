@@ -415,6 +415,19 @@ TEST(CalibrateUnits, AnnulusFromTheRimAndTheCamerasReflection) {
   EXPECT_GT(blank.annulus.outer_px, 400.0);
 }
 
+// The library names the board's own fields (the CLI maps them to --board and --square).
+TEST(CalibrateUnits, BoardSpecNamesItsFields) {
+  EXPECT_EQ(testing::input_error_of([] {
+              BoardSpec{2, 7, 0.03}.check();
+            }),
+            "board: cols x rows: needs at least 3x3 inner corners (got 2x7)");
+  EXPECT_EQ(testing::input_error_of([] {
+              BoardSpec{6, 7, 0.0}.check();
+            }),
+            "board: square_m: must be a square size > 0 in metres");
+  EXPECT_NO_THROW((BoardSpec{6, 7, 0.03}.check()));
+}
+
 TEST(CalibrateUnits, BoardSizeAndReportPath) {
   EXPECT_EQ(parse_board_size("6x7", "--board"), std::make_pair(6, 7));
   EXPECT_EQ(parse_board_size("11X7", "--board"), std::make_pair(11, 7));
@@ -523,15 +536,16 @@ TEST(CalibrateCli, BadArgumentsExit2) {
     return run_cli(args);
   };
   expect_one_line_error(with({"--board", "6by7"}), "--board");
-  expect_one_line_error(with({"--board", "2x7"}), "--board");
-  expect_one_line_error(with({"--square", "-0.03"}), "--square");
+  expect_one_line_error(with({"--board", "2x7"}), "--board: needs at least 3x3 inner corners");
+  expect_one_line_error(with({"--square", "-0.03"}), "--square: must be a square size > 0");
   expect_one_line_error(with({"--square", "0"}), "--square");
   expect_one_line_error(with({"--square", "abc"}), "--square");
   expect_one_line_error(with({"--model", "fisheye"}), "--model");
   expect_one_line_error(with({"--out", (dir.path() / "c.txt").string()}), "--out");
   expect_one_line_error(with({"--out", (dir.path() / "missing" / "c.yaml").string()}), "--out");
-  expect_one_line_error(with({"--images", (dir.path() / "missing").string()}), "not a directory");
-  expect_one_line_error(with({"--images", images}), "no JPEG");  // an empty folder
+  expect_one_line_error(with({"--images", (dir.path() / "missing").string()}),
+                        "missing: --images: not a directory");
+  expect_one_line_error(with({"--images", images}), "--images: no JPEG");  // an empty folder
   expect_one_line_error(run_cli({"calibrate", "--images", images, "--board", "6x7", "--out", out}),
                         "--square");
   EXPECT_EQ(file_count(dir.path()), 0u);

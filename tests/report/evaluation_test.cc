@@ -97,6 +97,7 @@ TEST(TopViewSvg, EscapesTheWorldsName) {
   EXPECT_EQ(svg.find("<B>"), std::string::npos);
 }
 
+// The library names its own fields (the CLI maps them to its flags: app/cli_test.cc).
 TEST(Evaluation, BadOptionsAreNamed) {
   EvalOptions o;
   o.seeds = 0;
@@ -104,8 +105,12 @@ TEST(Evaluation, BadOptionsAreNamed) {
     o.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--seeds"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()), "eval options: seeds: must be >= 1");
+    EXPECT_EQ(e.field(), "seeds");
   }
+  o = EvalOptions{};
+  o.configs.clear();
+  EXPECT_THROW(o.check(), InputError);
 }
 
 }  // namespace
