@@ -14,7 +14,7 @@ endif()
 add_library(omninav_test_util INTERFACE)
 target_include_directories(omninav_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
-omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc
+omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc common/stats_test.cc
   DEPS omninav::common LABELS unit_asan)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/calibration_test.cc
                               camera/camera_models_test.cc camera/foreign_calibration_test.cc

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common/error.h"
+#include "common/stats.h"
 
 namespace omninav {
 
@@ -69,10 +70,7 @@ double background_level(const std::vector<double>& profile) {
   for (const double g : profile) {
     if (std::isfinite(g)) magnitudes.push_back(std::abs(g));
   }
-  if (magnitudes.empty()) return 0.0;
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2,
-                   magnitudes.end());
-  return magnitudes[magnitudes.size() / 2];
+  return median(std::move(magnitudes));  // 0 for none
 }
 
 // The strongest edge in profile[lo, hi) (sign > 0: brightening outward only, 0: either), if it

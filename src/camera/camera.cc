@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "common/stats.h"
+
 namespace omninav {
 namespace {
 
@@ -136,11 +138,7 @@ void Camera::build_valid_mask(const cv::Mat& usable_mask) {
       if (const auto s = pixels_per_radian(Eigen::Vector2d(col, row))) scales.push_back(*s);
     }
   }
-  if (!scales.empty()) {
-    auto mid = scales.begin() + static_cast<std::ptrdiff_t>(scales.size() / 2);
-    std::nth_element(scales.begin(), mid, scales.end());
-    median_pixels_per_radian_ = *mid;
-  }
+  if (!scales.empty()) median_pixels_per_radian_ = median(std::move(scales));
 }
 
 }  // namespace omninav

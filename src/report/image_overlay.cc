@@ -11,6 +11,7 @@
 
 #include "camera/image.h"
 #include "common/error.h"
+#include "common/stats.h"
 #include "edges/canny.h"
 
 namespace omninav::report {
@@ -49,10 +50,7 @@ ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
   for (double d : stage.floor_boundary.distance_m) {
     if (d >= 0.0) seen.push_back(d);
   }
-  if (!seen.empty()) {
-    std::nth_element(seen.begin(), seen.begin() + seen.size() / 2, seen.end());
-    stage.median_boundary_m = seen[seen.size() / 2];
-  }
+  if (!seen.empty()) stage.median_boundary_m = median(std::move(seen));
   return stage;
 }
 

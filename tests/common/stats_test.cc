@@ -1,0 +1,18 @@
+#include "common/stats.h"
+
+#include <gtest/gtest.h>
+
+namespace omninav {
+namespace {
+
+// The one median of the library (camera scale, annulus background, report figures).
+TEST(Median, MiddleValueOrMeanOfTheTwoMiddleOnes) {
+  EXPECT_EQ(median({}), 0.0);
+  EXPECT_EQ(median({4.0}), 4.0);
+  EXPECT_EQ(median({9.0, 1.0, 5.0}), 5.0);
+  EXPECT_EQ(median({8.0, 2.0, 6.0, 4.0}), 5.0);  // unsorted, even: (4 + 6) / 2
+  EXPECT_EQ(median({1.0, 1.0, 7.0, 100.0}), 4.0);
+}
+
+}  // namespace
+}  // namespace omninav
