@@ -9,6 +9,19 @@
 #include "common/text_parse.h"
 
 namespace omninav::app {
+namespace {
+
+// A message on one line: line breaks (OpenCV's messages end with one) become spaces, trailing
+// blanks go.
+std::string one_line(std::string text) {
+  for (char& ch : text) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
             std::istream& in) {
@@ -45,42 +58,51 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return 2;
     }
   }
+  return exit_status_of(
+      [&] {
+        try {
+          app.parse(rev);
+        } catch (const CLI::CallForHelp&) {
+          // Help of the deepest subcommand named on the line.
+          const CLI::App* shown = &app;
+          for (bool deeper = true; deeper;) {
+            deeper = false;
+            for (const CLI::App* sub : shown->get_subcommands()) {
+              shown = sub;
+              deeper = true;
+              break;
+            }
+          }
+          out << shown->help();
+          return 0;
+        } catch (const CLI::CallForAllHelp&) {
+          out << app.help("", CLI::AppFormatMode::All);
+          return 0;
+        } catch (const CLI::CallForVersion&) {
+          out << app.version() << "\n";
+          return 0;
+        } catch (const CLI::ParseError& e) {
+          err << "omninav: error: " << one_line(e.what()) << " (see omninav --help)\n";
+          return 2;
+        }
+        return status;
+      },
+      err);
+}
+
+int exit_status_of(const std::function<int()>& body, std::ostream& err) {
   try {
-    app.parse(rev);
-  } catch (const CLI::CallForHelp&) {
-    // Help of the deepest subcommand named on the line.
-    const CLI::App* shown = &app;
-    for (bool deeper = true; deeper;) {
-      deeper = false;
-      for (const CLI::App* sub : shown->get_subcommands()) {
-        shown = sub;
-        deeper = true;
-        break;
-      }
-    }
-    out << shown->help();
-    return 0;
-  } catch (const CLI::CallForAllHelp&) {
-    out << app.help("", CLI::AppFormatMode::All);
-    return 0;
-  } catch (const CLI::CallForVersion&) {
-    out << app.version() << "\n";
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::string msg = e.what();
-    for (char& ch : msg) {
-      if (ch == '\n') ch = ' ';
-    }
-    err << "omninav: error: " << msg << " (see omninav --help)\n";
-    return 2;
+    return body();
   } catch (const InputError& e) {
-    err << "omninav: error: " << e.what() << "\n";
+    err << "omninav: error: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    err << "omninav: internal error: " << e.what() << "\n";
+    err << "omninav: internal error: " << one_line(e.what()) << "\n";
+    return 3;
+  } catch (...) {
+    err << "omninav: internal error: an exception of unknown type\n";
     return 3;
   }
-  return status;
 }
 
 }  // namespace omninav::app

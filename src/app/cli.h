@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <initializer_list>
 #include <iosfwd>
 #include <string>
@@ -17,9 +18,15 @@ namespace omninav::app {
 
 // Runs the omninav command line. Exit status: 0 success; 2 bad input (unknown option, missing or
 // malformed file, impossible parameter) with a one-line "omninav: error: ..." on `err`; 1 when a
-// command ran but its outcome is a failure (later: a run that did not reach its goal).
+// command ran but its outcome is a failure (a run that did not reach its goal); 3 a programming
+// error (exit_status_of).
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
             std::istream& in);
+
+// Runs `body` and returns its status, or what it threw as a status with one line on `err`: an
+// InputError (bad input) 2, "omninav: error: ..."; anything else (a violated invariant inside the
+// library: std::logic_error, a failed OpenCV assertion, ...) 3, "omninav: internal error: ...".
+int exit_status_of(const std::function<int()>& body, std::ostream& err);
 
 // Subcommand registration; each returns after adding its options and callback to `app`.
 struct Streams {

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <tuple>
 
@@ -398,7 +399,8 @@ void write_calibration_outputs(const CalibrationRun& run, const std::string& yam
   const std::string report_path = report_path_for(yaml_path);
   std::vector<uchar> png;
   if (!cv::imencode(".png", run.report, png)) {
-    throw_input_error(report_path, 0, "", "cannot encode the report");
+    // The report is our own image: failing to encode it is not the input's fault.
+    throw std::runtime_error("calibrate: cannot encode the report image for " + report_path);
   }
   OutputBatch outputs;  // both or neither
   outputs.add_text(yaml_path, text);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "geometry/essential.h"
@@ -178,7 +179,10 @@ std::optional<RelativePose> ransac_planar_relative_pose(const Bearings& r0, cons
                                                         const RansacOptions& options,
                                                         int min_inliers) {
   options.check();
-  if (!(up_cam.norm() > 0.0)) throw_input_error("planar motion", 0, "up", "must be non-zero");
+  // A caller's bug, not input: the options that carry the vertical check it (RelativePoseOptions).
+  if (!(up_cam.norm() > 0.0)) {
+    throw std::invalid_argument("ransac_planar_relative_pose: up_cam must be non-zero");
+  }
   min_inliers = std::max(min_inliers, 3);
   if (r0.size() != r1.size() || static_cast<int>(r0.size()) < min_inliers) return std::nullopt;
   const Eigen::Matrix3d L = level_from_cam(up_cam);

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 
 namespace omninav::app {
 namespace {
@@ -216,6 +218,37 @@ TEST_F(CliTest, MotionSolverIsNamedAndBadNamesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "p"));
   EXPECT_FALSE(fs::exists(dir_ / "run"));
   EXPECT_FALSE(fs::exists(dir_ / "eval"));
+}
+
+// Bad input exits 2, a programming error inside the library 3 (not a user's mistake), each with
+// one line; OpenCV's assertion messages end with a line break of their own.
+TEST(ExitStatus, InputErrorsExit2AndInternalErrorsExit3OnOneLine) {
+  const auto status = [](const std::function<int()>& body, std::string* message) {
+    std::ostringstream err;
+    const int s = exit_status_of(body, err);
+    *message = err.str();
+    return s;
+  };
+  std::string msg;
+  EXPECT_EQ(status([] { return 1; }, &msg), 1);
+  EXPECT_EQ(msg, "");
+  EXPECT_EQ(status([]() -> int { throw_input_error("w.yaml", 3, "walls", "bad"); }, &msg), 2);
+  EXPECT_EQ(msg, "omninav: error: w.yaml:3: walls: bad\n");
+  EXPECT_EQ(status([]() -> int { throw std::logic_error("sizes differ:\n3 vs 4"); }, &msg), 3);
+  EXPECT_EQ(msg, "omninav: internal error: sizes differ: 3 vs 4\n");
+  EXPECT_EQ(status(
+                []() -> int {
+                  CV_Assert(1 + 1 == 3);
+                  return 0;
+                },
+                &msg),
+            3);
+  EXPECT_EQ(msg.rfind("omninav: internal error: OpenCV", 0), 0u) << msg;
+  EXPECT_NE(msg.find("1 + 1 == 3"), std::string::npos) << msg;
+  EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1) << msg;
+  EXPECT_EQ(msg.back(), '\n');
+  EXPECT_EQ(status([]() -> int { throw 42; }, &msg), 3);
+  EXPECT_EQ(msg, "omninav: internal error: an exception of unknown type\n");
 }
 
 // The library names its own fields (EvalOptions' "seeds", a leg's "images folder"); the CLI

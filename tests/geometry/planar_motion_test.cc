@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "common/units.h"
@@ -204,7 +205,11 @@ TEST(RelativePoseSolver, NamesRoundTripAndBadOptionsAreRefused) {
   EXPECT_FALSE(parse_relative_pose_solver("5point").has_value());
   RelativePoseOptions options;
   options.up_cam = Eigen::Vector3d::Zero();
-  EXPECT_THROW(options.check(), InputError);
+  EXPECT_THROW(options.check(), InputError);  // an option: the user's to fix
+  // Passed directly, a zero vertical is the caller's bug, not bad input.
+  const Problem p = make_planar(20, 3, 0.0, 0.0);
+  EXPECT_THROW(ransac_planar_relative_pose(p.r0, p.r1, Eigen::Vector3d::Zero(), RansacOptions{}),
+               std::invalid_argument);
   options = {};
   options.eight_point_min_inliers = 7;
   EXPECT_THROW(options.check(), InputError);
