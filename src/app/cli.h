@@ -1,9 +1,12 @@
 #pragma once
 
+#include <functional>
+#include <initializer_list>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "motion/leg_motion.h"
 
 namespace CLI {
@@ -15,9 +18,15 @@ namespace omninav::app {
 
 // Runs the omninav command line. Exit status: 0 success; 2 bad input (unknown option, missing or
 // malformed file, impossible parameter) with a one-line "omninav: error: ..." on `err`; 1 when a
-// command ran but its outcome is a failure (later: a run that did not reach its goal).
+// command ran but its outcome is a failure (a run that did not reach its goal); 3 a programming
+// error (exit_status_of).
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
             std::istream& in);
+
+// Runs `body` and returns its status, or what it threw as a status with one line on `err`: an
+// InputError (bad input) 2, "omninav: error: ..."; anything else (a violated invariant inside the
+// library: std::logic_error, a failed OpenCV assertion, ...) 3, "omninav: internal error: ...".
+int exit_status_of(const std::function<int()>& body, std::ostream& err);
 
 // Subcommand registration; each returns after adding its options and callback to `app`.
 struct Streams {
@@ -42,6 +51,31 @@ void apply_motion_flag(const std::string& value, MotionOptions* options);
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
     "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
+
+// The library names its own inputs, the CLI its flags: which flag sets a library field. `source`
+// is the library's name for the options holding the field ("eval options", "board"), dropped
+// from the message since the flag says it all; or "" for a field of any file, whose name (the
+// user's path) stays.
+struct FlagOf {
+  const char* source;
+  const char* field;
+  const char* flag;
+};
+
+// Rethrows the InputError being handled naming the flag of its field, if `flags` has it, e.g.
+// "leg: images folder: not a directory" -> "leg: --images: not a directory"; as it is otherwise.
+// Only for use inside a catch block (naming_flags).
+[[noreturn]] void rethrow_naming_flag(const InputError& e, std::initializer_list<FlagOf> flags);
+
+// Runs a command's body, its InputErrors naming the command's flags.
+template <typename Body>
+auto naming_flags(std::initializer_list<FlagOf> flags, Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    rethrow_naming_flag(e, flags);
+  }
+}
 
 // Strict flag values. CLI11's own conversions accept "nan", "inf" and hex floats for doubles and
 // wrap "-1" to 2^64 - 1 for unsigned types; these validators (option->check(...)) refuse them:

@@ -11,7 +11,7 @@
 #include "report/sim_run.h"
 #include "sim/world.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 // One configuration the harness compares: a decision strategy at a search range.
 struct EvalConfig {
@@ -29,8 +29,8 @@ struct EvalOptions {
       10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction
   // The imaging conditions of every run (sim::apply_conditions on the default RenderOptions).
   std::string conditions = "clean";
-  FaultSpec faults;    // injected in every run (sim/faults.h)
-  void check() const;  // throws InputError naming the option
+  sim::FaultSpec faults;  // injected in every run (sim/faults.h)
+  void check() const;     // throws InputError naming the option
 };
 
 // One run of the harness, judged.
@@ -69,7 +69,7 @@ struct EvalSummary {
   double median_min_clearance_m = 0, worst_min_clearance_m = 0;
   double parallel_heading_rate = 0;  // over all decisions
   int trusted_legs = 0, wrong_trusted_legs = 0;
-  FaultTally faults[kNumFaultKinds];
+  FaultTally faults[sim::kNumFaultKinds];
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
 };
@@ -78,16 +78,16 @@ struct EvalSummary {
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed);
 
 // Judges one finished run (SPL, Fig. 11 parallel headings, median stage times).
-EvalRecord judge_run(const World& world, const EvalConfig& config, const RunResult& run,
+EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const RunResult& run,
                      double parallel_tolerance_deg);
 
 // Runs every world x configuration x seed, `jobs` at a time; `progress(done, total, record)` is
 // called as each run finishes (from the worker threads, serialised). Records come back in a
 // fixed order whatever the jobs.
 std::vector<EvalRecord> run_evaluation(
-    const std::vector<World>& worlds, const Calibration& calib, const EvalOptions& options,
+    const std::vector<sim::World>& worlds, const Calibration& calib, const EvalOptions& options,
     const std::function<void(int, int, const EvalRecord&)>& progress = {},
-    const std::function<void(const World&, const EvalRecord&, const RunResult&)>& on_run = {});
+    const std::function<void(const sim::World&, const EvalRecord&, const RunResult&)>& on_run = {});
 
 std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
                                    const EvalOptions& options);
@@ -98,4 +98,4 @@ std::string eval_json(const std::vector<EvalRecord>& records,
 std::string eval_markdown(const std::vector<EvalSummary>& summary,
                           const std::vector<EvalRecord>& records, const EvalOptions& options);
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

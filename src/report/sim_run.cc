@@ -9,7 +9,7 @@
 #include "common/units.h"
 #include "sim/sim_robot_driver.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 bool JudgedStop::wrong() const {
   const double leg_m = (true_end.position_m - true_start.position_m).norm();
@@ -43,27 +43,27 @@ std::string leg_outcome(const JudgedStop& s) {
 }
 
 // Whether the navigator recorded the fault: its own event at the fault's image.
-bool noticed(const InjectedFault& f, const StopRecord& r) {
+bool noticed(const sim::InjectedFault& f, const StopRecord& r) {
   switch (f.kind) {
-    case FaultKind::kDrop:
-    case FaultKind::kBlack:
-    case FaultKind::kFreeze:
+    case sim::FaultKind::kDrop:
+    case sim::FaultKind::kBlack:
+    case sim::FaultKind::kFreeze:
       return std::any_of(r.image_events.begin(), r.image_events.end(),
                          [&](const ImageEvent& e) { return e.capture == f.capture; });
-    case FaultKind::kOdomSpike:
+    case sim::FaultKind::kOdomSpike:
       return std::any_of(r.odometry_events.begin(), r.odometry_events.end(),
                          [&](const OdometryEvent& e) { return e.capture == f.capture; });
-    case FaultKind::kBump:
+    case sim::FaultKind::kBump:
       return r.bumped;
-    case FaultKind::kBlur:
-    case FaultKind::kExposure:
-    case FaultKind::kSlip:
+    case sim::FaultKind::kBlur:
+    case sim::FaultKind::kExposure:
+    case sim::FaultKind::kSlip:
       return false;  // nothing to notice but the leg's outcome
   }
   return false;
 }
 
-std::string fault_response(const InjectedFault& f, const JudgedStop& s) {
+std::string fault_response(const sim::InjectedFault& f, const JudgedStop& s) {
   const StopRecord& r = s.stop;
   std::string what;
   for (const ImageEvent& e : r.image_events) {
@@ -78,17 +78,17 @@ std::string fault_response(const InjectedFault& f, const JudgedStop& s) {
              (e.reread_ok ? "read again" : "no believable reading");
     }
   }
-  if (f.kind == FaultKind::kBump && r.bumped) what = "bump: leg ended early";
-  const bool silent =
-      f.kind == FaultKind::kBlur || f.kind == FaultKind::kExposure || f.kind == FaultKind::kSlip;
+  if (f.kind == sim::FaultKind::kBump && r.bumped) what = "bump: leg ended early";
+  const bool silent = f.kind == sim::FaultKind::kBlur || f.kind == sim::FaultKind::kExposure ||
+                      f.kind == sim::FaultKind::kSlip;
   if (what.empty() && !silent) what = "not noticed";
   return what.empty() ? leg_outcome(s) : what + "; " + leg_outcome(s);
 }
 
-std::vector<JudgedFault> judge_faults(const std::vector<InjectedFault>& log,
+std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log,
                                       const std::vector<JudgedStop>& stops) {
   std::vector<JudgedFault> judged;
-  for (const InjectedFault& f : log) {
+  for (const sim::InjectedFault& f : log) {
     JudgedFault j;
     j.fault = f;
     j.response = "after the last stop";
@@ -107,7 +107,8 @@ std::vector<JudgedFault> judge_faults(const std::vector<InjectedFault>& log,
 
 }  // namespace
 
-RunResult run_simulation(const World& world, const Calibration& calib, const RunOptions& options,
+RunResult run_simulation(const sim::World& world, const Calibration& calib,
+                         const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
   const auto start_time = std::chrono::steady_clock::now();
   RunResult result;
@@ -116,12 +117,12 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   NavigatorOptions nav_options = options.navigator;
   nav_options.pipeline.decision.robot_radius_m = world.robot_radius_m;  // the robot's own size
   Navigator navigator(calib, nav_options);
-  SimRobotDriver robot(world, calib, options.render, MotionNoiseOptions{}, options.seed);
+  sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
   // Faults have a stream of their own: the same seed with and without them renders alike.
-  FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);
+  sim::FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);
   Robot& navigated = options.faults.any() ? static_cast<Robot&>(faulty) : robot;
   const int max_stops = options.max_stops > 0 ? options.max_stops : world.max_stops;
-  result.min_clearance_m = clearance_m(world, world.start.position_m);
+  result.min_clearance_m = sim::clearance_m(world, world.start.position_m);
   // The map frame is the robot at its start; the judge knows where that is in the world.
   const Pose2 world_from_map = world.start;
 
@@ -134,7 +135,7 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
     judged.true_end = robot.truth().true_pose();
     judged.estimated_start = world_from_map * judged.stop.start_estimate;
     judged.estimated_end = world_from_map * judged.stop.end_estimate;
-    judged.clearance_m = clearance_m(world, judged.true_end.position_m);
+    judged.clearance_m = sim::clearance_m(world, judged.true_end.position_m);
     judge_leg(estimate_before, navigator.pose_estimate(), &judged);
     if (judged.trusted && judged.wrong()) ++result.wrong_trusted_legs;
     result.path_length_m += (judged.true_end.position_m - before).norm();
@@ -170,4 +171,4 @@ RunResult run_simulation(const World& world, const Calibration& calib, const Run
   return result;
 }
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

@@ -10,14 +10,14 @@
 #include "sim/renderer.h"
 #include "sim/world.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 
 struct RunOptions {
   NavigatorOptions navigator;
   int max_stops = 0;  // 0: the world's max_stops
   uint64_t seed = 0;
-  RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
-  FaultSpec faults;      // injected between the robot and the navigator (sim/faults.h)
+  sim::RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
+  sim::FaultSpec faults;      // injected between the robot and the navigator (sim/faults.h)
 };
 
 // What the judge saw at one stop (truth), beside what the navigator estimated.
@@ -39,10 +39,10 @@ constexpr double kWrongLegPositionM = 0.05;
 constexpr double kWrongLegFraction = 0.05;
 constexpr double kWrongLegHeadingDeg = 3.0;
 
-// A fault the simulation injected (FaultyRobot's log), the stop it struck and what the navigator
-// did about it, in words for the report.
+// A fault the simulation injected (sim::FaultyRobot's log), the stop it struck and what the
+// navigator did about it, in words for the report.
 struct JudgedFault {
-  InjectedFault fault;
+  sim::InjectedFault fault;
   int stop = -1;         // -1: after the last stop
   bool noticed = false;  // the navigator saw it (an image or odometry event, a bump)
   bool trusted = false;  // the stop's leg was trusted nonetheless
@@ -69,7 +69,7 @@ struct RunResult {
 // Drives the simulated robot with the navigator until a goal is reached, a collision happens or
 // the stops run out. `progress` (optional) is called after every stop.
 RunResult run_simulation(
-    const World& world, const Calibration& calib, const RunOptions& options,
+    const sim::World& world, const Calibration& calib, const RunOptions& options,
     const std::function<void(const JudgedStop&, int max_stops)>& progress = {});
 
-}  // namespace omninav::sim
+}  // namespace omninav::report

@@ -8,7 +8,7 @@
 #include "report/run_outputs.h"
 #include "sim/world_io.h"
 
-namespace omninav::sim {
+namespace omninav::report {
 namespace {
 
 EvalRecord record(const EvalConfig& c, bool success, bool collision, double spl, double clearance,
@@ -69,9 +69,9 @@ TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
 // was asked for.
 TEST(Evaluation, FaultsTalliedPerKind) {
   EvalOptions options;
-  options.faults = parse_fault_spec("drop=0.1,slip=0.05,bump=0.01", "faults");
+  options.faults = sim::parse_fault_spec("drop=0.1,slip=0.05,bump=0.01", "faults");
   const EvalConfig c;
-  const auto fault = [](FaultKind kind, bool noticed, bool trusted, bool wrong) {
+  const auto fault = [](sim::FaultKind kind, bool noticed, bool trusted, bool wrong) {
     JudgedFault f;
     f.fault.kind = kind;
     f.noticed = noticed;
@@ -80,17 +80,17 @@ TEST(Evaluation, FaultsTalliedPerKind) {
     return f;
   };
   EvalRecord a = record(c, true, false, 0.9, 0.5, 10), b = record(c, true, false, 0.8, 0.5, 11);
-  a.faults = {fault(FaultKind::kDrop, true, true, false),
-              fault(FaultKind::kSlip, false, true, true)};
-  b.faults = {fault(FaultKind::kDrop, true, false, false),
-              fault(FaultKind::kSlip, false, false, false)};
+  a.faults = {fault(sim::FaultKind::kDrop, true, true, false),
+              fault(sim::FaultKind::kSlip, false, true, true)};
+  b.faults = {fault(sim::FaultKind::kDrop, true, false, false),
+              fault(sim::FaultKind::kSlip, false, false, false)};
   a.trusted_legs = 9;
   a.wrong_trusted_legs = 1;
   b.trusted_legs = 10;
   const std::vector<EvalSummary> s = summarize({a, b}, options);
   ASSERT_EQ(s.size(), 1u);
-  const FaultTally& drop = s[0].faults[static_cast<int>(FaultKind::kDrop)];
-  const FaultTally& slip = s[0].faults[static_cast<int>(FaultKind::kSlip)];
+  const FaultTally& drop = s[0].faults[static_cast<int>(sim::FaultKind::kDrop)];
+  const FaultTally& slip = s[0].faults[static_cast<int>(sim::FaultKind::kSlip)];
   EXPECT_EQ(drop.injected, 2);
   EXPECT_EQ(drop.noticed, 2);
   EXPECT_EQ(drop.trusted, 1);
@@ -120,7 +120,7 @@ TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
 }
 
 TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
-  const World world = load_world("corridor_20m");
+  const sim::World world = sim::load_world("corridor_20m");
   RunResult run;
   run.success = true;
   run.path_length_m = 25.0;
@@ -134,13 +134,14 @@ TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
 
 // A world's name is free text: in the SVG's title it is escaped, so the file stays XML.
 TEST(TopViewSvg, EscapesTheWorldsName) {
-  World world = load_world("corridor_20m");
+  sim::World world = sim::load_world("corridor_20m");
   world.name = "hall <B> & co";
   const std::string svg = topview_svg(RunResult{}, world);
   EXPECT_NE(svg.find("hall &lt;B&gt; &amp; co"), std::string::npos);
   EXPECT_EQ(svg.find("<B>"), std::string::npos);
 }
 
+// The library names its own fields (the CLI maps them to its flags: app/cli_test.cc).
 TEST(Evaluation, BadOptionsAreNamed) {
   EvalOptions o;
   o.seeds = 0;
@@ -148,9 +149,13 @@ TEST(Evaluation, BadOptionsAreNamed) {
     o.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--seeds"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()), "eval options: seeds: must be >= 1");
+    EXPECT_EQ(e.field(), "seeds");
   }
+  o = EvalOptions{};
+  o.configs.clear();
+  EXPECT_THROW(o.check(), InputError);
 }
 
 }  // namespace
-}  // namespace omninav::sim
+}  // namespace omninav::report
