@@ -1,5 +1,5 @@
-// Speed of the edge stage (issue 4 target: at most 150 ms for a 10-image 800x800 leg on the
-// 2-core reference machine), of planes plus decision on that leg (issue 5: at most 100 ms), and
+// Speed of the edge stage (target: at most 150 ms for a 10-image 800x800 leg on the
+// 2-core reference machine), of planes plus decision on that leg (at most 100 ms), and
 // of the whole per-stop pipeline for reference.
 //   ./build/release/bench/edges_bench
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Speed of plane reconstruction and the heading decision (issue 5 target: at most 100 ms for one
+// Speed of plane reconstruction and the heading decision (target: at most 100 ms for one
 // leg on the 2-core reference machine), and how the cost grows with the number of edge points
 // (1k, 10k, 100k: synthetic points on the walls, floor boundaries and door frames of a corridor,
 // seen from ten cameras along a 1.25 m leg).

@@ -1,6 +1,6 @@
 // Relative-pose accuracy and speed: omninav's 8-point RANSAC (angular and algebraic residuals, and
 // followed by two-view bundle adjustment), its planar 2-point RANSAC and the `auto` choice between
-// the two (estimate_relative_pose, issue 11 §2), against OpenGV's CentralRelativePoseSacProblem
+// the two (estimate_relative_pose), against OpenGV's CentralRelativePoseSacProblem
 // RANSAC (EIGHTPT, and NISTER for reference), on the same correspondences.
 //
 // Two ways of stopping RANSAC:
@@ -123,7 +123,7 @@ const std::vector<Method> kGeneralMethods = {Method::kOursAngular, Method::kOurs
 const std::vector<Method> kAllMethods = {
     Method::kOursAngular, Method::kOursAlgebraic, Method::kOursBundle,  Method::kOursPlanar,
     Method::kOursAuto,    Method::kOpenGvEightPt, Method::kOpenGvNister};
-// The issue 11 §2 comparison: our three solver choices against OpenGV's two.
+// The comparison: our three solver choices against OpenGV's two.
 const std::vector<Method> kSweepMethods = {Method::kOursAngular, Method::kOursPlanar,
                                            Method::kOursAuto, Method::kOpenGvEightPt,
                                            Method::kOpenGvNister};

@@ -1,5 +1,5 @@
 // Rendering speed: the default 800x800 image of corridor_20m at 4 samples per pixel, both cores.
-// Target (issue 2): at most 40 ms per image on the 2-core reference machine.
+// Target: at most 40 ms per image on the 2-core reference machine.
 //   ./build/release/bench/render_bench
 #include <benchmark/benchmark.h>
 

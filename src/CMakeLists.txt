@@ -1,6 +1,6 @@
 # Modules link strictly downward:
 #   common -> geometry -> camera -> tracking -> motion -> edges, planes, navigation -> pipeline
-#   (mapping and the closed loop join in the next issue)
+#   -> mapping (the Navigator: the closed loop on any robot/Robot) -> report (runs judged on truth)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
 #   perception side may depend on sim. app (the omninav CLI) sits on top.
 add_subdirectory(common)

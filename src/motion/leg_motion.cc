@@ -288,7 +288,7 @@ double ray_spread_deg(const Bearings& rays) {
   return std::asin(std::sqrt(std::clamp(least, 0.0, 1.0))) * 180.0 / M_PI;
 }
 
-// The quality gate's measurements on an estimated leg (issue 11 §1). `residuals` are the final
+// The quality gate's measurements on an estimated leg. `residuals` are the final
 // problem's angular residuals; `leg_length` is the distance from frame 0 to frame n - 1 in the
 // leg's units, `along[k]` where frame k was as a fraction of it (LegPositions).
 MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& problem,

@@ -70,7 +70,7 @@ struct MotionOptions {
   // Unset: no check.
   std::optional<Eigen::Vector3d> forward_direction;
   double max_direction_deviation_deg = 15.0;
-  // Quality gate (issue 11 §1), applied to every estimated leg; a leg failing a check gets the
+  // Quality gate, applied to every estimated leg; a leg failing a check gets the
   // check's status and no poses. Thresholds calibrated on rendered legs of several cameras
   // (README, "The quality gate").
   // Tracking precision (1 sigma per image axis, pixels): over the camera's median px/rad, the

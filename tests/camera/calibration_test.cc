@@ -96,7 +96,7 @@ TEST(Calibration, ImpossibleValuesNameTheField) {
 }
 
 // Sizes and angles a camera cannot have are refused before anything is allocated (a 2e9-pixel
-// image went to OpenCV's allocator as an internal error; issue 14 §3).
+// image went to OpenCV's allocator as an internal error).
 TEST(Calibration, ImpossibleSizesAndAnglesAreRefused) {
   const auto expect = [](const std::string& text, const std::string& needle) {
     const std::string msg = error_of(text);

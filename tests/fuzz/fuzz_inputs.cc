@@ -1,4 +1,4 @@
-// Deterministic mutation fuzzing of every parser a user feeds (issue 14 §3): calibration files
+// Deterministic mutation fuzzing of every parser a user feeds: calibration files
 // (omninav YAML, OpenCV FileStorage, OCamCalib's calib_results.txt), world YAML, poses CSV and
 // image files. Each case mutates one seed input a few times and hands it to the parser in
 // process. The only acceptable outcomes are a parse or an InputError whose message is one line

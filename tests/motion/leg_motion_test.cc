@@ -202,7 +202,7 @@ TEST(LegMotion, CornerLegs) {
 }  // namespace
 }  // namespace omninav
 
-// The quality gate (issue 11 §1): legs built to fail must not come out ok, and good legs of
+// The quality gate: legs built to fail must not come out ok, and good legs of
 // several cameras must pass.
 namespace omninav {
 namespace {
@@ -246,8 +246,8 @@ testing::RenderedLeg base_leg() {
 }
 
 TEST(LegMotionGate, GoodLegsOfOtherCamerasPass) {
-  // A hyperboloid camera seeing more ceiling and less floor than the default (issue 11's
-  // case): elevation -61 to +30 deg instead of -70 to +15.
+  // A hyperboloid camera seeing more ceiling and less floor than the default: elevation -61 to +30
+  // deg instead of -70 to +15.
   const char* wide = R"(model: hyperboloid
 image: {width: 800, height: 800}
 mirror: {a: 0.030, b: 0.020}
@@ -470,7 +470,7 @@ TEST(LegMotionFloorModel, LevelLegStaysLevelTiltingLegGoesFree) {
 namespace omninav {
 namespace {
 
-// A bump stops the robot just as it starts its last step (issue 14 §1): the last image is taken
+// A bump stops the robot just as it starts its last step: the last image is taken
 // where the one before was. The odometry of each image says so and the motion follows it: every
 // frame lies where the truth is, to 2 cm. Taken as equally spaced over the same distance, frame 8
 // would be expected 11 % of the leg short of where it is, and the quality gate would refuse a

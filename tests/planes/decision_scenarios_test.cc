@@ -1,4 +1,4 @@
-// The heading decision on rendered legs (issue 5): the whole per-stop pipeline on images.
+// The heading decision on rendered legs: the whole per-stop pipeline on images.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,7 +111,7 @@ double median_depth(const EdgeResult& edges) {
 }
 
 TEST(DecisionScenarios, WithoutOdometryTheAssumedLegLengthGivesMetres) {
-  // Metres once (issue 14 §2): without odometry the leg is scaled to assumed_leg_length_m right
+  // Metres once: without odometry the leg is scaled to assumed_leg_length_m right
   // after the motion, so with the true length assumed every later stage sees what the metric
   // run sees.
   const testing::RenderedLeg leg = testing::render_leg(testing::corridor_leg(0.0, 7.0, 90.0, 0.3));

@@ -36,7 +36,7 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
   EXPECT_LT(run.final_position_drift_m, 0.3);
   EXPECT_FALSE(run.map_world.edge_points.empty());
   // run.json keeps each stop's whole decision: the sectors' counts add up to the points in range
-  // (so a closed mouth can be told from the report, issue 13's gen_0022_T).
+  // (so that a closed mouth can be told from the report).
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
   int with_sectors = 0;
   for (const auto& stop : doc["per_stop"]) {
@@ -113,7 +113,7 @@ TEST(SimRunFaults, BadImagesAreNoticedAndRetaken) {
             std::string::npos);
 }
 
-// Every camera drives (issue 10 §4): the renderer draws the user's own camera model and the
+// Every camera drives: the renderer draws the user's own camera model and the
 // navigator runs on it with the same defaults. A 1280x960 Mei camera with distortion and a
 // 1024x768 OCamCalib camera with another field of view (calib/*.yaml), in both worlds.
 class OtherCameras : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};

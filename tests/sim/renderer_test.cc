@@ -104,7 +104,7 @@ TEST(Renderer, FloorWallBoundaryWithinOnePixelOfProjectedLine) {
 }
 
 // A 200 m hall, a real building's size, renders lit from its default lamps (before the lamps
-// were gathered from a grid this took 23 s; issue 14 §3), with lamps and walls in view.
+// were gathered from a grid this took 23 s), with lamps and walls in view.
 TEST(Renderer, DrawsALargeHall) {
   const World world = parse_world(omninav::testing::square_hall_yaml(100), "hall.yaml");
   const Calibration calib = load_calibration("default");

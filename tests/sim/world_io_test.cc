@@ -119,7 +119,7 @@ TEST(WorldIo, ErrorsNameFileLineAndField) {
 }
 
 // A world beyond what the simulator handles in bounded time and memory is refused, naming the
-// field and the limit (issue 14 §3: these crashed with SIGSEGV or hung before).
+// field and the limit (these crashed with SIGSEGV or hung before the limits).
 TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
   const auto expect = [](const std::string& text, const std::string& needle) {
     const std::string msg = error_of(text);
