@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "geometry/bearing.h"
@@ -32,9 +33,6 @@ void FloorPrior::check() const {
 
 void BundleOptions::check() const {
   if (floor_prior) floor_prior->check();
-  if (!(last_frame_distance > 0.0)) {
-    throw_input_error("bundle options", 0, "last_frame_distance", "must be > 0");
-  }
   if (!(loss_scale_rad > 0.0))
     throw_input_error("bundle options", 0, "loss_scale_rad", "must be > 0");
   if (max_iterations < 1) throw_input_error("bundle options", 0, "max_iterations", "must be >= 1");
@@ -118,13 +116,12 @@ double rms(const std::vector<double>& residuals) {
 
 // The prior on every frame the rays constrain (height relative to the leg: per unit of the scale
 // frame's distance).
-void add_floor_prior(const FloorPrior& prior, const BundleOptions& options, int scale_frame,
+void add_floor_prior(const FloorPrior& prior, double scale_distance, int scale_frame,
                      std::vector<std::array<double, 4>>* rotations,
                      std::vector<std::array<double, 3>>* positions, ceres::Problem* problem) {
   for (size_t k = 1; k < rotations->size(); ++k) {
     if (!problem->HasParameterBlock((*rotations)[k].data())) continue;
-    const double position_scale =
-        static_cast<int>(k) == scale_frame ? 1.0 : 1.0 / options.last_frame_distance;
+    const double position_scale = static_cast<int>(k) == scale_frame ? 1.0 : 1.0 / scale_distance;
     problem->AddResidualBlock(new ceres::AutoDiffCostFunction<FloorPriorResidual, 4, 4, 3>(
                                   new FloorPriorResidual(prior, position_scale)),
                               nullptr, (*rotations)[k].data(), (*positions)[k].data());
@@ -152,10 +149,14 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
   if (num_frames < 2 || problem->observations.empty()) return report;
 
   // Parameters: per frame k >= 1 the camk_from_cam0 rotation (w, x, y, z) and the camera centre
-  // in frame 0; the last frame's centre is last_frame_distance * (unit vector).
-  const int last = options.scale_frame < 0 ? num_frames - 1 : options.scale_frame;
+  // in frame 0; the scale frame's centre is scale_distance * (unit vector).
+  const int last = problem->scale_frame < 0 ? num_frames - 1 : problem->scale_frame;
+  const double scale_distance = problem->scale_distance;
   if (last < 1 || last >= num_frames) {
-    throw_input_error("bundle options", 0, "scale_frame", "must name a frame other than 0");
+    throw std::invalid_argument("bundle_adjust: the scale gauge must name a frame other than 0");
+  }
+  if (!(scale_distance > 0.0)) {
+    throw std::invalid_argument("bundle_adjust: the scale gauge's distance must be > 0");
   }
   std::vector<std::array<double, 4>> rotations(num_frames);
   std::vector<std::array<double, 3>> positions(num_frames);
@@ -184,7 +185,7 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
                                          new RayResidualFrame0(obs.bearing)),
                                      &loss, point);
     } else {
-      const double scale = obs.frame == last ? options.last_frame_distance : 1.0;
+      const double scale = obs.frame == last ? scale_distance : 1.0;
       ceres_problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RayResidual, 2, 4, 3, 3>(
                                          new RayResidual(obs.bearing, scale)),
                                      &loss, rotations[obs.frame].data(),
@@ -192,7 +193,8 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
     }
   }
   if (options.floor_prior)
-    add_floor_prior(*options.floor_prior, options, last, &rotations, &positions, &ceres_problem);
+    add_floor_prior(*options.floor_prior, scale_distance, last, &rotations, &positions,
+                    &ceres_problem);
   for (int k = 1; k < num_frames; ++k) {
     if (!ceres_problem.HasParameterBlock(rotations[k].data())) continue;
     ceres_problem.SetManifold(rotations[k].data(), &quaternion_manifold);
@@ -216,7 +218,7 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
 
   for (int k = 1; k < num_frames; ++k) {
     const Eigen::Quaterniond q(rotations[k][0], rotations[k][1], rotations[k][2], rotations[k][3]);
-    const double scale = k == last ? options.last_frame_distance : 1.0;
+    const double scale = k == last ? scale_distance : 1.0;
     problem->cam0_from_camk[k].rotation = q.normalized().toRotationMatrix().transpose();
     problem->cam0_from_camk[k].translation =
         scale * Eigen::Vector3d(positions[k][0], positions[k][1], positions[k][2]);

@@ -20,6 +20,10 @@ struct BundleProblem {
   std::vector<Rigid3d> cam0_from_camk;
   std::vector<Eigen::Vector3d> points;
   std::vector<BundleObservation> observations;
+  // Scale gauge: frame `scale_frame` (-1: the last) is held at `scale_distance` from frame 0
+  // (the odometry's distance; 1 when none is known, the translation then a unit direction).
+  int scale_frame = -1;
+  double scale_distance = 1.0;
 };
 
 // The robot drives on a floor: every camera of a leg stays level with frame 0 and at its height.
@@ -34,17 +38,13 @@ struct FloorPrior {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();              // the vertical in the camera frame
   double tilt_sigma_rad = kFloorTiltSigmaDeg * M_PI / 180.0;  // 1 sigma of a frame's tilt
   double height_sigma = kFloorHeightSigma;  // 1 sigma of its height above frame 0, per
-                                            // last_frame_distance
+                                            // unit of the problem's scale_distance
   double ray_sigma_rad = 1e-3;  // the rays' expected noise (the gate's expected_noise_rad)
 
   void check() const;
 };
 
 struct BundleOptions {
-  // Scale gauge: the last frame's position is held at this distance from frame 0 (odometry);
-  // 1 when no distance is known (translation then is a unit direction).
-  double last_frame_distance = 1.0;
-  int scale_frame = -1;           // the frame held at that distance; -1: the last frame
   double loss_scale_rad = 0.004;  // Cauchy loss scale on the angular residual
   // Per adjustment. Legs whose rays barely fix a pose creep to the minimum: at 50, 7 of 76 good
   // rendered legs (four cameras) stopped with the cost still falling; at 200 all 300 good legs
@@ -65,8 +65,9 @@ struct BundleReport {
 
 // Bundle adjustment over all frames and points of a leg (Ceres): residuals are the angle between
 // each observed ray and the predicted direction, expressed in the tangent plane of the observed
-// ray (2 components, radians), with a robust (Cauchy) loss. Frame 0 is fixed; the last frame's
-// translation (options.scale_frame) lives on a sphere of radius `last_frame_distance`.
+// ray (2 components, radians), with a robust (Cauchy) loss. Frame 0 is fixed; the scale frame's
+// translation lives on a sphere of radius `scale_distance`. A gauge naming frame 0 or no frame,
+// or a distance that is not positive, is a programming error (std::invalid_argument).
 BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options);
 
 // Per-observation angular residual (radians) of a problem as it stands.

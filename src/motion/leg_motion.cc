@@ -342,12 +342,14 @@ struct LegProblem {
 
 LegProblem build_problem(const std::vector<Track>& tracks, const std::vector<char>& skip,
                          const std::vector<Rigid3d>& cam0_from_camk, int last, double scale,
-                         const MotionOptions& options) {
+                         int scale_frame, const MotionOptions& options) {
   constexpr double kMinParallaxRad = 0.25 * M_PI / 180.0;  // below, the depth is mostly noise
   constexpr double kMaxDepthPerScale = 50.0;               // farther: no parallax to speak of
   constexpr double kMaxInitialMiss = 4.0;  // x outlier_angle_rad: the initial poses are rough
   LegProblem out;
   out.problem.cam0_from_camk = cam0_from_camk;
+  out.problem.scale_frame = scale_frame;
+  out.problem.scale_distance = scale;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Track& t = tracks[i];
     if (skip[i] || t.pixels.size() < 2 || t.last_frame() > last) continue;
@@ -400,15 +402,14 @@ AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>
                        const std::vector<Rigid3d>& init, int last, double scale, int scale_frame,
                        const Camera& camera, const MotionOptions& options, LegMotion* out) {
   BundleOptions bundle = options.bundle;
-  bundle.last_frame_distance = scale;
-  bundle.scale_frame = scale_frame;
   out->scale_frame = scale_frame;
   bundle.floor_prior =
       floor_prior(options, camera, options.floor_tilt_sigma_deg, options.floor_height_sigma);
   out->floor_model = bundle.floor_prior ? FloorModel::kFree : FloorModel::kNone;
 
   AdjustedLeg free;
-  static_cast<LegProblem&>(free) = build_problem(tracks, rejected, init, last, scale, options);
+  static_cast<LegProblem&>(free) =
+      build_problem(tracks, rejected, init, last, scale, scale_frame, options);
   if (!options.bundle_adjustment || free.problem.observations.empty()) return free;
   free.adjusted = true;
   free.report = bundle_adjust(&free.problem, bundle);
@@ -421,7 +422,7 @@ AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>
   }
   const std::vector<Rigid3d> adjusted_poses = free.problem.cam0_from_camk;
   static_cast<LegProblem&>(free) =
-      build_problem(tracks, skip, adjusted_poses, last, scale, options);
+      build_problem(tracks, skip, adjusted_poses, last, scale, scale_frame, options);
   AdjustedLeg level = free;
   const auto finish = [&](AdjustedLeg* leg) {
     const BundleReport second = bundle_adjust(&leg->problem, bundle);

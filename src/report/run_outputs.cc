@@ -147,7 +147,9 @@ std::string map_ply(const RunResult& run) {
          "stop\nend_header\n";
   out << std::setprecision(6);
   const auto rgb = [](const Rgb& c) {
-    return " " + std::to_string(c.r) + " " + std::to_string(c.g) + " " + std::to_string(c.b) + " ";
+    std::ostringstream text;
+    text << " " << int(c.r) << " " << int(c.g) << " " << int(c.b) << " ";
+    return text.str();
   };
   const std::string edge_rgb = rgb(kEdgePointRgb), plane_rgb = rgb(kPlanePointRgb);
   for (size_t i = 0; i < m.edge_points.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "geometry/bearing.h"
@@ -61,7 +62,7 @@ TEST(BundleAdjustment, RecoversAKnownPerturbation) {
   }
   for (auto& p : problem.points) p += 0.1 * Eigen::Vector3d(n(rng), n(rng), n(rng));
   BundleOptions options;
-  options.last_frame_distance = poses.back().translation.norm();
+  problem.scale_distance = poses.back().translation.norm();
   const BundleReport report = bundle_adjust(&problem, options);
   EXPECT_TRUE(report.converged);
   EXPECT_GT(report.initial_rms_rad, 10 * report.final_rms_rad);
@@ -75,7 +76,7 @@ TEST(BundleAdjustment, RecoversAKnownPerturbation) {
   }
   // The gauge: frame 0 untouched, last frame exactly at the given distance.
   EXPECT_EQ(problem.cam0_from_camk[0].translation, Eigen::Vector3d::Zero());
-  EXPECT_NEAR(problem.cam0_from_camk[4].translation.norm(), options.last_frame_distance, 1e-9);
+  EXPECT_NEAR(problem.cam0_from_camk[4].translation.norm(), problem.scale_distance, 1e-9);
 }
 
 TEST(BundleAdjustment, RobustLossToleratesABadObservation) {
@@ -87,7 +88,7 @@ TEST(BundleAdjustment, RobustLossToleratesABadObservation) {
         (problem.observations[i * 37].bearing + Eigen::Vector3d(0.0, 0.2, 0.1)).normalized();
   }
   BundleOptions options;
-  options.last_frame_distance = poses.back().translation.norm();
+  problem.scale_distance = poses.back().translation.norm();
   bundle_adjust(&problem, options);
   for (int k = 1; k < 5; ++k) {
     EXPECT_LT(
@@ -104,13 +105,28 @@ double tilt_deg(const Rigid3d& cam0_from_camk) {
          180.0 / M_PI;
 }
 
+// The gauge lives on the problem; one that names frame 0 or no frame, or a distance that is not
+// positive, is the caller's bug, not bad input.
+TEST(BundleAdjustment, ABadGaugeIsAProgrammingError) {
+  std::vector<Rigid3d> poses;
+  std::vector<Eigen::Vector3d> points;
+  const BundleProblem good = make_leg(&poses, &points);
+  for (const auto& [frame, distance] : {std::pair{0, 1.0}, {99, 1.0}, {-1, 0.0}, {-1, -2.0}}) {
+    BundleProblem problem = good;
+    problem.scale_frame = frame;
+    problem.scale_distance = distance;
+    EXPECT_THROW(bundle_adjust(&problem, BundleOptions{}), std::invalid_argument)
+        << frame << " " << distance;
+  }
+}
+
 TEST(BundleAdjustmentFloorPrior, LeavesALevelLegAlone) {
   std::vector<Rigid3d> poses;
   std::vector<Eigen::Vector3d> points;
   BundleProblem problem = make_leg(&poses, &points);
   for (int k = 1; k < 5; ++k) problem.cam0_from_camk[k].translation.z() += 0.03;
   BundleOptions options;
-  options.last_frame_distance = poses.back().translation.norm();
+  problem.scale_distance = poses.back().translation.norm();
   options.floor_prior = FloorPrior{};
   const BundleReport report = bundle_adjust(&problem, options);
   EXPECT_TRUE(report.converged);
@@ -127,9 +143,9 @@ TEST(BundleAdjustmentFloorPrior, HoldsFramesLevelAndAtHeightAgainstTheRays) {
   std::vector<Rigid3d> poses;
   std::vector<Eigen::Vector3d> points;
   const double pitch = 0.4 * M_PI / 180.0, rise = 0.02;
-  const BundleProblem start = make_leg(&poses, &points, pitch, rise);
+  BundleProblem start = make_leg(&poses, &points, pitch, rise);
   BundleOptions options;
-  options.last_frame_distance = poses.back().translation.norm();
+  start.scale_distance = poses.back().translation.norm();
 
   BundleProblem free = start;
   bundle_adjust(&free, options);
