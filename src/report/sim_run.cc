@@ -19,14 +19,23 @@ bool JudgedStop::wrong() const {
 
 namespace {
 
-// The stop's estimated motion against the true one, start_from_end, the turns before and after
-// the leg included: the navigator's pose when the stop began and when it ended.
-void judge_leg(const Pose2& estimate_before, const Pose2& estimate_after, JudgedStop* s) {
+// The rotations a stop turned in place: the truth's and the odometry's.
+struct StopTurns {
+  double true_rad = 0.0, odometry_rad = 0.0;
+};
+
+// The stop's estimated motion against the true one, start_from_end: the navigator's pose when
+// the stop began and when it ended. The position error includes the turns before the leg (they
+// set its direction); the heading error leaves the in-place turns out, whose only measure is the
+// odometry's, so it is the leg's own.
+void judge_leg(const Pose2& estimate_before, const Pose2& estimate_after, const StopTurns& turns,
+               JudgedStop* s) {
   const Pose2 truth = s->true_start.inverse() * s->true_end;
   const Pose2 estimate = estimate_before.inverse() * estimate_after;
   s->leg_position_error_m = (estimate.position_m - truth.position_m).norm();
-  s->leg_heading_error_deg =
-      std::abs(wrap_angle(estimate.heading_rad - truth.heading_rad)) * kDegPerRad;
+  const double true_leg_rad = truth.heading_rad - turns.true_rad;
+  const double estimated_leg_rad = estimate.heading_rad - turns.odometry_rad;
+  s->leg_heading_error_deg = std::abs(wrap_angle(estimated_leg_rad - true_leg_rad)) * kDegPerRad;
   s->trusted = s->stop.motion_status == MotionStatus::kOk;
 }
 
@@ -131,12 +140,15 @@ RunResult run_simulation(const sim::World& world, const Calibration& calib,
     judged.true_start = robot.truth().true_pose();
     const Eigen::Vector2d before = robot.truth().true_pose().position_m;
     const Pose2 estimate_before = navigator.pose_estimate();
+    StopTurns turns{-robot.truth().true_rotation_rad(), -navigated.odometry_rotation_rad()};
     judged.stop = navigator.step(navigated);
     judged.true_end = robot.truth().true_pose();
     judged.estimated_start = world_from_map * judged.stop.start_estimate;
     judged.estimated_end = world_from_map * judged.stop.end_estimate;
     judged.clearance_m = sim::clearance_m(world, judged.true_end.position_m);
-    judge_leg(estimate_before, navigator.pose_estimate(), &judged);
+    turns.true_rad += robot.truth().true_rotation_rad();
+    turns.odometry_rad += navigated.odometry_rotation_rad();
+    judge_leg(estimate_before, navigator.pose_estimate(), turns, &judged);
     if (judged.trusted && judged.wrong()) ++result.wrong_trusted_legs;
     result.path_length_m += (judged.true_end.position_m - before).norm();
     result.min_clearance_m =

@@ -26,9 +26,9 @@ struct JudgedStop {
   Pose2 true_start, true_end;            // world frame
   Pose2 estimated_start, estimated_end;  // the navigator's map frame placed at the true start
   double clearance_m = 0.0;              // at the end of the leg
-  // The navigator's estimate of the leg's motion (start to end, before the turn) against the
-  // truth: position error in metres, heading error in degrees. `trusted` when the navigator took
-  // the estimate as good (motion ok): such a leg is wrong when the error exceeds
+  // The navigator's estimate of the stop's motion against the truth: position error in metres
+  // (the turns before the leg included), heading error of the leg alone in degrees. `trusted` when
+  // the navigator took the estimate as good (motion ok): such a leg is wrong when the error exceeds
   // kWrongLegPositionM + kWrongLegFraction of the leg, or kWrongLegHeadingDeg.
   double leg_position_error_m = 0.0, leg_heading_error_deg = 0.0;
   bool trusted = false;

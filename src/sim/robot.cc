@@ -92,6 +92,7 @@ MotionOutcome SimRobot::rotate(double angle_rad) {
   std::normal_distribution<double> unit(0.0, 1.0);
   const double true_angle = angle_rad * (1.0 + noise_.rotation_sigma_fraction * unit(rng_));
   pose_.heading_rad = wrap_angle(pose_.heading_rad + true_angle);
+  true_rotation_rad_ += true_angle;
   outcome.executed = true_angle;
   odometry_.rotation_rad +=
       true_angle * (1.0 + noise_.odometry_rotation_sigma_fraction * unit(rng_));

@@ -41,6 +41,7 @@ class SimRobot {
   const Pose2& true_pose() const { return pose_; }
   const Odometry& odometry() const { return odometry_; }
   bool collided() const { return collided_; }
+  double true_rotation_rad() const { return true_rotation_rad_; }  // turned in place, in all
 
   // Drives straight ahead (with the noise model's drift); stops at the first contact.
   MotionOutcome advance(double distance_m);
@@ -54,6 +55,7 @@ class SimRobot {
   Pose2 pose_;
   Odometry odometry_;
   bool collided_ = false;
+  double true_rotation_rad_ = 0.0;
 };
 
 // True when a disk of `radius_m` centred at p overlaps a wall or box.
