@@ -75,10 +75,10 @@ std::vector<report::EvalConfig> parse_configs(const std::string& strategy,
   if (strategy == "lines" || strategy == "both") strategies.push_back(DecisionStrategy::kLines);
   if (strategies.empty())
     throw InputError("--strategy: expected sectors, lines or both, got '" + strategy + "'");
-  std::vector<double> values;
+  std::vector<std::optional<double>> values;
   for (const std::string& item : split_commas(ranges)) {
     if (item == "unlimited") {
-      values.push_back(0.0);
+      values.push_back(std::nullopt);
       continue;
     }
     char* end = nullptr;
@@ -90,7 +90,7 @@ std::vector<report::EvalConfig> parse_configs(const std::string& strategy,
   }
   std::vector<report::EvalConfig> configs;
   for (DecisionStrategy s : strategies) {
-    for (double r : values) configs.push_back({s, r});
+    for (const std::optional<double>& r : values) configs.push_back({s, r});
   }
   return configs;
 }

@@ -32,7 +32,7 @@ struct RunArgs {
 void run_run(const RunArgs& args, const Streams& io) {
   report::RunOptions options;
   options.seed = args.seed;
-  options.max_stops = args.max_stops;
+  if (args.max_stops > 0) options.max_stops = args.max_stops;
   if (args.max_stops < 0) throw InputError("--max-stops: must be >= 0 (0: the world's max_stops)");
   if (args.strategy == "sectors") {
     options.navigator.pipeline.decision.strategy = DecisionStrategy::kSectors;

@@ -26,7 +26,7 @@ std::string to_string(DecisionStatus status) {
 }
 
 double DecisionOptions::min_width_rad() const {
-  if (min_width_deg > 0.0) return min_width_deg * M_PI / 180.0;
+  if (min_width_deg) return *min_width_deg * M_PI / 180.0;
   return 2.0 * std::asin(std::min(1.0, (robot_radius_m + clearance_margin_m) / range_m));
 }
 
@@ -42,7 +42,8 @@ void DecisionOptions::check() const {
   if (empty_sector_max_points < 0) bad("empty_sector_max_points", "must be >= 0");
   if (!(robot_radius_m > 0.0)) bad("robot_radius_m", "must be > 0");
   if (!(clearance_margin_m >= 0.0)) bad("clearance_margin_m", "must be >= 0");
-  if (!(min_width_deg < 360.0)) bad("min_width_deg", "must be < 360");
+  if (min_width_deg && !(*min_width_deg > 0.0 && *min_width_deg < 360.0))
+    bad("min_width_deg", "must be in (0, 360)");
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,9 @@ struct DecisionOptions {
   double robot_radius_m = 0.25;
   double clearance_margin_m =
       0.08;  // on each side of the robot (19 deg at 2 m: four 5-deg sectors)
-  // Minimum width of an empty area; <= 0 derives it: the angle the robot's width plus margins
+  // Minimum width of an empty area; unset derives it: the angle the robot's width plus margins
   // subtends at the search range, 2 asin((radius + margin) / range).
-  double min_width_deg = 0.0;
+  std::optional<double> min_width_deg;
 
   double min_width_rad() const;
   void check() const;  // throws InputError naming the option

@@ -62,8 +62,8 @@ void PipelineOptions::check() const {
   }
   floor_boundary.check();
   floor_check.check();
-  if (!(floor_boundary_range_m >= 0.0)) {
-    throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be >= 0");
+  if (floor_boundary_range_m && !(*floor_boundary_range_m > 0.0)) {
+    throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be > 0");
   }
   if (!(unseen_floor_distance_m > 0.0)) {
     throw_input_error("pipeline options", 0, "unseen_floor_distance_m", "must be > 0");
@@ -138,8 +138,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
     }
     if (options.floor_boundary_in_decision && !result.floor_boundary.distance_m.empty()) {
       const FloorBoundary& fb = result.floor_boundary;
-      const double reach = options.floor_boundary_range_m > 0.0 ? options.floor_boundary_range_m
-                                                                : options.decision.range_m;
+      const double reach = options.floor_boundary_range_m.value_or(options.decision.range_m);
       const std::vector<double> filled = fb.filled_distance_m(options.unseen_floor_distance_m);
       for (size_t i = 0; i < filled.size(); ++i) {
         const double az = -M_PI + (i + 0.5) * fb.bin_rad;

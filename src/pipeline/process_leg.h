@@ -54,10 +54,10 @@ struct PipelineOptions {
   bool floor_boundary_in_decision = true;
   FloorBoundaryOptions floor_boundary;
   double unseen_floor_distance_m = 0.5;
-  // How far the floor must be seen: 0 means the decision's search range. (With an unlimited
+  // How far the floor must be seen; unset: the decision's search range. (With an unlimited
   // search range the floor's boundary is always somewhere; the seed's 2 m is then the sensible
   // reach of this test.)
-  double floor_boundary_range_m = 0.0;
+  std::optional<double> floor_boundary_range_m;
   // Extension to the seeds: a metric leg whose points lie below the floor is rejected
   // (kPointsBelowFloor): its odometry counted distance that was not driven.
   FloorCheckOptions floor_check;

@@ -47,8 +47,8 @@ double axial_difference_deg(double a, double b) {
 std::string EvalConfig::label() const {
   std::ostringstream s;
   s << to_string(strategy) << "@";
-  if (range_m > 0.0) {
-    s << range_m << "m";
+  if (range_m) {
+    s << *range_m << "m";
   } else {
     s << "unlimited";
   }
@@ -72,8 +72,8 @@ RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
   options.seed = seed;
   DecisionOptions& d = options.navigator.pipeline.decision;
   d.strategy = config.strategy;
-  if (config.range_m > 0.0) {
-    d.range_m = config.range_m;
+  if (config.range_m) {
+    d.range_m = *config.range_m;
   } else {
     // Unlimited: every point counts; an empty area keeps the width the default range gives, and
     // the floor must still be seen to the default range.
@@ -304,13 +304,13 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
     std::replace(error.begin(), error.end(), ',', ';');
     std::replace(error.begin(), error.end(), '\n', ' ');
     o << r.world << "," << r.source << "," << r.config.label() << ","
-      << to_string(r.config.strategy) << "," << (r.config.range_m > 0 ? r.config.range_m : 0.0)
-      << "," << r.seed << "," << r.success << "," << r.collision << "," << r.stops << ","
-      << r.path_length_m << "," << (r.shortest_path_m ? std::to_string(*r.shortest_path_m) : "")
-      << "," << r.spl << "," << r.min_clearance_m << "," << r.decisions << ","
-      << r.parallel_headings << "," << r.median_motion_ms << "," << r.median_edges_ms << ","
-      << r.median_planes_ms << "," << r.median_decision_ms << "," << r.median_stop_ms << ","
-      << r.map_drift_m << "," << r.wall_time_s << "," << error << "\n";
+      << to_string(r.config.strategy) << "," << r.config.range_m.value_or(0.0) << "," << r.seed
+      << "," << r.success << "," << r.collision << "," << r.stops << "," << r.path_length_m << ","
+      << (r.shortest_path_m ? std::to_string(*r.shortest_path_m) : "") << "," << r.spl << ","
+      << r.min_clearance_m << "," << r.decisions << "," << r.parallel_headings << ","
+      << r.median_motion_ms << "," << r.median_edges_ms << "," << r.median_planes_ms << ","
+      << r.median_decision_ms << "," << r.median_stop_ms << "," << r.map_drift_m << ","
+      << r.wall_time_s << "," << error << "\n";
   }
   return o.str();
 }
@@ -349,30 +349,29 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   }
   json configs = json::array();
   for (const EvalSummary& s : summary) {
-    configs.push_back(
-        {{"config", s.config.label()},
-         {"strategy", to_string(s.config.strategy)},
-         {"range_m", s.config.range_m > 0 ? json(s.config.range_m) : json("unlimited")},
-         {"runs", s.runs},
-         {"successes", s.successes},
-         {"collisions", s.collisions},
-         {"errors", s.errors},
-         {"success_rate", s.success_rate},
-         {"collision_rate", s.collision_rate},
-         {"mean_spl", s.mean_spl},
-         {"mean_stops", s.mean_stops},
-         {"median_min_clearance_m", s.median_min_clearance_m},
-         {"worst_min_clearance_m", s.worst_min_clearance_m},
-         {"parallel_heading_rate", s.parallel_heading_rate},
-         {"trusted_legs", s.trusted_legs},
-         {"wrong_trusted_legs", s.wrong_trusted_legs},
-         {"faults", fault_tally_json(s)},
-         {"median_ms",
-          {{"motion", s.median_motion_ms},
-           {"edges", s.median_edges_ms},
-           {"planes", s.median_planes_ms},
-           {"decision", s.median_decision_ms},
-           {"stop", s.median_stop_ms}}}});
+    configs.push_back({{"config", s.config.label()},
+                       {"strategy", to_string(s.config.strategy)},
+                       {"range_m", s.config.range_m ? json(*s.config.range_m) : json("unlimited")},
+                       {"runs", s.runs},
+                       {"successes", s.successes},
+                       {"collisions", s.collisions},
+                       {"errors", s.errors},
+                       {"success_rate", s.success_rate},
+                       {"collision_rate", s.collision_rate},
+                       {"mean_spl", s.mean_spl},
+                       {"mean_stops", s.mean_stops},
+                       {"median_min_clearance_m", s.median_min_clearance_m},
+                       {"worst_min_clearance_m", s.worst_min_clearance_m},
+                       {"parallel_heading_rate", s.parallel_heading_rate},
+                       {"trusted_legs", s.trusted_legs},
+                       {"wrong_trusted_legs", s.wrong_trusted_legs},
+                       {"faults", fault_tally_json(s)},
+                       {"median_ms",
+                        {{"motion", s.median_motion_ms},
+                         {"edges", s.median_edges_ms},
+                         {"planes", s.median_planes_ms},
+                         {"decision", s.median_decision_ms},
+                         {"stop", s.median_stop_ms}}}});
   }
   json doc;
   doc["seeds"] = options.seeds;

@@ -16,7 +16,8 @@ namespace omninav::report {
 // One configuration the harness compares: a decision strategy at a search range.
 struct EvalConfig {
   DecisionStrategy strategy = DecisionStrategy::kSectors;
-  double range_m = 2.0;  // <= 0: unlimited (every point counts; empty areas keep the 2 m width)
+  // Unset: unlimited (every point counts; empty areas keep the 2 m width).
+  std::optional<double> range_m = 2.0;
   std::string label() const;  // "sectors@2m", "lines@unlimited"
 };
 

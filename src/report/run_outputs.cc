@@ -121,7 +121,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"leg_length_m", n.leg_length_m},
                     {"images_per_leg", n.images_per_leg},
                     {"turn_step_deg", n.turn_step_deg},
-                    {"max_stops", options.max_stops}};
+                    {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)
+                                                    : nlohmann::json(nullptr)}};
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   doc["stops"] = run.stops.size();

@@ -130,7 +130,7 @@ RunResult run_simulation(const sim::World& world, const Calibration& calib,
   // Faults have a stream of their own: the same seed with and without them renders alike.
   sim::FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);
   Robot& navigated = options.faults.any() ? static_cast<Robot&>(faulty) : robot;
-  const int max_stops = options.max_stops > 0 ? options.max_stops : world.max_stops;
+  const int max_stops = options.max_stops.value_or(world.max_stops);
   result.min_clearance_m = sim::clearance_m(world, world.start.position_m);
   // The map frame is the robot at its start; the judge knows where that is in the world.
   const Pose2 world_from_map = world.start;

@@ -14,7 +14,7 @@ namespace omninav::report {
 
 struct RunOptions {
   NavigatorOptions navigator;
-  int max_stops = 0;  // 0: the world's max_stops
+  std::optional<int> max_stops;  // unset: the world's max_stops
   uint64_t seed = 0;
   sim::RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
   sim::FaultSpec faults;      // injected between the robot and the navigator (sim/faults.h)

@@ -173,6 +173,18 @@ TEST_F(CliTest, ImpossibleParametersAndUsageErrors) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// --faults: a bad name or probability is a one-line error naming the flag, before anything is
+// written.
+TEST_F(CliTest, BadFaultSpecsAreOneLineErrors) {
+  expect_one_line_error(
+      run({"run", "--faults", "drop=0.1,smoke=1", "--out", (dir_ / "run").string()}),
+      "--faults: unknown fault 'smoke'");
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--faults", "slip=2", "--out",
+                             (dir_ / "eval").string()}),
+                        "--faults: slip: the probability must be a number in [0, 1], got '2'");
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
 // --conditions: named imaging conditions; a bad name is a one-line error naming the flag and the
 // item, before anything is written; --noise on the line wins over the `noise` condition.
 TEST_F(CliTest, ConditionsAreNamedPresetsAndBadNamesAreOneLineErrors) {

@@ -110,13 +110,15 @@ TEST(Evaluation, FaultsTalliedPerKind) {
 }
 
 TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
-  const RunOptions o = run_options_for({DecisionStrategy::kSectors, 0.0}, 3);
+  const RunOptions o = run_options_for({DecisionStrategy::kSectors, std::nullopt}, 3);
   EXPECT_EQ(o.seed, 3u);
   EXPECT_GT(o.navigator.pipeline.decision.range_m, 100.0);
   EXPECT_NEAR(o.navigator.pipeline.decision.min_width_rad(), DecisionOptions{}.min_width_rad(),
               1e-12);
-  EXPECT_DOUBLE_EQ(o.navigator.pipeline.floor_boundary_range_m, DecisionOptions{}.range_m);
-  EXPECT_EQ((EvalConfig{DecisionStrategy::kLines, 0.0}.label()), "lines@unlimited");
+  ASSERT_TRUE(o.navigator.pipeline.floor_boundary_range_m);
+  EXPECT_DOUBLE_EQ(*o.navigator.pipeline.floor_boundary_range_m, DecisionOptions{}.range_m);
+  EXPECT_EQ((EvalConfig{DecisionStrategy::kLines, std::nullopt}.label()), "lines@unlimited");
+  EXPECT_EQ((EvalConfig{DecisionStrategy::kLines, 3.5}.label()), "lines@3.5m");
 }
 
 TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
