@@ -223,7 +223,7 @@ Trial run_trial(const omninav::sim::Renderer& renderer, const omninav::Calibrati
     leg.names.emplace_back(name);
   }
 
-  const auto result = omninav::process_leg(leg, calib, omninav::PipelineOptions{});
+  const auto result = omninav::process_leg(leg, calib, {}, omninav::PipelineOptions{});
   t.process_ms = result.total_ms;
   t.motion_ok = result.motion.status == omninav::MotionStatus::kOk;
   t.motion_status = omninav::to_string(result.motion.status);

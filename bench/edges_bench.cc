@@ -66,7 +66,8 @@ void BM_PlanesAndDecision(benchmark::State& state) {
     std::vector<Eigen::Vector2d> floor;
     for (int i : planes.support) floor.push_back((robot_from_cam0 * points[i]).head<2>());
     for (const auto& p : planes.samples) floor.push_back((robot_from_cam0 * p).head<2>());
-    benchmark::DoNotOptimize(omninav::decide_heading(floor, options.decision).heading_change_rad);
+    benchmark::DoNotOptimize(
+        omninav::decide_heading(floor, {}, options.decision).heading_change_rad);
   }
   state.counters["points"] = static_cast<double>(points.size());
 }
@@ -78,7 +79,7 @@ void BM_ProcessLeg(benchmark::State& state) {
   input.images = d.images;
   input.odometry_m = omninav::equally_spaced_odometry(1.25, static_cast<int>(input.images.size()));
   for (auto _ : state) {
-    const auto result = omninav::process_leg(input, d.calib, {});
+    const auto result = omninav::process_leg(input, d.calib, {}, {});
     benchmark::DoNotOptimize(result.edges.points.size());
   }
 }

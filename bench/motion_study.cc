@@ -393,7 +393,7 @@ LegOutcome run_leg(const Job& job, const PipelineOptions& options) {
   input.images = leg.images;
   input.odometry_m = leg.odometry_m;
   for (size_t k = 0; k < leg.images.size(); ++k) input.names.push_back(std::to_string(k));
-  const LegResult result = process_leg(input, leg.calib, options);
+  const LegResult result = process_leg(input, leg.calib, RobotGeometry{}, options);
 
   LegOutcome out;
   out.status = to_string(result.motion.status);

@@ -62,7 +62,7 @@ void BM_DecideHeading(benchmark::State& state) {
   std::vector<Eigen::Vector2d> floor;
   for (const auto& p : scene.points) floor.push_back(p.head<2>());
   for (auto _ : state)
-    benchmark::DoNotOptimize(omninav::decide_heading(floor, {}).heading_change_rad);
+    benchmark::DoNotOptimize(omninav::decide_heading(floor, {}, {}).heading_change_rad);
 }
 BENCHMARK(BM_DecideHeading)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 

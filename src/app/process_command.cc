@@ -21,6 +21,7 @@ struct ProcessArgs {
   double distance = std::nan("");
   uint64_t seed = 0;
   std::string motion = "auto";
+  double robot_radius_m = RobotGeometry{}.radius_m;
 };
 
 void run_process(const ProcessArgs& args, const Streams& io) {
@@ -28,6 +29,8 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   apply_motion_flag(args.motion, &options.motion);
   if (args.images.empty()) throw InputError("process: --images DIR is required");
   if (args.out.empty()) throw InputError("process: --out DIR is required");
+  const RobotGeometry robot{args.robot_radius_m};
+  naming_flags({{"robot", "radius_m", "--robot-radius"}}, [&] { robot.check(); });
   // A leg shorter than a millimetre has no parallax to measure (the seeds' legs are 1.25 m).
   constexpr double kMinDistanceM = 1e-3;
   if (!std::isnan(args.distance) &&
@@ -50,7 +53,7 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   }
 
   io.err << "process: " << leg.images.size() << " images from " << args.images << "\n";
-  const LegResult result = process_leg(leg, calib, options);
+  const LegResult result = process_leg(leg, calib, robot, options);
 
   const std::filesystem::path out(args.out);
   OutputBatch outputs;
@@ -107,6 +110,10 @@ void add_process_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--out", args->out, "Output directory (motion.json, ...)");
   cmd->add_option("--seed", args->seed, "RANSAC seed")->check(seed_value())->capture_default_str();
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
+  cmd->add_option("--robot-radius", args->robot_radius_m,
+                  "The robot's radius, metres: the decision keeps it clear of what it sees")
+      ->check(finite_number())
+      ->capture_default_str();
   cmd->callback([args, &io]() {
     naming_flags({{"", "images folder", "--images"}}, [&] { run_process(*args, io); });
   });

@@ -25,8 +25,9 @@ void NavigatorOptions::check() const {
   }
 }
 
-Navigator::Navigator(Calibration calib, NavigatorOptions options)
-    : calib_(std::move(calib)), options_(std::move(options)) {
+Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options)
+    : calib_(std::move(calib)), robot_(robot), options_(std::move(options)) {
+  robot_.check();
   options_.check();
 }
 
@@ -58,7 +59,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
   const Leg leg = drive_leg(robot, std::move(first), &rec);
-  const LegResult result = process_leg(leg, calib_, options_.pipeline);
+  const LegResult result = process_leg(leg, calib_, robot_, options_.pipeline);
   record_result(result, &rec);
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
@@ -194,7 +195,7 @@ void Navigator::decide_with_map(const LegResult& result, StopRecord* rec) const 
     const auto p = obstacle_point(robot_from_map * map_.plane_points[i], options_.pipeline);
     if (p && p->squaredNorm() <= range2) floor.push_back(*p);
   }
-  rec->decision = decide_heading(floor, options_.pipeline.decision);
+  rec->decision = decide_heading(floor, robot_, options_.pipeline.decision);
   rec->decision_status = rec->decision.status;
 }
 
@@ -207,8 +208,8 @@ double Navigator::turn_in_place(Robot& robot, double angle_rad) {
 }
 
 void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
-  const double length = options_.leg_length_m + options_.pipeline.decision.robot_radius_m;
-  const double half_width = options_.pipeline.decision.robot_radius_m + options_.path_margin_m;
+  const double length = options_.leg_length_m + robot_.radius_m;
+  const double half_width = robot_.radius_m + options_.path_margin_m;
   const double step = options_.path_scan_step_deg * kRadPerDeg;
   // After max_path_checks turns the last image decides: drive if it shows the path free.
   for (int check = 0;; ++check) {

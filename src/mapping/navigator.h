@@ -86,7 +86,7 @@ struct EnvironmentMap {
 // turn to the chosen heading (or by a fixed step when there is no empty area), and keep the map.
 class Navigator {
  public:
-  Navigator(Calibration calib, NavigatorOptions options);
+  Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options);
 
   // Retakes of an unusable image before going on with it.
   static constexpr int kMaxRetakes = 2;
@@ -126,6 +126,7 @@ class Navigator {
   void decide_with_map(const LegResult& result, StopRecord* rec) const;
 
   Calibration calib_;
+  RobotGeometry robot_;
   NavigatorOptions options_;
   Pose2 pose_;  // map frame: the start is the origin heading along +x
   std::vector<StopRecord> stops_;

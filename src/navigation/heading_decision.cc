@@ -25,9 +25,15 @@ std::string to_string(DecisionStatus status) {
   return "unknown";
 }
 
-double DecisionOptions::min_width_rad() const {
+void RobotGeometry::check() const {
+  if (!(radius_m > 0.0 && radius_m <= 5.0)) {
+    throw_input_error("robot", 0, "radius_m", "must be in (0, 5] metres");
+  }
+}
+
+double DecisionOptions::min_width_rad(const RobotGeometry& robot) const {
   if (min_width_deg) return *min_width_deg * M_PI / 180.0;
-  return 2.0 * std::asin(std::min(1.0, (robot_radius_m + clearance_margin_m) / range_m));
+  return 2.0 * std::asin(std::min(1.0, (robot.radius_m + clearance_margin_m) / range_m));
 }
 
 void DecisionOptions::check() const {
@@ -40,7 +46,6 @@ void DecisionOptions::check() const {
   if (std::abs(std::remainder(360.0, sector_width_deg)) > 1e-9)
     bad("sector_width_deg", "must divide 360");
   if (empty_sector_max_points < 0) bad("empty_sector_max_points", "must be >= 0");
-  if (!(robot_radius_m > 0.0)) bad("robot_radius_m", "must be > 0");
   if (!(clearance_margin_m >= 0.0)) bad("clearance_margin_m", "must be >= 0");
   if (min_width_deg && !(*min_width_deg > 0.0 && *min_width_deg < 360.0))
     bad("min_width_deg", "must be in (0, 360)");
@@ -63,7 +68,7 @@ void choose(HeadingDecision* d) {
   d->heading_change_rad = best->centre_rad;
 }
 
-void decide_sectors(const std::vector<double>& angles, const DecisionOptions& o,
+void decide_sectors(const std::vector<double>& angles, const DecisionOptions& o, double min_width,
                     HeadingDecision* d) {
   const int n = static_cast<int>(std::lround(360.0 / o.sector_width_deg));
   const double width = 2.0 * M_PI / n;
@@ -91,14 +96,14 @@ void decide_sectors(const std::vector<double>& angles, const DecisionOptions& o,
     while (empty[(i + len) % n]) ++len;
     const double start = d->sectors[i].start_rad;
     const double span = len * width;
-    if (span >= o.min_width_rad() - 1e-9) {
+    if (span >= min_width - 1e-9) {
       d->empty_areas.push_back({start, wrap_angle(start + span), wrap_angle(start + 0.5 * span)});
     }
     k += len;
   }
 }
 
-void decide_lines(std::vector<double> angles, const DecisionOptions& o, HeadingDecision* d) {
+void decide_lines(std::vector<double> angles, double min_width, HeadingDecision* d) {
   if (angles.empty()) {
     d->empty_areas.push_back({-M_PI, M_PI, 0.0});
     return;
@@ -107,16 +112,17 @@ void decide_lines(std::vector<double> angles, const DecisionOptions& o, HeadingD
   for (size_t i = 0; i < angles.size(); ++i) {
     const double a = angles[i];
     const double b = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * M_PI;
-    if (b - a >= o.min_width_rad())
-      d->empty_areas.push_back({a, wrap_angle(b), wrap_angle(0.5 * (a + b))});
+    if (b - a >= min_width) d->empty_areas.push_back({a, wrap_angle(b), wrap_angle(0.5 * (a + b))});
   }
 }
 
 }  // namespace
 
 HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
-                               const DecisionOptions& options) {
+                               const RobotGeometry& robot, const DecisionOptions& options) {
+  robot.check();
   options.check();
+  const double min_width = options.min_width_rad(robot);
   const auto start = std::chrono::steady_clock::now();
   HeadingDecision d;
   d.strategy = options.strategy;
@@ -127,9 +133,9 @@ HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
   }
   d.points_in_range = static_cast<int>(angles.size());
   if (options.strategy == DecisionStrategy::kSectors) {
-    decide_sectors(angles, options, &d);
+    decide_sectors(angles, options, min_width, &d);
   } else {
-    decide_lines(angles, options, &d);
+    decide_lines(angles, min_width, &d);
   }
   choose(&d);
   d.ms =

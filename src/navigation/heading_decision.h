@@ -13,19 +13,25 @@ enum class DecisionStrategy {
 };
 std::string to_string(DecisionStrategy strategy);
 
+// What the decision needs of the robot's body: it is a disk of this radius. Given once, where the
+// robot is known (the Navigator's owner, `omninav process`), not as an option of each stage.
+struct RobotGeometry {
+  double radius_m = 0.25;
+  void check() const;  // throws InputError naming the field
+};
+
 struct DecisionOptions {
   DecisionStrategy strategy = DecisionStrategy::kSectors;
   double range_m = 2.0;             // points farther than this are ignored (seed 000 §V.B)
   double sector_width_deg = 5.0;    // sectors strategy
   int empty_sector_max_points = 3;  // a sector with at most this many points is empty (Fig. 6)
-  double robot_radius_m = 0.25;
   double clearance_margin_m =
       0.08;  // on each side of the robot (19 deg at 2 m: four 5-deg sectors)
   // Minimum width of an empty area; unset derives it: the angle the robot's width plus margins
   // subtends at the search range, 2 asin((radius + margin) / range).
   std::optional<double> min_width_deg;
 
-  double min_width_rad() const;
+  double min_width_rad(const RobotGeometry& robot) const;
   void check() const;  // throws InputError naming the option
 };
 
@@ -59,6 +65,6 @@ struct HeadingDecision {
 // heading (seed 000 Fig. 7). kNoEmptyArea when there is none (the robot then turns in place and
 // measures again).
 HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
-                               const DecisionOptions& options);
+                               const RobotGeometry& robot, const DecisionOptions& options);
 
 }  // namespace omninav

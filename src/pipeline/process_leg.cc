@@ -79,7 +79,8 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
   return robot_point.head<2>();
 }
 
-LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options) {
+LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
+                      const PipelineOptions& options) {
   options.check();
   const auto start = std::chrono::steady_clock::now();
   LegResult result;
@@ -147,7 +148,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOp
         result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));
       }
     }
-    result.decision = decide_heading(result.floor_points, options.decision);
+    result.decision = decide_heading(result.floor_points, robot, options.decision);
     result.decision_ms = ms_since(t_decision);
   } else {
     result.decision.status = DecisionStatus::kInsufficientData;

@@ -88,7 +88,9 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the
 // closed loop both call this.
-LegResult process_leg(const Leg& leg, const Calibration& calib, const PipelineOptions& options);
+// `robot`: the body the decision keeps clear of obstacles.
+LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
+                      const PipelineOptions& options);
 
 // The points planes are built from: the edge points whose depth is certain enough, and (with
 // `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, metres.

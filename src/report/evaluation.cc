@@ -78,7 +78,7 @@ RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
     // Unlimited: every point counts; an empty area keeps the width the default range gives, and
     // the floor must still be seen to the default range.
     const DecisionOptions defaults;
-    d.min_width_deg = defaults.min_width_rad() * 180.0 / M_PI;
+    d.min_width_deg = defaults.min_width_rad(RobotGeometry{}) * 180.0 / M_PI;
     d.range_m = kUnlimitedRangeM;
     options.navigator.pipeline.floor_boundary_range_m = defaults.range_m;
   }

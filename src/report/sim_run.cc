@@ -124,8 +124,7 @@ RunResult run_simulation(const sim::World& world, const Calibration& calib,
   result.world = world.name;
   result.seed = options.seed;
   NavigatorOptions nav_options = options.navigator;
-  nav_options.pipeline.decision.robot_radius_m = world.robot_radius_m;  // the robot's own size
-  Navigator navigator(calib, nav_options);
+  Navigator navigator(calib, RobotGeometry{world.robot_radius_m}, nav_options);
   sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
   // Faults have a stream of their own: the same seed with and without them renders alike.
   sim::FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);

@@ -61,7 +61,7 @@ NavigatorOptions without_path_check() {
 TEST(Navigator, PathNeverSeenFreeTurnsAndDoesNotDrive) {
   const Calibration calib = load_calibration("default");
   const NavigatorOptions options;
-  Navigator navigator(calib, options);
+  Navigator navigator(calib, RobotGeometry{}, options);
   FakeRobot robot(calib);
   const StopRecord& rec = navigator.step(robot);
   EXPECT_TRUE(robot.advances.empty());
@@ -81,7 +81,7 @@ TEST(Navigator, PathNeverSeenFreeTurnsAndDoesNotDrive) {
 TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   const Calibration calib = load_calibration("default");
   const NavigatorOptions options = without_path_check();
-  Navigator navigator(calib, options);
+  Navigator navigator(calib, RobotGeometry{}, options);
   FakeRobot robot(calib, 0, 0.8);
   const StopRecord& rec = navigator.step(robot);
   ASSERT_EQ(robot.advances.size(), static_cast<size_t>(options.images_per_leg - 1));
@@ -125,7 +125,7 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
 TEST(Navigator, BumpEndsTheLegWhereOdometrySaysItStopped) {
   const Calibration calib = load_calibration("default");
   const NavigatorOptions options = without_path_check();
-  Navigator navigator(calib, options);
+  Navigator navigator(calib, RobotGeometry{}, options);
   FakeRobot robot(calib, 4);
   const StopRecord& rec = navigator.step(robot);
   const double spacing = options.leg_length_m / (options.images_per_leg - 1);
@@ -187,7 +187,7 @@ TEST(Navigator, RetakesMissingAndRepeatedImages) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options = without_path_check();
   options.images_per_leg = 5;
-  Navigator navigator(calib, options);
+  Navigator navigator(calib, RobotGeometry{}, options);
   ScriptedRobot robot(calib, {2}, {5});
   const StopRecord& rec = navigator.step(robot);
   EXPECT_EQ(robot.captures, options.images_per_leg + 2);
@@ -207,7 +207,7 @@ TEST(Navigator, RereadsAnUnbelievableOdometryStep) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options = without_path_check();
   options.images_per_leg = 5;
-  Navigator navigator(calib, options);
+  Navigator navigator(calib, RobotGeometry{}, options);
   ScriptedRobot robot(calib, {}, {}, 3);
   const StopRecord& rec = navigator.step(robot);
   const double spacing = options.leg_length_m / (options.images_per_leg - 1);

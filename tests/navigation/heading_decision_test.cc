@@ -32,7 +32,7 @@ TEST(HeadingDecision, CorridorCentreKeepsTheHeading) {
   for (DecisionStrategy s : {DecisionStrategy::kSectors, DecisionStrategy::kLines}) {
     DecisionOptions o;
     o.strategy = s;
-    const HeadingDecision d = decide_heading(corridor(0.0, 0.0), o);
+    const HeadingDecision d = decide_heading(corridor(0.0, 0.0), {}, o);
     ASSERT_EQ(d.status, DecisionStatus::kOk) << to_string(s);
     EXPECT_LT(std::abs(d.heading_change_rad), 5 * kRadPerDeg) << to_string(s);
     EXPECT_EQ(d.empty_areas.size(), 2u) << to_string(s);  // ahead and behind
@@ -44,11 +44,11 @@ TEST(HeadingDecision, AngledTowardAWallTurnsAway) {
     DecisionOptions o;
     o.strategy = s;
     // Near the left wall and heading 30 deg toward it: turn right (clockwise, negative).
-    const HeadingDecision d = decide_heading(corridor(0.4, 30 * kRadPerDeg), o);
+    const HeadingDecision d = decide_heading(corridor(0.4, 30 * kRadPerDeg), {}, o);
     ASSERT_EQ(d.status, DecisionStatus::kOk) << to_string(s);
     EXPECT_LT(d.heading_change_rad, -20 * kRadPerDeg) << to_string(s);
     // ... and the mirror image turns left.
-    const HeadingDecision m = decide_heading(corridor(-0.4, -30 * kRadPerDeg), o);
+    const HeadingDecision m = decide_heading(corridor(-0.4, -30 * kRadPerDeg), {}, o);
     EXPECT_GT(m.heading_change_rad, 20 * kRadPerDeg) << to_string(s);
   }
 }
@@ -61,7 +61,7 @@ TEST(HeadingDecision, EnclosedGivesNoEmptyArea) {
   for (DecisionStrategy s : {DecisionStrategy::kSectors, DecisionStrategy::kLines}) {
     DecisionOptions o;
     o.strategy = s;
-    EXPECT_EQ(decide_heading(ring, o).status, DecisionStatus::kNoEmptyArea) << to_string(s);
+    EXPECT_EQ(decide_heading(ring, {}, o).status, DecisionStatus::kNoEmptyArea) << to_string(s);
   }
 }
 
@@ -73,11 +73,11 @@ TEST(HeadingDecision, SectorsTolerateAFewFalsePlanePoints) {
   points.push_back({1.5, 0.35});
   points.push_back({1.5, -0.35});
   DecisionOptions o;
-  const HeadingDecision d = decide_heading(points, o);
+  const HeadingDecision d = decide_heading(points, {}, o);
   ASSERT_EQ(d.status, DecisionStatus::kOk);
   EXPECT_LT(std::abs(d.heading_change_rad), 5 * kRadPerDeg);
   o.empty_sector_max_points = 0;  // without the tolerance they close the way ahead ...
-  const HeadingDecision strict = decide_heading(points, o);
+  const HeadingDecision strict = decide_heading(points, {}, o);
   ASSERT_EQ(strict.status, DecisionStatus::kOk);
   EXPECT_GT(std::abs(strict.heading_change_rad), 150 * kRadPerDeg);  // ... and the robot turns back
 }
@@ -87,21 +87,21 @@ TEST(HeadingDecision, RangeLimitsWhatCounts) {
   std::vector<Eigen::Vector2d> points = corridor(0.0, 0.0);
   add_wall({3.0, -0.9}, {3.0, 0.9}, &points);
   DecisionOptions o;
-  EXPECT_LT(std::abs(decide_heading(points, o).heading_change_rad), 5 * kRadPerDeg);
-  EXPECT_EQ(decide_heading(points, o).empty_areas.size(), 2u);
+  EXPECT_LT(std::abs(decide_heading(points, {}, o).heading_change_rad), 5 * kRadPerDeg);
+  EXPECT_EQ(decide_heading(points, {}, o).empty_areas.size(), 2u);
   o.range_m = 10.0;        // unlimited: the way ahead is closed, only behind is open
   o.min_width_deg = 23.0;  // the 2 m default, not the (smaller) one derived at 10 m
-  const HeadingDecision far = decide_heading(points, o);
+  const HeadingDecision far = decide_heading(points, {}, o);
   EXPECT_TRUE(far.status == DecisionStatus::kNoEmptyArea ||
               std::abs(far.heading_change_rad) > 90 * kRadPerDeg);
 }
 
 TEST(HeadingDecision, DefaultMinimumWidthFromRobotSize) {
   DecisionOptions o;
-  EXPECT_NEAR(o.min_width_rad(), 2 * std::asin((0.25 + 0.08) / 2.0),
+  EXPECT_NEAR(o.min_width_rad({}), 2 * std::asin((0.25 + 0.08) / 2.0),
               1e-12);  // radius + margin at 2 m
   o.min_width_deg = 30;
-  EXPECT_NEAR(o.min_width_rad(), 30 * kRadPerDeg, 1e-12);
+  EXPECT_NEAR(o.min_width_rad({}), 30 * kRadPerDeg, 1e-12);
   o.sector_width_deg = 7;
   EXPECT_ANY_THROW(o.check());
 }

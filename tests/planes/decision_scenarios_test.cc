@@ -17,7 +17,7 @@ LegResult process(const testing::RenderedLeg& leg, bool with_odometry = true) {
   Leg input;
   input.images = leg.images;
   if (with_odometry) input.odometry_m = leg.odometry_m;
-  return process_leg(input, leg.calib, PipelineOptions{});
+  return process_leg(input, leg.calib, RobotGeometry{}, PipelineOptions{});
 }
 
 LegResult run(const testing::LegSpec& spec) {
@@ -120,7 +120,7 @@ TEST(DecisionScenarios, WithoutOdometryTheAssumedLegLengthGivesMetres) {
   input.images = leg.images;
   PipelineOptions options;
   options.assumed_leg_length_m = leg.distance_m;
-  const LegResult assumed = process_leg(input, leg.calib, options);
+  const LegResult assumed = process_leg(input, leg.calib, RobotGeometry{}, options);
   ASSERT_EQ(metric.motion.status, MotionStatus::kOk);
   ASSERT_EQ(assumed.motion.status, MotionStatus::kOk);
   EXPECT_TRUE(metric.motion.metric);

@@ -113,7 +113,7 @@ TEST(Evaluation, UnlimitedRangeKeepsTheDefaultWidthAndFloorReach) {
   const RunOptions o = run_options_for({DecisionStrategy::kSectors, std::nullopt}, 3);
   EXPECT_EQ(o.seed, 3u);
   EXPECT_GT(o.navigator.pipeline.decision.range_m, 100.0);
-  EXPECT_NEAR(o.navigator.pipeline.decision.min_width_rad(), DecisionOptions{}.min_width_rad(),
+  EXPECT_NEAR(o.navigator.pipeline.decision.min_width_rad({}), DecisionOptions{}.min_width_rad({}),
               1e-12);
   ASSERT_TRUE(o.navigator.pipeline.floor_boundary_range_m);
   EXPECT_DOUBLE_EQ(*o.navigator.pipeline.floor_boundary_range_m, DecisionOptions{}.range_m);
