@@ -658,6 +658,13 @@ struct LegPositions {
   std::vector<double> along;
   bool metric = false;
   double length_m = 0.0;  // the odometry's distance from the first image to the last
+
+  // The odometry's distance from frame 0 to frame k: the scale when k is the scale frame (1
+  // without odometry: unit scale).
+  double distance_to(int k) const { return metric ? length_m * along[k] : 1.0; }
+  // Whether frame k is away from frame 0's place: a scale frame that is not gives no scale (the
+  // robot did not move, a bump).
+  bool placed(int k) const { return along[k] > kMinAlongFraction; }
 };
 
 LegPositions leg_positions(const std::vector<double>& odometry_m, int n) {
@@ -679,6 +686,70 @@ LegPositions leg_positions(const std::vector<double>& odometry_m, int n) {
   if (!(p.length_m > 0.0)) bad("the last image must be farther than the first");
   for (double d : odometry_m) p.along.push_back((d - odometry_m.front()) / p.length_m);
   return p;
+}
+
+// The bundle adjustment's starting point: every frame's initial pose, the tracks left out, and
+// the scale gauge (the frame held at the odometry's distance `scale`).
+struct LegStart {
+  std::vector<Rigid3d> init;
+  std::vector<char> rejected;
+  int scale_frame = 0;
+  double scale = 1.0;
+};
+
+// Too few features span the leg for one two-view pair (textureless stretches): poses chained
+// frame to frame, the last frame the gauge. nullopt: no start (status in `out`, as it was).
+std::optional<LegStart> chained_start(const std::vector<Track>& tracks,
+                                      const std::vector<char>& usable, int last,
+                                      const LegPositions& positions, const MotionOptions& options) {
+  LegStart start{std::vector<Rigid3d>(usable.size()), std::vector<char>(tracks.size(), 0), last,
+                 positions.distance_to(last)};
+  if (!positions.placed(last) || !chained_initialization(tracks, usable, last, start.scale,
+                                                         positions.along, options, &start.init)) {
+    return std::nullopt;
+  }
+  return start;
+}
+
+// The seeds' path: the feature-count rule (seed 001 Eq. (5)-(6)), the two-view motion of frame 0
+// and the anchor with RANSAC, then every frame's initial pose from the anchor's, the anchor the
+// gauge. nullopt: no start, its status in `out` (too few inliers; the rotation-only case, whose
+// rotations go to `out`; an anchor the robot never moved away from).
+std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
+                                       const std::vector<char>& usable, int last,
+                                       const Anchor& anchor, const LegPositions& positions,
+                                       const MotionOptions& options, LegMotion* out) {
+  const int chosen = feature_count(tracks, anchor, options, out);
+  out->chosen_feature_count = chosen;
+  const std::vector<int> used(anchor.spanning.begin(), anchor.spanning.begin() + chosen);
+  Bearings r0, rl;
+  pairs_between(tracks, used, 0, anchor.frame, &r0, &rl);
+  RelativePoseSolver used_solver;
+  const auto rel = two_view_motion(r0, rl, options, &used_solver);
+  if (!rel || rel->report.num_inliers < options.min_tracks) return std::nullopt;
+  out->anchor_solver = used_solver;
+  out->ransac_inliers = rel->report.num_inliers;
+  LegStart start{
+      {}, std::vector<char>(tracks.size(), 0), anchor.frame, positions.distance_to(anchor.frame)};
+  for (size_t i = 0; i < used.size(); ++i) start.rejected[used[i]] = !rel->report.inlier_mask[i];
+  // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
+  for (size_t i = chosen; i < anchor.spanning.size(); ++i) start.rejected[anchor.spanning[i]] = 1;
+
+  if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
+    std::vector<int> inlier_tracks;
+    for (size_t i = 0; i < used.size(); ++i) {
+      if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
+    }
+    rotation_only_frames(tracks, inlier_tracks, usable, out);
+    return std::nullopt;
+  }
+  if (!positions.placed(anchor.frame)) return std::nullopt;
+  const Rigid3d cam0_from_anchor =
+      Rigid3d{rel->cam1_from_cam0.rotation, start.scale * rel->cam1_from_cam0.translation}
+          .inverse();
+  start.init = initial_poses(tracks, start.rejected, usable, last, anchor.frame, cam0_from_anchor,
+                             start.scale, positions.along, options);
+  return start;
 }
 
 }  // namespace
@@ -735,74 +806,23 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   if (last == 0) return out;  // too few tracks: no second usable frame
 
   const auto t_ransac = Clock::now();
-  const auto stop_ransac = [&] { out.ransac_ms = ms_since(t_ransac); };
-  Anchor anchor = choose_anchor(tracks, usable, last, options);
-  out.anchor_frame = anchor.frame;
-  std::vector<Rigid3d> init(n);
-  std::vector<char> rejected(tracks.size(), 0);
-  // Scale: the odometry's distance from frame 0 to the scale frame (1 without odometry). A scale
-  // frame the odometry puts at frame 0's place (the robot did not move) gives no scale.
-  const auto distance_to = [&](int k) {
-    return positions.metric ? positions.length_m * along[k] : 1.0;
-  };
-  const auto placed = [&](int k) { return along[k] > kMinAlongFraction; };
-  double scale = 1.0;
-  if (!anchor_model_holds(tracks, anchor, options)) {
-    anchor.frame = last;
-    out.anchor_frame = -1;  // chained initialisation
-    scale = distance_to(last);
-    if (!placed(last) ||
-        !chained_initialization(tracks, usable, last, scale, along, options, &init)) {
-      stop_ransac();
-      return out;
-    }
-  } else {
-    const int chosen = feature_count(tracks, anchor, options, &out);
-    out.chosen_feature_count = chosen;
-    const std::vector<int> used(anchor.spanning.begin(), anchor.spanning.begin() + chosen);
-    Bearings r0, rl;
-    pairs_between(tracks, used, 0, anchor.frame, &r0, &rl);
-    RelativePoseSolver used_solver;
-    const auto rel = two_view_motion(r0, rl, options, &used_solver);
-    if (!rel || rel->report.num_inliers < options.min_tracks) {
-      stop_ransac();
-      return out;
-    }
-    out.anchor_solver = used_solver;
-    out.ransac_inliers = rel->report.num_inliers;
-    for (size_t i = 0; i < used.size(); ++i) rejected[used[i]] = !rel->report.inlier_mask[i];
-    // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
-    for (size_t i = chosen; i < anchor.spanning.size(); ++i) rejected[anchor.spanning[i]] = 1;
-
-    if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {
-      std::vector<int> inlier_tracks;
-      for (size_t i = 0; i < used.size(); ++i) {
-        if (rel->report.inlier_mask[i]) inlier_tracks.push_back(used[i]);
-      }
-      rotation_only_frames(tracks, inlier_tracks, usable, &out);
-      stop_ransac();
-      return out;
-    }
-    if (!placed(anchor.frame)) {
-      stop_ransac();
-      return out;
-    }
-    scale = distance_to(anchor.frame);
-    const Rigid3d cam0_from_anchor =
-        Rigid3d{rel->cam1_from_cam0.rotation, scale * rel->cam1_from_cam0.translation}.inverse();
-    init = initial_poses(tracks, rejected, usable, last, anchor.frame, cam0_from_anchor, scale,
-                         along, options);
-  }
-  stop_ransac();
+  const Anchor anchor = choose_anchor(tracks, usable, last, options);
+  const bool anchored = anchor_model_holds(tracks, anchor, options);
+  out.anchor_frame = anchored ? anchor.frame : -1;  // -1: chained initialisation
+  const std::optional<LegStart> start =
+      anchored ? anchored_start(tracks, usable, last, anchor, positions, options, &out)
+               : chained_start(tracks, usable, last, positions, options);
+  out.ransac_ms = ms_since(t_ransac);
+  if (!start) return out;
 
   const auto t_ba = Clock::now();
-  const AdjustedLeg adjusted =
-      adjust_leg(tracks, rejected, init, last, scale, anchor.frame, camera, options, &out);
+  const AdjustedLeg adjusted = adjust_leg(tracks, start->rejected, start->init, last, start->scale,
+                                          start->scale_frame, camera, options, &out);
   out.bundle_adjustment_ms = ms_since(t_ba);
   publish_adjusted(adjusted, usable, last, &out);
   if (out.status == MotionStatus::kOk) {
     // The scale frame lies along[scale frame] of the leg from frame 0, at `scale`.
-    const double leg_length = scale / along[anchor.frame];
+    const double leg_length = start->scale / along[start->scale_frame];
     out.quality = measure_quality(out, adjusted.problem, angular_residuals(adjusted.problem),
                                   camera, last, leg_length, along, options);
     out.status = judge_leg(out.quality, out.bundle, adjusted.adjusted, options);
