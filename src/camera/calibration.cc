@@ -31,6 +31,14 @@ Eigen::Vector3d CameraMount::forward_in_cam() const {
   return robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitX();
 }
 
+std::optional<Eigen::Vector3d> CameraMount::floor_point_in_cam(const Eigen::Vector3d& ray_cam,
+                                                               double min_depression_rad) const {
+  // The camera is mounted z-up: the floor is z = -height_m in its frame, whatever the yaw.
+  const double down = -ray_cam.z();
+  if (!(down > 0.0) || down < std::sin(min_depression_rad) * ray_cam.norm()) return std::nullopt;
+  return ray_cam * (height_m / down);
+}
+
 Eigen::Vector3d CameraMount::up_in_cam() const {
   return robot_from_cam().rotation.transpose() * Eigen::Vector3d::UnitZ();
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "camera/camera.h"
@@ -18,6 +19,10 @@ struct CameraMount {
   // The robot's forward (+x) and up (+z) axes in the camera frame.
   Eigen::Vector3d forward_in_cam() const;
   Eigen::Vector3d up_in_cam() const;
+  // Where a ray from the camera (camera frame) meets the floor, in the camera frame; nullopt for
+  // a ray less than `min_depression_rad` below the horizon (it meets the floor far away or never).
+  std::optional<Eigen::Vector3d> floor_point_in_cam(const Eigen::Vector3d& ray_cam,
+                                                    double min_depression_rad) const;
 };
 
 struct Calibration {

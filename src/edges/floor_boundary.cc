@@ -60,6 +60,11 @@ std::vector<double> FloorBoundary::filled_distance_m(double fallback_m) const {
   return out;
 }
 
+int FloorBoundary::bin_of(double azimuth_rad) const {
+  const int bins = static_cast<int>(distance_m.size());
+  return std::clamp(static_cast<int>(std::floor((azimuth_rad + M_PI) / bin_rad)), 0, bins - 1);
+}
+
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,
                                     const FloorBoundaryOptions& reference_options) {
   reference_options.check();
@@ -83,9 +88,8 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
 
   const Camera& camera = calib.camera;
   const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
-  const double height = calib.mount.height_m;
   const cv::Mat valid = camera.valid_mask(options.mask_margin_px);
-  const double min_sin = std::sin(options.min_depression_deg * M_PI / 180.0);
+  const double min_depression_rad = options.min_depression_deg * M_PI / 180.0;
   std::vector<Eigen::Vector2d> nearest(bins);
   for (int row = 0; row < edges.rows; ++row) {
     const unsigned char* e = edges.ptr<unsigned char>(row);
@@ -95,12 +99,11 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
       const Eigen::Vector2d px(col, row);
       const auto ray = camera.unproject(px);
       if (!ray) continue;
-      const Eigen::Vector3d d = robot_from_cam.rotation * *ray;
-      if (-d.z() < min_sin) continue;  // at or above the horizon: not on the floor
-      const Eigen::Vector2d p = (robot_from_cam.translation + d * (height / -d.z())).head<2>();
+      const auto on_floor = calib.mount.floor_point_in_cam(*ray, min_depression_rad);
+      if (!on_floor) continue;  // at or above the horizon: not on the floor
+      const Eigen::Vector2d p = (robot_from_cam * *on_floor).head<2>();
       const double az = std::atan2(p.y(), p.x());
-      const int i =
-          std::clamp(static_cast<int>(std::floor((az + M_PI) / out.bin_rad)), 0, bins - 1);
+      const int i = out.bin_of(az);
       const double dist = p.norm();
       if (out.distance_m[i] < 0.0 || dist < out.distance_m[i]) {
         out.distance_m[i] = dist;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct FloorBoundary {
   double ms = 0.0;
 
   int unseen_bins() const;
+  // The bins' azimuths (robot frame, counter-clockwise from forward): bin i's centre, and the bin
+  // an azimuth in [-pi, pi] falls in.
+  double bin_centre_rad(int i) const { return -M_PI + (i + 0.5) * bin_rad; }
+  int bin_of(double azimuth_rad) const;
   // Every bin's distance with the unseen ones filled: a run of unseen bins takes the nearer of the
   // distances seen at its two ends (a wall whose foot did not show continues between its seen
   // parts, as a closed door between its jambs); `fallback_m` when no bin was seen.

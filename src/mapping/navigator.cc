@@ -33,13 +33,13 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
 
 namespace {
 
-// Whether the floor's boundary (robot frame; per bin of `bin_rad`, unseen bins filled as in
+// Whether the floor's boundary (robot frame; per bin of `fb`, unseen bins filled as in
 // FloorBoundary::filled_distance_m) leaves the swept rectangle ahead of a heading free.
-bool path_free(const std::vector<double>& floor_m, double bin_rad, double heading_rad,
+bool path_free(const FloorBoundary& fb, const std::vector<double>& floor_m, double heading_rad,
                double length_m, double half_width_m) {
   const Eigen::Rotation2Dd to_path(-heading_rad);
   for (size_t i = 0; i < floor_m.size(); ++i) {
-    const double az = -M_PI + (i + 0.5) * bin_rad;
+    const double az = fb.bin_centre_rad(static_cast<int>(i));
     const Eigen::Vector2d p =
         to_path * Eigen::Vector2d(floor_m[i] * std::cos(az), floor_m[i] * std::sin(az));
     if (p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m) return false;
@@ -222,16 +222,16 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
         detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
     const std::vector<double> floor =
         fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m);
-    rec->path_clear = path_free(floor, fb.bin_rad, 0.0, length, half_width);
+    rec->path_clear = path_free(fb, floor, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
     // The nearest heading whose path is free, either way; the fixed step when there is none.
     double turn = options_.turn_step_deg * kRadPerDeg;
     for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
-      if (path_free(floor, fb.bin_rad, k * step, length, half_width)) {
+      if (path_free(fb, floor, k * step, length, half_width)) {
         turn = k * step;
         break;
       }
-      if (path_free(floor, fb.bin_rad, -k * step, length, half_width)) {
+      if (path_free(fb, floor, -k * step, length, half_width)) {
         turn = -k * step;
         break;
       }

@@ -16,12 +16,11 @@ std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const C
   }
   int added = 0;
   if (options.unmeasured_floor_edges) {
-    // The floor in frame 0 is z = -height (the camera is mounted z-up).
-    const double height = calib.mount.height_m;
-    const double min_sin = std::sin(options.floor_edge_min_depression_deg * M_PI / 180.0);
+    const double min_depression_rad = options.floor_edge_min_depression_deg * M_PI / 180.0;
     for (const Eigen::Vector3d& r : edges.unmeasured_rays) {
-      if (-r.z() < min_sin) continue;
-      points.push_back(r * (height / -r.z()));
+      const auto on_floor = calib.mount.floor_point_in_cam(r, min_depression_rad);
+      if (!on_floor) continue;
+      points.push_back(*on_floor);
       ++added;
     }
   }
@@ -142,7 +141,7 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
       const double reach = options.floor_boundary_range_m.value_or(options.decision.range_m);
       const std::vector<double> filled = fb.filled_distance_m(options.unseen_floor_distance_m);
       for (size_t i = 0; i < filled.size(); ++i) {
-        const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+        const double az = fb.bin_centre_rad(static_cast<int>(i));
         if (filled[i] > reach) continue;
         const double dist = filled[i];
         result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));

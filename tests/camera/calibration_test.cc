@@ -50,6 +50,25 @@ TEST(Calibration, ParsesEveryField) {
   EXPECT_NEAR(calib.mount.robot_from_cam().translation.z(), 0.8, 1e-15);
 }
 
+// The ray meeting the floor has one owner, the mount: z-up, the floor height_m below the camera,
+// whatever the yaw; rays at or above the depression limit meet nothing.
+TEST(CameraMount, RaysMeetTheFloorBelowTheCamera) {
+  CameraMount mount;
+  mount.height_m = 0.8;
+  mount.yaw_rad = 0.7;
+  const Eigen::Vector3d down45 = Eigen::Vector3d(1.0, 0.0, -1.0).normalized();
+  const auto p = mount.floor_point_in_cam(down45, 0.0);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR((*p - Eigen::Vector3d(0.8, 0.0, -0.8)).norm(), 0.0, 1e-12);
+  // In the robot frame that point is on the floor.
+  EXPECT_NEAR((mount.robot_from_cam() * *p).z(), 0.0, 1e-12);
+  const Eigen::Vector3d shallow = Eigen::Vector3d(1.0, 0.0, -0.05).normalized();  // 2.9 deg
+  EXPECT_TRUE(mount.floor_point_in_cam(shallow, 0.04));
+  EXPECT_FALSE(mount.floor_point_in_cam(shallow, 0.06));
+  EXPECT_FALSE(mount.floor_point_in_cam(Eigen::Vector3d::UnitZ(), 0.0));
+  EXPECT_FALSE(mount.floor_point_in_cam(Eigen::Vector3d::UnitX(), 0.0));
+}
+
 TEST(Calibration, BuiltinDefaultLoads) {
   const Calibration calib = load_calibration("default");
   EXPECT_EQ(calib.source, "builtin:default");

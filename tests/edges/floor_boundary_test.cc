@@ -35,7 +35,7 @@ TEST(FloorBoundary, CorridorWallsFeetAtTheirDistance) {
   ASSERT_EQ(fb.distance_m.size(), 360u);
   int checked = 0, close = 0;
   for (size_t i = 0; i < fb.distance_m.size(); ++i) {
-    const double az = -M_PI + (i + 0.5) * fb.bin_rad;
+    const double az = fb.bin_centre_rad(static_cast<int>(i));
     const double truth = true_floor_run(world, pose, az);
     if (truth > 4.0) continue;  // far along the corridor: the bin's width spans metres of wall
     ++checked;
@@ -65,7 +65,7 @@ TEST(FloorBoundary, CorridorUnderNoiseAndJpeg) {
     const FloorBoundary fb = detect_floor_boundary(renderer.render(pose, 3), calib);
     int checked = 0, close = 0, too_near = 0;
     for (size_t i = 0; i < fb.distance_m.size(); ++i) {
-      const double truth = true_floor_run(world, pose, -M_PI + (i + 0.5) * fb.bin_rad);
+      const double truth = true_floor_run(world, pose, fb.bin_centre_rad(static_cast<int>(i)));
       if (truth > 4.0) continue;
       ++checked;
       if (fb.distance_m[i] >= 0.0 && std::abs(fb.distance_m[i] - truth) <= 0.05 * truth) ++close;
@@ -103,6 +103,19 @@ TEST(FloorBoundary, UnseenRunsTakeTheNearerSeenEnd) {
   EXPECT_EQ(filled, expected);
   fb.distance_m.assign(8, -1.0);
   EXPECT_EQ(fb.filled_distance_m(0.5), std::vector<double>(8, 0.5));
+}
+
+// The bins' azimuths have one owner: a bin's centre falls in that bin; -pi starts bin 0 and pi
+// ends the last.
+TEST(FloorBoundary, BinCentresAndBinsAgree) {
+  FloorBoundary fb;
+  fb.bin_rad = 2 * M_PI / 8;
+  fb.distance_m.assign(8, -1.0);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(fb.bin_of(fb.bin_centre_rad(i)), i);
+  EXPECT_NEAR(fb.bin_centre_rad(4), M_PI / 8, 1e-12);  // the bin just left of forward
+  EXPECT_EQ(fb.bin_of(-M_PI), 0);
+  EXPECT_EQ(fb.bin_of(M_PI), 7);
+  EXPECT_EQ(fb.bin_of(0.0), 4);
 }
 
 }  // namespace
