@@ -12,6 +12,7 @@
 #include "geometry/bearing.h"
 #include "geometry/essential.h"
 #include "geometry/feature_count.h"
+#include "motion/leg_motion_steps.h"
 
 namespace omninav {
 
@@ -145,9 +146,9 @@ std::string to_string(ImageProblem problem) {
   return "unknown";
 }
 
-namespace {
+namespace motion_steps {
 bool same_pixels(const cv::Mat& a, const cv::Mat& b);
-}  // namespace
+}  // namespace motion_steps
 
 std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& previous,
                                           const Camera& camera, double min_stddev) {
@@ -159,11 +160,11 @@ std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& p
   cv::Scalar mean, stddev;
   cv::meanStdDev(gray, mean, stddev, annulus);
   if (stddev[0] < min_stddev) return ImageProblem::kFlat;
-  if (same_pixels(image, previous)) return ImageProblem::kRepeated;
+  if (motion_steps::same_pixels(image, previous)) return ImageProblem::kRepeated;
   return std::nullopt;
 }
 
-namespace {
+namespace motion_steps {
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point start) {
@@ -219,9 +220,6 @@ bool consistent_with_forward(const Eigen::Vector3d& translation, const MotionOpt
 // Pairs a chained step's two-view motion needs (the 8-point's minimum; the planar solver's RANSAC
 // asks as many inliers).
 constexpr int kMinChainPairs = 8;
-// A scale frame closer to frame 0 than this fraction of the leg (by the odometry) has no
-// baseline to scale the motion by: the robot stopped (a bump) before reaching it.
-constexpr double kMinAlongFraction = 1e-3;
 
 // Fallback initialisation when too few features survive from frame 0 to any anchor frame (very
 // textureless stretches): chain the relative rotations of consecutive usable frames, which share
@@ -475,9 +473,9 @@ void withdraw_poses(LegMotion* motion) {
   }
 }
 
-}  // namespace
+}  // namespace motion_steps
 
-namespace {
+namespace motion_steps {
 
 // A frame's pose rests on at least this many rays of adjusted points (fewer hardly fix its six
 // degrees of freedom against the points' own).
@@ -506,15 +504,6 @@ std::vector<int> spanning_tracks(const std::vector<Track>& tracks, int frame) {
   }
   return ids;
 }
-
-// The frame paired with frame 0 for the two-view motion: the last usable frame, or, when too few
-// features survive that long (textureless stretches), the farthest usable frame in the second
-// half of the leg that keeps min_tracks of them; with the tracks spanning the pair, strongest (at
-// detection) first (empty when no frame keeps enough).
-struct Anchor {
-  int frame = 0;
-  std::vector<int> spanning;
-};
 
 Anchor choose_anchor(const std::vector<Track>& tracks, const std::vector<char>& usable, int last,
                      const MotionOptions& options) {
@@ -652,21 +641,6 @@ void publish_adjusted(const AdjustedLeg& adjusted, const std::vector<char>& usab
                                                               : MotionStatus::kTooFewTracks;
 }
 
-// Where each image was taken along the leg, as fractions of the whole leg (0 at frame 0, 1 at
-// the last): from the odometry per image, or equal spacing without it (unit scale).
-struct LegPositions {
-  std::vector<double> along;
-  bool metric = false;
-  double length_m = 0.0;  // the odometry's distance from the first image to the last
-
-  // The odometry's distance from frame 0 to frame k: the scale when k is the scale frame (1
-  // without odometry: unit scale).
-  double distance_to(int k) const { return metric ? length_m * along[k] : 1.0; }
-  // Whether frame k is away from frame 0's place: a scale frame that is not gives no scale (the
-  // robot did not move, a bump).
-  bool placed(int k) const { return along[k] > kMinAlongFraction; }
-};
-
 LegPositions leg_positions(const std::vector<double>& odometry_m, int n) {
   LegPositions p;
   if (odometry_m.empty()) {
@@ -687,15 +661,6 @@ LegPositions leg_positions(const std::vector<double>& odometry_m, int n) {
   for (double d : odometry_m) p.along.push_back((d - odometry_m.front()) / p.length_m);
   return p;
 }
-
-// The bundle adjustment's starting point: every frame's initial pose, the tracks left out, and
-// the scale gauge (the frame held at the odometry's distance `scale`).
-struct LegStart {
-  std::vector<Rigid3d> init;
-  std::vector<char> rejected;
-  int scale_frame = 0;
-  double scale = 1.0;
-};
 
 // Too few features span the leg for one two-view pair (textureless stretches): poses chained
 // frame to frame, the last frame the gauge. nullopt: no start (status in `out`, as it was).
@@ -752,7 +717,9 @@ std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
   return start;
 }
 
-}  // namespace
+}  // namespace motion_steps
+
+using namespace motion_steps;  // NOLINT: the steps of this file's public functions
 
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options) {
