@@ -16,13 +16,6 @@
 namespace omninav::report {
 namespace {
 
-cv::Scalar stop_colour_bgr(int stop) {
-  static const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255},  {44, 160, 44},
-                                        {40, 39, 214},   {189, 103, 148}, {75, 86, 140},
-                                        {194, 119, 227}, {34, 189, 188}};
-  return kColours[stop % 8];
-}
-
 nlohmann::json pose_json(const Pose2& p) {
   return {{"x", p.position_m.x()},
           {"y", p.position_m.y()},
@@ -186,20 +179,7 @@ std::string floor_boundary_csv(const RunResult& run) {
 
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
                             const RunResult& run, const sim::World& world) {
-  const TopViewFrame c(world);
-  cv::Mat img(c.height_px, c.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (const sim::Segment2& s : sim::obstacle_segments(world))
-    cv::line(img, c.pixel(s.a), c.pixel(s.b), cv::Scalar(210, 210, 210), 2, cv::LINE_AA);
-  const auto& m = run.map_world;
-  for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
-    cv::circle(img, c.pixel(m.floor_boundary[i]), 2, stop_colour_bgr(m.floor_boundary_stop[i]), -1,
-               cv::LINE_AA);
-  }
-  for (const JudgedStop& s : run.stops) {
-    cv::circle(img, c.pixel(s.estimated_end.position_m), 5, stop_colour_bgr(s.stop.index), 2,
-               cv::LINE_AA);
-  }
-  add_png(batch, file, img);
+  add_png(batch, file, draw_topview_png(floor_boundary_scene(run, world)));
 }
 
 }  // namespace omninav::report

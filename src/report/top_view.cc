@@ -97,6 +97,43 @@ cv::Point TopViewFrame::pixel(const Eigen::Vector2d& p_world) const {
   return cv::Point(static_cast<int>(q.x()), static_cast<int>(q.y()));
 }
 
+Rgb stop_colour(int stop) {
+  static constexpr Rgb kColours[] = {{31, 119, 180},  {255, 127, 14},  {44, 160, 44},
+                                     {214, 39, 40},   {148, 103, 189}, {140, 86, 75},
+                                     {227, 119, 194}, {188, 189, 34}};
+  return kColours[stop % 8];
+}
+
+TopViewScene floor_boundary_scene(const RunResult& run, const sim::World& world) {
+  using Shape = TopViewLayer::Shape;
+  TopViewScene scene(world);
+  scene.title = "omninav floor boundary: " + world.name + ", seed " + std::to_string(run.seed);
+  TopViewLayer walls = layer("true walls", Shape::kSegments, {210, 210, 210}, 2.0);
+  for (const sim::Segment2& s : sim::obstacle_segments(world)) {
+    walls.points.push_back(s.a);
+    walls.points.push_back(s.b);
+  }
+  scene.layers.push_back(std::move(walls));
+  const EnvironmentMap& m = run.map_world;
+  std::vector<TopViewLayer> ends;
+  for (const JudgedStop& s : run.stops) {
+    const int k = s.stop.index;
+    TopViewLayer seen =
+        layer("floor boundary, stop " + std::to_string(k), Shape::kDots, stop_colour(k), 2.0);
+    for (size_t i = 0; i < m.floor_boundary.size(); ++i) {
+      if (m.floor_boundary_stop[i] == k) seen.points.push_back(m.floor_boundary[i]);
+    }
+    scene.layers.push_back(std::move(seen));
+    TopViewLayer end =
+        layer("estimated end, stop " + std::to_string(k), Shape::kRings, stop_colour(k), 2.0);
+    end.points.push_back(s.estimated_end.position_m);
+    end.radii_m.push_back(5.5 / scene.frame.px_per_m);  // 5 px
+    ends.push_back(std::move(end));
+  }
+  for (TopViewLayer& end : ends) scene.layers.push_back(std::move(end));
+  return scene;
+}
+
 TopViewScene topview_scene(const RunResult& run, const sim::World& world) {
   using Shape = TopViewLayer::Shape;
   TopViewScene scene(world);

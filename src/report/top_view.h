@@ -61,6 +61,12 @@ struct TopViewScene {
 // headings, the start (triangle), the end (square) and the goals.
 TopViewScene topview_scene(const RunResult& run, const sim::World& world);
 
+// floor_boundary.png (seed 000 Fig. 16): the true walls faintly, the floor boundary seen in the
+// last image of each stop and each stop's estimated end, coloured by stop.
+TopViewScene floor_boundary_scene(const RunResult& run, const sim::World& world);
+// The colour of stop k's layers (eight, cycling).
+Rgb stop_colour(int stop);
+
 // The scene as a BGR image of frame.width_px x frame.height_px.
 cv::Mat draw_topview_png(const TopViewScene& scene);
 // The scene as SVG text, one group per non-empty layer; dots are thinned to one per 2 cm cell

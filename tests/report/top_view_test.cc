@@ -136,5 +136,28 @@ TEST(TopView, RunSceneHoldsTheRunsLayers) {
   }
 }
 
+// floor_boundary.png draws a scene too: the walls, and per stop its boundary points and its
+// estimated end in the stop's colour.
+TEST(TopView, FloorBoundarySceneColoursEachStop) {
+  const sim::World world = sim::load_world("corner");
+  RunResult run;
+  JudgedStop stop;
+  stop.estimated_end = world.start;
+  run.stops = {stop, stop};
+  run.stops[1].stop.index = 1;
+  run.map_world.floor_boundary = {{0.0, 1.0}, {0.1, 1.0}, {0.2, 1.0}};
+  run.map_world.floor_boundary_stop = {0, 1, 1};
+  const TopViewScene scene = floor_boundary_scene(run, world);
+  ASSERT_EQ(scene.layers.size(), 5u);  // walls, two boundaries, two ends
+  EXPECT_EQ(scene.layers[0].points.size(), 2 * sim::obstacle_segments(world).size());
+  EXPECT_EQ(scene.layers[1].points.size(), 1u);
+  EXPECT_EQ(scene.layers[2].points.size(), 2u);
+  EXPECT_EQ(scene.layers[2].colour.r, stop_colour(1).r);
+  EXPECT_EQ(scene.layers[4].shape, TopViewLayer::Shape::kRings);
+  EXPECT_NE(stop_colour(0).b, stop_colour(1).b);
+  const cv::Mat png = draw_topview_png(scene);
+  EXPECT_EQ(png.cols, scene.frame.width_px);
+}
+
 }  // namespace
 }  // namespace omninav::report
