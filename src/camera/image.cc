@@ -142,18 +142,18 @@ void jpeg_message(j_common_ptr cinfo, int level) {
 void jpeg_silent(j_common_ptr) {}
 
 // The JPEG as 8-bit grey; empty with `problem` set when libjpeg finds anything wrong.
-cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
-  JpegErrors errors;
+// Decodes into *image; false when libjpeg gave up (its reason in errors->message). libjpeg's
+// error exit longjmps back into this frame, so nothing here that changes after setjmp is a C++
+// object with a destructor (the image lives in the caller's frame).
+bool decode_jpeg_into(std::string_view bytes, JpegErrors* errors, cv::Mat* image) {
   jpeg_decompress_struct cinfo;
-  cinfo.err = jpeg_std_error(&errors.mgr);
-  errors.mgr.error_exit = jpeg_fail;
-  errors.mgr.emit_message = jpeg_message;
-  errors.mgr.output_message = jpeg_silent;
-  cv::Mat image;
-  if (setjmp(errors.jump)) {
+  cinfo.err = jpeg_std_error(&errors->mgr);
+  errors->mgr.error_exit = jpeg_fail;
+  errors->mgr.emit_message = jpeg_message;
+  errors->mgr.output_message = jpeg_silent;
+  if (setjmp(errors->jump)) {
     jpeg_destroy_decompress(&cinfo);
-    *problem = std::string("damaged JPEG (") + errors.message + ")";
-    return {};
+    return false;
   }
   jpeg_create_decompress(&cinfo);
   jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()),
@@ -161,14 +161,24 @@ cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
   jpeg_read_header(&cinfo, TRUE);
   cinfo.out_color_space = JCS_GRAYSCALE;
   jpeg_start_decompress(&cinfo);
-  image.create(static_cast<int>(cinfo.output_height), static_cast<int>(cinfo.output_width),
-               CV_8UC1);
+  image->create(static_cast<int>(cinfo.output_height), static_cast<int>(cinfo.output_width),
+                CV_8UC1);
   while (cinfo.output_scanline < cinfo.output_height) {
-    JSAMPROW row = image.ptr<unsigned char>(static_cast<int>(cinfo.output_scanline));
+    JSAMPROW row = image->ptr<unsigned char>(static_cast<int>(cinfo.output_scanline));
     jpeg_read_scanlines(&cinfo, &row, 1);
   }
   jpeg_finish_decompress(&cinfo);
   jpeg_destroy_decompress(&cinfo);
+  return true;
+}
+
+cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
+  JpegErrors errors;
+  cv::Mat image;
+  if (!decode_jpeg_into(bytes, &errors, &image)) {
+    *problem = std::string("damaged JPEG (") + errors.message + ")";
+    return {};
+  }
   return image;
 }
 
