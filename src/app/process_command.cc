@@ -22,11 +22,13 @@ struct ProcessArgs {
   uint64_t seed = 0;
   std::string motion = "auto";
   double robot_radius_m = RobotGeometry{}.radius_m;
+  bool no_floor_check = false;
 };
 
 void run_process(const ProcessArgs& args, const Streams& io) {
   PipelineOptions options;
   apply_motion_flag(args.motion, &options.motion);
+  options.floor_check.enabled = !args.no_floor_check;
   if (args.images.empty()) throw InputError("process: --images DIR is required");
   if (args.out.empty()) throw InputError("process: --out DIR is required");
   const RobotGeometry robot{args.robot_radius_m};
@@ -114,6 +116,8 @@ void add_process_command(CLI::App& app, const Streams& io) {
                   "The robot's radius, metres: the decision keeps it clear of what it sees")
       ->check(finite_number())
       ->capture_default_str();
+  cmd->add_flag("--no-floor-check", args->no_floor_check,
+                "Keep metric legs whose points lie below the floor (glossy floors: reflections)");
   cmd->callback([args, &io]() {
     naming_flags({{"", "images folder", "--images"}}, [&] { run_process(*args, io); });
   });

@@ -110,6 +110,13 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
                     {"progress_error", q.progress_error},
                     {"lateral_error", q.lateral_error},
                     {"direction_deviation_deg", q.direction_deviation_deg}};
+  // The floor check (pipeline/floor_check.h): metric legs' points looking down, and how many of
+  // them lie below the floor.
+  const FloorCheck& fc = result.floor_check;
+  doc["floor_check"] = {{"points", fc.points},
+                        {"below_floor", fc.below},
+                        {"checked", fc.checked},
+                        {"passed", fc.passed}};
   const EdgeResult& e = result.edges;
   doc["edges"] = {{"detected", e.detected},
                   {"ambiguous", e.ambiguous},
