@@ -8,6 +8,7 @@
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/text_parse.h"
 #include "report/evaluation.h"
 #include "report/run_outputs.h"
 #include "sim/world_io.h"
@@ -29,19 +30,6 @@ struct EvalArgs {
   std::string faults;
   std::string motion = "auto";
 };
-
-// "a,,b" -> {"a", "", "b"}.
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> items(1);
-  for (char c : text) {
-    if (c == ',') {
-      items.emplace_back();
-    } else {
-      items.back() += c;
-    }
-  }
-  return items;
-}
 
 // The worlds: every *.yaml of a directory (in name order), or a comma-separated list of files and
 // built-in names.

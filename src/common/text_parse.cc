@@ -119,4 +119,16 @@ std::string read_text_file(const std::filesystem::path& file) {
   return text;
 }
 
+std::vector<std::string> split_commas(std::string_view text) {
+  std::vector<std::string> items(1);
+  for (char c : text) {
+    if (c == ',') {
+      items.emplace_back();
+    } else {
+      items.back() += c;
+    }
+  }
+  return items;
+}
+
 }  // namespace omninav

@@ -12,6 +12,10 @@ namespace omninav {
 // std::nullopt on anything else. Used for CLI values like --pose X,Y,H and CSV lines.
 std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t count);
 
+// "a,,b" -> {"a", "", "b"}: the items of a comma-separated list, empty ones kept (the caller says
+// what is wrong with them); "" is one empty item.
+std::vector<std::string> split_commas(std::string_view text);
+
 // The lines of a text file that hold data: blank lines and lines starting with '#' (after blanks)
 // are skipped; each line comes with its 1-based number.
 struct TextLine {

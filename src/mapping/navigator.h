@@ -38,6 +38,7 @@ struct ImageEvent {
   int capture = 0;  // the navigator's image count, 1-based
   ImageProblem problem = ImageProblem::kMissing;
   bool retaken = false;
+  const char* action() const { return retaken ? "retaken" : "went on without a good image"; }
 };
 
 // An odometry reading the navigator did not believe: a step longer than the wheels can drive
@@ -48,6 +49,7 @@ struct OdometryEvent {
   double step_m = 0.0;  // the disbelieved step
   double commanded_m = 0.0;
   bool reread_ok = false;
+  const char* action() const { return reread_ok ? "read again" : "no believable reading"; }
 };
 
 // One stop of the loop: the leg just driven and what was decided at its end. Poses are the

@@ -147,21 +147,31 @@ std::string to_string(ImageProblem problem) {
 }
 
 namespace motion_steps {
-bool same_pixels(const cv::Mat& a, const cv::Mat& b);
+
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.empty() || b.empty() || a.size() != b.size() || a.type() != b.type()) return false;
+  cv::Mat differ;
+  cv::compare(a.reshape(1), b.reshape(1), differ, cv::CMP_NE);
+  return cv::countNonZero(differ) == 0;
+}
+
+std::optional<ImageProblem> image_problem_in(const cv::Mat& image, const cv::Mat& previous,
+                                             const cv::Mat& valid_mask, double min_stddev) {
+  if (image.empty() || image.size() != valid_mask.size()) return ImageProblem::kMissing;
+  cv::Mat gray = image;
+  if (gray.channels() != 1) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev, valid_mask);
+  if (stddev[0] < min_stddev) return ImageProblem::kFlat;
+  if (same_pixels(image, previous)) return ImageProblem::kRepeated;
+  return std::nullopt;
+}
+
 }  // namespace motion_steps
 
 std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& previous,
                                           const Camera& camera, double min_stddev) {
-  if (image.empty()) return ImageProblem::kMissing;
-  const cv::Mat annulus = camera.valid_mask();
-  if (image.size() != annulus.size()) return ImageProblem::kMissing;
-  cv::Mat gray = image;
-  if (gray.channels() != 1) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(gray, mean, stddev, annulus);
-  if (stddev[0] < min_stddev) return ImageProblem::kFlat;
-  if (motion_steps::same_pixels(image, previous)) return ImageProblem::kRepeated;
-  return std::nullopt;
+  return motion_steps::image_problem_in(image, previous, camera.valid_mask(), min_stddev);
 }
 
 namespace motion_steps {
@@ -169,13 +179,6 @@ namespace motion_steps {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
-  if (a.empty() || b.empty() || a.size() != b.size() || a.type() != b.type()) return false;
-  cv::Mat differ;
-  cv::compare(a.reshape(1), b.reshape(1), differ, cv::CMP_NE);
-  return cv::countNonZero(differ) == 0;
 }
 
 // The relative pose of two frames by the chosen solver (MotionOptions::solver).
@@ -487,10 +490,11 @@ constexpr int kMinRotationRays = 3;
 // unusable ones get their status in `out`.
 std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,
                                 const MotionOptions& options, LegMotion* out) {
+  const cv::Mat valid_mask = camera.valid_mask();
   std::vector<char> usable(images.size());
   for (size_t k = 0; k < images.size(); ++k) {
     const cv::Mat& previous = k > 0 ? images[k - 1] : cv::Mat();
-    usable[k] = !image_problem(images[k], previous, camera, options.unusable_stddev);
+    usable[k] = !image_problem_in(images[k], previous, valid_mask, options.unusable_stddev);
     if (!usable[k]) out->frames[k].status = MotionStatus::kUnusableFrame;
   }
   return usable;

@@ -32,6 +32,10 @@ struct LegPositions {
 // decreasing one, or a last image no farther than the first.
 LegPositions leg_positions(const std::vector<double>& odometry_m, int n);
 
+// image_problem with the camera's valid region given (computed once per leg).
+std::optional<ImageProblem> image_problem_in(const cv::Mat& image, const cv::Mat& previous,
+                                             const cv::Mat& valid_mask, double min_stddev);
+
 // Which frames carry motion information (image_problem, each against the frame before it);
 // unusable ones get their status in `out`.
 std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,

@@ -25,9 +25,8 @@ nlohmann::json pose_json(const Pose2& p) {
 nlohmann::json image_events_json(const StopRecord& r) {
   nlohmann::json events = nlohmann::json::array();
   for (const ImageEvent& e : r.image_events) {
-    events.push_back({{"image", e.capture},
-                      {"problem", to_string(e.problem)},
-                      {"action", e.retaken ? "retaken" : "went on without a good image"}});
+    events.push_back(
+        {{"image", e.capture}, {"problem", to_string(e.problem)}, {"action", e.action()}});
   }
   return events;
 }
@@ -38,7 +37,7 @@ nlohmann::json odometry_events_json(const StopRecord& r) {
     events.push_back({{"image", e.capture},
                       {"step_m", e.step_m},
                       {"commanded_m", e.commanded_m},
-                      {"action", e.reread_ok ? "read again" : "no believable reading"}});
+                      {"action", e.action()}});
   }
   return events;
 }

@@ -1,9 +1,9 @@
 #include "report/sim_run.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "common/units.h"
@@ -51,47 +51,42 @@ std::string leg_outcome(const JudgedStop& s) {
   return out.str();
 }
 
-// Whether the navigator recorded the fault: its own event at the fault's image.
-bool noticed(const sim::InjectedFault& f, const StopRecord& r) {
+// What the navigator recorded about the fault, in words: its own event at the fault's image (an
+// image event for an image fault, an odometry event for a spike), or the bump; nullopt when it
+// recorded nothing.
+std::optional<std::string> navigator_record(const sim::InjectedFault& f, const StopRecord& r) {
   switch (f.kind) {
     case sim::FaultKind::kDrop:
     case sim::FaultKind::kBlack:
     case sim::FaultKind::kFreeze:
-      return std::any_of(r.image_events.begin(), r.image_events.end(),
-                         [&](const ImageEvent& e) { return e.capture == f.capture; });
+      for (const ImageEvent& e : r.image_events) {
+        if (e.capture == f.capture)
+          return "image found " + to_string(e.problem) + ", " + e.action();
+      }
+      return std::nullopt;
     case sim::FaultKind::kOdomSpike:
-      return std::any_of(r.odometry_events.begin(), r.odometry_events.end(),
-                         [&](const OdometryEvent& e) { return e.capture == f.capture; });
+      for (const OdometryEvent& e : r.odometry_events) {
+        if (e.capture == f.capture)
+          return std::string("odometry reading disbelieved, ") + e.action();
+      }
+      return std::nullopt;
     case sim::FaultKind::kBump:
-      return r.bumped;
+      if (r.bumped) return std::string("bump: leg ended early");
+      return std::nullopt;
     case sim::FaultKind::kBlur:
     case sim::FaultKind::kExposure:
     case sim::FaultKind::kSlip:
-      return false;  // nothing to notice but the leg's outcome
+      return std::nullopt;  // nothing to notice but the leg's outcome
   }
-  return false;
+  return std::nullopt;
 }
 
-std::string fault_response(const sim::InjectedFault& f, const JudgedStop& s) {
-  const StopRecord& r = s.stop;
-  std::string what;
-  for (const ImageEvent& e : r.image_events) {
-    if (e.capture == f.capture) {
-      what = "image found " + to_string(e.problem) +
-             (e.retaken ? ", retaken" : ", went on without a good one");
-    }
-  }
-  for (const OdometryEvent& e : r.odometry_events) {
-    if (e.capture == f.capture) {
-      what = std::string("odometry reading disbelieved, ") +
-             (e.reread_ok ? "read again" : "no believable reading");
-    }
-  }
-  if (f.kind == sim::FaultKind::kBump && r.bumped) what = "bump: leg ended early";
+std::string fault_response(const sim::InjectedFault& f, const JudgedStop& s,
+                           const std::optional<std::string>& record) {
+  if (record) return *record + "; " + leg_outcome(s);
   const bool silent = f.kind == sim::FaultKind::kBlur || f.kind == sim::FaultKind::kExposure ||
                       f.kind == sim::FaultKind::kSlip;
-  if (what.empty() && !silent) what = "not noticed";
-  return what.empty() ? leg_outcome(s) : what + "; " + leg_outcome(s);
+  return silent ? leg_outcome(s) : "not noticed; " + leg_outcome(s);
 }
 
 std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log,
@@ -104,10 +99,11 @@ std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log
     for (const JudgedStop& s : stops) {
       if (f.capture < s.stop.first_capture || f.capture > s.stop.last_capture) continue;
       j.stop = s.stop.index;
-      j.noticed = noticed(f, s.stop);
+      const std::optional<std::string> record = navigator_record(f, s.stop);
+      j.noticed = record.has_value();
       j.trusted = s.trusted;
       j.wrong = s.trusted && s.wrong();
-      j.response = fault_response(f, s);
+      j.response = fault_response(f, s, record);
     }
     judged.push_back(std::move(j));
   }

@@ -77,6 +77,16 @@ TopViewLayer layer(std::string name, TopViewLayer::Shape shape, Rgb colour, doub
   return l;
 }
 
+// The true walls and box sides, faintly, under everything else.
+TopViewLayer walls_layer(const sim::World& world, uint8_t grey) {
+  TopViewLayer walls = layer("true walls", TopViewLayer::Shape::kSegments, {grey, grey, grey}, 2.0);
+  for (const sim::Segment2& s : sim::obstacle_segments(world)) {
+    walls.points.push_back(s.a);
+    walls.points.push_back(s.b);
+  }
+  return walls;
+}
+
 }  // namespace
 
 TopViewFrame::TopViewFrame(const sim::World& world) {
@@ -108,12 +118,7 @@ TopViewScene floor_boundary_scene(const RunResult& run, const sim::World& world)
   using Shape = TopViewLayer::Shape;
   TopViewScene scene(world);
   scene.title = "omninav floor boundary: " + world.name + ", seed " + std::to_string(run.seed);
-  TopViewLayer walls = layer("true walls", Shape::kSegments, {210, 210, 210}, 2.0);
-  for (const sim::Segment2& s : sim::obstacle_segments(world)) {
-    walls.points.push_back(s.a);
-    walls.points.push_back(s.b);
-  }
-  scene.layers.push_back(std::move(walls));
+  scene.layers.push_back(walls_layer(world, 210));
   const EnvironmentMap& m = run.map_world;
   std::vector<TopViewLayer> ends;
   for (const JudgedStop& s : run.stops) {
@@ -138,11 +143,7 @@ TopViewScene topview_scene(const RunResult& run, const sim::World& world) {
   using Shape = TopViewLayer::Shape;
   TopViewScene scene(world);
   scene.title = "omninav run: " + world.name + ", seed " + std::to_string(run.seed);
-  TopViewLayer walls = layer("true walls", Shape::kSegments, {200, 200, 200}, 2.0);
-  for (const sim::Segment2& s : sim::obstacle_segments(world)) {
-    walls.points.push_back(s.a);
-    walls.points.push_back(s.b);
-  }
+  TopViewLayer walls = walls_layer(world, 200);
   TopViewLayer edges = layer("3-D edge points", Shape::kDots, kEdgePointRgb, 1.2);
   edges.points = floor_projection(run.map_world.edge_points);
   TopViewLayer planes = layer("plane points", Shape::kDots, kPlanePointRgb, 1.2);

@@ -56,22 +56,13 @@ std::optional<FaultKind> fault_kind(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, sep)) parts.push_back(part);
-  if (!text.empty() && text.back() == sep) parts.emplace_back();
-  return parts;
-}
-
 }  // namespace
 
 FaultSpec parse_fault_spec(const std::string& text, const std::string& field) {
   FaultSpec spec;
   if (text.empty() || text == "none") return spec;
   const std::string names = "drop, black, freeze, blur, exposure, slip, odom_spike, bump";
-  for (const std::string& item : split(text, ',')) {
+  for (const std::string& item : split_commas(text)) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos) {
       throw InputError(field + ": expected name=probability, got '" + item + "'");

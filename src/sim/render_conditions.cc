@@ -1,6 +1,7 @@
 #include "sim/render_conditions.h"
 
 #include "common/error.h"
+#include "common/text_parse.h"
 
 namespace omninav::sim {
 namespace {
@@ -44,11 +45,8 @@ std::vector<std::string> condition_names() {
 }
 
 RenderOptions apply_conditions(RenderOptions base, const std::string& spec) {
-  size_t begin = 0;
-  while (true) {
-    const size_t end = spec.find(',', begin);
-    const std::string item =
-        trimmed(spec.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+  for (const std::string& raw : split_commas(spec)) {
+    const std::string item = trimmed(raw);
     bool known = false;
     for (const Condition& c : kConditions) {
       if (item == c.name || item == "real") {
@@ -62,8 +60,6 @@ RenderOptions apply_conditions(RenderOptions base, const std::string& spec) {
                                       : "unknown condition '" + item + "'") +
                             " in '" + spec + "' (known: " + known_names() + ")");
     }
-    if (end == std::string::npos) break;
-    begin = end + 1;
   }
   base.check();
   return base;
