@@ -23,6 +23,7 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG chunk CRCs (camera/image.cc)
 find_package(JPEG REQUIRED)  # strict JPEG decoding (camera/image.cc)
 find_package(Ceres 2.1 REQUIRED)
+include(OmninavRos)
 
 add_subdirectory(src)
 

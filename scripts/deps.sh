@@ -9,6 +9,10 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopengv-dev
   clang-format
+  # ROS 1 (src/ros, src/bag): roscpp and the messages, rosbag, cv_bridge, tf2, rosmaster, roslaunch.
+  # rosbag's headers include pluginlib's, which need class_loader, rcpputils, rcutils, ament_index.
+  ros-core-dev libcv-bridge-dev libtf2-ros-dev python3-rosmaster python3-roslaunch
+  pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev libament-index-cpp-dev
 )
 
 missing=()
