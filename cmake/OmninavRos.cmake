@@ -63,3 +63,9 @@ if(NOT OMNINAV_WITH_ROS STREQUAL "OFF")
     message(STATUS "omninav: ROS 1 not found (missing: ${missing}); the ROS targets are skipped")
   endif()
 endif()
+
+# ROS 1's generated message headers use std::allocator<void>::rebind, which C++20 removed: the
+# targets that include them are compiled as C++17 (omninav's headers they include are C++17-clean).
+function(omninav_ros_target target)
+  set_target_properties(${target} PROPERTIES CXX_STANDARD 17)
+endfunction()

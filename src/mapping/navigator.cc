@@ -178,6 +178,12 @@ void Navigator::add_to_map(const LegResult& result, const StopRecord& rec) {
     map_.plane_stop.push_back(rec.index);
   };
   for (int i : result.planes.support) add_plane_point(result.plane_points[i]);
+  for (const Triangle& t : result.planes.kept) {
+    std::array<Eigen::Vector3d, 3> corners;
+    for (int k = 0; k < 3; ++k) corners[k] = map_from_cam0 * result.plane_points[t.vertices[k]];
+    map_.triangles.push_back(corners);
+    map_.triangle_stop.push_back(rec.index);
+  }
   for (const Eigen::Vector3d& p : result.planes.samples) add_plane_point(p);
   // The floor boundary of the leg's last image, placed by the estimated end pose.
   for (const Eigen::Vector2d& p : result.floor_boundary.points) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "camera/calibration.h"
@@ -79,6 +80,9 @@ struct EnvironmentMap {
   std::vector<Eigen::Vector3d> edge_points;
   std::vector<Eigen::Vector3d> plane_points;
   std::vector<int> edge_stop, plane_stop;  // the stop each point comes from
+  // The kept triangles (seed 000 §IV) of every stop, corners in the map frame.
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<int> triangle_stop;
   // The floor's boundary seen in the last image of each stop (seed 000 Fig. 16), on the floor.
   std::vector<Eigen::Vector2d> floor_boundary;
   std::vector<int> floor_boundary_stop;

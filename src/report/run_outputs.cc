@@ -10,37 +10,12 @@
 #include "common/atomic_write.h"
 #include "common/json_text.h"
 #include "common/units.h"
+#include "mapping/stop_record_json.h"
 #include "pipeline/leg_io.h"
 #include "report/top_view.h"
 
 namespace omninav::report {
 namespace {
-
-nlohmann::json pose_json(const Pose2& p) {
-  return {{"x", p.position_m.x()},
-          {"y", p.position_m.y()},
-          {"heading_deg", p.heading_rad * kDegPerRad}};
-}
-
-nlohmann::json image_events_json(const StopRecord& r) {
-  nlohmann::json events = nlohmann::json::array();
-  for (const ImageEvent& e : r.image_events) {
-    events.push_back(
-        {{"image", e.capture}, {"problem", to_string(e.problem)}, {"action", e.action()}});
-  }
-  return events;
-}
-
-nlohmann::json odometry_events_json(const StopRecord& r) {
-  nlohmann::json events = nlohmann::json::array();
-  for (const OdometryEvent& e : r.odometry_events) {
-    events.push_back({{"image", e.capture},
-                      {"step_m", e.step_m},
-                      {"commanded_m", e.commanded_m},
-                      {"action", e.action()}});
-  }
-  return events;
-}
 
 // The faults injected (ground truth of the simulation) and what the navigator did about each.
 nlohmann::json faults_json(const RunResult& run, const sim::FaultSpec& spec) {
@@ -69,40 +44,18 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
   using nlohmann::json;
   json stops = json::array();
   for (const JudgedStop& s : run.stops) {
-    const StopRecord& r = s.stop;
-    json decision = heading_decision_json(r.decision);
-    decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
-    stops.push_back({{"index", r.index},
-                     {"estimated_start", pose_json(s.estimated_start)},
-                     {"estimated_end", pose_json(s.estimated_end)},
-                     {"true_start", pose_json(s.true_start)},
-                     {"true_end", pose_json(s.true_end)},
-                     {"odometry_distance_m", r.odometry_distance_m},
-                     {"bumped", r.bumped},
-                     {"motion_status", to_string(r.motion_status)},
-                     {"decision", decision},
-                     {"turn_deg", r.executed_turn_rad * kDegPerRad},
-                     {"path_check",
-                      {{"images", r.path_checks},
-                       {"clear", r.path_clear},
-                       {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
-                     {"edge_points", r.edge_points},
-                     {"kept_triangles", r.kept_triangles},
-                     {"clearance_m", s.clearance_m},
-                     {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
-                     {"image_events", image_events_json(r)},
-                     {"odometry_events", odometry_events_json(r)},
-                     {"judged_leg",
-                      {{"trusted", s.trusted},
-                       {"wrong", s.trusted && s.wrong()},
-                       {"position_error_m", s.leg_position_error_m},
-                       {"heading_error_deg", s.leg_heading_error_deg}}},
-                     {"timings_ms",
-                      {{"motion", r.motion_ms},
-                       {"edges", r.edges_ms},
-                       {"planes", r.planes_ms},
-                       {"decision", r.decision_ms},
-                       {"total", r.total_ms}}}});
+    // The navigator's record, its estimates placed in the world by the true start, and the judge.
+    json stop = stop_record_json(s.stop);
+    stop["estimated_start"] = pose_json(s.estimated_start);
+    stop["estimated_end"] = pose_json(s.estimated_end);
+    stop["true_start"] = pose_json(s.true_start);
+    stop["true_end"] = pose_json(s.true_end);
+    stop["clearance_m"] = s.clearance_m;
+    stop["judged_leg"] = {{"trusted", s.trusted},
+                          {"wrong", s.trusted && s.wrong()},
+                          {"position_error_m", s.leg_position_error_m},
+                          {"heading_error_deg", s.leg_heading_error_deg}};
+    stops.push_back(std::move(stop));
   }
   const NavigatorOptions& n = options.navigator;
   json doc;

@@ -19,26 +19,6 @@ bool JudgedStop::wrong() const {
 
 namespace {
 
-// The rotations a stop turned in place: the truth's and the odometry's.
-struct StopTurns {
-  double true_rad = 0.0, odometry_rad = 0.0;
-};
-
-// The stop's estimated motion against the true one, start_from_end: the navigator's pose when
-// the stop began and when it ended. The position error includes the turns before the leg (they
-// set its direction); the heading error leaves the in-place turns out, whose only measure is the
-// odometry's, so it is the leg's own.
-void judge_leg(const Pose2& estimate_before, const Pose2& estimate_after, const StopTurns& turns,
-               JudgedStop* s) {
-  const Pose2 truth = s->true_start.inverse() * s->true_end;
-  const Pose2 estimate = estimate_before.inverse() * estimate_after;
-  s->leg_position_error_m = (estimate.position_m - truth.position_m).norm();
-  const double true_leg_rad = truth.heading_rad - turns.true_rad;
-  const double estimated_leg_rad = estimate.heading_rad - turns.odometry_rad;
-  s->leg_heading_error_deg = std::abs(wrap_angle(estimated_leg_rad - true_leg_rad)) * kDegPerRad;
-  s->trusted = s->stop.motion_status == MotionStatus::kOk;
-}
-
 std::string leg_outcome(const JudgedStop& s) {
   std::ostringstream out;
   out << "leg motion " << to_string(s.stop.motion_status);
@@ -89,6 +69,8 @@ std::string fault_response(const sim::InjectedFault& f, const JudgedStop& s,
   return silent ? leg_outcome(s) : "not noticed; " + leg_outcome(s);
 }
 
+}  // namespace
+
 std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log,
                                       const std::vector<JudgedStop>& stops) {
   std::vector<JudgedFault> judged;
@@ -110,7 +92,39 @@ std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log
   return judged;
 }
 
-}  // namespace
+JudgedStop judge_stop(const StepObservation& step, const sim::World& world,
+                      const Pose2& world_from_map) {
+  JudgedStop s;
+  s.stop = step.stop;
+  s.true_start = step.true_before;
+  s.true_end = step.true_after;
+  s.estimated_start = world_from_map * step.stop.start_estimate;
+  s.estimated_end = world_from_map * step.stop.end_estimate;
+  s.clearance_m = sim::clearance_m(world, s.true_end.position_m);
+  // The position error includes the turns before the leg (they set its direction); the heading
+  // error leaves the in-place turns out, whose only measure is the odometry's, so it is the leg's.
+  const Pose2 truth = step.true_before.inverse() * step.true_after;
+  const Pose2 estimate = step.estimate_before.inverse() * step.estimate_after;
+  s.leg_position_error_m = (estimate.position_m - truth.position_m).norm();
+  const double true_leg_rad = truth.heading_rad - step.true_turned_rad;
+  const double estimated_leg_rad = estimate.heading_rad - step.odometry_turned_rad;
+  s.leg_heading_error_deg = std::abs(wrap_angle(estimated_leg_rad - true_leg_rad)) * kDegPerRad;
+  s.trusted = step.stop.motion_status == MotionStatus::kOk;
+  return s;
+}
+
+void add_judged_stop(JudgedStop stop, RunResult* run) {
+  if (stop.trusted && stop.wrong()) ++run->wrong_trusted_legs;
+  run->path_length_m += (stop.true_end.position_m - stop.true_start.position_m).norm();
+  run->min_clearance_m = std::min(run->min_clearance_m, stop.clearance_m);
+  run->stops.push_back(std::move(stop));
+}
+
+void judge_final_pose(const Pose2& estimate, const Pose2& truth, RunResult* run) {
+  run->final_position_drift_m = (estimate.position_m - truth.position_m).norm();
+  run->final_heading_drift_deg =
+      std::abs(wrap_angle(estimate.heading_rad - truth.heading_rad)) * kDegPerRad;
+}
 
 RunResult run_simulation(const sim::World& world, const Calibration& calib,
                          const RunOptions& options,
@@ -131,24 +145,18 @@ RunResult run_simulation(const sim::World& world, const Calibration& calib,
   const Pose2 world_from_map = world.start;
 
   for (int i = 0; i < max_stops; ++i) {
-    JudgedStop judged;
-    judged.true_start = robot.truth().true_pose();
-    const Eigen::Vector2d before = robot.truth().true_pose().position_m;
-    const Pose2 estimate_before = navigator.pose_estimate();
-    StopTurns turns{-robot.truth().true_rotation_rad(), -navigated.odometry_rotation_rad()};
-    judged.stop = navigator.step(navigated);
-    judged.true_end = robot.truth().true_pose();
-    judged.estimated_start = world_from_map * judged.stop.start_estimate;
-    judged.estimated_end = world_from_map * judged.stop.end_estimate;
-    judged.clearance_m = sim::clearance_m(world, judged.true_end.position_m);
-    turns.true_rad += robot.truth().true_rotation_rad();
-    turns.odometry_rad += navigated.odometry_rotation_rad();
-    judge_leg(estimate_before, navigator.pose_estimate(), turns, &judged);
-    if (judged.trusted && judged.wrong()) ++result.wrong_trusted_legs;
-    result.path_length_m += (judged.true_end.position_m - before).norm();
-    result.min_clearance_m =
-        std::min({result.min_clearance_m, judged.clearance_m, robot.min_clearance_m()});
-    result.stops.push_back(judged);
+    StepObservation step;
+    step.true_before = robot.truth().true_pose();
+    step.estimate_before = navigator.pose_estimate();
+    step.true_turned_rad = -robot.truth().true_rotation_rad();
+    step.odometry_turned_rad = -navigated.odometry_rotation_rad();
+    step.stop = navigator.step(navigated);
+    step.true_after = robot.truth().true_pose();
+    step.estimate_after = navigator.pose_estimate();
+    step.true_turned_rad += robot.truth().true_rotation_rad();
+    step.odometry_turned_rad += navigated.odometry_rotation_rad();
+    add_judged_stop(judge_stop(step, world, world_from_map), &result);
+    result.min_clearance_m = std::min(result.min_clearance_m, robot.min_clearance_m());
     if (progress) progress(result.stops.back(), max_stops);
     if (robot.truth().collided()) {
       result.collision = true;
@@ -160,16 +168,15 @@ RunResult run_simulation(const sim::World& world, const Calibration& calib,
     }
   }
   result.faults = judge_faults(faulty.log(), result.stops);
-  const Pose2 estimate = world_from_map * navigator.pose_estimate();
-  const Pose2 truth = robot.truth().true_pose();
-  result.final_position_drift_m = (estimate.position_m - truth.position_m).norm();
-  result.final_heading_drift_deg =
-      std::abs(wrap_angle(estimate.heading_rad - truth.heading_rad)) * 180.0 / M_PI;
+  judge_final_pose(world_from_map * navigator.pose_estimate(), robot.truth().true_pose(), &result);
   const Rigid3d world_from_map3 = world_from_map.world_from_robot();
   const EnvironmentMap& map = navigator.map();
   result.map_world = map;
   for (auto& p : result.map_world.edge_points) p = world_from_map3 * p;
   for (auto& p : result.map_world.plane_points) p = world_from_map3 * p;
+  for (auto& t : result.map_world.triangles) {
+    for (auto& p : t) p = world_from_map3 * p;
+  }
   for (auto& p : result.map_world.floor_boundary) {
     p = world_from_map * p;
   }

@@ -66,6 +66,28 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
+// The truth and the navigator's estimates around one Navigator::step, for the judge: poses before
+// and after the step (truth in the world frame, estimates in the navigator's map frame) and the
+// in-place rotation the step made, truly and by odometry.
+struct StepObservation {
+  StopRecord stop;
+  Pose2 true_before, true_after;
+  Pose2 estimate_before, estimate_after;
+  double true_turned_rad = 0.0, odometry_turned_rad = 0.0;
+};
+
+// One stop judged: its leg's estimate against the truth (JudgedStop), the estimates placed in the
+// world by `world_from_map` (the true start pose).
+JudgedStop judge_stop(const StepObservation& step, const sim::World& world,
+                      const Pose2& world_from_map);
+// Appends a judged stop to the run: path length, clearance, wrong trusted legs.
+void add_judged_stop(JudgedStop stop, RunResult* run);
+// The map drift at the end: the navigator's final pose (world frame) against the true one.
+void judge_final_pose(const Pose2& estimate, const Pose2& truth, RunResult* run);
+// The faults of `log` matched to the stops that took their images, and what the navigator did.
+std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log,
+                                      const std::vector<JudgedStop>& stops);
+
 // Drives the simulated robot with the navigator until a goal is reached, a collision happens or
 // the stops run out. `progress` (optional) is called after every stop.
 RunResult run_simulation(

@@ -745,7 +745,11 @@ cv::Mat Renderer::render(const Rigid3d& world_from_robot, uint64_t seed) const {
     const double u = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
     exposure_factor = 1.0 + im.options.exposure_jitter * (2.0 * u - 1.0);
   }
-  cv::Mat radiance = im.radiance(world_from_robot, exposure_factor);
+  return expose(im.radiance(world_from_robot, exposure_factor), seed);
+}
+
+cv::Mat Renderer::expose(cv::Mat radiance, uint64_t seed) const {
+  const Impl& im = *impl_;
   if (im.options.blur_sigma_px > 0.0) {
     cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), im.options.blur_sigma_px);
   }

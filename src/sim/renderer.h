@@ -78,6 +78,11 @@ class Renderer {
   // levels, clipped to 255): motion blur, vignetting, texture and gloss are in it.
   cv::Mat render_radiance(const Pose2& world_from_robot) const;
 
+  // The sensor's part of render(): optical blur, noise, quantisation and JPEG, applied to a
+  // radiance image. With no exposure jitter, render(pose, seed) is
+  // expose(render_radiance(pose), seed): a camera standing still re-exposes one radiance.
+  cv::Mat expose(cv::Mat radiance, uint64_t seed) const;
+
   const RenderOptions& options() const;
 
  private:

@@ -28,14 +28,49 @@ SimRobot::SimRobot(const World& world, const MotionNoiseOptions& noise, uint64_t
 }
 
 MotionOutcome SimRobot::advance(double distance_m) {
-  MotionOutcome outcome;
-  if (collided_ || distance_m == 0.0) {
-    outcome.collided = collided_;
-    return outcome;
-  }
+  if (collided_ || distance_m == 0.0) return MotionOutcome{0.0, collided_};
   std::normal_distribution<double> unit(0.0, 1.0);
   const double true_distance = distance_m * (1.0 + noise_.distance_sigma_fraction * unit(rng_));
   const double curvature = noise_.drift_sigma_rad_per_m * unit(rng_);  // rad per metre
+  const MotionOutcome outcome = sweep(true_distance, curvature);
+  odometry_.distance_m +=
+      outcome.executed * (1.0 + noise_.odometry_distance_sigma_fraction * unit(rng_));
+  return outcome;
+}
+
+MotionErrors SimRobot::draw_motion_errors() {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  MotionErrors e;
+  e.distance_scale = 1.0 + noise_.distance_sigma_fraction * unit(rng_);
+  e.curvature_rad_per_m = noise_.drift_sigma_rad_per_m * unit(rng_);
+  e.rotation_scale = 1.0 + noise_.rotation_sigma_fraction * unit(rng_);
+  e.odometry_distance_scale = 1.0 + noise_.odometry_distance_sigma_fraction * unit(rng_);
+  e.odometry_rotation_scale = 1.0 + noise_.odometry_rotation_sigma_fraction * unit(rng_);
+  return e;
+}
+
+MotionOutcome SimRobot::advance_with(double distance_m, const MotionErrors& errors) {
+  if (collided_ || distance_m == 0.0) return MotionOutcome{0.0, collided_};
+  const MotionOutcome outcome =
+      sweep(distance_m * errors.distance_scale, errors.curvature_rad_per_m);
+  odometry_.distance_m += outcome.executed * errors.odometry_distance_scale;
+  return outcome;
+}
+
+MotionOutcome SimRobot::rotate_with(double angle_rad, const MotionErrors& errors) {
+  if (collided_) return MotionOutcome{0.0, true};
+  turn_by(angle_rad * errors.rotation_scale, errors.odometry_rotation_scale);
+  return MotionOutcome{angle_rad * errors.rotation_scale, false};
+}
+
+void SimRobot::turn_by(double true_angle, double odometry_scale) {
+  pose_.heading_rad = wrap_angle(pose_.heading_rad + true_angle);
+  true_rotation_rad_ += true_angle;
+  odometry_.rotation_rad += true_angle * odometry_scale;
+}
+
+MotionOutcome SimRobot::sweep(double true_distance, double curvature) {
+  MotionOutcome outcome;
   const double radius = world_.robot_radius_m;
 
   // Pose after driving `s` metres along the arc from `start`.
@@ -80,8 +115,6 @@ MotionOutcome SimRobot::advance(double distance_m) {
   outcome.executed = sign * free_s;
   outcome.collided = hit;
   collided_ = hit;
-  odometry_.distance_m +=
-      outcome.executed * (1.0 + noise_.odometry_distance_sigma_fraction * unit(rng_));
   return outcome;
 }
 
@@ -91,11 +124,8 @@ MotionOutcome SimRobot::rotate(double angle_rad) {
   if (collided_) return outcome;
   std::normal_distribution<double> unit(0.0, 1.0);
   const double true_angle = angle_rad * (1.0 + noise_.rotation_sigma_fraction * unit(rng_));
-  pose_.heading_rad = wrap_angle(pose_.heading_rad + true_angle);
-  true_rotation_rad_ += true_angle;
+  turn_by(true_angle, 1.0 + noise_.odometry_rotation_sigma_fraction * unit(rng_));
   outcome.executed = true_angle;
-  odometry_.rotation_rad +=
-      true_angle * (1.0 + noise_.odometry_rotation_sigma_fraction * unit(rng_));
   return outcome;
 }
 

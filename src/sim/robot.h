@@ -32,6 +32,16 @@ struct MotionOutcome {
   bool collided = false;  // the robot disk touched a wall or box and stopped there
 };
 
+// One motion's errors (MotionNoiseOptions), for a simulation that moves the robot in small
+// increments (the ROS simulator): drawn once when a motion starts and applied to each increment,
+// so a motion driven in a hundred steps errs like one driven at once.
+struct MotionErrors {
+  double distance_scale = 1.0;       // true distance per commanded distance
+  double curvature_rad_per_m = 0.0;  // heading drift while driving straight
+  double rotation_scale = 1.0;       // true rotation per commanded rotation
+  double odometry_distance_scale = 1.0, odometry_rotation_scale = 1.0;  // reading per true
+};
+
 // The simulated robot: a disk of the world's robot radius driving in the world. It owns the true
 // pose; perception code never sees it (it gets images and odometry only).
 class SimRobot {
@@ -48,7 +58,16 @@ class SimRobot {
   // Turns in place (a disk turning in place sweeps no new area, so it cannot collide).
   MotionOutcome rotate(double angle_rad);
 
+  // The same motions in increments with one motion's errors (draw_motion_errors).
+  MotionErrors draw_motion_errors();
+  MotionOutcome advance_with(double distance_m, const MotionErrors& errors);
+  MotionOutcome rotate_with(double angle_rad, const MotionErrors& errors);
+
  private:
+  // Drives `true_distance` along an arc of `curvature` (rad/m), stopping at the first contact.
+  MotionOutcome sweep(double true_distance, double curvature);
+  void turn_by(double true_angle, double odometry_scale);
+
   World world_;
   MotionNoiseOptions noise_;
   std::mt19937_64 rng_;

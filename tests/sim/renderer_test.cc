@@ -283,4 +283,24 @@ TEST(Renderer, RejectsImpossibleOptions) {
 }
 
 }  // namespace
+TEST(Renderer, ExposingTheRadianceIsRendering) {
+  // A camera standing still re-exposes one radiance (the ROS simulator does): the same images.
+  const World world = load_world("corner");
+  const Calibration calib = load_calibration("default");
+  RenderOptions options;
+  options.blur_sigma_px = 0.8;
+  options.jpeg_quality = 90;
+  const Renderer renderer(world, calib, options);
+  const Pose2 p = pose(0.3, 2.0, 80.0);
+  const cv::Mat radiance = renderer.render_radiance(p);
+  for (uint64_t seed : {3u, 4u}) {
+    EXPECT_EQ(
+        cv::norm(renderer.render(p, seed), renderer.expose(radiance.clone(), seed), cv::NORM_INF),
+        0.0);
+  }
+  EXPECT_GT(cv::norm(renderer.expose(radiance.clone(), 3), renderer.expose(radiance.clone(), 4),
+                     cv::NORM_INF),
+            0.0);
+}
+
 }  // namespace omninav::sim

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "mapping/navigator.h"
+
+namespace omninav {
+
+// A pose in the plane as JSON: {"x", "y", "heading_deg"} (metres, degrees).
+nlohmann::json pose_json(const Pose2& pose);
+Pose2 pose_from_json(const nlohmann::json& doc);
+
+// The navigator's own record of a stop as JSON, the fields of run.json's per_stop entries that
+// the navigator knows (README.md, "Run outputs"): index, estimated_start/estimated_end in the map
+// frame, odometry_distance_m, bumped, motion_status, decision (sectors included), turn_deg,
+// path_check, edge_points, kept_triangles, images, image_events, odometry_events, timings_ms.
+// Nothing in it comes from ground truth. The ROS node publishes it per stop.
+nlohmann::json stop_record_json(const StopRecord& stop);
+
+// The inverse: a StopRecord from stop_record_json's output (round trip exact up to degrees).
+// Throws InputError naming the first missing or malformed field.
+StopRecord stop_record_from_json(const nlohmann::json& doc);
+
+}  // namespace omninav

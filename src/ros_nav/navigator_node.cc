@@ -1,0 +1,110 @@
+#include "ros_nav/navigator_node.h"
+
+#include <sstream>
+
+#include "camera/calibration.h"
+#include "common/error.h"
+#include "common/units.h"
+
+namespace omninav::ros_nav {
+namespace {
+
+template <typename T>
+void param(const ros::NodeHandle& nh, const std::string& name, T* value) {
+  nh.param(name, *value, *value);
+}
+
+std::string stop_status(const StopRecord& r) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "stop " << r.index + 1 << ": motion " << to_string(r.motion_status);
+  if (r.motion_status != MotionStatus::kOk) out << " (leg not trusted: pose from odometry)";
+  if (r.bumped) out << ", bumped";
+  out << ", decision " << to_string(r.decision_status) << ", turned "
+      << r.executed_turn_rad * kDegPerRad << " deg";
+  return out.str();
+}
+
+}  // namespace
+
+NodeOptions read_node_options(const ros::NodeHandle& nh) {
+  NodeOptions o;
+  param(nh, "calib", &o.calib);
+  param(nh, "max_stops", &o.max_stops);
+  NavigatorOptions& n = o.navigator;
+  param(nh, "leg_length_m", &n.leg_length_m);
+  param(nh, "images_per_leg", &n.images_per_leg);
+  param(nh, "turn_step_deg", &n.turn_step_deg);
+  param(nh, "check_path_before_leg", &n.check_path_before_leg);
+  std::string strategy = to_string(n.pipeline.decision.strategy);
+  param(nh, "strategy", &strategy);
+  if (strategy == "sectors") {
+    n.pipeline.decision.strategy = DecisionStrategy::kSectors;
+  } else if (strategy == "lines") {
+    n.pipeline.decision.strategy = DecisionStrategy::kLines;
+  } else {
+    throw InputError("parameter strategy: expected sectors or lines, got '" + strategy + "'");
+  }
+  param(nh, "range_m", &n.pipeline.decision.range_m);
+  param(nh, "robot_radius_m", &o.robot.radius_m);
+  RosRobotOptions& r = o.ros_robot;
+  param(nh, "image_topic", &r.image_topic);
+  param(nh, "compressed", &r.compressed);
+  param(nh, "odom_topic", &r.odom_topic);
+  param(nh, "cmd_vel_topic", &r.cmd_vel_topic);
+  param(nh, "linear_speed_mps", &r.linear_speed_mps);
+  param(nh, "angular_speed_dps", &r.angular_speed_dps);
+  param(nh, "image_timeout_s", &r.image_timeout_s);
+  param(nh, "odometry_timeout_s", &r.odometry_timeout_s);
+  param(nh, "no_progress_s", &r.no_progress_s);
+  param(nh, "map_frame", &o.frames.map);
+  param(nh, "odom_frame", &o.frames.odom);
+  param(nh, "base_frame", &o.frames.base);
+  if (o.max_stops < 0) throw InputError("parameter max_stops: must be >= 0 (0: until stopped)");
+  n.check();
+  o.robot.check();
+  r.check();
+  return o;
+}
+
+int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options,
+                       const std::atomic<bool>& interrupted) {
+  const Calibration calib = load_calibration(options.calib);
+  Navigator navigator(calib, options.robot, options.navigator);
+  RosRobot robot(nh, options.ros_robot);
+  StopPublisher publisher(private_nh, options.frames);
+  ros::Timer tf_timer = nh.createTimer(
+      ros::Duration(0.1), [&](const ros::TimerEvent& e) { publisher.publish_tf(e.current_real); });
+  publisher.publish_status("starting: waiting for " + options.ros_robot.image_topic + " and " +
+                           options.ros_robot.odom_topic);
+  int status = 0;
+  try {
+    for (int i = 0; options.max_stops == 0 || i < options.max_stops; ++i) {
+      if (interrupted) robot.interrupt();
+      StepReport report;
+      report.begin = ros::Time::now();
+      report.estimate_before = navigator.pose_estimate();
+      report.odometry_rotation_before_rad = robot.odometry_rotation_rad();
+      report.stop = navigator.step(robot);
+      report.end = ros::Time::now();
+      report.estimate_after = navigator.pose_estimate();
+      report.odometry_rotation_after_rad = robot.odometry_rotation_rad();
+      publisher.publish_stop(report, navigator.map(), robot.odometry_pose());
+      publisher.publish_status(stop_status(report.stop));
+      ROS_INFO_STREAM("omninav: " << stop_status(report.stop));
+    }
+    publisher.publish_status("done: " + std::to_string(navigator.stops().size()) + " stops");
+  } catch (const SafetyStop& e) {
+    robot.stop();
+    const std::string why = e.what();
+    publisher.publish_status("stopped: " + why);
+    ROS_ERROR_STREAM("omninav: robot stopped: " << why);
+    status = why == "interrupted" ? 0 : 1;
+  }
+  robot.stop();
+  // The last status and the zero velocity must reach their subscribers before the node ends.
+  ros::WallDuration(0.3).sleep();
+  return status;
+}
+
+}  // namespace omninav::ros_nav
