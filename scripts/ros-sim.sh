@@ -92,6 +92,7 @@ fi
   >"$logs/omninav_ros.log" 2>&1 &
 nav=$!
 pids=("$nav" "${pids[@]}")
+echo "${pids[*]}" >"$logs/pids"  # the processes of this run (tests check none outlives it)
 echo "ros-sim.sh: $world seed $seed on $ROS_MASTER_URI, logs in $logs" >&2
 
 wait "$sim" && status=0 || status=$?

@@ -14,6 +14,7 @@
 
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/json_text.h"
 #include "common/units.h"
 #include "mapping/stop_record_json.h"
 #include "report/run_outputs.h"
@@ -92,6 +93,9 @@ SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, SimNodeOption
                                                   cmd_v_ = msg->linear.x;
                                                   cmd_w_ = msg->angular.z;
                                                   cmd_at_ = t_;
+                                                  if (cmd_v_ != 0.0 || cmd_w_ != 0.0) {
+                                                    last_motion_command_s_ = t_ - kStartS;
+                                                  }
                                                 });
   stop_sub_ = nh.subscribe<std_msgs::String>(
       options_.navigator_ns + "/stop", 100,
@@ -100,6 +104,7 @@ SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, SimNodeOption
       options_.navigator_ns + "/status", 10, [this](const std_msgs::StringConstPtr& msg) {
         std::lock_guard lock(mutex_);
         const std::string& s = msg->data;
+        navigator_status_ = s;
         if (!end_ && (s.rfind("done", 0) == 0 || s.rfind("stopped", 0) == 0)) {
           end_ = "navigator " + s;
         }
@@ -178,8 +183,17 @@ void SimNode::publish(const ros::Time& stamp, bool image) {
   p.pose.position.y = truth.position_m.y();
   p.pose.orientation = ros_bridge::yaw_quaternion(truth.heading_rad);
   true_pose_.publish(p);
-  const bool camera_on =
-      options_.camera_off_after_s <= 0.0 || stamp.toSec() - kStartS < options_.camera_off_after_s;
+  bool camera_on = true;
+  {
+    std::lock_guard lock(mutex_);
+    // The camera fails at the first moment after camera_off_after_s when the robot is moving.
+    const double t = stamp.toSec() - kStartS;
+    if (options_.camera_off_after_s > 0.0 && !camera_off_at_ && moving_ &&
+        t >= options_.camera_off_after_s) {
+      camera_off_at_ = t;
+    }
+    camera_on = !camera_off_at_;
+  }
   if (image && camera_on) image_.publish(ros_bridge::image_message(frame(truth), stamp, "camera"));
 }
 
@@ -240,8 +254,15 @@ void SimNode::finish(const std::string& why) {
             << result_.wrong_trusted_legs << " trusted legs wrong\n";
   if (!options_.out.empty()) {
     std::filesystem::create_directories(options_.out);
-    write_text_atomically(std::filesystem::path(options_.out) / "run.json",
-                          report::run_json(result_, run_options_));
+    // run.json as `omninav run` writes it, and what the ROS run adds (times in simulation time).
+    nlohmann::json doc = nlohmann::json::parse(report::run_json(result_, run_options_));
+    doc["ros"] = {{"end", why},
+                  {"navigator_status", navigator_status_},
+                  {"simulation_time_s", t_ - kStartS},
+                  {"last_motion_command_s", last_motion_command_s_},
+                  {"camera_off_at_s",
+                   camera_off_at_ ? nlohmann::json(*camera_off_at_) : nlohmann::json(nullptr)}};
+    write_text_atomically(std::filesystem::path(options_.out) / "run.json", json_text(doc));
   }
 }
 

@@ -35,7 +35,8 @@ struct SimNodeOptions {
   std::string out;                            // run.json goes here at the end (empty: none)
   std::string navigator_ns = "/omninav_ros";  // where the navigator's stop and status topics are
   std::string image_topic = "camera/image", odom_topic = "odom", cmd_vel_topic = "cmd_vel";
-  bool publish_camera = true;  // false: the camera "dies" at camera_off_after_s (tests)
+  // Tests: the camera stops publishing at the first moment after this (simulation seconds from
+  // the start) when the robot is moving; 0: never.
   double camera_off_after_s = 0.0;
 
   void check() const;  // throws InputError naming the parameter
@@ -88,6 +89,9 @@ class SimNode {
   std::vector<TruthSample> history_;
   bool goal_reached_ = false;
   std::optional<std::string> end_;  // why the run ended
+  std::optional<double> camera_off_at_;
+  double last_motion_command_s_ = 0.0;  // the last cmd_vel that was not zero
+  std::string navigator_status_;
   report::RunResult result_;
   report::RunOptions run_options_;
 };

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The whole ROS robot in simulation (scripts/ros-sim.sh: a private rosmaster, omninav_sim_ros,
+# omninav_ros), checked from its run.json and its processes.
+#   ros_sim_test.sh goal WORLD     the robot reaches the world's goal, no collision, no wrong leg
+#   ros_sim_test.sh camera_dies    the camera stops mid-leg: the robot stops within 1 s, says why
+set -euo pipefail
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+mode=$1
+out=$(mktemp -d "${TMPDIR:-/tmp}/omninav-ros-test.XXXXXX")
+trap 'rm -rf "$out"' EXIT
+export OMNINAV_BUILD_DIR=${OMNINAV_BUILD_DIR:?the build directory}
+
+fail() { echo "FAIL: $*" >&2; cat "$out"/ros-logs/*.log >&2 2>/dev/null | tail -n 40; exit 1; }
+field() { /usr/bin/python3 -c "import json,sys; d=json.load(open('$out/run.json')); print(eval(sys.argv[1]))" "$1"; }
+
+status=0
+case "$mode" in
+  goal)
+    world=$2
+    "$repo/scripts/ros-sim.sh" --no-build --world "$world" --seed 0 --out "$out" --speedup 3 \
+      --time-limit 600 || status=$?
+    [[ -f "$out/run.json" ]] || fail "no run.json"
+    [[ $(field 'd["success"]') == True ]] || fail "$world: goal not reached ($(field 'd["ros"]["end"]'))"
+    [[ $(field 'd["collision"]') == False ]] || fail "$world: collision"
+    [[ $(field 'd["wrong_trusted_legs"]') == 0 ]] || fail "$world: a trusted leg was wrong"
+    [[ $status == 0 ]] || fail "$world: exit status $status for a successful run"
+    echo "$world: $(field 'd["stops"]') stops, path $(field 'round(d["path_length_m"], 2)') m, $(field 'round(d["ros"]["simulation_time_s"])') s simulated in $(field 'round(d["wall_time_s"])') s"
+    ;;
+  camera_dies)
+    "$repo/scripts/ros-sim.sh" --no-build --world corridor_20m --seed 0 --out "$out" --speedup 3 \
+      --time-limit 120 --camera-off-after 12 || status=$?
+    [[ -f "$out/run.json" ]] || fail "no run.json"
+    [[ $status == 1 ]] || fail "exit status $status (expected 1: goal not reached)"
+    off=$(field 'd["ros"]["camera_off_at_s"]')
+    [[ $off != None ]] || fail "the camera never went off"
+    late=$(field 'd["ros"]["last_motion_command_s"] - d["ros"]["camera_off_at_s"]')
+    /usr/bin/python3 -c "import sys; sys.exit(0 if $late <= 1.0 else 1)" ||
+      fail "the robot was still commanded to move $late s after the camera stopped"
+    why=$(field 'd["ros"]["navigator_status"]')
+    [[ $why == "stopped: no image on camera/image"* ]] || fail "the navigator said '$why'"
+    echo "camera off at $off s (moving); last motion command $late s later; navigator: $why"
+    ;;
+  *) echo "usage: $0 goal WORLD | camera_dies" >&2; exit 2 ;;
+esac
+# No process of the run outlives it.
+for pid in $(cat "$out/ros-logs/pids"); do
+  if kill -0 "$pid" 2>/dev/null; then fail "process $pid of the run is still alive"; fi
+done
