@@ -21,6 +21,7 @@ add_subdirectory(app)
 # ROS 1 (cmake/OmninavRos.cmake): ros_bridge (messages) -> ros_nav (the navigator node, above
 # mapping) and ros_sim (the simulator node, above sim and report). Nothing below links them.
 if(OMNINAV_HAVE_ROS)
+  omninav_ros_package()
   add_subdirectory(ros_bridge)
   add_subdirectory(ros_nav)
   add_subdirectory(ros_sim)

@@ -6,4 +6,4 @@ omninav_add_library(ros_nav
 add_executable(omninav_ros omninav_ros.cc)
 target_link_libraries(omninav_ros PRIVATE omninav_ros_nav omninav_warnings)
 omninav_ros_target(omninav_ros_nav)
-omninav_ros_target(omninav_ros)
+omninav_ros_node(omninav_ros)

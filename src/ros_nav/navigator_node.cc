@@ -71,7 +71,7 @@ int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const N
                        const std::atomic<bool>& interrupted) {
   const Calibration calib = load_calibration(options.calib);
   Navigator navigator(calib, options.robot, options.navigator);
-  RosRobot robot(nh, options.ros_robot);
+  RosRobot robot(nh, options.ros_robot, interrupted);
   StopPublisher publisher(private_nh, options.frames);
   ros::Timer tf_timer = nh.createTimer(
       ros::Duration(0.1), [&](const ros::TimerEvent& e) { publisher.publish_tf(e.current_real); });
@@ -80,7 +80,7 @@ int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const N
   int status = 0;
   try {
     for (int i = 0; options.max_stops == 0 || i < options.max_stops; ++i) {
-      if (interrupted) robot.interrupt();
+      if (interrupted) throw SafetyStop("interrupted");
       StepReport report;
       report.begin = ros::Time::now();
       report.estimate_before = navigator.pose_estimate();

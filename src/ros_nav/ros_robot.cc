@@ -37,7 +37,9 @@ void RosRobotOptions::check() const {
   if (cmd_vel_topic.empty()) throw InputError("parameter cmd_vel_topic: must not be empty");
 }
 
-RosRobot::RosRobot(ros::NodeHandle& nh, RosRobotOptions options) : options_(std::move(options)) {
+RosRobot::RosRobot(ros::NodeHandle& nh, RosRobotOptions options,
+                   const std::atomic<bool>& interrupted)
+    : options_(std::move(options)), interrupted_(interrupted) {
   options_.check();
   cmd_vel_ = nh.advertise<geometry_msgs::Twist>(options_.cmd_vel_topic, 1);
   const std::string topic = options_.image_topic;
@@ -64,6 +66,7 @@ void RosRobot::on_image(const cv::Mat& grey, const ros::Time& stamp) {
   // A camera without stamps is stamped on arrival.
   image_stamp_ = stamp.isZero() ? ros::Time::now() : stamp;
   image_received_ = ros::Time::now();
+  image_received_wall_ = ros::WallTime::now();
 }
 
 void RosRobot::on_odometry(const Pose2& pose, const ros::Time&) {
@@ -77,6 +80,7 @@ void RosRobot::on_odometry(const Pose2& pose, const ros::Time&) {
   odom_pose_ = pose;
   have_odometry_ = true;
   odom_received_ = ros::Time::now();
+  odom_received_wall_ = ros::WallTime::now();
 }
 
 double RosRobot::odometry_distance_m() const {
@@ -94,25 +98,34 @@ Pose2 RosRobot::odometry_pose() const {
   return odom_pose_;
 }
 
+void RosRobot::pause() const {
+  ros::WallDuration(1.0 / options_.control_hz).sleep();
+}
+
 void RosRobot::stop() {
   cmd_vel_.publish(geometry_msgs::Twist());
 }
 
 void RosRobot::check_health(const ros::Time& now) {
+  const ros::WallTime wall = ros::WallTime::now();
+  // A topic's silence counts on both clocks (the same on a real robot): in an accelerated
+  // simulation a node starved of CPU sees simulation time jump while nothing could arrive.
+  const auto silent_s = [&](const ros::Time& at, const ros::WallTime& at_wall) {
+    return std::min((now - at).toSec(), (wall - at_wall).toSec());
+  };
   std::string why;
   {
     std::lock_guard lock(mutex_);
     std::ostringstream out;
     out.precision(2);
+    const double image_s = silent_s(image_received_, image_received_wall_);
+    const double odom_s = silent_s(odom_received_, odom_received_wall_);
     if (interrupted_ || !ros::ok()) {
       out << "interrupted";
-    } else if (!image_received_.isZero() &&
-               (now - image_received_).toSec() > options_.image_timeout_s) {
-      out << "no image on " << options_.image_topic << " for " << (now - image_received_).toSec()
-          << " s";
-    } else if (have_odometry_ && (now - odom_received_).toSec() > options_.odometry_timeout_s) {
-      out << "no odometry on " << options_.odom_topic << " for " << (now - odom_received_).toSec()
-          << " s";
+    } else if (!image_received_.isZero() && image_s > options_.image_timeout_s) {
+      out << "no image on " << options_.image_topic << " for " << image_s << " s";
+    } else if (have_odometry_ && odom_s > options_.odometry_timeout_s) {
+      out << "no odometry on " << options_.odom_topic << " for " << odom_s << " s";
     }
     why = out.str();
   }
@@ -129,7 +142,6 @@ void RosRobot::wait_for_topics() {
     if (interrupted_ || !ros::ok()) throw SafetyStop("interrupted");
   }
   const ros::Time start = ros::Time::now();
-  ros::Rate rate(options_.control_hz);
   for (;;) {
     const ros::Time now = ros::Time::now();
     {
@@ -147,7 +159,7 @@ void RosRobot::wait_for_topics() {
                                        : "odometry on " + options_.odom_topic) +
                        " since the start");
     }
-    rate.sleep();
+    pause();
   }
   started_ = true;
   stopped_at_ = ros::Time::now();
@@ -155,7 +167,6 @@ void RosRobot::wait_for_topics() {
 
 cv::Mat RosRobot::capture() {
   wait_for_topics();
-  ros::Rate rate(options_.control_hz);
   for (;;) {
     const ros::Time now = ros::Time::now();
     {
@@ -167,7 +178,7 @@ cv::Mat RosRobot::capture() {
       stop();
       throw SafetyStop("no image on " + options_.image_topic + " taken after the robot stopped");
     }
-    rate.sleep();
+    pause();
   }
 }
 
@@ -183,7 +194,6 @@ bool RosRobot::move(double target, double cruise, double decel, double no_progre
   const ros::Time begin = ros::Time::now();
   ros::Time progress_at = begin;
   double progress_mark = 0.0;
-  ros::Rate rate(options_.control_hz);
   bool reached = false;
   while (true) {
     const ros::Time now = ros::Time::now();
@@ -204,11 +214,15 @@ bool RosRobot::move(double target, double cruise, double decel, double no_progre
     geometry_msgs::Twist twist;
     (linear ? twist.linear.x : twist.angular.z) = sign * speed;
     cmd_vel_.publish(twist);
-    rate.sleep();
+    pause();
   }
   stop();
   // Let the base come to rest and the odometry catch up before images are taken.
-  ros::Duration(2.0 / options_.control_hz).sleep();
+  const ros::Time settled = ros::Time::now() + ros::Duration(2.0 / options_.control_hz);
+  while (ros::Time::now() < settled) {
+    if (interrupted_ || !ros::ok()) throw SafetyStop("interrupted");
+    pause();
+  }
   stopped_at_ = ros::Time::now();
   return reached;
 }

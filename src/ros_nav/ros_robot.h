@@ -26,7 +26,9 @@ struct RosRobotOptions {
   double angular_decel_dps2 = 180.0;
   double control_hz = 50.0;  // velocity commands while moving
   // Safety: with no new image for `image_timeout_s` or no odometry for `odometry_timeout_s` the
-  // robot stops (zero velocity) and the motion or capture throws SafetyStop saying why.
+  // robot stops (zero velocity) and the motion or capture throws SafetyStop saying why. Silence
+  // counts on both the ROS clock and the wall clock (the same on a real robot; in a simulation
+  // faster than real time, the stop comes after the timeout of wall time).
   double image_timeout_s = 0.5;
   double odometry_timeout_s = 0.5;
   // Bump rule: a motion that makes less than `no_progress_m` (or its angle) in `no_progress_s`
@@ -51,7 +53,10 @@ class SafetyStop : public std::runtime_error {
 // stopped: capture() waits for one stamped after the last motion ended.
 class RosRobot : public Robot {
  public:
-  RosRobot(ros::NodeHandle& nh, RosRobotOptions options);
+  // `interrupted` (a signal handler's flag) makes every waiting or moving call stop the robot
+  // and throw SafetyStop("interrupted"). Waits poll on the wall clock, so that an interrupt is
+  // seen even when simulation time stands still.
+  RosRobot(ros::NodeHandle& nh, RosRobotOptions options, const std::atomic<bool>& interrupted);
 
   cv::Mat capture() override;
   double odometry_distance_m() const override;
@@ -63,8 +68,6 @@ class RosRobot : public Robot {
   void stop();
   // The odometry pose of the latest message (odom frame), for tf.
   Pose2 odometry_pose() const;
-  // Makes every waiting or moving call stop the robot and throw SafetyStop("interrupted").
-  void interrupt() { interrupted_ = true; }
 
  private:
   void on_image(const cv::Mat& grey, const ros::Time& stamp);
@@ -75,6 +78,8 @@ class RosRobot : public Robot {
   bool move(double target, double cruise, double decel, double no_progress, bool linear);
   // Waits for the first odometry and the first image (SafetyStop after the timeouts).
   void wait_for_topics();
+  // One control period, on the wall clock.
+  void pause() const;
 
   RosRobotOptions options_;
   ros::Publisher cmd_vel_;
@@ -82,12 +87,14 @@ class RosRobot : public Robot {
   mutable std::mutex mutex_;
   cv::Mat image_;
   ros::Time image_stamp_, image_received_;
+  ros::WallTime image_received_wall_;
   bool have_odometry_ = false;
   Pose2 odom_pose_;
   ros::Time odom_received_;
+  ros::WallTime odom_received_wall_;
   double distance_m_ = 0.0, rotation_rad_ = 0.0;  // cumulative from odometry
   ros::Time stopped_at_;                          // when the last motion ended
-  std::atomic<bool> interrupted_{false};
+  const std::atomic<bool>& interrupted_;
   bool started_ = false;
 };
 

@@ -7,4 +7,5 @@ omninav_add_library(ros_sim
 add_executable(omninav_sim_ros omninav_sim_ros.cc)
 target_link_libraries(omninav_sim_ros PRIVATE omninav_ros_sim omninav_warnings)
 omninav_ros_target(omninav_ros_sim)
-omninav_ros_target(omninav_sim_ros)
+omninav_ros_node(omninav_sim_ros)
+

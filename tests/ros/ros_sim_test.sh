@@ -27,8 +27,9 @@ case "$mode" in
     echo "$world: $(field 'd["stops"]') stops, path $(field 'round(d["path_length_m"], 2)') m, $(field 'round(d["ros"]["simulation_time_s"])') s simulated in $(field 'round(d["wall_time_s"])') s"
     ;;
   camera_dies)
-    "$repo/scripts/ros-sim.sh" --no-build --world corridor_20m --seed 0 --out "$out" --speedup 3 \
-      --time-limit 120 --camera-off-after 12 || status=$?
+    # Real time (speedup 1): the safety timeouts count on the wall clock too.
+    "$repo/scripts/ros-sim.sh" --no-build --world corridor_20m --seed 0 --out "$out" --speedup 1 \
+      --time-limit 60 --camera-off-after 8 || status=$?
     [[ -f "$out/run.json" ]] || fail "no run.json"
     [[ $status == 1 ]] || fail "exit status $status (expected 1: goal not reached)"
     off=$(field 'd["ros"]["camera_off_at_s"]')
