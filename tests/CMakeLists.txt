@@ -44,7 +44,7 @@ omninav_add_test(geometry_test SOURCES geometry/essential_test.cc geometry/plana
 omninav_add_test(bundle_adjustment_test SOURCES motion/bundle_adjustment_test.cc
   DEPS omninav::motion LABELS unit)
 omninav_add_test(leg_motion_steps_test SOURCES motion/leg_motion_steps_test.cc
-  DEPS omninav::motion LABELS unit)
+  DEPS omninav::motion omninav_test_util LABELS unit)
 find_package(opengv REQUIRED)
 omninav_add_test(opengv_reference_test SOURCES geometry/opengv_reference_test.cc
   DEPS omninav::geometry omninav_test_util opengv LABELS unit)

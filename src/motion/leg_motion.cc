@@ -332,15 +332,6 @@ MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& prob
   return q;
 }
 
-// The leg's bundle problem: every track seen in two or more frames (not `skip`ped, ending by
-// frame `last`), triangulated from its first and last frames with the poses `cam0_from_camk`;
-// tracks that do not triangulate in front of both cameras with some parallax, or whose rays the
-// triangulated point misses by far in any frame, are left out. `point_track[p]` is point p's track.
-struct LegProblem {
-  BundleProblem problem;
-  std::vector<int> point_track;
-};
-
 LegProblem build_problem(const std::vector<Track>& tracks, const std::vector<char>& skip,
                          const std::vector<Rigid3d>& cam0_from_camk, int last, double scale,
                          int scale_frame, const MotionOptions& options) {
@@ -388,17 +379,6 @@ std::optional<FloorPrior> floor_prior(const MotionOptions& options, const Camera
                     expected_noise_rad(camera, options)};
 }
 
-struct AdjustedLeg : LegProblem {
-  BundleReport report;
-  bool adjusted = false;  // false: bundle adjustment off, or nothing to adjust
-};
-
-// Bundle adjustment of the leg from the initial poses: adjust (with the free floor prior, if
-// any), drop the tracks with any observation off by more than outlier_angle_rad, rebuild the
-// problem from the adjusted poses and adjust again. With the floor prior, the second adjustment
-// runs twice on the same observations: free (MotionOptions::floor_*) and level (level_*, a
-// planar motion); the level one is kept unless the free one's final RMS is lower by more than
-// level_max_rms_excess: the rays then say the camera really tilted.
 AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>& rejected,
                        const std::vector<Rigid3d>& init, int last, double scale, int scale_frame,
                        const Camera& camera, const MotionOptions& options, LegMotion* out) {
@@ -483,8 +463,6 @@ namespace motion_steps {
 // A frame's pose rests on at least this many rays of adjusted points (fewer hardly fix its six
 // degrees of freedom against the points' own).
 constexpr int kMinFrameSupport = 8;
-// Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
-constexpr int kMinRotationRays = 3;
 
 // Which frames carry motion information (image_problem, each against the frame before it);
 // unusable ones get their status in `out`.
@@ -536,9 +514,6 @@ bool anchor_model_holds(const std::vector<Track>& tracks, const Anchor& anchor,
          consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
 }
 
-// Seed 001 §3.3: how many of the strongest spanning features to use, from the slope of the
-// outlier count (Eq. (5)-(6)); all of them when the curve is too short or gives no choice. The
-// sampled curve goes to `out`.
 int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
                   const MotionOptions& options, LegMotion* out) {
   const int available = static_cast<int>(anchor.spanning.size());
@@ -557,8 +532,6 @@ int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
   return choice && *choice >= options.min_tracks ? *choice : available;
 }
 
-// No measurable translation: every usable frame's rotation (Kabsch on the rays of the anchor
-// pair's inliers it sees), and no made-up translation.
 void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<int>& inlier_tracks,
                           const std::vector<char>& usable, LegMotion* out) {
   for (size_t k = 1; k < usable.size(); ++k) {
@@ -577,9 +550,6 @@ void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<in
   out->status = MotionStatus::kInsufficientTranslation;
 }
 
-// Initial poses from the anchor's: frames interpolated along the leg at constant speed (beyond
-// the anchor, extrapolated), each replaced by its own two-view motion with frame 0 where enough
-// unrejected frame-0 tracks support one (its translation only with measurable parallax).
 std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
                                    const std::vector<char>& rejected,
                                    const std::vector<char>& usable, int last, int anchor,
@@ -680,10 +650,6 @@ std::optional<LegStart> chained_start(const std::vector<Track>& tracks,
   return start;
 }
 
-// The seeds' path: the feature-count rule (seed 001 Eq. (5)-(6)), the two-view motion of frame 0
-// and the anchor with RANSAC, then every frame's initial pose from the anchor's, the anchor the
-// gauge. nullopt: no start, its status in `out` (too few inliers; the rotation-only case, whose
-// rotations go to `out`; an anchor the robot never moved away from).
 std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
                                        const std::vector<char>& usable, int last,
                                        const Anchor& anchor, const LegPositions& positions,

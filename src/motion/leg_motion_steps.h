@@ -52,6 +52,13 @@ struct Anchor {
 Anchor choose_anchor(const std::vector<Track>& tracks, const std::vector<char>& usable, int last,
                      const MotionOptions& options);
 
+// Seed 001 §3.3: how many of the anchor's strongest spanning features to use, from the slope of
+// the outlier count (Eq. (5)-(6)), sampled every feature_count.step features; all of them when
+// the count is not automatic, the curve too short, or it gives no choice of min_tracks or more.
+// The sampled curve goes to `out`.
+int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
+                  const MotionOptions& options, LegMotion* out);
+
 // The bundle adjustment's starting point: every frame's initial pose, the tracks left out, and
 // the scale gauge (the frame held at the odometry's distance `scale`).
 struct LegStart {
@@ -60,6 +67,62 @@ struct LegStart {
   int scale_frame = 0;
   double scale = 1.0;
 };
+
+// Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
+constexpr int kMinRotationRays = 3;
+
+// No measurable translation: every usable frame that sees kMinRotationRays of the anchor pair's
+// inlier tracks gets its rotation (Kabsch on their rays) and no made-up translation; those frames
+// and the leg get kInsufficientTranslation.
+void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<int>& inlier_tracks,
+                          const std::vector<char>& usable, LegMotion* out);
+
+// Initial poses from the anchor's: frames interpolated along the leg at constant speed (beyond
+// the anchor, extrapolated), each replaced by its own two-view motion with frame 0 where enough
+// unrejected frame-0 tracks support one (its translation only with measurable parallax).
+std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
+                                   const std::vector<char>& rejected,
+                                   const std::vector<char>& usable, int last, int anchor,
+                                   const Rigid3d& cam0_from_anchor, double scale,
+                                   const std::vector<double>& along, const MotionOptions& options);
+
+// The seeds' path: the feature-count rule (seed 001 Eq. (5)-(6)), the two-view motion of frame 0
+// and the anchor with RANSAC, then every frame's initial pose from the anchor's, the anchor the
+// gauge. nullopt: no start, its status in `out` (too few inliers; the rotation-only case, a median
+// parallax below min_parallax_deg, whose rotations go to `out`; an anchor the robot never moved
+// away from).
+std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
+                                       const std::vector<char>& usable, int last,
+                                       const Anchor& anchor, const LegPositions& positions,
+                                       const MotionOptions& options, LegMotion* out);
+
+// The leg's bundle problem: every track seen in two or more frames (not `skip`ped, ending by
+// frame `last`), triangulated from its first and last frames with the poses `cam0_from_camk`;
+// tracks that do not triangulate in front of both cameras with some parallax, or whose rays the
+// triangulated point misses by far in any frame, are left out. `point_track[p]` is point p's track.
+struct LegProblem {
+  BundleProblem problem;
+  std::vector<int> point_track;
+};
+LegProblem build_problem(const std::vector<Track>& tracks, const std::vector<char>& skip,
+                         const std::vector<Rigid3d>& cam0_from_camk, int last, double scale,
+                         int scale_frame, const MotionOptions& options);
+
+struct AdjustedLeg : LegProblem {
+  BundleReport report;
+  bool adjusted = false;  // false: bundle adjustment off, or nothing to adjust
+};
+
+// Bundle adjustment of the leg from the initial poses: adjust (with the free floor prior, if
+// any), drop the tracks with any observation off by more than outlier_angle_rad, rebuild the
+// problem from the adjusted poses and adjust again. With the floor prior, the second adjustment
+// runs twice on the same observations: free (MotionOptions::floor_*) and level (level_*, a
+// planar motion); the level one is kept unless the free one's final RMS is lower by more than
+// level_max_rms_excess: the rays then say the camera really tilted. The report, the scale frame
+// and the floor model go to `out`.
+AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>& rejected,
+                       const std::vector<Rigid3d>& init, int last, double scale, int scale_frame,
+                       const Camera& camera, const MotionOptions& options, LegMotion* out);
 
 // The quality gate's verdict on an estimated leg: the first check it fails, in the order of
 // MotionOptions (convergence, residuals, coverage, direction and line of travel, spacing), or
