@@ -165,13 +165,16 @@ sim::RenderOptions render_options(const std::string& condition) {
   return sim::apply_conditions(sim::RenderOptions{}, names);
 }
 
-// Default pipeline options, with --motion's two-view solver (8point, planar, auto).
+// Default pipeline options, with --motion's two-view solver (8point, planar, auto); checked
+// once, here (process_leg expects checked options).
 PipelineOptions pipeline_options(const Args& args) {
   PipelineOptions options;
-  if (args.motion.empty()) return options;
-  const std::optional<RelativePoseSolver> solver = parse_relative_pose_solver(args.motion);
-  if (!solver) fail("--motion: unknown solver '" + args.motion + "' (8point, planar or auto)");
-  options.motion.solver = *solver;
+  if (!args.motion.empty()) {
+    const std::optional<RelativePoseSolver> solver = parse_relative_pose_solver(args.motion);
+    if (!solver) fail("--motion: unknown solver '" + args.motion + "' (8point, planar or auto)");
+    options.motion.solver = *solver;
+  }
+  options.check();
   return options;
 }
 

@@ -29,6 +29,8 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   PipelineOptions options;
   apply_motion_flag(args.motion, &options.motion);
   options.floor_check.enabled = !args.no_floor_check;
+  options.motion.ransac.seed = args.seed;
+  options.check();  // once, here: process_leg expects checked options
   if (args.images.empty()) throw InputError("process: --images DIR is required");
   if (args.out.empty()) throw InputError("process: --out DIR is required");
   const RobotGeometry robot{args.robot_radius_m};
@@ -46,7 +48,6 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   if (!std::isnan(args.distance)) {
     leg.odometry_m = equally_spaced_odometry(args.distance, static_cast<int>(leg.images.size()));
   }
-  options.motion.ransac.seed = args.seed;
   // The output directory before the work: a bad --out is reported before the pipeline runs.
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);

@@ -35,4 +35,10 @@ void throw_input_error(const std::string& file, int line, const std::string& fie
   throw InputError(file, line, field, problem);
 }
 
+void expect_checked(bool holds, const char* function, const char* field) {
+  if (!holds) {
+    throw std::invalid_argument(std::string(function) + ": unchecked options: " + field);
+  }
+}
+
 }  // namespace omninav

@@ -40,4 +40,11 @@ std::string input_error_message(const std::string& file, int line, const std::st
 [[noreturn]] void throw_input_error(const std::string& file, int line, const std::string& field,
                                     const std::string& problem);
 
+// Options are checked once, where they enter (a CLI command, the Navigator, an evaluation), by
+// their check(), which throws InputError naming the field. A library function that takes them
+// expects checked options and guards only the values that would crash it or let a wrong answer
+// pass as ok: such a value is the caller's bug, not bad input. Throws std::invalid_argument
+// "<function>: unchecked options: <field>" (the CLI's exit status 3) unless `holds`.
+void expect_checked(bool holds, const char* function, const char* field);
+
 }  // namespace omninav

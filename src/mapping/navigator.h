@@ -88,6 +88,8 @@ struct EnvironmentMap {
 // turn to the chosen heading (or by a fixed step when there is no empty area), and keep the map.
 class Navigator {
  public:
+  // Checks the robot and the options once (InputError naming the field): every stop's
+  // process_leg and decide_heading take them as checked.
   Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options);
 
   // Retakes of an unusable image before going on with it.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "common/error.h"
 #include "common/stats.h"
@@ -691,6 +692,33 @@ std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
 
 using namespace motion_steps;  // NOLINT: the steps of this file's public functions
 
+namespace {
+
+// estimate_leg_motion expects options MotionOptions::check passed. Most values it refuses only
+// make legs fail, and the tracker's, RANSAC's, the two-view solver's and the bundle adjustment's
+// options are refused by those stages; these would hang the feature count (a step below 1) or
+// let a wrong leg through the quality gate (a NaN threshold or direction compares false, a
+// precision that is not a positive number makes any residual look small).
+void expect_checked_options(const MotionOptions& o) {
+  constexpr const char* kFunction = "estimate_leg_motion";
+  expect_checked(o.feature_count.step >= 1, kFunction, "feature_count.step");
+  expect_checked(o.track_precision_px > 0.0 && std::isfinite(o.track_precision_px), kFunction,
+                 "track_precision_px");
+  expect_checked(!o.forward_direction || o.forward_direction->norm() > 0.0, kFunction,
+                 "forward_direction");
+  const std::pair<double, const char*> thresholds[] = {
+      {o.max_rms_noise_ratio, "max_rms_noise_ratio"},
+      {o.max_rms_growth, "max_rms_growth"},
+      {o.min_ray_spread_deg, "min_ray_spread_deg"},
+      {o.max_direction_deviation_deg, "max_direction_deviation_deg"},
+      {o.max_lateral_error, "max_lateral_error"},
+      {o.max_progress_error, "max_progress_error"}};
+  for (const auto& [value, field] : thresholds)
+    expect_checked(!std::isnan(value), kFunction, field);
+}
+
+}  // namespace
+
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options) {
   if (distance_m && !(*distance_m > 0.0)) {
@@ -717,7 +745,7 @@ std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {
 
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               const std::vector<double>& odometry_m, const MotionOptions& options) {
-  options.check();
+  expect_checked_options(options);
   const int n = static_cast<int>(images.size());
   const LegPositions positions = leg_positions(odometry_m, n);
   const std::vector<double>& along = positions.along;

@@ -93,7 +93,7 @@ struct MotionOptions {
   double max_progress_error = 0.1;
   double max_lateral_error = 0.1;
 
-  void check() const;
+  void check() const;  // throws InputError naming the option
 };
 
 // The two-view solver's options within MotionOptions.
@@ -192,6 +192,8 @@ std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& p
 // adjustment converged, residuals (kResidualTooLarge), coverage, direction of travel and line of
 // travel (kInconsistentMotion), spacing (kScaleInconsistent). A leg that is not kOk keeps no
 // poses, except kInsufficientTranslation (rotations only).
+// Expects checked options (MotionOptions::check, where they entered: common/error.h
+// expect_checked); the odometry is checked here (InputError).
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               const std::vector<double>& odometry_m, const MotionOptions& options);
 // A later stage's verdict on an estimated leg: `status` (not kOk) and no poses, as a leg the
@@ -200,7 +202,7 @@ void reject_leg_motion(LegMotion* motion, MotionStatus status);
 // Odometry for images taken at equal spacing over `distance_m` (first to last image).
 std::vector<double> equally_spaced_odometry(double distance_m, int num_images);
 // The same with images equally spaced over `distance_m` (driven from the first image to the
-// last), or at unit scale without it.
+// last), or at unit scale without it; it too expects checked options.
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options);
 

@@ -116,12 +116,26 @@ void decide_lines(std::vector<double> angles, double min_width, HeadingDecision*
   }
 }
 
+// decide_heading expects a robot and options their check() passed. Of what those refuse, these
+// would break the sector count (a width not in (0, 360] gives no sector or an unrepresentable
+// number of them) or find room where there is none (a range or a robot that is not positive, a
+// negative margin, a minimum width that is not positive). A negative empty_sector_max_points only
+// leaves no empty area; a width that does not divide 360 gives sectors of the nearest that does.
+void expect_checked_options(const RobotGeometry& robot, const DecisionOptions& o) {
+  constexpr const char* kFunction = "decide_heading";
+  expect_checked(robot.radius_m > 0.0, kFunction, "radius_m");
+  expect_checked(o.range_m > 0.0, kFunction, "range_m");
+  expect_checked(o.sector_width_deg > 0.0 && o.sector_width_deg <= 360.0, kFunction,
+                 "sector_width_deg");
+  expect_checked(o.clearance_margin_m >= 0.0, kFunction, "clearance_margin_m");
+  expect_checked(!o.min_width_deg || *o.min_width_deg > 0.0, kFunction, "min_width_deg");
+}
+
 }  // namespace
 
 HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
                                const RobotGeometry& robot, const DecisionOptions& options) {
-  robot.check();
-  options.check();
+  expect_checked_options(robot, options);
   const double min_width = options.min_width_rad(robot);
   const auto start = std::chrono::steady_clock::now();
   HeadingDecision d;

@@ -63,7 +63,8 @@ struct HeadingDecision {
 // Chooses the new heading from plane points projected on the floor, in the robot frame (x
 // forward, y left; heights already dropped): the centre of the empty area closest to the current
 // heading (seed 000 Fig. 7). kNoEmptyArea when there is none (the robot then turns in place and
-// measures again).
+// measures again). Expects a checked robot and options (RobotGeometry::check,
+// DecisionOptions::check, where they entered: common/error.h expect_checked).
 HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
                                const RobotGeometry& robot, const DecisionOptions& options);
 

@@ -43,6 +43,30 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
+
+// process_leg expects options PipelineOptions::check passed. Its stages check or guard their own
+// (estimate_leg_motion, measure_edges, reconstruct_planes, detect_floor_boundary,
+// decide_heading); of the rest, these would give a wrong decision as ok: a leg scaled by a
+// length that is not positive, obstacles dropped (a depth sigma, obstacle height, unseen-floor
+// distance or floor-boundary reach that is not positive), or a floor check that passes legs it
+// should refuse (a tolerance or fraction of 1 or more, a depression outside [0, 90), a sigma that
+// is not positive). A bad floor-edge depression only finds no floor edges.
+void expect_checked_options(const PipelineOptions& o) {
+  constexpr const char* kFunction = "process_leg";
+  expect_checked(o.assumed_leg_length_m > 0.0, kFunction, "assumed_leg_length_m");
+  expect_checked(o.planes_max_depth_sigma_m > 0.0, kFunction, "planes_max_depth_sigma_m");
+  expect_checked(o.max_obstacle_height_m > 0.0, kFunction, "max_obstacle_height_m");
+  expect_checked(o.unseen_floor_distance_m > 0.0, kFunction, "unseen_floor_distance_m");
+  expect_checked(!o.floor_boundary_range_m || *o.floor_boundary_range_m > 0.0, kFunction,
+                 "floor_boundary_range_m");
+  const FloorCheckOptions& f = o.floor_check;
+  expect_checked(f.tolerance < 1.0, kFunction, "floor_check.tolerance");
+  expect_checked(f.max_below_fraction < 1.0, kFunction, "floor_check.max_below_fraction");
+  expect_checked(f.min_depression_deg >= 0.0 && f.min_depression_deg < 90.0, kFunction,
+                 "floor_check.min_depression_deg");
+  expect_checked(f.max_relative_sigma > 0.0, kFunction, "floor_check.max_relative_sigma");
+}
+
 }  // namespace
 
 void PipelineOptions::check() const {
@@ -80,7 +104,7 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
 
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options) {
-  options.check();
+  expect_checked_options(options);
   const auto start = std::chrono::steady_clock::now();
   LegResult result;
   MotionOptions motion_options = options.motion;

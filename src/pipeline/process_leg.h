@@ -62,7 +62,7 @@ struct PipelineOptions {
   // (kPointsBelowFloor): its odometry counted distance that was not driven.
   FloorCheckOptions floor_check;
 
-  void check() const;
+  void check() const;  // throws InputError naming the option
 };
 
 struct LegResult {
@@ -89,6 +89,8 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
 // heading decision relative to the robot's heading at the last image. `omninav process` and the
 // closed loop both call this.
 // `robot`: the body the decision keeps clear of obstacles.
+// Expects a checked robot and options (RobotGeometry::check, PipelineOptions::check, where they
+// entered: common/error.h expect_checked); the leg's odometry is checked here (InputError).
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options);
 

@@ -65,6 +65,7 @@ void EvalOptions::check() const {
     throw_input_error("eval options", 0, "parallel_tolerance_deg", "must be in (0, 90)");
   }
   sim::apply_conditions(sim::RenderOptions{}, conditions);  // throws naming "conditions"
+  motion.check();  // before any run, not once per run (each run's Navigator checks it again)
 }
 
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {

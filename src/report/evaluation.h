@@ -31,7 +31,7 @@ struct EvalOptions {
   // The imaging conditions of every run (sim::apply_conditions on the default RenderOptions).
   std::string conditions = "clean";
   sim::FaultSpec faults;  // injected in every run (sim/faults.h)
-  void check() const;     // throws InputError naming the option
+  void check() const;     // throws InputError naming the option (the motion's too)
 };
 
 // One run of the harness, judged.

@@ -67,7 +67,8 @@ struct RunResult {
 };
 
 // Drives the simulated robot with the navigator until a goal is reached, a collision happens or
-// the stops run out. `progress` (optional) is called after every stop.
+// the stops run out. `progress` (optional) is called after every stop. The navigator's options
+// and the world's robot are checked once, before the first stop, by the Navigator (InputError).
 RunResult run_simulation(
     const sim::World& world, const Calibration& calib, const RunOptions& options,
     const std::function<void(const JudgedStop&, int max_stops)>& progress = {});

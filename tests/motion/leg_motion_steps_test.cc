@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <random>
+#include <stdexcept>
 
 #include "camera/calibration.h"
 #include "common/error.h"
@@ -460,6 +461,33 @@ TEST(AdjustLeg, ConvergesFromAPerturbedStartAndDropsAnOutlierTrack) {
   EXPECT_LT(out.bundle.final_rms_rad, 2 * kNoiseRad);
   EXPECT_EQ(out.scale_frame, 4);
   EXPECT_EQ(out.floor_model, FloorModel::kLevel);
+}
+
+// Options are checked where they enter (MotionOptions::check: InputError naming the field);
+// estimate_leg_motion takes them as checked and refuses, as the caller's bug, the values that
+// would hang it or let a wrong leg pass the quality gate, before any work.
+TEST(EstimateLegMotion, UncheckedOptionsAreTheCallersBug) {
+  const auto estimate = [](const MotionOptions& o) {
+    return estimate_leg_motion(std::vector<cv::Mat>{}, Camera{}, std::vector<double>{}, o);
+  };
+  EXPECT_NO_THROW(estimate(MotionOptions{}));
+  const auto expect_callers_bug = [&](const std::string& field, auto change) {
+    MotionOptions o;
+    change(o);
+    EXPECT_THROW(o.check(), InputError) << field;
+    try {
+      estimate(o);
+      ADD_FAILURE() << field << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "estimate_leg_motion: unchecked options: " + field);
+    }
+  };
+  expect_callers_bug("feature_count.step", [](MotionOptions& o) { o.feature_count.step = 0; });
+  expect_callers_bug("track_precision_px", [](MotionOptions& o) { o.track_precision_px = -0.3; });
+  expect_callers_bug("forward_direction",
+                     [](MotionOptions& o) { o.forward_direction = Eigen::Vector3d::Zero(); });
+  expect_callers_bug("max_rms_noise_ratio", [](MotionOptions& o) { o.max_rms_noise_ratio = NAN; });
+  expect_callers_bug("max_progress_error", [](MotionOptions& o) { o.max_progress_error = NAN; });
 }
 
 }  // namespace

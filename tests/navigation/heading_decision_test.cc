@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "common/error.h"
 #include "common/units.h"
 #include "geometry/rigid3.h"
 
@@ -104,6 +108,47 @@ TEST(HeadingDecision, DefaultMinimumWidthFromRobotSize) {
   EXPECT_NEAR(o.min_width_rad({}), 30 * kRadPerDeg, 1e-12);
   o.sector_width_deg = 7;
   EXPECT_ANY_THROW(o.check());
+}
+
+// Options are checked where they enter (DecisionOptions::check, RobotGeometry::check: InputError
+// naming the field); decide_heading takes them as checked and refuses, as the caller's bug, the
+// values that would break the sectors or find room where there is none.
+TEST(HeadingDecision, UncheckedOptionsAreTheCallersBug) {
+  const std::vector<Eigen::Vector2d> wall = {{1.0, 0.0}, {1.0, 0.1}};
+  const auto expect_callers_bug = [&](const std::string& field, const RobotGeometry& robot,
+                                      const DecisionOptions& o) {
+    EXPECT_ANY_THROW({
+      robot.check();
+      o.check();
+    }) << field;
+    try {
+      decide_heading(wall, robot, o);
+      ADD_FAILURE() << field << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "decide_heading: unchecked options: " + field);
+    }
+  };
+  const auto with = [](auto change) {
+    DecisionOptions o;
+    change(o);
+    return o;
+  };
+  expect_callers_bug("radius_m", RobotGeometry{0.0}, {});
+  expect_callers_bug("range_m", {}, with([](DecisionOptions& o) { o.range_m = 0.0; }));
+  expect_callers_bug("sector_width_deg", {},
+                     with([](DecisionOptions& o) { o.sector_width_deg = 0; }));
+  expect_callers_bug("sector_width_deg", {},
+                     with([](DecisionOptions& o) { o.sector_width_deg = 1000; }));
+  expect_callers_bug("clearance_margin_m", {},
+                     with([](DecisionOptions& o) { o.clearance_margin_m = -0.1; }));
+  expect_callers_bug("min_width_deg", {}, with([](DecisionOptions& o) { o.min_width_deg = 0.0; }));
+  // The message of the check where options enter is unchanged.
+  try {
+    with([](DecisionOptions& o) { o.range_m = 0.0; }).check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "decision options: range_m: must be > 0");
+  }
 }
 
 }  // namespace

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/error.h"
 #include "geometry/rigid3.h"
 
 namespace omninav {
@@ -58,6 +63,33 @@ TEST(AssumeLegLength, MetricOrFailedLegsAreLeftAlone) {
   assume_leg_length(1.25, 5, &failed);
   EXPECT_EQ(failed.frames[3].cam0_from_camk->translation,
             before.frames[3].cam0_from_camk->translation);
+}
+
+// Options are checked where they enter (PipelineOptions::check: InputError naming the field);
+// process_leg takes them as checked and refuses, as the caller's bug, the values that would let a
+// wrong decision pass as ok (its stages' too), before any work.
+TEST(ProcessLeg, UncheckedOptionsAreTheCallersBug) {
+  const Calibration calib;  // an empty leg never looks at the camera
+  EXPECT_NO_THROW(process_leg(Leg{}, calib, RobotGeometry{}, PipelineOptions{}));
+  const auto expect_callers_bug = [&](const std::string& message, auto change) {
+    PipelineOptions o;
+    change(o);
+    EXPECT_THROW(o.check(), InputError) << message;
+    try {
+      process_leg(Leg{}, calib, RobotGeometry{}, o);
+      ADD_FAILURE() << message << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+  };
+  expect_callers_bug("process_leg: unchecked options: assumed_leg_length_m",
+                     [](PipelineOptions& o) { o.assumed_leg_length_m = -1.25; });
+  expect_callers_bug("process_leg: unchecked options: max_obstacle_height_m",
+                     [](PipelineOptions& o) { o.max_obstacle_height_m = 0.0; });
+  expect_callers_bug("process_leg: unchecked options: floor_check.tolerance",
+                     [](PipelineOptions& o) { o.floor_check.tolerance = 1.5; });
+  expect_callers_bug("estimate_leg_motion: unchecked options: max_rms_growth",
+                     [](PipelineOptions& o) { o.motion.max_rms_growth = NAN; });
 }
 
 }  // namespace

@@ -157,6 +157,15 @@ TEST(Evaluation, BadOptionsAreNamed) {
   o = EvalOptions{};
   o.configs.clear();
   EXPECT_THROW(o.check(), InputError);
+  // The motion options of every run are checked once, before the first.
+  o = EvalOptions{};
+  o.motion.min_tracks = 3;
+  try {
+    o.check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "motion options: min_tracks: must be >= 8");
+  }
 }
 
 }  // namespace
