@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "common/error.h"
 #include "common/stats.h"
@@ -332,15 +333,6 @@ MotionQuality measure_quality(const LegMotion& motion, const BundleProblem& prob
   return q;
 }
 
-// The leg's bundle problem: every track seen in two or more frames (not `skip`ped, ending by
-// frame `last`), triangulated from its first and last frames with the poses `cam0_from_camk`;
-// tracks that do not triangulate in front of both cameras with some parallax, or whose rays the
-// triangulated point misses by far in any frame, are left out. `point_track[p]` is point p's track.
-struct LegProblem {
-  BundleProblem problem;
-  std::vector<int> point_track;
-};
-
 LegProblem build_problem(const std::vector<Track>& tracks, const std::vector<char>& skip,
                          const std::vector<Rigid3d>& cam0_from_camk, int last, double scale,
                          int scale_frame, const MotionOptions& options) {
@@ -388,17 +380,6 @@ std::optional<FloorPrior> floor_prior(const MotionOptions& options, const Camera
                     expected_noise_rad(camera, options)};
 }
 
-struct AdjustedLeg : LegProblem {
-  BundleReport report;
-  bool adjusted = false;  // false: bundle adjustment off, or nothing to adjust
-};
-
-// Bundle adjustment of the leg from the initial poses: adjust (with the free floor prior, if
-// any), drop the tracks with any observation off by more than outlier_angle_rad, rebuild the
-// problem from the adjusted poses and adjust again. With the floor prior, the second adjustment
-// runs twice on the same observations: free (MotionOptions::floor_*) and level (level_*, a
-// planar motion); the level one is kept unless the free one's final RMS is lower by more than
-// level_max_rms_excess: the rays then say the camera really tilted.
 AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>& rejected,
                        const std::vector<Rigid3d>& init, int last, double scale, int scale_frame,
                        const Camera& camera, const MotionOptions& options, LegMotion* out) {
@@ -483,8 +464,6 @@ namespace motion_steps {
 // A frame's pose rests on at least this many rays of adjusted points (fewer hardly fix its six
 // degrees of freedom against the points' own).
 constexpr int kMinFrameSupport = 8;
-// Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
-constexpr int kMinRotationRays = 3;
 
 // Which frames carry motion information (image_problem, each against the frame before it);
 // unusable ones get their status in `out`.
@@ -536,9 +515,6 @@ bool anchor_model_holds(const std::vector<Track>& tracks, const Anchor& anchor,
          consistent_with_forward(rel->cam1_from_cam0.inverse().translation, options);
 }
 
-// Seed 001 §3.3: how many of the strongest spanning features to use, from the slope of the
-// outlier count (Eq. (5)-(6)); all of them when the curve is too short or gives no choice. The
-// sampled curve goes to `out`.
 int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
                   const MotionOptions& options, LegMotion* out) {
   const int available = static_cast<int>(anchor.spanning.size());
@@ -557,8 +533,6 @@ int feature_count(const std::vector<Track>& tracks, const Anchor& anchor,
   return choice && *choice >= options.min_tracks ? *choice : available;
 }
 
-// No measurable translation: every usable frame's rotation (Kabsch on the rays of the anchor
-// pair's inliers it sees), and no made-up translation.
 void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<int>& inlier_tracks,
                           const std::vector<char>& usable, LegMotion* out) {
   for (size_t k = 1; k < usable.size(); ++k) {
@@ -577,9 +551,6 @@ void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<in
   out->status = MotionStatus::kInsufficientTranslation;
 }
 
-// Initial poses from the anchor's: frames interpolated along the leg at constant speed (beyond
-// the anchor, extrapolated), each replaced by its own two-view motion with frame 0 where enough
-// unrejected frame-0 tracks support one (its translation only with measurable parallax).
 std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
                                    const std::vector<char>& rejected,
                                    const std::vector<char>& usable, int last, int anchor,
@@ -680,10 +651,6 @@ std::optional<LegStart> chained_start(const std::vector<Track>& tracks,
   return start;
 }
 
-// The seeds' path: the feature-count rule (seed 001 Eq. (5)-(6)), the two-view motion of frame 0
-// and the anchor with RANSAC, then every frame's initial pose from the anchor's, the anchor the
-// gauge. nullopt: no start, its status in `out` (too few inliers; the rotation-only case, whose
-// rotations go to `out`; an anchor the robot never moved away from).
 std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
                                        const std::vector<char>& usable, int last,
                                        const Anchor& anchor, const LegPositions& positions,
@@ -725,6 +692,33 @@ std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
 
 using namespace motion_steps;  // NOLINT: the steps of this file's public functions
 
+namespace {
+
+// estimate_leg_motion expects options MotionOptions::check passed. Most values it refuses only
+// make legs fail, and the tracker's, RANSAC's, the two-view solver's and the bundle adjustment's
+// options are refused by those stages; these would hang the feature count (a step below 1) or
+// let a wrong leg through the quality gate (a NaN threshold or direction compares false, a
+// precision that is not a positive number makes any residual look small).
+void expect_checked_options(const MotionOptions& o) {
+  constexpr const char* kFunction = "estimate_leg_motion";
+  expect_checked(o.feature_count.step >= 1, kFunction, "feature_count.step");
+  expect_checked(o.track_precision_px > 0.0 && std::isfinite(o.track_precision_px), kFunction,
+                 "track_precision_px");
+  expect_checked(!o.forward_direction || o.forward_direction->norm() > 0.0, kFunction,
+                 "forward_direction");
+  const std::pair<double, const char*> thresholds[] = {
+      {o.max_rms_noise_ratio, "max_rms_noise_ratio"},
+      {o.max_rms_growth, "max_rms_growth"},
+      {o.min_ray_spread_deg, "min_ray_spread_deg"},
+      {o.max_direction_deviation_deg, "max_direction_deviation_deg"},
+      {o.max_lateral_error, "max_lateral_error"},
+      {o.max_progress_error, "max_progress_error"}};
+  for (const auto& [value, field] : thresholds)
+    expect_checked(!std::isnan(value), kFunction, field);
+}
+
+}  // namespace
+
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               std::optional<double> distance_m, const MotionOptions& options) {
   if (distance_m && !(*distance_m > 0.0)) {
@@ -751,7 +745,7 @@ std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {
 
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               const std::vector<double>& odometry_m, const MotionOptions& options) {
-  options.check();
+  expect_checked_options(options);
   const int n = static_cast<int>(images.size());
   const LegPositions positions = leg_positions(odometry_m, n);
   const std::vector<double>& along = positions.along;
