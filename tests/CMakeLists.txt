@@ -74,6 +74,8 @@ omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
 
 omninav_add_test(floor_check_test SOURCES pipeline/floor_check_test.cc
   DEPS omninav::pipeline LABELS unit)
+omninav_add_test(drive_legs_test SOURCES pipeline/drive_legs_test.cc
+  DEPS omninav::pipeline LABELS unit_asan)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
   DEPS omninav::mapping LABELS unit)
 
