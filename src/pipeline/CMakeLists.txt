@@ -5,4 +5,4 @@ omninav_add_library(pipeline
   SOURCES process_leg.cc floor_check.cc leg_io.cc drive_legs.cc
   DEPS omninav::navigation omninav::planes omninav::edges omninav::motion omninav::camera omninav::common opencv_core
        nlohmann_json::nlohmann_json
-  PRIVATE_DEPS opencv_imgcodecs)
+  PRIVATE_DEPS opencv_imgcodecs opencv_videoio)

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "camera/image.h"
@@ -14,6 +15,16 @@
 #include "common/units.h"
 
 namespace omninav {
+
+void check_image_size(const cv::Mat& image, const Camera& camera, const std::string& name) {
+  if (image.cols != camera.width_px() || image.rows != camera.height_px()) {
+    throw_input_error(name, 0, "",
+                      "image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                          " but the calibration's image.width x image.height is " +
+                          std::to_string(camera.width_px()) + "x" +
+                          std::to_string(camera.height_px()));
+  }
+}
 
 Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   namespace fs = std::filesystem;
@@ -42,17 +53,71 @@ Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   Leg leg;
   for (const fs::path& file : files) {
     cv::Mat image = read_grey_image(file);
-    if (image.cols != camera.width_px() || image.rows != camera.height_px()) {
-      throw_input_error(
-          file.string(), 0, "",
-          "image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-              " but the calibration's image.width x image.height is " +
-              std::to_string(camera.width_px()) + "x" + std::to_string(camera.height_px()));
-    }
+    check_image_size(image, camera, file.string());
     leg.images.push_back(std::move(image));
     leg.names.push_back(file.filename().string());
   }
   return leg;
+}
+
+Leg load_video_leg(const std::filesystem::path& file, const Camera& camera, int every) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw_input_error(file.string(), 0, "video file", "not a file");
+  if (every < 1) throw_input_error("", 0, "every", "must be at least 1");
+  // FFmpeg only: OpenCV's other backends (GStreamer, image sequences) print their own errors on
+  // a file they cannot read.
+  cv::VideoCapture video(file.string(), cv::CAP_FFMPEG);
+  if (!video.isOpened()) {
+    throw_input_error(file.string(), 0, "", "cannot open as a video (OpenCV with FFmpeg)");
+  }
+  Leg leg;
+  cv::Mat frame;
+  for (int index = 0; video.read(frame); ++index) {
+    if (index % every != 0) continue;
+    std::ostringstream name;
+    name << "frame_" << std::setw(6) << std::setfill('0') << index;
+    check_image_size(frame, camera, file.string() + ": " + name.str());
+    leg.images.push_back(to_gray8(frame).clone());
+    leg.names.push_back(name.str());
+  }
+  if (leg.images.size() < 2) {
+    throw_input_error(file.string(), 0, "",
+                      "needs at least two frames (kept " + std::to_string(leg.images.size()) +
+                          " with every " + std::to_string(every) + ")");
+  }
+  return leg;
+}
+
+void add_leg_outputs(const std::filesystem::path& dir, const Leg& leg, const LegResult& result,
+                     OutputBatch* outputs) {
+  outputs->add_text(dir / "motion.json", motion_json(leg, result));
+  if (result.motion.status == MotionStatus::kOk) {
+    outputs->add_text(dir / "edges.ply", edges_ply(result.edges));
+    outputs->add_text(dir / "planes.ply", planes_ply(result));
+  } else {
+    outputs->remove_stale(dir / "edges.ply");
+    outputs->remove_stale(dir / "planes.ply");
+  }
+  outputs->add_text(dir / "decision.json", decision_json(result));
+}
+
+nlohmann::json leg_summary_json(int index, const Leg& leg, const LegResult& result) {
+  using nlohmann::json;
+  const auto stamp = [&](bool last) {
+    return leg.stamps_s.empty() ? json(nullptr)
+                                : json(last ? leg.stamps_s.back() : leg.stamps_s[0]);
+  };
+  json entry;
+  entry["index"] = index;
+  entry["images"] = leg.images.size();
+  entry["first_stamp_s"] = stamp(false);
+  entry["last_stamp_s"] = stamp(true);
+  entry["odometry_m"] = leg.odometry_m.empty() ? json(nullptr) : json(leg.odometry_m.back());
+  entry["motion_status"] = to_string(result.motion.status);
+  entry["decision_status"] = to_string(result.decision.status);
+  entry["heading_change_deg"] = result.decision.heading_change_rad * kDegPerRad;
+  return entry;
 }
 
 std::string motion_json(const Leg& leg, const LegResult& result) {
@@ -85,6 +150,10 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
   doc["status"] = to_string(m.status);
   doc["frames"] = frames;
   doc["scale"] = m.metric ? "metric" : "unit";
+  if (!leg.stamps_s.empty()) {
+    doc["first_stamp_s"] = leg.stamps_s.front();
+    doc["last_stamp_s"] = leg.stamps_s.back();
+  }
   doc["tracks"] = m.tracking.tracks.size();
   doc["points"] = m.points.size();
   doc["anchor_frame"] = m.anchor_frame;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/atomic_write.h"
 #include "pipeline/process_leg.h"
 
 namespace omninav {
@@ -13,8 +14,28 @@ namespace omninav {
 // whose size differs from the calibration is an InputError naming the file.
 Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera);
 
+// An InputError naming `name` unless `image` has the calibration's size.
+void check_image_size(const cv::Mat& image, const Camera& camera, const std::string& name);
+
+// A video file (anything OpenCV's VideoCapture reads) as one leg: every `every`-th frame from the
+// first, as 8-bit grey, named frame_NNNNNN by its index in the video. A missing or unreadable
+// file, fewer than two frames kept or a frame whose size differs from the calibration is an
+// InputError naming the file.
+Leg load_video_leg(const std::filesystem::path& file, const Camera& camera, int every);
+
+// One leg's output files in `dir`: motion.json, decision.json and, when the motion was
+// estimated, edges.ply and planes.ply (else an earlier run's are removed), as part of `outputs`.
+void add_leg_outputs(const std::filesystem::path& dir, const Leg& leg, const LegResult& result,
+                     OutputBatch* outputs);
+
+// summary.json's entry for one leg of a recorded drive (README.md, "Output files"): its index,
+// image count, first and last time stamps, odometry distance, motion and decision status and
+// heading change.
+nlohmann::json leg_summary_json(int index, const Leg& leg, const LegResult& result);
+
 // motion.json (format: README.md, "Output files"): per frame the cam0_from_camk rotation
-// (row-major) and translation, the supporting feature count and the status; the scale; timings.
+// (row-major) and translation, the supporting feature count and the status; the scale; timings;
+// the first and last images' time stamps when the leg has them.
 std::string motion_json(const Leg& leg, const LegResult& result);
 
 // edges.ply: ASCII PLY of the 3-D edge points in the first camera's frame (metres when the leg is

@@ -24,6 +24,9 @@ struct Leg {
   // estimate_leg_motion); empty without odometry (the images taken as equally spaced over
   // assumed_leg_length_m).
   std::vector<double> odometry_m;
+  // Per image, its time stamp (seconds, as the recording gives it; a ROS bag's header stamps);
+  // empty when unknown (a folder of images). Reports only.
+  std::vector<double> stamps_s;
 };
 
 struct PipelineOptions {
