@@ -2,7 +2,8 @@
 #   common -> geometry -> camera -> tracking -> motion -> edges, planes, navigation -> pipeline
 #   -> mapping (the Navigator: the closed loop on any robot/Robot) -> report (runs judged on truth)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
-#   perception side may depend on sim. app (the omninav CLI) sits on top.
+#   perception side may depend on sim. bag (recorded ROS 1 bags, only with ROS) depends on
+#   pipeline. app (the omninav CLI) sits on top.
 add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(camera)
@@ -17,4 +18,7 @@ add_subdirectory(robot)
 add_subdirectory(mapping)
 add_subdirectory(sim)
 add_subdirectory(report)
+if(OMNINAV_HAVE_ROS)
+  add_subdirectory(bag)
+endif()
 add_subdirectory(app)
