@@ -30,7 +30,8 @@ omninav_add_test(render_conditions_test SOURCES sim/render_conditions_test.cc
 omninav_add_test(camera_cli_test SOURCES app/camera_cli_test.cc
   DEPS omninav::app opencv_ccalib LABELS unit)
 omninav_add_test(app_test SOURCES app/cli_test.cc
-  DEPS omninav::app opencv_imgcodecs LABELS unit)
+  DEPS omninav::app opencv_imgcodecs opencv_videoio LABELS unit)
+target_compile_definitions(app_test PRIVATE OMNINAV_HAVE_ROS=$<BOOL:${OMNINAV_HAVE_ROS}>)
 omninav_add_test(inspect_test SOURCES app/inspect_test.cc
   DEPS omninav::app omninav_test_util opencv_imgcodecs LABELS unit)
 
@@ -75,7 +76,14 @@ omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
 omninav_add_test(floor_check_test SOURCES pipeline/floor_check_test.cc
   DEPS omninav::pipeline LABELS unit)
 omninav_add_test(drive_legs_test SOURCES pipeline/drive_legs_test.cc
-  DEPS omninav::pipeline LABELS unit_asan)
+  DEPS omninav::pipeline LABELS unit)
+if(OMNINAV_HAVE_ROS)
+  # Writes bags with the rosbag API; C++17 as every target including ROS 1 messages (src/bag).
+  omninav_add_test(process_bag_test SOURCES bag/process_bag_test.cc
+    DEPS omninav::app omninav_testing omninav_rosbag_deps opencv_imgcodecs opencv_imgproc
+    LABELS unit)
+  set_target_properties(process_bag_test PROPERTIES CXX_STANDARD 17)
+endif()
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
   DEPS omninav::mapping LABELS unit)
 

@@ -6,6 +6,11 @@ omninav_add_library(app
   DEPS omninav::report omninav::pipeline omninav::sim omninav::calibrate omninav::camera omninav::common CLI11::CLI11
   PRIVATE_DEPS opencv_imgcodecs)
 target_compile_definitions(omninav_app PRIVATE OMNINAV_VERSION="${PROJECT_VERSION}")
+# `omninav process --bag` reads ROS 1 bags through omninav_bag; without ROS it says so.
+if(OMNINAV_HAVE_ROS)
+  target_link_libraries(omninav_app PUBLIC omninav::bag)
+  target_compile_definitions(omninav_app PRIVATE OMNINAV_HAVE_ROS=1)
+endif()
 
 add_executable(omninav main.cc)
 target_link_libraries(omninav PRIVATE omninav_app omninav_warnings)

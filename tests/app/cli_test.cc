@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -458,6 +460,20 @@ TEST_F(ProcessTest, WritesMotionJson) {
   EXPECT_EQ(frames, 11u);  // ten frames and the leg
 }
 
+// --bag reads a bag in an omninav built with ROS (tests/bag); without, it says so in one line.
+TEST_F(ProcessTest, BagNeedsRos) {
+  const fs::path out = *dir_ / "bag_out";
+  const Result r =
+      run2({"process", "--bag", (*dir_ / "nowhere.bag").string(), "--out", out.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(OMNINAV_HAVE_ROS ? "nowhere.bag: --bag: not a file"
+                                        : "--bag: this omninav was built without ROS"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
   const fs::path out = *dir_ / "bad_out";
   const Result neg = run2(
@@ -478,6 +494,72 @@ TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(corrupt.status, 2);
   EXPECT_NE(corrupt.err.find("000001.png: cannot decode image"), std::string::npos) << corrupt.err;
   EXPECT_EQ(std::count(corrupt.err.begin(), corrupt.err.end(), '\n'), 1);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A video of the leg read as one leg: a lossless video (FFV1) of the rendered images with a
+// repeated frame between each two, every second frame kept, gives the leg the folder gives.
+TEST_F(ProcessTest, VideoGivesTheLegAsTheFolderDoes) {
+  const fs::path video = *dir_ / "leg.avi";
+  {
+    cv::VideoWriter writer(video.string(), cv::CAP_FFMPEG,
+                           cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 10.0, cv::Size(800, 800),
+                           false);
+    ASSERT_TRUE(writer.isOpened());
+    for (int k = 0; k < 10; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d.png", k);
+      const cv::Mat image = cv::imread((*dir_ / "leg" / name).string(), cv::IMREAD_GRAYSCALE);
+      writer.write(image);
+      if (k < 9) writer.write(image);  // frame 2k + 1: dropped by --every 2
+    }
+  }
+  const Result folder = run2({"process", "--images", (*dir_ / "leg").string(), "--distance", "1.25",
+                              "--out", (*dir_ / "v_folder").string()});
+  const Result r = run2({"process", "--video", video.string(), "--distance", "1.25", "--every", "2",
+                         "--out", (*dir_ / "v_out").string()});
+  ASSERT_EQ(folder.status, 0) << folder.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto read = [](const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json a = read(*dir_ / "v_folder" / "motion.json");
+  const nlohmann::json b = read(*dir_ / "v_out" / "motion.json");
+  EXPECT_EQ(b["status"], a["status"]);
+  ASSERT_EQ(b["frames"].size(), 10u);
+  EXPECT_EQ(b["frames"][1]["image"], "frame_000002");
+  for (size_t k = 0; k < 10; ++k) {
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(b["frames"][k]["t"][i], a["frames"][k]["t"][i], 1e-9);
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(b["frames"][k]["R"][i], a["frames"][k]["R"][i], 1e-9);
+  }
+  EXPECT_EQ(read(*dir_ / "v_out" / "decision.json")["heading_change_deg"],
+            read(*dir_ / "v_folder" / "decision.json")["heading_change_deg"]);
+
+  // Bad input: one line naming the file or flag, nothing written.
+  const fs::path out = *dir_ / "v_bad";
+  const auto expect_error = [&](const Result& e, const std::string& needle) {
+    EXPECT_EQ(e.status, 2);
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+    EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
+  };
+  expect_error(run2({"process", "--video", video.string(), "--out", out.string()}),
+               "--video: needs --distance");
+  expect_error(run2({"process", "--video", (*dir_ / "none.avi").string(), "--distance", "1",
+                     "--out", out.string()}),
+               "none.avi: --video: not a file");
+  expect_error(run2({"process", "--video", (*dir_ / "poses.csv").string(), "--distance", "1",
+                     "--out", out.string()}),
+               "poses.csv: cannot open as a video");
+  expect_error(run2({"process", "--video", video.string(), "--distance", "1", "--calib",
+                     "mei_640x480", "--out", out.string()}),
+               "leg.avi: frame_000000: image is 800x800");
+  expect_error(run2({"process", "--video", video.string(), "--distance", "1", "--every", "19",
+                     "--out", out.string()}),
+               "leg.avi: needs at least two frames (kept 1 with every 19)");
+  expect_error(run2({"process", "--images", (*dir_ / "leg").string(), "--every", "2", "--out",
+                     out.string()}),
+               "--every");
   EXPECT_FALSE(fs::exists(out));
 }
 
