@@ -53,9 +53,10 @@ constexpr const char* kRaw = "/camera/image_raw";
 constexpr const char* kCompressed = "/camera/image_raw/compressed";
 
 // The drive: standing 1 s, 1.25 m straight ahead in 5 s, standing 1 s, a 90 deg turn in place in
-// 3 s, standing 0.5 s. Odometry at 50 Hz; the 10 rendered images at equal spacing while driving
-// (the first on driving off, the last on arriving), and copies taken standing before and after
-// the leg and during the turn, which must not join it.
+// 3 s, standing 0.5 s, 1.25 m ahead in 5 s again, standing 1 s. Odometry at 50 Hz; each leg's
+// 10 images at equal spacing while driving (the first on driving off, the last on arriving), and
+// copies taken standing before and after the legs and during the turn, which must not join them.
+// Both legs show the same rendered images: they must both give the folder's result.
 struct Drive {
   std::vector<double> odometry_s;
   std::vector<double> image_s;
@@ -64,17 +65,16 @@ struct Drive {
 
 Drive the_drive() {
   Drive d;
-  for (int k = 0; k <= 525; ++k) d.odometry_s.push_back(0.02 * k);
-  d.image_s = {0.5};
-  d.image_of = {0};
-  for (int k = 0; k < 10; ++k) {
-    d.image_s.push_back(1.0 + 5.0 * k / 9);
-    d.image_of.push_back(k);
-  }
-  for (double t : {6.5, 8.0, 9.0}) {
+  for (int k = 0; k <= 825; ++k) d.odometry_s.push_back(0.02 * k);
+  const auto capture = [&](double t, int image) {
     d.image_s.push_back(t);
-    d.image_of.push_back(9);
-  }
+    d.image_of.push_back(image);
+  };
+  capture(0.5, 0);
+  for (int k = 0; k < 10; ++k) capture(1.0 + 5.0 * k / 9, k);
+  for (double t : {6.5, 8.0, 9.0}) capture(t, 9);
+  for (int k = 0; k < 10; ++k) capture(10.5 + 5.0 * k / 9, k);
+  capture(16.0, 9);
   return d;
 }
 
@@ -83,10 +83,9 @@ nav_msgs::Odometry odometry_at(double t) {
   msg.header.stamp = ros::Time(kStart + t);
   msg.header.frame_id = "odom";
   msg.child_frame_id = "base_link";
-  const double driven = kSpeed * std::clamp(t - 1.0, 0.0, 5.0);
   const double yaw = M_PI / 2 * std::clamp((t - 7.0) / 3.0, 0.0, 1.0);
-  msg.pose.pose.position.x = 2.0 + driven;
-  msg.pose.pose.position.y = -1.0;
+  msg.pose.pose.position.x = 2.0 + kSpeed * std::clamp(t - 1.0, 0.0, 5.0);
+  msg.pose.pose.position.y = -1.0 + kSpeed * std::clamp(t - 10.5, 0.0, 5.0);
   msg.pose.pose.orientation.z = std::sin(yaw / 2);
   msg.pose.pose.orientation.w = std::cos(yaw / 2);
   return msg;
@@ -203,7 +202,7 @@ class ProcessBagTest : public ::testing::Test {
 fs::path* ProcessBagTest::dir_ = nullptr;
 Result* ProcessBagTest::folder_ = nullptr;
 
-TEST_F(ProcessBagTest, DriveGivesTheLegAsTheFolderDoes) {
+TEST_F(ProcessBagTest, DriveGivesTheLegsAsTheFolderDoes) {
   for (const std::string topic : {kRaw, kCompressed}) {
     SCOPED_TRACE(topic);
     const fs::path out = *dir_ / ("out" + std::to_string(topic.size()));
@@ -213,31 +212,35 @@ TEST_F(ProcessBagTest, DriveGivesTheLegAsTheFolderDoes) {
     const Result r = run(
         {"process", "--bag", bag_path().string(), "--image-topic", topic, "--out", out.string()});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("process: leg 1/1: 10 images, 1.25 m, motion ok"), std::string::npos)
+    EXPECT_NE(r.err.find("process: leg 2/2: 10 images, 1.25 m, motion ok"), std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(out / "leg_004"));
 
     const nlohmann::json summary = read_json(out / "summary.json");
     EXPECT_EQ(summary["image_topic"], topic);
     EXPECT_EQ(summary["odometry_topic"], "/odom");
-    EXPECT_EQ(summary["images"], 14);
+    EXPECT_EQ(summary["images"], 25);
     EXPECT_EQ(summary["split"]["by"], "odometry");
-    ASSERT_EQ(summary["legs"].size(), 1u);
-    const nlohmann::json& leg = summary["legs"][0];
-    EXPECT_EQ(leg["index"], 0);
-    EXPECT_EQ(leg["dir"], "leg_000");
-    EXPECT_EQ(leg["images"], 10);
-    EXPECT_NEAR(leg["first_stamp_s"].get<double>(), kStart + 1.0, 1e-6);
-    EXPECT_NEAR(leg["last_stamp_s"].get<double>(), kStart + 6.0, 1e-6);
-    EXPECT_NEAR(leg["odometry_m"].get<double>(), 1.25, 1e-9);
-    EXPECT_EQ(leg["motion_status"], "ok");
-
-    const nlohmann::json motion = read_json(out / "leg_000" / "motion.json");
-    EXPECT_EQ(motion["first_stamp_s"], leg["first_stamp_s"]);
-    EXPECT_EQ(motion["last_stamp_s"], leg["last_stamp_s"]);
-    EXPECT_EQ(motion["frames"][0]["image"], "1700000001.000000000");
-    EXPECT_EQ(leg["decision_status"], read_json(out / "leg_000" / "decision.json")["status"]);
-    expect_same_as_folder(out / "leg_000");
+    ASSERT_EQ(summary["legs"].size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      const nlohmann::json& leg = summary["legs"][i];
+      const std::string dir = i == 0 ? "leg_000" : "leg_001";
+      const double first_s = kStart + (i == 0 ? 1.0 : 10.5);
+      EXPECT_EQ(leg["index"], i);
+      EXPECT_EQ(leg["dir"], dir);
+      EXPECT_EQ(leg["images"], 10);
+      EXPECT_NEAR(leg["first_stamp_s"].get<double>(), first_s, 1e-6);
+      EXPECT_NEAR(leg["last_stamp_s"].get<double>(), first_s + 5.0, 1e-6);
+      EXPECT_NEAR(leg["odometry_m"].get<double>(), 1.25, 1e-9);
+      EXPECT_EQ(leg["motion_status"], "ok");
+      const nlohmann::json motion = read_json(out / dir / "motion.json");
+      EXPECT_EQ(motion["first_stamp_s"], leg["first_stamp_s"]);
+      EXPECT_EQ(motion["last_stamp_s"], leg["last_stamp_s"]);
+      EXPECT_EQ(motion["frames"][0]["image"],
+                i == 0 ? "1700000001.000000000" : "1700000010.500000000");
+      EXPECT_EQ(leg["decision_status"], read_json(out / dir / "decision.json")["status"]);
+      expect_same_as_folder(out / dir);
+    }
   }
 }
 
@@ -330,7 +333,7 @@ TEST_F(BadBagTest, BadInputIsOneLineNamingItAndWritesNothing) {
     rosbag::Bag turning((*dir_ / "turning.bag").string(), rosbag::bagmode::Write);
     const Drive d = the_drive();
     for (double t : d.odometry_s) {
-      if (t >= 7.0) turning.write("/odom", ros::Time(kStart + t), odometry_at(t));
+      if (t >= 7.0 && t <= 10.0) turning.write("/odom", ros::Time(kStart + t), odometry_at(t));
     }
     for (double t : {7.5, 8.5, 9.5}) {
       turning.write(kRaw, ros::Time(kStart + t), raw_image((*images_)[0], kStart + t, "mono8"));
