@@ -84,7 +84,7 @@ if(OMNINAV_HAVE_ROS)
     LABELS unit)
   omninav_ros_target(process_bag_test)
 endif()
-omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
+omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
   DEPS omninav::mapping LABELS unit)
 
 # The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).
@@ -129,6 +129,15 @@ if(OMNINAV_HAVE_ROS)
   endforeach()
   add_test(NAME RosSim.CameraDiesMidLegTheRobotStops COMMAND ${ros_sim_test} camera_dies)
   list(APPEND ros_tests RosSim.CameraDiesMidLegTheRobotStops)
+  add_test(NAME RosSim.LaunchFilesFindTheNodes COMMAND ${ros_sim_test} launch_files)
+  list(APPEND ros_tests RosSim.LaunchFilesFindTheNodes)
   set_tests_properties(${ros_tests} PROPERTIES LABELS ros TIMEOUT 600
                        ENVIRONMENT OMNINAV_BUILD_DIR=${CMAKE_BINARY_DIR})
+  omninav_add_test(ros_bridge_test SOURCES ros/ros_bridge_test.cc
+    DEPS omninav::ros_bridge opencv_imgcodecs opencv_imgproc LABELS unit)
+  omninav_ros_target(ros_bridge_test)
+  # RosRobot against a fake base, on a rosmaster of its own (seconds).
+  omninav_add_test(ros_robot_test SOURCES ros/ros_robot_test.cc
+    DEPS omninav::ros_nav LABELS ros)
+  omninav_ros_target(ros_robot_test)
 endif()

@@ -171,7 +171,10 @@ cv::Mat RosRobot::capture() {
     const ros::Time now = ros::Time::now();
     {
       std::lock_guard lock(mutex_);
-      if (!image_.empty() && image_stamp_ >= stopped_at_) return image_.clone();
+      if (!image_.empty() && image_stamp_ >= stopped_at_) {
+        capture_stamp_ = image_stamp_;
+        return image_.clone();
+      }
     }
     check_health(now);
     if ((now - stopped_at_).toSec() > options_.image_timeout_s) {

@@ -64,6 +64,11 @@ class RosRobot : public Robot {
   bool advance(double distance_m) override;
   void rotate(double angle_rad) override;
 
+  // The stamp of the image capture() last returned, and when the last motion ended (capture()
+  // returns only images stamped at or after it).
+  ros::Time capture_stamp() const { return capture_stamp_; }
+  ros::Time stopped_at() const { return stopped_at_; }
+
   // Publishes zero velocity.
   void stop();
   // The odometry pose of the latest message (odom frame), for tf.
@@ -94,6 +99,7 @@ class RosRobot : public Robot {
   ros::WallTime odom_received_wall_;
   double distance_m_ = 0.0, rotation_rad_ = 0.0;  // cumulative from odometry
   ros::Time stopped_at_;                          // when the last motion ended
+  ros::Time capture_stamp_;
   const std::atomic<bool>& interrupted_;
   bool started_ = false;
 };

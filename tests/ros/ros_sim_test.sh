@@ -3,6 +3,7 @@
 # omninav_ros), checked from its run.json and its processes.
 #   ros_sim_test.sh goal WORLD     the robot reaches the world's goal, no collision, no wrong leg
 #   ros_sim_test.sh camera_dies    the camera stops mid-leg: the robot stops within 1 s, says why
+#   ros_sim_test.sh launch_files   roslaunch finds the package, its launch files and both nodes
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 mode=$1
@@ -41,7 +42,23 @@ case "$mode" in
     [[ $why == "stopped: no image on camera/image"* ]] || fail "the navigator said '$why'"
     echo "camera off at $off s (moving); last motion command $late s later; navigator: $why"
     ;;
-  *) echo "usage: $0 goal WORLD | camera_dies" >&2; exit 2 ;;
+  launch_files)
+    source "$OMNINAV_BUILD_DIR/ros/setup.bash"
+    mkdir -p "$out/ros-logs" && : >"$out/ros-logs/pids"
+    export ROS_HOME="$out/ros-logs"
+    for node in omninav_ros omninav_sim; do
+      args=$(roslaunch --args "$node" omninav sim_robot.launch world:=corner 2>&1) ||
+        fail "sim_robot.launch: $args"
+      [[ $args == *"$OMNINAV_BUILD_DIR/ros/omninav/"* ]] || fail "sim_robot.launch, $node: $args"
+    done
+    args=$(roslaunch --args omninav_ros omninav omninav_ros.launch calib:=mine.yaml 2>&1) ||
+      fail "omninav_ros.launch: $args"
+    [[ $args == *omninav_ros* ]] || fail "omninav_ros.launch: $args"
+    params=$(roslaunch --dump-params omninav omninav_ros.launch calib:=mine.yaml 2>&1)
+    [[ $params == *"/omninav_ros/calib: mine.yaml"* ]] || fail "omninav_ros.launch params: $params"
+    echo "both launch files resolve: $args"
+    ;;
+  *) echo "usage: $0 goal WORLD | camera_dies | launch_files" >&2; exit 2 ;;
 esac
 # No process of the run outlives it.
 for pid in $(cat "$out/ros-logs/pids"); do
