@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "common/stats.h"
 #include "geometry/rigid3.h"
 #include "pipeline/process_leg.h"
 #include "sim/renderer.h"
@@ -312,13 +313,6 @@ MeanStd mean_std(const std::vector<double>& v) {
   return {mean, v.size() > 1 ? std::sqrt(ss / (v.size() - 1)) : 0.0};
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Means over the trials whose motion was estimated; failures are counted. The true-motion
 // diagnostic does not depend on the estimated motion and is averaged over all trials.
 Row summarise(double angle_deg, const std::vector<Trial>& trials) {
@@ -346,7 +340,7 @@ Row summarise(double angle_deg, const std::vector<Trial>& trials) {
   r.near_mean = mean_std(near).mean;
   r.triangulated_mean = mean_std(tri).mean;
   r.ambiguous_mean = mean_std(amb).mean;
-  r.direction_err_median_deg = median(dir);
+  r.direction_err_median_deg = omninav::median_or_nan(dir);
   const MeanStd tb = mean_std(true_boundary);
   r.true_boundary_mean = tb.mean;
   r.true_boundary_std = tb.std;

@@ -53,6 +53,7 @@
 
 #include "camera/calibration.h"
 #include "common/error.h"
+#include "common/stats.h"
 #include "pipeline/process_leg.h"
 #include "sim/ground_truth.h"
 #include "sim/render_conditions.h"
@@ -356,13 +357,6 @@ struct LegOutcome {
   }
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -472,8 +466,10 @@ struct Summary {
   double estimated_share() const { return legs ? static_cast<double>(estimated) / legs : NAN; }
   bool meets_issue_11() const {
     return wrong == 0 && estimated_share() >= kMinEstimatedShare &&
-           median(rotation_deg) < kGoodRotationDeg && median(direction_deg) < kGoodDirectionDeg &&
-           median(edge_m) < kMaxEdgeMedianM && share_beyond(edge_m, kFarEdgeM) <= kMaxFarEdgeShare;
+           omninav::median_or_nan(rotation_deg) < kGoodRotationDeg &&
+           omninav::median_or_nan(direction_deg) < kGoodDirectionDeg &&
+           omninav::median_or_nan(edge_m) < kMaxEdgeMedianM &&
+           share_beyond(edge_m, kFarEdgeM) <= kMaxFarEdgeShare;
   }
 };
 
@@ -517,10 +513,12 @@ std::string quality_table(const std::string& key_name,
   for (const auto& [key, m] : rows) {
     s << "| " << key << " | " << m.legs << " | " << fmt(100.0 * m.estimated_share(), 0) << " % | "
       << rejected_text(m) << " | " << m.wrong << " | " << m.above_good << " | "
-      << fmt(median(m.rotation_deg), 3) << " / " << fmt(percentile(m.rotation_deg, 0.95), 3)
-      << " | " << fmt(median(m.direction_deg), 2) << " / "
-      << fmt(percentile(m.direction_deg, 0.95), 2) << " | " << fmt(100.0 * median(m.edge_m), 2)
-      << " | " << fmt(100.0 * share_beyond(m.edge_m, kFarEdgeM), 1) << " % | "
+      << fmt(omninav::median_or_nan(m.rotation_deg), 3) << " / "
+      << fmt(percentile(m.rotation_deg, 0.95), 3) << " | "
+      << fmt(omninav::median_or_nan(m.direction_deg), 2) << " / "
+      << fmt(percentile(m.direction_deg, 0.95), 2) << " | "
+      << fmt(100.0 * omninav::median_or_nan(m.edge_m), 2) << " | "
+      << fmt(100.0 * share_beyond(m.edge_m, kFarEdgeM), 1) << " % | "
       << (m.meets_issue_11() ? "pass" : "FAIL") << " |\n";
   }
   return s.str();
@@ -536,10 +534,11 @@ std::string condition_table(const std::vector<std::pair<std::string, Summary>>& 
     const double n = m.legs;
     s << "| " << key << " | " << m.legs << " | " << fmt(100.0 * m.estimated / n, 0) << " % | "
       << fmt(100.0 * (m.legs - m.estimated) / n, 0) << " % | " << fmt(100.0 * m.wrong / n, 0)
-      << " % | " << fmt(median(m.rotation_deg), 3) << " / "
-      << fmt(percentile(m.rotation_deg, 0.95), 3) << " | " << fmt(median(m.direction_deg), 2)
-      << " / " << fmt(percentile(m.direction_deg, 0.95), 2) << " | "
-      << fmt(100.0 * median(m.edge_m), 2) << " | "
+      << " % | " << fmt(omninav::median_or_nan(m.rotation_deg), 3) << " / "
+      << fmt(percentile(m.rotation_deg, 0.95), 3) << " | "
+      << fmt(omninav::median_or_nan(m.direction_deg), 2) << " / "
+      << fmt(percentile(m.direction_deg, 0.95), 2) << " | "
+      << fmt(100.0 * omninav::median_or_nan(m.edge_m), 2) << " | "
       << fmt(100.0 * share_beyond(m.edge_m, kFarEdgeM), 1) << " % |\n";
   }
   return s.str();
@@ -625,10 +624,10 @@ void write_csv(const std::string& file, const std::vector<Job>& work,
     const auto cell = [&](double v, int digits) { return o.ok ? fmt(v, digits) : std::string(); };
     out << j.camera->name << ',' << j.scenario << ',' << j.leg << ',' << o.status << ','
         << cell(o.rotation_err_deg, 4) << ',' << cell(o.direction_err_deg, 4) << ','
-        << cell(o.yaw_err_deg, 4) << ',' << cell(median(o.edge_distances_m), 4) << ','
-        << cell(share_beyond(o.edge_distances_m, kFarEdgeM), 4) << ',' << o.edge_distances_m.size()
-        << ',' << j.condition << ',' << j.spec.world << ',' << fmt(j.spec.start.position_m.x(), 3)
-        << ',' << fmt(j.spec.start.position_m.y(), 3) << ','
+        << cell(o.yaw_err_deg, 4) << ',' << cell(omninav::median_or_nan(o.edge_distances_m), 4)
+        << ',' << cell(share_beyond(o.edge_distances_m, kFarEdgeM), 4) << ','
+        << o.edge_distances_m.size() << ',' << j.condition << ',' << j.spec.world << ','
+        << fmt(j.spec.start.position_m.x(), 3) << ',' << fmt(j.spec.start.position_m.y(), 3) << ','
         << fmt(j.spec.start.heading_rad * 180.0 / M_PI, 2) << ',' << fmt(j.spec.drift_deg, 3) << ','
         << j.spec.seed << ',' << fmt(o.process_ms, 0) << ',' << o.floor_model << ','
         << fmt(o.level_free_rms_ratio, 4) << '\n';

@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "common/stats.h"
 #include "geometry/bearing.h"
 #include "geometry/essential.h"
 #include "geometry/planar_motion.h"
@@ -701,15 +702,6 @@ bool sanity_check(int iterations, int max_iterations) {
   return ok;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  const double upper = v[mid];
-  if (v.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
-}
-
 // Nearest-rank percentile, q in (0, 1].
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return kNaN;
@@ -802,12 +794,12 @@ std::vector<Row> evaluate(const Dataset& d, const Protocol& protocol, int thread
     row.runs = runs;
     row.failures = failures[m];
     row.share_on_target = runs > 0 ? static_cast<double>(on_target[m]) / runs : kNaN;
-    row.rotation_deg = median(rot[m]);
+    row.rotation_deg = omninav::median_or_nan(rot[m]);
     row.rotation_p95_deg = percentile(rot[m], 0.95);
-    row.translation_deg = median(trans[m]);
-    row.time_us = median(time[m]);
-    row.inliers = median(inliers[m]);
-    row.iterations = median(iterations[m]);
+    row.translation_deg = omninav::median_or_nan(trans[m]);
+    row.time_us = omninav::median_or_nan(time[m]);
+    row.inliers = omninav::median_or_nan(inliers[m]);
+    row.iterations = omninav::median_or_nan(iterations[m]);
     const int estimates = runs - failures[m];
     if (d.methods[m] == Method::kOursAuto && estimates > 0) {
       row.eight_point_share = static_cast<double>(eight_point[m]) / estimates;

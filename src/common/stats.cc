@@ -1,6 +1,8 @@
 #include "common/stats.h"
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 namespace omninav {
 
@@ -12,6 +14,10 @@ double median(std::vector<double> values) {
   const double upper = values[mid];
   const double lower = *std::max_element(values.begin(), values.begin() + mid);
   return 0.5 * (lower + upper);
+}
+
+double median_or_nan(std::vector<double> values) {
+  return values.empty() ? std::numeric_limits<double>::quiet_NaN() : median(std::move(values));
 }
 
 }  // namespace omninav

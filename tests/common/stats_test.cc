@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace omninav {
 namespace {
 
@@ -12,6 +14,11 @@ TEST(Median, MiddleValueOrMeanOfTheTwoMiddleOnes) {
   EXPECT_EQ(median({9.0, 1.0, 5.0}), 5.0);
   EXPECT_EQ(median({8.0, 2.0, 6.0, 4.0}), 5.0);  // unsorted, even: (4 + 6) / 2
   EXPECT_EQ(median({1.0, 1.0, 7.0, 100.0}), 4.0);
+}
+
+TEST(Median, OrNanForNoValues) {
+  EXPECT_TRUE(std::isnan(median_or_nan({})));
+  EXPECT_EQ(median_or_nan({8.0, 2.0, 6.0, 4.0}), 5.0);
 }
 
 }  // namespace
