@@ -92,5 +92,45 @@ TEST(SimRobot, NoisyOdometryIsUnbiasedAndReproducible) {
   EXPECT_EQ(a.odometry().distance_m, b.odometry().distance_m);
 }
 
+TEST(SimRobot, AMotionInIncrementsErrsLikeOneDrivenAtOnce) {
+  // The ROS simulator drives in physics ticks with one motion's errors (MotionErrors).
+  const World world = load_world("corridor_20m");
+  MotionNoiseOptions noise;
+  noise.distance_sigma_fraction = 0.05;
+  noise.drift_sigma_rad_per_m = 0.05;
+  noise.odometry_distance_sigma_fraction = noise.rotation_sigma_fraction = 0.05;
+  noise.odometry_rotation_sigma_fraction = 0.05;
+  SimRobot whole(world, noise, 5), ticks(world, noise, 5);
+  const MotionErrors errors = whole.draw_motion_errors();
+  EXPECT_EQ(ticks.draw_motion_errors().distance_scale, errors.distance_scale);  // same stream
+  EXPECT_NE(errors.distance_scale, 1.0);
+  whole.advance_with(1.0, errors);
+  whole.rotate_with(0.5, errors);
+  for (int i = 0; i < 100; ++i) ticks.advance_with(0.01, errors);
+  for (int i = 0; i < 50; ++i) ticks.rotate_with(0.01, errors);
+  EXPECT_NEAR((whole.true_pose().position_m - ticks.true_pose().position_m).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(whole.true_pose().heading_rad, ticks.true_pose().heading_rad, 1e-9);
+  EXPECT_NEAR(whole.odometry().distance_m, ticks.odometry().distance_m, 1e-9);
+  EXPECT_NEAR(whole.odometry().rotation_rad, ticks.odometry().rotation_rad, 1e-9);
+  // The errors are there: the true motion is not the commanded one, nor the odometry the truth.
+  EXPECT_GT(std::abs(whole.odometry().distance_m - 1.0), 1e-4);
+  EXPECT_GT(std::abs(whole.true_rotation_rad() - 0.5), 1e-4);
+}
+
+TEST(SimRobot, IncrementsStopAtTheWallLikeOneMotion) {
+  const World world = load_world("corridor_20m");
+  SimRobot robot(world, no_noise(), 1);
+  robot.rotate(M_PI / 2);  // facing the side wall
+  const MotionErrors exact = robot.draw_motion_errors();
+  double driven = 0.0;
+  for (int i = 0; i < 400 && !robot.collided(); ++i)
+    driven += robot.advance_with(0.01, exact).executed;
+  ASSERT_TRUE(robot.collided());
+  // The robot disk touches the wall: its clearance is its radius, to the millimetre.
+  EXPECT_NEAR(clearance_m(world, robot.true_pose().position_m), world.robot_radius_m, 2e-3);
+  EXPECT_EQ(robot.advance_with(0.01, exact).executed, 0.0);  // and it moves no more
+  EXPECT_GT(driven, 0.1);
+}
+
 }  // namespace
 }  // namespace omninav::sim
