@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -40,6 +41,11 @@ class RosMaster : public ::testing::Environment {
     const std::string port = std::to_string(free_port());
     setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + port).c_str(), 1);
     setenv("ROS_IP", "127.0.0.1", 1);
+    // Logs in a folder of the test's own, not in ~/.ros.
+    char home[] = "/tmp/omninav-ros-robot-test.XXXXXX";
+    ASSERT_NE(mkdtemp(home), nullptr);
+    home_ = home;
+    setenv("ROS_HOME", home, 1);
     pid_ = fork();
     if (pid_ == 0) {
       execlp("rosmaster", "rosmaster", "--core", "-p", port.c_str(), static_cast<char*>(nullptr));
@@ -57,10 +63,13 @@ class RosMaster : public ::testing::Environment {
     ros::shutdown();
     kill(pid_, SIGINT);
     waitpid(pid_, nullptr, 0);
+    std::error_code ec;
+    std::filesystem::remove_all(home_, ec);
   }
 
  private:
   pid_t pid_ = -1;
+  std::string home_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;
 };
 const auto* const kMaster = ::testing::AddGlobalTestEnvironment(new RosMaster);
