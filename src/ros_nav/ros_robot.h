@@ -54,8 +54,8 @@ class SafetyStop : public std::runtime_error {
 class RosRobot : public Robot {
  public:
   // `interrupted` (a signal handler's flag) makes every waiting or moving call stop the robot
-  // and throw SafetyStop("interrupted"). Waits poll on the wall clock, so that an interrupt is
-  // seen even when simulation time stands still.
+  // and throw SafetyStop("interrupted"). Waits last at most a control period of the wall clock,
+  // so that an interrupt is seen even when simulation time stands still.
   RosRobot(ros::NodeHandle& nh, RosRobotOptions options, const std::atomic<bool>& interrupted);
 
   cv::Mat capture() override;
@@ -83,7 +83,7 @@ class RosRobot : public Robot {
   bool move(double target, double cruise, double decel, double no_progress, bool linear);
   // Waits for the first odometry and the first image (SafetyStop after the timeouts).
   void wait_for_topics();
-  // One control period, on the wall clock.
+  // One control period of the ROS clock, at most one of the wall clock.
   void pause() const;
 
   RosRobotOptions options_;
