@@ -104,9 +104,13 @@ void add_worlds_command(CLI::App& app, const Streams& io) {
   check->add_option("world", *check_name, "World YAML file or built-in name")->required();
   check->callback([check_name, &io]() {
     const sim::World world = sim::load_world(*check_name);
+    std::ostringstream objects;  // listed when present, so plain worlds read as before
+    if (!world.cylinders.empty()) objects << world.cylinders.size() << " cylinders, ";
+    if (!world.tables.empty()) objects << world.tables.size() << " tables, ";
+    if (!world.people.empty()) objects << world.people.size() << " people, ";
     io.out << world.source << ": ok (" << world.walls.size() << " walls, " << world.boxes.size()
-           << " boxes, " << world.panels.size() << " panels, " << world.lights.size()
-           << (world.default_lighting ? " default" : "") << " lights)\n";
+           << " boxes, " << objects.str() << world.panels.size() << " panels, "
+           << world.lights.size() << (world.default_lighting ? " default" : "") << " lights)\n";
   });
 
   auto gen = std::make_shared<GenerateArgs>();

@@ -131,6 +131,122 @@ void parse_boxes(const YamlField& boxes, WorldExtent& extent, World& world) {
   }
 }
 
+// A height from the floor, at most the ceiling's.
+double object_height(const YamlField& field, const World& world) {
+  const double h = field.as_positive();
+  field.require(h <= world.ceiling_height_m + 1e-9, "exceeds the ceiling height");
+  return h;
+}
+
+double object_radius(const YamlField& field) {
+  const double r = field.as_positive();
+  field.require(r <= kMaxObjectRadiusM, at_most(kMaxObjectRadiusM, "m"));
+  return r;
+}
+
+void parse_cylinders(const YamlField& cylinders, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(cylinders, kMaxCylinders); i < n; ++i) {
+    const YamlField c = cylinders.at(i);
+    c.check_keys({"center", "radius", "height"}, {"albedo"});
+    Cylinder cylinder;
+    cylinder.center = c["center"].as_vec2();
+    extent.include(c["center"], cylinder.center);
+    cylinder.radius_m = object_radius(c["radius"]);
+    cylinder.height_m = object_height(c["height"], world);
+    cylinder.albedo = optional_fraction(c, "albedo", cylinder.albedo);
+    world.cylinders.push_back(cylinder);
+  }
+}
+
+void parse_tables(const YamlField& tables, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(tables, kMaxTables); i < n; ++i) {
+    const YamlField t = tables.at(i);
+    t.check_keys({"center", "size", "height"},
+                 {"yaw_deg", "top_thickness", "leg_radius", "albedo"});
+    Table table;
+    table.center = t["center"].as_vec2();
+    extent.include(t["center"], table.center);
+    table.size_m = t["size"].as_vec2();
+    t["size"].require(table.size_m.minCoeff() > 0.0, "both sizes must be > 0");
+    t["size"].require(table.size_m.maxCoeff() <= kMaxWorldSpanM, at_most(kMaxWorldSpanM, "m"));
+    table.height_m = object_height(t["height"], world);
+    if (t.has("yaw_deg")) table.yaw_rad = angle_deg(t["yaw_deg"]) * kRadPerDeg;
+    for (const Eigen::Vector2d& corner : table.footprint().corners()) {
+      extent.include(t["size"], corner);
+    }
+    if (t.has("top_thickness")) table.top_thickness_m = t["top_thickness"].as_positive();
+    (t.has("top_thickness") ? t["top_thickness"] : t["height"])
+        .require(table.top_thickness_m < table.height_m,
+                 "the top (thickness " + quantity(table.top_thickness_m, "m") +
+                     ") must be thinner than the table is high");
+    if (t.has("leg_radius")) table.leg_radius_m = object_radius(t["leg_radius"]);
+    (t.has("leg_radius") ? t["leg_radius"] : t["size"])
+        .require(
+            2.0 * table.leg_radius_m <= table.size_m.minCoeff(),
+            "the legs (radius " + quantity(table.leg_radius_m, "m") + ") must fit under the top");
+    table.albedo = optional_fraction(t, "albedo", table.albedo);
+    world.tables.push_back(table);
+  }
+}
+
+void parse_people(const YamlField& people, WorldExtent& extent, World& world) {
+  for (size_t i = 0, n = bounded_size(people, kMaxPeople); i < n; ++i) {
+    const YamlField p = people.at(i);
+    p.check_keys({"path", "speed"}, {"radius", "height", "albedo", "start_offset_m"});
+    Person person;
+    const YamlField path = p["path"];
+    const size_t points = bounded_size(path, kMaxPathPoints);
+    path.require(points >= 2,
+                 "a path needs at least 2 points (got " + std::to_string(points) + ")");
+    for (size_t k = 0; k < points; ++k) {
+      const Eigen::Vector2d q = path.at(k).as_vec2();
+      extent.include(path.at(k), q);
+      if (k > 0) {
+        path.at(k).require((q - person.path.back()).norm() > 1e-3,
+                           "must differ from the point before");
+      }
+      person.path.push_back(q);
+    }
+    person.speed_mps = p["speed"].as_nonnegative();
+    p["speed"].require(person.speed_mps <= kMaxPersonSpeedMps, at_most(kMaxPersonSpeedMps, "m/s"));
+    if (p.has("radius")) person.radius_m = object_radius(p["radius"]);
+    if (p.has("height")) person.height_m = object_height(p["height"], world);
+    p.require(
+        person.height_m <= world.ceiling_height_m + 1e-9,
+        "the person (height " + quantity(person.height_m, "m") + ") is taller than the ceiling");
+    person.albedo = optional_fraction(p, "albedo", person.albedo);
+    if (p.has("start_offset_m")) {
+      person.start_offset_m = p["start_offset_m"].as_nonnegative();
+      p["start_offset_m"].require(person.start_offset_m <= kMaxWorldSpanM * kMaxPathPoints,
+                                  at_most(kMaxWorldSpanM * kMaxPathPoints, "m"));
+    }
+    world.people.push_back(person);
+  }
+}
+
+void parse_robot(const YamlField& robot, World& world) {
+  robot.check_keys({}, {"radius", "speed_mps", "turn_rate_dps", "stop_time_s"});
+  if (robot.has("radius")) {
+    world.robot_radius_m = robot["radius"].as_positive();
+    robot["radius"].require(world.robot_radius_m <= kMaxRobotRadiusM,
+                            at_most(kMaxRobotRadiusM, "m"));
+  }
+  if (robot.has("speed_mps")) {
+    world.robot_speed_mps = robot["speed_mps"].as_positive();
+    robot["speed_mps"].require(world.robot_speed_mps <= kMaxRobotSpeedMps,
+                               at_most(kMaxRobotSpeedMps, "m/s"));
+  }
+  if (robot.has("turn_rate_dps")) {
+    const double dps = robot["turn_rate_dps"].as_positive();
+    robot["turn_rate_dps"].require(dps <= kMaxTurnRateDps, at_most(kMaxTurnRateDps, "deg/s"));
+    world.robot_turn_rate_rad_s = dps * kRadPerDeg;
+  }
+  if (robot.has("stop_time_s")) {
+    world.stop_time_s = robot["stop_time_s"].as_nonnegative();
+    robot["stop_time_s"].require(world.stop_time_s <= kMaxStopTimeS, at_most(kMaxStopTimeS, "s"));
+  }
+}
+
 void parse_panels(const YamlField& panels, World& world) {
   for (size_t i = 0, n = bounded_size(panels, kMaxPanels); i < n; ++i) {
     const YamlField p = panels.at(i);
@@ -177,6 +293,10 @@ void parse_start(const YamlField& start, WorldExtent& extent, World& world) {
   start["position"].require(clearance_m(world, world.start.position_m) > world.robot_radius_m,
                             "the robot disk (radius " + quantity(world.robot_radius_m, "m") +
                                 ") overlaps a wall or box here");
+  start["position"].require(
+      people_clearance_m(world, world.start.position_m, 0.0) > world.robot_radius_m,
+      "the robot disk (radius " + quantity(world.robot_radius_m, "m") +
+          ") overlaps a person here at time 0");
 }
 
 void parse_goals(const YamlField& goals, WorldExtent& extent, World& world) {
@@ -196,7 +316,8 @@ void parse_goals(const YamlField& goals, WorldExtent& extent, World& world) {
 
 World parse_root(const YamlField& root) {
   root.check_keys({"name", "floor", "ceiling", "walls", "start"},
-                  {"boxes", "panels", "lights", "goals", "robot", "max_stops"});
+                  {"boxes", "cylinders", "tables", "people", "panels", "lights", "goals", "robot",
+                   "max_stops"});
   World world;
   world.name = root["name"].as_string();
   world.source = root.file();
@@ -204,17 +325,12 @@ World parse_root(const YamlField& root) {
   WorldExtent extent;
   parse_walls(root["walls"], extent, world);
   if (root.has("boxes")) parse_boxes(root["boxes"], extent, world);
+  if (root.has("cylinders")) parse_cylinders(root["cylinders"], extent, world);
+  if (root.has("tables")) parse_tables(root["tables"], extent, world);
+  if (root.has("people")) parse_people(root["people"], extent, world);
   if (root.has("panels")) parse_panels(root["panels"], world);
   if (root.has("lights")) parse_lights(root["lights"], extent, world);
-  if (root.has("robot")) {
-    const YamlField robot = root["robot"];
-    robot.check_keys({}, {"radius"});
-    if (robot.has("radius")) {
-      world.robot_radius_m = robot["radius"].as_positive();
-      robot["radius"].require(world.robot_radius_m <= kMaxRobotRadiusM,
-                              at_most(kMaxRobotRadiusM, "m"));
-    }
-  }
+  if (root.has("robot")) parse_robot(root["robot"], world);
   parse_start(root["start"], extent, world);
   if (root.has("goals")) parse_goals(root["goals"], extent, world);
   if (root.has("max_stops")) {
@@ -322,6 +438,31 @@ std::string world_to_yaml(const World& world) {
           << ", albedo: " << b.albedo << "}\n";
     }
   }
+  if (!world.cylinders.empty()) {
+    out << "cylinders:\n";
+    for (const Cylinder& c : world.cylinders) {
+      out << "  - {center: " << v2(c.center) << ", radius: " << c.radius_m
+          << ", height: " << c.height_m << ", albedo: " << c.albedo << "}\n";
+    }
+  }
+  if (!world.tables.empty()) {
+    out << "tables:\n";
+    for (const Table& t : world.tables) {
+      out << "  - {center: " << v2(t.center) << ", size: " << v2(t.size_m)
+          << ", height: " << t.height_m << ", yaw_deg: " << t.yaw_rad / kRadPerDeg
+          << ", top_thickness: " << t.top_thickness_m << ", leg_radius: " << t.leg_radius_m
+          << ", albedo: " << t.albedo << "}\n";
+    }
+  }
+  if (!world.people.empty()) {
+    out << "people:\n";
+    for (const Person& p : world.people) {
+      out << "  - {path: [";
+      for (size_t k = 0; k < p.path.size(); ++k) out << (k ? ", " : "") << v2(p.path[k]);
+      out << "], speed: " << p.speed_mps << ", radius: " << p.radius_m << ", height: " << p.height_m
+          << ", albedo: " << p.albedo << ", start_offset_m: " << p.start_offset_m << "}\n";
+    }
+  }
   if (!world.panels.empty()) {
     out << "panels:\n";
     for (const Panel& p : world.panels) {
@@ -344,7 +485,17 @@ std::string world_to_yaml(const World& world) {
       out << "  - {position: " << v2(g.position) << ", radius: " << g.radius_m << "}\n";
     }
   }
-  out << "robot: {radius: " << world.robot_radius_m << "}\n";
+  // The timing only when it is not the default, so that worlds written before it read the same.
+  const World defaults;
+  out << "robot: {radius: " << world.robot_radius_m;
+  if (world.robot_speed_mps != defaults.robot_speed_mps ||
+      world.robot_turn_rate_rad_s != defaults.robot_turn_rate_rad_s ||
+      world.stop_time_s != defaults.stop_time_s) {
+    out << ", speed_mps: " << world.robot_speed_mps
+        << ", turn_rate_dps: " << world.robot_turn_rate_rad_s / kRadPerDeg
+        << ", stop_time_s: " << world.stop_time_s;
+  }
+  out << "}\n";
   out << "max_stops: " << world.max_stops << "\n";
   return out.str();
 }

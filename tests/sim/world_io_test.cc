@@ -199,6 +199,152 @@ TEST(WorldIo, PosesCsvAndTheirBounds) {
             "--pose: expected 'x,y,heading_deg', got '1,2'");
 }
 
+const char* kObjects = R"(cylinders:
+  - {center: [0.5, 3.0], radius: 0.2, height: 1.2, albedo: 0.5}
+tables:
+  - {center: [-0.3, 7.0], size: [1.2, 0.7], height: 0.74, yaw_deg: 10.0, top_thickness: 0.03, leg_radius: 0.025, albedo: 0.55}
+people:
+  - {path: [[-0.5, 4.0], [0.6, 6.0]], speed: 0.8, radius: 0.25, height: 1.7, albedo: 0.4, start_offset_m: 0.5}
+robot: {radius: 0.3, speed_mps: 0.5, turn_rate_dps: 45.0, stop_time_s: 2.0}
+)";
+
+std::string with_objects() {
+  return replace_once(kWorld, "robot: {radius: 0.3}\n", kObjects);
+}
+
+TEST(WorldIo, ParsesObjectsPeopleAndTiming) {
+  const World w = parse_world(with_objects(), "w.yaml");
+  ASSERT_EQ(w.cylinders.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.cylinders[0].radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(w.cylinders[0].height_m, 1.2);
+  ASSERT_EQ(w.tables.size(), 1u);
+  EXPECT_NEAR(w.tables[0].yaw_rad, 10.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(w.tables[0].top_thickness_m, 0.03);
+  EXPECT_DOUBLE_EQ(w.tables[0].leg_radius_m, 0.025);
+  ASSERT_EQ(w.people.size(), 1u);
+  ASSERT_EQ(w.people[0].path.size(), 2u);
+  EXPECT_DOUBLE_EQ(w.people[0].speed_mps, 0.8);
+  EXPECT_DOUBLE_EQ(w.people[0].start_offset_m, 0.5);
+  EXPECT_DOUBLE_EQ(w.robot_radius_m, 0.3);
+  EXPECT_DOUBLE_EQ(w.robot_speed_mps, 0.5);
+  EXPECT_NEAR(w.robot_turn_rate_rad_s, M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(w.stop_time_s, 2.0);
+
+  // Defaults: the file's optional fields left out.
+  const World d = parse_world(
+      replace_once(replace_once(with_objects(),
+                                ", yaw_deg: 10.0, top_thickness: 0.03, "
+                                "leg_radius: 0.025, albedo: 0.55}",
+                                "}"),
+                   "robot: {radius: 0.3, speed_mps: 0.5, turn_rate_dps: 45.0, stop_time_s: 2.0}",
+                   "robot: {radius: 0.3}"),
+      "w.yaml");
+  EXPECT_DOUBLE_EQ(d.tables[0].yaw_rad, 0.0);
+  EXPECT_DOUBLE_EQ(d.tables[0].albedo, 0.55);
+  EXPECT_DOUBLE_EQ(d.robot_speed_mps, 0.4);
+  EXPECT_NEAR(d.robot_turn_rate_rad_s, M_PI / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(d.stop_time_s, 1.0);
+
+  const World back = parse_world(world_to_yaml(w), "back.yaml");
+  EXPECT_EQ(world_to_yaml(back), world_to_yaml(w));
+  EXPECT_TRUE(back.people[0].path[1].isApprox(w.people[0].path[1]));
+  EXPECT_NEAR(back.robot_turn_rate_rad_s, w.robot_turn_rate_rad_s, 1e-12);
+  // A world without objects or timing writes no new fields (files written before read the same).
+  const std::string plain = world_to_yaml(parse_world(kWorld, "w.yaml"));
+  EXPECT_EQ(plain.find("cylinders"), std::string::npos);
+  EXPECT_NE(plain.find("robot: {radius: 0.3}\n"), std::string::npos);
+}
+
+TEST(WorldIo, ObjectErrorsNameTheField) {
+  const auto expect = [](const std::string& from, const std::string& to,
+                         const std::string& needle) {
+    const std::string msg = error_of(replace_once(with_objects(), from, to));
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;  // one line
+  };
+  expect("albedo: 0.5}\ntables", "albedo: 0.5, colour: red}\ntables",
+         "w.yaml:17: cylinders[0].colour: unknown key");
+  expect("radius: 0.2, ", "", "cylinders[0].radius: missing required key");
+  expect("radius: 0.2,", "radius: -0.2,", "cylinders[0].radius: must be > 0");
+  expect("radius: 0.2,", "radius: 20,", "cylinders[0].radius: at most 10 m");
+  expect("height: 1.2,", "height: 3.0,", "cylinders[0].height: exceeds the ceiling height");
+  expect("center: [0.5, 3.0]", "center: [1e9, 3.0]",
+         "cylinders[0].center: coordinates must be within +-10000 m");
+  expect("size: [1.2, 0.7]", "size: [1.2, 0]", "w.yaml:19: tables[0].size: both sizes must be > 0");
+  expect("top_thickness: 0.03", "top_thickness: 0.9",
+         "tables[0].top_thickness: the top (thickness 0.9 m) must be thinner than the table");
+  expect("leg_radius: 0.025", "leg_radius: 0.5",
+         "tables[0].leg_radius: the legs (radius 0.5 m) must fit under the top");
+  expect("yaw_deg: 10.0", "yaw_deg: 1e9", "tables[0].yaw_deg: magnitude at most 360 degrees");
+  expect("leg_radius: 0.025", "legs: 4", "tables[0].legs: unknown key");
+  expect("path: [[-0.5, 4.0], [0.6, 6.0]]", "path: [[-0.5, 4.0]]",
+         "w.yaml:21: people[0].path: a path needs at least 2 points (got 1)");
+  expect("path: [[-0.5, 4.0], [0.6, 6.0]]", "path: [[-0.5, 4.0], [-0.5, 4.0]]",
+         "people[0].path[1]: must differ from the point before");
+  expect("speed: 0.8", "speed: -1", "people[0].speed: must be >= 0");
+  expect("speed: 0.8", "speed: 100", "people[0].speed: at most 10 m/s");
+  expect("speed: 0.8, ", "", "people[0].speed: missing required key");
+  expect("start_offset_m: 0.5", "start_offset_m: -1", "people[0].start_offset_m: must be >= 0");
+  expect("height: 1.7,", "height: 2.6,", "people[0].height: exceeds the ceiling height");
+  expect("speed_mps: 0.5", "speed_mps: 0", "robot.speed_mps: must be > 0");
+  expect("speed_mps: 0.5", "speed_mps: 50", "robot.speed_mps: at most 10 m/s");
+  expect("turn_rate_dps: 45.0", "turn_rate_dps: -45", "robot.turn_rate_dps: must be > 0");
+  expect("stop_time_s: 2.0", "stop_time_s: -1", "robot.stop_time_s: must be >= 0");
+  expect("stop_time_s: 2.0", "stop: 2.0", "robot.stop: unknown key");
+  // The start must be clear of the objects (and of the people where they are at time 0).
+  expect("center: [0.5, 3.0]", "center: [0.2, 1.0]",
+         "start.position: the robot disk (radius 0.3 m) overlaps a wall or box here");
+  std::string near_start = with_objects();
+  near_start = replace_once(near_start, "[[-0.5, 4.0], [0.6, 6.0]]", "[[0.0, 1.3], [0.6, 6.0]]");
+  near_start = replace_once(near_start, "start_offset_m: 0.5", "start_offset_m: 0.0");
+  const std::string msg = error_of(near_start);
+  EXPECT_NE(msg.find("start.position: the robot disk (radius 0.3 m) overlaps a person here at "
+                     "time 0"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(WorldIo, PeopleWalkBackAndForthAlongTheirPath) {
+  Person p;
+  p.path = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}};  // 3 m long
+  p.speed_mps = 1.0;
+  EXPECT_DOUBLE_EQ(p.path_length_m(), 3.0);
+  EXPECT_TRUE(p.position_at(0.0).isApprox(Eigen::Vector2d(0.0, 0.0)));
+  EXPECT_TRUE(p.position_at(1.5).isApprox(Eigen::Vector2d(1.5, 0.0)));
+  EXPECT_TRUE(p.position_at(2.5).isApprox(Eigen::Vector2d(2.0, 0.5)));
+  EXPECT_TRUE(p.position_at(3.0).isApprox(Eigen::Vector2d(2.0, 1.0)));  // the far end
+  EXPECT_TRUE(p.position_at(4.0).isApprox(Eigen::Vector2d(2.0, 0.0)));  // walking back
+  EXPECT_TRUE(p.position_at(5.5).isApprox(Eigen::Vector2d(0.5, 0.0)));
+  EXPECT_TRUE(p.position_at(6.0 + 1.5).isApprox(p.position_at(1.5)));  // period 2 L / speed
+  p.start_offset_m = 1.0;
+  EXPECT_TRUE(p.position_at(0.5).isApprox(Eigen::Vector2d(1.5, 0.0)));
+  p.speed_mps = 0.0;  // standing
+  EXPECT_TRUE(p.position_at(100.0).isApprox(Eigen::Vector2d(1.0, 0.0)));
+}
+
+TEST(WorldIo, ClearanceCountsCylindersTablesAndPeople) {
+  const World w = parse_world(with_objects(), "w.yaml");
+  // Cylinder of radius 0.2 at (0.5, 3): the walls are 0.5 m from x = 0.5.
+  EXPECT_NEAR(clearance_m(w, {0.0, 3.0}), 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(clearance_m(w, {0.55, 3.0}), 0.0);
+  // The table's footprint (1.2 x 0.7 at (-0.3, 7), 10 deg): its centre and a point under its top
+  // between the legs are obstacles, not only the legs.
+  EXPECT_DOUBLE_EQ(clearance_m(w, {-0.3, 7.0}), 0.0);
+  EXPECT_DOUBLE_EQ(clearance_m(w, {-0.3, 7.2}), 0.0);
+  // People count only with a time.
+  const Eigen::Vector2d on_path = w.people[0].position_at(2.0);
+  EXPECT_GT(clearance_m(w, on_path), 0.0);
+  EXPECT_DOUBLE_EQ(clearance_m(w, on_path, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(people_clearance_m(w, on_path, 2.0), 0.0);
+  EXPECT_GT(people_clearance_m(w, on_path, 2.0 + w.people[0].path_length_m() / 0.8), 0.1);
+  // The obstacle segments enclose every object (free-path and the top view use them).
+  const auto segments = obstacle_segments(w);
+  EXPECT_EQ(segments.size(), 2u + 4u + 4u + 16u);
+  for (const Segment2& s : segments) {
+    EXPECT_GE(std::min(clearance_m(w, s.a), clearance_m(w, s.b)), 0.0);
+  }
+}
+
 TEST(WorldIo, UnknownNameOrMissingFile) {
   try {
     load_world("no_such_world");
