@@ -82,13 +82,28 @@ struct Decal {
   float s0, s1, z0, z1, albedo;
 };
 
-// A horizontal rectangle (box top) at height z: centre, unit axis (cx, sx), half extents.
+// A horizontal rectangle (box top, table top or its underside) at height z: centre, unit axis
+// (cx, sx), half extents; normal_z says which way it faces (for its light map).
 struct TopRect {
   float x, y, cx, sx, hx, hy, z, albedo;
   int lightmap;
+  float normal_z = 1.0f;
 };
 
-enum SurfaceKind : int { kNone = 0, kFloor, kCeiling, kQuad, kTop };
+// The curved side of a vertical cylinder around (x, y), z in [z0, z1]: a pillar, a table leg, a
+// person. Its light map's coordinates are (arc length from the angle -pi, z).
+struct CylinderSide {
+  float x, y, r, z0, z1, albedo;
+  int lightmap;
+};
+
+// A horizontal disk (a cylinder's top) at height z.
+struct Disk {
+  float x, y, r, z, albedo;
+  int lightmap;
+};
+
+enum SurfaceKind : int { kNone = 0, kFloor, kCeiling, kQuad, kTop, kCylinder, kDisk };
 
 struct Hit {
   float t = std::numeric_limits<float>::infinity();
@@ -103,9 +118,27 @@ struct Scene {
   std::vector<Quad> quads;
   std::vector<Decal> decals;
   std::vector<TopRect> tops;
+  std::vector<CylinderSide> cylinders;
+  std::vector<Disk> disks;
   LightMap floor_map, ceiling_map;
-  std::vector<LightMap> maps;  // quads (two per quad) and tops
+  std::vector<LightMap> maps;  // quads (two per quad), tops, cylinders and disks
 };
+
+// The ray parameters (t0 <= t1) where o + t d crosses the vertical cylinder's infinite side;
+// false when it misses it or runs parallel to its axis.
+inline bool cylinder_crossings(const CylinderSide& c, float ox, float oy, float dx, float dy,
+                               float& t0, float& t1) {
+  const float a = dx * dx + dy * dy;
+  if (a == 0.0f) return false;
+  const float wx = ox - c.x, wy = oy - c.y;
+  const float b = wx * dx + wy * dy;  // half the linear coefficient
+  const float disc = b * b - a * (wx * wx + wy * wy - c.r * c.r);
+  if (disc < 0.0f) return false;
+  const float root = std::sqrt(disc);
+  t0 = (-b - root) / a;
+  t1 = (-b + root) / a;
+  return true;
+}
 
 // Occlusion test for a shadow ray from p to the light at p + d (t in (0, 1)).
 bool occluded(const Scene& scene, const Eigen::Vector3f& p, const Eigen::Vector3f& d, int skip_quad,
@@ -133,6 +166,24 @@ bool occluded(const Scene& scene, const Eigen::Vector3f& p, const Eigen::Vector3
     if (std::abs(r.cx * lx + r.sx * ly) <= r.hx && std::abs(-r.sx * lx + r.cx * ly) <= r.hy) {
       return true;
     }
+  }
+  // Cylinders are convex and a shaded point sits just outside its own surface, facing the lamp:
+  // its own side and top are never in the way, so none is skipped.
+  for (const CylinderSide& c : scene.cylinders) {
+    float t0, t1;
+    if (!cylinder_crossings(c, p.x(), p.y(), d.x(), d.y(), t0, t1)) continue;
+    for (const float t : {t0, t1}) {
+      if (t <= 1e-4f || t >= 1.0f - 1e-4f) continue;
+      const float z = p.z() + t * d.z();
+      if (z >= c.z0 && z <= c.z1) return true;
+    }
+  }
+  for (const Disk& k : scene.disks) {
+    if (std::abs(d.z()) < 1e-12f) continue;
+    const float t = (k.z - p.z()) / d.z();
+    if (t <= 1e-4f || t >= 1.0f - 1e-4f) continue;
+    const float lx = p.x() + t * d.x() - k.x, ly = p.y() + t * d.y() - k.y;
+    if (lx * lx + ly * ly <= k.r * k.r) return true;
   }
   return false;
 }
@@ -218,16 +269,17 @@ class LampGrid {
 
 // Bakes irradiance (ambient + direct light with shadows) on a planar grid: texel (i, j) is at
 // world point origin + (i + 0.5) * du + (j + 0.5) * dv, with the given unit normal.
-void bake(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& map,
-          const Eigen::Vector3f& origin, const Eigen::Vector3f& du, const Eigen::Vector3f& dv,
-          const Eigen::Vector3f& normal, int skip_quad, int skip_top) {
+// `texel(i, j, p, normal)` sets texel (i, j)'s point, just off the surface, and unit normal.
+template <typename TexelPoint>
+void bake_texels(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& map,
+                 TexelPoint&& texel, int skip_quad, int skip_top) {
   constexpr float kCutoff2 = kLampCutoffM * kLampCutoffM;
   map.irradiance.assign(static_cast<size_t>(map.nu) * map.nv, 0.0f);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < map.nv; ++j) {
     for (int i = 0; i < map.nu; ++i) {
-      const Eigen::Vector3f p =
-          origin + (i + 0.5f) * du + (j + 0.5f) * dv + 1e-3f * normal;  // off the surface
+      Eigen::Vector3f p, normal;
+      texel(i, j, p, normal);
       float e = static_cast<float>(ambient);
       lamps.for_each_near(p.x(), p.y(), [&](const Light& light) {
         const Eigen::Vector3f d = light.position.cast<float>() - p;
@@ -269,6 +321,34 @@ void bake(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& m
   map.irradiance = std::move(fixed);
 }
 
+// A planar grid: texel (i, j) at origin + (i + 0.5) du + (j + 0.5) dv, facing `normal`.
+void bake(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& map,
+          const Eigen::Vector3f& origin, const Eigen::Vector3f& du, const Eigen::Vector3f& dv,
+          const Eigen::Vector3f& normal, int skip_quad, int skip_top) {
+  bake_texels(
+      scene, lamps, ambient, map,
+      [&](int i, int j, Eigen::Vector3f& p, Eigen::Vector3f& n) {
+        p = origin + (i + 0.5f) * du + (j + 0.5f) * dv + 1e-3f * normal;  // off the surface
+        n = normal;
+      },
+      skip_quad, skip_top);
+}
+
+// A cylinder's side: texel (i, j) at arc length (i + 0.5) texel from the angle -pi, height
+// z0 + (j + 0.5) texel.
+void bake_cylinder(const Scene& scene, const LampGrid& lamps, double ambient, LightMap& map,
+                   const CylinderSide& c) {
+  const float texel = 1.0f / map.inv_texel;
+  bake_texels(
+      scene, lamps, ambient, map,
+      [&](int i, int j, Eigen::Vector3f& p, Eigen::Vector3f& n) {
+        const float angle = (i + 0.5f) * texel / c.r - static_cast<float>(M_PI);
+        n = Eigen::Vector3f(std::cos(angle), std::sin(angle), 0.0f);
+        p = Eigen::Vector3f(c.x, c.y, c.z0 + (j + 0.5f) * texel) + (c.r + 1e-3f) * n;
+      },
+      -1, -1);
+}
+
 LightMap make_grid(float u0, float v0, float u_len, float v_len, float texel) {
   LightMap map;
   map.nu = std::max(2, static_cast<int>(std::ceil(u_len / texel)));
@@ -281,6 +361,36 @@ LightMap make_grid(float u0, float v0, float u_len, float v_len, float texel) {
   return map;
 }
 
+// Adds a cylinder's side (and its top disk when `with_top`) to the scene, light maps unbaked.
+void add_cylinder(Scene& scene, const Cylinder& c, double z0, bool with_top) {
+  const float x = static_cast<float>(c.center.x()), y = static_cast<float>(c.center.y());
+  const float r = static_cast<float>(c.radius_m), z1 = static_cast<float>(c.height_m);
+  const float albedo = static_cast<float>(c.albedo);
+  scene.cylinders.push_back({x, y, r, static_cast<float>(z0), z1, albedo, -1});
+  if (with_top) scene.disks.push_back({x, y, r, z1, albedo, -1});
+}
+
+// Bakes the light maps of cylinders [cylinder_begin, end) and disks [disk_begin, end).
+void bake_round(Scene& scene, const LampGrid& lamps, double ambient, float texel,
+                size_t cylinder_begin, size_t disk_begin) {
+  for (size_t ci = cylinder_begin; ci < scene.cylinders.size(); ++ci) {
+    CylinderSide& c = scene.cylinders[ci];
+    LightMap map = make_grid(0.0f, c.z0, 2.0f * static_cast<float>(M_PI) * c.r, c.z1 - c.z0, texel);
+    bake_cylinder(scene, lamps, ambient, map, c);
+    c.lightmap = static_cast<int>(scene.maps.size());
+    scene.maps.push_back(std::move(map));
+  }
+  for (size_t di = disk_begin; di < scene.disks.size(); ++di) {
+    Disk& k = scene.disks[di];
+    LightMap map = make_grid(-k.r, -k.r, 2 * k.r, 2 * k.r, texel);
+    const float t = 1.0f / map.inv_texel;
+    bake(scene, lamps, ambient, map, Eigen::Vector3f(k.x - k.r, k.y - k.r, k.z), {t, 0, 0},
+         {0, t, 0}, {0, 0, 1}, -1, -1);
+    k.lightmap = static_cast<int>(scene.maps.size());
+    scene.maps.push_back(std::move(map));
+  }
+}
+
 Scene build_scene(const World& world, const RenderOptions& options) {
   Scene scene;
   scene.ceiling_z = static_cast<float>(world.ceiling_height_m);
@@ -288,14 +398,14 @@ Scene build_scene(const World& world, const RenderOptions& options) {
   scene.ceiling_albedo = static_cast<float>(world.ceiling_albedo);
 
   const auto add_quad = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z1,
-                            double albedo) {
+                            double albedo, double z0 = 0.0) {
     Quad q{};
     q.p0x = static_cast<float>(a.x());
     q.p0y = static_cast<float>(a.y());
     q.ex = static_cast<float>(b.x() - a.x());
     q.ey = static_cast<float>(b.y() - a.y());
     q.length = static_cast<float>((b - a).norm());
-    q.z0 = 0.0f;
+    q.z0 = static_cast<float>(z0);
     q.z1 = static_cast<float>(z1);
     q.albedo = static_cast<float>(albedo);
     q.panel_begin = q.panel_end = static_cast<int>(scene.decals.size());
@@ -328,6 +438,25 @@ Scene build_scene(const World& world, const RenderOptions& options) {
          static_cast<float>(std::cos(box.yaw_rad)), static_cast<float>(std::sin(box.yaw_rad)),
          static_cast<float>(0.5 * box.size_m.x()), static_cast<float>(0.5 * box.size_m.y()),
          static_cast<float>(box.height_m), static_cast<float>(box.albedo), -1});
+  }
+  for (const Cylinder& c : world.cylinders) add_cylinder(scene, c, 0.0, true);
+  for (const Table& table : world.tables) {
+    // The top: a slab (four sides, the upper face and the underside) on four legs (no top disk:
+    // the slab hides it).
+    const double bottom = table.height_m - table.top_thickness_m;
+    const auto c = table.footprint().corners();
+    for (size_t i = 0; i < 4; ++i) {
+      add_quad(c[i], c[(i + 1) % 4], table.height_m, table.albedo, bottom);
+    }
+    for (const double z : {table.height_m, bottom}) {
+      scene.tops.push_back(
+          {static_cast<float>(table.center.x()), static_cast<float>(table.center.y()),
+           static_cast<float>(std::cos(table.yaw_rad)), static_cast<float>(std::sin(table.yaw_rad)),
+           static_cast<float>(0.5 * table.size_m.x()), static_cast<float>(0.5 * table.size_m.y()),
+           static_cast<float>(z), static_cast<float>(table.albedo), -1,
+           z == bottom ? -1.0f : 1.0f});
+    }
+    for (const Cylinder& leg : table.legs()) add_cylinder(scene, leg, 0.0, false);
   }
 
   // Light maps. Floor and ceiling cover the floor plan's bounds plus a margin; beyond it the
@@ -371,11 +500,12 @@ Scene build_scene(const World& world, const RenderOptions& options) {
     const float texel = 1.0f / map.inv_texel;
     const Eigen::Vector3f ax(r.cx, r.sx, 0.0f), ay(-r.sx, r.cx, 0.0f);
     const Eigen::Vector3f origin = Eigen::Vector3f(r.x, r.y, r.z) - r.hx * ax - r.hy * ay;
-    bake(scene, lights, ambient, map, origin, ax * texel, ay * texel, {0, 0, 1}, -1,
+    bake(scene, lights, ambient, map, origin, ax * texel, ay * texel, {0, 0, r.normal_z}, -1,
          static_cast<int>(ti));
     r.lightmap = static_cast<int>(scene.maps.size());
     scene.maps.push_back(std::move(map));
   }
+  bake_round(scene, lights, ambient, wall_texel, 0, 0);
   return scene;
 }
 
@@ -478,6 +608,30 @@ inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, flo
       }
     }
   }
+  for (size_t i = 0; i < scene.cylinders.size(); ++i) {
+    const CylinderSide& c = scene.cylinders[i];
+    float t, t_exit;
+    if (!cylinder_crossings(c, ox, oy, dx, dy, t, t_exit)) continue;
+    if (!(t > 0.0f && t < hit.t)) continue;  // only the outside is ever seen
+    const float z = oz + t * dz;
+    if (z < c.z0 || z > c.z1) continue;
+    hit.t = t;
+    hit.kind = kCylinder;
+    hit.index = static_cast<int>(i);
+  }
+  if (dz != 0.0f) {
+    for (size_t i = 0; i < scene.disks.size(); ++i) {
+      const Disk& k = scene.disks[i];
+      const float t = (k.z - oz) / dz;
+      if (!(t > 0.0f && t < hit.t)) continue;
+      const float lx = ox + t * dx - k.x, ly = oy + t * dy - k.y;
+      if (lx * lx + ly * ly <= k.r * k.r) {
+        hit.t = t;
+        hit.kind = kDisk;
+        hit.index = static_cast<int>(i);
+      }
+    }
+  }
   return hit;
 }
 
@@ -530,6 +684,19 @@ inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float
       const float lx = x - r.x, ly = y - r.y;
       return r.albedo * texture(x, y, r.z, dz) *
              scene.maps[r.lightmap].sample(r.cx * lx + r.sx * ly, -r.sx * lx + r.cx * ly);
+    }
+    case kCylinder: {
+      // Texture coordinates: arc length and height (the plane offset tells cylinders apart).
+      const CylinderSide& c = scene.cylinders[hit.index];
+      const float z = oz + hit.t * dz;
+      const float nx = (x - c.x) / c.r, ny = (y - c.y) / c.r;
+      const float arc = (std::atan2(ny, nx) + static_cast<float>(M_PI)) * c.r;
+      return c.albedo * texture(arc, z, 0.37f * c.x + 0.61f * c.y, dx * nx + dy * ny) *
+             scene.maps[c.lightmap].sample(arc, z);
+    }
+    case kDisk: {
+      const Disk& k = scene.disks[hit.index];
+      return k.albedo * texture(x, y, k.z, dz) * scene.maps[k.lightmap].sample(x - k.x, y - k.y);
     }
     default:
       return 0.0f;
@@ -594,10 +761,17 @@ struct Renderer::Impl {
   SurfaceEffects effects;
   int blur_steps = 1;  // sub-poses of the motion blur
   int traces = 1;      // per pixel: max(blur_steps, samples_per_pixel)
+  // People are drawn where they are at the frame's time: added to a copy of the scene, their
+  // light maps baked per frame at kPersonTexelM (lit and shadowed by the static world; they cast
+  // no shadows themselves).
+  std::vector<Person> people;
+  std::vector<Light> lights;
 
-  // The radiance image with the exposure multiplied by `exposure_factor`.
-  cv::Mat radiance(const Rigid3d& world_from_robot, double exposure_factor) const;
+  // The radiance image at `time_s` with the exposure multiplied by `exposure_factor`.
+  cv::Mat radiance(const Rigid3d& world_from_robot, double exposure_factor, double time_s) const;
 };
+
+constexpr float kPersonTexelM = 0.1f;
 
 Renderer::Renderer(const World& world, const Calibration& calib, const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -605,6 +779,8 @@ Renderer::Renderer(const World& world, const Calibration& calib, const RenderOpt
   impl_->calib = calib;
   impl_->options = options;
   impl_->scene = build_scene(world, options);
+  impl_->people = world.people;
+  if (!world.people.empty()) impl_->lights = world.lights;
 
   const Camera& cam = calib.camera;
   const auto pattern = sample_pattern(options.samples_per_pixel);
@@ -670,12 +846,21 @@ const RenderOptions& Renderer::options() const {
   return impl_->options;
 }
 
-cv::Mat Renderer::render_radiance(const Pose2& world_from_robot) const {
-  return impl_->radiance(world_from_robot.world_from_robot(), 1.0);
+cv::Mat Renderer::render_radiance(const Pose2& world_from_robot, double time_s) const {
+  return impl_->radiance(world_from_robot.world_from_robot(), 1.0, time_s);
 }
 
-cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposure_factor) const {
+cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposure_factor,
+                                 double time_s) const {
   const Camera& cam = calib.camera;
+  Scene with_people;
+  if (!people.empty()) {
+    with_people = scene;
+    for (const Person& person : people) add_cylinder(with_people, person.at(time_s), 0.0, true);
+    bake_round(with_people, LampGrid(lights), options.ambient, kPersonTexelM,
+               scene.cylinders.size(), scene.disks.size());
+  }
+  const Scene& frame = people.empty() ? scene : with_people;
   // The sub-poses of the motion blur: the centres of blur_steps equal parts of
   // [-L/2, +L/2] along the robot's +x (one sub-pose, the pose itself, without blur).
   struct Origin {
@@ -696,9 +881,9 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
     Origin o{static_cast<float>(world_from_cam.translation.x()),
              static_cast<float>(world_from_cam.translation.y()),
              static_cast<float>(world_from_cam.translation.z()),
-             std::vector<unsigned char>(scene.quads.size())};
-    for (size_t i = 0; i < scene.quads.size(); ++i) {
-      const Quad& q = scene.quads[i];
+             std::vector<unsigned char>(frame.quads.size())};
+    for (size_t i = 0; i < frame.quads.size(); ++i) {
+      const Quad& q = frame.quads[i];
       o.quad_side[i] = (q.ex * (o.y - q.p0y) - q.ey * (o.x - q.p0x)) > 0.0f ? 0 : 1;
     }
     origins.push_back(std::move(o));
@@ -722,7 +907,7 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
         const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
         const Eigen::Vector3f d = world_from_cam_rotation * r;
         sum +=
-            sample_radiance(scene, o.x, o.y, o.z, d.x(), d.y(), d.z(), o.quad_side.data(), effects);
+            sample_radiance(frame, o.x, o.y, o.z, d.x(), d.y(), d.z(), o.quad_side.data(), effects);
       }
       float v = gain * sum;
       if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor
@@ -732,11 +917,11 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
   return out;
 }
 
-cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed) const {
-  return render(world_from_robot.world_from_robot(), seed);
+cv::Mat Renderer::render(const Pose2& world_from_robot, uint64_t seed, double time_s) const {
+  return render(world_from_robot.world_from_robot(), seed, time_s);
 }
 
-cv::Mat Renderer::render(const Rigid3d& world_from_robot, uint64_t seed) const {
+cv::Mat Renderer::render(const Rigid3d& world_from_robot, uint64_t seed, double time_s) const {
   const Impl& im = *impl_;
   double exposure_factor = 1.0;
   if (im.options.exposure_jitter > 0.0) {
@@ -745,7 +930,7 @@ cv::Mat Renderer::render(const Rigid3d& world_from_robot, uint64_t seed) const {
     const double u = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
     exposure_factor = 1.0 + im.options.exposure_jitter * (2.0 * u - 1.0);
   }
-  return expose(im.radiance(world_from_robot, exposure_factor), seed);
+  return expose(im.radiance(world_from_robot, exposure_factor, time_s), seed);
 }
 
 cv::Mat Renderer::expose(cv::Mat radiance, uint64_t seed) const {

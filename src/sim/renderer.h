@@ -55,12 +55,13 @@ struct RenderOptions {
 //
 // Every pixel of the mirror's annulus is sampled at `samples_per_pixel` sub-pixel positions; each
 // sample's ray (through the camera model, precomputed once) is intersected with the world's floor,
-// ceiling, walls, boxes and panels. Shading is Lambertian: albedo times irradiance from the lamps
-// (inverse-square, cosine, with soft shadows from their square panels) plus ambient. Irradiance is
-// baked once per world into light maps (5 cm texels on walls, 10 cm on floor and ceiling) and
-// looked up bilinearly, so a frame costs one intersection test per surface per sample. Pixels
-// outside the annulus are black. Rendering is deterministic for a given pose and seed, whatever the
-// thread count.
+// ceiling, walls, boxes, panels, cylinders (side and top disk), tables (a slab on four round
+// legs) and people (cylinders at the frame's time). Shading is Lambertian: albedo times irradiance
+// from the lamps (inverse-square, cosine, with soft shadows from their square panels) plus ambient.
+// Irradiance is baked once per world into light maps (5 cm texels on walls, 10 cm on floor and
+// ceiling) and looked up bilinearly, so a frame costs one intersection test per surface per sample.
+// Pixels outside the annulus are black. Rendering is deterministic for a given pose and seed,
+// whatever the thread count.
 class Renderer {
  public:
   Renderer(const World& world, const Calibration& calib, const RenderOptions& options = {});
@@ -68,15 +69,16 @@ class Renderer {
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
 
-  // 8-bit grey image (CV_8UC1, calibration size).
-  cv::Mat render(const Pose2& world_from_robot, uint64_t seed = 0) const;
+  // 8-bit grey image (CV_8UC1, calibration size), the world's people where they are at the
+  // simulation time `time_s` (World::people; nothing else in the world moves).
+  cv::Mat render(const Pose2& world_from_robot, uint64_t seed = 0, double time_s = 0.0) const;
   // The same from a full 3-D robot pose (a robot pitching or rolling on an uneven floor; its
   // x axis forward, z up). Motion blur runs along its x axis.
-  cv::Mat render(const Rigid3d& world_from_robot, uint64_t seed = 0) const;
+  cv::Mat render(const Rigid3d& world_from_robot, uint64_t seed = 0, double time_s = 0.0) const;
 
   // The same image before exposure jitter, blur, noise, quantisation and JPEG (CV_32FC1, grey
   // levels, clipped to 255): motion blur, vignetting, texture and gloss are in it.
-  cv::Mat render_radiance(const Pose2& world_from_robot) const;
+  cv::Mat render_radiance(const Pose2& world_from_robot, double time_s = 0.0) const;
 
   // The sensor's part of render(): optical blur, noise, quantisation and JPEG, applied to a
   // radiance image. With no exposure jitter, render(pose, seed) is

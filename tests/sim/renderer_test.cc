@@ -271,6 +271,102 @@ TEST(Renderer, WallsBrighterThanFloorAndPanelsVisible) {
   EXPECT_LT(door, wall - 30.0f);
 }
 
+// The plain corridor with `objects` (YAML lines) added.
+World corridor_with(const std::string& objects) {
+  return parse_world(std::string(kPlainCorridor) + objects, "objects.yaml");
+}
+
+// The radiance where a world point projects, seen from `robot`.
+float radiance_at(const cv::Mat& image, const Calibration& calib, const Pose2& robot,
+                  const Eigen::Vector3d& world_point) {
+  const Rigid3d cam_from_world =
+      (robot.world_from_robot() * calib.mount.robot_from_cam()).inverse();
+  const auto p = calib.camera.project(cam_from_world * world_point);
+  EXPECT_TRUE(p.has_value());
+  return p ? bilinear(image, *p) : 0.0f;
+}
+
+TEST(Renderer, DrawsCylindersWithTheirTops) {
+  const Calibration calib = load_calibration("default");
+  const World plain = corridor_with("");
+  const World pillar = corridor_with(
+      "cylinders:\n  - {center: [0.3, 2.0], radius: 0.2, height: 0.8, albedo: 0.9}\n");
+  const Pose2 robot = pose(-0.3, 0.0, 90.0);
+  const cv::Mat without = Renderer(plain, calib).render_radiance(robot);
+  const cv::Mat with = Renderer(pillar, calib).render_radiance(robot);
+  // The pillar's side facing the robot (its nearest point to (-0.3, 0)) and its top disk (below
+  // the camera, 1 m above the floor).
+  const Eigen::Vector2d c(0.3, 2.0);
+  const Eigen::Vector2d facing = c + 0.2 * (Eigen::Vector2d(-0.3, 0.0) - c).normalized();
+  for (const Eigen::Vector3d& point :
+       {Eigen::Vector3d(facing.x(), facing.y(), 0.6), Eigen::Vector3d(c.x(), c.y(), 0.8)}) {
+    SCOPED_TRACE(point.transpose());
+    const float a = radiance_at(without, calib, robot, point);
+    const float b = radiance_at(with, calib, robot, point);
+    EXPECT_GT(std::abs(a - b), 10.0f) << a << " vs " << b;
+  }
+  // Far from it (the other wall, behind the robot) nothing changed.
+  EXPECT_NEAR(radiance_at(without, calib, robot, {-0.9, -2.0, 1.0}),
+              radiance_at(with, calib, robot, {-0.9, -2.0, 1.0}), 1.0f);
+}
+
+TEST(Renderer, DrawsATableTopAndItsThinLegs) {
+  const Calibration calib = load_calibration("default");
+  const World plain = corridor_with("");
+  const World table = corridor_with(
+      "tables:\n  - {center: [0.3, 2.0], size: [0.8, 0.6], height: 0.74, leg_radius: 0.03, "
+      "albedo: 0.95}\n");
+  const Pose2 robot = pose(-0.4, 0.5, 90.0);
+  const cv::Mat without = Renderer(plain, calib).render_radiance(robot);
+  const cv::Mat with = Renderer(table, calib).render_radiance(robot);
+  const Table& t = table.tables[0];
+  // The top's upper face.
+  EXPECT_GT(std::abs(radiance_at(with, calib, robot, {0.3, 2.0, 0.74}) -
+                     radiance_at(without, calib, robot, {0.3, 2.0, 0.74})),
+            10.0f);
+  // The nearest leg (centre inset by its radius from the corner), at half its height, on its
+  // side facing the robot: a bright, thin thing in front of the darker floor and wall.
+  const std::vector<Cylinder> legs = t.legs();
+  const Eigen::Vector2d from(-0.4, 0.5);
+  const Cylinder* nearest = &legs[0];
+  for (const Cylinder& leg : legs) {
+    if ((leg.center - from).norm() < (nearest->center - from).norm()) nearest = &leg;
+  }
+  const Eigen::Vector2d face =
+      nearest->center + 0.8 * nearest->radius_m * (from - nearest->center).normalized();
+  const float leg_with = radiance_at(with, calib, robot, {face.x(), face.y(), 0.35});
+  const float leg_without = radiance_at(without, calib, robot, {face.x(), face.y(), 0.35});
+  EXPECT_GT(std::abs(leg_with - leg_without), 10.0f) << leg_with << " vs " << leg_without;
+  // A little beside the leg, the floor behind it as without the table: the leg is thin.
+  const Eigen::Vector2d beside = nearest->center + Eigen::Vector2d(-0.12, 0.0);
+  EXPECT_NEAR(radiance_at(with, calib, robot, {beside.x(), beside.y(), 0.0}),
+              radiance_at(without, calib, robot, {beside.x(), beside.y(), 0.0}), 3.0f);
+}
+
+TEST(Renderer, DrawsPeopleWhereTheyAreAtTheFramesTime) {
+  const Calibration calib = load_calibration("default");
+  // One person walking across the corridor 2.5 m ahead: at x = -0.5 at t = 0, x = 0.5 at t = 1.
+  const World world = corridor_with(
+      "people:\n  - {path: [[-0.5, 2.5], [0.5, 2.5]], speed: 1.0, radius: 0.25, height: 1.7, "
+      "albedo: 0.95}\n");
+  const World plain = corridor_with("");
+  const Renderer renderer(world, calib);
+  const Pose2 robot = pose(0.0, 0.0, 90.0);
+  const cv::Mat at0 = renderer.render_radiance(robot, 0.0);
+  const cv::Mat at1 = renderer.render_radiance(robot, 1.0);
+  const cv::Mat empty = Renderer(plain, calib).render_radiance(robot);
+  const Eigen::Vector3d left(-0.5, 2.25, 1.0), right(0.5, 2.25, 1.0);  // the person's near side
+  EXPECT_GT(std::abs(radiance_at(at0, calib, robot, left) - radiance_at(empty, calib, robot, left)),
+            10.0f);
+  EXPECT_NEAR(radiance_at(at0, calib, robot, right), radiance_at(empty, calib, robot, right), 1.0f);
+  EXPECT_GT(
+      std::abs(radiance_at(at1, calib, robot, right) - radiance_at(empty, calib, robot, right)),
+      10.0f);
+  EXPECT_NEAR(radiance_at(at1, calib, robot, left), radiance_at(empty, calib, robot, left), 1.0f);
+  // Deterministic in the time: the same frame twice.
+  EXPECT_EQ(cv::norm(at1, renderer.render_radiance(robot, 1.0), cv::NORM_INF), 0.0);
+}
+
 TEST(Renderer, RejectsImpossibleOptions) {
   const World world = load_world("corridor_20m");
   const Calibration calib = load_calibration("default");
