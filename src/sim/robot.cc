@@ -21,6 +21,10 @@ bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m
   return clearance_m(world, p) < radius_m;
 }
 
+bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m, double time_s) {
+  return disk_collides(world, p, radius_m) || people_clearance_m(world, p, time_s) < radius_m;
+}
+
 SimRobot::SimRobot(const World& world, const MotionNoiseOptions& noise, uint64_t seed)
     : world_(world), noise_(noise), rng_(seed), pose_(world.start) {
   noise_.check();
@@ -64,6 +68,7 @@ MotionOutcome SimRobot::rotate_with(double angle_rad, const MotionErrors& errors
 }
 
 void SimRobot::turn_by(double true_angle, double odometry_scale) {
+  time_s_ += std::abs(true_angle) / world_.robot_turn_rate_rad_s;
   pose_.heading_rad = wrap_angle(pose_.heading_rad + true_angle);
   true_rotation_rad_ += true_angle;
   odometry_.rotation_rad += true_angle * odometry_scale;
@@ -93,16 +98,24 @@ MotionOutcome SimRobot::sweep(double true_distance, double curvature) {
 
   const double sign = true_distance < 0.0 ? -1.0 : 1.0;
   const double length = std::abs(true_distance);
+  // At s metres into the drive the clock reads t0 + s / speed; the people are where they are then.
+  const double t0 = time_s_;
+  const auto collides = [&](double s) {
+    const Eigen::Vector2d p = pose_at(sign * s).position_m;
+    return world_.people.empty()
+               ? disk_collides(world_, p, radius)
+               : disk_collides(world_, p, radius, t0 + s / world_.robot_speed_mps);
+  };
   constexpr double kStep = 0.01;
   double free_s = 0.0;
   bool hit = false;
   for (double s = std::min(kStep, length);; s = std::min(s + kStep, length)) {
-    if (disk_collides(world_, pose_at(sign * s).position_m, radius)) {
+    if (collides(s)) {
       // Refine the contact to a millimetre between the last free and the first colliding point.
       double lo = free_s, hi = s;
       while (hi - lo > 1e-3) {
         const double mid = 0.5 * (lo + hi);
-        (disk_collides(world_, pose_at(sign * mid).position_m, radius) ? hi : lo) = mid;
+        (collides(mid) ? hi : lo) = mid;
       }
       free_s = lo;
       hit = true;
@@ -112,6 +125,7 @@ MotionOutcome SimRobot::sweep(double true_distance, double curvature) {
     if (s >= length) break;
   }
   pose_ = pose_at(sign * free_s);
+  time_s_ = t0 + free_s / world_.robot_speed_mps;
   outcome.executed = sign * free_s;
   outcome.collided = hit;
   collided_ = hit;

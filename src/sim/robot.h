@@ -29,7 +29,7 @@ struct Odometry {
 
 struct MotionOutcome {
   double executed = 0.0;  // metres or radians actually moved (true)
-  bool collided = false;  // the robot disk touched a wall or box and stopped there
+  bool collided = false;  // the robot disk touched an obstacle or a person and stopped there
 };
 
 // One motion's errors (MotionNoiseOptions), for a simulation that moves the robot in small
@@ -43,7 +43,11 @@ struct MotionErrors {
 };
 
 // The simulated robot: a disk of the world's robot radius driving in the world. It owns the true
-// pose; perception code never sees it (it gets images and odometry only).
+// pose and the simulation clock; perception code never sees them (it gets images and odometry
+// only). Driving takes |distance| / robot_speed_mps, turning |angle| / robot_turn_rate_rad_s
+// (the world's `robot:` block); wait() adds the rest (a stop's measuring). The world's people
+// walk in this time; touching one counts only while driving (a disk turning in place sweeps no
+// new area, and a person who walks into a robot standing still is not the robot's collision).
 class SimRobot {
  public:
   SimRobot(const World& world, const MotionNoiseOptions& noise, uint64_t seed);
@@ -52,6 +56,8 @@ class SimRobot {
   const Odometry& odometry() const { return odometry_; }
   bool collided() const { return collided_; }
   double true_rotation_rad() const { return true_rotation_rad_; }  // turned in place, in all
+  double time_s() const { return time_s_; }                        // simulation time
+  void wait(double seconds) { time_s_ += seconds; }
 
   // Drives straight ahead (with the noise model's drift); stops at the first contact.
   MotionOutcome advance(double distance_m);
@@ -75,9 +81,13 @@ class SimRobot {
   Odometry odometry_;
   bool collided_ = false;
   double true_rotation_rad_ = 0.0;
+  double time_s_ = 0.0;
 };
 
-// True when a disk of `radius_m` centred at p overlaps a wall or box.
+// True when a disk of `radius_m` centred at p overlaps a static obstacle (wall, box, cylinder,
+// table footprint).
 bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m);
+// The same, or a person where the people are at `time_s`.
+bool disk_collides(const World& world, const Eigen::Vector2d& p, double radius_m, double time_s);
 
 }  // namespace omninav::sim

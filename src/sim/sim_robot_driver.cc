@@ -18,8 +18,10 @@ SimRobotDriver::SimRobotDriver(const World& world, const Calibration& calib,
 }
 
 cv::Mat SimRobotDriver::capture() {
-  min_clearance_m_ = std::min(min_clearance_m_, clearance_m(world_, robot_.true_pose().position_m));
-  return renderer_.render(robot_.true_pose(), image_seed_++);
+  const double t = robot_.time_s();
+  min_clearance_m_ =
+      std::min(min_clearance_m_, clearance_m(world_, robot_.true_pose().position_m, t));
+  return renderer_.render(robot_.true_pose(), image_seed_++, t);
 }
 
 bool SimRobotDriver::advance(double distance_m) {

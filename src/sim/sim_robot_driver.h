@@ -7,7 +7,8 @@
 namespace omninav::sim {
 
 // The simulated robot behind the navigator's Robot interface: images rendered from the true pose
-// (a fresh noise seed per image), odometry from SimRobot, advance stopped by collisions.
+// (a fresh noise seed per image) at the simulation time (SimRobot::time_s: the world's people
+// where they are then), odometry from SimRobot, advance stopped by collisions.
 class SimRobotDriver : public Robot {
  public:
   SimRobotDriver(const World& world, const Calibration& calib, const RenderOptions& render,
@@ -17,7 +18,12 @@ class SimRobotDriver : public Robot {
   double odometry_distance_m() const override { return robot_.odometry().distance_m; }
   double odometry_rotation_rad() const override { return robot_.odometry().rotation_rad; }
   bool advance(double distance_m) override;
-  void rotate(double angle_rad) override { robot_.rotate(angle_rad); }
+  // The navigator turns once per stop, after measuring there: the stop's time (the world's
+  // stop_time_s) is counted here, then the turn's.
+  void rotate(double angle_rad) override {
+    robot_.wait(world_.stop_time_s);
+    robot_.rotate(angle_rad);
+  }
 
   // Ground truth, for the judge and the report only.
   const SimRobot& truth() const { return robot_; }

@@ -63,6 +63,98 @@ start: {position: [0.0, 0.0], heading_deg: 90}
   EXPECT_NEAR(m.executed, 2.0 - 0.25 * std::sqrt(2.0) - 0.25, 2e-3);
 }
 
+const char* kOpenFloor = R"(name: open
+floor: {albedo: 0.3}
+ceiling: {height: 2.5}
+walls:
+  - {from: [-3, -3], to: [3, -3]}
+start: {position: [0.0, 0.0], heading_deg: 90}
+)";
+
+TEST(SimRobot, CollidesWithCylindersAndUnderNoTable) {
+  const World world = parse_world(std::string(kOpenFloor) + R"(cylinders:
+  - {center: [0.0, 2.0], radius: 0.2, height: 1.0}
+tables:
+  - {center: [2.0, 2.0], size: [1.0, 1.0], height: 0.7}
+)",
+                                  "objects.yaml");
+  EXPECT_TRUE(disk_collides(world, {0.0, 1.6}, 0.25));
+  EXPECT_FALSE(disk_collides(world, {0.0, 1.5}, 0.25));
+  // The middle of the table, far from its legs, is an obstacle: the robot fits under nothing.
+  EXPECT_TRUE(disk_collides(world, {2.0, 2.0}, 0.1));
+  EXPECT_TRUE(disk_collides(world, {2.0, 1.3}, 0.25));
+  SimRobot robot(world, no_noise(), 3);
+  const MotionOutcome m = robot.advance(3.0);
+  EXPECT_TRUE(m.collided);
+  EXPECT_NEAR(m.executed, 2.0 - 0.2 - 0.25, 2e-3);
+  SimRobot sideways(world, no_noise(), 3);
+  sideways.rotate(-M_PI / 2);  // face +x, toward the table's side 1.5 m away, under its top
+  sideways.advance(0.5);
+  sideways.rotate(M_PI / 2);
+  const MotionOutcome under = sideways.advance(2.0);  // along x = 0.5 up to y = 2: clear of both
+  EXPECT_FALSE(under.collided);
+  sideways.rotate(-M_PI / 2);
+  EXPECT_NEAR(sideways.advance(2.0).executed, 1.5 - 0.5 - 0.25, 2e-3);  // stops at the top's edge
+}
+
+TEST(SimRobot, KeepsTheSimulationClock) {
+  World world = parse_world(kOpenFloor, "open.yaml");
+  world.robot_speed_mps = 0.5;
+  world.robot_turn_rate_rad_s = M_PI / 4;
+  SimRobot robot(world, no_noise(), 3);
+  EXPECT_EQ(robot.time_s(), 0.0);
+  robot.advance(1.0);
+  EXPECT_NEAR(robot.time_s(), 2.0, 1e-12);
+  robot.rotate(-M_PI / 2);
+  EXPECT_NEAR(robot.time_s(), 4.0, 1e-12);
+  robot.wait(1.5);
+  EXPECT_NEAR(robot.time_s(), 5.5, 1e-12);
+  // A drive cut short by a contact takes only the distance driven.
+  robot.rotate(-M_PI / 2);  // face -y, toward the wall
+  const double before = robot.time_s();
+  const MotionOutcome m = robot.advance(10.0);
+  EXPECT_TRUE(m.collided);
+  EXPECT_NEAR(robot.time_s() - before, m.executed / 0.5, 1e-9);
+}
+
+TEST(SimRobot, PeopleCountWhereTheyAreWhileTheRobotDrives) {
+  // A person crossing the robot's way 2 m ahead, from x = -2 to x = 2 at 1 m/s: at x = 0 at
+  // t = 2 s. The robot at 0.4 m/s is there (y = 2 - 0.5) at t = 3.75 s: the person has passed
+  // (and is back at x = 1 when the robot, after 2 m, stops at t = 5 s).
+  const std::string person = R"(people:
+  - {path: [[-2.0, 2.0], [2.0, 2.0]], speed: 1.0, radius: 0.25}
+)";
+  const World world = parse_world(std::string(kOpenFloor) + person, "people.yaml");
+  EXPECT_TRUE(disk_collides(world, {0.0, 2.0}, 0.25, 2.0));
+  EXPECT_FALSE(disk_collides(world, {0.0, 2.0}, 0.25, 0.0));
+  EXPECT_FALSE(disk_collides(world, {0.0, 2.0}, 0.25));  // static: people are not in it
+  {
+    SimRobot robot(world, no_noise(), 3);
+    EXPECT_FALSE(robot.advance(2.0).collided);
+  }
+  {
+    // Waiting 1 s first puts the robot on the person's way back (at x = 0 again at t = 6 s).
+    SimRobot robot(world, no_noise(), 3);
+    robot.wait(1.0);
+    const MotionOutcome m = robot.advance(3.0);
+    EXPECT_TRUE(m.collided);
+    EXPECT_LT(m.executed, 2.0);
+    const double t = robot.time_s();
+    // At the contact (refined to a millimetre of the drive; the person walks 2.5 mm meanwhile).
+    EXPECT_LT(clearance_m(world, robot.true_pose().position_m, t), world.robot_radius_m + 5e-3);
+    EXPECT_GE(clearance_m(world, robot.true_pose().position_m, t), world.robot_radius_m - 1e-9);
+  }
+  {
+    // Standing still while the person walks through the robot is no collision.
+    World standing = world;
+    standing.start.position_m = {0.0, 2.3};
+    SimRobot robot(standing, no_noise(), 3);
+    robot.wait(2.0);  // the person now overlaps the robot disk
+    robot.rotate(0.5);
+    EXPECT_FALSE(robot.collided());
+  }
+}
+
 TEST(SimRobot, NoisyOdometryIsUnbiasedAndReproducible) {
   const World world = load_world("corridor_20m");
   MotionNoiseOptions noise;  // defaults
