@@ -20,6 +20,9 @@ struct GenerateArgs {
   int count = 10;
   std::uint64_t seed = 0;
   std::string out;
+  double clutter = 0.0;
+  int people = 0;
+  bool no_wall_features = false;
 };
 
 std::string kind_label(const sim::GeneratedWorld& g) {
@@ -48,14 +51,32 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
   if (!std::filesystem::is_directory(dir)) {
     throw InputError("worlds generate: --out: cannot create directory '" + args.out + "'");
   }
+  if (!(args.clutter >= 0.0 && args.clutter <= 20.0)) {
+    throw InputError("worlds generate: --clutter: must be in [0, 20] obstacles per 10 m (got " +
+                     std::to_string(args.clutter) + ")");
+  }
+  if (args.people < 0 || args.people > static_cast<int>(sim::kMaxPeople)) {
+    throw InputError("worlds generate: --people: must be in [0, " +
+                     std::to_string(sim::kMaxPeople) + "] (got " + std::to_string(args.people) +
+                     ")");
+  }
+  sim::WorldGeneratorOptions options;
+  options.clutter_per_10m = args.clutter;
+  options.people = args.people;
+  options.wall_features = !args.no_wall_features;
+  // Named on every file's first line when not the default, so a file says how it was made.
+  std::ostringstream extra_flags;
+  if (args.clutter > 0.0) extra_flags << " --clutter " << args.clutter;
+  if (args.people > 0) extra_flags << " --people " << args.people;
+  if (args.no_wall_features) extra_flags << " --no-wall-features";
   std::map<std::string, int> kinds;
   int with_boxes = 0;
   double shortest = 0.0, longest = 0.0, sum = 0.0;
   for (int i = 0; i < args.count; ++i) {
-    const sim::GeneratedWorld g = sim::generate_world(i, args.seed);
+    const sim::GeneratedWorld g = sim::generate_world(i, args.seed, options);
     std::ostringstream header;
     header << std::fixed << std::setprecision(2) << "# omninav worlds generate --seed " << args.seed
-           << ": world " << i << ", " << kind_label(g) << ", legs "
+           << extra_flags.str() << ": world " << i << ", " << kind_label(g) << ", legs "
            << joined(g.leg_lengths_m, " + ") << " m, widths " << joined(g.widths_m, " / ")
            << " m, shortest free path " << g.shortest_path_m << " m\n";
     write_text_atomically(dir / (g.world.name + ".yaml"),
@@ -63,8 +84,12 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
     std::ostringstream line;  // formatted apart, so that io.out keeps its flags
     line << std::left << std::setw(12) << g.world.name << std::setw(11) << kind_label(g)
          << std::setw(17) << ("length " + joined({g.length_m}, "") + " m") << std::setw(20)
-         << ("widths " + joined(g.widths_m, "/") + " m") << "boxes " << g.world.boxes.size()
-         << "  shortest free path " << joined({g.shortest_path_m}, "") << " m\n";
+         << ("widths " + joined(g.widths_m, "/") + " m") << "boxes " << g.world.boxes.size();
+    if (args.clutter > 0.0) {
+      line << "  cylinders " << g.world.cylinders.size() << "  tables " << g.world.tables.size();
+    }
+    if (args.people > 0) line << "  people " << g.world.people.size();
+    line << "  shortest free path " << joined({g.shortest_path_m}, "") << " m\n";
     io.out << line.str();
     ++kinds[std::string(sim::corridor_kind_name(g.kind))];
     with_boxes += !g.world.boxes.empty();
@@ -122,6 +147,15 @@ void add_worlds_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   // --out is checked in run_generate (as render does), so a mistyped option is reported as such.
   generate->add_option("--out", gen->out, "Output directory (created if missing)");
+  generate
+      ->add_option("--clutter", gen->clutter,
+                   "Obstacles per 10 m of corridor: pillars, bins, tables, chairs (a free path "
+                   "to a goal is kept)")
+      ->capture_default_str();
+  generate->add_option("--people", gen->people, "People per world walking across the corridor")
+      ->capture_default_str();
+  generate->add_flag("--no-wall-features", gen->no_wall_features,
+                     "No doors, posters or baseboards: plain walls");
   generate->callback([gen, &io]() { run_generate(*gen, io); });
 }
 

@@ -274,6 +274,113 @@ std::optional<Box> place_box(const World& world, const Layout& layout, Rng& rng,
   return std::nullopt;
 }
 
+// A random point on a random leg (chosen in proportion to its length): t along, s across.
+struct LegPoint {
+  const Leg* leg;
+  double t, s;
+};
+
+LegPoint random_leg_point(const Layout& layout, Rng& rng, double margin_along,
+                          double margin_across) {
+  double total = 0.0;
+  for (const Leg& leg : layout.legs) total += leg.length_m;
+  double pick = rng.uniform(0.0, total);
+  size_t li = 0;
+  while (li + 1 < layout.legs.size() && pick > layout.legs[li].length_m) {
+    pick -= layout.legs[li].length_m;
+    ++li;
+  }
+  const Leg& leg = layout.legs[li];
+  const double half = std::max(0.0, 0.5 * leg.width_m - margin_across);
+  return {&leg, rng.uniform(margin_along, std::max(margin_along, leg.length_m - margin_along)),
+          rng.uniform(-half, half)};
+}
+
+Eigen::Vector2d leg_point(const Leg& leg, double t, double s) {
+  const Eigen::Vector2d left(-leg.dir.y(), leg.dir.x());
+  return leg.origin + t * leg.dir + s * left;
+}
+
+// Clutter (WorldGeneratorOptions::clutter_per_10m): each obstacle drawn until the world keeps a
+// free path to a goal.
+void place_clutter(World& w, const Layout& layout, double length_m, Rng& rng,
+                   const WorldGeneratorOptions& o) {
+  const long count = std::lround(o.clutter_per_10m * length_m / 10.0);
+  for (long k = 0; k < count; ++k) {
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      const int kind = rng.integer(0, 3);
+      Cylinder cylinder;
+      Table table;
+      double extent = 0.0;  // radius of a circle around the centre holding the obstacle
+      if (kind <= 1) {
+        cylinder.radius_m = mm(kind == 0 ? rng.uniform(0.12, 0.25) : rng.uniform(0.15, 0.25));
+        cylinder.height_m = kind == 0 ? w.ceiling_height_m : mm(rng.uniform(0.5, 0.9));
+        cylinder.albedo = hundredth(rng.uniform(0.4, 0.7));
+        extent = cylinder.radius_m;
+      } else {
+        if (kind == 2) {
+          table.size_m = {mm(rng.uniform(0.8, 1.6)), mm(rng.uniform(0.6, 0.9))};
+          table.height_m = mm(rng.uniform(0.72, 0.76));
+        } else {
+          const double side = mm(rng.uniform(0.40, 0.50));
+          table.size_m = {side, side};
+          table.height_m = 0.45;
+          table.leg_radius_m = 0.015;
+        }
+        table.yaw_rad = mm(rng.uniform(-20.0, 20.0)) * kRadPerDeg;
+        table.albedo = hundredth(rng.uniform(0.4, 0.7));
+        extent = 0.5 * table.size_m.norm();
+      }
+      const LegPoint at = random_leg_point(layout, rng, extent, extent + 0.05);
+      const Eigen::Vector2d centre = fine(leg_point(*at.leg, at.t, at.s));
+      bool ok = (centre - w.start.position_m).norm() >= o.min_box_start_distance_m + extent &&
+                clearance_m(w, centre) >= extent + 0.05;
+      for (const Goal& g : w.goals) {
+        ok = ok && (centre - g.position).norm() >= g.radius_m + extent + 0.3;
+      }
+      if (!ok) continue;
+      if (kind <= 1) {
+        cylinder.center = centre;
+        w.cylinders.push_back(cylinder);
+      } else {
+        table.center = centre;
+        w.tables.push_back(table);
+      }
+      if (shortest_free_path_m(w, w.start.position_m, w.robot_radius_m, o.path_cell_m)) break;
+      if (kind <= 1) {
+        w.cylinders.pop_back();
+      } else {
+        w.tables.pop_back();
+      }
+    }
+  }
+}
+
+// People (WorldGeneratorOptions::people) walking across the corridor.
+void place_people(World& w, const Layout& layout, Rng& rng, const WorldGeneratorOptions& o) {
+  const std::vector<Segment2> obstacles = obstacle_segments(w);
+  for (int k = 0; k < o.people; ++k) {
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      Person person;
+      person.radius_m = mm(rng.uniform(0.2, 0.3));
+      person.speed_mps = mm(rng.uniform(0.5, 1.4));
+      person.height_m = mm(rng.uniform(1.5, 1.85));
+      person.albedo = hundredth(rng.uniform(0.3, 0.6));
+      const LegPoint at = random_leg_point(layout, rng, 0.5, 0.0);
+      const double half = 0.5 * at.leg->width_m - person.radius_m - 0.1;
+      if (half <= 0.0) continue;
+      person.path = {fine(leg_point(*at.leg, at.t, -half)), fine(leg_point(*at.leg, at.t, half))};
+      person.start_offset_m = mm(rng.uniform(0.0, 2.0 * person.path_length_m()));
+      const bool clear =
+          segment_is_clear(person.path[0], person.path[1], obstacles, person.radius_m) &&
+          distance_to_segment(w.start.position_m, person.path[0], person.path[1]) >= 1.5;
+      if (!clear) continue;
+      w.people.push_back(person);
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::string_view corridor_kind_name(CorridorKind kind) {
@@ -325,6 +432,9 @@ void WorldGeneratorOptions::check() const {
   require(max_stops_path_factor > 0 && stop_advance_m > 0 && max_stops_margin >= 0, "max_stops_*",
           "factor and advance must be > 0, margin >= 0");
   require(path_cell_m > 0 && path_cell_m <= 0.2, "path_cell_m", "must be in (0, 0.2]");
+  require(clutter_per_10m >= 0 && clutter_per_10m <= 20, "clutter_per_10m", "must be in [0, 20]");
+  require(people >= 0 && people <= static_cast<int>(kMaxPeople), "people",
+          "must be in [0, " + std::to_string(kMaxPeople) + "]");
 }
 
 GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGeneratorOptions& o) {
@@ -390,6 +500,13 @@ GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGenerato
     for (int b = 0; b < boxes; ++b) {
       if (const auto box = place_box(w, layout, rng, o)) w.boxes.push_back(*box);
     }
+  }
+  if (!o.wall_features) w.panels.clear();
+  if (o.clutter_per_10m > 0.0 || o.people > 0) {
+    // A stream of their own: the walls, doors and boxes are those drawn without them.
+    Rng extra(splitmix64(splitmix64(seed ^ 0x5DEECE66Dull) ^ static_cast<std::uint64_t>(index)));
+    place_clutter(w, layout, g.length_m, extra, o);
+    place_people(w, layout, extra, o);
   }
 
   const std::optional<double> path =

@@ -65,6 +65,24 @@ struct WorldGeneratorOptions {
   double min_box_goal_distance_m = 1.5;
   double min_box_junction_distance_m = 1.0;
 
+  // Clutter (`worlds generate --clutter N`): about N obstacles per 10 m of corridor (round(N x
+  // length / 10 m)), each a pillar (cylinder r 0.12-0.25 m to the ceiling), a bin (cylinder
+  // r 0.15-0.25 m, 0.5-0.9 m tall), a table (0.8-1.6 x 0.6-0.9 m, 0.72-0.76 m, yaw within
+  // +-20 deg) or a chair (a table 0.40-0.50 m square, 0.45 m, legs r 0.015 m), in equal shares,
+  // anywhere across a leg, inside the walls, min_box_start_distance_m from the start and clear of
+  // the goal disks by 0.3 m. An obstacle is kept only if shortest_free_path_m still finds a path
+  // to a goal (otherwise redrawn, at most 50 draws each). Drawn from a stream of their own, so
+  // the rest of the world is the one drawn without them.
+  double clutter_per_10m = 0.0;
+  // People (`--people N`): N people walking across a random leg from wall to wall (0.1 m from
+  // each), speed 0.5-1.4 m/s, radius 0.2-0.3 m, height 1.5-1.85 m, albedo 0.3-0.6, a random
+  // start along their way; their way keeps its radius from every static obstacle and 1.5 m from
+  // the start (at most 50 draws each; a person with no such way is left out).
+  int people = 0;
+  // false (`--no-wall-features`): no doors, posters or baseboards, plain walls (drawn and then
+  // dropped, so the rest of the world is unchanged).
+  bool wall_features = true;
+
   double robot_radius_m = 0.25;
   double goal_radius_m = 1.0;
   double goal_setback_min_m = 1.3;

@@ -440,5 +440,68 @@ TEST(ShortestFreePath, SegmentClearance) {
   EXPECT_FALSE(segment_is_clear({0.0, 2.0}, {2.0, 2.0}, wall, 1.01));
 }
 
+// --clutter, --people and --no-wall-features: the rest of the world as drawn without them, a
+// free path to a goal kept, and files that read back to the same world.
+TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
+  WorldGeneratorOptions cluttered;
+  cluttered.clutter_per_10m = 3.0;
+  cluttered.people = 2;
+  WorldGeneratorOptions plain_walls;
+  plain_walls.wall_features = false;
+  int cylinders = 0, tables = 0, people = 0;
+  for (int i = 0; i < 9; ++i) {
+    SCOPED_TRACE(i);
+    const GeneratedWorld base = generate_world(i, 5);
+    const GeneratedWorld g = generate_world(i, 5, cluttered);
+    const World& w = g.world;
+    // The same corridor, doors and boxes.
+    ASSERT_EQ(w.walls.size(), base.world.walls.size());
+    for (size_t k = 0; k < w.walls.size(); ++k) EXPECT_EQ(w.walls[k].to, base.world.walls[k].to);
+    EXPECT_EQ(w.panels.size(), base.world.panels.size());
+    EXPECT_EQ(w.boxes.size(), base.world.boxes.size());
+    // About 3 obstacles per 10 m (a few may find no place that keeps a path).
+    const size_t objects = w.cylinders.size() + w.tables.size();
+    EXPECT_LE(objects, static_cast<size_t>(std::lround(3.0 * g.length_m / 10.0)));
+    EXPECT_GE(objects, static_cast<size_t>(std::lround(3.0 * g.length_m / 10.0)) / 2);
+    cylinders += static_cast<int>(w.cylinders.size());
+    tables += static_cast<int>(w.tables.size());
+    people += static_cast<int>(w.people.size());
+    // A free path to a goal, the start clear, the people's ways clear of the start.
+    const auto path = shortest_free_path_m(w, w.start.position_m, w.robot_radius_m);
+    ASSERT_TRUE(path.has_value());
+    EXPECT_NEAR(*path, g.shortest_path_m, 1e-9);
+    EXPECT_GE(g.shortest_path_m, base.shortest_path_m - 1e-9);
+    EXPECT_GT(clearance_m(w, w.start.position_m), w.robot_radius_m);
+    for (const Person& p : w.people) {
+      EXPECT_GE(distance_to_segment(w.start.position_m, p.path[0], p.path[1]), 1.5);
+      EXPECT_GT(clearance_m(w, p.path[0]), p.radius_m);
+      EXPECT_GT(clearance_m(w, p.path[1]), p.radius_m);
+    }
+    // The file reads back to the same world.
+    const World back = parsed(w);
+    EXPECT_EQ(world_to_yaml(back), world_to_yaml(w));
+    EXPECT_EQ(back.cylinders.size(), w.cylinders.size());
+    EXPECT_EQ(back.tables.size(), w.tables.size());
+    EXPECT_EQ(back.people.size(), w.people.size());
+    // Deterministic.
+    EXPECT_EQ(world_to_yaml(generate_world(i, 5, cluttered).world), world_to_yaml(w));
+
+    const GeneratedWorld plain = generate_world(i, 5, plain_walls);
+    EXPECT_TRUE(plain.world.panels.empty());
+    EXPECT_EQ(plain.world.walls.size(), base.world.walls.size());
+    EXPECT_EQ(plain.world.boxes.size(), base.world.boxes.size());
+    EXPECT_NEAR(plain.shortest_path_m, base.shortest_path_m, 1e-9);
+  }
+  EXPECT_GT(cylinders, 0);
+  EXPECT_GT(tables, 0);
+  EXPECT_EQ(people, 2 * 9);  // every corridor has room for someone to cross it
+  WorldGeneratorOptions bad;
+  bad.clutter_per_10m = -1.0;
+  EXPECT_THROW(generate_world(0, 5, bad), InputError);
+  bad = {};
+  bad.people = 1000;
+  EXPECT_THROW(generate_world(0, 5, bad), InputError);
+}
+
 }  // namespace
 }  // namespace omninav::sim
