@@ -30,6 +30,7 @@ struct RenderArgs {
   double blur = sim::RenderOptions{}.blur_sigma_px;
   int spp = sim::RenderOptions{}.samples_per_pixel;
   uint64_t seed = 0;
+  double time_s = 0.0;  // where the world's people are
   std::string conditions = "clean";
   bool noise_given = false;  // --noise on the line: it overrides the conditions' noise
 };
@@ -38,6 +39,9 @@ void run_render(const RenderArgs& args, const Streams& io) {
   if (args.out.empty()) throw InputError("render: --out is required");
   if (args.pose.empty() == args.poses_csv.empty()) {
     throw InputError("render: give exactly one of --pose X,Y,HEADING_DEG or --poses FILE.csv");
+  }
+  if (!(args.time_s >= 0.0 && args.time_s <= 1e7)) {
+    throw InputError("render: --time: must be in [0, 1e7] seconds");
   }
   sim::RenderOptions options = conditions_flag(sim::RenderOptions{}, args.conditions);
   if (args.noise_given) options.noise_sigma = args.noise;
@@ -70,7 +74,7 @@ void run_render(const RenderArgs& args, const Streams& io) {
 
   if (!args.pose.empty()) {
     OutputBatch outputs;
-    report::add_png(outputs, args.out, renderer.render(poses[0], args.seed));
+    report::add_png(outputs, args.out, renderer.render(poses[0], args.seed, args.time_s));
     outputs.commit();
     io.out << "wrote " << args.out << "\n";
     return;
@@ -86,7 +90,7 @@ void run_render(const RenderArgs& args, const Streams& io) {
     name << std::setw(6) << std::setfill('0') << i << ".png";
     // Each image gets its own noise; the sequence is reproducible from --seed.
     report::add_png(outputs, std::filesystem::path(args.out) / name.str(),
-                    renderer.render(poses[i], args.seed + i));
+                    renderer.render(poses[i], args.seed + i, args.time_s));
     io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
   }
   outputs.commit();
@@ -118,6 +122,9 @@ void add_render_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--spp", args->spp, "Samples per pixel: 1, 4 or 16")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Noise seed (image i of --poses uses seed + i)")
       ->check(seed_value())
+      ->capture_default_str();
+  cmd->add_option("--time", args->time_s,
+                  "Simulation time, seconds: where the world's people are (README, World file)")
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->callback([args, cmd, &io]() {
