@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "common/error.h"
@@ -53,7 +54,8 @@ struct LightMap {
     return t > 0.0f ? std::min(t, static_cast<float>(n - 1)) : 0.0f;
   }
 
-  float sample(float u, float v) const {
+  // Inlined into the per-sample shading (the compiler would call it otherwise, at a cost).
+  [[gnu::always_inline]] float sample(float u, float v) const {
     const float fu = texel_coordinate((u - u0) * inv_texel, nu);
     const float fv = texel_coordinate((v - v0) * inv_texel, nv);
     const int iu = std::min(static_cast<int>(fu), nu - 2 < 0 ? 0 : nu - 2);
@@ -566,7 +568,40 @@ inline float texture_factor(float contrast, float a, float b, float footprint_m)
   return 1.0f + contrast * n;
 }
 
+// trace() for the cylinders' sides and top disks, out of line so that trace(), the default
+// worlds' path, stays as it was.
+[[gnu::noinline]] void trace_round(const Scene& scene, float ox, float oy, float oz, float dx,
+                                   float dy, float dz, Hit& hit) {
+  for (size_t i = 0; i < scene.cylinders.size(); ++i) {
+    const CylinderSide& c = scene.cylinders[i];
+    float t, t_exit;
+    if (!cylinder_crossings(c, ox, oy, dx, dy, t, t_exit)) continue;
+    if (!(t > 0.0f && t < hit.t)) continue;  // only the outside is ever seen
+    const float z = oz + t * dz;
+    if (z < c.z0 || z > c.z1) continue;
+    hit.t = t;
+    hit.kind = kCylinder;
+    hit.index = static_cast<int>(i);
+  }
+  if (dz != 0.0f) {
+    for (size_t i = 0; i < scene.disks.size(); ++i) {
+      const Disk& k = scene.disks[i];
+      const float t = (k.z - oz) / dz;
+      if (!(t > 0.0f && t < hit.t)) continue;
+      const float lx = ox + t * dx - k.x, ly = oy + t * dy - k.y;
+      if (lx * lx + ly * ly <= k.r * k.r) {
+        hit.t = t;
+        hit.kind = kDisk;
+        hit.index = static_cast<int>(i);
+      }
+    }
+  }
+}
+
 // Nearest intersection of the ray o + t d (t > 0) with the scene.
+// kRound: the scene has cylinders or disks (chosen once per frame, so that samples in worlds
+// without any never test for them).
+template <bool kRound>
 inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, float dy, float dz) {
   Hit hit;
   if (dz < 0.0f) {
@@ -608,39 +643,44 @@ inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, flo
       }
     }
   }
-  for (size_t i = 0; i < scene.cylinders.size(); ++i) {
-    const CylinderSide& c = scene.cylinders[i];
-    float t, t_exit;
-    if (!cylinder_crossings(c, ox, oy, dx, dy, t, t_exit)) continue;
-    if (!(t > 0.0f && t < hit.t)) continue;  // only the outside is ever seen
-    const float z = oz + t * dz;
-    if (z < c.z0 || z > c.z1) continue;
-    hit.t = t;
-    hit.kind = kCylinder;
-    hit.index = static_cast<int>(i);
-  }
-  if (dz != 0.0f) {
-    for (size_t i = 0; i < scene.disks.size(); ++i) {
-      const Disk& k = scene.disks[i];
-      const float t = (k.z - oz) / dz;
-      if (!(t > 0.0f && t < hit.t)) continue;
-      const float lx = ox + t * dx - k.x, ly = oy + t * dy - k.y;
-      if (lx * lx + ly * ly <= k.r * k.r) {
-        hit.t = t;
-        hit.kind = kDisk;
-        hit.index = static_cast<int>(i);
-      }
-    }
-  }
+  if constexpr (kRound) trace_round(scene, ox, oy, oz, dx, dy, dz, hit);
   return hit;
+}
+
+// shade() for a cylinder's side or top disk at (x, y, z), kept out of line so that shade(), the
+// default worlds' path, stays as small as it was.
+[[gnu::noinline]] float shade_round(const Scene& scene, const Hit& hit, float x, float y, float z,
+                                    float dx, float dy, float dz, const SurfaceEffects& fx,
+                                    float path_m) {
+  // As shade()'s texture: the footprint is the pixel's angular size times the distance, stretched
+  // by the obliquity.
+  const auto texture = [&](float a, float b, float plane_offset, float cos_incidence) {
+    if (fx.texture_contrast <= 0.0f) return 1.0f;
+    const float footprint =
+        (path_m + hit.t) * fx.pixel_angle_rad / std::max(std::abs(cos_incidence), 0.05f);
+    return texture_factor(fx.texture_contrast, a + 7.3f * plane_offset, b + 11.9f * plane_offset,
+                          footprint);
+  };
+  if (hit.kind == kDisk) {
+    const Disk& k = scene.disks[hit.index];
+    return k.albedo * texture(x, y, k.z, dz) * scene.maps[k.lightmap].sample(x - k.x, y - k.y);
+  }
+  // Texture coordinates: arc length and height (the plane offset tells cylinders apart).
+  const CylinderSide& c = scene.cylinders[hit.index];
+  const float nx = (x - c.x) / c.r, ny = (y - c.y) / c.r;
+  const float arc = (std::atan2(ny, nx) + static_cast<float>(M_PI)) * c.r;
+  return c.albedo * texture(arc, z, 0.37f * c.x + 0.61f * c.y, dx * nx + dy * ny) *
+         scene.maps[c.lightmap].sample(arc, z);
 }
 
 // Radiance (albedo times irradiance) at a hit of the unit ray o + t d; `quad_side` says which
 // side of each quad o is on (nullptr: decided here from o). `path_m` is the distance the ray
 // travelled before o (a reflection's), for the texture's footprint.
-inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float oz, float dx,
-                   float dy, float dz, const unsigned char* quad_side, const SurfaceEffects& fx,
-                   float path_m = 0.0f) {
+template <bool kRound>
+[[gnu::always_inline]] inline float shade(const Scene& scene, const Hit& hit, float ox, float oy,
+                                          float oz, float dx, float dy, float dz,
+                                          const unsigned char* quad_side, const SurfaceEffects& fx,
+                                          float path_m = 0.0f) {
   const float x = ox + hit.t * dx, y = oy + hit.t * dy;
   // The texture at plane coordinates (a, b) and, to tell parallel planes apart, the plane's
   // offset along its normal. The pixel's footprint on the surface is its angular size times the
@@ -685,20 +725,12 @@ inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float
       return r.albedo * texture(x, y, r.z, dz) *
              scene.maps[r.lightmap].sample(r.cx * lx + r.sx * ly, -r.sx * lx + r.cx * ly);
     }
-    case kCylinder: {
-      // Texture coordinates: arc length and height (the plane offset tells cylinders apart).
-      const CylinderSide& c = scene.cylinders[hit.index];
-      const float z = oz + hit.t * dz;
-      const float nx = (x - c.x) / c.r, ny = (y - c.y) / c.r;
-      const float arc = (std::atan2(ny, nx) + static_cast<float>(M_PI)) * c.r;
-      return c.albedo * texture(arc, z, 0.37f * c.x + 0.61f * c.y, dx * nx + dy * ny) *
-             scene.maps[c.lightmap].sample(arc, z);
-    }
-    case kDisk: {
-      const Disk& k = scene.disks[hit.index];
-      return k.albedo * texture(x, y, k.z, dz) * scene.maps[k.lightmap].sample(x - k.x, y - k.y);
-    }
     default:
+      if constexpr (kRound) {
+        if (hit.kind == kCylinder || hit.kind == kDisk) {
+          return shade_round(scene, hit, x, y, oz + hit.t * dz, dx, dy, dz, fx, path_m);
+        }
+      }
       return 0.0f;
   }
 }
@@ -706,14 +738,16 @@ inline float shade(const Scene& scene, const Hit& hit, float ox, float oy, float
 // The radiance a sample sees: the surface it hits and, on a glossy floor, `floor_gloss` times
 // what the ray mirrored about the floor plane sees from the hit point (a mirror reflection,
 // anti-aliased by the pixel's samples only).
+template <bool kRound>
 inline float sample_radiance(const Scene& scene, float ox, float oy, float oz, float dx, float dy,
                              float dz, const unsigned char* quad_side, const SurfaceEffects& fx) {
-  const Hit hit = trace(scene, ox, oy, oz, dx, dy, dz);
-  float v = shade(scene, hit, ox, oy, oz, dx, dy, dz, quad_side, fx);
+  const Hit hit = trace<kRound>(scene, ox, oy, oz, dx, dy, dz);
+  float v = shade<kRound>(scene, hit, ox, oy, oz, dx, dy, dz, quad_side, fx);
   if (fx.floor_gloss > 0.0f && hit.kind == kFloor) {
     const float hx = ox + hit.t * dx, hy = oy + hit.t * dy;
-    const Hit mirrored = trace(scene, hx, hy, 0.0f, dx, dy, -dz);
-    v += fx.floor_gloss * shade(scene, mirrored, hx, hy, 0.0f, dx, dy, -dz, nullptr, fx, hit.t);
+    const Hit mirrored = trace<kRound>(scene, hx, hy, 0.0f, dx, dy, -dz);
+    v += fx.floor_gloss *
+         shade<kRound>(scene, mirrored, hx, hy, 0.0f, dx, dy, -dz, nullptr, fx, hit.t);
   }
   return v;
 }
@@ -892,27 +926,38 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
   cv::Mat out(cam.height_px(), cam.width_px(), CV_32FC1, cv::Scalar(0));
   const float gain = static_cast<float>(255.0 * options.exposure * exposure_factor / traces);
   const Eigen::Vector3f* ray_data = rays.data();
+  // The rows, traced with or without the cylinders and disks: one instantiation each, so that
+  // samples in worlds without any never test for them (the render bench's cost stays within a
+  // few per cent of what it was).
+  const auto trace_rows = [&](auto round_tag) {
+    constexpr bool kRound = decltype(round_tag)::value;
 #pragma omp parallel for schedule(dynamic, 8)
-  for (int row = 0; row < cam.height_px(); ++row) {
-    float* dst = out.ptr<float>(row);
-    for (int p = row_begin[row]; p < row_begin[row + 1]; ++p) {
-      // Trace j: sample position j mod samples_per_pixel (a pixel at the annulus' rim may have
-      // fewer valid ones: the missing ones count as black, coverage) at step j mod blur_steps.
-      float sum = 0.0f;
-      const int samples = sample_begin[p + 1] - sample_begin[p];
-      for (int j = 0; j < traces; ++j) {
-        const int k = j % options.samples_per_pixel;
-        if (k >= samples) continue;
-        const Origin& o = origins[j % blur_steps];
-        const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
-        const Eigen::Vector3f d = world_from_cam_rotation * r;
-        sum +=
-            sample_radiance(frame, o.x, o.y, o.z, d.x(), d.y(), d.z(), o.quad_side.data(), effects);
+    for (int row = 0; row < cam.height_px(); ++row) {
+      float* dst = out.ptr<float>(row);
+      for (int p = row_begin[row]; p < row_begin[row + 1]; ++p) {
+        // Trace j: sample position j mod samples_per_pixel (a pixel at the annulus' rim may have
+        // fewer valid ones: the missing ones count as black, coverage) at step j mod blur_steps.
+        float sum = 0.0f;
+        const int samples = sample_begin[p + 1] - sample_begin[p];
+        for (int j = 0; j < traces; ++j) {
+          const int k = j % options.samples_per_pixel;
+          if (k >= samples) continue;
+          const Origin& o = origins[j % blur_steps];
+          const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
+          const Eigen::Vector3f d = world_from_cam_rotation * r;
+          sum += sample_radiance<kRound>(frame, o.x, o.y, o.z, d.x(), d.y(), d.z(),
+                                         o.quad_side.data(), effects);
+        }
+        float v = gain * sum;
+        if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor
+        dst[pixel_col[p]] = std::min(255.0f, v);
       }
-      float v = gain * sum;
-      if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor
-      dst[pixel_col[p]] = std::min(255.0f, v);
     }
+  };
+  if (!frame.cylinders.empty() || !frame.disks.empty()) {
+    trace_rows(std::true_type{});
+  } else {
+    trace_rows(std::false_type{});
   }
   return out;
 }
