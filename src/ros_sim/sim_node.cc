@@ -142,6 +142,7 @@ void SimNode::tick(double dt) {
   if (moving && !moving_) errors_ = robot_.draw_motion_errors();  // a new motion
   moving_ = moving;
   const Eigen::Vector2d before = robot_.true_pose().position_m;
+  robot_.set_time_s(t_ - kStartS);  // people walk on the node's clock
   if (v != 0.0) robot_.advance_with(v * dt, errors_);
   if (w != 0.0) robot_.rotate_with(w * dt, errors_);
   t_ += dt;
@@ -194,17 +195,23 @@ void SimNode::publish(const ros::Time& stamp, bool image) {
     }
     camera_on = !camera_off_at_;
   }
-  if (image && camera_on) image_.publish(ros_bridge::image_message(frame(truth), stamp, "camera"));
+  if (image && camera_on) {
+    image_.publish(
+        ros_bridge::image_message(frame(truth, stamp.toSec() - kStartS), stamp, "camera"));
+  }
 }
 
-cv::Mat SimNode::frame(const Pose2& truth) {
+cv::Mat SimNode::frame(const Pose2& truth, double time_s) {
   // A robot standing still sees the same radiance: only the sensor's noise is new (Renderer::
-  // expose), which makes waiting cheap. Not with exposure jitter, which changes the radiance.
+  // expose), which makes waiting cheap. Not with exposure jitter, which changes the radiance, nor
+  // with people walking.
   const bool still = !still_radiance_.empty() && truth.position_m == still_pose_.position_m &&
                      truth.heading_rad == still_pose_.heading_rad;
-  if (renderer_.options().exposure_jitter > 0.0) return renderer_.render(truth, image_seed_++);
+  if (renderer_.options().exposure_jitter > 0.0 || !world_.people.empty()) {
+    return renderer_.render(truth, image_seed_++, time_s);
+  }
   if (!still) {
-    still_radiance_ = renderer_.render_radiance(truth);
+    still_radiance_ = renderer_.render_radiance(truth, time_s);
     still_pose_ = truth;
   }
   return renderer_.expose(still_radiance_.clone(), image_seed_++);

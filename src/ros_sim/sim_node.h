@@ -65,7 +65,7 @@ class SimNode {
   void publish(const ros::Time& stamp, bool image);
   void on_stop(const std::string& json);
   TruthSample truth_at(double t) const;
-  cv::Mat frame(const Pose2& truth);  // the camera's image at the true pose
+  cv::Mat frame(const Pose2& truth, double time_s);  // the camera's image at the true pose
   void finish(const std::string& why);
 
   SimNodeOptions options_;

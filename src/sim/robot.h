@@ -58,6 +58,8 @@ class SimRobot {
   double true_rotation_rad() const { return true_rotation_rad_; }  // turned in place, in all
   double time_s() const { return time_s_; }                        // simulation time
   void wait(double seconds) { time_s_ += seconds; }
+  // For a simulation that keeps its own clock (the ROS simulator, moving in physics ticks).
+  void set_time_s(double time_s) { time_s_ = time_s; }
 
   // Drives straight ahead (with the noise model's drift); stops at the first contact.
   MotionOutcome advance(double distance_m);
