@@ -84,6 +84,8 @@ if(OMNINAV_HAVE_ROS)
     LABELS unit)
   omninav_ros_target(process_bag_test)
 endif()
+omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
+  DEPS omninav::mapping LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc
   DEPS omninav::mapping LABELS unit)
 

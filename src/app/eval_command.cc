@@ -29,6 +29,7 @@ struct EvalArgs {
   std::string conditions = "clean";
   std::string faults;
   std::string motion = "auto";
+  std::string goal;  // empty: explore; "world": each world's goal nearest to its start
 };
 
 // The worlds: every *.yaml of a directory (in name order), or a comma-separated list of files and
@@ -93,6 +94,10 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   options.conditions = args.conditions;
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
   apply_motion_flag(args.motion, &options.motion);
+  if (!args.goal.empty() && args.goal != "world")
+    throw InputError("--goal: expected 'world' (each world's goal nearest to its start), got '" +
+                     args.goal + "'");
+  options.goal_world = args.goal == "world";
   options.check();
   const Calibration calib = load_calibration(args.calib);
   const std::vector<sim::World> worlds = load_worlds(args.worlds, args.limit);
@@ -129,9 +134,11 @@ void run_eval(const EvalArgs& args, const Streams& io) {
         dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
     OutputBatch outputs;
-    outputs.add_text(run_dir / "run.json",
-                     report::run_json(run, report::run_options_for(r.config, r.seed)));
-    report::add_topview_png(outputs, run_dir / "topview.png", run, world);
+    report::RunOptions run_options = report::run_options_for(r.config, r.seed);
+    run_options.goal = run.goal;
+    outputs.add_text(run_dir / "run.json", report::run_json(run, run_options));
+    report::add_topview_png(outputs, run_dir / "topview.png", run,
+                            report::world_for_goal(world, run.goal));
     outputs.commit();
   };
   const std::vector<report::EvalRecord> records =
@@ -173,6 +180,9 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
+  cmd->add_option("--goal", args->goal,
+                  "'world': each world's goal nearest to its start is the goal (success and SPL "
+                  "mean it); default: explore, any goal counts");
   cmd->callback([args, &io]() {
     naming_flags({{"eval options", "seeds", "--seeds"},
                   {"eval options", "jobs", "--jobs"},

@@ -8,6 +8,7 @@
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/text_parse.h"
 #include "common/units.h"
 #include "report/run_outputs.h"
 #include "report/sim_run.h"
@@ -27,7 +28,29 @@ struct RunArgs {
   std::string conditions = "clean";
   std::string faults;
   std::string motion = "auto";
+  std::string goal;  // empty: explore
 };
+
+// --goal X,Y[,R] (world frame, metres; R default 0.75 m) or 'world' (the world's goal nearest to
+// its start).
+std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& world) {
+  if (text.empty()) return std::nullopt;
+  if (text == "world") {
+    const std::optional<sim::Goal> g = report::nearest_goal(world);
+    if (!g) throw InputError("--goal world: world '" + world.name + "' has no goals");
+    return g;
+  }
+  const size_t fields = split_commas(text).size();
+  const auto v = fields == 2 || fields == 3 ? parse_numbers(text, fields) : std::nullopt;
+  if (!v || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) ||
+      (fields == 3 && !((*v)[2] > 0.0 && std::isfinite((*v)[2])))) {
+    throw InputError("--goal: expected X,Y[,R] (metres, R > 0) or 'world', got '" + text + "'");
+  }
+  sim::Goal g;
+  g.position = {(*v)[0], (*v)[1]};
+  if (fields == 3) g.radius_m = (*v)[2];
+  return g;
+}
 
 void run_run(const RunArgs& args, const Streams& io) {
   report::RunOptions options;
@@ -49,6 +72,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
 
   const sim::World world = sim::load_world(args.world);
+  options.goal = goal_flag(args.goal, world);
   const Calibration calib = load_calibration(args.calib);
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
@@ -69,13 +93,15 @@ void run_run(const RunArgs& args, const Streams& io) {
           io.out << r.odometry_events.size() << " odometry readings disbelieved, ";
         }
         if (r.bumped) io.out << "bumped, ";
+        if (r.early_stop) io.out << "stopped early, ";
         io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
                << " edge points, decision " << to_string(r.decision_status) << ", turn "
-               << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad
-               << " deg, at (" << std::setprecision(2) << s.true_end.position_m.x() << ", "
-               << s.true_end.position_m.y() << ") estimated (" << s.estimated_end.position_m.x()
-               << ", " << s.estimated_end.position_m.y() << "), clearance " << s.clearance_m
-               << " m, " << std::setprecision(0) << r.total_ms << " ms\n"
+               << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad << " deg ("
+               << to_string(r.decided_by) << "), at (" << std::setprecision(2)
+               << s.true_end.position_m.x() << ", " << s.true_end.position_m.y() << ") estimated ("
+               << s.estimated_end.position_m.x() << ", " << s.estimated_end.position_m.y()
+               << "), clearance " << s.clearance_m << " m, " << std::setprecision(0) << r.total_ms
+               << " ms\n"
                << std::flush;
       });
 
@@ -83,11 +109,16 @@ void run_run(const RunArgs& args, const Streams& io) {
   OutputBatch outputs;
   outputs.add_text(dir / "run.json", report::run_json(run, options));
   outputs.add_text(dir / "map.ply", report::map_ply(run));
-  report::add_topview_png(outputs, dir / "topview.png", run, world);
-  outputs.add_text(dir / "topview.svg", report::topview_svg(run, world));
+  const sim::World judged = report::world_for_goal(world, options.goal);  // its goal drawn
+  report::add_topview_png(outputs, dir / "topview.png", run, judged);
+  outputs.add_text(dir / "topview.svg", report::topview_svg(run, judged));
   outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
-  report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, world);
+  report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, judged);
   outputs.commit();
+  if (options.goal) {
+    io.out << "goal (" << std::setprecision(2) << std::fixed << options.goal->position.x() << ", "
+           << options.goal->position.y() << ") radius " << options.goal->radius_m << " m: ";
+  }
   io.out << (run.success     ? "success"
              : run.collision ? "collision"
                              : "goal not reached")
@@ -131,6 +162,9 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
   cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
+  cmd->add_option("--goal", args->goal,
+                  "Goal X,Y[,R] in the world frame (metres; R default 0.75), or 'world' (the "
+                  "world's goal nearest to the start); default: explore, any goal counts");
   cmd->callback([args, &io]() { run_run(*args, io); });
 }
 

@@ -1,6 +1,8 @@
 #include "mapping/navigator.h"
 
+#include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "common/units.h"
@@ -23,6 +25,29 @@ void NavigatorOptions::check() const {
   if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
     throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
   }
+  if (goal && !(goal->position_m.allFinite()))
+    throw_input_error("navigator options", 0, "goal", "position must be finite");
+  if (goal && !(goal->radius_m > 0.0))
+    throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
+  goal_heading.check();
+}
+
+std::string to_string(DecidedBy rule) {
+  switch (rule) {
+    case DecidedBy::kPlanes:
+      return "planes";
+    case DecidedBy::kFloorBoundary:
+      return "floor_boundary";
+    case DecidedBy::kPathCheck:
+      return "path_check";
+    case DecidedBy::kGoal:
+      return "goal";
+    case DecidedBy::kEarlyStop:
+      return "early_stop";
+    case DecidedBy::kFixedTurn:
+      return "fixed_turn";
+  }
+  return "unknown";
 }
 
 Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options)
@@ -47,6 +72,29 @@ bool path_free(const FloorBoundary& fb, const std::vector<double>& floor_m, doub
   return true;
 }
 
+// The floor boundary's seen bins only (unseen ones far away): evidence of something in the way,
+// not lack of evidence of floor. The early stop uses it, so an image that shows nothing does not
+// stop a leg the look before it found free.
+std::vector<double> seen_distance_m(const FloorBoundary& fb) {
+  std::vector<double> d = fb.distance_m;
+  for (double& v : d) {
+    if (v < 0.0) v = std::numeric_limits<double>::infinity();
+  }
+  return d;
+}
+
+// The nearest heading, in steps of `step_rad` either way (the positive first), whose path is free;
+// nullopt when none is.
+std::optional<double> nearest_free_heading(const FloorBoundary& fb,
+                                           const std::vector<double>& floor_m, double step_rad,
+                                           double length_m, double half_width_m) {
+  for (int k = 1; k * step_rad <= M_PI + 1e-9; ++k) {
+    if (path_free(fb, floor_m, k * step_rad, length_m, half_width_m)) return k * step_rad;
+    if (path_free(fb, floor_m, -k * step_rad, length_m, half_width_m)) return -k * step_rad;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 const StopRecord& Navigator::step(Robot& robot) {
@@ -59,6 +107,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
   const Leg leg = drive_leg(robot, std::move(first), &rec);
+  rec.leg_images = static_cast<int>(leg.images.size());
   const LegResult result = process_leg(leg, calib_, robot_, options_.pipeline);
   record_result(result, &rec);
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
@@ -67,11 +116,10 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (trusted) {
     add_to_map(result, rec);
     if (options_.decide_with_map) decide_with_map(result, &rec);
+  } else if (options_.decide_without_motion && result.motion.status != MotionStatus::kOk) {
+    decide_from_floor_boundary(leg.images.back(), &rec);
   }
-  // Turn: to the chosen heading, or by a fixed step to look again when there is no empty area.
-  const double turn = rec.decision_status == DecisionStatus::kOk
-                          ? rec.decision.heading_change_rad
-                          : options_.turn_step_deg * kRadPerDeg;
+  const double turn = choose_turn(leg, &rec);
   pose_ = rec.end_estimate;
   rec.executed_turn_rad = turn_in_place(robot, turn);
   rec.last_capture = captures_;
@@ -79,10 +127,60 @@ const StopRecord& Navigator::step(Robot& robot) {
   return stops_.back();
 }
 
+double Navigator::choose_turn(const Leg& leg, StopRecord* rec) const {
+  if (options_.goal) {
+    const Eigen::Vector2d to_goal = options_.goal->position_m - rec->end_estimate.position_m;
+    rec->goal_distance_m = to_goal.norm();
+    rec->goal_bearing_rad =
+        wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - rec->end_estimate.heading_rad);
+  }
+  if (rec->decision_status == DecisionStatus::kOk) {
+    if (rec->goal_bearing_rad) {
+      const auto h = choose_goal_heading(rec->decision.empty_areas, *rec->goal_bearing_rad,
+                                         options_.pipeline.decision.min_width_rad(robot_),
+                                         options_.goal_heading);
+      if (h) {
+        rec->decided_by = DecidedBy::kGoal;
+        return h->heading_change_rad;
+      }
+    }
+    if (rec->decided_by != DecidedBy::kFloorBoundary) rec->decided_by = DecidedBy::kPlanes;
+    return rec->decision.heading_change_rad;
+  }
+  // No empty area after a leg that stopped early: away from what stopped it, the nearest heading
+  // free of it (the next stop's look before the leg checks that heading in full).
+  if (rec->early_stop && !leg.images.back().empty()) {
+    const FloorBoundary fb =
+        detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
+    const auto heading = nearest_free_heading(
+        fb, seen_distance_m(fb), options_.path_scan_step_deg * kRadPerDeg,
+        options_.leg_length_m + robot_.radius_m, robot_.radius_m + options_.path_margin_m);
+    if (heading) {
+      rec->decided_by = DecidedBy::kEarlyStop;
+      return *heading;
+    }
+  }
+  rec->decided_by = DecidedBy::kFixedTurn;
+  return options_.turn_step_deg * kRadPerDeg;
+}
+
+void Navigator::decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const {
+  if (image.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
+  rec->decision = decide_heading(floor_boundary_points(fb, options_.pipeline), robot_,
+                                 options_.pipeline.decision);
+  rec->decision_status = rec->decision.status;
+  rec->decided_by = DecidedBy::kFloorBoundary;
+  rec->decision_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
   rec.end_estimate = pose_;
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
+  rec.decided_by = DecidedBy::kPathCheck;
   rec.executed_turn_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
@@ -129,12 +227,23 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
   std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
+  const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     rec->bumped = !robot.advance(spacing);
     // Where this image was taken (a bump cuts the last step short).
     const double reading = read_odometry(robot, start_odometry + odometry_m.back(), spacing, rec);
     leg.images.push_back(capture(robot, rec));
     odometry_m.push_back(reading - start_odometry);
+    const int left = options_.images_per_leg - 1 - k;  // advances still ahead
+    if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
+      const FloorBoundary fb =
+          detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
+      if (!path_free(fb, seen_distance_m(fb), 0.0, left * spacing + robot_.radius_m, half_width)) {
+        rec->early_stop = true;
+        rec->early_stop_capture = captures_;
+        break;
+      }
+    }
   }
   rec->odometry_distance_m = odometry_m.back();
   // Below a centimetre the odometry says the robot did not move: no scale to give.
@@ -231,17 +340,8 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
     rec->path_clear = path_free(fb, floor, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
     // The nearest heading whose path is free, either way; the fixed step when there is none.
-    double turn = options_.turn_step_deg * kRadPerDeg;
-    for (int k = 1; k * step <= M_PI + 1e-9; ++k) {
-      if (path_free(fb, floor, k * step, length, half_width)) {
-        turn = k * step;
-        break;
-      }
-      if (path_free(fb, floor, -k * step, length, half_width)) {
-        turn = -k * step;
-        break;
-      }
-    }
+    const double turn = nearest_free_heading(fb, floor, step, length, half_width)
+                            .value_or(options_.turn_step_deg * kRadPerDeg);
     rec->pre_turn_rad += turn_in_place(robot, turn);
     *image = capture(robot, rec);
   }

@@ -2,10 +2,13 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "mapping/goal_heading.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
 
@@ -29,6 +32,23 @@ struct NavigatorOptions {
   double path_margin_m = 0.05;
   double path_scan_step_deg = 15.0;
   int max_path_checks = 4;  // turns before a leg at most (the image after the last decides)
+  // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
+  // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
+  // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
+  // far are processed as a shorter leg.
+  bool early_stop = true;
+  // Extension to the seeds: a leg whose motion could not be estimated still decides, from the floor
+  // boundary of its last image alone (it needs no motion), with the pose from odometry, instead of
+  // turning the fixed step blind.
+  bool decide_without_motion = true;
+  // Goal-directed navigation (extension to the seeds, which explore): the goal in the navigator's
+  // own map frame (the start pose is the origin, x forward) and its radius. Unset: explore.
+  struct Goal {
+    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+    double radius_m = 0.75;
+  };
+  std::optional<Goal> goal;
+  GoalHeadingOptions goal_heading;
 
   void check() const;  // throws InputError naming the option
 };
@@ -53,6 +73,17 @@ struct OdometryEvent {
   const char* action() const { return reread_ok ? "read again" : "no believable reading"; }
 };
 
+// Which rule decided the heading a stop left with (StopRecord::decided_by).
+enum class DecidedBy {
+  kPlanes,         // the decision on a trusted leg's planes (and its last image's floor boundary)
+  kFloorBoundary,  // the decision on the last image's floor boundary alone (motion unestimated)
+  kPathCheck,      // the path was not seen free before the leg: no leg, the fixed turn
+  kGoal,           // the goal rule among the decision's empty areas (choose_goal_heading)
+  kEarlyStop,  // the leg stopped early, no empty area: the nearest heading free of what stopped it
+  kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
+};
+std::string to_string(DecidedBy rule);
+
 // One stop of the loop: the leg just driven and what was decided at its end. Poses are the
 // navigator's estimates in its map frame (the start pose is the origin, x forward), never truth.
 struct StopRecord {
@@ -68,6 +99,15 @@ struct StopRecord {
   int path_checks = 0;             // images checked before the leg
   bool path_clear = true;          // the leg's path was seen free before it was driven
   HeadingDecision decision;
+  DecidedBy decided_by = DecidedBy::kFixedTurn;
+  // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
+  bool early_stop = false;
+  int early_stop_capture = 0;
+  int leg_images = 0;  // the images the leg was processed with
+  // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
+  // the estimated end pose.
+  std::optional<double> goal_bearing_rad;
+  double goal_distance_m = 0.0;
   int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;
@@ -132,6 +172,10 @@ class Navigator {
   void add_to_map(const LegResult& result, const StopRecord& rec);
   // decide_with_map: the decision again, with the earlier stops' plane points nearby.
   void decide_with_map(const LegResult& result, StopRecord* rec) const;
+  // decide_without_motion: the decision on the floor boundary of `image` alone.
+  void decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const;
+  // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn).
+  double choose_turn(const Leg& leg, StopRecord* rec) const;
 
   Calibration calib_;
   RobotGeometry robot_;

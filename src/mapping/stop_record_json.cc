@@ -26,6 +26,9 @@ constexpr std::array kMotionStatuses = {MotionStatus::kOk,
 constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::kNoEmptyArea,
                                           DecisionStatus::kInsufficientData};
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
+constexpr std::array kDecidedBy = {DecidedBy::kPlanes,    DecidedBy::kFloorBoundary,
+                                   DecidedBy::kPathCheck, DecidedBy::kGoal,
+                                   DecidedBy::kEarlyStop, DecidedBy::kFixedTurn};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
 
@@ -133,29 +136,36 @@ Pose2 pose_from_json(const json& doc) {
 json stop_record_json(const StopRecord& r) {
   json decision = heading_decision_json(r.decision);
   decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
-  return {{"index", r.index},
-          {"estimated_start", pose_json(r.start_estimate)},
-          {"estimated_end", pose_json(r.end_estimate)},
-          {"odometry_distance_m", r.odometry_distance_m},
-          {"bumped", r.bumped},
-          {"motion_status", to_string(r.motion_status)},
-          {"decision", decision},
-          {"turn_deg", r.executed_turn_rad * kDegPerRad},
-          {"path_check",
-           {{"images", r.path_checks},
-            {"clear", r.path_clear},
-            {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
-          {"edge_points", r.edge_points},
-          {"kept_triangles", r.kept_triangles},
-          {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
-          {"image_events", image_events_json(r)},
-          {"odometry_events", odometry_events_json(r)},
-          {"timings_ms",
-           {{"motion", r.motion_ms},
-            {"edges", r.edges_ms},
-            {"planes", r.planes_ms},
-            {"decision", r.decision_ms},
-            {"total", r.total_ms}}}};
+  return {
+      {"index", r.index},
+      {"estimated_start", pose_json(r.start_estimate)},
+      {"estimated_end", pose_json(r.end_estimate)},
+      {"odometry_distance_m", r.odometry_distance_m},
+      {"bumped", r.bumped},
+      {"motion_status", to_string(r.motion_status)},
+      {"decision", decision},
+      {"turn_deg", r.executed_turn_rad * kDegPerRad},
+      {"decided_by", to_string(r.decided_by)},
+      {"early_stop",
+       {{"stopped", r.early_stop}, {"image", r.early_stop_capture}, {"leg_images", r.leg_images}}},
+      {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
+                                         {"distance_m", r.goal_distance_m}}
+                                  : json(nullptr)},
+      {"path_check",
+       {{"images", r.path_checks},
+        {"clear", r.path_clear},
+        {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
+      {"edge_points", r.edge_points},
+      {"kept_triangles", r.kept_triangles},
+      {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
+      {"image_events", image_events_json(r)},
+      {"odometry_events", odometry_events_json(r)},
+      {"timings_ms",
+       {{"motion", r.motion_ms},
+        {"edges", r.edges_ms},
+        {"planes", r.planes_ms},
+        {"decision", r.decision_ms},
+        {"total", r.total_ms}}}};
 }
 
 StopRecord stop_record_from_json(const json& doc) {
@@ -169,6 +179,16 @@ StopRecord stop_record_from_json(const json& doc) {
   r.decision = decision_from_json(field(doc, "decision"));
   r.decision_status = r.decision.status;
   r.executed_turn_rad = number(doc, "turn_deg") * kRadPerDeg;
+  r.decided_by = enum_field(doc, "decided_by", kDecidedBy);
+  const json& early = field(doc, "early_stop");
+  r.early_stop = boolean(early, "stopped");
+  r.early_stop_capture = integer(early, "image");
+  r.leg_images = integer(early, "leg_images");
+  const json& goal = field(doc, "goal");
+  if (!goal.is_null()) {
+    r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
+    r.goal_distance_m = number(goal, "distance_m");
+  }
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");
   r.path_clear = boolean(path, "clear");

@@ -102,6 +102,20 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
   return robot_point.head<2>();
 }
 
+std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& fb,
+                                                   const PipelineOptions& options) {
+  std::vector<Eigen::Vector2d> points;
+  if (fb.distance_m.empty()) return points;
+  const double reach = options.floor_boundary_range_m.value_or(options.decision.range_m);
+  const std::vector<double> filled = fb.filled_distance_m(options.unseen_floor_distance_m);
+  for (size_t i = 0; i < filled.size(); ++i) {
+    if (filled[i] > reach) continue;
+    const double az = fb.bin_centre_rad(static_cast<int>(i));
+    points.push_back(filled[i] * Eigen::Vector2d(std::cos(az), std::sin(az)));
+  }
+  return points;
+}
+
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options) {
   expect_checked_options(options);
@@ -160,16 +174,9 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
       result.floor_boundary =
           detect_floor_boundary(leg.images[last], calib, options.floor_boundary);
     }
-    if (options.floor_boundary_in_decision && !result.floor_boundary.distance_m.empty()) {
-      const FloorBoundary& fb = result.floor_boundary;
-      const double reach = options.floor_boundary_range_m.value_or(options.decision.range_m);
-      const std::vector<double> filled = fb.filled_distance_m(options.unseen_floor_distance_m);
-      for (size_t i = 0; i < filled.size(); ++i) {
-        const double az = fb.bin_centre_rad(static_cast<int>(i));
-        if (filled[i] > reach) continue;
-        const double dist = filled[i];
-        result.floor_points.push_back(dist * Eigen::Vector2d(std::cos(az), std::sin(az)));
-      }
+    if (options.floor_boundary_in_decision) {
+      for (const Eigen::Vector2d& p : floor_boundary_points(result.floor_boundary, options))
+        result.floor_points.push_back(p);
     }
     result.decision = decide_heading(result.floor_points, robot, options.decision);
     result.decision_ms = ms_since(t_decision);

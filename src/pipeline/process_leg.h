@@ -88,6 +88,14 @@ struct LegResult {
 std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point,
                                               const PipelineOptions& options);
 
+// The floor boundary's points for the decision (floor_boundary_in_decision): one per bin whose
+// floor distance, unseen runs filled (FloorBoundary::filled_distance_m with
+// unseen_floor_distance_m), ends within floor_boundary_range_m (default: the decision's range).
+// Robot frame, metres. process_leg adds them; the navigator decides on them alone when a leg's
+// motion could not be estimated.
+std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& boundary,
+                                                   const PipelineOptions& options);
+
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the
 // closed loop both call this.

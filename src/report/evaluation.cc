@@ -102,8 +102,8 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   r.wall_time_s = run.wall_time_s;
   r.wrong_trusted_legs = run.wrong_trusted_legs;
   r.faults = run.faults;
-  r.shortest_path_m =
-      sim::shortest_free_path_m(world, world.start.position_m, world.robot_radius_m);
+  r.shortest_path_m = sim::shortest_free_path_m(world_for_goal(world, run.goal),
+                                                world.start.position_m, world.robot_radius_m);
   if (r.success && r.shortest_path_m) {
     r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
   }
@@ -112,6 +112,7 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   for (size_t i = 0; i < run.stops.size(); ++i) {
     const JudgedStop& s = run.stops[i];
     r.trusted_legs += s.trusted;
+    r.early_stops += s.stop.early_stop;
     motion.push_back(s.stop.motion_ms);
     edges.push_back(s.stop.edges_ms);
     planes.push_back(s.stop.planes_ms);
@@ -167,6 +168,7 @@ std::vector<EvalRecord> run_evaluation(
         run_options.render = render;
         run_options.navigator.pipeline.motion = options.motion;
         run_options.faults = options.faults;
+        if (options.goal_world) run_options.goal = nearest_goal(world);
         run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
@@ -216,6 +218,8 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
       parallel += r.parallel_headings;
       s.trusted_legs += r.trusted_legs;
       s.wrong_trusted_legs += r.wrong_trusted_legs;
+      s.early_stops += r.early_stops;
+      s.legs += r.stops;
       for (const JudgedFault& f : r.faults) {
         FaultTally& t = s.faults[static_cast<int>(f.fault.kind)];
         ++t.injected;
@@ -345,6 +349,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
          {"wall_time_s", r.wall_time_s},
          {"trusted_legs", r.trusted_legs},
          {"wrong_trusted_legs", r.wrong_trusted_legs},
+         {"early_stops", r.early_stops},
          {"faults_injected", r.faults.size()},
          {"error", r.error}});
   }
@@ -366,6 +371,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
                        {"parallel_heading_rate", s.parallel_heading_rate},
                        {"trusted_legs", s.trusted_legs},
                        {"wrong_trusted_legs", s.wrong_trusted_legs},
+                       {"early_stops", s.early_stops},
                        {"faults", fault_tally_json(s)},
                        {"median_ms",
                         {{"motion", s.median_motion_ms},
@@ -379,6 +385,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
   doc["conditions"] = options.conditions;
   doc["faults"] = options.faults.text();
+  doc["goal"] = options.goal_world ? "world" : "explore";
   doc["motion"] = {{"solver", to_string(options.motion.solver)},
                    {"floor_prior", options.motion.floor_prior}};
   doc["summary"] = configs;
@@ -416,6 +423,14 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
       << " | " << s.median_planes_ms << " | " << std::setprecision(1) << s.median_decision_ms
       << " | " << std::setprecision(0) << s.median_stop_ms << " |\n";
   }
+  if (options.goal_world) {
+    o << "\nGoal: each world's goal nearest to its start (success and SPL mean that goal).\n";
+  }
+  o << "\nEarly stops (a leg ended when its floor boundary showed something in the path ahead):";
+  for (const EvalSummary& s : summary) {
+    o << " " << s.config.label() << " " << s.early_stops << " of " << s.legs << " stops;";
+  }
+  o << "\n";
   if (options.faults.any()) o << fault_markdown(summary, options);
   bool header = false;
   for (const EvalRecord& r : records) {

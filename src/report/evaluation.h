@@ -31,7 +31,10 @@ struct EvalOptions {
   // The imaging conditions of every run (sim::apply_conditions on the default RenderOptions).
   std::string conditions = "clean";
   sim::FaultSpec faults;  // injected in every run (sim/faults.h)
-  void check() const;     // throws InputError naming the option (the motion's too)
+  // Goal-directed runs: each world's goal nearest to its start (report::nearest_goal) is the goal,
+  // success and SPL mean that goal. False: explore, any goal counts.
+  bool goal_world = false;
+  void check() const;  // throws InputError naming the option (the motion's too)
 };
 
 // One run of the harness, judged.
@@ -53,6 +56,7 @@ struct EvalRecord {
   double map_drift_m = 0.0;
   double wall_time_s = 0.0;
   int trusted_legs = 0, wrong_trusted_legs = 0;  // JudgedStop::trusted, ::wrong
+  int early_stops = 0;                           // legs that stopped early (StopRecord::early_stop)
   std::vector<JudgedFault> faults;               // injected, with the navigator's response
   std::string error;                             // a run that threw (reported, never hidden)
 };
@@ -70,6 +74,7 @@ struct EvalSummary {
   double median_min_clearance_m = 0, worst_min_clearance_m = 0;
   double parallel_heading_rate = 0;  // over all decisions
   int trusted_legs = 0, wrong_trusted_legs = 0;
+  int early_stops = 0, legs = 0;  // legs stopped early, of all stops
   FaultTally faults[sim::kNumFaultKinds];
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
@@ -78,7 +83,8 @@ struct EvalSummary {
 // The options a configuration runs with (the navigator's defaults otherwise).
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed);
 
-// Judges one finished run (SPL, Fig. 11 parallel headings, median stage times).
+// Judges one finished run (SPL, Fig. 11 parallel headings, median stage times). With a goal
+// (RunResult::goal), SPL's shortest path is to that goal.
 EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const RunResult& run,
                      double parallel_tolerance_deg);
 

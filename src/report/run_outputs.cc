@@ -66,8 +66,15 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"leg_length_m", n.leg_length_m},
                     {"images_per_leg", n.images_per_leg},
                     {"turn_step_deg", n.turn_step_deg},
+                    {"early_stop", n.early_stop},
+                    {"decide_without_motion", n.decide_without_motion},
                     {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)
                                                     : nlohmann::json(nullptr)}};
+  // The goal success means (world frame), or null: any of the world's goals (exploring).
+  doc["goal"] = run.goal ? json{{"x", run.goal->position.x()},
+                                {"y", run.goal->position.y()},
+                                {"radius_m", run.goal->radius_m}}
+                         : json(nullptr);
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   doc["stops"] = run.stops.size();
@@ -77,6 +84,9 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                       {"heading_deg", run.final_heading_drift_deg}};
   doc["wall_time_s"] = run.wall_time_s;
   doc["wrong_trusted_legs"] = run.wrong_trusted_legs;
+  int early_stops = 0;
+  for (const JudgedStop& s : run.stops) early_stops += s.stop.early_stop;
+  doc["early_stops"] = early_stops;
   doc["faults"] = faults_json(run, options.faults);
   doc["per_stop"] = stops;
   return json_text(doc);

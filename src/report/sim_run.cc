@@ -126,14 +126,39 @@ void judge_final_pose(const Pose2& estimate, const Pose2& truth, RunResult* run)
       std::abs(wrap_angle(estimate.heading_rad - truth.heading_rad)) * kDegPerRad;
 }
 
-RunResult run_simulation(const sim::World& world, const Calibration& calib,
+std::optional<sim::Goal> nearest_goal(const sim::World& world) {
+  std::optional<sim::Goal> best;
+  for (const sim::Goal& g : world.goals) {
+    if (!best || (g.position - world.start.position_m).norm() <
+                     (best->position - world.start.position_m).norm()) {
+      best = g;
+    }
+  }
+  return best;
+}
+
+sim::World world_for_goal(const sim::World& world, const std::optional<sim::Goal>& goal) {
+  sim::World out = world;
+  if (goal) out.goals = {*goal};
+  return out;
+}
+
+RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
                          const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
   const auto start_time = std::chrono::steady_clock::now();
   RunResult result;
-  result.world = world.name;
+  result.world = world_in.name;
   result.seed = options.seed;
+  result.goal = options.goal;
+  // With a goal, the robot's goal test sees that goal only.
+  const sim::World world = world_for_goal(world_in, options.goal);
   NavigatorOptions nav_options = options.navigator;
+  if (options.goal) {
+    // The navigator never sees the world frame: its map frame is the robot at its start.
+    nav_options.goal = NavigatorOptions::Goal{world.start.inverse() * options.goal->position,
+                                              options.goal->radius_m};
+  }
   Navigator navigator(calib, RobotGeometry{world.robot_radius_m}, nav_options);
   sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
   // Faults have a stream of their own: the same seed with and without them renders alike.

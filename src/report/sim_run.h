@@ -18,7 +18,18 @@ struct RunOptions {
   uint64_t seed = 0;
   sim::RenderOptions render;  // the robot's camera images (sim/render_conditions.h: named presets)
   sim::FaultSpec faults;      // injected between the robot and the navigator (sim/faults.h)
+  // Goal-directed (world frame, metres): success is reaching this goal, not any of the world's.
+  // The navigator gets it in its map frame (anchored at the start pose). Unset: explore, and any
+  // of the world's goals counts.
+  std::optional<sim::Goal> goal;
 };
+
+// The world's goal nearest to its start (straight-line distance); nullopt when it has none.
+std::optional<sim::Goal> nearest_goal(const sim::World& world);
+
+// The world as the judge sees a run toward `goal`: the same world with that goal only (success,
+// SPL and the top view then mean that goal). Unset: the world as it is.
+sim::World world_for_goal(const sim::World& world, const std::optional<sim::Goal>& goal);
 
 // What the judge saw at one stop (truth), beside what the navigator estimated.
 struct JudgedStop {
@@ -52,6 +63,7 @@ struct JudgedFault {
 
 struct RunResult {
   std::string world;
+  std::optional<sim::Goal> goal;  // the run's goal (RunOptions::goal), world frame
   uint64_t seed = 0;
   bool success = false;
   bool collision = false;
@@ -88,9 +100,10 @@ void judge_final_pose(const Pose2& estimate, const Pose2& truth, RunResult* run)
 std::vector<JudgedFault> judge_faults(const std::vector<sim::InjectedFault>& log,
                                       const std::vector<JudgedStop>& stops);
 
-// Drives the simulated robot with the navigator until a goal is reached, a collision happens or
-// the stops run out. `progress` (optional) is called after every stop. The navigator's options
-// and the world's robot are checked once, before the first stop, by the Navigator (InputError).
+// Drives the simulated robot with the navigator until a goal (RunOptions::goal when set) is
+// reached, a collision happens or the stops run out. `progress` (optional) is called after every
+// stop. The navigator's options and the world's robot are checked once, before the first stop, by
+// the Navigator (InputError).
 RunResult run_simulation(
     const sim::World& world, const Calibration& calib, const RunOptions& options,
     const std::function<void(const JudgedStop&, int max_stops)>& progress = {});

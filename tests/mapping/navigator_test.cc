@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <set>
 #include <vector>
 
 #include "camera/calibration.h"
 #include "common/units.h"
+#include "mapping/stop_record_json.h"
 
 namespace omninav {
 namespace {
@@ -70,6 +72,7 @@ TEST(Navigator, PathNeverSeenFreeTurnsAndDoesNotDrive) {
   ASSERT_EQ(robot.rotations.size(), static_cast<size_t>(options.max_path_checks + 1));
   for (double r : robot.rotations) EXPECT_NEAR(r, options.turn_step_deg * kRadPerDeg, 1e-12);
   EXPECT_EQ(rec.decision_status, DecisionStatus::kNoEmptyArea);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kPathCheck);
   const double turned = (options.max_path_checks + 1) * options.turn_step_deg * kRadPerDeg;
   EXPECT_NEAR(navigator.pose_estimate().heading_rad, wrap_angle(turned), 1e-12);
   EXPECT_NEAR(navigator.pose_estimate().position_m.norm(), 0.0, 1e-12);
@@ -107,6 +110,10 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   EXPECT_TRUE(navigator.map().edge_points.empty());
   ASSERT_EQ(robot.rotations.size(), 1u);
   EXPECT_NEAR(robot.rotations[0], options.turn_step_deg * kRadPerDeg, 1e-12);
+  // The flat last image shows no floor either: no empty area, the fixed turn.
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFixedTurn);
+  EXPECT_FALSE(rec.early_stop);
+  EXPECT_EQ(rec.leg_images, options.images_per_leg);
   EXPECT_NEAR(rec.executed_turn_rad, 0.8 * options.turn_step_deg * kRadPerDeg, 1e-12);
   EXPECT_NEAR(navigator.pose_estimate().heading_rad, 0.8 * options.turn_step_deg * kRadPerDeg,
               1e-12);
@@ -218,6 +225,230 @@ TEST(Navigator, RereadsAnUnbelievableOdometryStep) {
   EXPECT_NEAR(e.commanded_m, spacing, 1e-12);
   EXPECT_TRUE(e.reread_ok);
   EXPECT_NEAR(rec.odometry_distance_m, options.leg_length_m, 1e-9);
+}
+
+// An image of a textureless room seen from the robot: floor (grey) out to `extent_m(azimuth)`
+// around the robot (robot frame), dark beyond it and above the horizon; `shade` offsets the
+// floor's grey so that consecutive images are never the very same pixels.
+cv::Mat floor_image(const Calibration& calib, const std::function<double(double)>& extent_m,
+                    int shade) {
+  const Camera& cam = calib.camera;
+  cv::Mat image(cam.height_px(), cam.width_px(), CV_8UC1, cv::Scalar(0));
+  const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
+  const Eigen::Vector3d origin = robot_from_cam.translation;
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      const auto ray = cam.unproject(Eigen::Vector2d(u, v));
+      if (!ray) continue;
+      const Eigen::Vector3d d = robot_from_cam.rotation * *ray;
+      uint8_t value = 40;
+      if (d.z() < -1e-3) {
+        const Eigen::Vector3d p = origin + (-origin.z() / d.z()) * d;
+        const double az = std::atan2(p.y(), p.x());
+        if (p.head<2>().norm() < extent_m(az)) value = static_cast<uint8_t>(120 + shade % 2);
+      }
+      image.at<uint8_t>(v, u) = value;
+    }
+  }
+  return image;
+}
+
+// A robot in a room drawn by floor_image: the floor seen out to `open(azimuth)` until advance
+// `change_at` (1-based; 0: never), then to `changed(azimuth)`. The images agree with each other
+// (no features move: the motion cannot be estimated), odometry is exact.
+class RoomRobot : public Robot {
+ public:
+  RoomRobot(const Calibration& calib, const std::function<double(double)>& open,
+            const std::function<double(double)>& changed = {}, int change_at = 0)
+      : change_at_(change_at) {
+    images_[0] = floor_image(calib, open, 0);
+    images_[1] = floor_image(calib, open, 1);
+    if (changed) {
+      changed_[0] = floor_image(calib, changed, 0);
+      changed_[1] = floor_image(calib, changed, 1);
+    }
+  }
+  cv::Mat capture() override {
+    ++captures;
+    const bool changed = change_at_ > 0 && static_cast<int>(advances.size()) >= change_at_;
+    return (changed ? changed_ : images_)[captures % 2].clone();
+  }
+  double odometry_distance_m() const override { return distance_; }
+  double odometry_rotation_rad() const override { return rotation_; }
+  bool advance(double distance_m) override {
+    advances.push_back(distance_m);
+    distance_ += distance_m;
+    return true;
+  }
+  void rotate(double angle_rad) override {
+    rotations.push_back(angle_rad);
+    rotation_ += angle_rad;
+  }
+
+  int captures = 0;
+  std::vector<double> advances, rotations;
+
+ private:
+  cv::Mat images_[2], changed_[2];
+  int change_at_;
+  double distance_ = 0.0, rotation_ = 0.0;
+};
+
+// Walls 1.8 m around (inside the 2 m range, beyond the leg), but an opening from 40 to 80 deg where
+// the floor goes on past the range.
+double opening_at_60_deg(double az) {
+  return az > 40 * kRadPerDeg && az < 80 * kRadPerDeg ? 4.0 : 1.8;
+}
+double open_floor(double) {
+  return 4.0;
+}
+// Open floor, and something 0.6 m ahead across +-25 deg.
+double obstacle_ahead(double az) {
+  return std::abs(az) < 25 * kRadPerDeg ? 0.6 : 4.0;
+}
+
+// Vision starves (the leg's images agree: no motion to estimate), but the last image shows the
+// floor: the decision is taken from its floor boundary alone, with the pose from odometry, and
+// the robot turns into the opening rather than the fixed step.
+TEST(Navigator, StarvedLegStillDecidesFromTheFloorBoundary) {
+  const Calibration calib = load_calibration("default");
+  const NavigatorOptions options = without_path_check();
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, opening_at_60_deg);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_NE(rec.motion_status, MotionStatus::kOk);
+  EXPECT_FALSE(rec.early_stop);
+  EXPECT_EQ(robot.advances.size(), static_cast<size_t>(options.images_per_leg - 1));
+  EXPECT_NEAR(rec.end_estimate.position_m.x(), options.leg_length_m, 1e-9);
+  ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_NEAR(rec.executed_turn_rad * kDegPerRad, 60.0, 8.0);
+
+  // Turned off, the same leg turns the fixed step blind.
+  NavigatorOptions blind = without_path_check();
+  blind.decide_without_motion = false;
+  Navigator blind_navigator(calib, RobotGeometry{}, blind);
+  RoomRobot blind_robot(calib, opening_at_60_deg);
+  const StopRecord& blind_rec = blind_navigator.step(blind_robot);
+  EXPECT_EQ(blind_rec.decided_by, DecidedBy::kFixedTurn);
+  EXPECT_NEAR(blind_rec.executed_turn_rad, blind.turn_step_deg * kRadPerDeg, 1e-12);
+}
+
+// Something enters the path ahead after the third advance: the leg ends at that image (no
+// further advance), is processed as a four-image leg, and the robot turns away from it.
+TEST(Navigator, EarlyStopWhenSomethingEntersThePathAhead) {
+  const Calibration calib = load_calibration("default");
+  const NavigatorOptions options;  // the look before the leg too: the open floor passes it
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, open_floor, obstacle_ahead, 3);
+  const StopRecord& rec = navigator.step(robot);
+  const double spacing = options.leg_length_m / (options.images_per_leg - 1);
+  EXPECT_TRUE(rec.path_clear);
+  EXPECT_EQ(rec.path_checks, 1);
+  EXPECT_TRUE(rec.early_stop);
+  EXPECT_FALSE(rec.bumped);
+  EXPECT_EQ(robot.advances.size(), 3u);
+  EXPECT_EQ(rec.leg_images, 4);
+  EXPECT_EQ(rec.early_stop_capture, rec.last_capture);
+  EXPECT_NEAR(rec.odometry_distance_m, 3 * spacing, 1e-12);
+  EXPECT_NEAR(rec.end_estimate.position_m.x(), 3 * spacing, 1e-12);
+  ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_GT(std::abs(rec.executed_turn_rad), 25 * kRadPerDeg);
+
+  // Without a decision (decide_without_motion off), the early stop's own rule: the nearest
+  // heading whose path the obstacle leaves free.
+  NavigatorOptions no_decision;
+  no_decision.decide_without_motion = false;
+  Navigator n2(calib, RobotGeometry{}, no_decision);
+  RoomRobot r2(calib, open_floor, obstacle_ahead, 3);
+  const StopRecord& rec2 = n2.step(r2);
+  EXPECT_TRUE(rec2.early_stop);
+  EXPECT_EQ(rec2.decided_by, DecidedBy::kEarlyStop);
+  EXPECT_GE(std::abs(rec2.executed_turn_rad), 30 * kRadPerDeg - 1e-9);
+  EXPECT_LE(std::abs(rec2.executed_turn_rad), 60 * kRadPerDeg + 1e-9);
+
+  // Early stop off: the whole leg is driven.
+  NavigatorOptions off;
+  off.early_stop = false;
+  Navigator n3(calib, RobotGeometry{}, off);
+  RoomRobot r3(calib, open_floor, obstacle_ahead, 3);
+  const StopRecord& rec3 = n3.step(r3);
+  EXPECT_FALSE(rec3.early_stop);
+  EXPECT_EQ(r3.advances.size(), static_cast<size_t>(off.images_per_leg - 1));
+}
+
+// Open floor and no obstacle: no early stop, the whole leg.
+TEST(Navigator, NoEarlyStopOnOpenFloor) {
+  const Calibration calib = load_calibration("default");
+  Navigator navigator(calib, RobotGeometry{}, NavigatorOptions{});
+  RoomRobot robot(calib, open_floor);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_FALSE(rec.early_stop);
+  EXPECT_EQ(rec.early_stop_capture, 0);
+  EXPECT_EQ(robot.advances.size(), static_cast<size_t>(NavigatorOptions{}.images_per_leg - 1));
+}
+
+// A goal in the map frame: after a leg along +x (odometry: 1.25 m) on open floor (everything
+// empty) the robot turns straight at the goal's bearing from its estimated pose.
+TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options;
+  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(0.0, 3.0), 0.75};
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, open_floor);
+  const StopRecord& rec = navigator.step(robot);
+  ASSERT_TRUE(rec.goal_bearing_rad);
+  const double bearing = std::atan2(3.0, -options.leg_length_m);
+  EXPECT_NEAR(*rec.goal_bearing_rad, bearing, 1e-9);
+  EXPECT_NEAR(rec.goal_distance_m, std::hypot(3.0, options.leg_length_m), 1e-9);
+  ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kGoal);
+  EXPECT_NEAR(rec.executed_turn_rad, bearing, 1e-9);
+}
+
+// A goal no empty area faces (behind the walls): the decision's own rule, into the opening.
+TEST(Navigator, GoalNoAreaFacingItExplores) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options = without_path_check();
+  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(1.25, -5.0), 0.75};  // at -90 deg
+  options.goal_heading.max_offset_deg = 60.0;
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, opening_at_60_deg);
+  const StopRecord& rec = navigator.step(robot);
+  ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_NEAR(rec.executed_turn_rad, rec.decision.heading_change_rad, 1e-12);
+}
+
+// decided_by, early_stop and goal survive stop_record_json and its inverse (the ROS node's path).
+TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
+  StopRecord r;
+  r.decided_by = DecidedBy::kEarlyStop;
+  r.early_stop = true;
+  r.early_stop_capture = 7;
+  r.leg_images = 4;
+  r.goal_bearing_rad = 0.5;
+  r.goal_distance_m = 3.25;
+  const nlohmann::json doc = stop_record_json(r);
+  EXPECT_EQ(doc["decided_by"], "early_stop");
+  EXPECT_EQ(doc["early_stop"]["image"], 7);
+  const StopRecord back = stop_record_from_json(doc);
+  EXPECT_EQ(back.decided_by, DecidedBy::kEarlyStop);
+  EXPECT_TRUE(back.early_stop);
+  EXPECT_EQ(back.early_stop_capture, 7);
+  EXPECT_EQ(back.leg_images, 4);
+  ASSERT_TRUE(back.goal_bearing_rad);
+  EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
+  EXPECT_NEAR(back.goal_distance_m, 3.25, 1e-12);
+  for (DecidedBy rule : {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
+                         DecidedBy::kGoal, DecidedBy::kFixedTurn}) {
+    r.decided_by = rule;
+    EXPECT_EQ(stop_record_from_json(stop_record_json(r)).decided_by, rule);
+  }
+  r.goal_bearing_rad.reset();
+  EXPECT_TRUE(stop_record_json(r)["goal"].is_null());
+  EXPECT_FALSE(stop_record_from_json(stop_record_json(r)).goal_bearing_rad);
 }
 
 }  // namespace

@@ -134,6 +134,51 @@ TEST(Evaluation, JudgeComputesSplAgainstTheShortestFreePath) {
   EXPECT_EQ(judge_run(world, EvalConfig{}, run, 10.0).spl, 0.0);
 }
 
+// With a goal, SPL's shortest path is to that goal (not the world's): (0, 10) is 9.25 m away
+// (start (0, 0), radius 0.75); early stops are counted per run and per configuration.
+TEST(Evaluation, GoalRunsJudgedAgainstTheirGoalAndEarlyStopsCounted) {
+  const sim::World world = sim::load_world("corridor_20m");
+  ASSERT_TRUE(nearest_goal(world));
+  EXPECT_NEAR(nearest_goal(world)->position.y(), 19.5, 1e-12);
+  RunResult run;
+  run.success = true;
+  run.path_length_m = 10.0;
+  run.goal = sim::Goal{Eigen::Vector2d(0.0, 10.0), 0.75};
+  for (int i = 0; i < 3; ++i) {
+    JudgedStop s;
+    s.stop.early_stop = i == 1;
+    run.stops.push_back(s);
+  }
+  const EvalRecord r = judge_run(world, EvalConfig{}, run, 10.0);
+  ASSERT_TRUE(r.shortest_path_m.has_value());
+  EXPECT_NEAR(*r.shortest_path_m, 9.25, 0.1);
+  EXPECT_NEAR(r.spl, *r.shortest_path_m / 10.0, 1e-12);
+  EXPECT_EQ(r.early_stops, 1);
+  EvalOptions options;
+  options.goal_world = true;
+  const std::vector<EvalSummary> s = summarize({r}, options);
+  EXPECT_EQ(s[0].early_stops, 1);
+  EXPECT_EQ(s[0].legs, 3);
+  const nlohmann::json doc = nlohmann::json::parse(eval_json({r}, s, options));
+  EXPECT_EQ(doc["goal"], "world");
+  EXPECT_EQ(doc["summary"][0]["early_stops"], 1);
+  EXPECT_EQ(doc["runs"][0]["early_stops"], 1);
+  const std::string md = eval_markdown(s, {r}, options);
+  EXPECT_NE(md.find("sectors@2m 1 of 3 stops"), std::string::npos) << md;
+  // run.json names the goal and counts the early stops.
+  const nlohmann::json run_doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  EXPECT_NEAR(run_doc["goal"]["y"].get<double>(), 10.0, 1e-12);
+  EXPECT_NEAR(run_doc["goal"]["radius_m"].get<double>(), 0.75, 1e-12);
+  EXPECT_EQ(run_doc["early_stops"], 1);
+  EXPECT_EQ(run_doc["per_stop"][1]["early_stop"]["stopped"], true);
+  EXPECT_EQ(run_doc["per_stop"][1]["decided_by"], "fixed_turn");
+  RunResult exploring;
+  EXPECT_TRUE(nlohmann::json::parse(run_json(exploring, RunOptions{}))["goal"].is_null());
+  // The judged world keeps that goal only.
+  EXPECT_EQ(world_for_goal(world, run.goal).goals.size(), 1u);
+  EXPECT_EQ(world_for_goal(world, std::nullopt).goals.size(), world.goals.size());
+}
+
 // A world's name is free text: in the SVG's title it is escaped, so the file stays XML.
 TEST(TopViewSvg, EscapesTheWorldsName) {
   sim::World world = sim::load_world("corridor_20m");
