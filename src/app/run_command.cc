@@ -94,6 +94,7 @@ void run_run(const RunArgs& args, const Streams& io) {
         }
         if (r.bumped) io.out << "bumped, ";
         if (r.early_stop) io.out << "stopped early, ";
+        if (r.arrived) io.out << "arrived (estimate), ";
         io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
                << " edge points, decision " << to_string(r.decision_status) << ", turn "
                << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad << " deg ("

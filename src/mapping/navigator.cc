@@ -30,6 +30,8 @@ void NavigatorOptions::check() const {
   if (goal && !(goal->radius_m > 0.0))
     throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
   goal_heading.check();
+  if (!(goal_arrival_margin_m >= 0.0))
+    throw_input_error("navigator options", 0, "goal_arrival_margin_m", "must be >= 0");
 }
 
 std::string to_string(DecidedBy rule) {
@@ -235,6 +237,14 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
     leg.images.push_back(capture(robot, rec));
     odometry_m.push_back(reading - start_odometry);
     const int left = options_.images_per_leg - 1 - k;  // advances still ahead
+    if (options_.goal && left > 0) {
+      const Eigen::Vector2d at = pose_ * Eigen::Vector2d(odometry_m.back(), 0.0);
+      if ((options_.goal->position_m - at).norm() <
+          options_.goal->radius_m - options_.goal_arrival_margin_m) {
+        rec->arrived = true;
+        break;
+      }
+    }
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
       const FloorBoundary fb =
           detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);

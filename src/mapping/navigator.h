@@ -49,6 +49,10 @@ struct NavigatorOptions {
   };
   std::optional<Goal> goal;
   GoalHeadingOptions goal_heading;
+  // With a goal, a leg ends at the first image whose estimated position (the leg's start and the
+  // odometry) lies this far inside the goal's radius: the robot stops where it believes it has
+  // arrived rather than driving the rest of the leg past it (StopRecord::arrived).
+  double goal_arrival_margin_m = 0.1;
 
   void check() const;  // throws InputError naming the option
 };
@@ -108,6 +112,8 @@ struct StopRecord {
   // the estimated end pose.
   std::optional<double> goal_bearing_rad;
   double goal_distance_m = 0.0;
+  bool arrived =
+      false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
   int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;

@@ -149,7 +149,8 @@ json stop_record_json(const StopRecord& r) {
       {"early_stop",
        {{"stopped", r.early_stop}, {"image", r.early_stop_capture}, {"leg_images", r.leg_images}}},
       {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
-                                         {"distance_m", r.goal_distance_m}}
+                                         {"distance_m", r.goal_distance_m},
+                                         {"arrived", r.arrived}}
                                   : json(nullptr)},
       {"path_check",
        {{"images", r.path_checks},
@@ -188,6 +189,7 @@ StopRecord stop_record_from_json(const json& doc) {
   if (!goal.is_null()) {
     r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
     r.goal_distance_m = number(goal, "distance_m");
+    r.arrived = boolean(goal, "arrived");
   }
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");

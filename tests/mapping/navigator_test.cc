@@ -407,6 +407,21 @@ TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
   EXPECT_NEAR(rec.executed_turn_rad, bearing, 1e-9);
 }
 
+// A goal 0.7 m ahead (radius 0.75): the leg ends at the first image whose estimated position is
+// 0.1 m inside the radius (0.1 m from the start: the second image, 0.139 m), not 1.25 m on.
+TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options;
+  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(0.7, 0.0), 0.75};
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, open_floor);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_TRUE(rec.arrived);
+  EXPECT_FALSE(rec.early_stop);
+  EXPECT_EQ(robot.advances.size(), 1u);
+  EXPECT_EQ(rec.leg_images, 2);
+}
+
 // A goal no empty area faces (behind the walls): the decision's own rule, into the opening.
 TEST(Navigator, GoalNoAreaFacingItExplores) {
   const Calibration calib = load_calibration("default");
@@ -430,6 +445,7 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   r.leg_images = 4;
   r.goal_bearing_rad = 0.5;
   r.goal_distance_m = 3.25;
+  r.arrived = true;
   const nlohmann::json doc = stop_record_json(r);
   EXPECT_EQ(doc["decided_by"], "early_stop");
   EXPECT_EQ(doc["early_stop"]["image"], 7);
@@ -441,6 +457,7 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   ASSERT_TRUE(back.goal_bearing_rad);
   EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
   EXPECT_NEAR(back.goal_distance_m, 3.25, 1e-12);
+  EXPECT_TRUE(back.arrived);
   for (DecidedBy rule : {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
                          DecidedBy::kGoal, DecidedBy::kFixedTurn}) {
     r.decided_by = rule;
