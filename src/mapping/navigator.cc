@@ -223,6 +223,18 @@ double Navigator::read_odometry(Robot& robot, double previous_m, double commande
   return std::max(previous_m, reading);
 }
 
+double Navigator::to_arrival(double driven_m) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!options_.goal) return inf;
+  // The goal in the frame of the leg's start; the leg runs along its x axis.
+  const Eigen::Vector2d goal = pose_.inverse() * options_.goal->position_m;
+  const double r = options_.goal->radius_m - options_.goal_arrival_margin_m;
+  if (!(r > 0.0) || goal.y() * goal.y() >= r * r) return inf;
+  const double entry = goal.x() - std::sqrt(r * r - goal.y() * goal.y());
+  // A millimetre past the entry, so that the estimate is inside when the step ends.
+  return entry > driven_m ? entry - driven_m + 1e-3 : inf;
+}
+
 Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
   Leg leg;
   const double start_odometry = robot.odometry_distance_m();
@@ -231,9 +243,11 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
-    rec->bumped = !robot.advance(spacing);
+    // With a goal the step may end short, where the estimate arrives.
+    const double step = std::min(spacing, to_arrival(odometry_m.back()));
+    rec->bumped = !robot.advance(step);
     // Where this image was taken (a bump cuts the last step short).
-    const double reading = read_odometry(robot, start_odometry + odometry_m.back(), spacing, rec);
+    const double reading = read_odometry(robot, start_odometry + odometry_m.back(), step, rec);
     leg.images.push_back(capture(robot, rec));
     odometry_m.push_back(reading - start_odometry);
     const int left = options_.images_per_leg - 1 - k;  // advances still ahead

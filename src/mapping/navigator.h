@@ -171,6 +171,10 @@ class Navigator {
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop); stops
   // at a bump. Fills the record's odometry and bump fields.
   Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec);
+  // With a goal: the distance still to drive along the leg, from `driven_m` since its start,
+  // until the estimate lies goal_arrival_margin_m inside the goal's radius; +inf when the leg's
+  // line does not get there (or has passed it).
+  double to_arrival(double driven_m) const;
   static void record_result(const LegResult& result, StopRecord* rec);
   // The leg's motion in the robot frame: estimated when `trusted`, else odometry, straight.
   Rigid3d leg_motion(const LegResult& result, const StopRecord& rec, bool trusted) const;

@@ -408,7 +408,7 @@ TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
 }
 
 // A goal 0.7 m ahead (radius 0.75): the leg ends at the first image whose estimated position is
-// 0.1 m inside the radius (0.1 m from the start: the second image, 0.139 m), not 1.25 m on.
+// 0.1 m inside the radius: one step of 0.05 m (and a millimetre), not the 1.25 m leg.
 TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
@@ -418,7 +418,8 @@ TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
   const StopRecord& rec = navigator.step(robot);
   EXPECT_TRUE(rec.arrived);
   EXPECT_FALSE(rec.early_stop);
-  EXPECT_EQ(robot.advances.size(), 1u);
+  ASSERT_EQ(robot.advances.size(), 1u);
+  EXPECT_NEAR(robot.advances[0], 0.051, 1e-9);
   EXPECT_EQ(rec.leg_images, 2);
 }
 
