@@ -346,6 +346,11 @@ TEST_F(CliTest, RunRejectsBadOptions) {
   expect_one_line_error(run({"run", "--strategy", "zigzag", "--out", out}), "--strategy");
   expect_one_line_error(run({"run", "--range-m", "-1", "--out", out}), "--range-m");
   expect_one_line_error(run({"run", "--world", "nowhere.yaml", "--out", out}), "nowhere.yaml");
+  for (const std::string goal : {"1", "1,2,3,4", "a,b", "1,2,0", "1,2,-1", "home"}) {
+    expect_one_line_error(run({"run", "--goal", goal, "--out", out}), "--goal");
+  }
+  expect_one_line_error(run({"eval", "--worlds", "corner", "--goal", "0,1", "--out", out}),
+                        "--goal");
   EXPECT_FALSE(fs::exists(fs::path(out) / "run.json"));
 }
 
