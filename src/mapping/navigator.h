@@ -2,10 +2,13 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "mapping/goal_heading.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
 
@@ -29,6 +32,27 @@ struct NavigatorOptions {
   double path_margin_m = 0.05;
   double path_scan_step_deg = 15.0;
   int max_path_checks = 4;  // turns before a leg at most (the image after the last decides)
+  // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
+  // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
+  // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
+  // far are processed as a shorter leg.
+  bool early_stop = true;
+  // Extension to the seeds: a leg whose motion could not be estimated still decides, from the floor
+  // boundary of its last image alone (it needs no motion), with the pose from odometry, instead of
+  // turning the fixed step blind.
+  bool decide_without_motion = true;
+  // Goal-directed navigation (extension to the seeds, which explore): the goal in the navigator's
+  // own map frame (the start pose is the origin, x forward) and its radius. Unset: explore.
+  struct Goal {
+    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+    double radius_m = 0.75;
+  };
+  std::optional<Goal> goal;
+  GoalHeadingOptions goal_heading;
+  // With a goal, a leg ends at the first image whose estimated position (the leg's start and the
+  // odometry) lies this far inside the goal's radius: the robot stops where it believes it has
+  // arrived rather than driving the rest of the leg past it (StopRecord::arrived).
+  double goal_arrival_margin_m = 0.1;
 
   void check() const;  // throws InputError naming the option
 };
@@ -53,6 +77,17 @@ struct OdometryEvent {
   const char* action() const { return reread_ok ? "read again" : "no believable reading"; }
 };
 
+// Which rule decided the heading a stop left with (StopRecord::decided_by).
+enum class DecidedBy {
+  kPlanes,         // the decision on a trusted leg's planes (and its last image's floor boundary)
+  kFloorBoundary,  // the decision on the last image's floor boundary alone (motion unestimated)
+  kPathCheck,      // the path was not seen free before the leg: no leg, the fixed turn
+  kGoal,           // the goal rule among the decision's empty areas (choose_goal_heading)
+  kEarlyStop,  // the leg stopped early, no empty area: the nearest heading free of what stopped it
+  kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
+};
+std::string to_string(DecidedBy rule);
+
 // One stop of the loop: the leg just driven and what was decided at its end. Poses are the
 // navigator's estimates in its map frame (the start pose is the origin, x forward), never truth.
 struct StopRecord {
@@ -68,6 +103,17 @@ struct StopRecord {
   int path_checks = 0;             // images checked before the leg
   bool path_clear = true;          // the leg's path was seen free before it was driven
   HeadingDecision decision;
+  DecidedBy decided_by = DecidedBy::kFixedTurn;
+  // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
+  bool early_stop = false;
+  int early_stop_capture = 0;
+  int leg_images = 0;  // the images the leg was processed with
+  // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
+  // the estimated end pose.
+  std::optional<double> goal_bearing_rad;
+  double goal_distance_m = 0.0;
+  bool arrived =
+      false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
   int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;
@@ -125,6 +171,10 @@ class Navigator {
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop); stops
   // at a bump. Fills the record's odometry and bump fields.
   Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec);
+  // With a goal: the distance still to drive along the leg, from `driven_m` since its start,
+  // until the estimate lies goal_arrival_margin_m inside the goal's radius; +inf when the leg's
+  // line does not get there (or has passed it).
+  double to_arrival(double driven_m) const;
   static void record_result(const LegResult& result, StopRecord* rec);
   // The leg's motion in the robot frame: estimated when `trusted`, else odometry, straight.
   Rigid3d leg_motion(const LegResult& result, const StopRecord& rec, bool trusted) const;
@@ -132,6 +182,10 @@ class Navigator {
   void add_to_map(const LegResult& result, const StopRecord& rec);
   // decide_with_map: the decision again, with the earlier stops' plane points nearby.
   void decide_with_map(const LegResult& result, StopRecord* rec) const;
+  // decide_without_motion: the decision on the floor boundary of `image` alone.
+  void decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const;
+  // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn).
+  double choose_turn(const Leg& leg, StopRecord* rec) const;
 
   Calibration calib_;
   RobotGeometry robot_;
