@@ -1,5 +1,6 @@
 #include "pipeline/process_leg.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -48,7 +49,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 // (estimate_leg_motion, measure_edges, reconstruct_planes, detect_floor_boundary,
 // decide_heading); of the rest, these would give a wrong decision as ok: a leg scaled by a
 // length that is not positive, obstacles dropped (a depth sigma, obstacle height, unseen-floor
-// distance or floor-boundary reach that is not positive), or a floor check that passes legs it
+// distance or floor-boundary reach that is not positive, a floor-triangle height reaching the
+// obstacle height), or a floor check that passes legs it
 // should refuse (a tolerance or fraction of 1 or more, a depression outside [0, 90), a sigma that
 // is not positive). A bad floor-edge depression only finds no floor edges.
 void expect_checked_options(const PipelineOptions& o) {
@@ -56,6 +58,8 @@ void expect_checked_options(const PipelineOptions& o) {
   expect_checked(o.assumed_leg_length_m > 0.0, kFunction, "assumed_leg_length_m");
   expect_checked(o.planes_max_depth_sigma_m > 0.0, kFunction, "planes_max_depth_sigma_m");
   expect_checked(o.max_obstacle_height_m > 0.0, kFunction, "max_obstacle_height_m");
+  expect_checked(o.floor_triangle_height_m < o.max_obstacle_height_m, kFunction,
+                 "floor_triangle_height_m");
   expect_checked(o.unseen_floor_distance_m > 0.0, kFunction, "unseen_floor_distance_m");
   expect_checked(!o.floor_boundary_range_m || *o.floor_boundary_range_m > 0.0, kFunction,
                  "floor_boundary_range_m");
@@ -65,6 +69,83 @@ void expect_checked_options(const PipelineOptions& o) {
   expect_checked(f.min_depression_deg >= 0.0 && f.min_depression_deg < 90.0, kFunction,
                  "floor_check.min_depression_deg");
   expect_checked(f.max_relative_sigma > 0.0, kFunction, "floor_check.max_relative_sigma");
+}
+
+// Kept triangles lying on the floor (every corner within `floor_triangle_height_m` of it, robot
+// frame) that a measured edge point refutes as an obstacle's foot: something standing on the
+// triangle, as high as an obstacle counts (max_obstacle_height_m), would hide every point behind
+// it, so an edge point seen from camera 0 (where every edge point was detected) across the
+// triangle's footprint, the sight line there lower than that height and the point beyond it by
+// more than the visibility margin plus twice its depth uncertainty, shows that the floor goes on:
+// the triangle is a marking, a threshold or a step of the lighting on the floor. Unmeasured
+// floor edges refute nothing: placed on the floor, they lie at or beyond their true position.
+std::vector<char> refuted_floor_triangles(const std::vector<Triangle>& kept,
+                                          const std::vector<Eigen::Vector3d>& corners_robot,
+                                          const EdgeResult& edges, const Rigid3d& robot_from_cam0,
+                                          const PipelineOptions& options) {
+  std::vector<char> refuted(kept.size(), 0);
+  const Eigen::Vector3d o = robot_from_cam0.translation;  // camera 0's centre
+  constexpr int kBins = 360;
+  const auto bin_of = [&](const Eigen::Vector3d& p) {
+    const double az = std::atan2(p.y() - o.y(), p.x() - o.x());
+    return std::clamp(static_cast<int>(std::floor((az + M_PI) / (2.0 * M_PI) * kBins)), 0,
+                      kBins - 1);
+  };
+  struct Seen {
+    Eigen::Vector3d position;  // robot frame
+    double sigma;
+  };
+  std::vector<std::vector<Seen>> bins(kBins);
+  for (const EdgePoint& e : edges.points) {
+    const Eigen::Vector3d p = robot_from_cam0 * e.position;
+    bins[bin_of(p)].push_back({p, e.depth_sigma});
+  }
+  const double cross_tolerance = 1e-12;
+  // Where the floor-plan segment o -> p (parameter t in [0, 1]) first crosses side (u, v), or 2.
+  const auto crossing = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                            const Eigen::Vector3d& v) {
+    const Eigen::Vector2d d = (p - o).head<2>(), e = (v - u).head<2>(), w = (u - o).head<2>();
+    const double den = d.x() * e.y() - d.y() * e.x();
+    if (std::abs(den) < cross_tolerance) return 2.0;
+    const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+    const double s = (w.x() * d.y() - w.y() * d.x()) / den;
+    return t >= 0.0 && t <= 1.0 && s >= 0.0 && s <= 1.0 ? t : 2.0;
+  };
+  for (size_t ti = 0; ti < kept.size(); ++ti) {
+    const Triangle& tri = kept[ti];
+    bool on_floor = true;
+    for (int v : tri.vertices)
+      on_floor = on_floor && std::abs(corners_robot[v].z()) <= options.floor_triangle_height_m;
+    if (!on_floor) continue;
+    const Eigen::Vector3d& a = corners_robot[tri.vertices[0]];
+    const Eigen::Vector3d& b = corners_robot[tri.vertices[1]];
+    const Eigen::Vector3d& c = corners_robot[tri.vertices[2]];
+    // The bins of the corners' azimuth span (a triangle never surrounds camera 0: it lies on the
+    // floor, a camera height below it).
+    int lo = std::min({bin_of(a), bin_of(b), bin_of(c)});
+    int hi = std::max({bin_of(a), bin_of(b), bin_of(c)});
+    if (hi - lo > kBins / 2) {  // across the seam at +-180 deg
+      const auto unwrap = [&](int i) { return i < kBins / 2 ? i + kBins : i; };
+      lo = std::min({unwrap(bin_of(a)), unwrap(bin_of(b)), unwrap(bin_of(c))});
+      hi = std::max({unwrap(bin_of(a)), unwrap(bin_of(b)), unwrap(bin_of(c))});
+    }
+    for (int i = lo; i <= hi && !refuted[ti]; ++i) {
+      for (const Seen& seen : bins[i % kBins]) {
+        const Eigen::Vector3d& p = seen.position;
+        const double t = std::min({crossing(p, a, b), crossing(p, b, c), crossing(p, c, a)});
+        if (t > 1.0) continue;
+        const double length = (p - o).norm();
+        const double margin = options.planes.visibility_margin_m +
+                              options.planes.visibility_margin_per_m * length + 2.0 * seen.sigma;
+        const double height = o.z() + t * (p.z() - o.z());
+        if (height < options.max_obstacle_height_m && (1.0 - t) * length > margin) {
+          refuted[ti] = 1;
+          break;
+        }
+      }
+    }
+  }
+  return refuted;
 }
 
 }  // namespace
@@ -79,6 +160,10 @@ void PipelineOptions::check() const {
   }
   if (!(max_obstacle_height_m > 0.0)) {
     throw_input_error("pipeline options", 0, "max_obstacle_height_m", "must be > 0");
+  }
+  if (!(floor_triangle_height_m >= 0.0 && floor_triangle_height_m < max_obstacle_height_m)) {
+    throw_input_error("pipeline options", 0, "floor_triangle_height_m",
+                      "must be in [0, max_obstacle_height_m)");
   }
   if (!(planes_max_depth_sigma_m > 0.0)) {
     throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
@@ -154,8 +239,31 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
       if (const auto q = obstacle_point(robot_from_cam0 * p_cam0, options))
         result.floor_points.push_back(*q);
     };
-    for (int i : result.planes.support) add(result.plane_points[i]);
-    for (const Eigen::Vector3d& p : result.planes.samples) add(p);
+    // Triangles on the floor that the view past them refutes are no obstacle's foot
+    // (refuted_floor_triangles).
+    std::vector<Eigen::Vector3d> corners_robot;
+    corners_robot.reserve(result.plane_points.size());
+    for (const Eigen::Vector3d& p : result.plane_points)
+      corners_robot.push_back(robot_from_cam0 * p);
+    const std::vector<char> refuted = refuted_floor_triangles(
+        result.planes.kept, corners_robot, result.edges, robot_from_cam0, options);
+    std::vector<Triangle> upright;
+    for (size_t ti = 0; ti < refuted.size(); ++ti) {
+      if (refuted[ti]) {
+        ++result.floor_triangles;
+      } else {
+        upright.push_back(result.planes.kept[ti]);
+      }
+    }
+    if (result.floor_triangles == 0) {
+      for (int i : result.planes.support) add(result.plane_points[i]);
+      for (const Eigen::Vector3d& p : result.planes.samples) add(p);
+    } else {
+      const PlaneMapPoints obstacles = plane_map_points(
+          result.plane_points, upright, cameras.front().translation, options.planes);
+      for (int i : obstacles.support) add(result.plane_points[i]);
+      for (const Eigen::Vector3d& p : obstacles.samples) add(p);
+    }
     if (!leg.images[last].empty()) {
       result.floor_boundary =
           detect_floor_boundary(leg.images[last], calib, options.floor_boundary);

@@ -48,6 +48,14 @@ struct PipelineOptions {
   // the tops of walls) and are left out of the decision.
   double max_obstacle_height_m = 1.5;
   double floor_edge_min_depression_deg = 10.0;
+  // A kept triangle whose three corners all lie within this of the floor (robot frame at the last
+  // image) lies on the floor. It blocks the robot only as an obstacle's foot (a plain wall's foot
+  // is often all its planes show), and no ray is ever seen through the floor, so the visibility
+  // constraint cannot refute it. The decision tests it instead against what would stand on it:
+  // a measured edge point seen past it lower than max_obstacle_height_m shows that the floor goes
+  // on (a floor marking, a threshold, a step of the lighting across an opening), and its points
+  // stay out of the decision (still in the planes and the map).
+  double floor_triangle_height_m = 0.03;
   // Extension to the seeds: free means seen to be floor. The floor's boundary in the last image
   // (edges/floor_boundary.h) joins the decision's points: one point per azimuth bin where the
   // floor ends within the search range; bins where no boundary was seen take the nearer distance
@@ -75,8 +83,9 @@ struct LegResult {
   std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (frame 0, metres)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d>
-      floor_points;              // plane points on the floor, robot frame at the last image, metres
-  int floor_edge_points = 0;     // plane points from unmeasured floor edges
+      floor_points;           // plane points on the floor, robot frame at the last image, metres
+  int floor_edge_points = 0;  // plane points from unmeasured floor edges
+  int floor_triangles = 0;  // kept triangles on the floor seen past (markings: not in the decision)
   FloorBoundary floor_boundary;  // in the last image (robot frame there)
   HeadingDecision decision;
   double planes_ms = 0.0, decision_ms = 0.0;

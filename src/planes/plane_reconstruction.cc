@@ -256,6 +256,63 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
 
 }  // namespace
 
+namespace {
+
+PlaneMapPoints map_points_on(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<Triangle>& triangles,
+                             const Eigen::Vector3d& first_centre, const PlaneOptions& options,
+                             const PointGrid& grid) {
+  PlaneMapPoints out;
+  const auto support_radius = [&](const Eigen::Vector3d& x) {
+    return std::max(options.min_support_radius_m,
+                    options.support_radius_per_m * (x - first_centre).norm());
+  };
+  std::vector<char> supports(points.size(), 0);
+  for (const Triangle& t : triangles) {
+    const Eigen::Vector3d& a = points[t.vertices[0]];
+    const Eigen::Vector3d& b = points[t.vertices[1]];
+    const Eigen::Vector3d& c = points[t.vertices[2]];
+    // Dense map: samples on the triangle (seed 001 §1's interpolation of textureless areas).
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n =
+        std::clamp(static_cast<int>(std::ceil(longest / options.interpolation_spacing_m)), 1, 60);
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        out.samples.push_back(a + (static_cast<double>(i) / n) * (b - a) +
+                              (static_cast<double>(j) / n) * (c - a));
+      }
+    }
+    // The edge points on its sides (the 2-D line segments of seed 000 Fig. 5).
+    const Eigen::Vector3d corners[3] = {a, b, c};
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::Vector3d& p = corners[s];
+      const Eigen::Vector3d& q = corners[(s + 1) % 3];
+      const int k =
+          std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
+      for (int j = 0; j <= k; ++j) {
+        const Eigen::Vector3d x = p + (static_cast<double>(j) / k) * (q - p);
+        grid.for_each_within(x, support_radius(x), [&](int idx) {
+          supports[idx] = 1;
+          return true;
+        });
+      }
+    }
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (supports[i]) out.support.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+}  // namespace
+
+PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<Triangle>& triangles,
+                                const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
+  return map_points_on(points, triangles, first_centre, options,
+                       PointGrid(points, kPointGridCellM));
+}
+
 PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
                                const std::vector<Rigid3d>& cameras, const PlaneOptions& options) {
   options.check();
@@ -369,43 +426,12 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
     result.visible_ok[ti] = visible_ok;
   }
 
-  std::vector<char> supports(points.size(), 0);
   for (size_t ti = 0; ti < m; ++ti) {
-    if (!result.visible_ok[ti] || !result.dense_ok[ti]) continue;
-    const Triangle& t = result.candidates[ti];
-    result.kept.push_back(t);
-    const Eigen::Vector3d& a = points[t.vertices[0]];
-    const Eigen::Vector3d& b = points[t.vertices[1]];
-    const Eigen::Vector3d& c = points[t.vertices[2]];
-    // Dense map: samples on the triangle (seed 001 §1's interpolation of textureless areas).
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int n =
-        std::clamp(static_cast<int>(std::ceil(longest / options.interpolation_spacing_m)), 1, 60);
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; i + j <= n; ++j) {
-        result.samples.push_back(a + (static_cast<double>(i) / n) * (b - a) +
-                                 (static_cast<double>(j) / n) * (c - a));
-      }
-    }
-    // The edge points on its sides (the 2-D line segments of seed 000 Fig. 5).
-    const Eigen::Vector3d corners[3] = {a, b, c};
-    for (int s = 0; s < 3; ++s) {
-      const Eigen::Vector3d& p = corners[s];
-      const Eigen::Vector3d& q = corners[(s + 1) % 3];
-      const int k =
-          std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
-      for (int j = 0; j <= k; ++j) {
-        const Eigen::Vector3d x = p + (static_cast<double>(j) / k) * (q - p);
-        grid.for_each_within(x, support_radius(x), [&](int idx) {
-          supports[idx] = 1;
-          return true;
-        });
-      }
-    }
+    if (result.visible_ok[ti] && result.dense_ok[ti]) result.kept.push_back(result.candidates[ti]);
   }
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (supports[i]) result.support.push_back(static_cast<int>(i));
-  }
+  PlaneMapPoints map = map_points_on(points, result.kept, centres.front(), options, grid);
+  result.samples = std::move(map.samples);
+  result.support = std::move(map.support);
   result.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -54,8 +54,20 @@ struct PlaneResult {
   std::vector<Triangle> kept;            // both
   std::vector<Eigen::Vector3d> samples;  // points sampled on kept triangles (dense map)
   std::vector<int> support;              // edge points lying on a side of a kept triangle
+                                         // (both: plane_map_points of `kept`, camera 0)
   double ms = 0.0;
 };
+
+// The dense map of some triangles (seed 001 §1): points sampled on each every
+// `interpolation_spacing_m`, and the input points lying on their sides (within the side-density
+// test's support radius, which grows with the distance from `first_centre`).
+struct PlaneMapPoints {
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<int> support;  // indices into the input points, ascending
+};
+PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<Triangle>& triangles,
+                                const Eigen::Vector3d& first_centre, const PlaneOptions& options);
 
 // Reconstructs planes from 3-D edge points (frame 0 of the leg) observed from `cameras`
 // (cam0_from_camk of the leg's frames: their centres are the viewpoints for the candidate

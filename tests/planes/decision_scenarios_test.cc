@@ -83,6 +83,37 @@ TEST(DecisionScenarios, BesideAClosedDoorDoesNotTurnIntoIt) {
   EXPECT_GT(worst_area(r.decision), 1.5) << "an empty area points at a wall or the door";
 }
 
+TEST(DecisionScenarios, BeforeATJunctionsMouthTheWayAheadStaysOpen) {
+  // Issue 13: the stem (2.67 m wide) of a T-junction, the leg ending 1.85 m before the mouth of
+  // the crossing corridor (1.70 m wide). The light steps on the floor across the mouth; its edge,
+  // straight ahead, lies on the floor and made flat triangles there that closed the way ahead
+  // (the decision turned 180 deg). What is seen past them shows that nothing stands on them.
+  testing::LegSpec spec = testing::corridor_leg(-0.03, 5.0, 90.0, 0.0);
+  spec.world = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/t_junction.yaml";
+  spec.seed = 3;
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  const LegResult r = process(leg);
+  ASSERT_EQ(r.motion.status, MotionStatus::kOk);
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  EXPECT_GT(r.floor_triangles, 0);  // the floor's edge across the mouth was seen, and seen past
+  EXPECT_LT(std::abs(r.decision.heading_change_rad * kDegPerRad), 15.0);
+  EXPECT_GT(free_run_m(leg.world, leg.poses.back(), r.decision.heading_change_rad), 1.5);
+  // The real walls stay closed: both side walls' sectors hold points, and no empty area points
+  // at a wall.
+  const PipelineOptions options;
+  for (const Sector& s : r.decision.sectors) {
+    const double centre_deg = s.start_rad * kDegPerRad + 2.5;
+    if (std::abs(std::abs(centre_deg) - 90.0) < 30.0) {
+      EXPECT_GT(s.count, 10 * options.decision.empty_sector_max_points)
+          << "side wall sector at " << centre_deg << " deg";
+    }
+  }
+  for (const EmptyArea& a : r.decision.empty_areas) {
+    EXPECT_GT(free_run_m(leg.world, leg.poses.back(), a.centre_rad), 1.5)
+        << "an empty area at " << a.centre_rad * kDegPerRad << " deg points at a wall";
+  }
+}
+
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {
   const LegResult r = run(testing::corridor_leg(0.0, 7.0, 90.0, 0.3));
   ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
