@@ -2,10 +2,12 @@
 // process, through a real rosmaster started on a free loopback port.
 #include "ros_nav/ros_robot.h"
 
+#include <fcntl.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -48,11 +50,18 @@ class RosMaster : public ::testing::Environment {
     setenv("ROS_HOME", home, 1);
     pid_ = fork();
     if (pid_ == 0) {
+      // The master dies with the test, whatever ends it, and keeps no pipe of ctest's open.
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
       execlp("rosmaster", "rosmaster", "--core", "-p", port.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
     int argc = 0;
-    ros::init(argc, nullptr, "ros_robot_test", ros::init_options::NoSigintHandler);
+    // No rosout: its logging thread can publish while ros::shutdown tears the topics down.
+    ros::init(argc, nullptr, "ros_robot_test",
+              ros::init_options::NoSigintHandler | ros::init_options::NoRosout);
     for (int i = 0; i < 100 && !ros::master::check(); ++i) usleep(100000);
     ASSERT_TRUE(ros::master::check()) << "rosmaster did not start";
     spinner_ = std::make_unique<ros::AsyncSpinner>(2);
