@@ -90,5 +90,5 @@ function(omninav_ros_node target)
   omninav_ros_target(${target})
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${target}>
-            ${OMNINAV_ROS_PACKAGE_DIR}/${target})
+            ${OMNINAV_ROS_PACKAGE_DIR}/$<TARGET_FILE_NAME:${target}>)
 endfunction()

@@ -31,7 +31,7 @@ done
 
 if ((build)); then ./scripts/build.sh >&2; fi
 bin=${OMNINAV_BUILD_DIR:-build/release}/src
-for exe in "$bin/ros_nav/omninav_ros" "$bin/ros_sim/omninav_sim_ros"; do
+for exe in "$bin/ros_nav/omninav_ros" "$bin/sim_ros/omninav_sim_ros"; do
   [[ -x "$exe" ]] || { echo "ros-sim.sh: $exe not built (ROS 1 packages missing? scripts/deps.sh installs them)" >&2; exit 2; }
 done
 
@@ -70,7 +70,7 @@ for _ in $(seq 100); do
 done
 rosparam get /use_sim_time >/dev/null 2>&1 || { echo "ros-sim.sh: rosmaster did not start on port $port ($logs/rosmaster.log)" >&2; exit 3; }
 
-"$bin/ros_sim/omninav_sim_ros" __name:=omninav_sim _world:="$world" _calib:="$calib" \
+"$bin/sim_ros/omninav_sim_ros" __name:=omninav_sim _world:="$world" _calib:="$calib" \
   _seed:="$seed" _speedup:="$speedup" _time_limit_s:="$time_limit" _out:="$out" \
   _camera_off_after_s:="$camera_off" >"$logs/omninav_sim.log" 2>&1 &
 sim=$!

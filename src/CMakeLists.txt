@@ -23,10 +23,10 @@ if(OMNINAV_HAVE_ROS)
 endif()
 add_subdirectory(app)
 # ROS 1 (cmake/OmninavRos.cmake): ros_bridge (messages) -> ros_nav (the navigator node, above
-# mapping) and ros_sim (the simulator node, above sim and report). Nothing below links them.
+# mapping) and sim_ros (the simulator node, above sim and report). Nothing below links them.
 if(OMNINAV_HAVE_ROS)
   omninav_ros_package()
   add_subdirectory(ros_bridge)
   add_subdirectory(ros_nav)
-  add_subdirectory(ros_sim)
+  add_subdirectory(sim_ros)
 endif()

@@ -124,14 +124,14 @@ omninav_add_label_target(unit EXTRA fuzz_inputs)
 # ROS 1 (label ros): the navigator and the simulator nodes on a private rosmaster, through
 # scripts/ros-sim.sh, as a user runs them.
 if(OMNINAV_HAVE_ROS)
-  set(ros_sim_test ${PROJECT_SOURCE_DIR}/tests/ros/ros_sim_test.sh)
+  set(sim_ros_test ${PROJECT_SOURCE_DIR}/tests/ros/sim_ros_test.sh)
   foreach(world corridor_20m corner)
-    add_test(NAME RosSim.ReachesTheGoal.${world} COMMAND ${ros_sim_test} goal ${world})
+    add_test(NAME RosSim.ReachesTheGoal.${world} COMMAND ${sim_ros_test} goal ${world})
     list(APPEND ros_tests RosSim.ReachesTheGoal.${world})
   endforeach()
-  add_test(NAME RosSim.CameraDiesMidLegTheRobotStops COMMAND ${ros_sim_test} camera_dies)
+  add_test(NAME RosSim.CameraDiesMidLegTheRobotStops COMMAND ${sim_ros_test} camera_dies)
   list(APPEND ros_tests RosSim.CameraDiesMidLegTheRobotStops)
-  add_test(NAME RosSim.LaunchFilesFindTheNodes COMMAND ${ros_sim_test} launch_files)
+  add_test(NAME RosSim.LaunchFilesFindTheNodes COMMAND ${sim_ros_test} launch_files)
   list(APPEND ros_tests RosSim.LaunchFilesFindTheNodes)
   set_tests_properties(${ros_tests} PROPERTIES LABELS ros TIMEOUT 600
                        ENVIRONMENT OMNINAV_BUILD_DIR=${CMAKE_BINARY_DIR})

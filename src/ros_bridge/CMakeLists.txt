@@ -1,5 +1,5 @@
 # ROS 1 message conversions shared by the navigator node (ros_nav) and the simulator node
-# (ros_sim). Built only with ROS (cmake/OmninavRos.cmake); the core libraries never link it.
+# (sim_ros). Built only with ROS (cmake/OmninavRos.cmake); the core libraries never link it.
 omninav_add_library(ros_bridge
   SOURCES messages.cc node_main.cc
   DEPS omninav::geometry omninav::common omninav_ros_deps

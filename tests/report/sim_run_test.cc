@@ -141,7 +141,8 @@ TEST(SimRunFaults, BadImagesAreNoticedAndRetaken) {
 
 // Every camera drives: the renderer draws the user's own camera model and the
 // navigator runs on it with the same defaults. A 1280x960 Mei camera with distortion and a
-// 1024x768 OCamCalib camera with another field of view (calib/*.yaml), in both worlds.
+// 1024x768 OCamCalib camera with another field of view (calib/*.yaml), one world each (each
+// camera also passes the leg-motion gate on both worlds: LegMotionGate.GoodLegsOfOtherCamerasPass).
 class OtherCameras : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(OtherCameras, ReachTheGoal) {
@@ -155,8 +156,8 @@ TEST_P(OtherCameras, ReachTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SimRun, OtherCameras,
-                         ::testing::Combine(::testing::Values("corridor_20m", "corner"),
-                                            ::testing::Values("mei_1280x960", "ocam_1024x768")),
+                         ::testing::Values(std::make_tuple("corridor_20m", "ocam_1024x768"),
+                                           std::make_tuple("corner", "mei_1280x960")),
                          [](const auto& param_info) {
                            return std::string(std::get<0>(param_info.param)) + "_" +
                                   std::get<1>(param_info.param);

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The whole ROS robot in simulation (scripts/ros-sim.sh: a private rosmaster, omninav_sim_ros,
 # omninav_ros), checked from its run.json and its processes.
-#   ros_sim_test.sh goal WORLD     the robot reaches the world's goal, no collision, no wrong leg
-#   ros_sim_test.sh camera_dies    the camera stops mid-leg: the robot stops within 1 s, says why
-#   ros_sim_test.sh launch_files   roslaunch finds the package, its launch files and both nodes
+#   sim_ros_test.sh goal WORLD     the robot reaches the world's goal, no collision, no wrong leg
+#   sim_ros_test.sh camera_dies    the camera stops mid-leg: the robot stops within 1 s, says why
+#   sim_ros_test.sh launch_files   roslaunch finds the package, its launch files and both nodes
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 mode=$1

@@ -15,7 +15,7 @@
 #include "sim/robot.h"
 #include "sim/world.h"
 
-namespace omninav::ros_sim {
+namespace omninav::sim_ros {
 
 // The simulator node's parameters (private namespace; README "ROS").
 struct SimNodeOptions {
@@ -96,4 +96,4 @@ class SimNode {
   report::RunOptions run_options_;
 };
 
-}  // namespace omninav::ros_sim
+}  // namespace omninav::sim_ros

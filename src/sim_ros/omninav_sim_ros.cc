@@ -2,14 +2,14 @@
 // images, odometry, tf and /clock out; the true pose on ~true_pose for evaluation; run.json at
 // the end of the run.
 #include "ros_bridge/node_main.h"
-#include "ros_sim/sim_node.h"
+#include "sim_ros/sim_node.h"
 
 int main(int argc, char** argv) {
   using namespace omninav;
   return ros_bridge::run_node(
       argc, argv, "omninav_sim", 1,
       [](ros::NodeHandle& nh, ros::NodeHandle& private_nh, const std::atomic<bool>& interrupted) {
-        ros_sim::SimNode node(nh, private_nh, ros_sim::read_sim_node_options(private_nh));
+        sim_ros::SimNode node(nh, private_nh, sim_ros::read_sim_node_options(private_nh));
         return node.run(interrupted);
       });
 }

@@ -1,4 +1,4 @@
-#include "ros_sim/sim_node.h"
+#include "sim_ros/sim_node.h"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -21,7 +21,7 @@
 #include "ros_bridge/messages.h"
 #include "sim/world_io.h"
 
-namespace omninav::ros_sim {
+namespace omninav::sim_ros {
 namespace {
 
 // Simulation time starts at 1 s: a zero ros::Time means "unset" to ROS.
@@ -300,4 +300,4 @@ int SimNode::run(const std::atomic<bool>& interrupted) {
   return result_.success ? 0 : 1;
 }
 
-}  // namespace omninav::ros_sim
+}  // namespace omninav::sim_ros
