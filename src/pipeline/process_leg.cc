@@ -148,6 +148,25 @@ std::vector<char> refuted_floor_triangles(const std::vector<Triangle>& kept,
   return refuted;
 }
 
+// The measured edge points that stand in the robot's way (edge_points_in_decision), on the floor
+// plan of the robot frame at the last image.
+std::vector<Eigen::Vector2d> edge_obstacle_points(const EdgeResult& edges,
+                                                  const Rigid3d& robot_from_cam0,
+                                                  const PipelineOptions& options) {
+  std::vector<Eigen::Vector2d> points;
+  const Eigen::Vector3d o = robot_from_cam0.translation;  // camera 0's centre
+  for (const EdgePoint& e : edges.points) {
+    const Eigen::Vector3d p = robot_from_cam0 * e.position;
+    const double distance = (p - o).norm();
+    if (!(distance > 0.0) || e.depth_sigma > options.obstacle_edge_max_relative_sigma * distance)
+      continue;
+    const double height_sigma = e.depth_sigma * std::abs(p.z() - o.z()) / distance;
+    if (p.z() < options.obstacle_edge_min_height_m + 2.0 * height_sigma) continue;
+    if (const auto q = obstacle_point(p, options)) points.push_back(*q);
+  }
+  return points;
+}
+
 }  // namespace
 
 void PipelineOptions::check() const {
@@ -170,6 +189,13 @@ void PipelineOptions::check() const {
   }
   floor_boundary.check();
   floor_check.check();
+  if (!(obstacle_edge_min_height_m >= 0.0 && obstacle_edge_min_height_m < max_obstacle_height_m)) {
+    throw_input_error("pipeline options", 0, "obstacle_edge_min_height_m",
+                      "must be in [0, max_obstacle_height_m)");
+  }
+  if (!(obstacle_edge_max_relative_sigma > 0.0)) {
+    throw_input_error("pipeline options", 0, "obstacle_edge_max_relative_sigma", "must be > 0");
+  }
   if (floor_boundary_range_m && !(*floor_boundary_range_m > 0.0)) {
     throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be > 0");
   }
@@ -277,6 +303,12 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
           result.plane_points, upright, cameras.front().translation, options.planes);
       for (int i : obstacles.support) add(result.plane_points[i]);
       for (const Eigen::Vector3d& p : obstacles.samples) add(p);
+    }
+    if (options.edge_points_in_decision) {
+      const std::vector<Eigen::Vector2d> blocking =
+          edge_obstacle_points(result.edges, robot_from_cam0, options);
+      result.obstacle_edge_points = static_cast<int>(blocking.size());
+      result.floor_points.insert(result.floor_points.end(), blocking.begin(), blocking.end());
     }
     if (!leg.images[last].empty()) {
       result.floor_boundary =

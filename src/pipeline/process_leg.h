@@ -48,6 +48,15 @@ struct PipelineOptions {
   // the tops of walls) and are left out of the decision.
   double max_obstacle_height_m = 1.5;
   double floor_edge_min_depression_deg = 10.0;
+  // Extension to the seeds: what stands in the way need not be a plane. Measured edge points
+  // whose depth sigma is within `obstacle_edge_max_relative_sigma` of their distance, higher above
+  // the floor than `obstacle_edge_min_height_m` plus twice their height's uncertainty and not
+  // higher than max_obstacle_height_m, join the decision's points: a table top's front edge (its
+  // middle lies near the direction of travel, too uncertain for the planes), chair legs, a bin's
+  // rim, a person's outline. Edges on the floor (markings, shadows) stay out.
+  bool edge_points_in_decision = true;
+  double obstacle_edge_min_height_m = 0.05;
+  double obstacle_edge_max_relative_sigma = 0.05;
   // A kept triangle whose three corners all lie within this of the floor (robot frame at the last
   // image) lies on the floor. It blocks the robot only as an obstacle's foot (a plain wall's foot
   // is often all its planes show), and no ray is ever seen through the floor, so the visibility
@@ -83,8 +92,9 @@ struct LegResult {
   std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (frame 0, metres)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d>
-      floor_points;           // plane points on the floor, robot frame at the last image, metres
-  int floor_edge_points = 0;  // plane points from unmeasured floor edges
+      floor_points;              // plane points on the floor, robot frame at the last image, metres
+  int floor_edge_points = 0;     // plane points from unmeasured floor edges
+  int obstacle_edge_points = 0;  // edge points in the decision (edge_points_in_decision)
   int floor_triangles = 0;  // kept triangles on the floor seen past (markings: not in the decision)
   FloorBoundary floor_boundary;  // in the last image (robot frame there)
   HeadingDecision decision;

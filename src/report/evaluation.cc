@@ -95,6 +95,7 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   r.config = config;
   r.success = run.success;
   r.collision = run.collision;
+  r.collision_with_person = run.collision_with_person;
   r.stops = static_cast<int>(run.stops.size());
   r.path_length_m = run.path_length_m;
   r.min_clearance_m = run.min_clearance_m;
@@ -212,6 +213,7 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
       }
       s.successes += r.success;
       s.collisions += r.collision;
+      s.person_collisions += r.collision && r.collision_with_person;
       spl += r.spl;
       stops += r.stops;
       decisions += r.decisions;
@@ -332,6 +334,8 @@ std::string eval_json(const std::vector<EvalRecord>& records,
          {"seed", r.seed},
          {"success", r.success},
          {"collision", r.collision},
+         {"collision_with",
+          !r.collision ? json(nullptr) : json(r.collision_with_person ? "person" : "obstacle")},
          {"stops", r.stops},
          {"path_length_m", r.path_length_m},
          {"shortest_path_m", r.shortest_path_m ? json(*r.shortest_path_m) : json(nullptr)},
@@ -364,6 +368,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
                        {"errors", s.errors},
                        {"success_rate", s.success_rate},
                        {"collision_rate", s.collision_rate},
+                       {"person_collisions", s.person_collisions},
                        {"mean_spl", s.mean_spl},
                        {"mean_stops", s.mean_stops},
                        {"median_min_clearance_m", s.median_min_clearance_m},
@@ -426,6 +431,11 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   if (options.goal_world) {
     o << "\nGoal: each world's goal nearest to its start (success and SPL mean that goal).\n";
   }
+  o << "\nCollisions with a person walking (of all the collisions):";
+  for (const EvalSummary& s : summary) {
+    o << " " << s.config.label() << " " << s.person_collisions << " of " << s.collisions << ";";
+  }
+  o << "\n";
   o << "\nEarly stops (a leg ended when its floor boundary showed something in the path ahead):";
   for (const EvalSummary& s : summary) {
     o << " " << s.config.label() << " " << s.early_stops << " of " << s.legs << " stops;";

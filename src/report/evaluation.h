@@ -44,6 +44,7 @@ struct EvalRecord {
   uint64_t seed = 0;
   EvalConfig config;
   bool success = false, collision = false;
+  bool collision_with_person = false;
   int stops = 0;
   double path_length_m = 0.0;
   std::optional<double> shortest_path_m;  // the shortest free path (sim::shortest_free_path_m)
@@ -70,6 +71,7 @@ struct FaultTally {
 struct EvalSummary {
   EvalConfig config;
   int runs = 0, successes = 0, collisions = 0, errors = 0;
+  int person_collisions = 0;  // of the collisions, those with a person walking
   double success_rate = 0, collision_rate = 0, mean_spl = 0, mean_stops = 0;
   double median_min_clearance_m = 0, worst_min_clearance_m = 0;
   double parallel_heading_rate = 0;  // over all decisions

@@ -77,6 +77,11 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                          : json(nullptr);
   doc["success"] = run.success;
   doc["collision"] = run.collision;
+  // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",
+  // or null without a collision.
+  doc["collision_with"] = !run.collision              ? json(nullptr)
+                          : run.collision_with_person ? json("person")
+                                                      : json("obstacle");
   doc["stops"] = run.stops.size();
   doc["path_length_m"] = run.path_length_m;
   doc["min_clearance_m"] = run.min_clearance_m;

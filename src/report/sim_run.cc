@@ -185,6 +185,7 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
     if (progress) progress(result.stops.back(), max_stops);
     if (robot.truth().collided()) {
       result.collision = true;
+      result.collision_with_person = robot.truth().collided_with_person();
       break;
     }
     if (robot.goal_reached()) {  // judged along every advance, the leg's end included

@@ -67,6 +67,7 @@ struct RunResult {
   uint64_t seed = 0;
   bool success = false;
   bool collision = false;
+  bool collision_with_person = false;  // the collision was with a person walking
   std::vector<JudgedStop> stops;
   double path_length_m = 0.0;
   double min_clearance_m = 0.0;

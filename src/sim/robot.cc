@@ -119,6 +119,7 @@ MotionOutcome SimRobot::sweep(double true_distance, double curvature) {
       }
       free_s = lo;
       hit = true;
+      outcome.with_person = !disk_collides(world_, pose_at(sign * hi).position_m, radius);
       break;
     }
     free_s = s;
@@ -129,6 +130,7 @@ MotionOutcome SimRobot::sweep(double true_distance, double curvature) {
   outcome.executed = sign * free_s;
   outcome.collided = hit;
   collided_ = hit;
+  collided_with_person_ = outcome.with_person;
   return outcome;
 }
 

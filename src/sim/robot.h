@@ -28,8 +28,9 @@ struct Odometry {
 };
 
 struct MotionOutcome {
-  double executed = 0.0;  // metres or radians actually moved (true)
-  bool collided = false;  // the robot disk touched an obstacle or a person and stopped there
+  double executed = 0.0;     // metres or radians actually moved (true)
+  bool collided = false;     // the robot disk touched an obstacle or a person and stopped there
+  bool with_person = false;  // ... a person, the static obstacles clear where it touched
 };
 
 // One motion's errors (MotionNoiseOptions), for a simulation that moves the robot in small
@@ -55,6 +56,7 @@ class SimRobot {
   const Pose2& true_pose() const { return pose_; }
   const Odometry& odometry() const { return odometry_; }
   bool collided() const { return collided_; }
+  bool collided_with_person() const { return collided_with_person_; }
   double true_rotation_rad() const { return true_rotation_rad_; }  // turned in place, in all
   double time_s() const { return time_s_; }                        // simulation time
   void wait(double seconds) { time_s_ += seconds; }
@@ -82,6 +84,7 @@ class SimRobot {
   Pose2 pose_;
   Odometry odometry_;
   bool collided_ = false;
+  bool collided_with_person_ = false;
   double true_rotation_rad_ = 0.0;
   double time_s_ = 0.0;
 };

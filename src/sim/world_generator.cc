@@ -26,6 +26,8 @@ constexpr double kWallEndMargin = 0.2;  // wall end to the nearest door or poste
 constexpr double kItemGap = 0.3;        // between doors and posters on one wall
 constexpr double kMaxBoxWallOffset = 0.3;
 constexpr double kMinBoxSize = 0.3, kMaxBoxSize = 0.7;
+constexpr double kPersonLaneMarginM = 0.5;  // a person's way leaves 2 robot radii + this free
+constexpr double kMinPersonWayM = 0.2;
 
 // Uniform draws of our own: std::uniform_real_distribution differs between standard libraries,
 // the engine's output does not.
@@ -356,9 +358,36 @@ void place_clutter(World& w, const Layout& layout, double length_m, Rng& rng,
   }
 }
 
-// People (WorldGeneratorOptions::people) walking across the corridor.
+// The person's whole way, added to `world` as cylinders spaced one radius apart, 5 cm wider than
+// the person (which covers the band between two of them).
+void add_swept_way(World& world, const Person& person) {
+  const Eigen::Vector2d a = person.path[0];
+  const Eigen::Vector2d b = person.path[1];
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / person.radius_m)));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    world.cylinders.push_back(
+        {a + t * (b - a), person.radius_m + 0.05, person.height_m, person.albedo});
+  }
+}
+
+// Whether a robot can still reach a goal when the ways of the people placed and of `person` are
+// all taken at once.
+bool passable_with(const World& w, const Person& person, double cell_m) {
+  World blocked = w;
+  blocked.people.clear();
+  for (const Person& placed : w.people) add_swept_way(blocked, placed);
+  add_swept_way(blocked, person);
+  return shortest_free_path_m(blocked, w.start.position_m, w.robot_radius_m, cell_m).has_value();
+}
+
+// People (WorldGeneratorOptions::people) walking across the corridor from one wall (0.1 m short
+// of it) and back, leaving a lane free on the other side: a person pacing from wall to wall at
+// constant speed would be a barrier no robot at 0.4 m/s can cross without being walked into
+// (the corridor is free for less time than the robot takes to cross the person's way).
 void place_people(World& w, const Layout& layout, Rng& rng, const WorldGeneratorOptions& o) {
   const std::vector<Segment2> obstacles = obstacle_segments(w);
+  const double lane = 2.0 * w.robot_radius_m + kPersonLaneMarginM;
   for (int k = 0; k < o.people; ++k) {
     for (int attempt = 0; attempt < 50; ++attempt) {
       Person person;
@@ -367,13 +396,16 @@ void place_people(World& w, const Layout& layout, Rng& rng, const WorldGenerator
       person.height_m = mm(rng.uniform(1.5, 1.85));
       person.albedo = hundredth(rng.uniform(0.3, 0.6));
       const LegPoint at = random_leg_point(layout, rng, 0.5, 0.0);
-      const double half = 0.5 * at.leg->width_m - person.radius_m - 0.1;
-      if (half <= 0.0) continue;
-      person.path = {fine(leg_point(*at.leg, at.t, -half)), fine(leg_point(*at.leg, at.t, half))};
+      const double side = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+      const double near = side * (0.5 * at.leg->width_m - person.radius_m - 0.1);
+      const double far = -side * (0.5 * at.leg->width_m - lane - person.radius_m);
+      if (std::abs(near - far) < kMinPersonWayM || side * (near - far) < 0.0) continue;
+      person.path = {fine(leg_point(*at.leg, at.t, near)), fine(leg_point(*at.leg, at.t, far))};
       person.start_offset_m = mm(rng.uniform(0.0, 2.0 * person.path_length_m()));
       const bool clear =
           segment_is_clear(person.path[0], person.path[1], obstacles, person.radius_m) &&
-          distance_to_segment(w.start.position_m, person.path[0], person.path[1]) >= 1.5;
+          distance_to_segment(w.start.position_m, person.path[0], person.path[1]) >= 1.5 &&
+          passable_with(w, person, o.path_cell_m);
       if (!clear) continue;
       w.people.push_back(person);
       break;

@@ -251,6 +251,7 @@ void SimNode::on_stop(const std::string& text) {
 
 void SimNode::finish(const std::string& why) {
   result_.collision = robot_.collided();
+  result_.collision_with_person = robot_.collided_with_person();
   result_.success = goal_reached_ && !result_.collision;
   std::cerr << "omninav_sim_ros: run over (" << why << "): "
             << (result_.success     ? "success"

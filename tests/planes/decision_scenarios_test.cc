@@ -7,6 +7,7 @@
 #include "common/units.h"
 #include "pipeline/process_leg.h"
 #include "sim/ground_truth.h"
+#include "sim/robot.h"
 #include "support/rendered_leg.h"
 
 namespace omninav {
@@ -112,6 +113,36 @@ TEST(DecisionScenarios, BeforeATJunctionsMouthTheWayAheadStaysOpen) {
     EXPECT_GT(free_run_m(leg.world, leg.poses.back(), a.centre_rad), 1.5)
         << "an empty area at " << a.centre_rad * kDegPerRad << " deg points at a wall";
   }
+}
+
+// How far the robot's disk can drive along a heading from a pose before it touches anything
+// (walls, table tops, legs: sim::disk_collides), in 1 cm steps up to `max_m`.
+double swept_run_m(const sim::World& world, const Pose2& pose, double heading_change_rad,
+                   double max_m = 3.0) {
+  const double yaw = pose.heading_rad + heading_change_rad;
+  const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw));
+  for (double s = 0.0; s <= max_m; s += 0.01) {
+    if (sim::disk_collides(world, pose.position_m + s * dir, world.robot_radius_m)) return s;
+  }
+  return max_m;
+}
+
+TEST(DecisionScenarios, ATableAheadIsNotDrivenUnder) {
+  // Issue 13: a table (top 0.74 m high, 0.8 x 0.6 m, legs 2.5 cm) 1.05 m ahead of the leg's end,
+  // off the centre line of a 1.8 m corridor. Its legs leave room between them for the robot; the
+  // top's front edge lies across the way near the direction of travel, where the depths are too
+  // uncertain for the planes. Measured edge points up there still join the decision.
+  testing::LegSpec spec = testing::corridor_leg(0.0, 5.0, 90.0, 0.0);
+  spec.world = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/table_ahead.yaml";
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  const LegResult r = process(leg);
+  ASSERT_EQ(r.motion.status, MotionStatus::kOk);
+  ASSERT_EQ(r.decision.status, DecisionStatus::kOk);
+  EXPECT_GT(r.obstacle_edge_points, 0);
+  const Pose2& end = leg.poses.back();
+  ASSERT_LT(swept_run_m(leg.world, end, 0.0), 1.0);  // the case: straight ahead hits the table
+  EXPECT_GE(swept_run_m(leg.world, end, r.decision.heading_change_rad), 1.5)
+      << "heading change " << r.decision.heading_change_rad * kDegPerRad << " deg";
 }
 
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {

@@ -114,6 +114,8 @@ TEST(SimRobot, KeepsTheSimulationClock) {
   const double before = robot.time_s();
   const MotionOutcome m = robot.advance(10.0);
   EXPECT_TRUE(m.collided);
+  EXPECT_FALSE(m.with_person);  // a wall
+  EXPECT_FALSE(robot.collided_with_person());
   EXPECT_NEAR(robot.time_s() - before, m.executed / 0.5, 1e-9);
 }
 
@@ -138,6 +140,8 @@ TEST(SimRobot, PeopleCountWhereTheyAreWhileTheRobotDrives) {
     robot.wait(1.0);
     const MotionOutcome m = robot.advance(3.0);
     EXPECT_TRUE(m.collided);
+    EXPECT_TRUE(m.with_person);
+    EXPECT_TRUE(robot.collided_with_person());
     EXPECT_LT(m.executed, 2.0);
     const double t = robot.time_s();
     // At the contact (refined to a millimetre of the drive; the person walks 2.5 mm meanwhile).

@@ -477,6 +477,15 @@ TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
       EXPECT_GT(clearance_m(w, p.path[0]), p.radius_m);
       EXPECT_GT(clearance_m(w, p.path[1]), p.radius_m);
     }
+    // Every person's whole way taken at once still leaves a path to a goal (a lane beside them).
+    World ways_taken = w;
+    ways_taken.people.clear();
+    for (const Person& p : w.people) {
+      for (double t = 0.0; t <= 1.0; t += 0.02)
+        ways_taken.cylinders.push_back(
+            {p.path[0] + t * (p.path[1] - p.path[0]), p.radius_m, 1.0, 0.5});
+    }
+    EXPECT_TRUE(shortest_free_path_m(ways_taken, w.start.position_m, w.robot_radius_m).has_value());
     // The file reads back to the same world.
     const World back = parsed(w);
     EXPECT_EQ(world_to_yaml(back), world_to_yaml(w));
