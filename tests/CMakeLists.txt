@@ -68,7 +68,8 @@ omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
   DEPS omninav::report LABELS scenario)
 omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc report/top_view_test.cc
-  DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json LABELS unit)
+  report/bar_chart_test.cc
+  DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS unit)
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc
   LABELS scenario)
@@ -87,6 +88,7 @@ endif()
 omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
   DEPS omninav::mapping LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
+  mapping/method_test.cc
   DEPS omninav::mapping LABELS unit)
 
 # The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).

@@ -114,8 +114,13 @@ void apply_motion_flag(const std::string& value, MotionOptions* options) {
   if (!solver) {
     throw InputError("--motion: expected auto, planar or 8point, got '" + value + "'");
   }
-  options->solver = *solver;
-  options->floor_prior = *solver != RelativePoseSolver::kEightPoint;
+  set_motion_solver(*solver, options);
+}
+
+Method method_flag(const std::string& value) {
+  const auto method = parse_method(value);
+  if (!method) throw InputError("--method: expected full or seeds, got '" + value + "'");
+  return *method;
 }
 
 void rethrow_naming_flag(const InputError& e, std::initializer_list<FlagOf> flags) {

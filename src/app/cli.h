@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "mapping/method.h"
 #include "motion/leg_motion.h"
 
 namespace CLI {
@@ -51,6 +52,17 @@ void apply_motion_flag(const std::string& value, MotionOptions* options);
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
     "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
+
+// `--method NAME` (run, eval): full or seeds (mapping/method.h). InputError naming the flag for
+// anything else.
+Method method_flag(const std::string& value);
+inline constexpr const char* kMethodFlagHelp =
+    "full (every extension to the seeds) or seeds (the seeds' pipeline alone; a goal still "
+    "applies)";
+// --motion where a method chooses the default.
+inline constexpr const char* kMotionFlagMethodHelp =
+    "Motion estimation: auto, planar or 8point (as `process --motion`); default: the method's "
+    "(auto for full, 8point for seeds)";
 
 // The library names its own inputs, the CLI its flags: which flag sets a library field. `source`
 // is the library's name for the options holding the field ("eval options", "board"), dropped

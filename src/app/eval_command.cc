@@ -28,7 +28,8 @@ struct EvalArgs {
   bool keep_runs = true;
   std::string conditions = "clean";
   std::string faults;
-  std::string motion = "auto";
+  std::string methods = "full";
+  std::optional<std::string> motion;  // unset: each method's (auto for full, 8point for seeds)
   std::string goal;  // empty: explore; "world": each world's goal nearest to its start
 };
 
@@ -57,7 +58,20 @@ std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
   return worlds;
 }
 
-std::vector<report::EvalConfig> parse_configs(const std::string& strategy,
+// --method: a comma-separated list of method names (each once), in the order given.
+std::vector<Method> parse_methods(const std::string& list) {
+  std::vector<Method> methods;
+  for (const std::string& item : split_commas(list)) {
+    const Method m = method_flag(item);
+    if (std::find(methods.begin(), methods.end(), m) != methods.end())
+      throw InputError("--method: '" + item + "' given twice");
+    methods.push_back(m);
+  }
+  return methods;
+}
+
+std::vector<report::EvalConfig> parse_configs(const std::string& methods,
+                                              const std::string& strategy,
                                               const std::string& ranges) {
   std::vector<DecisionStrategy> strategies;
   if (strategy == "sectors" || strategy == "both") strategies.push_back(DecisionStrategy::kSectors);
@@ -78,8 +92,10 @@ std::vector<report::EvalConfig> parse_configs(const std::string& strategy,
     values.push_back(v);
   }
   std::vector<report::EvalConfig> configs;
-  for (DecisionStrategy s : strategies) {
-    for (const std::optional<double>& r : values) configs.push_back({s, r});
+  for (Method m : parse_methods(methods)) {
+    for (DecisionStrategy s : strategies) {
+      for (const std::optional<double>& r : values) configs.push_back({s, r, m});
+    }
   }
   return configs;
 }
@@ -88,12 +104,12 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   report::EvalOptions options;
   options.seeds = args.seeds;
   options.jobs = args.jobs;
-  options.configs = parse_configs(args.strategy, args.ranges);
+  options.configs = parse_configs(args.methods, args.strategy, args.ranges);
   if (args.limit < 0) throw InputError("--limit: must be >= 0 (0: all worlds)");
   conditions_flag(sim::RenderOptions{}, args.conditions);  // bad names: an error naming the flag
   options.conditions = args.conditions;
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
-  apply_motion_flag(args.motion, &options.motion);
+  if (args.motion) apply_motion_flag(*args.motion, &options.motion.emplace());
   if (!args.goal.empty() && args.goal != "world")
     throw InputError("--goal: expected 'world' (each world's goal nearest to its start), got '" +
                      args.goal + "'");
@@ -134,7 +150,7 @@ void run_eval(const EvalArgs& args, const Streams& io) {
         dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
     OutputBatch outputs;
-    report::RunOptions run_options = report::run_options_for(r.config, r.seed);
+    report::RunOptions run_options = report::run_options_for(r.config, r.seed, options.motion);
     run_options.goal = run.goal;
     outputs.add_text(run_dir / "run.json", report::run_json(run, run_options));
     report::add_topview_png(outputs, run_dir / "topview.png", run,
@@ -179,7 +195,12 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_flag("!--no-runs", args->keep_runs, "Do not write each run's run.json and topview.png");
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
-  cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
+  cmd->add_option("--method", args->methods,
+                  "Comma-separated methods, each a configuration: full (every extension to the "
+                  "seeds) or seeds (the seeds' pipeline alone)")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+      "--motion", [args](const std::string& v) { args->motion = v; }, kMotionFlagMethodHelp);
   cmd->add_option("--goal", args->goal,
                   "'world': each world's goal nearest to its start is the goal (success and SPL "
                   "mean it); default: explore, any goal counts");

@@ -27,8 +27,9 @@ struct RunArgs {
   uint64_t seed = 0;
   std::string conditions = "clean";
   std::string faults;
-  std::string motion = "auto";
-  std::string goal;  // empty: explore
+  std::string method = "full";
+  std::optional<std::string> motion;  // unset: the method's (auto for full, 8point for seeds)
+  std::string goal;                   // empty: explore
 };
 
 // --goal X,Y[,R] (world frame, metres; R default 0.75 m) or 'world' (the world's goal nearest to
@@ -66,7 +67,9 @@ void run_run(const RunArgs& args, const Streams& io) {
   }
   if (!(args.range_m > 0.0)) throw InputError("--range-m: must be > 0");
   options.navigator.pipeline.decision.range_m = args.range_m;
-  apply_motion_flag(args.motion, &options.navigator.pipeline.motion);
+  options.method = method_flag(args.method);
+  apply_method(options.method, &options.navigator);
+  if (args.motion) apply_motion_flag(*args.motion, &options.navigator.pipeline.motion);
   options.navigator.check();
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
@@ -115,6 +118,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   outputs.add_text(dir / "topview.svg", report::topview_svg(run, judged));
   outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
   report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, judged);
+  report::add_floor_boundary_edge_points_png(outputs, dir / "floor_boundary_edge_points.png", run);
   outputs.commit();
   if (options.goal) {
     io.out << "goal (" << std::setprecision(2) << std::fixed << options.goal->position.x() << ", "
@@ -136,7 +140,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   }
   io.out << "wrote " << (dir / "run.json").string()
          << ", topview.png, topview.svg, floor_boundary.csv, "
-         << "floor_boundary.png, map.ply\n";
+         << "floor_boundary.png, floor_boundary_edge_points.png, map.ply\n";
   if (!run.success) io.status = 1;
 }
 
@@ -162,7 +166,9 @@ void add_run_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
-  cmd->add_option("--motion", args->motion, kMotionFlagHelp)->capture_default_str();
+  cmd->add_option("--method", args->method, kMethodFlagHelp)->capture_default_str();
+  cmd->add_option_function<std::string>(
+      "--motion", [args](const std::string& v) { args->motion = v; }, kMotionFlagMethodHelp);
   cmd->add_option("--goal", args->goal,
                   "Goal X,Y[,R] in the world frame (metres; R default 0.75), or 'world' (the "
                   "world's goal nearest to the start); default: explore, any goal counts");

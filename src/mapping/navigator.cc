@@ -282,6 +282,8 @@ void Navigator::record_result(const LegResult& result, StopRecord* rec) {
   rec->decision_status = result.decision.status;
   rec->edge_points = static_cast<int>(result.edges.points.size());
   rec->kept_triangles = static_cast<int>(result.planes.kept.size());
+  rec->floor_triangles_refuted = result.floor_triangles;
+  rec->floor_boundary_edge_points = result.floor_boundary_edge_points;
   rec->motion_ms =
       result.motion.tracking_ms + result.motion.ransac_ms + result.motion.bundle_adjustment_ms;
   rec->edges_ms = result.edges.ms;

@@ -136,6 +136,7 @@ Pose2 pose_from_json(const json& doc) {
 json stop_record_json(const StopRecord& r) {
   json decision = heading_decision_json(r.decision);
   decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
+  decision["floor_triangles_refuted"] = r.floor_triangles_refuted;
   return {
       {"index", r.index},
       {"estimated_start", pose_json(r.start_estimate)},
@@ -158,6 +159,7 @@ json stop_record_json(const StopRecord& r) {
         {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
       {"edge_points", r.edge_points},
       {"kept_triangles", r.kept_triangles},
+      {"floor_boundary_edge_points", r.floor_boundary_edge_points},
       {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
       {"image_events", image_events_json(r)},
       {"odometry_events", odometry_events_json(r)},
@@ -179,6 +181,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.motion_status = enum_field(doc, "motion_status", kMotionStatuses);
   r.decision = decision_from_json(field(doc, "decision"));
   r.decision_status = r.decision.status;
+  r.floor_triangles_refuted = integer(field(doc, "decision"), "floor_triangles_refuted");
   r.executed_turn_rad = number(doc, "turn_deg") * kRadPerDeg;
   r.decided_by = enum_field(doc, "decided_by", kDecidedBy);
   const json& early = field(doc, "early_stop");
@@ -197,6 +200,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.pre_turn_rad = number(path, "turn_before_leg_deg") * kRadPerDeg;
   r.edge_points = integer(doc, "edge_points");
   r.kept_triangles = integer(doc, "kept_triangles");
+  r.floor_boundary_edge_points = integer(doc, "floor_boundary_edge_points");
   const json& images = field(doc, "images");
   r.first_capture = integer(images, "first");
   r.last_capture = integer(images, "last");

@@ -26,6 +26,11 @@ void FeatureCountOptions::check() const {
     throw_input_error("motion options", 0, "feature_count.slope_t", "must be > 0");
 }
 
+void set_motion_solver(RelativePoseSolver solver, MotionOptions* options) {
+  options->solver = solver;
+  options->floor_prior = solver != RelativePoseSolver::kEightPoint;
+}
+
 void MotionOptions::check() const {
   tracker.check();
   ransac.check();

@@ -99,6 +99,10 @@ struct MotionOptions {
 // The two-view solver's options within MotionOptions.
 RelativePoseOptions relative_pose_options(const MotionOptions& options);
 
+// Chooses the solver (`--motion`, `--method seeds`) with the floor prior that goes with it: the
+// planar paths (kAuto, kPlanar) know the robot drives on a floor, the seeds' 8-point path does not.
+void set_motion_solver(RelativePoseSolver solver, MotionOptions* options);
+
 enum class MotionStatus {
   kOk,
   kTooFewTracks,             // not enough features survive from the first to the last frame

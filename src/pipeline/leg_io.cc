@@ -260,8 +260,10 @@ std::string decision_json(const LegResult& result) {
   doc["planes"] = {{"input_points", result.plane_points.size()},
                    {"candidates", result.planes.candidates.size()},
                    {"kept", result.planes.kept.size()}};
+  doc["floor_triangles_refuted"] = result.floor_triangles;
   doc["floor_boundary"] = {{"bins", result.floor_boundary.distance_m.size()},
                            {"unseen_bins", result.floor_boundary.unseen_bins()},
+                           {"edge_points", result.floor_boundary_edge_points},
                            {"ms", result.floor_boundary.ms}};
   doc["timings_ms"] = {{"planes", result.planes_ms}, {"decision", result.decision_ms}};
   return json_text(doc);

@@ -249,6 +249,10 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
     // on the floor around the robot at the last image, heights dropped (seed 000 §V).
     const auto t_decision = std::chrono::steady_clock::now();
     const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * poses[last]->inverse();
+    for (const EdgePoint& e : result.edges.points) {
+      result.floor_boundary_edge_points +=
+          std::abs((robot_from_cam0 * e.position).z()) <= options.floor_triangle_height_m;
+    }
     const auto add = [&](const Eigen::Vector3d& p_cam0) {
       if (const auto q = obstacle_point(robot_from_cam0 * p_cam0, options))
         result.floor_points.push_back(*q);
@@ -259,8 +263,11 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
     corners_robot.reserve(result.plane_points.size());
     for (const Eigen::Vector3d& p : result.plane_points)
       corners_robot.push_back(robot_from_cam0 * p);
-    const std::vector<char> refuted = refuted_floor_triangles(
-        result.planes.kept, corners_robot, result.edges, robot_from_cam0, options);
+    const std::vector<char> refuted =
+        options.refute_floor_triangles
+            ? refuted_floor_triangles(result.planes.kept, corners_robot, result.edges,
+                                      robot_from_cam0, options)
+            : std::vector<char>(result.planes.kept.size(), 0);
     std::vector<Triangle> upright;
     for (size_t ti = 0; ti < refuted.size(); ++ti) {
       if (refuted[ti]) {

@@ -56,6 +56,8 @@ struct PipelineOptions {
   // on (a floor marking, a threshold, a step of the lighting across an opening), and its points
   // stay out of the decision (still in the planes and the map).
   double floor_triangle_height_m = 0.03;
+  // Extension to the seeds: the test above (off: every kept triangle enters the decision).
+  bool refute_floor_triangles = true;
   // Extension to the seeds: free means seen to be floor. The floor's boundary in the last image
   // (edges/floor_boundary.h) joins the decision's points: one point per azimuth bin where the
   // floor ends within the search range; bins where no boundary was seen take the nearer distance
@@ -86,6 +88,9 @@ struct LegResult {
       floor_points;           // plane points on the floor, robot frame at the last image, metres
   int floor_edge_points = 0;  // plane points from unmeasured floor edges
   int floor_triangles = 0;  // kept triangles on the floor seen past (markings: not in the decision)
+  // Measured edge points on the floor's boundary (seed 000 Fig. 16): within
+  // floor_triangle_height_m of the floor, where something stands on the textureless floor.
+  int floor_boundary_edge_points = 0;
   FloorBoundary floor_boundary;  // in the last image (robot frame there)
   HeadingDecision decision;
   double planes_ms = 0.0, decision_ms = 0.0;

@@ -46,6 +46,7 @@ double axial_difference_deg(double a, double b) {
 
 std::string EvalConfig::label() const {
   std::ostringstream s;
+  if (method != Method::kFull) s << to_string(method) << "-";
   s << to_string(strategy) << "@";
   if (range_m) {
     s << *range_m << "m";
@@ -65,12 +66,16 @@ void EvalOptions::check() const {
     throw_input_error("eval options", 0, "parallel_tolerance_deg", "must be in (0, 90)");
   }
   sim::apply_conditions(sim::RenderOptions{}, conditions);  // throws naming "conditions"
-  motion.check();  // before any run, not once per run (each run's Navigator checks it again)
+  if (motion) motion->check();  // before any run, not once per run (each Navigator checks it again)
 }
 
-RunOptions run_options_for(const EvalConfig& config, uint64_t seed) {
+RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
+                           const std::optional<MotionOptions>& motion) {
   RunOptions options;
   options.seed = seed;
+  options.method = config.method;
+  apply_method(config.method, &options.navigator);
+  if (motion) options.navigator.pipeline.motion = *motion;
   DecisionOptions& d = options.navigator.pipeline.decision;
   d.strategy = config.strategy;
   if (config.range_m) {
@@ -164,9 +169,8 @@ std::vector<EvalRecord> run_evaluation(
       EvalRecord record;
       RunResult run;
       try {
-        RunOptions run_options = run_options_for(t.config, t.seed);
+        RunOptions run_options = run_options_for(t.config, t.seed, options.motion);
         run_options.render = render;
-        run_options.navigator.pipeline.motion = options.motion;
         run_options.faults = options.faults;
         if (options.goal_world) run_options.goal = nearest_goal(world);
         run = run_simulation(world, calib, run_options);
@@ -298,7 +302,8 @@ std::string fault_markdown(const std::vector<EvalSummary>& summary, const EvalOp
 
 std::string eval_csv(const std::vector<EvalRecord>& records) {
   std::ostringstream o;
-  o << "world,source,config,strategy,range_m,seed,success,collision,stops,path_length_m,shortest_"
+  o << "world,source,config,strategy,range_m,method,seed,success,collision,stops,path_length_m,"
+       "shortest_"
        "path_m,spl,"
        "min_clearance_m,decisions,parallel_headings,median_motion_ms,median_edges_ms,median_planes_"
        "ms,"
@@ -309,8 +314,9 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
     std::replace(error.begin(), error.end(), ',', ';');
     std::replace(error.begin(), error.end(), '\n', ' ');
     o << r.world << "," << r.source << "," << r.config.label() << ","
-      << to_string(r.config.strategy) << "," << r.config.range_m.value_or(0.0) << "," << r.seed
-      << "," << r.success << "," << r.collision << "," << r.stops << "," << r.path_length_m << ","
+      << to_string(r.config.strategy) << "," << r.config.range_m.value_or(0.0) << ","
+      << to_string(r.config.method) << "," << r.seed << "," << r.success << "," << r.collision
+      << "," << r.stops << "," << r.path_length_m << ","
       << (r.shortest_path_m ? std::to_string(*r.shortest_path_m) : "") << "," << r.spl << ","
       << r.min_clearance_m << "," << r.decisions << "," << r.parallel_headings << ","
       << r.median_motion_ms << "," << r.median_edges_ms << "," << r.median_planes_ms << ","
@@ -329,6 +335,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
         {{"world", r.world},
          {"source", r.source},
          {"config", r.config.label()},
+         {"method", to_string(r.config.method)},
          {"seed", r.seed},
          {"success", r.success},
          {"collision", r.collision},
@@ -358,6 +365,7 @@ std::string eval_json(const std::vector<EvalRecord>& records,
     configs.push_back({{"config", s.config.label()},
                        {"strategy", to_string(s.config.strategy)},
                        {"range_m", s.config.range_m ? json(*s.config.range_m) : json("unlimited")},
+                       {"method", to_string(s.config.method)},
                        {"runs", s.runs},
                        {"successes", s.successes},
                        {"collisions", s.collisions},
@@ -386,8 +394,10 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   doc["conditions"] = options.conditions;
   doc["faults"] = options.faults.text();
   doc["goal"] = options.goal_world ? "world" : "explore";
-  doc["motion"] = {{"solver", to_string(options.motion.solver)},
-                   {"floor_prior", options.motion.floor_prior}};
+  // The motion every run was given, or null: each method's own (auto for full, 8point for seeds).
+  doc["motion"] = options.motion ? json{{"solver", to_string(options.motion->solver)},
+                                        {"floor_prior", options.motion->floor_prior}}
+                                 : json(nullptr);
   doc["summary"] = configs;
   doc["runs"] = runs;
   return json_text(doc);
@@ -406,8 +416,16 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
     << " deg of the nearest wall's direction (seed 000 Fig. 11). Times: medians of the runs' "
        "per-stop medians.\n\n";
   if (options.conditions != "clean") o << "Imaging conditions: " << options.conditions << ".\n\n";
-  if (options.motion.solver != RelativePoseSolver::kAuto) {
-    o << "Motion solver: " << to_string(options.motion.solver) << ".\n\n";
+  if (options.motion && options.motion->solver != RelativePoseSolver::kAuto) {
+    o << "Motion solver: " << to_string(options.motion->solver) << ".\n\n";
+  }
+  if (std::any_of(options.configs.begin(), options.configs.end(),
+                  [](const EvalConfig& c) { return c.method == Method::kSeeds; })) {
+    o << "Method seeds (configurations named seeds-...): the seeds' pipeline alone, every "
+         "extension off (no look before the leg, no early stop, no decision without motion, no "
+         "unmeasured floor edges, no floor boundary in the decision, no floor-triangle "
+         "refutation, no floor check), motion "
+      << (options.motion ? to_string(options.motion->solver) : std::string("8point")) << ".\n\n";
   }
   o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median "
        "/ worst (m) "

@@ -13,18 +13,21 @@
 
 namespace omninav::report {
 
-// One configuration the harness compares: a decision strategy at a search range.
+// One configuration the harness compares: a decision strategy at a search range, by a method.
 struct EvalConfig {
   DecisionStrategy strategy = DecisionStrategy::kSectors;
   // Unset: unlimited (every point counts; empty areas keep the 2 m width).
   std::optional<double> range_m = 2.0;
-  std::string label() const;  // "sectors@2m", "lines@unlimited"
+  Method method = Method::kFull;
+  std::string label() const;  // "sectors@2m", "lines@unlimited", "seeds-sectors@2m"
 };
 
 struct EvalOptions {
-  MotionOptions motion;  // the motion stage of every run (solver, floor prior, ...)
-  int seeds = 2;         // seeds 0 .. seeds-1 per world and configuration
-  int jobs = 1;          // runs in parallel
+  // The motion stage of every run (solver, floor prior, ...); unset: each method's own
+  // (apply_method).
+  std::optional<MotionOptions> motion;
+  int seeds = 2;  // seeds 0 .. seeds-1 per world and configuration
+  int jobs = 1;   // runs in parallel
   std::vector<EvalConfig> configs = {EvalConfig{}};
   double parallel_tolerance_deg =
       10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction
@@ -80,8 +83,10 @@ struct EvalSummary {
          median_stop_ms = 0;
 };
 
-// The options a configuration runs with (the navigator's defaults otherwise).
-RunOptions run_options_for(const EvalConfig& config, uint64_t seed);
+// The options a configuration runs with (its method's, apply_method; the navigator's defaults
+// otherwise), with `motion` (EvalOptions::motion) when given.
+RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
+                           const std::optional<MotionOptions>& motion = std::nullopt);
 
 // Judges one finished run (SPL, Fig. 11 parallel headings, median stage times). With a goal
 // (RunResult::goal), SPL's shortest path is to that goal.

@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/stats.h"
 #include "edges/canny.h"
+#include "report/drawing.h"
 
 namespace omninav::report {
 
@@ -81,11 +82,6 @@ double auto_range_m(const FloorBoundary& boundary) {
   const size_t k = std::min(seen.size() - 1, static_cast<size_t>(0.9 * seen.size()));
   std::nth_element(seen.begin(), seen.begin() + k, seen.end());
   return std::clamp(std::ceil(seen[k]), 2.0, 10.0);
-}
-
-void put_text(cv::Mat& img, const std::string& text, cv::Point at, double scale,
-              const cv::Scalar& colour) {
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
 // The top view: robot frame, forward (x) up, left (y) to the left, the robot at the centre.

@@ -61,13 +61,22 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
   json doc;
   doc["world"] = run.world;
   doc["seed"] = run.seed;
-  doc["options"] = {{"strategy", to_string(n.pipeline.decision.strategy)},
-                    {"range_m", n.pipeline.decision.range_m},
+  const PipelineOptions& p = n.pipeline;
+  doc["options"] = {{"method", to_string(options.method)},
+                    {"strategy", to_string(p.decision.strategy)},
+                    {"range_m", p.decision.range_m},
+                    {"motion", to_string(p.motion.solver)},
                     {"leg_length_m", n.leg_length_m},
                     {"images_per_leg", n.images_per_leg},
                     {"turn_step_deg", n.turn_step_deg},
+                    {"check_path_before_leg", n.check_path_before_leg},
                     {"early_stop", n.early_stop},
                     {"decide_without_motion", n.decide_without_motion},
+                    {"decide_with_map", n.decide_with_map},
+                    {"unmeasured_floor_edges", p.unmeasured_floor_edges},
+                    {"floor_boundary_in_decision", p.floor_boundary_in_decision},
+                    {"refute_floor_triangles", p.refute_floor_triangles},
+                    {"floor_check", p.floor_check.enabled},
                     {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)
                                                     : nlohmann::json(nullptr)}};
   // The goal success means (world frame), or null: any of the world's goals (exploring).
@@ -142,6 +151,25 @@ std::string floor_boundary_csv(const RunResult& run) {
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
                             const RunResult& run, const sim::World& world) {
   add_png(batch, file, draw_topview_png(floor_boundary_scene(run, world)));
+}
+
+BarChart floor_boundary_edge_points_chart(const RunResult& run) {
+  BarChart chart;
+  chart.title = "Edge points on the floor boundary at each stop (seed 000 Fig. 16)";
+  chart.subtitle = run.world + ", seed " + std::to_string(run.seed) + ", " +
+                   std::to_string(run.stops.size()) + " stops";
+  chart.x_label = "stop";
+  chart.y_label = "edge points on the floor boundary";
+  for (const JudgedStop& s : run.stops) {
+    chart.categories.push_back(std::to_string(s.stop.index + 1));
+    chart.values.push_back(s.stop.floor_boundary_edge_points);
+  }
+  return chart;
+}
+
+void add_floor_boundary_edge_points_png(OutputBatch& batch, const std::filesystem::path& file,
+                                        const RunResult& run) {
+  add_png(batch, file, draw_bar_chart_png(floor_boundary_edge_points_chart(run)));
 }
 
 }  // namespace omninav::report

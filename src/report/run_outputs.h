@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/atomic_write.h"
+#include "report/bar_chart.h"
 #include "report/sim_run.h"
 
 namespace omninav::report {
@@ -28,5 +29,11 @@ std::string floor_boundary_csv(const RunResult& run);
 // floor_boundary.png: those points coloured by stop over the faint true walls, with the stops.
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
                             const RunResult& run, const sim::World& world);
+// Seed 000 Fig. 16 as the seed draws it: per stop (x, numbered from 1), the measured edge points
+// on the floor's boundary (StopRecord::floor_boundary_edge_points, run.json's per-stop field).
+BarChart floor_boundary_edge_points_chart(const RunResult& run);
+// floor_boundary_edge_points.png: that chart (draw_bar_chart_png).
+void add_floor_boundary_edge_points_png(OutputBatch& batch, const std::filesystem::path& file,
+                                        const RunResult& run);
 
 }  // namespace omninav::report

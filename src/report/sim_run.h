@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mapping/method.h"
 #include "mapping/navigator.h"
 #include "sim/faults.h"
 #include "sim/renderer.h"
@@ -13,6 +14,8 @@
 namespace omninav::report {
 
 struct RunOptions {
+  // The method the navigator's options were set for (apply_method); run.json records it.
+  Method method = Method::kFull;
   NavigatorOptions navigator;
   std::optional<int> max_stops;  // unset: the world's max_stops
   uint64_t seed = 0;

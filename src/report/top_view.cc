@@ -59,10 +59,6 @@ std::string hex(const Rgb& c) {
   return text;
 }
 
-cv::Scalar bgr(const Rgb& c) {
-  return cv::Scalar(c.b, c.g, c.r);
-}
-
 // OpenCV draws whole pixels: a 2.5 px stroke is 2 px, and nothing is thinner than 1 px.
 int whole_px(double size_px) {
   return std::max(1, static_cast<int>(size_px));

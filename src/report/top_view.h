@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "report/drawing.h"
 #include "report/sim_run.h"
 #include "sim/world.h"
 
@@ -22,13 +23,6 @@ struct TopViewFrame {
   Eigen::Vector2d to_px(const Eigen::Vector2d& p_world) const;  // image x right, y down
   cv::Point pixel(const Eigen::Vector2d& p_world) const;        // to_px truncated
 };
-
-struct Rgb {
-  uint8_t r = 0, g = 0, b = 0;
-};
-// The map's points in every drawing and in map.ply.
-inline constexpr Rgb kEdgePointRgb{40, 90, 230};    // blue
-inline constexpr Rgb kPlanePointRgb{250, 150, 30};  // orange
 
 // One layer of a top view: shapes of one kind drawn in one style.
 struct TopViewLayer {

@@ -234,6 +234,45 @@ TEST_F(CliTest, MotionSolverIsNamedAndBadNamesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "eval"));
 }
 
+TEST_F(CliTest, MethodIsNamedAndBadNamesAreOneLineErrors) {
+  expect_one_line_error(run({"run", "--method", "Seeds", "--out", (dir_ / "run").string()}),
+                        "--method: expected full or seeds, got 'Seeds'");
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--method", "seeds,paper", "--out",
+                             (dir_ / "eval").string()}),
+                        "--method: expected full or seeds, got 'paper'");
+  expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--method", "seeds,seeds", "--out",
+                             (dir_ / "eval").string()}),
+                        "--method: 'seeds' given twice");
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "eval"));
+}
+
+// --method seeds takes the seeds' motion (8point) unless --motion says otherwise; run.json records
+// both (one stop each).
+TEST_F(CliTest, SeedsMethodTakesTheSeedsMotionUnlessGivenOne) {
+  const auto options_of = [&](std::vector<std::string> extra) {
+    const fs::path out = dir_ / ("run" + std::to_string(extra.size()));
+    std::vector<std::string> args = {"run", "--world", "corner",    "--max-stops",
+                                     "1",   "--out",   out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = run(args);
+    EXPECT_NE(r.status, 2) << r.err;
+    std::ifstream in(out / "run.json");
+    return nlohmann::json::parse(in)["options"];
+  };
+  const nlohmann::json seeds = options_of({"--method", "seeds"});
+  EXPECT_EQ(seeds["method"], "seeds");
+  EXPECT_EQ(seeds["motion"], "8point");
+  EXPECT_EQ(seeds["early_stop"], false);
+  const nlohmann::json given = options_of({"--method", "seeds", "--motion", "planar"});
+  EXPECT_EQ(given["method"], "seeds");
+  EXPECT_EQ(given["motion"], "planar");
+  const nlohmann::json full = options_of({});
+  EXPECT_EQ(full["method"], "full");
+  EXPECT_EQ(full["motion"], "auto");
+  EXPECT_EQ(full["early_stop"], true);
+}
+
 // Bad input exits 2, a programming error inside the library 3 (not a user's mistake), each with
 // one line; OpenCV's assertion messages end with a line break of their own.
 TEST(ExitStatus, InputErrorsExit2AndInternalErrorsExit3OnOneLine) {

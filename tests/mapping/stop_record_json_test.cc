@@ -37,6 +37,8 @@ StopRecord populated_record() {
   r.odometry_events = {{36, 0.44, 0.139, true}};
   r.edge_points = 812;
   r.kept_triangles = 17;
+  r.floor_triangles_refuted = 2;
+  r.floor_boundary_edge_points = 233;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
   return r;
 }
@@ -77,6 +79,9 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_TRUE(b.odometry_events[0].reread_ok);
   EXPECT_EQ(b.edge_points, 812);
   EXPECT_EQ(b.kept_triangles, 17);
+  EXPECT_EQ(b.floor_triangles_refuted, 2);
+  EXPECT_EQ(b.floor_boundary_edge_points, 233);
+  EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
   // And the JSON of the copy is the JSON of the original.
   EXPECT_EQ(stop_record_json(b).dump(), stop_record_json(a).dump());

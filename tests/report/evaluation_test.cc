@@ -65,6 +65,43 @@ TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
   EXPECT_NE(md.find("collision"), std::string::npos);
 }
 
+// --method seeds,full: each method is a configuration of its own, named apart, in every table.
+TEST(Evaluation, MethodsAreConfigurationsOfTheirOwn) {
+  EvalOptions options;
+  const EvalConfig seeds{DecisionStrategy::kSectors, 2.0, Method::kSeeds}, full;
+  options.configs = {seeds, full};
+  EXPECT_EQ(seeds.label(), "seeds-sectors@2m");
+  EXPECT_EQ(full.label(), "sectors@2m");
+  const std::vector<EvalRecord> records = {record(seeds, false, true, 0.0, 0.1, 3),
+                                           record(full, true, false, 0.9, 0.5, 10)};
+  const std::vector<EvalSummary> s = summarize(records, options);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].collisions, 1);
+  EXPECT_EQ(s[1].successes, 1);
+  const std::string md = eval_markdown(s, records, options);
+  EXPECT_NE(md.find("| seeds-sectors@2m | 1 | 0.0 % | 100.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sectors@2m | 1 | 100.0 % | 0.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Method seeds"), std::string::npos) << md;
+  const std::string csv = eval_csv(records);
+  EXPECT_NE(csv.find(",range_m,method,seed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",seeds-sectors@2m,sectors,2,seeds,"), std::string::npos) << csv;
+  const nlohmann::json doc = nlohmann::json::parse(eval_json(records, s, options));
+  EXPECT_EQ(doc["summary"][0]["method"], "seeds");
+  EXPECT_EQ(doc["summary"][1]["method"], "full");
+  EXPECT_EQ(doc["runs"][0]["method"], "seeds");
+  EXPECT_TRUE(doc["motion"].is_null());  // each method's own
+  // The options each configuration runs with come from apply_method.
+  EXPECT_EQ(run_options_for(seeds, 0).method, Method::kSeeds);
+  EXPECT_FALSE(run_options_for(seeds, 0).navigator.early_stop);
+  EXPECT_EQ(run_options_for(seeds, 0).navigator.pipeline.motion.solver,
+            RelativePoseSolver::kEightPoint);
+  MotionOptions planar;
+  set_motion_solver(RelativePoseSolver::kPlanar, &planar);
+  EXPECT_EQ(run_options_for(seeds, 0, planar).navigator.pipeline.motion.solver,
+            RelativePoseSolver::kPlanar);
+  EXPECT_TRUE(run_options_for(full, 0).navigator.early_stop);
+}
+
 // Faults are tallied per kind over a configuration's runs, and the markdown shows each kind that
 // was asked for.
 TEST(Evaluation, FaultsTalliedPerKind) {
@@ -204,7 +241,7 @@ TEST(Evaluation, BadOptionsAreNamed) {
   EXPECT_THROW(o.check(), InputError);
   // The motion options of every run are checked once, before the first.
   o = EvalOptions{};
-  o.motion.min_tracks = 3;
+  o.motion.emplace().min_tracks = 3;
   try {
     o.check();
     FAIL();

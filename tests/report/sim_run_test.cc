@@ -91,6 +91,39 @@ TEST(SimRun, CornerGoalWorldReachedWithSplAbove0_9) {
   EXPECT_EQ(doc["per_stop"][0]["decided_by"], "goal");
 }
 
+// The seeds' method alone (--method seeds) runs the closed loop with every extension off: no stop
+// is decided by an extension's rule (floor boundary alone, path check, early stop), nothing looks
+// before a leg or refutes a floor triangle, and run.json says so. (Its outcome is what eval
+// measures; on this corridor it drifts toward a wall it does not see.)
+TEST(SimRun, SeedsMethodRunsWithoutTheExtensions) {
+  RunOptions options =
+      run_options_for({DecisionStrategy::kSectors, 2.0, Method::kSeeds}, /*seed=*/0);
+  options.max_stops = 3;
+  const RunResult run =
+      run_simulation(sim::load_world("corridor_20m"), load_calibration("default"), options);
+  ASSERT_GE(run.stops.size(), 2u);
+  for (const JudgedStop& s : run.stops) {
+    EXPECT_TRUE(s.stop.decided_by == DecidedBy::kPlanes ||
+                s.stop.decided_by == DecidedBy::kFixedTurn)
+        << to_string(s.stop.decided_by);
+    EXPECT_EQ(s.stop.path_checks, 0);
+    EXPECT_FALSE(s.stop.early_stop);
+    EXPECT_EQ(s.stop.floor_triangles_refuted, 0);
+  }
+  EXPECT_EQ(run.stops[0].stop.motion_status, MotionStatus::kOk);
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
+  EXPECT_EQ(doc["options"]["method"], "seeds");
+  EXPECT_EQ(doc["options"]["motion"], "8point");
+  EXPECT_EQ(doc["options"]["floor_boundary_in_decision"], false);
+  // Fig. 16's chart draws run.json's per-stop counts; a trusted leg measures some.
+  const BarChart chart = floor_boundary_edge_points_chart(run);
+  ASSERT_EQ(chart.values.size(), run.stops.size());
+  for (size_t i = 0; i < run.stops.size(); ++i) {
+    EXPECT_EQ(doc["per_stop"][i]["floor_boundary_edge_points"].get<int>(), chart.values[i]);
+  }
+  EXPECT_GT(chart.values[0], 0.0);
+}
+
 RunResult run_with_faults(const std::string& spec, int stops) {
   RunOptions options;
   options.seed = 3;

@@ -19,7 +19,7 @@ cv::Vec3b png_colour(const cv::Mat& img, const TopViewFrame& f, const Eigen::Vec
   return img.at<cv::Vec3b>(f.pixel(p));
 }
 
-cv::Vec3b bgr(const Rgb& c) {
+cv::Vec3b bgr_pixel(const Rgb& c) {
   return cv::Vec3b(c.b, c.g, c.r);
 }
 
@@ -65,14 +65,14 @@ TEST(TopView, BothRenderersDrawEveryLayerOfTheScene) {
   const cv::Mat png = draw_topview_png(scene);
   ASSERT_EQ(png.cols, f.width_px);
   ASSERT_EQ(png.rows, f.height_px);
-  EXPECT_EQ(png_colour(png, f, at(0.2, 0.1)), bgr(segments.colour));
-  EXPECT_EQ(png_colour(png, f, at(0.5, 0.5)), bgr(dots.colour));
-  EXPECT_EQ(png_colour(png, f, at(0.6, 0.5)), bgr(dots.colour));
+  EXPECT_EQ(png_colour(png, f, at(0.2, 0.1)), bgr_pixel(segments.colour));
+  EXPECT_EQ(png_colour(png, f, at(0.5, 0.5)), bgr_pixel(dots.colour));
+  EXPECT_EQ(png_colour(png, f, at(0.6, 0.5)), bgr_pixel(dots.colour));
   const cv::Point ring_east =
       f.pixel(rings.points[0]) + cv::Point(static_cast<int>(rings.radii_m[0] * f.px_per_m), 0);
-  EXPECT_EQ(png.at<cv::Vec3b>(ring_east), bgr(rings.colour));
+  EXPECT_EQ(png.at<cv::Vec3b>(ring_east), bgr_pixel(rings.colour));
   EXPECT_EQ(png_colour(png, f, rings.points[0]), cv::Vec3b(255, 255, 255));  // a ring, not a disk
-  EXPECT_EQ(png_colour(png, f, at(0.8, 0.2)), bgr(markers.colour));
+  EXPECT_EQ(png_colour(png, f, at(0.8, 0.2)), bgr_pixel(markers.colour));
   EXPECT_EQ(png_colour(png, f, at(0.9, 0.9)), cv::Vec3b(255, 255, 255));  // nothing drawn there
 
   const std::string svg = draw_topview_svg(scene);

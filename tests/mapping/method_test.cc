@@ -1,0 +1,87 @@
+#include "mapping/method.h"
+
+#include <gtest/gtest.h>
+
+namespace omninav {
+namespace {
+
+TEST(Method, NamesRoundTripAndOthersAreRefused) {
+  for (Method m : {Method::kFull, Method::kSeeds}) EXPECT_EQ(parse_method(to_string(m)), m);
+  EXPECT_EQ(to_string(Method::kSeeds), "seeds");
+  EXPECT_FALSE(parse_method("Seeds"));
+  EXPECT_FALSE(parse_method(""));
+}
+
+// Every extension to the seeds (README, "Extension to the seeds") is on by default and off with
+// the seeds' method, whose motion is the seeds' 8-point path.
+TEST(Method, SeedsTurnsEachExtensionOff) {
+  const NavigatorOptions defaults;
+  ASSERT_TRUE(defaults.check_path_before_leg);
+  ASSERT_TRUE(defaults.early_stop);
+  ASSERT_TRUE(defaults.decide_without_motion);
+  ASSERT_TRUE(defaults.pipeline.unmeasured_floor_edges);
+  ASSERT_TRUE(defaults.pipeline.floor_boundary_in_decision);
+  ASSERT_TRUE(defaults.pipeline.refute_floor_triangles);
+  ASSERT_TRUE(defaults.pipeline.floor_check.enabled);
+  ASSERT_NE(defaults.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
+
+  NavigatorOptions o;
+  o.decide_with_map = true;  // the seeds decide on the current leg alone, whatever it was
+  apply_method(Method::kSeeds, &o);
+  EXPECT_FALSE(o.check_path_before_leg);
+  EXPECT_FALSE(o.early_stop);
+  EXPECT_FALSE(o.decide_without_motion);
+  EXPECT_FALSE(o.decide_with_map);
+  EXPECT_FALSE(o.pipeline.unmeasured_floor_edges);
+  EXPECT_FALSE(o.pipeline.floor_boundary_in_decision);
+  EXPECT_FALSE(o.pipeline.refute_floor_triangles);
+  EXPECT_FALSE(o.pipeline.floor_check.enabled);
+  EXPECT_EQ(o.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
+  EXPECT_FALSE(o.pipeline.motion.floor_prior);
+  // What the seeds have stays: the decision, the leg, the goal.
+  EXPECT_EQ(o.pipeline.decision.strategy, defaults.pipeline.decision.strategy);
+  EXPECT_EQ(o.pipeline.decision.range_m, defaults.pipeline.decision.range_m);
+  EXPECT_EQ(o.leg_length_m, defaults.leg_length_m);
+  EXPECT_EQ(o.images_per_leg, defaults.images_per_leg);
+  EXPECT_EQ(o.turn_step_deg, defaults.turn_step_deg);
+  o.check();
+}
+
+// Full is the options as they are: the defaults stay the defaults, and a caller's own choices
+// (here every extension flag flipped) are not reset.
+TEST(Method, FullLeavesTheOptionsUntouched) {
+  const auto expect_same = [](const NavigatorOptions& a, const NavigatorOptions& b) {
+    EXPECT_EQ(a.check_path_before_leg, b.check_path_before_leg);
+    EXPECT_EQ(a.early_stop, b.early_stop);
+    EXPECT_EQ(a.decide_without_motion, b.decide_without_motion);
+    EXPECT_EQ(a.decide_with_map, b.decide_with_map);
+    EXPECT_EQ(a.pipeline.unmeasured_floor_edges, b.pipeline.unmeasured_floor_edges);
+    EXPECT_EQ(a.pipeline.floor_boundary_in_decision, b.pipeline.floor_boundary_in_decision);
+    EXPECT_EQ(a.pipeline.refute_floor_triangles, b.pipeline.refute_floor_triangles);
+    EXPECT_EQ(a.pipeline.floor_check.enabled, b.pipeline.floor_check.enabled);
+    EXPECT_EQ(a.pipeline.motion.solver, b.pipeline.motion.solver);
+    EXPECT_EQ(a.pipeline.motion.floor_prior, b.pipeline.motion.floor_prior);
+    EXPECT_EQ(a.pipeline.decision.strategy, b.pipeline.decision.strategy);
+    EXPECT_EQ(a.pipeline.decision.range_m, b.pipeline.decision.range_m);
+  };
+  NavigatorOptions o;
+  apply_method(Method::kFull, &o);
+  expect_same(o, NavigatorOptions{});
+
+  NavigatorOptions flipped;
+  flipped.check_path_before_leg = false;
+  flipped.early_stop = false;
+  flipped.decide_without_motion = false;
+  flipped.decide_with_map = true;
+  flipped.pipeline.unmeasured_floor_edges = false;
+  flipped.pipeline.floor_boundary_in_decision = false;
+  flipped.pipeline.refute_floor_triangles = false;
+  flipped.pipeline.floor_check.enabled = false;
+  set_motion_solver(RelativePoseSolver::kPlanar, &flipped.pipeline.motion);
+  NavigatorOptions p = flipped;
+  apply_method(Method::kFull, &p);
+  expect_same(p, flipped);
+}
+
+}  // namespace
+}  // namespace omninav
