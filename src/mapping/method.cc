@@ -28,6 +28,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   PipelineOptions& p = options->pipeline;
   p.unmeasured_floor_edges = false;
   p.floor_boundary_in_decision = false;
+  p.edge_points_in_decision = false;
   p.refute_floor_triangles = false;
   p.floor_check.enabled = false;
   set_motion_solver(RelativePoseSolver::kEightPoint, &p.motion);

@@ -261,6 +261,7 @@ std::string decision_json(const LegResult& result) {
                    {"candidates", result.planes.candidates.size()},
                    {"kept", result.planes.kept.size()}};
   doc["floor_triangles_refuted"] = result.floor_triangles;
+  doc["obstacle_edge_points"] = result.obstacle_edge_points;
   doc["floor_boundary"] = {{"bins", result.floor_boundary.distance_m.size()},
                            {"unseen_bins", result.floor_boundary.unseen_bins()},
                            {"edge_points", result.floor_boundary_edge_points},

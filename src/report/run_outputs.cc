@@ -75,6 +75,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"decide_with_map", n.decide_with_map},
                     {"unmeasured_floor_edges", p.unmeasured_floor_edges},
                     {"floor_boundary_in_decision", p.floor_boundary_in_decision},
+                    {"edge_points_in_decision", p.edge_points_in_decision},
                     {"refute_floor_triangles", p.refute_floor_triangles},
                     {"floor_check", p.floor_check.enabled},
                     {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)

@@ -21,6 +21,7 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   ASSERT_TRUE(defaults.decide_without_motion);
   ASSERT_TRUE(defaults.pipeline.unmeasured_floor_edges);
   ASSERT_TRUE(defaults.pipeline.floor_boundary_in_decision);
+  ASSERT_TRUE(defaults.pipeline.edge_points_in_decision);
   ASSERT_TRUE(defaults.pipeline.refute_floor_triangles);
   ASSERT_TRUE(defaults.pipeline.floor_check.enabled);
   ASSERT_NE(defaults.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
@@ -34,6 +35,7 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   EXPECT_FALSE(o.decide_with_map);
   EXPECT_FALSE(o.pipeline.unmeasured_floor_edges);
   EXPECT_FALSE(o.pipeline.floor_boundary_in_decision);
+  EXPECT_FALSE(o.pipeline.edge_points_in_decision);
   EXPECT_FALSE(o.pipeline.refute_floor_triangles);
   EXPECT_FALSE(o.pipeline.floor_check.enabled);
   EXPECT_EQ(o.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
@@ -57,6 +59,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
     EXPECT_EQ(a.decide_with_map, b.decide_with_map);
     EXPECT_EQ(a.pipeline.unmeasured_floor_edges, b.pipeline.unmeasured_floor_edges);
     EXPECT_EQ(a.pipeline.floor_boundary_in_decision, b.pipeline.floor_boundary_in_decision);
+    EXPECT_EQ(a.pipeline.edge_points_in_decision, b.pipeline.edge_points_in_decision);
     EXPECT_EQ(a.pipeline.refute_floor_triangles, b.pipeline.refute_floor_triangles);
     EXPECT_EQ(a.pipeline.floor_check.enabled, b.pipeline.floor_check.enabled);
     EXPECT_EQ(a.pipeline.motion.solver, b.pipeline.motion.solver);
@@ -75,6 +78,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   flipped.decide_with_map = true;
   flipped.pipeline.unmeasured_floor_edges = false;
   flipped.pipeline.floor_boundary_in_decision = false;
+  flipped.pipeline.edge_points_in_decision = false;
   flipped.pipeline.refute_floor_triangles = false;
   flipped.pipeline.floor_check.enabled = false;
   set_motion_solver(RelativePoseSolver::kPlanar, &flipped.pipeline.motion);
