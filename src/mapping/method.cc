@@ -23,6 +23,8 @@ void apply_method(Method method, NavigatorOptions* options) {
   if (method == Method::kFull) return;
   options->check_path_before_leg = false;
   options->early_stop = false;
+  options->path_check_sees_points = false;
+  options->free_path_ahead = false;
   options->decide_without_motion = false;
   options->decide_with_map = false;
   PipelineOptions& p = options->pipeline;

@@ -1,5 +1,6 @@
 #include "mapping/navigator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,9 @@ void NavigatorOptions::check() const {
     throw_input_error("navigator options", 0, "images_per_leg", "must be >= 3");
   if (!(path_margin_m >= 0.0))
     throw_input_error("navigator options", 0, "path_margin_m", "must be >= 0");
+  if (!(free_path_step_deg > 0.0 && free_path_step_deg <= 90.0)) {
+    throw_input_error("navigator options", 0, "free_path_step_deg", "must be in (0, 90]");
+  }
   if (!(path_scan_step_deg > 0.0 && path_scan_step_deg <= 180.0)) {
     throw_input_error("navigator options", 0, "path_scan_step_deg", "must be in (0, 180]");
   }
@@ -48,6 +52,8 @@ std::string to_string(DecidedBy rule) {
       return "early_stop";
     case DecidedBy::kFixedTurn:
       return "fixed_turn";
+    case DecidedBy::kFreePath:
+      return "free_path";
   }
   return "unknown";
 }
@@ -60,18 +66,30 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
 
 namespace {
 
-// Whether the floor's boundary (robot frame; per bin of `fb`, unseen bins filled as in
-// FloorBoundary::filled_distance_m) leaves the swept rectangle ahead of a heading free.
-bool path_free(const FloorBoundary& fb, const std::vector<double>& floor_m, double heading_rad,
-               double length_m, double half_width_m) {
+// What a path check looks at, robot frame where the robot stands: the floor's boundary (per bin
+// of `fb`: unseen bins filled as in FloorBoundary::filled_distance_m, or far) and the points seen
+// standing in the way, of which a path tolerates `max_points`.
+struct PathView {
+  const FloorBoundary& fb;
+  std::vector<double> floor_m;
+  std::vector<Eigen::Vector2d> points;
+  int max_points = 0;
+};
+
+// Whether the swept rectangle ahead of a heading is free in `view`.
+bool path_free(const PathView& view, double heading_rad, double length_m, double half_width_m) {
   const Eigen::Rotation2Dd to_path(-heading_rad);
-  for (size_t i = 0; i < floor_m.size(); ++i) {
-    const double az = fb.bin_centre_rad(static_cast<int>(i));
-    const Eigen::Vector2d p =
-        to_path * Eigen::Vector2d(floor_m[i] * std::cos(az), floor_m[i] * std::sin(az));
-    if (p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m) return false;
+  const auto inside = [&](const Eigen::Vector2d& p_robot) {
+    const Eigen::Vector2d p = to_path * p_robot;
+    return p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m;
+  };
+  for (size_t i = 0; i < view.floor_m.size(); ++i) {
+    const double az = view.fb.bin_centre_rad(static_cast<int>(i));
+    const double d = view.floor_m[i];
+    if (inside(Eigen::Vector2d(d * std::cos(az), d * std::sin(az)))) return false;
   }
-  return true;
+  const auto in_path = std::count_if(view.points.begin(), view.points.end(), inside);
+  return in_path <= view.max_points;
 }
 
 // The floor boundary's seen bins only (unseen ones far away): evidence of something in the way,
@@ -87,12 +105,11 @@ std::vector<double> seen_distance_m(const FloorBoundary& fb) {
 
 // The nearest heading, in steps of `step_rad` either way (the positive first), whose path is free;
 // nullopt when none is.
-std::optional<double> nearest_free_heading(const FloorBoundary& fb,
-                                           const std::vector<double>& floor_m, double step_rad,
-                                           double length_m, double half_width_m) {
+std::optional<double> nearest_free_heading(const PathView& view, double step_rad, double length_m,
+                                           double half_width_m) {
   for (int k = 1; k * step_rad <= M_PI + 1e-9; ++k) {
-    if (path_free(fb, floor_m, k * step_rad, length_m, half_width_m)) return k * step_rad;
-    if (path_free(fb, floor_m, -k * step_rad, length_m, half_width_m)) return -k * step_rad;
+    if (path_free(view, k * step_rad, length_m, half_width_m)) return k * step_rad;
+    if (path_free(view, -k * step_rad, length_m, half_width_m)) return -k * step_rad;
   }
   return std::nullopt;
 }
@@ -115,14 +132,17 @@ const StopRecord& Navigator::step(Robot& robot) {
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
+  pose_ = rec.end_estimate;
+  seen_points_.clear();
   if (trusted) {
+    if (options_.path_check_sees_points) seen_points_ = result.floor_points;
+    seen_points_heading_rad_ = rec.end_estimate.heading_rad;
     add_to_map(result, rec);
     if (options_.decide_with_map) decide_with_map(result, &rec);
   } else if (options_.decide_without_motion && result.motion.status != MotionStatus::kOk) {
     decide_from_floor_boundary(leg.images.back(), &rec);
   }
   const double turn = choose_turn(leg, &rec);
-  pose_ = rec.end_estimate;
   rec.executed_turn_rad = turn_in_place(robot, turn);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
@@ -136,6 +156,34 @@ double Navigator::choose_turn(const Leg& leg, StopRecord* rec) const {
     rec->goal_bearing_rad =
         wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - rec->end_estimate.heading_rad);
   }
+  const double turn = decision_turn(leg, rec);
+  if (!options_.free_path_ahead || leg.images.back().empty()) return turn;
+  const double wanted = rec->goal_bearing_rad.value_or(0.0);
+  if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
+    return turn;
+  const auto heading = free_heading_near(leg.images.back(), wanted);
+  if (!heading) return turn;
+  rec->decided_by = DecidedBy::kFreePath;
+  return *heading;
+}
+
+std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double wanted_rad) const {
+  const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
+  const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
+                      seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
+  const double step = options_.free_path_step_deg * kRadPerDeg;
+  const double length = options_.leg_length_m + robot_.radius_m;
+  const double half_width = robot_.radius_m + options_.path_margin_m;
+  for (int k = 0; k * step <= M_PI_2 + 1e-9; ++k) {
+    for (double side : {1.0, -1.0}) {
+      const double heading = wrap_angle(wanted_rad + side * k * step);
+      if (path_free(view, heading, length, half_width)) return heading;
+    }
+  }
+  return std::nullopt;
+}
+
+double Navigator::decision_turn(const Leg& leg, StopRecord* rec) const {
   if (rec->decision_status == DecisionStatus::kOk) {
     if (rec->goal_bearing_rad) {
       const auto h = choose_goal_heading(rec->decision.empty_areas, *rec->goal_bearing_rad,
@@ -154,9 +202,11 @@ double Navigator::choose_turn(const Leg& leg, StopRecord* rec) const {
   if (rec->early_stop && !leg.images.back().empty()) {
     const FloorBoundary fb =
         detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
-    const auto heading = nearest_free_heading(
-        fb, seen_distance_m(fb), options_.path_scan_step_deg * kRadPerDeg,
-        options_.leg_length_m + robot_.radius_m, robot_.radius_m + options_.path_margin_m);
+    const PathView view{fb, seen_distance_m(fb), seen_points_now(),
+                        options_.pipeline.decision.empty_sector_max_points};
+    const auto heading = nearest_free_heading(view, options_.path_scan_step_deg * kRadPerDeg,
+                                              options_.leg_length_m + robot_.radius_m,
+                                              robot_.radius_m + options_.path_margin_m);
     if (heading) {
       rec->decided_by = DecidedBy::kEarlyStop;
       return *heading;
@@ -179,6 +229,9 @@ void Navigator::decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec
 }
 
 const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
+  // A full turn's looks found no free path with the seen points: the next looks trust the images
+  // alone (as without path_check_sees_points), or the robot would stay there for good.
+  seen_points_.clear();
   rec.end_estimate = pose_;
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
@@ -262,7 +315,8 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
       const FloorBoundary fb =
           detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
-      if (!path_free(fb, seen_distance_m(fb), 0.0, left * spacing + robot_.radius_m, half_width)) {
+      const PathView view{fb, seen_distance_m(fb), {}, 0};
+      if (!path_free(view, 0.0, left * spacing + robot_.radius_m, half_width)) {
         rec->early_stop = true;
         rec->early_stop_capture = captures_;
         break;
@@ -348,6 +402,14 @@ double Navigator::turn_in_place(Robot& robot, double angle_rad) {
   return turned;
 }
 
+std::vector<Eigen::Vector2d> Navigator::seen_points_now() const {
+  const Eigen::Rotation2Dd now_from_seen(seen_points_heading_rad_ - pose_.heading_rad);
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(seen_points_.size());
+  for (const Eigen::Vector2d& p : seen_points_) points.push_back(now_from_seen * p);
+  return points;
+}
+
 void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
   const double length = options_.leg_length_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
@@ -361,12 +423,12 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
     }
     const FloorBoundary fb =
         detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
-    const std::vector<double> floor =
-        fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m);
-    rec->path_clear = path_free(fb, floor, 0.0, length, half_width);
+    const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
+                        seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
+    rec->path_clear = path_free(view, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
     // The nearest heading whose path is free, either way; the fixed step when there is none.
-    const double turn = nearest_free_heading(fb, floor, step, length, half_width)
+    const double turn = nearest_free_heading(view, step, length, half_width)
                             .value_or(options_.turn_step_deg * kRadPerDeg);
     rec->pre_turn_rad += turn_in_place(robot, turn);
     *image = capture(robot, rec);

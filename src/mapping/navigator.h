@@ -32,6 +32,23 @@ struct NavigatorOptions {
   double path_margin_m = 0.05;
   double path_scan_step_deg = 15.0;
   int max_path_checks = 4;  // turns before a leg at most (the image after the last decides)
+  // Extension to the seeds: the path checks (before the leg, and the heading after an early stop)
+  // also need the swept path free of the points the last trusted leg's decision saw (its
+  // floor_points: plane points, edge points standing in the way, the floor boundary; turned with
+  // the robot since), beyond the decision's empty-sector tolerance; after a stop whose looks found
+  // no path free, the images alone. The floor boundary places what
+  // stands above the floor (a table top) too far, so alone it would turn the robot under a table
+  // the decision saw.
+  bool path_check_sees_points = true;
+  // Extension to the seeds: when the turn after a leg would turn the robot more than 90 deg away
+  // from where it wants to go (straight on when exploring, the goal's bearing with a goal), or
+  // there is none but the fixed turn, the nearest heading to that direction, in steps of
+  // `free_path_step_deg` up to 90 deg either way, whose swept path the last image and the seen
+  // points show free (as the look before the leg checks it) wins. The seeds' 2 m sectors need
+  // 2 m of free depth over 19 deg: between clutter a 1 m lane beside a pillar is free for the leg
+  // but no sector sees it, and the robot turned back and forth in front of it.
+  bool free_path_ahead = true;
+  double free_path_step_deg = 5.0;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
@@ -85,6 +102,7 @@ enum class DecidedBy {
   kGoal,           // the goal rule among the decision's empty areas (choose_goal_heading)
   kEarlyStop,  // the leg stopped early, no empty area: the nearest heading free of what stopped it
   kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
+  kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
 };
 std::string to_string(DecidedBy rule);
 
@@ -186,8 +204,17 @@ class Navigator {
   void decide_with_map(const LegResult& result, StopRecord* rec) const;
   // decide_without_motion: the decision on the floor boundary of `image` alone.
   void decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const;
-  // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn).
+  // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
+  // free path).
   double choose_turn(const Leg& leg, StopRecord* rec) const;
+  // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
+  double decision_turn(const Leg& leg, StopRecord* rec) const;
+  // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept
+  // path `image` and the seen points show free; nullopt when none is.
+  std::optional<double> free_heading_near(const cv::Mat& image, double wanted_rad) const;
+  // The seen points (path_check_sees_points) in the robot frame at the current estimated pose
+  // (turned since they were seen); none when the option is off.
+  std::vector<Eigen::Vector2d> seen_points_now() const;
 
   Calibration calib_;
   RobotGeometry robot_;
@@ -196,6 +223,10 @@ class Navigator {
   std::vector<StopRecord> stops_;
   EnvironmentMap map_;
   int captures_ = 0;
+  // The last trusted leg's decision points (path_check_sees_points), robot frame at the end of
+  // that leg, whose estimated heading was `seen_points_heading_rad_`.
+  std::vector<Eigen::Vector2d> seen_points_;
+  double seen_points_heading_rad_ = 0.0;
   cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
 };
 

@@ -26,9 +26,9 @@ constexpr std::array kMotionStatuses = {MotionStatus::kOk,
 constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::kNoEmptyArea,
                                           DecisionStatus::kInsufficientData};
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
-constexpr std::array kDecidedBy = {DecidedBy::kPlanes,    DecidedBy::kFloorBoundary,
-                                   DecidedBy::kPathCheck, DecidedBy::kGoal,
-                                   DecidedBy::kEarlyStop, DecidedBy::kFixedTurn};
+constexpr std::array kDecidedBy = {
+    DecidedBy::kPlanes,    DecidedBy::kFloorBoundary, DecidedBy::kPathCheck, DecidedBy::kGoal,
+    DecidedBy::kEarlyStop, DecidedBy::kFixedTurn,     DecidedBy::kFreePath};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
 

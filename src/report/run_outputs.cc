@@ -71,6 +71,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"turn_step_deg", n.turn_step_deg},
                     {"check_path_before_leg", n.check_path_before_leg},
                     {"early_stop", n.early_stop},
+                    {"path_check_sees_points", n.path_check_sees_points},
+                    {"free_path_ahead", n.free_path_ahead},
                     {"decide_without_motion", n.decide_without_motion},
                     {"decide_with_map", n.decide_with_map},
                     {"unmeasured_floor_edges", p.unmeasured_floor_edges},

@@ -18,6 +18,8 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   const NavigatorOptions defaults;
   ASSERT_TRUE(defaults.check_path_before_leg);
   ASSERT_TRUE(defaults.early_stop);
+  ASSERT_TRUE(defaults.path_check_sees_points);
+  ASSERT_TRUE(defaults.free_path_ahead);
   ASSERT_TRUE(defaults.decide_without_motion);
   ASSERT_TRUE(defaults.pipeline.unmeasured_floor_edges);
   ASSERT_TRUE(defaults.pipeline.floor_boundary_in_decision);
@@ -31,6 +33,8 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   apply_method(Method::kSeeds, &o);
   EXPECT_FALSE(o.check_path_before_leg);
   EXPECT_FALSE(o.early_stop);
+  EXPECT_FALSE(o.path_check_sees_points);
+  EXPECT_FALSE(o.free_path_ahead);
   EXPECT_FALSE(o.decide_without_motion);
   EXPECT_FALSE(o.decide_with_map);
   EXPECT_FALSE(o.pipeline.unmeasured_floor_edges);
@@ -55,6 +59,8 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   const auto expect_same = [](const NavigatorOptions& a, const NavigatorOptions& b) {
     EXPECT_EQ(a.check_path_before_leg, b.check_path_before_leg);
     EXPECT_EQ(a.early_stop, b.early_stop);
+    EXPECT_EQ(a.path_check_sees_points, b.path_check_sees_points);
+    EXPECT_EQ(a.free_path_ahead, b.free_path_ahead);
     EXPECT_EQ(a.decide_without_motion, b.decide_without_motion);
     EXPECT_EQ(a.decide_with_map, b.decide_with_map);
     EXPECT_EQ(a.pipeline.unmeasured_floor_edges, b.pipeline.unmeasured_floor_edges);
@@ -74,6 +80,8 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   NavigatorOptions flipped;
   flipped.check_path_before_leg = false;
   flipped.early_stop = false;
+  flipped.path_check_sees_points = false;
+  flipped.free_path_ahead = false;
   flipped.decide_without_motion = false;
   flipped.decide_with_map = true;
   flipped.pipeline.unmeasured_floor_edges = false;

@@ -324,14 +324,48 @@ TEST(Navigator, StarvedLegStillDecidesFromTheFloorBoundary) {
   EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
   EXPECT_NEAR(rec.executed_turn_rad * kDegPerRad, 60.0, 8.0);
 
-  // Turned off, the same leg turns the fixed step blind.
+  // Turned off, the same leg turns the fixed step blind; with the free-path rule still on, that
+  // rule looks instead: the walls 1.8 m away leave the 1.5 m path straight on free.
   NavigatorOptions blind = without_path_check();
   blind.decide_without_motion = false;
+  blind.free_path_ahead = false;
   Navigator blind_navigator(calib, RobotGeometry{}, blind);
   RoomRobot blind_robot(calib, opening_at_60_deg);
   const StopRecord& blind_rec = blind_navigator.step(blind_robot);
   EXPECT_EQ(blind_rec.decided_by, DecidedBy::kFixedTurn);
   EXPECT_NEAR(blind_rec.executed_turn_rad, blind.turn_step_deg * kRadPerDeg, 1e-12);
+  blind.free_path_ahead = true;
+  Navigator path_navigator(calib, RobotGeometry{}, blind);
+  RoomRobot path_robot(calib, opening_at_60_deg);
+  const StopRecord& path_rec = path_navigator.step(path_robot);
+  EXPECT_EQ(path_rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_NEAR(path_rec.executed_turn_rad, 0.0, 1e-12);
+}
+
+// Walls 1.7 m away all round but behind: no sector ahead is empty out to 2 m, so the decision's
+// only empty area is behind the robot, yet the leg's swept path (1.5 m) straight on is free. The
+// free-path rule keeps the robot going instead of turning back; off, it turns back.
+double closed_but_behind(double az) {
+  return std::abs(az) > 150 * kRadPerDeg ? 4.0 : 1.7;
+}
+TEST(Navigator, FreePathAheadInsteadOfTurningBack) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options;
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, closed_but_behind);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_TRUE(rec.path_clear);
+  ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
+  EXPECT_GT(std::abs(rec.decision.heading_change_rad), 150 * kRadPerDeg);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_NEAR(rec.executed_turn_rad, 0.0, 1e-12);
+
+  options.free_path_ahead = false;
+  Navigator off(calib, RobotGeometry{}, options);
+  RoomRobot off_robot(calib, closed_but_behind);
+  const StopRecord& off_rec = off.step(off_robot);
+  EXPECT_EQ(off_rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_GT(std::abs(off_rec.executed_turn_rad), 150 * kRadPerDeg);
 }
 
 // Something enters the path ahead after the third advance: the leg ends at that image (no
@@ -353,8 +387,12 @@ TEST(Navigator, EarlyStopWhenSomethingEntersThePathAhead) {
   EXPECT_NEAR(rec.odometry_distance_m, 3 * spacing, 1e-12);
   EXPECT_NEAR(rec.end_estimate.position_m.x(), 3 * spacing, 1e-12);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  // The decision's one empty area runs from the obstacle's one side round the back to its other
+  // side: its centre is behind. The free-path rule turns just clear of the obstacle instead.
+  EXPECT_GT(std::abs(rec.decision.heading_change_rad), 150 * kRadPerDeg);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
   EXPECT_GT(std::abs(rec.executed_turn_rad), 25 * kRadPerDeg);
+  EXPECT_LT(std::abs(rec.executed_turn_rad), 90 * kRadPerDeg);
 
   // Without a decision (decide_without_motion off), the early stop's own rule: the nearest
   // heading whose path the obstacle leaves free.
@@ -429,12 +467,22 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
   NavigatorOptions options = without_path_check();
   options.goal = NavigatorOptions::Goal{Eigen::Vector2d(1.25, -5.0), 0.75};  // at -90 deg
   options.goal_heading.max_offset_deg = 60.0;
+  options.free_path_ahead = false;
   Navigator navigator(calib, RobotGeometry{}, options);
   RoomRobot robot(calib, opening_at_60_deg);
   const StopRecord& rec = navigator.step(robot);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
   EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
   EXPECT_NEAR(rec.executed_turn_rad, rec.decision.heading_change_rad, 1e-12);
+
+  // With the free-path rule, a turn 150 deg from the goal's bearing is not taken while the walls
+  // (1.8 m away) leave the 1.5 m path toward the goal free: it turns straight at it.
+  options.free_path_ahead = true;
+  Navigator toward(calib, RobotGeometry{}, options);
+  RoomRobot toward_robot(calib, opening_at_60_deg);
+  const StopRecord& toward_rec = toward.step(toward_robot);
+  EXPECT_EQ(toward_rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_NEAR(toward_rec.executed_turn_rad, *toward_rec.goal_bearing_rad, 1e-9);
 }
 
 // decided_by, early_stop and goal survive stop_record_json and its inverse (the ROS node's path).
