@@ -18,6 +18,9 @@ void NavigatorOptions::check() const {
     throw_input_error("navigator options", 0, "images_per_leg", "must be >= 3");
   if (!(path_margin_m >= 0.0))
     throw_input_error("navigator options", 0, "path_margin_m", "must be >= 0");
+  if (!(free_path_blind_deg >= 0.0 && free_path_blind_deg < 90.0)) {
+    throw_input_error("navigator options", 0, "free_path_blind_deg", "must be in [0, 90)");
+  }
   if (!(free_path_step_deg > 0.0 && free_path_step_deg <= 90.0)) {
     throw_input_error("navigator options", 0, "free_path_step_deg", "must be in (0, 90]");
   }
@@ -161,13 +164,29 @@ double Navigator::choose_turn(const Leg& leg, StopRecord* rec) const {
   const double wanted = rec->goal_bearing_rad.value_or(0.0);
   if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
     return turn;
-  const auto heading = free_heading_near(leg.images.back(), wanted);
+  const auto heading = free_heading_near(leg.images.back(), wanted, rec->decision);
   if (!heading) return turn;
   rec->decided_by = DecidedBy::kFreePath;
   return *heading;
 }
 
-std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double wanted_rad) const {
+namespace {
+
+// Whether one of `areas` holds `heading_rad` (robot frame).
+bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad) {
+  const auto ccw = [](double a) {  // in [0, 2 pi)
+    const double r = std::fmod(a, 2.0 * M_PI);
+    return r < 0.0 ? r + 2.0 * M_PI : r;
+  };
+  return std::any_of(areas.begin(), areas.end(), [&](const EmptyArea& a) {
+    return ccw(heading_rad - a.start_rad) <= ccw(a.end_rad - a.start_rad);
+  });
+}
+
+}  // namespace
+
+std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double wanted_rad,
+                                                   const HeadingDecision& decision) const {
   const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
   const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
                       seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
@@ -177,7 +196,10 @@ std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double 
   for (int k = 0; k * step <= M_PI_2 + 1e-9; ++k) {
     for (double side : {1.0, -1.0}) {
       const double heading = wrap_angle(wanted_rad + side * k * step);
-      if (path_free(view, heading, length, half_width)) return heading;
+      const bool blind = !view.points.empty() &&
+                         std::abs(heading) < options_.free_path_blind_deg * kRadPerDeg &&
+                         !in_empty_area(decision.empty_areas, heading);
+      if (!blind && path_free(view, heading, length, half_width)) return heading;
     }
   }
   return std::nullopt;

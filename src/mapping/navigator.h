@@ -47,8 +47,13 @@ struct NavigatorOptions {
   // points show free (as the look before the leg checks it) wins. The seeds' 2 m sectors need
   // 2 m of free depth over 19 deg: between clutter a 1 m lane beside a pillar is free for the leg
   // but no sector sees it, and the robot turned back and forth in front of it.
+  // Near the leg's direction of travel nothing has parallax: the points cannot show a table top
+  // there, and the floor boundary places it too far. After a trusted leg, a free path within
+  // `free_path_blind_deg` of that direction is taken only where the decision's empty areas
+  // hold it.
   bool free_path_ahead = true;
   double free_path_step_deg = 5.0;
+  double free_path_blind_deg = 15.0;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
@@ -211,7 +216,8 @@ class Navigator {
   double decision_turn(const Leg& leg, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept
   // path `image` and the seen points show free; nullopt when none is.
-  std::optional<double> free_heading_near(const cv::Mat& image, double wanted_rad) const;
+  std::optional<double> free_heading_near(const cv::Mat& image, double wanted_rad,
+                                          const HeadingDecision& decision) const;
   // The seen points (path_check_sees_points) in the robot frame at the current estimated pose
   // (turned since they were seen); none when the option is off.
   std::vector<Eigen::Vector2d> seen_points_now() const;
