@@ -188,8 +188,15 @@ bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad) {
 std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double wanted_rad,
                                                    const HeadingDecision& decision) const {
   const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
-  const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
-                      seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
+  // Free means seen to be floor: this rule overrides the decision, so no bin where the floor's
+  // boundary went unseen is filled from its neighbours (a wall's foot unseen over 25 deg next
+  // to a door was filled 0.4 m too far, and the rule drove into the wall).
+  std::vector<double> seen_floor = fb.distance_m;
+  for (double& d : seen_floor) {
+    if (d < 0.0) d = options_.pipeline.unseen_floor_distance_m;
+  }
+  const PathView view{fb, std::move(seen_floor), seen_points_now(),
+                      options_.pipeline.decision.empty_sector_max_points};
   const double step = options_.free_path_step_deg * kRadPerDeg;
   const double length = options_.leg_length_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;

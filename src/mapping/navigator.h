@@ -44,7 +44,8 @@ struct NavigatorOptions {
   // from where it wants to go (straight on when exploring, the goal's bearing with a goal), or
   // there is none but the fixed turn, the nearest heading to that direction, in steps of
   // `free_path_step_deg` up to 90 deg either way, whose swept path the last image and the seen
-  // points show free (as the look before the leg checks it) wins. The seeds' 2 m sectors need
+  // points show free (as the look before the leg checks it, but unseen bins of the floor
+  // boundary block: free means seen to be floor) wins. The seeds' 2 m sectors need
   // 2 m of free depth over 19 deg: between clutter a 1 m lane beside a pillar is free for the leg
   // but no sector sees it, and the robot turned back and forth in front of it.
   // Near the leg's direction of travel nothing has parallax: the points cannot show a table top
