@@ -37,6 +37,14 @@ int FloorBoundary::unseen_bins() const {
   return n;
 }
 
+std::vector<double> FloorBoundary::seen_distance_m(double unseen_m) const {
+  std::vector<double> out = distance_m;
+  for (double& d : out) {
+    if (d < 0.0) d = unseen_m;
+  }
+  return out;
+}
+
 std::vector<double> FloorBoundary::filled_distance_m(double fallback_m) const {
   const int n = static_cast<int>(distance_m.size());
   std::vector<double> out = distance_m;

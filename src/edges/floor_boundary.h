@@ -51,6 +51,9 @@ struct FloorBoundary {
   // distances seen at its two ends (a wall whose foot did not show continues between its seen
   // parts, as a closed door between its jambs); `fallback_m` when no bin was seen.
   std::vector<double> filled_distance_m(double fallback_m) const;
+  // Every bin's distance with the unseen ones at `unseen_m` (infinity: no evidence of anything;
+  // near: free means seen to be floor).
+  std::vector<double> seen_distance_m(double unseen_m) const;
 };
 
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,

@@ -95,16 +95,10 @@ bool path_free(const PathView& view, double heading_rad, double length_m, double
   return in_path <= view.max_points;
 }
 
-// The floor boundary's seen bins only (unseen ones far away): evidence of something in the way,
+// Unseen bins far away: the floor boundary's seen bins only, evidence of something in the way,
 // not lack of evidence of floor. The early stop uses it, so an image that shows nothing does not
 // stop a leg the look before it found free.
-std::vector<double> seen_distance_m(const FloorBoundary& fb) {
-  std::vector<double> d = fb.distance_m;
-  for (double& v : d) {
-    if (v < 0.0) v = std::numeric_limits<double>::infinity();
-  }
-  return d;
-}
+constexpr double kNoEvidence = std::numeric_limits<double>::infinity();
 
 // The nearest heading, in steps of `step_rad` either way (the positive first), whose path is free;
 // nullopt when none is.
@@ -132,6 +126,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   rec.leg_images = static_cast<int>(leg.images.size());
   const LegResult result = process_leg(leg, calib_, robot_, options_.pipeline);
   record_result(result, &rec);
+  const FloorBoundary last_floor = last_floor_boundary(leg, result);
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
@@ -143,28 +138,34 @@ const StopRecord& Navigator::step(Robot& robot) {
     add_to_map(result, rec);
     if (options_.decide_with_map) decide_with_map(result, &rec);
   } else if (options_.decide_without_motion && result.motion.status != MotionStatus::kOk) {
-    decide_from_floor_boundary(leg.images.back(), &rec);
+    decide_from_floor_boundary(last_floor, &rec);
   }
-  const double turn = choose_turn(leg, &rec);
+  const double turn = choose_turn(last_floor, &rec);
   rec.executed_turn_rad = turn_in_place(robot, turn);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
   return stops_.back();
 }
 
-double Navigator::choose_turn(const Leg& leg, StopRecord* rec) const {
+FloorBoundary Navigator::last_floor_boundary(const Leg& leg, const LegResult& result) const {
+  if (!result.floor_boundary.distance_m.empty() || leg.images.back().empty())
+    return result.floor_boundary;
+  return detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
+}
+
+double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) const {
   if (options_.goal) {
     const Eigen::Vector2d to_goal = options_.goal->position_m - rec->end_estimate.position_m;
     rec->goal_distance_m = to_goal.norm();
     rec->goal_bearing_rad =
         wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - rec->end_estimate.heading_rad);
   }
-  const double turn = decision_turn(leg, rec);
-  if (!options_.free_path_ahead || leg.images.back().empty()) return turn;
+  const double turn = decision_turn(last_floor, rec);
+  if (!options_.free_path_ahead || last_floor.distance_m.empty()) return turn;
   const double wanted = rec->goal_bearing_rad.value_or(0.0);
   if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
     return turn;
-  const auto heading = free_heading_near(leg.images.back(), wanted, rec->decision);
+  const auto heading = free_heading_near(last_floor, wanted, rec->decision);
   if (!heading) return turn;
   rec->decided_by = DecidedBy::kFreePath;
   return *heading;
@@ -185,18 +186,13 @@ bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad) {
 
 }  // namespace
 
-std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double wanted_rad,
+std::optional<double> Navigator::free_heading_near(const FloorBoundary& fb, double wanted_rad,
                                                    const HeadingDecision& decision) const {
-  const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
   // Free means seen to be floor: this rule overrides the decision, so no bin where the floor's
   // boundary went unseen is filled from its neighbours (a wall's foot unseen over 25 deg next
   // to a door was filled 0.4 m too far, and the rule drove into the wall).
-  std::vector<double> seen_floor = fb.distance_m;
-  for (double& d : seen_floor) {
-    if (d < 0.0) d = options_.pipeline.unseen_floor_distance_m;
-  }
-  const PathView view{fb, std::move(seen_floor), seen_points_now(),
-                      options_.pipeline.decision.empty_sector_max_points};
+  const PathView view{fb, fb.seen_distance_m(options_.pipeline.unseen_floor_distance_m),
+                      seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
   const double step = options_.free_path_step_deg * kRadPerDeg;
   const double length = options_.leg_length_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
@@ -212,7 +208,7 @@ std::optional<double> Navigator::free_heading_near(const cv::Mat& image, double 
   return std::nullopt;
 }
 
-double Navigator::decision_turn(const Leg& leg, StopRecord* rec) const {
+double Navigator::decision_turn(const FloorBoundary& fb, StopRecord* rec) const {
   if (rec->decision_status == DecisionStatus::kOk) {
     if (rec->goal_bearing_rad) {
       const auto h = choose_goal_heading(rec->decision.empty_areas, *rec->goal_bearing_rad,
@@ -228,10 +224,8 @@ double Navigator::decision_turn(const Leg& leg, StopRecord* rec) const {
   }
   // No empty area after a leg that stopped early: away from what stopped it, the nearest heading
   // free of it (the next stop's look before the leg checks that heading in full).
-  if (rec->early_stop && !leg.images.back().empty()) {
-    const FloorBoundary fb =
-        detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
-    const PathView view{fb, seen_distance_m(fb), seen_points_now(),
+  if (rec->early_stop && !fb.distance_m.empty()) {
+    const PathView view{fb, fb.seen_distance_m(kNoEvidence), seen_points_now(),
                         options_.pipeline.decision.empty_sector_max_points};
     const auto heading = nearest_free_heading(view, options_.path_scan_step_deg * kRadPerDeg,
                                               options_.leg_length_m + robot_.radius_m,
@@ -245,15 +239,15 @@ double Navigator::decision_turn(const Leg& leg, StopRecord* rec) const {
   return options_.turn_step_deg * kRadPerDeg;
 }
 
-void Navigator::decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const {
-  if (image.empty()) return;
+void Navigator::decide_from_floor_boundary(const FloorBoundary& fb, StopRecord* rec) const {
+  if (fb.distance_m.empty()) return;
   const auto start = std::chrono::steady_clock::now();
-  const FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
   rec->decision = decide_heading(floor_boundary_points(fb, options_.pipeline), robot_,
                                  options_.pipeline.decision);
   rec->decision_status = rec->decision.status;
   rec->decided_by = DecidedBy::kFloorBoundary;
-  rec->decision_ms =
+  rec->decision_ms =  // the boundary's detection included
+      fb.ms +
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -344,7 +338,7 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
       const FloorBoundary fb =
           detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
-      const PathView view{fb, seen_distance_m(fb), {}, 0};
+      const PathView view{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
       if (!path_free(view, 0.0, left * spacing + robot_.radius_m, half_width)) {
         rec->early_stop = true;
         rec->early_stop_capture = captures_;

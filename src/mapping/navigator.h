@@ -208,16 +208,19 @@ class Navigator {
   void add_to_map(const LegResult& result, const StopRecord& rec);
   // decide_with_map: the decision again, with the earlier stops' plane points nearby.
   void decide_with_map(const LegResult& result, StopRecord* rec) const;
-  // decide_without_motion: the decision on the floor boundary of `image` alone.
-  void decide_from_floor_boundary(const cv::Mat& image, StopRecord* rec) const;
+  // The floor boundary of the leg's last image: process_leg's when it ran the decision, else
+  // detected here (once per stop; empty without an image).
+  FloorBoundary last_floor_boundary(const Leg& leg, const LegResult& result) const;
+  // decide_without_motion: the decision on the last image's floor boundary alone.
+  void decide_from_floor_boundary(const FloorBoundary& last_floor, StopRecord* rec) const;
   // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
   // free path).
-  double choose_turn(const Leg& leg, StopRecord* rec) const;
+  double choose_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
-  double decision_turn(const Leg& leg, StopRecord* rec) const;
+  double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept
-  // path `image` and the seen points show free; nullopt when none is.
-  std::optional<double> free_heading_near(const cv::Mat& image, double wanted_rad,
+  // path the last image's floor boundary and the seen points show free; nullopt when none is.
+  std::optional<double> free_heading_near(const FloorBoundary& last_floor, double wanted_rad,
                                           const HeadingDecision& decision) const;
   // The seen points (path_check_sees_points) in the robot frame at the current estimated pose
   // (turned since they were seen); none when the option is off.

@@ -429,8 +429,7 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
     o << "Method seeds (configurations named seeds-...): the seeds' pipeline alone, every "
          "extension off (no look before the leg, no early stop, no decision without motion, no "
          "unmeasured floor edges, no floor boundary or edge points in the decision, no "
-         "floor-triangle "
-         "refutation, no floor check), motion "
+         "floor-triangle refutation, no floor check), motion "
       << (options.motion ? to_string(options.motion->solver) : std::string("8point")) << ".\n\n";
   }
   o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median "
