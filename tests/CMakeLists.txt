@@ -88,6 +88,7 @@ endif()
 omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
   DEPS omninav::mapping LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
+  mapping/fused_cloud_test.cc
   mapping/method_test.cc
   DEPS omninav::mapping LABELS unit)
 

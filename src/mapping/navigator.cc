@@ -37,6 +37,10 @@ void NavigatorOptions::check() const {
   if (goal && !(goal->radius_m > 0.0))
     throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
   goal_heading.check();
+  if (!(map_edge_voxel_m > 0.0))
+    throw_input_error("navigator options", 0, "map_edge_voxel_m", "must be > 0");
+  if (!(map_plane_voxel_m > 0.0))
+    throw_input_error("navigator options", 0, "map_plane_voxel_m", "must be > 0");
   if (!(goal_arrival_margin_m >= 0.0))
     throw_input_error("navigator options", 0, "goal_arrival_margin_m", "must be >= 0");
 }
@@ -65,6 +69,8 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
     : calib_(std::move(calib)), robot_(robot), options_(std::move(options)) {
   robot_.check();
   options_.check();
+  map_.edges = FusedCloud(options_.map_edge_voxel_m);
+  map_.planes = FusedCloud(options_.map_plane_voxel_m);
 }
 
 namespace {
@@ -381,13 +387,10 @@ Rigid3d Navigator::leg_motion(const LegResult& result, const StopRecord& rec, bo
 void Navigator::add_to_map(const LegResult& result, const StopRecord& rec) {
   const Rigid3d map_from_cam0 =
       rec.start_estimate.world_from_robot() * calib_.mount.robot_from_cam();
-  for (const EdgePoint& p : result.edges.points) {
-    map_.edge_points.push_back(map_from_cam0 * p.position);
-    map_.edge_stop.push_back(rec.index);
-  }
+  for (const EdgePoint& p : result.edges.points)
+    map_.edges.add(map_from_cam0 * p.position, rec.index);
   const auto add_plane_point = [&](const Eigen::Vector3d& p_cam0) {
-    map_.plane_points.push_back(map_from_cam0 * p_cam0);
-    map_.plane_stop.push_back(rec.index);
+    map_.planes.add(map_from_cam0 * p_cam0, rec.index);
   };
   for (int i : result.planes.support) add_plane_point(result.plane_points[i]);
   for (const Triangle& t : result.planes.kept) {
@@ -408,9 +411,9 @@ void Navigator::decide_with_map(const LegResult& result, StopRecord* rec) const 
   std::vector<Eigen::Vector2d> floor = result.floor_points;
   const Rigid3d robot_from_map = rec->end_estimate.world_from_robot().inverse();
   const double range2 = std::pow(options_.pipeline.decision.range_m + options_.leg_length_m, 2);
-  for (size_t i = 0; i < map_.plane_points.size(); ++i) {
-    if (map_.plane_stop[i] == rec->index) continue;  // already in this leg's points
-    const auto p = obstacle_point(robot_from_map * map_.plane_points[i], options_.pipeline);
+  for (size_t i = 0; i < map_.planes.size(); ++i) {
+    if (map_.planes.stops()[i] == rec->index) continue;  // in this leg's points already
+    const auto p = obstacle_point(robot_from_map * map_.planes.points()[i], options_.pipeline);
     if (p && p->squaredNorm() <= range2) floor.push_back(*p);
   }
   rec->decision = decide_heading(floor, robot_, options_.pipeline.decision);

@@ -8,6 +8,7 @@
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "mapping/fused_cloud.h"
 #include "mapping/goal_heading.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
@@ -76,6 +77,10 @@ struct NavigatorOptions {
   // odometry) lies this far inside the goal's radius: the robot stops where it believes it has
   // arrived rather than driving the rest of the leg past it (StopRecord::arrived).
   double goal_arrival_margin_m = 0.1;
+  // The map's voxels (EnvironmentMap): edge points are measured to a few centimetres, plane
+  // points are sampled every PlaneOptions::interpolation_spacing_m.
+  double map_edge_voxel_m = 0.02;
+  double map_plane_voxel_m = 0.05;
 
   void check() const;  // throws InputError naming the option
 };
@@ -147,11 +152,12 @@ struct StopRecord {
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
 };
 
-// The map: edge points and plane points of every stop in the map frame.
+// The map: edge points and plane points of every stop in the map frame, fused into voxels
+// (NavigatorOptions::map_edge_voxel_m, map_plane_voxel_m) so that it grows with the space seen,
+// not with the stops.
 struct EnvironmentMap {
-  std::vector<Eigen::Vector3d> edge_points;
-  std::vector<Eigen::Vector3d> plane_points;
-  std::vector<int> edge_stop, plane_stop;  // the stop each point comes from
+  FusedCloud edges;
+  FusedCloud planes;  // the kept triangles' samples and the edge points on their sides
   // The kept triangles (seed 000 §IV) of every stop, corners in the map frame.
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
   std::vector<int> triangle_stop;

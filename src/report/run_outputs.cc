@@ -114,10 +114,14 @@ std::string map_ply(const RunResult& run) {
   const auto& m = run.map_world;
   out << "ply\nformat ascii 1.0\ncomment omninav map: edge points (blue), plane points (orange), "
          "world frame\n"
-      << "element vertex " << m.edge_points.size() + m.plane_points.size() << "\n"
+      << "comment one point per voxel (edge points " << m.edges.voxel_m() << " m, plane points "
+      << m.planes.voxel_m()
+      << " m): the mean of the points fused into it; stop: the last stop that saw it, "
+         "count: how many\n"
+      << "element vertex " << m.edges.size() + m.planes.size() << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int "
-         "stop\nend_header\n";
+         "stop\nproperty int count\nend_header\n";
   out << std::setprecision(6);
   const auto rgb = [](const Rgb& c) {
     std::ostringstream text;
@@ -125,14 +129,15 @@ std::string map_ply(const RunResult& run) {
     return text.str();
   };
   const std::string edge_rgb = rgb(kEdgePointRgb), plane_rgb = rgb(kPlanePointRgb);
-  for (size_t i = 0; i < m.edge_points.size(); ++i) {
-    const auto& p = m.edge_points[i];
-    out << p.x() << " " << p.y() << " " << p.z() << edge_rgb << m.edge_stop[i] << "\n";
-  }
-  for (size_t i = 0; i < m.plane_points.size(); ++i) {
-    const auto& p = m.plane_points[i];
-    out << p.x() << " " << p.y() << " " << p.z() << plane_rgb << m.plane_stop[i] << "\n";
-  }
+  const auto write = [&](const FusedCloud& cloud, const std::string& colour) {
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3d& p = cloud.points()[i];
+      out << p.x() << " " << p.y() << " " << p.z() << colour << cloud.stops()[i] << " "
+          << cloud.counts()[i] << "\n";
+    }
+  };
+  write(m.edges, edge_rgb);
+  write(m.planes, plane_rgb);
   return out.str();
 }
 

@@ -198,8 +198,8 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   const Rigid3d world_from_map3 = world_from_map.world_from_robot();
   const EnvironmentMap& map = navigator.map();
   result.map_world = map;
-  for (auto& p : result.map_world.edge_points) p = world_from_map3 * p;
-  for (auto& p : result.map_world.plane_points) p = world_from_map3 * p;
+  result.map_world.edges = map.edges.transformed(world_from_map3);
+  result.map_world.planes = map.planes.transformed(world_from_map3);
   for (auto& t : result.map_world.triangles) {
     for (auto& p : t) p = world_from_map3 * p;
   }

@@ -141,9 +141,9 @@ TopViewScene topview_scene(const RunResult& run, const sim::World& world) {
   scene.title = "omninav run: " + world.name + ", seed " + std::to_string(run.seed);
   TopViewLayer walls = walls_layer(world, 200);
   TopViewLayer edges = layer("3-D edge points", Shape::kDots, kEdgePointRgb, 1.2);
-  edges.points = floor_projection(run.map_world.edge_points);
+  edges.points = floor_projection(run.map_world.edges.points());
   TopViewLayer planes = layer("plane points", Shape::kDots, kPlanePointRgb, 1.2);
-  planes.points = floor_projection(run.map_world.plane_points);
+  planes.points = floor_projection(run.map_world.planes.points());
   TopViewLayer legs = layer("legs (estimated)", Shape::kSegments, {120, 120, 120}, 1.0);
   TopViewLayer current = layer("current headings", Shape::kSegments, {0, 170, 0}, 2.5);
   TopViewLayer chosen = layer("chosen headings", Shape::kSegments, {220, 0, 0}, 2.5);

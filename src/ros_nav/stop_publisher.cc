@@ -15,11 +15,11 @@ namespace {
 
 using visualization_msgs::Marker;
 
-std::vector<Eigen::Vector3d> stop_points(const std::vector<Eigen::Vector3d>& points,
-                                         const std::vector<int>& stop_of, int stop) {
+// The map's points the stop saw (its voxels, each the mean of every stop's points in it).
+std::vector<Eigen::Vector3d> stop_points(const FusedCloud& cloud, int stop) {
   std::vector<Eigen::Vector3d> out;
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (stop_of[i] == stop) out.push_back(points[i]);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.stops()[i] == stop) out.push_back(cloud.points()[i]);
   }
   return out;
 }
@@ -140,10 +140,9 @@ void StopPublisher::publish_stop(const StepReport& r, const EnvironmentMap& map,
   std_msgs::String json;
   json.data = step_report_json(r);
   stop_.publish(json);
-  edges_.publish(ros_bridge::point_cloud(stop_points(map.edge_points, map.edge_stop, r.stop.index),
-                                         r.end, frames_.map));
-  planes_.publish(ros_bridge::point_cloud(
-      stop_points(map.plane_points, map.plane_stop, r.stop.index), r.end, frames_.map));
+  edges_.publish(ros_bridge::point_cloud(stop_points(map.edges, r.stop.index), r.end, frames_.map));
+  planes_.publish(
+      ros_bridge::point_cloud(stop_points(map.planes, r.stop.index), r.end, frames_.map));
   visualization_msgs::MarkerArray markers;
   markers.markers = {heading_marker(r, frames_.map), empty_area_marker(r, frames_.map),
                      triangles_marker(r, map, frames_.map),

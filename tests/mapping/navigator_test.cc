@@ -107,7 +107,7 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   EXPECT_NEAR(rec.odometry_distance_m, options.leg_length_m, 1e-9);
   EXPECT_NEAR(rec.end_estimate.position_m.x(), options.leg_length_m, 1e-9);
   EXPECT_NEAR(rec.end_estimate.position_m.y(), 0.0, 1e-9);
-  EXPECT_TRUE(navigator.map().edge_points.empty());
+  EXPECT_TRUE(navigator.map().edges.empty());
   ASSERT_EQ(robot.rotations.size(), 1u);
   EXPECT_NEAR(robot.rotations[0], options.turn_step_deg * kRadPerDeg, 1e-12);
   // The flat last image shows no floor either: no empty area, the fixed turn.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -35,7 +36,24 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
   EXPECT_LE(run.stops.size(), 20u);
   EXPECT_GT(run.min_clearance_m, world.robot_radius_m);
   EXPECT_LT(run.final_position_drift_m, 0.3);
-  EXPECT_FALSE(run.map_world.edge_points.empty());
+  EXPECT_FALSE(run.map_world.edges.empty());
+  // The map is fused into voxels: the walls, seen from every stop, are kept once.
+  const auto fused = [](const FusedCloud& cloud) {
+    size_t n = 0;
+    for (int c : cloud.counts()) n += c;
+    return n;
+  };
+  std::cout << "map: " << run.map_world.edges.size() << " edge voxels of "
+            << fused(run.map_world.edges) << " points, " << run.map_world.planes.size()
+            << " plane voxels of " << fused(run.map_world.planes) << "\n";
+  EXPECT_GT(fused(run.map_world.planes), 3 * run.map_world.planes.size());
+  EXPECT_GT(fused(run.map_world.edges), run.map_world.edges.size());
+  // map.ply holds one vertex per voxel, each with its stop and count.
+  const std::string ply = map_ply(run);
+  const size_t vertices = run.map_world.edges.size() + run.map_world.planes.size();
+  EXPECT_NE(ply.find("element vertex " + std::to_string(vertices) + "\n"), std::string::npos);
+  const size_t body = ply.find("end_header\n") + std::string("end_header\n").size();
+  EXPECT_EQ(static_cast<size_t>(std::count(ply.begin() + body, ply.end(), '\n')), vertices);
   // run.json keeps each stop's whole decision: the sectors' counts add up to the points in range
   // (so that a closed mouth can be told from the report).
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));

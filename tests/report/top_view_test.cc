@@ -100,8 +100,8 @@ TEST(TopView, BothRenderersDrawEveryLayerOfTheScene) {
 TEST(TopView, RunSceneHoldsTheRunsLayers) {
   const sim::World world = sim::load_world("corner");
   RunResult run;
-  run.map_world.edge_points = {{1.0, 1.0, 0.5}, {1.1, 1.0, 0.5}, {1.2, 1.0, 0.5}};
-  run.map_world.plane_points = {{0.5, 2.0, 1.0}};
+  for (double x : {1.0, 1.1, 1.2}) run.map_world.edges.add({x, 1.0, 0.5}, 0);
+  run.map_world.planes.add({0.5, 2.0, 1.0}, 0);
   JudgedStop stop;
   stop.estimated_start = world.start;
   stop.estimated_end = world.start;
