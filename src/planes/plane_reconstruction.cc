@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
 #include <unordered_set>
@@ -54,13 +55,24 @@ Direction direction_of(const Eigen::Vector3d& v) {
           std::asin(std::clamp(v.z() / n, -1.0, 1.0)) * 180.0 / M_PI};
 }
 
-// Uniform 3-D hash grid for "is there an edge point within r of x" queries.
+// Uniform 3-D hash grid for "is there an edge point within r of x" queries: the points copied
+// cell by cell into one array (a query reads contiguous memory), a hash from cell to its range.
 class PointGrid {
  public:
-  PointGrid(const std::vector<Eigen::Vector3d>& points, double cell)
-      : points_(points), cell_(cell) {
+  PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : cell_(cell) {
+    std::vector<std::pair<int64_t, int>> keyed(points.size());
     for (size_t i = 0; i < points.size(); ++i)
-      cells_[key(cell_index(points[i]))].push_back(static_cast<int>(i));
+      keyed[i] = {key(cell_index(points[i])), static_cast<int>(i)};
+    std::sort(keyed.begin(), keyed.end());
+    sorted_.reserve(points.size());
+    ids_.reserve(points.size());
+    for (size_t k = 0; k < keyed.size(); ++k) {
+      if (k == 0 || keyed[k].first != keyed[k - 1].first)
+        cells_[keyed[k].first] = {static_cast<int>(k), static_cast<int>(k)};
+      ++cells_[keyed[k].first].second;
+      sorted_.push_back(points[keyed[k].second]);
+      ids_.push_back(keyed[k].second);
+    }
   }
 
   template <typename F>
@@ -73,8 +85,8 @@ class PointGrid {
         for (int k = lo.z(); k <= hi.z(); ++k) {
           const auto it = cells_.find(key({i, j, k}));
           if (it == cells_.end()) continue;
-          for (int p : it->second) {
-            if ((points_[p] - x).squaredNorm() <= r2 && !f(p)) return;
+          for (int e = it->second.first; e < it->second.second; ++e) {
+            if ((sorted_[e] - x).squaredNorm() <= r2 && !f(ids_[e])) return;
           }
         }
       }
@@ -99,35 +111,51 @@ class PointGrid {
            (static_cast<int64_t>(c.y() + (1 << 20)) << 21) ^
            static_cast<int64_t>(c.z() + (1 << 20));
   }
-  const std::vector<Eigen::Vector3d>& points_;
   double cell_;
-  std::unordered_map<int64_t, std::vector<int>> cells_;
+  std::vector<Eigen::Vector3d> sorted_;                     // the points, cell by cell
+  std::vector<int> ids_;                                    // their indices in the input
+  std::unordered_map<int64_t, std::pair<int, int>> cells_;  // cell -> [begin, end) of sorted_
 };
 
-// Points binned by their direction from one camera centre, for the visibility test.
+// Points binned by their direction from one camera centre, for the visibility test: the bins
+// stored flat (one offset per bin into one index array), each bin's points farthest first.
 class DirectionGrid {
  public:
   DirectionGrid(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
                 int per_deg)
-      : centre_(centre),
-        per_deg_(per_deg),
-        cols_(360 * per_deg),
-        rows_(180 * per_deg),
-        bins_(cols_ * rows_) {
+      : centre_(centre), per_deg_(per_deg), cols_(360 * per_deg), rows_(180 * per_deg) {
+    std::vector<int> bin_of(points.size());
+    std::vector<float> length(points.size());
+    start_.assign(static_cast<size_t>(cols_) * rows_ + 1, 0);
     for (size_t i = 0; i < points.size(); ++i) {
-      const Direction d = direction_of(points[i] - centre);
-      bins_[row(d.elevation_deg) * cols_ + col(d.azimuth_deg)].push_back(static_cast<int>(i));
+      const Eigen::Vector3d v = points[i] - centre;
+      const Direction d = direction_of(v);
+      bin_of[i] = row(d.elevation_deg) * cols_ + col(d.azimuth_deg);
+      length[i] = static_cast<float>(v.norm());
+      ++start_[bin_of[i] + 1];
     }
+    for (size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+    order_.resize(points.size());
+    std::vector<int> next(start_.begin(), start_.end() - 1);
+    for (size_t i = 0; i < points.size(); ++i) order_[next[bin_of[i]]++] = static_cast<int>(i);
+    for (size_t b = 0; b + 1 < start_.size(); ++b) {
+      if (start_[b + 1] - start_[b] < 2) continue;
+      std::sort(order_.begin() + start_[b], order_.begin() + start_[b + 1],
+                [&](int p, int q) { return length[p] > length[q]; });
+    }
+    length_.resize(points.size());
+    for (size_t k = 0; k < order_.size(); ++k) length_[k] = length[order_[k]];
   }
 
-  // Calls f(point) for the points whose direction may fall inside the triangle (a, b, c) seen
-  // from the centre: the angular bounding box of its vertices and edge midpoints (an edge bulges
-  // in elevation between its ends), with the azimuth wrap handled. When the centre's vertical
-  // passes under or over the triangle, its directions surround the pole: all azimuths are
-  // scanned from the pole to the lowest (or highest) elevation.
+  // Calls f(point) for the points farther than `min_length` from the centre whose direction may
+  // fall inside the triangle (a, b, c) seen from the centre: the angular bounding box of its
+  // vertices and edge midpoints (an edge bulges in elevation between its ends), with the azimuth
+  // wrap handled. When the centre's vertical passes under or over the triangle, its directions
+  // surround the pole: all azimuths are scanned from the pole to the lowest (or highest)
+  // elevation. Stops when f returns false.
   template <typename F>
   void for_each_behind(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                       F&& f) const {
+                       double min_length, F&& f) const {
     const Eigen::Vector3d pts[6] = {a, b, c, 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)};
     double az[6], el[6];
     for (int i = 0; i < 6; ++i) {
@@ -166,9 +194,9 @@ class DirectionGrid {
     }
     for (int r = r_lo; r <= r_hi; ++r) {
       for (int cc = c_lo; cc <= c_hi; ++cc) {
-        const int wrapped = ((cc % cols_) + cols_) % cols_;
-        for (int p : bins_[r * cols_ + wrapped]) {
-          if (!f(p)) return;
+        const int bin = r * cols_ + ((cc % cols_) + cols_) % cols_;
+        for (int k = start_[bin]; k < start_[bin + 1] && length_[k] > min_length; ++k) {
+          if (!f(order_[k])) return;
         }
       }
     }
@@ -186,8 +214,34 @@ class DirectionGrid {
   }
   Eigen::Vector3d centre_;
   int per_deg_, cols_, rows_;
-  std::vector<std::vector<int>> bins_;
+  std::vector<int> start_;     // per bin, into order_ (one more: the end)
+  std::vector<int> order_;     // point indices, bin by bin, each bin farthest first
+  std::vector<float> length_;  // distance from the centre, per entry of order_
 };
+
+// The distance from `p` to the triangle (a, b, c): to its closest point (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+double distance_to_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return ap.norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
 
 // Segment from o to o + d (t in [0, 1]) against triangle (a, b, c), Moller-Trumbore. Returns the
 // parameter t of the crossing, or a negative value when there is none.
@@ -209,6 +263,25 @@ double segment_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
   return t > 0.0 && t < 1.0 ? t : -1.0;
 }
 
+// The index along a Hilbert curve over a 2^16 x 2^16 grid: neighbours on the curve are neighbours
+// in the plane.
+uint64_t hilbert_index(uint32_t x, uint32_t y) {
+  constexpr uint32_t n = 1u << 16;
+  uint64_t d = 0;
+  for (uint32_t s = n / 2; s > 0; s /= 2) {
+    const uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {  // rotate the quadrant
+      if (rx == 1) {
+        x = n - 1 - x;
+        y = n - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
 // Delaunay triangulation of the directions of `subset` seen from `centre`, over the whole circle
 // of azimuth: points near +-180 deg are repeated on the other side, and only triangles whose
 // centroid lies in [-180, 180) are kept. Adds sorted vertex triples to `out`.
@@ -227,9 +300,21 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
     owner[k] = index;
     subdiv.insert(q);
   };
+  // Inserted along a Hilbert curve: each insertion's point location starts next to the last one
+  // (in arbitrary order it walks across the triangulation, and the cost grows as N^1.5).
+  std::vector<std::pair<uint64_t, int>> order;
+  std::vector<Direction> dirs(points.size());
+  order.reserve(subset.size());
   for (int i : subset) {
-    const Direction d = direction_of(points[i] - centre);
-    const float az = static_cast<float>(d.azimuth_deg), el = static_cast<float>(d.elevation_deg);
+    dirs[i] = direction_of(points[i] - centre);
+    const auto x = static_cast<uint32_t>((dirs[i].azimuth_deg + 180.0) / 360.0 * 65535.0);
+    const auto y = static_cast<uint32_t>((dirs[i].elevation_deg + 90.0) / 180.0 * 65535.0);
+    order.emplace_back(hilbert_index(std::min(x, 65535u), std::min(y, 65535u)), i);
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [key, i] : order) {
+    const float az = static_cast<float>(dirs[i].azimuth_deg);
+    const float el = static_cast<float>(dirs[i].elevation_deg);
     add(az, el, i);
     if (az > 150.0f) add(az - 360.0f, el, i);
     if (az < -150.0f) add(az + 360.0f, el, i);
@@ -254,20 +339,77 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
   }
 }
 
+// The samples along the sides of `triangles` (each side once: neighbours share theirs), every
+// side_sample_m or closer.
+std::vector<Eigen::Vector3d> side_samples(const std::vector<Eigen::Vector3d>& points,
+                                          const std::vector<Triangle>& triangles,
+                                          const PlaneOptions& options) {
+  std::vector<std::pair<int, int>> sides;
+  sides.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles) {
+    for (int s = 0; s < 3; ++s) {
+      const int u = t.vertices[s], v = t.vertices[(s + 1) % 3];
+      sides.emplace_back(std::min(u, v), std::max(u, v));
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& [u, v] : sides) {
+    const Eigen::Vector3d& p = points[u];
+    const Eigen::Vector3d& q = points[v];
+    const int k = std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
+    for (int j = 0; j <= k; ++j) out.push_back(p + (static_cast<double>(j) / k) * (q - p));
+  }
+  return out;
+}
+
+// The points of one per cell of `cell_deg` degrees of direction from `centre` (0: every point).
+std::vector<int> density_subset(const std::vector<Eigen::Vector3d>& points,
+                                const Eigen::Vector3d& centre, double cell_deg) {
+  std::vector<int> subset;
+  if (cell_deg <= 0.0) {
+    subset.resize(points.size());
+    for (size_t i = 0; i < points.size(); ++i) subset[i] = static_cast<int>(i);
+    return subset;
+  }
+  std::unordered_set<int64_t> taken;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Direction d = direction_of(points[i] - centre);
+    const int64_t key =
+        static_cast<int64_t>(std::floor((d.azimuth_deg + 180.0) / cell_deg)) * 100000 +
+        static_cast<int64_t>(std::floor((d.elevation_deg + 90.0) / cell_deg));
+    if (taken.insert(key).second) subset.push_back(static_cast<int>(i));
+  }
+  return subset;
+}
+
+// The candidates' vertex triples (sorted, each once): the Delaunay triangulations from every
+// view at every density, computed side by side.
+std::vector<std::array<int, 3>> candidate_triples(const std::vector<Eigen::Vector3d>& points,
+                                                  const std::vector<Eigen::Vector3d>& views,
+                                                  const PlaneOptions& options) {
+  const size_t densities = options.density_cells_deg.size();
+  std::vector<std::vector<std::array<int, 3>>> per_task(views.size() * densities);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (size_t task = 0; task < per_task.size(); ++task) {
+    const Eigen::Vector3d& centre = views[task / densities];
+    const double cell = options.density_cells_deg[task % densities];
+    delaunay_directions(points, density_subset(points, centre, cell), centre, &per_task[task]);
+  }
+  std::vector<std::array<int, 3>> triples;
+  for (const auto& t : per_task) triples.insert(triples.end(), t.begin(), t.end());
+  std::sort(triples.begin(), triples.end());
+  triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
+  return triples;
+}
+
 }  // namespace
 
-namespace {
-
-PlaneMapPoints map_points_on(const std::vector<Eigen::Vector3d>& points,
-                             const std::vector<Triangle>& triangles,
-                             const Eigen::Vector3d& first_centre, const PlaneOptions& options,
-                             const PointGrid& grid) {
+PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<Triangle>& triangles,
+                                const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
   PlaneMapPoints out;
-  const auto support_radius = [&](const Eigen::Vector3d& x) {
-    return std::max(options.min_support_radius_m,
-                    options.support_radius_per_m * (x - first_centre).norm());
-  };
-  std::vector<char> supports(points.size(), 0);
   for (const Triangle& t : triangles) {
     const Eigen::Vector3d& a = points[t.vertices[0]];
     const Eigen::Vector3d& b = points[t.vertices[1]];
@@ -282,35 +424,19 @@ PlaneMapPoints map_points_on(const std::vector<Eigen::Vector3d>& points,
                               (static_cast<double>(j) / n) * (c - a));
       }
     }
-    // The edge points on its sides (the 2-D line segments of seed 000 Fig. 5).
-    const Eigen::Vector3d corners[3] = {a, b, c};
-    for (int s = 0; s < 3; ++s) {
-      const Eigen::Vector3d& p = corners[s];
-      const Eigen::Vector3d& q = corners[(s + 1) % 3];
-      const int k =
-          std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
-      for (int j = 0; j <= k; ++j) {
-        const Eigen::Vector3d x = p + (static_cast<double>(j) / k) * (q - p);
-        grid.for_each_within(x, support_radius(x), [&](int idx) {
-          supports[idx] = 1;
-          return true;
-        });
-      }
-    }
   }
+  // The edge points on the sides (the 2-D line segments of seed 000 Fig. 5): a point is on one
+  // when a sample of it lies within the support radius at the point. Asked per point of the
+  // samples (the first one found answers), not per sample of the points: where edge points
+  // crowd, hundreds lie within each sample's radius.
+  const PointGrid samples(side_samples(points, triangles, options), kPointGridCellM);
   for (size_t i = 0; i < points.size(); ++i) {
-    if (supports[i]) out.support.push_back(static_cast<int>(i));
+    const double radius =
+        std::max(options.min_support_radius_m,
+                 options.support_radius_per_m * (points[i] - first_centre).norm());
+    if (samples.any_within(points[i], radius)) out.support.push_back(static_cast<int>(i));
   }
   return out;
-}
-
-}  // namespace
-
-PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
-                                const std::vector<Triangle>& triangles,
-                                const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
-  return map_points_on(points, triangles, first_centre, options,
-                       PointGrid(points, kPointGridCellM));
 }
 
 PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
@@ -325,28 +451,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   for (const Rigid3d& c : cameras) centres.push_back(c.translation);
   std::vector<Eigen::Vector3d> views = {centres.front()};
   if ((centres.back() - centres.front()).norm() > 1e-9) views.push_back(centres.back());
-  std::vector<std::array<int, 3>> triples;
-  for (const Eigen::Vector3d& centre : views) {
-    for (double cell : options.density_cells_deg) {
-      std::vector<int> subset;
-      if (cell <= 0.0) {
-        subset.resize(points.size());
-        for (size_t i = 0; i < points.size(); ++i) subset[i] = static_cast<int>(i);
-      } else {
-        std::unordered_set<int64_t> taken;
-        for (size_t i = 0; i < points.size(); ++i) {
-          const Direction d = direction_of(points[i] - centre);
-          const int64_t key =
-              static_cast<int64_t>(std::floor((d.azimuth_deg + 180.0) / cell)) * 100000 +
-              static_cast<int64_t>(std::floor((d.elevation_deg + 90.0) / cell));
-          if (taken.insert(key).second) subset.push_back(static_cast<int>(i));
-        }
-      }
-      delaunay_directions(points, subset, centre, &triples);
-    }
-  }
-  std::sort(triples.begin(), triples.end());
-  triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
+  std::vector<std::array<int, 3>> triples = candidate_triples(points, views, options);
   for (const auto& v : triples) {
     const Eigen::Vector3d& a = points[v[0]];
     const Eigen::Vector3d& b = points[v[1]];
@@ -407,7 +512,15 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
     bool visible_ok = true;
     for (const DirectionGrid& dg : direction_grids) {
       const Eigen::Vector3d& o = dg.centre();
-      dg.for_each_behind(a, b, c, [&](int p) {
+      // A point is seen through the triangle when it lies more than the margin behind it, so
+      // farther than (margin_m + nearest) / (1 - margin_per_m) from the centre: the nearer
+      // ones need no test.
+      const double nearest = distance_to_triangle(o, a, b, c);
+      const double min_length =
+          options.visibility_margin_per_m < 1.0
+              ? (options.visibility_margin_m + nearest) / (1.0 - options.visibility_margin_per_m)
+              : std::numeric_limits<double>::infinity();
+      dg.for_each_behind(a, b, c, min_length, [&](int p) {
         if (p == t.vertices[0] || p == t.vertices[1] || p == t.vertices[2]) return true;
         const Eigen::Vector3d d = points[p] - o;
         const double hit = segment_triangle(o, d, a, b, c);
@@ -429,7 +542,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   for (size_t ti = 0; ti < m; ++ti) {
     if (result.visible_ok[ti] && result.dense_ok[ti]) result.kept.push_back(result.candidates[ti]);
   }
-  PlaneMapPoints map = map_points_on(points, result.kept, centres.front(), options, grid);
+  PlaneMapPoints map = plane_map_points(points, result.kept, centres.front(), options);
   result.samples = std::move(map.samples);
   result.support = std::move(map.support);
   result.ms =
