@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -127,9 +128,10 @@ class DirectionGrid {
     std::vector<int> bin_of(points.size());
     std::vector<float> length(points.size());
     start_.assign(static_cast<size_t>(cols_) * rows_ + 1, 0);
+    directions_.resize(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3d v = points[i] - centre;
-      const Direction d = direction_of(v);
+      const Direction d = directions_[i] = direction_of(v);
       bin_of[i] = row(d.elevation_deg) * cols_ + col(d.azimuth_deg);
       length[i] = static_cast<float>(v.norm());
       ++start_[bin_of[i] + 1];
@@ -148,20 +150,23 @@ class DirectionGrid {
   }
 
   // Calls f(point) for the points farther than `min_length` from the centre whose direction may
-  // fall inside the triangle (a, b, c) seen from the centre: the angular bounding box of its
-  // vertices and edge midpoints (an edge bulges in elevation between its ends), with the azimuth
-  // wrap handled. When the centre's vertical passes under or over the triangle, its directions
-  // surround the pole: all azimuths are scanned from the pole to the lowest (or highest)
-  // elevation. Stops when f returns false.
+  // fall inside the triangle of the points `v` seen from the centre: the angular bounding box of
+  // its vertices and, in elevation, its edges' midpoints (an edge bulges in elevation between its
+  // ends; in azimuth it stays between them), with the azimuth wrap handled. When the centre's
+  // vertical passes under or over the triangle, its directions surround the pole: all azimuths
+  // are scanned from the pole to the lowest (or highest) elevation. Stops when f returns false.
   template <typename F>
-  void for_each_behind(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+  void for_each_behind(const std::vector<Eigen::Vector3d>& points, const std::array<int, 3>& v,
                        double min_length, F&& f) const {
-    const Eigen::Vector3d pts[6] = {a, b, c, 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)};
-    double az[6], el[6];
-    for (int i = 0; i < 6; ++i) {
-      const Direction d = direction_of(pts[i] - centre_);
-      az[i] = d.azimuth_deg;
-      el[i] = d.elevation_deg;
+    const Eigen::Vector3d& a = points[v[0]];
+    const Eigen::Vector3d& b = points[v[1]];
+    const Eigen::Vector3d& c = points[v[2]];
+    double az[3], el[6];
+    for (int i = 0; i < 3; ++i) {
+      az[i] = directions_[v[i]].azimuth_deg;
+      el[i] = directions_[v[i]].elevation_deg;
+      const Eigen::Vector3d mid = 0.5 * (points[v[i]] + points[v[(i + 1) % 3]]) - centre_;
+      el[3 + i] = std::asin(std::clamp(mid.z() / mid.norm(), -1.0, 1.0)) * 180.0 / M_PI;
     }
     const double el_lo = *std::min_element(el, el + 6), el_hi = *std::max_element(el, el + 6);
     // Does the triangle's floor-plan footprint contain the centre (winding of the vertices)?
@@ -187,8 +192,8 @@ class DirectionGrid {
           if (x < 0) x += 360.0;
         }
       }
-      lo = *std::min_element(az, az + 6);
-      hi = *std::max_element(az, az + 6);
+      lo = *std::min_element(az, az + 3);
+      hi = *std::max_element(az, az + 3);
       c_lo = static_cast<int>(std::floor((lo + 180.0) * per_deg_));
       c_hi = static_cast<int>(std::floor((hi + 180.0) * per_deg_));
     }
@@ -214,9 +219,10 @@ class DirectionGrid {
   }
   Eigen::Vector3d centre_;
   int per_deg_, cols_, rows_;
-  std::vector<int> start_;     // per bin, into order_ (one more: the end)
-  std::vector<int> order_;     // point indices, bin by bin, each bin farthest first
-  std::vector<float> length_;  // distance from the centre, per entry of order_
+  std::vector<int> start_;             // per bin, into order_ (one more: the end)
+  std::vector<int> order_;             // point indices, bin by bin, each bin farthest first
+  std::vector<float> length_;          // distance from the centre, per entry of order_
+  std::vector<Direction> directions_;  // per point
 };
 
 // The distance from `p` to the triangle (a, b, c): to its closest point (Ericson, Real-Time
@@ -430,11 +436,16 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
   // samples (the first one found answers), not per sample of the points: where edge points
   // crowd, hundreds lie within each sample's radius.
   const PointGrid samples(side_samples(points, triangles, options), kPointGridCellM);
+  std::vector<char> on_side(points.size(), 0);
+#pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < points.size(); ++i) {
     const double radius =
         std::max(options.min_support_radius_m,
                  options.support_radius_per_m * (points[i] - first_centre).norm());
-    if (samples.any_within(points[i], radius)) out.support.push_back(static_cast<int>(i));
+    on_side[i] = samples.any_within(points[i], radius);
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (on_side[i]) out.support.push_back(static_cast<int>(i));
   }
   return out;
 }
@@ -474,9 +485,12 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   result.visible_ok.assign(m, 1);
   result.dense_ok.assign(m, 0);
   const PointGrid grid(points, kPointGridCellM);
+  std::vector<std::optional<DirectionGrid>> grids_of(centres.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (size_t k = 0; k < centres.size(); ++k)
+    grids_of[k].emplace(points, centres[k], options.grid_cells_per_deg);
   std::vector<DirectionGrid> direction_grids;
-  for (const Eigen::Vector3d& c : centres)
-    direction_grids.emplace_back(points, c, options.grid_cells_per_deg);
+  for (auto& g : grids_of) direction_grids.push_back(std::move(*g));
   const auto support_radius = [&](const Eigen::Vector3d& x) {
     return std::max(options.min_support_radius_m,
                     options.support_radius_per_m * (x - centres.front()).norm());
@@ -520,7 +534,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
           options.visibility_margin_per_m < 1.0
               ? (options.visibility_margin_m + nearest) / (1.0 - options.visibility_margin_per_m)
               : std::numeric_limits<double>::infinity();
-      dg.for_each_behind(a, b, c, min_length, [&](int p) {
+      dg.for_each_behind(points, t.vertices, min_length, [&](int p) {
         if (p == t.vertices[0] || p == t.vertices[1] || p == t.vertices[2]) return true;
         const Eigen::Vector3d d = points[p] - o;
         const double hit = segment_triangle(o, d, a, b, c);
