@@ -129,6 +129,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
   const Leg leg = drive_leg(robot, std::move(first), &rec);
+  const auto last_image_time = std::chrono::steady_clock::now();
   rec.leg_images = static_cast<int>(leg.images.size());
   const LegResult result = process_leg(leg, calib_, robot_, options_.pipeline);
   record_result(result, &rec);
@@ -147,6 +148,9 @@ const StopRecord& Navigator::step(Robot& robot) {
     decide_from_floor_boundary(last_floor, &rec);
   }
   const double turn = choose_turn(last_floor, &rec);
+  rec.latency_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - last_image_time)
+          .count();
   rec.executed_turn_rad = turn_in_place(robot, turn);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));

@@ -150,6 +150,9 @@ struct StopRecord {
   int floor_triangles_refuted = 0;     // LegResult::floor_triangles
   int floor_boundary_edge_points = 0;  // seed 000 Fig. 16 (LegResult)
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
+  // From the leg's last image to the turn commanded: what the robot waits at the stop (the
+  // leg's processing, the decision and the navigator's rules after it).
+  double latency_ms = 0;
 };
 
 // The map: edge points and plane points of every stop in the map frame, fused into voxels

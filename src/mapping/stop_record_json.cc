@@ -168,7 +168,8 @@ json stop_record_json(const StopRecord& r) {
         {"edges", r.edges_ms},
         {"planes", r.planes_ms},
         {"decision", r.decision_ms},
-        {"total", r.total_ms}}}};
+        {"total", r.total_ms}}},
+      {"latency_ms", r.latency_ms}};
 }
 
 StopRecord stop_record_from_json(const json& doc) {
@@ -218,6 +219,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.planes_ms = number(t, "planes");
   r.decision_ms = number(t, "decision");
   r.total_ms = number(t, "total");
+  r.latency_ms = number(doc, "latency_ms");
   return r;
 }
 

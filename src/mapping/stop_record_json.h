@@ -14,7 +14,8 @@ Pose2 pose_from_json(const nlohmann::json& doc);
 // the navigator knows (README.md, "Run outputs"): index, estimated_start/estimated_end in the map
 // frame, odometry_distance_m, bumped, motion_status, decision (sectors and the floor triangles
 // refuted included), turn_deg, decided_by, early_stop, goal, path_check, edge_points,
-// kept_triangles, floor_boundary_edge_points, images, image_events, odometry_events, timings_ms.
+// kept_triangles, floor_boundary_edge_points, images, image_events, odometry_events, timings_ms,
+// latency_ms.
 // Nothing in it comes from ground truth. The ROS node publishes it per stop.
 nlohmann::json stop_record_json(const StopRecord& stop);
 

@@ -114,10 +114,12 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
     r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
   }
   const std::vector<sim::Segment2> segments = sim::obstacle_segments(world);
-  std::vector<double> motion, edges, planes, decision, total;
+  std::vector<double> motion, edges, planes, decision, total, latency;
   for (size_t i = 0; i < run.stops.size(); ++i) {
     const JudgedStop& s = run.stops[i];
     r.trusted_legs += s.trusted;
+    latency.push_back(s.stop.latency_ms);
+    r.max_latency_ms = std::max(r.max_latency_ms, s.stop.latency_ms);
     r.early_stops += s.stop.early_stop;
     motion.push_back(s.stop.motion_ms);
     edges.push_back(s.stop.edges_ms);
@@ -139,6 +141,7 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   r.median_planes_ms = median(planes);
   r.median_decision_ms = median(decision);
   r.median_stop_ms = median(total);
+  r.median_latency_ms = median(latency);
   return r;
 }
 
@@ -204,7 +207,7 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
   for (const EvalConfig& c : options.configs) {
     EvalSummary s;
     s.config = c;
-    std::vector<double> clearance, motion, edges, planes, decision, total;
+    std::vector<double> clearance, motion, edges, planes, decision, total, latency;
     double spl = 0.0, stops = 0.0;
     int decisions = 0, parallel = 0;
     s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
@@ -240,6 +243,8 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
       planes.push_back(r.median_planes_ms);
       decision.push_back(r.median_decision_ms);
       total.push_back(r.median_stop_ms);
+      latency.push_back(r.median_latency_ms);
+      s.max_latency_ms = std::max(s.max_latency_ms, r.max_latency_ms);
     }
     if (s.runs > 0) {
       s.success_rate = static_cast<double>(s.successes) / s.runs;
@@ -255,6 +260,7 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
     s.median_planes_ms = median(planes);
     s.median_decision_ms = median(decision);
     s.median_stop_ms = median(total);
+    s.median_latency_ms = median(latency);
     out.push_back(s);
   }
   return out;
@@ -309,7 +315,8 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
        "path_m,spl,"
        "min_clearance_m,decisions,parallel_headings,median_motion_ms,median_edges_ms,median_planes_"
        "ms,"
-       "median_decision_ms,median_stop_ms,map_drift_m,wall_time_s,error\n";
+       "median_decision_ms,median_stop_ms,median_latency_ms,max_latency_ms,map_drift_m,wall_time_s,"
+       "error\n";
   o << std::setprecision(6);
   for (const EvalRecord& r : records) {
     std::string error = r.error;
@@ -322,8 +329,8 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
       << (r.shortest_path_m ? std::to_string(*r.shortest_path_m) : "") << "," << r.spl << ","
       << r.min_clearance_m << "," << r.decisions << "," << r.parallel_headings << ","
       << r.median_motion_ms << "," << r.median_edges_ms << "," << r.median_planes_ms << ","
-      << r.median_decision_ms << "," << r.median_stop_ms << "," << r.map_drift_m << ","
-      << r.wall_time_s << "," << error << "\n";
+      << r.median_decision_ms << "," << r.median_stop_ms << "," << r.median_latency_ms << ","
+      << r.max_latency_ms << "," << r.map_drift_m << "," << r.wall_time_s << "," << error << "\n";
   }
   return o.str();
 }
@@ -355,7 +362,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
            {"edges", r.median_edges_ms},
            {"planes", r.median_planes_ms},
            {"decision", r.median_decision_ms},
-           {"stop", r.median_stop_ms}}},
+           {"stop", r.median_stop_ms},
+           {"latency", r.median_latency_ms}}},
+         {"max_latency_ms", r.max_latency_ms},
          {"map_drift_m", r.map_drift_m},
          {"wall_time_s", r.wall_time_s},
          {"trusted_legs", r.trusted_legs},
@@ -391,7 +400,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
                          {"edges", s.median_edges_ms},
                          {"planes", s.median_planes_ms},
                          {"decision", s.median_decision_ms},
-                         {"stop", s.median_stop_ms}}}});
+                         {"stop", s.median_stop_ms},
+                         {"latency", s.median_latency_ms}}},
+                       {"max_latency_ms", s.max_latency_ms}});
   }
   json doc;
   doc["seeds"] = options.seeds;
@@ -434,8 +445,10 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   }
   o << "| configuration | runs | success | collision | errors | SPL | stops | min clearance median "
        "/ worst (m) "
-       "| parallel headings | motion ms | edges ms | planes ms | decision ms | stop ms |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| parallel headings | motion ms | edges ms | planes ms | decision ms | stop ms | latency "
+       "ms "
+       "median / worst |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvalSummary& s : summary) {
     o << "| " << s.config.label() << " | " << s.runs << " | " << std::setprecision(1)
       << 100 * s.success_rate << " % | " << 100 * s.collision_rate << " % | " << s.errors << " | "
@@ -444,7 +457,8 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
       << s.worst_min_clearance_m << " | " << std::setprecision(1) << 100 * s.parallel_heading_rate
       << " % | " << std::setprecision(0) << s.median_motion_ms << " | " << s.median_edges_ms
       << " | " << s.median_planes_ms << " | " << std::setprecision(1) << s.median_decision_ms
-      << " | " << std::setprecision(0) << s.median_stop_ms << " |\n";
+      << " | " << std::setprecision(0) << s.median_stop_ms << " | " << s.median_latency_ms << " / "
+      << s.max_latency_ms << " |\n";
   }
   if (options.goal_world) {
     o << "\nGoal: each world's goal nearest to its start (success and SPL mean that goal).\n";

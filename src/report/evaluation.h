@@ -57,6 +57,7 @@ struct EvalRecord {
   int parallel_headings = 0;  // ... within parallel_tolerance_deg of the nearest wall's direction
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
+  double median_latency_ms = 0, max_latency_ms = 0;  // StopRecord::latency_ms over the stops
   double map_drift_m = 0.0;
   double wall_time_s = 0.0;
   int trusted_legs = 0, wrong_trusted_legs = 0;  // JudgedStop::trusted, ::wrong
@@ -83,6 +84,7 @@ struct EvalSummary {
   FaultTally faults[sim::kNumFaultKinds];
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
+  double median_latency_ms = 0, max_latency_ms = 0;  // of the runs' medians; the worst stop
 };
 
 // The options a configuration runs with (its method's, apply_method; the navigator's defaults

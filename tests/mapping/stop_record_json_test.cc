@@ -40,6 +40,7 @@ StopRecord populated_record() {
   r.floor_triangles_refuted = 2;
   r.floor_boundary_edge_points = 233;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
+  r.latency_ms = 391.75;
   return r;
 }
 
@@ -83,6 +84,7 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(b.floor_boundary_edge_points, 233);
   EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
+  EXPECT_DOUBLE_EQ(b.latency_ms, 391.75);
   // And the JSON of the copy is the JSON of the original.
   EXPECT_EQ(stop_record_json(b).dump(), stop_record_json(a).dump());
 }

@@ -24,6 +24,8 @@ EvalRecord record(const EvalConfig& c, bool success, bool collision, double spl,
   r.decisions = 4;
   r.parallel_headings = success ? 3 : 1;
   r.median_stop_ms = 100.0 * stops;
+  r.median_latency_ms = 10.0 * stops;
+  r.max_latency_ms = 20.0 * stops;
   return r;
 }
 
@@ -48,6 +50,8 @@ TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
   EXPECT_NEAR(s[0].worst_min_clearance_m, 0.25, 1e-12);
   EXPECT_NEAR(s[0].parallel_heading_rate, 7.0 / 12.0, 1e-12);
   EXPECT_NEAR(s[0].median_stop_ms, 1000.0, 1e-9);
+  EXPECT_NEAR(s[0].median_latency_ms, 100.0, 1e-9);  // the median of the runs' medians
+  EXPECT_NEAR(s[0].max_latency_ms, 240.0, 1e-9);     // the worst stop of any run
   // An error is a run that counts as not successful, never a hidden one.
   EXPECT_EQ(s[1].runs, 2);
   EXPECT_EQ(s[1].errors, 1);
@@ -63,6 +67,8 @@ TEST(Evaluation, SummaryRatesAndMediansPerConfiguration) {
   const std::string md = eval_markdown(s, records, options);
   EXPECT_NE(md.find("| sectors@2m | 3 | 66.7 % | 33.3 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("collision"), std::string::npos);
+  EXPECT_NE(md.find("| 1000 | 100 / 240 |"), std::string::npos) << md;
+  EXPECT_EQ(doc["summary"][0]["max_latency_ms"], 240.0);
 }
 
 // --method seeds,full: each method is a configuration of its own, named apart, in every table.
