@@ -128,10 +128,13 @@ const StopRecord& Navigator::step(Robot& robot) {
   rec.start_estimate = pose_;
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
-  const Leg leg = drive_leg(robot, std::move(first), &rec);
+  // The leg is processed as its images arrive (LegStream): what is left after the last image
+  // is the stop's latency.
+  LegStream stream(calib_, robot_, options_.pipeline);
+  const Leg leg = drive_leg(robot, std::move(first), &rec, &stream);
   const auto last_image_time = std::chrono::steady_clock::now();
   rec.leg_images = static_cast<int>(leg.images.size());
-  const LegResult result = process_leg(leg, calib_, robot_, options_.pipeline);
+  const LegResult result = stream.finish(leg);
   record_result(result, &rec);
   const FloorBoundary last_floor = last_floor_boundary(leg, result);
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
@@ -321,11 +324,12 @@ double Navigator::to_arrival(double driven_m) const {
   return entry > driven_m ? entry - driven_m + 1e-3 : inf;
 }
 
-Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
+Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream* stream) {
   Leg leg;
   const double start_odometry = robot.odometry_distance_m();
   std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
+  stream->add(leg.images.back());
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
@@ -335,6 +339,7 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec) {
     // Where this image was taken (a bump cuts the last step short).
     const double reading = read_odometry(robot, start_odometry + odometry_m.back(), step, rec);
     leg.images.push_back(capture(robot, rec));
+    stream->add(leg.images.back());
     odometry_m.push_back(reading - start_odometry);
     const int left = options_.images_per_leg - 1 - k;  // advances still ahead
     if (options_.goal && left > 0) {

@@ -203,9 +203,10 @@ class Navigator {
   void look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
-  // Advances the leg capturing images at equal spacing (the first, `first`, at the stop); stops
-  // at a bump. Fills the record's odometry and bump fields.
-  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec);
+  // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
+  // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump
+  // fields.
+  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream* stream);
   // With a goal: the distance still to drive along the leg, from `driven_m` since its start,
   // until the estimate lies goal_arrival_margin_m inside the goal's radius; +inf when the leg's
   // line does not get there (or has passed it).

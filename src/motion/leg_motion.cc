@@ -470,20 +470,6 @@ namespace motion_steps {
 // degrees of freedom against the points' own).
 constexpr int kMinFrameSupport = 8;
 
-// Which frames carry motion information (image_problem, each against the frame before it);
-// unusable ones get their status in `out`.
-std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,
-                                const MotionOptions& options, LegMotion* out) {
-  const cv::Mat valid_mask = camera.valid_mask();
-  std::vector<char> usable(images.size());
-  for (size_t k = 0; k < images.size(); ++k) {
-    const cv::Mat& previous = k > 0 ? images[k - 1] : cv::Mat();
-    usable[k] = !image_problem_in(images[k], previous, valid_mask, options.unusable_stddev);
-    if (!usable[k]) out->frames[k].status = MotionStatus::kUnusableFrame;
-  }
-  return usable;
-}
-
 // The tracks seen in frames 0 and `frame`.
 std::vector<int> spanning_tracks(const std::vector<Track>& tracks, int frame) {
   std::vector<int> ids;
@@ -748,27 +734,41 @@ std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {
   return odometry_m;
 }
 
-LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
-                              const std::vector<double>& odometry_m, const MotionOptions& options) {
-  expect_checked_options(options);
-  const int n = static_cast<int>(images.size());
+LegMotionStream::LegMotionStream(const Camera& camera, const MotionOptions& options)
+    : camera_(&camera),
+      options_((expect_checked_options(options), options)),
+      tracker_(camera, options.tracker) {}
+
+void LegMotionStream::add(const cv::Mat& image) {
+  const auto t_track = Clock::now();
+  if (valid_mask_.empty()) valid_mask_ = camera_->valid_mask();
+  usable_.push_back(!image_problem_in(image, previous_, valid_mask_, options_.unusable_stddev));
+  previous_ = image;
+  tracker_.add(image, usable_.back());
+  tracking_ms_ += ms_since(t_track);
+}
+
+LegMotion LegMotionStream::finish(const std::vector<double>& odometry_m) {
+  const int n = static_cast<int>(usable_.size());
   const LegPositions positions = leg_positions(odometry_m, n);
   const std::vector<double>& along = positions.along;
+  const MotionOptions& options = options_;
+  const Camera& camera = *camera_;
+  const std::vector<char>& usable = usable_;
   LegMotion out;
   out.frames.resize(n);
   out.metric = positions.metric;
   if (n < 2) return out;
-
-  const std::vector<char> usable = usable_frames(images, camera, options, &out);
+  for (int k = 0; k < n; ++k) {
+    if (!usable[k]) out.frames[k].status = MotionStatus::kUnusableFrame;
+  }
   if (!usable[0]) {
     out.status = MotionStatus::kUnusableFrame;  // frame 0 is the reference: nothing to anchor to
     return out;
   }
   out.frames[0] = {Rigid3d{}, 0, MotionStatus::kOk};
-
-  const auto t_track = Clock::now();
-  out.tracking = track_features(images, usable, camera, options.tracker);
-  out.tracking_ms = ms_since(t_track);
+  out.tracking = tracker_.take();
+  out.tracking_ms = tracking_ms_;  // during the leg, frame by frame
   const std::vector<Track>& tracks = out.tracking.tracks;
 
   int last = n - 1;
@@ -800,6 +800,13 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   // A wrong solution is worse than none: report it, keep no poses.
   if (out.status != MotionStatus::kOk) withdraw_poses(&out);
   return out;
+}
+
+LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
+                              const std::vector<double>& odometry_m, const MotionOptions& options) {
+  LegMotionStream stream(camera, options);
+  for (const cv::Mat& image : images) stream.add(image);
+  return stream.finish(odometry_m);
 }
 
 }  // namespace omninav

@@ -200,6 +200,28 @@ std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& p
 // expect_checked); the odometry is checked here (InputError).
 LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& camera,
                               const std::vector<double>& odometry_m, const MotionOptions& options);
+// The same, frame by frame as the images arrive (the navigator feeds it during the leg): each
+// image's check (image_problem, against the one before it) and its tracking happen in add();
+// finish() estimates the motion from them, with the odometry of every frame added, as
+// estimate_leg_motion does (which is this stream fed the whole leg). `camera` must outlive it;
+// the options are expected checked.
+class LegMotionStream {
+ public:
+  LegMotionStream(const Camera& camera, const MotionOptions& options);
+  void add(const cv::Mat& image);
+  int frames() const { return static_cast<int>(usable_.size()); }
+  // Once: the tracks are moved into the result.
+  LegMotion finish(const std::vector<double>& odometry_m);
+
+ private:
+  const Camera* camera_;
+  MotionOptions options_;
+  FeatureTracker tracker_;
+  cv::Mat valid_mask_;
+  cv::Mat previous_;          // the last image added (a repeat of it is unusable)
+  std::vector<char> usable_;  // per image added
+  double tracking_ms_ = 0.0;  // the checks and the tracking so far
+};
 // A later stage's verdict on an estimated leg: `status` (not kOk) and no poses, as a leg the
 // quality gate rejects.
 void reject_leg_motion(LegMotion* motion, MotionStatus status);

@@ -36,11 +36,6 @@ LegPositions leg_positions(const std::vector<double>& odometry_m, int n);
 std::optional<ImageProblem> image_problem_in(const cv::Mat& image, const cv::Mat& previous,
                                              const cv::Mat& valid_mask, double min_stddev);
 
-// Which frames carry motion information (image_problem, each against the frame before it);
-// unusable ones get their status in `out`.
-std::vector<char> usable_frames(const std::vector<cv::Mat>& images, const Camera& camera,
-                                const MotionOptions& options, LegMotion* out);
-
 // The frame paired with frame 0 for the two-view motion: the last usable frame, or, when too few
 // features survive that long (textureless stretches), the farthest usable frame in the second
 // half of the leg that keeps min_tracks of them; with the tracks spanning the pair, strongest (at

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "common/error.h"
 
@@ -227,11 +229,12 @@ std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& fb,
   return points;
 }
 
-LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
-                      const PipelineOptions& options) {
+namespace {
+
+// The motion's options for this mount: the direction of travel and the vertical in the camera
+// frame.
+MotionOptions mounted_motion_options(const Calibration& calib, const PipelineOptions& options) {
   expect_checked_options(options);
-  const auto start = std::chrono::steady_clock::now();
-  LegResult result;
   MotionOptions motion_options = options.motion;
   if (!motion_options.forward_direction) {
     // The robot drives along its x axis; in the camera frame that is the mount's inverse.
@@ -239,7 +242,41 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
   }
   // The planar solver's axis: the robot's vertical in the camera frame.
   motion_options.up_direction = calib.mount.up_in_cam();
-  result.motion = estimate_leg_motion(leg.images, calib.camera, leg.odometry_m, motion_options);
+  return motion_options;
+}
+
+}  // namespace
+
+LegStream::LegStream(const Calibration& calib, const RobotGeometry& robot,
+                     const PipelineOptions& options)
+    : calib_(calib),
+      robot_(robot),
+      options_(options),
+      motion_options_(mounted_motion_options(calib, options)),
+      motion_(calib.camera, motion_options_) {}
+
+void LegStream::add(const cv::Mat& image) {
+  motion_.add(image);
+}
+
+LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
+                      const PipelineOptions& options) {
+  LegStream stream(calib, robot, options);
+  for (const cv::Mat& image : leg.images) stream.add(image);
+  return stream.finish(leg);
+}
+
+LegResult LegStream::finish(const Leg& leg) {
+  const Calibration& calib = calib_;
+  const RobotGeometry& robot = robot_;
+  const PipelineOptions& options = options_;
+  if (static_cast<int>(leg.images.size()) != motion_.frames()) {  // the caller's bug
+    throw std::invalid_argument("LegStream::finish: " + std::to_string(leg.images.size()) +
+                                " images, " + std::to_string(motion_.frames()) + " added");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  LegResult result;
+  result.motion = motion_.finish(leg.odometry_m);
   // From here on every stage measures in metres, assumed ones without odometry.
   assume_leg_length(options.assumed_leg_length_m, static_cast<int>(leg.images.size()),
                     &result.motion);
@@ -332,8 +369,8 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
     result.decision.strategy = options.decision.strategy;
     result.decision.range_m = options.decision.range_m;
   }
-  result.total_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // The leg's whole processing: the tracking during the leg and the rest after it.
+  result.total_ms = result.motion.tracking_ms + ms_since(start);
   return result;
 }
 

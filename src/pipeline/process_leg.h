@@ -129,6 +129,25 @@ std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& boundary
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options);
 
+// process_leg as the leg's images arrive (the navigator feeds it while the robot drives): each
+// image's motion work (its check and its tracking) happens in add(); finish() does the rest on
+// the same leg (its images, the ones added, and its odometry). process_leg is this stream fed a
+// whole leg. `calib`, `robot` and `options` must outlive it; expects them checked.
+class LegStream {
+ public:
+  LegStream(const Calibration& calib, const RobotGeometry& robot, const PipelineOptions& options);
+  void add(const cv::Mat& image);
+  int images() const { return motion_.frames(); }
+  LegResult finish(const Leg& leg);  // once
+
+ private:
+  const Calibration& calib_;
+  const RobotGeometry& robot_;
+  const PipelineOptions& options_;
+  MotionOptions motion_options_;  // options.motion for this mount
+  LegMotionStream motion_;
+};
+
 // The points planes are built from: the edge points whose depth is certain enough, and (with
 // `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, metres.
 std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,

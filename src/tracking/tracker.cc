@@ -63,119 +63,120 @@ cv::Mat match_exposure(const cv::Mat& gray, const cv::Mat& prev, const cv::Mat& 
 
 }  // namespace
 
-TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
-                              const Camera& camera, const TrackerOptions& reference_options) {
-  reference_options.check();
-  const TrackerOptions options = reference_options.at_scale(camera.pixel_scale());
-  TrackingResult result;
-  result.features_per_frame.assign(images.size(), 0);
-  const cv::Mat mask = camera.valid_mask(options.mask_margin_px);
-  const cv::Size window(options.window_px, options.window_px);
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+FeatureTracker::FeatureTracker(const Camera& camera, const TrackerOptions& reference_options)
+    : camera_(&camera),
+      options_((reference_options.check(), reference_options.at_scale(camera.pixel_scale()))) {}
 
-  std::vector<int> live;                 // indices into result.tracks
-  std::vector<cv::Point2f> live_points;  // their pixels in the previous frame
-  cv::Mat prev;
-  for (size_t k = 0; k < images.size(); ++k) {
-    const bool ok_frame = !images[k].empty() && (usable.empty() || usable[k]);
-    if (!ok_frame) continue;  // bridge it: the next usable frame is tracked from `prev`
-    cv::Mat gray = to_gray8(images[k]);
-    if (gray.cols != camera.width_px() || gray.rows != camera.height_px()) {
-      throw_input_error("image " + std::to_string(k), 0, "",
-                        "size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-                            " does not match the calibration's " +
-                            std::to_string(camera.width_px()) + "x" +
-                            std::to_string(camera.height_px()));
-    }
-
-    if (!prev.empty()) gray = match_exposure(gray, prev, mask, options);
-    if (!prev.empty() && !live_points.empty()) {
-      std::vector<cv::Point2f> next, back;
-      std::vector<unsigned char> status, status_back;
-      std::vector<float> err;
-      cv::calcOpticalFlowPyrLK(prev, gray, live_points, next, status, err, window,
-                               options.pyramid_levels, criteria);
-      cv::calcOpticalFlowPyrLK(gray, prev, next, back, status_back, err, window,
-                               options.pyramid_levels, criteria);
-      const std::vector<cv::Point2f> flow = next;
-      if (options.subpixel_window_px > 0 && !next.empty()) {
-        const int w = options.subpixel_window_px;
-        cv::cornerSubPix(gray, next, cv::Size(w, w), cv::Size(-1, -1), criteria);
-      }
-      std::vector<int> kept;
-      std::vector<cv::Point2f> kept_points;
-      for (size_t i = 0; i < live.size(); ++i) {
-        if (!status[i] || !status_back[i]) continue;
-        const cv::Point2f d = back[i] - live_points[i];
-        if (std::hypot(d.x, d.y) > options.max_forward_backward_px) continue;
-        const cv::Point2f shift = next[i] - flow[i];
-        if (std::hypot(shift.x, shift.y) > options.max_subpixel_shift_px) continue;
-        const int col = static_cast<int>(std::lround(next[i].x));
-        const int row = static_cast<int>(std::lround(next[i].y));
-        if (col < 0 || row < 0 || col >= mask.cols || row >= mask.rows ||
-            !mask.at<unsigned char>(row, col)) {
-          continue;
-        }
-        const Eigen::Vector2d pixel(next[i].x, next[i].y);
-        const auto ray = camera.unproject(pixel);
-        if (!ray) continue;
-        Track& track = result.tracks[live[i]];
-        track.frames.push_back(static_cast<int>(k));
-        track.pixels.push_back(pixel);
-        track.bearings.push_back(*ray);
-        kept.push_back(live[i]);
-        kept_points.push_back(next[i]);
-      }
-      live = std::move(kept);
-      live_points = std::move(kept_points);
-    }
-
-    const bool first = prev.empty();
-    const int wanted = options.max_features - static_cast<int>(live.size());
-    if ((first || options.replenish) && wanted > 0) {
-      cv::Mat detect_mask = mask.clone();
-      for (const cv::Point2f& p : live_points) {
-        cv::circle(detect_mask, p, static_cast<int>(std::ceil(options.min_distance_px)),
-                   cv::Scalar(0), cv::FILLED);
-      }
-      // One corner-strength threshold per frame, from the whole annulus: the quality level of
-      // cv::goodFeaturesToTrack is relative to the strongest corner *inside the mask*, so masking
-      // out the live tracks would otherwise admit ever weaker corners at each replenishment.
-      cv::Mat strength;
-      cv::cornerMinEigenVal(gray, strength, options.block_size, 3);
-      double strongest = 0.0, strongest_free = 0.0;
-      cv::minMaxLoc(strength, nullptr, &strongest, nullptr, nullptr, mask);
-      cv::minMaxLoc(strength, nullptr, &strongest_free, nullptr, nullptr, detect_mask);
-      const double threshold =
-          std::max(options.quality_level * strongest, options.min_corner_strength);
-      std::vector<cv::Point2f> corners;
-      if (strongest_free > threshold) {
-        cv::goodFeaturesToTrack(gray, corners, wanted, threshold / strongest_free,
-                                options.min_distance_px, detect_mask, options.block_size);
-      }
-      if (options.subpixel_window_px > 0 && !corners.empty()) {
-        const int w = options.subpixel_window_px;
-        cv::cornerSubPix(gray, corners, cv::Size(w, w), cv::Size(-1, -1), criteria);
-      }
-      int rank = 0;
-      for (const cv::Point2f& c : corners) {
-        const Eigen::Vector2d pixel(c.x, c.y);
-        const auto ray = camera.unproject(pixel);
-        if (!ray) continue;
-        Track track;
-        track.frames.push_back(static_cast<int>(k));
-        track.strength_rank = rank++;
-        track.pixels.push_back(pixel);
-        track.bearings.push_back(*ray);
-        live.push_back(static_cast<int>(result.tracks.size()));
-        live_points.push_back(c);
-        result.tracks.push_back(std::move(track));
-      }
-    }
-    result.features_per_frame[k] = static_cast<int>(live.size());
-    prev = gray;
+void FeatureTracker::add(const cv::Mat& image, bool usable) {
+  const int k = frames_++;
+  result_.features_per_frame.push_back(0);
+  if (image.empty() || !usable) return;  // bridge it: the next usable frame is tracked from prev_
+  if (mask_.empty()) mask_ = camera_->valid_mask(options_.mask_margin_px);
+  cv::Mat gray = to_gray8(image);
+  if (gray.cols != camera_->width_px() || gray.rows != camera_->height_px()) {
+    throw_input_error("image " + std::to_string(k), 0, "",
+                      "size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                          " does not match the calibration's " +
+                          std::to_string(camera_->width_px()) + "x" +
+                          std::to_string(camera_->height_px()));
   }
-  return result;
+  if (!prev_.empty()) gray = match_exposure(gray, prev_, mask_, options_);
+  if (!prev_.empty() && !live_points_.empty()) follow(gray, k);
+  const bool first = prev_.empty();
+  const int wanted = options_.max_features - static_cast<int>(live_.size());
+  if ((first || options_.replenish) && wanted > 0) detect(gray, k, wanted);
+  result_.features_per_frame[k] = static_cast<int>(live_.size());
+  prev_ = gray;
+}
+
+void FeatureTracker::follow(const cv::Mat& gray, int k) {
+  const cv::Size window(options_.window_px, options_.window_px);
+  std::vector<cv::Point2f> next, back;
+  std::vector<unsigned char> status, status_back;
+  std::vector<float> err;
+  cv::calcOpticalFlowPyrLK(prev_, gray, live_points_, next, status, err, window,
+                           options_.pyramid_levels, kCriteria);
+  cv::calcOpticalFlowPyrLK(gray, prev_, next, back, status_back, err, window,
+                           options_.pyramid_levels, kCriteria);
+  const std::vector<cv::Point2f> flow = next;
+  if (options_.subpixel_window_px > 0 && !next.empty()) {
+    const int w = options_.subpixel_window_px;
+    cv::cornerSubPix(gray, next, cv::Size(w, w), cv::Size(-1, -1), kCriteria);
+  }
+  std::vector<int> kept;
+  std::vector<cv::Point2f> kept_points;
+  for (size_t i = 0; i < live_.size(); ++i) {
+    if (!status[i] || !status_back[i]) continue;
+    const cv::Point2f d = back[i] - live_points_[i];
+    if (std::hypot(d.x, d.y) > options_.max_forward_backward_px) continue;
+    const cv::Point2f shift = next[i] - flow[i];
+    if (std::hypot(shift.x, shift.y) > options_.max_subpixel_shift_px) continue;
+    const int col = static_cast<int>(std::lround(next[i].x));
+    const int row = static_cast<int>(std::lround(next[i].y));
+    if (col < 0 || row < 0 || col >= mask_.cols || row >= mask_.rows ||
+        !mask_.at<unsigned char>(row, col)) {
+      continue;
+    }
+    const Eigen::Vector2d pixel(next[i].x, next[i].y);
+    const auto ray = camera_->unproject(pixel);
+    if (!ray) continue;
+    Track& track = result_.tracks[live_[i]];
+    track.frames.push_back(k);
+    track.pixels.push_back(pixel);
+    track.bearings.push_back(*ray);
+    kept.push_back(live_[i]);
+    kept_points.push_back(next[i]);
+  }
+  live_ = std::move(kept);
+  live_points_ = std::move(kept_points);
+}
+
+void FeatureTracker::detect(const cv::Mat& gray, int k, int wanted) {
+  cv::Mat detect_mask = mask_.clone();
+  for (const cv::Point2f& p : live_points_) {
+    cv::circle(detect_mask, p, static_cast<int>(std::ceil(options_.min_distance_px)), cv::Scalar(0),
+               cv::FILLED);
+  }
+  // One corner-strength threshold per frame, from the whole annulus: the quality level of
+  // cv::goodFeaturesToTrack is relative to the strongest corner *inside the mask*, so masking
+  // out the live tracks would otherwise admit ever weaker corners at each replenishment.
+  cv::Mat strength;
+  cv::cornerMinEigenVal(gray, strength, options_.block_size, 3);
+  double strongest = 0.0, strongest_free = 0.0;
+  cv::minMaxLoc(strength, nullptr, &strongest, nullptr, nullptr, mask_);
+  cv::minMaxLoc(strength, nullptr, &strongest_free, nullptr, nullptr, detect_mask);
+  const double threshold =
+      std::max(options_.quality_level * strongest, options_.min_corner_strength);
+  std::vector<cv::Point2f> corners;
+  if (strongest_free > threshold) {
+    cv::goodFeaturesToTrack(gray, corners, wanted, threshold / strongest_free,
+                            options_.min_distance_px, detect_mask, options_.block_size);
+  }
+  if (options_.subpixel_window_px > 0 && !corners.empty()) {
+    const int w = options_.subpixel_window_px;
+    cv::cornerSubPix(gray, corners, cv::Size(w, w), cv::Size(-1, -1), kCriteria);
+  }
+  int rank = 0;
+  for (const cv::Point2f& c : corners) {
+    const Eigen::Vector2d pixel(c.x, c.y);
+    const auto ray = camera_->unproject(pixel);
+    if (!ray) continue;
+    Track track;
+    track.frames.push_back(k);
+    track.strength_rank = rank++;
+    track.pixels.push_back(pixel);
+    track.bearings.push_back(*ray);
+    live_.push_back(static_cast<int>(result_.tracks.size()));
+    live_points_.push_back(c);
+    result_.tracks.push_back(std::move(track));
+  }
+}
+
+TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
+                              const Camera& camera, const TrackerOptions& options) {
+  FeatureTracker tracker(camera, options);
+  for (size_t k = 0; k < images.size(); ++k) tracker.add(images[k], usable.empty() || usable[k]);
+  return tracker.take();
 }
 
 }  // namespace omninav

@@ -56,9 +56,41 @@ struct TrackingResult {
   std::vector<int> features_per_frame;  // live tracks in each frame
 };
 
-// Shi-Tomasi corners inside the mirror's annulus, tracked frame to frame with pyramidal
-// Lucas-Kanade and a forward-backward check, replenished where tracks die. Frames that are empty
-// or marked `usable[k] == false` are skipped: tracks continue from the previous usable frame.
+// Shi-Tomasi corners inside the mirror's annulus, tracked frame to frame as the frames arrive
+// (add one, and it is tracked from the last usable one), with pyramidal Lucas-Kanade and a
+// forward-backward check, replenished where tracks die. An empty frame, or one added as not
+// usable, is bridged: tracks continue from the previous usable frame.
+class FeatureTracker {
+ public:
+  // Checks the options (InputError naming the field); `camera` must outlive the tracker.
+  FeatureTracker(const Camera& camera, const TrackerOptions& options);
+
+  // The next frame (InputError when its size is not the calibration's).
+  void add(const cv::Mat& image, bool usable = true);
+  int frames() const { return frames_; }
+  const TrackingResult& result() const { return result_; }
+  TrackingResult take() { return std::move(result_); }
+
+ private:
+  // Follows the live tracks from prev_ into frame k.
+  void follow(const cv::Mat& gray, int k);
+  // Detects up to `wanted` new corners in frame k away from the live tracks.
+  void detect(const cv::Mat& gray, int k, int wanted);
+
+  static inline const cv::TermCriteria kCriteria{cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                                 30, 0.01};
+  const Camera* camera_;
+  TrackerOptions options_;  // at the camera's pixel scale
+  cv::Mat mask_;            // the annulus less the margin, at the first usable frame
+  TrackingResult result_;
+  int frames_ = 0;
+  std::vector<int> live_;                 // indices into result_.tracks
+  std::vector<cv::Point2f> live_points_;  // their pixels in prev_
+  cv::Mat prev_;                          // the last usable frame, grey (exposure matched)
+};
+
+// A whole leg at once (a FeatureTracker fed every frame): frames that are empty or marked
+// `usable[k] == false` are bridged.
 TrackingResult track_features(const std::vector<cv::Mat>& images, const std::vector<char>& usable,
                               const Camera& camera, const TrackerOptions& options);
 

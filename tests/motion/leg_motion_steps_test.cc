@@ -134,7 +134,7 @@ TEST(JudgeLeg, EachCheckItsStatusInOrder) {
             MotionStatus::kResidualTooLarge);
 }
 
-TEST(UsableFrames, MissingFlatAndRepeatedFramesAreMarked) {
+TEST(LegMotionStream, MissingFlatAndRepeatedFramesAreMarked) {
   const Calibration calib = load_calibration("default");
   const cv::Size size(calib.camera.width_px(), calib.camera.height_px());
   std::vector<cv::Mat> images;
@@ -146,12 +146,13 @@ TEST(UsableFrames, MissingFlatAndRepeatedFramesAreMarked) {
   images[1] = cv::Mat();
   images[2] = cv::Mat::zeros(size, CV_8UC1);
   images[4] = images[3].clone();
-  LegMotion out;
-  out.frames.resize(5);
-  const std::vector<char> usable = usable_frames(images, calib.camera, MotionOptions{}, &out);
-  EXPECT_EQ(usable, (std::vector<char>{1, 0, 0, 1, 0}));
-  EXPECT_EQ(out.frames[1].status, MotionStatus::kUnusableFrame);
-  EXPECT_EQ(out.frames[4].status, MotionStatus::kUnusableFrame);
+  // Each frame is judged as it arrives (LegMotionStream::add), against the one before it.
+  LegMotionStream stream(calib.camera, MotionOptions{});
+  for (const cv::Mat& image : images) stream.add(image);
+  const LegMotion out = stream.finish(equally_spaced_odometry(1.0, 5));
+  ASSERT_EQ(out.frames.size(), 5u);
+  for (int k : {1, 2, 4}) EXPECT_EQ(out.frames[k].status, MotionStatus::kUnusableFrame) << k;
+  for (int k : {0, 3}) EXPECT_NE(out.frames[k].status, MotionStatus::kUnusableFrame) << k;
 }
 
 // ---- a synthetic leg: rays of known points from known poses, no images ----

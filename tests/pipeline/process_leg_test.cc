@@ -92,5 +92,18 @@ TEST(ProcessLeg, UncheckedOptionsAreTheCallersBug) {
                      [](PipelineOptions& o) { o.motion.max_rms_growth = NAN; });
 }
 
+// LegStream::finish processes the leg whose images were added, and no other (the caller's bug).
+TEST(LegStream, FinishWantsTheImagesAdded) {
+  const Calibration calib;
+  const RobotGeometry robot;
+  const PipelineOptions options;
+  LegStream stream(calib, robot, options);
+  Leg leg;
+  leg.images.push_back(cv::Mat());  // one image the stream never saw
+  EXPECT_THROW(stream.finish(leg), std::invalid_argument);
+  LegStream empty(calib, robot, options);
+  EXPECT_EQ(empty.finish(Leg{}).motion.status, MotionStatus::kTooFewTracks);
+}
+
 }  // namespace
 }  // namespace omninav

@@ -45,6 +45,34 @@ TEST(Tracker, FollowsCornersThroughAnAutomaticExposureChange) {
   EXPECT_LT(uncompensated, 0.8 * compensated);
 }
 
+// Frames tracked as they arrive: each add() extends the tracks to the new frame at once, and the
+// result is the whole-leg function's.
+TEST(Tracker, TracksEachFrameAsItArrives) {
+  const Calibration calib = load_calibration("default");
+  const sim::Renderer renderer(sim::load_world("corridor_20m"), calib);
+  std::vector<cv::Mat> images;
+  Pose2 p;
+  p.position_m = {0.0, 4.0};
+  p.heading_rad = M_PI / 2;
+  for (int k = 0; k < 3; ++k, p.position_m.y() += 0.14) images.push_back(renderer.render(p, k));
+  FeatureTracker tracker(calib.camera, TrackerOptions{});
+  for (int k = 0; k < 3; ++k) {
+    tracker.add(images[k]);
+    ASSERT_EQ(tracker.frames(), k + 1);
+    int in_frame = 0;
+    for (const Track& t : tracker.result().tracks) in_frame += t.seen_in(k);
+    EXPECT_GT(in_frame, 20) << "frame " << k;
+    EXPECT_EQ(tracker.result().features_per_frame[k], in_frame);
+  }
+  const TrackingResult whole = track_features(images, {}, calib.camera, TrackerOptions{});
+  const TrackingResult streamed = tracker.take();
+  ASSERT_EQ(streamed.tracks.size(), whole.tracks.size());
+  for (size_t i = 0; i < whole.tracks.size(); ++i) {
+    EXPECT_EQ(streamed.tracks[i].frames, whole.tracks[i].frames);
+    EXPECT_EQ(streamed.tracks[i].pixels.back(), whole.tracks[i].pixels.back());
+  }
+}
+
 TEST(Tracker, RefusesANegativeExposureThreshold) {
   TrackerOptions options;
   options.exposure_compensation_threshold = -0.1;
