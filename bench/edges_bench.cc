@@ -1,8 +1,13 @@
 // Speed of the edge stage (target: at most 150 ms for a 10-image 800x800 leg on the
-// 2-core reference machine), of planes plus decision on that leg (at most 100 ms), and
-// of the whole per-stop pipeline for reference.
+// 2-core reference machine), of planes plus decision on that leg (at most 100 ms), of the
+// whole per-stop pipeline for reference, and a stop's latency with the leg streamed
+// (BM_StopLatency; issue 15's target: 100 ms median, 150 ms worst).
 //   ./build/release/bench/edges_bench
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <string>
 
 #include "edges/edge_points.h"
 #include "motion/leg_motion.h"
@@ -84,6 +89,48 @@ void BM_ProcessLeg(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ProcessLeg)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A stop's latency (issue 15): the first leg of a built-in world (ten images over 1.25 m from
+// its start), fed to a LegStream image by image as the navigator does while driving; the time
+// measured is finish(), from the last image to the decision. Counters: the work done during the
+// leg (the images' checks and tracking) and the split of the latency by stage.
+void BM_StopLatency(benchmark::State& state, const char* world_name) {
+  static std::map<std::string, omninav::Leg> legs;
+  const omninav::Calibration calib = omninav::load_calibration("default");
+  omninav::Leg& input = legs[world_name];
+  if (input.images.empty()) {
+    const auto world = omninav::sim::load_world(world_name);
+    const omninav::sim::Renderer renderer(world, calib);
+    for (int k = 0; k < 10; ++k) {
+      omninav::Pose2 pose = world.start;
+      pose.position_m += (1.25 * k / 9.0) * world.start.forward();
+      input.images.push_back(renderer.render(pose, k));
+    }
+    input.odometry_m = omninav::equally_spaced_odometry(1.25, 10);
+  }
+  const omninav::RobotGeometry robot;
+  const omninav::PipelineOptions options;
+  omninav::LegResult result;
+  for (auto _ : state) {
+    omninav::LegStream stream(calib, robot, options);
+    for (const cv::Mat& image : input.images) stream.add(image);
+    const auto start = std::chrono::steady_clock::now();
+    result = stream.finish(input);
+    state.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["during_leg_ms"] = result.motion.tracking_ms;
+  state.counters["ransac_ms"] = result.motion.ransac_ms;
+  state.counters["ba_ms"] = result.motion.bundle_adjustment_ms;
+  state.counters["edges_ms"] = result.edges.ms;
+  state.counters["planes_ms"] = result.planes_ms;
+  state.counters["decision_ms"] = result.decision_ms;
+  state.counters["motion_ok"] = result.motion.status == omninav::MotionStatus::kOk;
+}
+BENCHMARK_CAPTURE(BM_StopLatency, corridor_20m, "corridor_20m")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_StopLatency, corner, "corner")->Unit(benchmark::kMillisecond)->UseManualTime();
 
 }  // namespace
 
