@@ -1,5 +1,7 @@
 #include "report/evaluation.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -166,7 +168,13 @@ std::vector<EvalRecord> run_evaluation(
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
   int done = 0;
+  const int jobs = std::min<int>(options.jobs, std::max<size_t>(1, tasks.size()));
+  // Each job gets its share of the cores for the runs' parallel stages (rendering, planes):
+  // more threads than cores only trade places.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads_per_job = std::max(1, cores / jobs);
   const auto worker = [&]() {
+    omp_set_num_threads(threads_per_job);
     for (size_t i = next++; i < tasks.size(); i = next++) {
       const Task& t = tasks[i];
       const sim::World& world = worlds[t.world];
@@ -193,7 +201,6 @@ std::vector<EvalRecord> run_evaluation(
       if (progress) progress(done, static_cast<int>(tasks.size()), record);
     }
   };
-  const int jobs = std::min<int>(options.jobs, std::max<size_t>(1, tasks.size()));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
