@@ -94,10 +94,10 @@ BENCHMARK(BM_ProcessLeg)->Unit(benchmark::kMillisecond)->UseRealTime();
 // its start), fed to a LegStream image by image as the navigator does while driving; the time
 // measured is finish(), from the last image to the decision. Counters: the work done during the
 // leg (the images' checks and tracking) and the split of the latency by stage.
-void BM_StopLatency(benchmark::State& state, const char* world_name) {
+void BM_StopLatency(benchmark::State& state, const char* world_name, const char* camera) {
   static std::map<std::string, omninav::Leg> legs;
-  const omninav::Calibration calib = omninav::load_calibration("default");
-  omninav::Leg& input = legs[world_name];
+  const omninav::Calibration calib = omninav::load_calibration(camera);
+  omninav::Leg& input = legs[std::string(world_name) + " " + camera];
   if (input.images.empty()) {
     const auto world = omninav::sim::load_world(world_name);
     const omninav::sim::Renderer renderer(world, calib);
@@ -127,10 +127,16 @@ void BM_StopLatency(benchmark::State& state, const char* world_name) {
   state.counters["decision_ms"] = result.decision_ms;
   state.counters["motion_ok"] = result.motion.status == omninav::MotionStatus::kOk;
 }
-BENCHMARK_CAPTURE(BM_StopLatency, corridor_20m, "corridor_20m")
+BENCHMARK_CAPTURE(BM_StopLatency, corridor_20m, "corridor_20m", "default")
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
-BENCHMARK_CAPTURE(BM_StopLatency, corner, "corner")->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_StopLatency, corner, "corner", "default")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+// How the cost grows with the image: the default camera is 800 x 800.
+BENCHMARK_CAPTURE(BM_StopLatency, corridor_20m_mei_1280x960, "corridor_20m", "mei_1280x960")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 
 }  // namespace
 
