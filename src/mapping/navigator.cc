@@ -402,6 +402,8 @@ void Navigator::add_to_map(const LegResult& result, const StopRecord& rec) {
     map_.planes.add(map_from_cam0 * p_cam0, rec.index);
   };
   for (int i : result.planes.support) add_plane_point(result.plane_points[i]);
+  map_.triangles.clear();
+  map_.triangle_stop.clear();
   for (const Triangle& t : result.planes.kept) {
     std::array<Eigen::Vector3d, 3> corners;
     for (int k = 0; k < 3; ++k) corners[k] = map_from_cam0 * result.plane_points[t.vertices[k]];

@@ -161,7 +161,9 @@ struct StopRecord {
 struct EnvironmentMap {
   FusedCloud edges;
   FusedCloud planes;  // the kept triangles' samples and the edge points on their sides
-  // The kept triangles (seed 000 §IV) of every stop, corners in the map frame.
+  // The kept triangles (seed 000 §IV) of the last trusted stop, corners in the map frame: the
+  // map keeps their samples (`planes`); every stop's triangles would grow it by some 5 000 a
+  // stop (1.1 million over a 300 m corridor).
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
   std::vector<int> triangle_stop;
   // The floor's boundary seen in the last image of each stop (seed 000 Fig. 16), on the floor.
