@@ -17,36 +17,28 @@ int64_t FusedCloud::key(const Eigen::Vector3d& p) const {
 }
 
 void FusedCloud::add(const Eigen::Vector3d& p, int stop) {
-  const auto [it, inserted] = index_.try_emplace(key(p), static_cast<int>(points_.size()));
+  fuse(p, stop, 1);
+}
+
+void FusedCloud::fuse(const Eigen::Vector3d& mean, int stop, int count) {
+  const auto [it, inserted] = index_.try_emplace(key(mean), static_cast<int>(points_.size()));
   if (inserted) {
-    points_.push_back(p);
+    points_.push_back(mean);
     stops_.push_back(stop);
-    counts_.push_back(1);
+    counts_.push_back(count);
     return;
   }
   const int i = it->second;
-  ++counts_[i];
-  points_[i] += (p - points_[i]) / counts_[i];  // running mean
-  stops_[i] = stop;
+  counts_[i] += count;
+  points_[i] += (mean - points_[i]) * (static_cast<double>(count) / counts_[i]);  // weighted mean
+  stops_[i] = std::max(stops_[i], stop);
 }
 
 FusedCloud FusedCloud::transformed(const Rigid3d& b_from_a) const {
   FusedCloud out(voxel_m_);
-  for (size_t i = 0; i < points_.size(); ++i) {
-    const Eigen::Vector3d p = b_from_a * points_[i];
-    const auto [it, inserted] = out.index_.try_emplace(out.key(p), static_cast<int>(out.size()));
-    if (!inserted) {  // two voxels' means met in one of frame b's: fuse them, weighted
-      const int j = it->second;
-      const int n = out.counts_[j] + counts_[i];
-      out.points_[j] += (p - out.points_[j]) * (static_cast<double>(counts_[i]) / n);
-      out.counts_[j] = n;
-      out.stops_[j] = std::max(out.stops_[j], stops_[i]);
-      continue;
-    }
-    out.points_.push_back(p);
-    out.stops_.push_back(stops_[i]);
-    out.counts_.push_back(counts_[i]);
-  }
+  // Two voxels' means that meet in one of frame b's are fused, by weight.
+  for (size_t i = 0; i < points_.size(); ++i)
+    out.fuse(b_from_a * points_[i], stops_[i], counts_[i]);
   return out;
 }
 

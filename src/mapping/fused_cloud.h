@@ -32,6 +32,8 @@ class FusedCloud {
 
  private:
   int64_t key(const Eigen::Vector3d& p) const;
+  // Adds `count` points of mean `mean` seen last at `stop` to the voxel of `mean`.
+  void fuse(const Eigen::Vector3d& mean, int stop, int count);
 
   double voxel_m_ = 0.05;
   std::vector<Eigen::Vector3d> points_;

@@ -735,9 +735,9 @@ std::vector<double> equally_spaced_odometry(double distance_m, int num_images) {
 }
 
 LegMotionStream::LegMotionStream(const Camera& camera, const MotionOptions& options)
-    : camera_(&camera),
-      options_((expect_checked_options(options), options)),
-      tracker_(camera, options.tracker) {}
+    : camera_(&camera), options_(options), tracker_(camera, options.tracker) {
+  expect_checked_options(options_);
+}
 
 void LegMotionStream::add(const cv::Mat& image) {
   const auto t_track = Clock::now();

@@ -63,9 +63,18 @@ cv::Mat match_exposure(const cv::Mat& gray, const cv::Mat& prev, const cv::Mat& 
 
 }  // namespace
 
+namespace {
+
+// The options checked (InputError naming the field), at the camera's pixel scale.
+TrackerOptions checked_at_scale(const TrackerOptions& reference, const Camera& camera) {
+  reference.check();
+  return reference.at_scale(camera.pixel_scale());
+}
+
+}  // namespace
+
 FeatureTracker::FeatureTracker(const Camera& camera, const TrackerOptions& reference_options)
-    : camera_(&camera),
-      options_((reference_options.check(), reference_options.at_scale(camera.pixel_scale()))) {}
+    : camera_(&camera), options_(checked_at_scale(reference_options, camera)) {}
 
 void FeatureTracker::add(const cv::Mat& image, bool usable) {
   const int k = frames_++;
