@@ -93,7 +93,8 @@ BENCHMARK(BM_ProcessLeg)->Unit(benchmark::kMillisecond)->UseRealTime();
 // A stop's latency (issue 15): the first leg of a built-in world (ten images over 1.25 m from
 // its start), fed to a LegStream image by image as the navigator does while driving; the time
 // measured is finish(), from the last image to the decision. Counters: the work done during the
-// leg (the images' checks and tracking) and the split of the latency by stage.
+// leg (the images' checks, tracking and running motion, and the edges' following along it), the
+// split of the latency by stage, and the edge pixels followed again after the leg.
 void BM_StopLatency(benchmark::State& state, const char* world_name, const char* camera) {
   static std::map<std::string, omninav::Leg> legs;
   const omninav::Calibration calib = omninav::load_calibration(camera);
@@ -113,16 +114,18 @@ void BM_StopLatency(benchmark::State& state, const char* world_name, const char*
   omninav::LegResult result;
   for (auto _ : state) {
     omninav::LegStream stream(calib, robot, options);
-    for (const cv::Mat& image : input.images) stream.add(image);
+    for (size_t k = 0; k < input.images.size(); ++k)
+      stream.add(input.images[k], input.odometry_m[k]);
     const auto start = std::chrono::steady_clock::now();
     result = stream.finish(input);
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  state.counters["during_leg_ms"] = result.motion.tracking_ms;
+  state.counters["during_leg_ms"] = result.motion.tracking_ms + result.edges.during_leg_ms;
   state.counters["ransac_ms"] = result.motion.ransac_ms;
   state.counters["ba_ms"] = result.motion.bundle_adjustment_ms;
   state.counters["edges_ms"] = result.edges.ms;
+  state.counters["refollowed"] = result.edges.refollowed;
   state.counters["planes_ms"] = result.planes_ms;
   state.counters["decision_ms"] = result.decision_ms;
   state.counters["motion_ok"] = result.motion.status == omninav::MotionStatus::kOk;

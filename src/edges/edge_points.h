@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -35,6 +36,11 @@ struct EdgeOptions {
   // depth uncertainty: it shifts the parallax by about this much, a relative depth error of
   // sigma / parallax, which dominates near the direction of travel and for far points.
   double motion_angle_sigma_deg = 0.15;
+  // Streaming (EdgeStream): an edge followed during the leg along the curves of the running
+  // motion is kept when, at every frame it was matched in, the final motion's curve passes within
+  // this of the running one (across it, at the matched depth); otherwise it is followed again
+  // after the leg along the final curves.
+  double running_curve_tolerance_px = 1.0;
 
   void check() const;  // throws InputError naming the option
   // The options for a camera of this pixel scale: extents (and the edge-pixel step, so that the
@@ -76,18 +82,52 @@ struct EdgeResult {
   int ambiguous = 0;  // dropped: the edge runs along its epipolar curve, or two matches score alike
   int matched = 0;    // followed through at least min_frames frames
   int triangulated = 0;  // kept: enough parallax
-  double ms = 0.0;
+  // Edge pixels EdgeStream followed from the start after the leg, along the final motion's
+  // curves: the running motion's curves were too far from them, its frames not the final
+  // motion's, or rule 0's screening during the leg had left the pixel out.
+  int refollowed = 0;
+  double ms = 0.0;             // after the last image (EdgeStream::finish)
+  double during_leg_ms = 0.0;  // as the images arrived (EdgeStream::add)
 };
 
 // Measures 3-D edge points of one leg (seed 000 §III.B): Canny edges of frame 0, each followed
 // frame by frame along its epipolar curve (the rays of its epipolar plane, projected through the
 // camera model, sampled in inverse depth) by ZNCC template matching against its appearance in the
 // previous frame, refined to sub-pixel, then triangulated (the steps: edges/edge_steps.h).
-// `cam0_from_camk[k]` is the leg's
-// motion, translations in metres (process_leg scales a leg without odometry to an assumed
-// length); frames without one are skipped.
+// `cam0_from_camk[k]` is the leg's motion, translations in metres (process_leg scales a leg
+// without odometry to an assumed length); frames without one are skipped. This is an EdgeStream
+// fed the leg with the final motion as its running one.
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
                          const EdgeOptions& options);
+
+// measure_edges while the robot drives: each image is added as it arrives with the running
+// motion's estimate of its pose (LegMotionStream::running_pose), and the edges of frame 0 are
+// followed into it along that motion's curves. finish() takes the final motion: each edge's
+// matches are checked against it (EdgeOptions::running_curve_tolerance_px), its last frame is
+// matched again along the final curve (its depth rests on that match, as measure_edges' does),
+// and the edges the running motion could not follow are followed after the leg. Checks the
+// options (InputError); `camera` must outlive the stream.
+class EdgeStream {
+ public:
+  EdgeStream(const Camera& camera, const EdgeOptions& options);
+  ~EdgeStream();
+  EdgeStream(EdgeStream&&) noexcept;
+  EdgeStream& operator=(EdgeStream&&) noexcept;
+
+  // The next image (frame 0 first; empty when missing) and its pose in frame 0 under the running
+  // motion (nullopt when unknown: the frame is not followed during the leg). InputError when the
+  // image's size is not the camera's.
+  void add(const cv::Mat& image, const std::optional<Rigid3d>& running_cam0_from_camk);
+  int frames() const;
+  double during_leg_ms() const;  // spent in add() so far
+  // Once, with the leg's final motion (one entry per image added; std::invalid_argument
+  // otherwise).
+  EdgeResult finish(const std::vector<std::optional<Rigid3d>>& cam0_from_camk);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace omninav

@@ -189,16 +189,21 @@ bool distinct_depths_tie(const std::vector<Hypothesis>& hypotheses, const Hypoth
 namespace {
 
 // Accepts a match for a hypothesis: the template moves to the new frame, the gain is measured
-// there. False (the hypothesis unchanged but for its template) when the match leaves the image.
+// there. False (the hypothesis unchanged but for its templates) when the match leaves the image.
 bool accept_match(const EpipolarCurve& curve, const cv::Mat& frame, int frame_index,
                   const Peak& peak, Hypothesis* h) {
   const auto q = curve.pixel(peak.rho);
   const auto gain = curve.gain_px(peak.rho);
-  if (!q || !gain || !h->templ.sample(frame, *q)) return false;
+  if (!q || !gain) return false;
+  h->before_templ = h->templ;
+  if (!h->templ.sample(frame, *q)) return false;
+  h->before_rho = h->matched > 0 ? h->rho : peak.rho;
+  h->before_gain = h->matched > 0 ? h->gain : *gain;
   h->gain = *gain;
   h->rho = peak.rho;
   h->score = peak.score;
   h->last_frame = frame_index;
+  h->matches.emplace_back(frame_index, peak.rho);
   ++h->matched;
   return true;
 }
@@ -218,10 +223,21 @@ Step start_hypotheses(const EpipolarCurve& curve, const cv::Mat& frame, const Fr
   const std::vector<Peak> starts = hypothesis_starts(scratch->peaks, options);
   if (too_many_hypotheses(starts, options)) return Step::kAmbiguous;
   for (const Peak& start : starts) {
-    Hypothesis h{0.0, 0.0, templ, 0, 0, 0.0f, true};
+    Hypothesis h{0.0, 0.0, templ, 0, 0, 0.0f, true, {}, 0.0, 0.0, templ};
     if (accept_match(curve, frame, fp.frame, start, &h)) hyps->push_back(std::move(h));
   }
   return hyps->empty() ? Step::kEnded : Step::kGoing;
+}
+
+// The peaks of a window of search_px around inverse depth `rho` (gain `gain` there), matching
+// `templ`, into scratch->peaks.
+void window_peaks(const EpipolarCurve& curve, const cv::Mat& frame, double rho, double gain,
+                  const Patch& templ, double rho_min, double rho_max, const EdgeOptions& options,
+                  FollowScratch* scratch) {
+  const double half = options.search_px / std::max(gain, kMinGain);
+  score_curve(curve, std::max(rho_min, rho - half), std::min(rho_max, rho + half),
+              options.sample_spacing_px, frame, templ, &scratch->candidate, &scratch->scores);
+  find_peaks(scratch->scores, options.min_score, &scratch->peaks);
 }
 
 // A later frame: each live hypothesis searches a window of search_px around its last inverse
@@ -232,10 +248,7 @@ Step advance_hypotheses(const EpipolarCurve& curve, const cv::Mat& frame, const 
   bool any_alive = false;
   for (Hypothesis& h : *hyps) {
     if (!h.alive) continue;
-    const double half = options.search_px / std::max(h.gain, kMinGain);
-    score_curve(curve, std::max(rho_min, h.rho - half), std::min(rho_max, h.rho + half),
-                options.sample_spacing_px, frame, h.templ, &scratch->candidate, &scratch->scores);
-    find_peaks(scratch->scores, options.min_score, &scratch->peaks);
+    window_peaks(curve, frame, h.rho, h.gain, h.templ, rho_min, rho_max, options, scratch);
     const std::vector<Peak>& peaks = scratch->peaks;
     if (peaks.empty() || peaks.front().at_window_edge) {
       h.alive = false;
@@ -250,34 +263,76 @@ Step advance_hypotheses(const EpipolarCurve& curve, const cv::Mat& frame, const 
 
 }  // namespace
 
-Track follow_edge(const Camera& camera, const std::vector<cv::Mat>& frames,
-                  const std::vector<FramePose>& poses, const Eigen::Vector3d& ray0,
-                  const Patch& templ, double rho_min, double rho_max, const EdgeOptions& options,
-                  FollowScratch* scratch) {
+void follow_frame(const Camera& camera, const cv::Mat& frame, const FramePose& fp,
+                  const Eigen::Vector3d& ray0, const Patch& templ, double rho_min, double rho_max,
+                  const EdgeOptions& options, FollowScratch* scratch, EdgeFollower* follower) {
+  if (follower->ended) return;
+  const EpipolarCurve curve(camera, ray0, fp.camk_from_cam0);
+  const Step step = follower->started ? advance_hypotheses(curve, frame, fp, rho_min, rho_max,
+                                                           options, scratch, &follower->hyps)
+                                      : start_hypotheses(curve, frame, fp, templ, rho_min, rho_max,
+                                                         options, scratch, &follower->hyps);
+  follower->started = true;
+  follower->ambiguous = step == Step::kAmbiguous;
+  follower->ended = step != Step::kGoing;
+}
+
+Track follower_track(const EdgeFollower& follower) {
   Track track;
-  std::vector<Hypothesis> hyps;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const FramePose& fp = poses[i];
-    const EpipolarCurve curve(camera, ray0, fp.camk_from_cam0);
-    const cv::Mat& frame = frames[fp.frame];
-    const Step step =
-        i == 0
-            ? start_hypotheses(curve, frame, fp, templ, rho_min, rho_max, options, scratch, &hyps)
-            : advance_hypotheses(curve, frame, fp, rho_min, rho_max, options, scratch, &hyps);
-    if (step == Step::kAmbiguous) {
-      track.ambiguous = true;
-      return track;
-    }
-    if (step == Step::kEnded) break;
+  if (follower.ambiguous) {
+    track.ambiguous = true;
+    return track;
   }
-  const Hypothesis* best = furthest_hypothesis(hyps);
+  const Hypothesis* best = furthest_hypothesis(follower.hyps);
   if (!best) return track;
-  if (distinct_depths_tie(hyps, *best)) {
+  if (distinct_depths_tie(follower.hyps, *best)) {
     track.ambiguous = true;
     return track;
   }
   track.best = *best;
   return track;
+}
+
+Track follow_edge(const Camera& camera, const std::vector<cv::Mat>& frames,
+                  const std::vector<FramePose>& poses, const Eigen::Vector3d& ray0,
+                  const Patch& templ, double rho_min, double rho_max, const EdgeOptions& options,
+                  FollowScratch* scratch) {
+  EdgeFollower follower;
+  for (const FramePose& fp : poses) {
+    follow_frame(camera, frames[fp.frame], fp, ray0, templ, rho_min, rho_max, options, scratch,
+                 &follower);
+    if (follower.ended) break;
+  }
+  return follower_track(follower);
+}
+
+Rematch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
+                     double rho_max, const EdgeOptions& options, FollowScratch* scratch,
+                     Hypothesis* h) {
+  window_peaks(curve, frame, h->before_rho, h->before_gain, h->before_templ, rho_min, rho_max,
+               options, scratch);
+  const std::vector<Peak>& peaks = scratch->peaks;
+  if (peaks.empty() || peaks.front().at_window_edge) return Rematch::kLost;
+  if (two_peaks_alike(peaks, options)) return Rematch::kAmbiguous;
+  const auto gain = curve.gain_px(peaks.front().rho);
+  if (!gain) return Rematch::kLost;
+  h->rho = peaks.front().rho;
+  h->gain = *gain;
+  h->score = peaks.front().score;
+  h->matches.back().second = h->rho;
+  return Rematch::kMatched;
+}
+
+std::optional<double> curve_offset_px(const EpipolarCurve& running_curve,
+                                      const EpipolarCurve& final_curve, double rho) {
+  const auto q_running = running_curve.pixel(rho);
+  const auto q_final = final_curve.pixel(rho);
+  const auto q_next = final_curve.pixel(rho * (1.0 + kGainStep) + kMinGainStep);
+  if (!q_running || !q_final || !q_next) return std::nullopt;
+  const Eigen::Vector2d along = *q_next - *q_final;
+  const Eigen::Vector2d d = *q_running - *q_final;
+  if (along.norm() <= 0.0) return d.norm();
+  return std::abs(along.x() * d.y() - along.y() * d.x()) / along.norm();
 }
 
 double depth_sigma(double rho, double gain_px, double parallax_rad, const EdgeOptions& options) {

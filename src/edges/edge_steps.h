@@ -131,8 +131,13 @@ struct Hypothesis {
   int last_frame = 0;
   float score = 0.0f;  // of the last match
   bool alive = true;
+  // Every match (frame, inverse depth), in order, and what the last one was searched from: the
+  // match before it (inverse depth and gain; the first match's own) and that match's appearance.
+  // EdgeStream checks the matches against the final motion and matches the last frame again.
+  std::vector<std::pair<int, double>> matches;
+  double before_rho = 0.0, before_gain = 0.0;
+  Patch before_templ;
 };
-
 // The hypothesis followed through most frames (the higher last score among equals), or nullptr.
 const Hypothesis* furthest_hypothesis(const std::vector<Hypothesis>& hypotheses);
 
@@ -155,15 +160,48 @@ struct Track {
   std::optional<Hypothesis> best;  // the furthest hypothesis, when not ambiguous
 };
 
+// One edge pixel followed frame by frame (follow_edge feeds it the leg's frames in order): the
+// first frame searches the whole [rho_min, rho_max] and starts a hypothesis at every peak close to
+// the best; later frames (longer baselines) search a window of search_px around each hypothesis
+// and keep those that go on matching.
+struct EdgeFollower {
+  std::vector<Hypothesis> hyps;
+  bool started = false;    // a first frame was searched
+  bool ended = false;      // no hypothesis is alive, or the pixel is ambiguous
+  bool ambiguous = false;  // rules 1 and 2
+};
+
+// The follower's step into frame fp.frame (CV_32F `frame`, the camera's motion `fp`): nothing once
+// it has ended. `templ` is the pixel's appearance in frame 0; `options` at the camera's scale.
+void follow_frame(const Camera& camera, const cv::Mat& frame, const FramePose& fp,
+                  const Eigen::Vector3d& ray0, const Patch& templ, double rho_min, double rho_max,
+                  const EdgeOptions& options, FollowScratch* scratch, EdgeFollower* follower);
+
+// What the followed frames say: ambiguous (rules 1-3) or the furthest hypothesis, if any.
+Track follower_track(const EdgeFollower& follower);
+
 // Follows the edge pixel with ray `ray0` and template `templ` (sampled in frame 0) through
-// `poses`, in order: the first frame searches the whole [rho_min, rho_max] and starts a
-// hypothesis at every peak close to the best; later frames (longer baselines) search a window of
-// search_px around each hypothesis and keep those that go on matching. `frames` are CV_32F,
-// indexed by FramePose::frame. `options` at the camera's scale.
+// `poses`, in order (an EdgeFollower fed them). `frames` are CV_32F, indexed by FramePose::frame.
 Track follow_edge(const Camera& camera, const std::vector<cv::Mat>& frames,
                   const std::vector<FramePose>& poses, const Eigen::Vector3d& ray0,
                   const Patch& templ, double rho_min, double rho_max, const EdgeOptions& options,
                   FollowScratch* scratch);
+
+// The outcome of matching a hypothesis's last frame again along another curve of that frame.
+enum class Rematch { kMatched, kAmbiguous, kLost };
+
+// Matches `h`'s last frame again along `curve` (that frame's curve under another motion: the
+// leg's final one), as its last step searched it: a window of search_px around the match before
+// it, with that match's appearance. kMatched updates rho, gain and score; kAmbiguous is rule 2;
+// kLost: no peak inside the window.
+Rematch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
+                     double rho_max, const EdgeOptions& options, FollowScratch* scratch,
+                     Hypothesis* h);
+
+// How far apart (pixels, across `final_curve`) the two curves of one frame place the point at
+// inverse depth rho; nullopt when either leaves the valid region.
+std::optional<double> curve_offset_px(const EpipolarCurve& running_curve,
+                                      const EpipolarCurve& final_curve, double rho);
 
 // --- Depth and its uncertainty. ---
 

@@ -329,7 +329,7 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream
   const double start_odometry = robot.odometry_distance_m();
   std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
-  stream->add(leg.images.back());
+  stream->add(leg.images.back(), odometry_m.back());
   const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
   const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
@@ -339,8 +339,8 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream
     // Where this image was taken (a bump cuts the last step short).
     const double reading = read_odometry(robot, start_odometry + odometry_m.back(), step, rec);
     leg.images.push_back(capture(robot, rec));
-    stream->add(leg.images.back());
     odometry_m.push_back(reading - start_odometry);
+    stream->add(leg.images.back(), odometry_m.back());
     const int left = options_.images_per_leg - 1 - k;  // advances still ahead
     if (options_.goal && left > 0) {
       const Eigen::Vector2d at = pose_ * Eigen::Vector2d(odometry_m.back(), 0.0);
@@ -362,8 +362,6 @@ Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream
     }
   }
   rec->odometry_distance_m = odometry_m.back();
-  // Below a centimetre the odometry says the robot did not move: no scale to give.
-  constexpr double kMinOdometryDistanceM = 0.01;
   if (rec->odometry_distance_m > kMinOdometryDistanceM) leg.odometry_m = std::move(odometry_m);
   return leg;
 }
@@ -373,12 +371,14 @@ void Navigator::record_result(const LegResult& result, StopRecord* rec) {
   rec->decision = result.decision;
   rec->decision_status = result.decision.status;
   rec->edge_points = static_cast<int>(result.edges.points.size());
+  rec->edge_pixels = result.edges.detected;
+  rec->edges_refollowed = result.edges.refollowed;
   rec->kept_triangles = static_cast<int>(result.planes.kept.size());
   rec->floor_triangles_refuted = result.floor_triangles;
   rec->floor_boundary_edge_points = result.floor_boundary_edge_points;
   rec->motion_ms =
       result.motion.tracking_ms + result.motion.ransac_ms + result.motion.bundle_adjustment_ms;
-  rec->edges_ms = result.edges.ms;
+  rec->edges_ms = result.edges.ms + result.edges.during_leg_ms;
   rec->planes_ms = result.planes_ms;
   rec->decision_ms = result.decision_ms;
   rec->total_ms = result.total_ms;

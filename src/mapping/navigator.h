@@ -147,6 +147,9 @@ struct StopRecord {
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;
   int edge_points = 0, kept_triangles = 0;
+  // Frame 0's edge pixels, and those followed after the leg (EdgeResult::refollowed: the
+  // running motion did not serve them).
+  int edge_pixels = 0, edges_refollowed = 0;
   int floor_triangles_refuted = 0;     // LegResult::floor_triangles
   int floor_boundary_edge_points = 0;  // seed 000 Fig. 16 (LegResult)
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;

@@ -160,6 +160,7 @@ json stop_record_json(const StopRecord& r) {
       {"edge_points", r.edge_points},
       {"kept_triangles", r.kept_triangles},
       {"floor_boundary_edge_points", r.floor_boundary_edge_points},
+      {"edge_pixels", {{"detected", r.edge_pixels}, {"refollowed", r.edges_refollowed}}},
       {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
       {"image_events", image_events_json(r)},
       {"odometry_events", odometry_events_json(r)},
@@ -202,6 +203,8 @@ StopRecord stop_record_from_json(const json& doc) {
   r.edge_points = integer(doc, "edge_points");
   r.kept_triangles = integer(doc, "kept_triangles");
   r.floor_boundary_edge_points = integer(doc, "floor_boundary_edge_points");
+  r.edge_pixels = integer(field(doc, "edge_pixels"), "detected");
+  r.edges_refollowed = integer(field(doc, "edge_pixels"), "refollowed");
   const json& images = field(doc, "images");
   r.first_capture = integer(images, "first");
   r.last_capture = integer(images, "last");

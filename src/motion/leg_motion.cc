@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
 #include "common/error.h"
 #include "common/stats.h"
+#include "common/stopwatch.h"
 #include "geometry/bearing.h"
 #include "geometry/essential.h"
 #include "geometry/feature_count.h"
@@ -183,9 +185,6 @@ std::optional<ImageProblem> image_problem(const cv::Mat& image, const cv::Mat& p
 namespace motion_steps {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The relative pose of two frames by the chosen solver (MotionOptions::solver).
 std::optional<RelativePose> two_view_motion(const Bearings& r0, const Bearings& r1,
@@ -411,19 +410,25 @@ AdjustedLeg adjust_leg(const std::vector<Track>& tracks, const std::vector<char>
   static_cast<LegProblem&>(free) =
       build_problem(tracks, skip, adjusted_poses, last, scale, scale_frame, options);
   AdjustedLeg level = free;
-  const auto finish = [&](AdjustedLeg* leg) {
-    const BundleReport second = bundle_adjust(&leg->problem, bundle);
+  const auto finish = [](const BundleOptions& bundle_options, AdjustedLeg* leg) {
+    const BundleReport second = bundle_adjust(&leg->problem, bundle_options);
     leg->report.converged = second.converged;
     leg->report.iterations += second.iterations;
     leg->report.final_rms_rad = second.final_rms_rad;
   };
-  finish(&free);
-  out->bundle = free.report;
-  if (!bundle.floor_prior || !options.level_model) return free;
-
-  bundle.floor_prior =
+  if (!bundle.floor_prior || !options.level_model) {
+    finish(bundle, &free);
+    out->bundle = free.report;
+    return free;
+  }
+  // Both models, from the same start: the level one beside the free one (they share nothing).
+  BundleOptions level_bundle = bundle;
+  level_bundle.floor_prior =
       floor_prior(options, camera, options.level_tilt_sigma_deg, options.level_height_sigma);
-  finish(&level);
+  auto level_done = std::async(std::launch::async, finish, level_bundle, &level);
+  finish(bundle, &free);
+  level_done.get();
+  out->bundle = free.report;
   out->level_rms_rad = level.report.final_rms_rad;
   out->free_rms_rad = free.report.final_rms_rad;
   if (level.report.converged && level.report.final_rms_rad <= (1.0 + options.level_max_rms_excess) *
@@ -576,6 +581,28 @@ std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
     }
   }
   return init;
+}
+
+std::optional<Rigid3d> running_cam0_from_camk(const std::vector<Track>& tracks, int k,
+                                              double distance_m, const MotionOptions& options) {
+  if (!(distance_m > kMinOdometryDistanceM)) return std::nullopt;
+  std::vector<int> ids;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (tracks[i].first_frame() == 0 && tracks[i].seen_in(k)) ids.push_back(static_cast<int>(i));
+  }
+  if (static_cast<int>(ids.size()) < options.min_tracks) return std::nullopt;
+  Bearings a, b;
+  pairs_between(tracks, ids, 0, k, &a, &b);
+  const auto rel = two_view_motion(a, b, options);
+  if (!rel || rel->report.num_inliers < options.min_tracks) return std::nullopt;
+  Rigid3d cam0_from_k = rel->cam1_from_cam0.inverse();  // unit translation
+  if (median_parallax_deg(*rel, a, b) < options.min_parallax_deg) {
+    // Too little parallax for the direction: the way the robot drives, if known.
+    if (!options.forward_direction) return std::nullopt;
+    cam0_from_k.translation = options.forward_direction->normalized();
+  }
+  cam0_from_k.translation *= distance_m;
+  return cam0_from_k;
 }
 
 // The adjusted leg into `out`: a pose for every usable frame up to `last` that kMinFrameSupport
@@ -739,12 +766,19 @@ LegMotionStream::LegMotionStream(const Camera& camera, const MotionOptions& opti
   expect_checked_options(options_);
 }
 
-void LegMotionStream::add(const cv::Mat& image) {
+void LegMotionStream::add(const cv::Mat& image, std::optional<double> odometry_m) {
   const auto t_track = Clock::now();
   if (valid_mask_.empty()) valid_mask_ = camera_->valid_mask();
   usable_.push_back(!image_problem_in(image, previous_, valid_mask_, options_.unusable_stddev));
   previous_ = image;
   tracker_.add(image, usable_.back());
+  const int k = frames() - 1;
+  if (k == 0) first_odometry_m_ = odometry_m;
+  running_pose_.reset();
+  if (k > 0 && usable_[0] && usable_.back() && odometry_m && first_odometry_m_) {
+    running_pose_ = running_cam0_from_camk(tracker_.result().tracks, k,
+                                           *odometry_m - *first_odometry_m_, options_);
+  }
   tracking_ms_ += ms_since(t_track);
 }
 

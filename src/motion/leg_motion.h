@@ -208,8 +208,16 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
 class LegMotionStream {
  public:
   LegMotionStream(const Camera& camera, const MotionOptions& options);
-  void add(const cv::Mat& image);
+  // The next image, with the odometry's reading when it was taken (metres driven, any origin),
+  // if known.
+  void add(const cv::Mat& image, std::optional<double> odometry_m = std::nullopt);
   int frames() const { return static_cast<int>(usable_.size()); }
+  // The running motion: the last image's pose in frame 0 (cam0_from_camk) from the tracks it
+  // shares with frame 0 (the two-view solver, as the final motion initialises its frames) and
+  // the odometry's distance, for the work done during the leg (EdgeStream). Not checked like the
+  // final motion: whatever uses it checks it against finish()'s. nullopt for frame 0, without
+  // odometry or movement, and when too few tracks agree (min_tracks).
+  const std::optional<Rigid3d>& running_pose() const { return running_pose_; }
   // Once: the tracks are moved into the result.
   LegMotion finish(const std::vector<double>& odometry_m);
 
@@ -220,8 +228,13 @@ class LegMotionStream {
   cv::Mat valid_mask_;
   cv::Mat previous_;          // the last image added (a repeat of it is unusable)
   std::vector<char> usable_;  // per image added
-  double tracking_ms_ = 0.0;  // the checks and the tracking so far
+  std::optional<double> first_odometry_m_;
+  std::optional<Rigid3d> running_pose_;
+  double tracking_ms_ = 0.0;  // the checks, the tracking and the running poses so far
 };
+// Below a centimetre the odometry says the robot did not move: no scale to give.
+inline constexpr double kMinOdometryDistanceM = 0.01;
+
 // A later stage's verdict on an estimated leg: `status` (not kOk) and no poses, as a leg the
 // quality gate rejects.
 void reject_leg_motion(LegMotion* motion, MotionStatus status);

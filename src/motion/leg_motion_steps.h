@@ -63,6 +63,13 @@ struct LegStart {
   double scale = 1.0;
 };
 
+// The running motion of frame k (LegMotionStream::running_pose): the two-view solver on the tracks
+// frame k shares with frame 0 (min_tracks of them agreeing), its translation direction (the
+// forward direction when the parallax is below min_parallax_deg) at the odometry's `distance_m`
+// from frame 0. nullopt below kMinOdometryDistanceM or with too few tracks.
+std::optional<Rigid3d> running_cam0_from_camk(const std::vector<Track>& tracks, int k,
+                                              double distance_m, const MotionOptions& options);
+
 // Rays a rotation-only frame is fitted to (Kabsch needs 2; one more to check itself).
 constexpr int kMinRotationRays = 3;
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/stopwatch.h"
 
 namespace omninav {
 
@@ -41,11 +42,6 @@ void assume_leg_length(double assumed_leg_length_m, int num_images, LegMotion* m
 }
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // process_leg expects options PipelineOptions::check passed. Its stages check or guard their own
 // (estimate_leg_motion, measure_edges, reconstruct_planes, detect_floor_boundary,
@@ -253,16 +249,21 @@ LegStream::LegStream(const Calibration& calib, const RobotGeometry& robot,
       robot_(robot),
       options_(options),
       motion_options_(mounted_motion_options(calib, options)),
-      motion_(calib.camera, motion_options_) {}
+      motion_(calib.camera, motion_options_),
+      edges_(calib.camera, options.edges) {}
 
-void LegStream::add(const cv::Mat& image) {
-  motion_.add(image);
+void LegStream::add(const cv::Mat& image, std::optional<double> odometry_m) {
+  motion_.add(image, odometry_m);
+  edges_.add(image, motion_.running_pose());
 }
 
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options) {
   LegStream stream(calib, robot, options);
-  for (const cv::Mat& image : leg.images) stream.add(image);
+  for (size_t k = 0; k < leg.images.size(); ++k) {
+    stream.add(leg.images[k],
+               k < leg.odometry_m.size() ? std::optional<double>(leg.odometry_m[k]) : std::nullopt);
+  }
   return stream.finish(leg);
 }
 
@@ -283,7 +284,7 @@ LegResult LegStream::finish(const Leg& leg) {
   std::vector<std::optional<Rigid3d>> poses;
   if (result.motion.status == MotionStatus::kOk) {
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
-    result.edges = measure_edges(leg.images, calib.camera, poses, options.edges);
+    result.edges = edges_.finish(poses);
     if (result.motion.metric) {
       result.floor_check =
           check_floor(result.edges.points, calib.mount.height_m, options.floor_check);
@@ -369,8 +370,9 @@ LegResult LegStream::finish(const Leg& leg) {
     result.decision.strategy = options.decision.strategy;
     result.decision.range_m = options.decision.range_m;
   }
-  // The leg's whole processing: the tracking during the leg and the rest after it.
-  result.total_ms = result.motion.tracking_ms + ms_since(start);
+  if (result.edges.during_leg_ms == 0.0) result.edges.during_leg_ms = edges_.during_leg_ms();
+  // The leg's whole processing: the tracking and the edges during the leg, the rest after it.
+  result.total_ms = result.motion.tracking_ms + result.edges.during_leg_ms + ms_since(start);
   return result;
 }
 

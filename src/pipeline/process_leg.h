@@ -130,13 +130,16 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
                       const PipelineOptions& options);
 
 // process_leg as the leg's images arrive (the navigator feeds it while the robot drives): each
-// image's motion work (its check and its tracking) happens in add(); finish() does the rest on
-// the same leg (its images, the ones added, and its odometry). process_leg is this stream fed a
-// whole leg. `calib`, `robot` and `options` must outlive it; expects them checked.
+// image's motion work (its check, its tracking and the running motion) and, with odometry, the
+// edges' following along the running motion's curves (EdgeStream) happen in add(); finish() does
+// the rest on the same leg (its images, the ones added, and its odometry). process_leg is this
+// stream fed a whole leg. `calib`, `robot` and `options` must outlive it; expects them checked.
 class LegStream {
  public:
   LegStream(const Calibration& calib, const RobotGeometry& robot, const PipelineOptions& options);
-  void add(const cv::Mat& image);
+  // The next image, with the odometry's reading when it was taken (metres driven, any origin;
+  // without it the edges wait for the final motion).
+  void add(const cv::Mat& image, std::optional<double> odometry_m = std::nullopt);
   int images() const { return motion_.frames(); }
   LegResult finish(const Leg& leg);  // once
 
@@ -146,6 +149,7 @@ class LegStream {
   const PipelineOptions& options_;
   MotionOptions motion_options_;  // options.motion for this mount
   LegMotionStream motion_;
+  EdgeStream edges_;
 };
 
 // The points planes are built from: the edge points whose depth is certain enough, and (with

@@ -265,7 +265,7 @@ TEST(AmbiguityRule2, FoundFromAScoreCurveWithTwoComparableBumps) {
 }
 
 Hypothesis hypothesis(double rho, int matched, float score) {
-  return {rho, 1.0, Patch(1), matched, matched, score, true};
+  return {rho, 1.0, Patch(1), matched, matched, score, true, {}, 0.0, 0.0, Patch(1)};
 }
 
 TEST(AmbiguityRule3, TwoHypothesesFollowedAsFarAtDistinctDepths) {

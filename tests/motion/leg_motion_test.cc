@@ -509,3 +509,38 @@ TEST(LegMotion, OdometryPerImageScalesALegCutShortByABump) {
 
 }  // namespace
 }  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// The running motion (what the edges follow during the leg) is close to the truth on a corridor
+// leg, and there is none for frame 0, without odometry, or without movement.
+TEST(LegMotionStream, RunningPoseNearTheTruthWithOdometryOnly) {
+  const testing::RenderedLeg leg = render_leg(corridor_leg(0.25, 8.0, 85.0, -0.8));
+  LegMotionStream with(leg.calib.camera, MotionOptions{});
+  LegMotionStream without(leg.calib.camera, MotionOptions{});
+  LegMotionStream standing(leg.calib.camera, MotionOptions{});
+  int posed = 0;
+  for (size_t k = 0; k < leg.images.size(); ++k) {
+    with.add(leg.images[k], leg.odometry_m[k]);
+    without.add(leg.images[k]);
+    standing.add(leg.images[k], 0.0);
+    EXPECT_FALSE(without.running_pose()) << "frame " << k;
+    EXPECT_FALSE(standing.running_pose()) << "frame " << k;
+    if (k == 0) {
+      EXPECT_FALSE(with.running_pose());
+      continue;
+    }
+    if (!with.running_pose()) continue;
+    ++posed;
+    const Rigid3d& truth = leg.cam0_from_camk[k];
+    EXPECT_LT(testing::rotation_error_deg(*with.running_pose(), truth), 0.3) << "frame " << k;
+    EXPECT_LT((with.running_pose()->translation - truth.translation).norm(),
+              0.05 * truth.translation.norm())
+        << "frame " << k;
+  }
+  EXPECT_EQ(posed, static_cast<int>(leg.images.size()) - 1);
+}
+
+}  // namespace
+}  // namespace omninav
