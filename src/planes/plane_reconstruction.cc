@@ -7,6 +7,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <parallel/algorithm>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -62,17 +63,20 @@ class PointGrid {
  public:
   PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : cell_(cell) {
     std::vector<std::pair<int64_t, int>> keyed(points.size());
+#pragma omp parallel for schedule(static)
     for (size_t i = 0; i < points.size(); ++i)
       keyed[i] = {key(cell_index(points[i])), static_cast<int>(i)};
-    std::sort(keyed.begin(), keyed.end());
-    sorted_.reserve(points.size());
-    ids_.reserve(points.size());
+    __gnu_parallel::sort(keyed.begin(), keyed.end());
+    sorted_.resize(points.size());
+    ids_.resize(points.size());
+#pragma omp parallel for schedule(static)
     for (size_t k = 0; k < keyed.size(); ++k) {
-      if (k == 0 || keyed[k].first != keyed[k - 1].first)
-        cells_[keyed[k].first] = {static_cast<int>(k), static_cast<int>(k)};
-      ++cells_[keyed[k].first].second;
-      sorted_.push_back(points[keyed[k].second]);
-      ids_.push_back(keyed[k].second);
+      sorted_[k] = points[keyed[k].second];
+      ids_[k] = keyed[k].second;
+    }
+    for (size_t k = 0, end = 0; k < keyed.size(); k = end) {  // each cell's run, once
+      for (end = k + 1; end < keyed.size() && keyed[end].first == keyed[k].first;) ++end;
+      cells_[keyed[k].first] = {static_cast<int>(k), static_cast<int>(end)};
     }
   }
 
@@ -306,25 +310,31 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
     owner[k] = index;
     subdiv.insert(q);
   };
-  // Inserted along a Hilbert curve: each insertion's point location starts next to the last one
-  // (in arbitrary order it walks across the triangulation, and the cost grows as N^1.5).
-  std::vector<std::pair<uint64_t, int>> order;
-  std::vector<Direction> dirs(points.size());
-  order.reserve(subset.size());
+  // Inserted along a Hilbert curve over the inserted coordinates (the repeats too, where they
+  // are inserted): each insertion's point location starts next to the last one (in arbitrary
+  // order it walks across the triangulation, and the cost grows as N^1.5).
+  struct Site {
+    uint64_t key;
+    float az, el;
+    int index;
+  };
+  std::vector<Site> sites;
+  sites.reserve(subset.size() + subset.size() / 4);
+  const auto site = [](float az, float el, int index) {
+    const auto x = static_cast<uint32_t>((az + 210.0f) / 420.0f * 65535.0f);
+    const auto y = static_cast<uint32_t>((el + 90.0f) / 180.0f * 65535.0f);
+    return Site{hilbert_index(std::min(x, 65535u), std::min(y, 65535u)), az, el, index};
+  };
   for (int i : subset) {
-    dirs[i] = direction_of(points[i] - centre);
-    const auto x = static_cast<uint32_t>((dirs[i].azimuth_deg + 180.0) / 360.0 * 65535.0);
-    const auto y = static_cast<uint32_t>((dirs[i].elevation_deg + 90.0) / 180.0 * 65535.0);
-    order.emplace_back(hilbert_index(std::min(x, 65535u), std::min(y, 65535u)), i);
+    const Direction d = direction_of(points[i] - centre);
+    const auto az = static_cast<float>(d.azimuth_deg);
+    const auto el = static_cast<float>(d.elevation_deg);
+    sites.push_back(site(az, el, i));
+    if (az > 150.0f) sites.push_back(site(az - 360.0f, el, i));
+    if (az < -150.0f) sites.push_back(site(az + 360.0f, el, i));
   }
-  std::sort(order.begin(), order.end());
-  for (const auto& [key, i] : order) {
-    const float az = static_cast<float>(dirs[i].azimuth_deg);
-    const float el = static_cast<float>(dirs[i].elevation_deg);
-    add(az, el, i);
-    if (az > 150.0f) add(az - 360.0f, el, i);
-    if (az < -150.0f) add(az + 360.0f, el, i);
-  }
+  std::sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.key < b.key; });
+  for (const Site& s : sites) add(s.az, s.el, s.index);
   std::vector<cv::Vec6f> triangles;
   subdiv.getTriangleList(triangles);
   const auto lookup = [&](float x, float y) {
@@ -358,14 +368,23 @@ std::vector<Eigen::Vector3d> side_samples(const std::vector<Eigen::Vector3d>& po
       sides.emplace_back(std::min(u, v), std::max(u, v));
     }
   }
-  std::sort(sides.begin(), sides.end());
+  __gnu_parallel::sort(sides.begin(), sides.end());
   sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& [u, v] : sides) {
-    const Eigen::Vector3d& p = points[u];
-    const Eigen::Vector3d& q = points[v];
-    const int k = std::max(2, static_cast<int>(std::ceil((q - p).norm() / options.side_sample_m)));
-    for (int j = 0; j <= k; ++j) out.push_back(p + (static_cast<double>(j) / k) * (q - p));
+  // k steps along each side, written side by side where each side's begin.
+  std::vector<int> steps(sides.size());
+  std::vector<size_t> begin(sides.size() + 1, 0);
+  for (size_t si = 0; si < sides.size(); ++si) {
+    const double length = (points[sides[si].second] - points[sides[si].first]).norm();
+    steps[si] = std::max(2, static_cast<int>(std::ceil(length / options.side_sample_m)));
+    begin[si + 1] = begin[si] + steps[si] + 1;
+  }
+  std::vector<Eigen::Vector3d> out(begin.back());
+#pragma omp parallel for schedule(dynamic, 4096)
+  for (size_t si = 0; si < sides.size(); ++si) {
+    const Eigen::Vector3d& p = points[sides[si].first];
+    const Eigen::Vector3d& q = points[sides[si].second];
+    const int k = steps[si];
+    for (int j = 0; j <= k; ++j) out[begin[si] + j] = p + (static_cast<double>(j) / k) * (q - p);
   }
   return out;
 }
@@ -405,7 +424,7 @@ std::vector<std::array<int, 3>> candidate_triples(const std::vector<Eigen::Vecto
   }
   std::vector<std::array<int, 3>> triples;
   for (const auto& t : per_task) triples.insert(triples.end(), t.begin(), t.end());
-  std::sort(triples.begin(), triples.end());
+  __gnu_parallel::sort(triples.begin(), triples.end());
   triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
   return triples;
 }
@@ -416,18 +435,33 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<Triangle>& triangles,
                                 const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
   PlaneMapPoints out;
-  for (const Triangle& t : triangles) {
+  // Dense map: samples on the triangles (seed 001 §1's interpolation of textureless areas), n
+  // steps along two sides of each, written side by side where each triangle's begin.
+  std::vector<int> steps(triangles.size());
+  std::vector<size_t> begin(triangles.size() + 1, 0);
+  for (size_t ti = 0; ti < triangles.size(); ++ti) {
+    const Triangle& t = triangles[ti];
     const Eigen::Vector3d& a = points[t.vertices[0]];
     const Eigen::Vector3d& b = points[t.vertices[1]];
     const Eigen::Vector3d& c = points[t.vertices[2]];
-    // Dense map: samples on the triangle (seed 001 §1's interpolation of textureless areas).
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int n =
+    steps[ti] =
         std::clamp(static_cast<int>(std::ceil(longest / options.interpolation_spacing_m)), 1, 60);
+    begin[ti + 1] = begin[ti] + static_cast<size_t>(steps[ti] + 1) * (steps[ti] + 2) / 2;
+  }
+  out.samples.resize(begin.back());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (size_t ti = 0; ti < triangles.size(); ++ti) {
+    const Triangle& t = triangles[ti];
+    const Eigen::Vector3d& a = points[t.vertices[0]];
+    const Eigen::Vector3d& b = points[t.vertices[1]];
+    const Eigen::Vector3d& c = points[t.vertices[2]];
+    const int n = steps[ti];
+    size_t at = begin[ti];
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {
-        out.samples.push_back(a + (static_cast<double>(i) / n) * (b - a) +
-                              (static_cast<double>(j) / n) * (c - a));
+        out.samples[at++] =
+            a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a);
       }
     }
   }
