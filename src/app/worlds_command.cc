@@ -23,6 +23,7 @@ struct GenerateArgs {
   double clutter = 0.0;
   int people = 0;
   bool no_wall_features = false;
+  double building_m = 0.0;
 };
 
 std::string kind_label(const sim::GeneratedWorld& g) {
@@ -44,6 +45,10 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
     throw InputError("worlds generate: --count: must be in [1, " + std::to_string(kMaxCount) +
                      "] (got " + std::to_string(args.count) + ")");
   }
+  if (args.building_m != 0.0 && !(args.building_m >= 25.0 && args.building_m <= 2000.0)) {
+    throw InputError("worlds generate: --building: must be in [25, 2000] m (got " +
+                     std::to_string(args.building_m) + ")");
+  }
   if (args.out.empty()) throw InputError("worlds generate: --out DIR is required");
   const std::filesystem::path dir(args.out);
   std::error_code ec;
@@ -61,6 +66,7 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
                      ")");
   }
   sim::WorldGeneratorOptions options;
+  options.building_length_m = args.building_m;
   options.clutter_per_10m = args.clutter;
   options.people = args.people;
   options.wall_features = !args.no_wall_features;
@@ -69,6 +75,7 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
   if (args.clutter > 0.0) extra_flags << " --clutter " << args.clutter;
   if (args.people > 0) extra_flags << " --people " << args.people;
   if (args.no_wall_features) extra_flags << " --no-wall-features";
+  if (args.building_m > 0.0) extra_flags << " --building " << args.building_m;
   std::map<std::string, int> kinds;
   int with_boxes = 0;
   double shortest = 0.0, longest = 0.0, sum = 0.0;
@@ -89,6 +96,10 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
       line << "  cylinders " << g.world.cylinders.size() << "  tables " << g.world.tables.size();
     }
     if (args.people > 0) line << "  people " << g.world.people.size();
+    if (g.kind == sim::CorridorKind::kBuilding) {
+      line << "  junctions " << g.junctions << "  rooms " << g.rooms << "  walls "
+           << g.world.walls.size();
+    }
     line << "  shortest free path " << joined({g.shortest_path_m}, "") << " m\n";
     io.out << line.str();
     ++kinds[std::string(sim::corridor_kind_name(g.kind))];
@@ -97,9 +108,12 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
     longest = std::max(longest, g.shortest_path_m);
     sum += g.shortest_path_m;
   }
-  io.out << "wrote " << args.count << " worlds to " << args.out << " (seed " << args.seed
-         << "): " << kinds["straight"] << " straight, " << kinds["L"] << " L, " << kinds["T"]
-         << " T; " << with_boxes << " with boxes; shortest free paths " << joined({shortest}, "")
+  io.out << "wrote " << args.count << " worlds to " << args.out << " (seed " << args.seed << "): "
+         << (args.building_m > 0.0
+                 ? std::to_string(kinds["building"]) + " building"
+                 : std::to_string(kinds["straight"]) + " straight, " + std::to_string(kinds["L"]) +
+                       " L, " + std::to_string(kinds["T"]) + " T")
+         << "; " << with_boxes << " with boxes; shortest free paths " << joined({shortest}, "")
          << "-" << joined({longest}, "") << " m, mean " << joined({sum / args.count}, "") << " m\n";
 }
 
@@ -156,6 +170,11 @@ void add_worlds_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   generate->add_flag("--no-wall-features", gen->no_wall_features,
                      "No doors, posters or baseboards: plain walls");
+  generate
+      ->add_option("--building", gen->building_m,
+                   "Building floors instead of corridors: a main corridor of about this many "
+                   "metres in parallel runs, with cross passages, side corridors and rooms")
+      ->capture_default_str();
   generate->callback([gen, &io]() { run_generate(*gen, io); });
 }
 

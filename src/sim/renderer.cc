@@ -598,11 +598,40 @@ inline float texture_factor(float contrast, float a, float b, float footprint_m)
   }
 }
 
-// Nearest intersection of the ray o + t d (t > 0) with the scene.
+// A frame's quads nearest first, seen from a point of the floor plan (the camera's): a ray from
+// within `slack` of that point that has found a hit at floor-plan distance D cannot hit a quad
+// whose nearest point is farther than D + slack, so trace() stops there. Exact, and in a
+// building of many walls a ray tests the few around the camera instead of all of them.
+struct QuadOrder {
+  std::vector<int> index;     // into Scene::quads
+  std::vector<float> near_m;  // each one's floor-plan distance from the point, increasing
+};
+
+QuadOrder quad_order(const Scene& scene, float x, float y) {
+  std::vector<std::pair<float, int>> by_distance(scene.quads.size());
+  for (size_t i = 0; i < scene.quads.size(); ++i) {
+    const Quad& q = scene.quads[i];
+    const float len2 = q.ex * q.ex + q.ey * q.ey;
+    const float wx = x - q.p0x, wy = y - q.p0y;
+    const float u = len2 > 0.0f ? std::clamp((wx * q.ex + wy * q.ey) / len2, 0.0f, 1.0f) : 0.0f;
+    by_distance[i] = {std::hypot(wx - u * q.ex, wy - u * q.ey), static_cast<int>(i)};
+  }
+  std::sort(by_distance.begin(), by_distance.end());
+  QuadOrder order;
+  for (const auto& [d, i] : by_distance) {
+    order.near_m.push_back(d);
+    order.index.push_back(i);
+  }
+  return order;
+}
+
+// Nearest intersection of the ray o + t d (t > 0) with the scene; `order` is the scene's quads
+// ordered from a point within `slack_m` of o (floor plan).
 // kRound: the scene has cylinders or disks (chosen once per frame, so that samples in worlds
 // without any never test for them).
 template <bool kRound>
-inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, float dy, float dz) {
+inline Hit trace(const Scene& scene, const QuadOrder& order, float slack_m, float ox, float oy,
+                 float oz, float dx, float dy, float dz) {
   Hit hit;
   if (dz < 0.0f) {
     hit.t = -oz / dz;
@@ -612,8 +641,11 @@ inline Hit trace(const Scene& scene, float ox, float oy, float oz, float dx, flo
     hit.kind = kCeiling;
   }
   const Quad* quads = scene.quads.data();
-  const int n = static_cast<int>(scene.quads.size());
-  for (int i = 0; i < n; ++i) {
+  const float plan_speed = std::sqrt(dx * dx + dy * dy);  // floor-plan distance per unit of t
+  const int n = static_cast<int>(order.index.size());
+  for (int k = 0; k < n; ++k) {
+    if (order.near_m[k] - slack_m > hit.t * plan_speed) break;
+    const int i = order.index[k];
     const Quad& q = quads[i];
     const float denom = dx * q.ey - dy * q.ex;
     if (denom == 0.0f) continue;
@@ -738,14 +770,18 @@ template <bool kRound>
 // The radiance a sample sees: the surface it hits and, on a glossy floor, `floor_gloss` times
 // what the ray mirrored about the floor plane sees from the hit point (a mirror reflection,
 // anti-aliased by the pixel's samples only).
+// `order` is ordered from within `slack_m` of o.
 template <bool kRound>
-inline float sample_radiance(const Scene& scene, float ox, float oy, float oz, float dx, float dy,
-                             float dz, const unsigned char* quad_side, const SurfaceEffects& fx) {
-  const Hit hit = trace<kRound>(scene, ox, oy, oz, dx, dy, dz);
+inline float sample_radiance(const Scene& scene, const QuadOrder& order, float slack_m, float ox,
+                             float oy, float oz, float dx, float dy, float dz,
+                             const unsigned char* quad_side, const SurfaceEffects& fx) {
+  const Hit hit = trace<kRound>(scene, order, slack_m, ox, oy, oz, dx, dy, dz);
   float v = shade<kRound>(scene, hit, ox, oy, oz, dx, dy, dz, quad_side, fx);
   if (fx.floor_gloss > 0.0f && hit.kind == kFloor) {
     const float hx = ox + hit.t * dx, hy = oy + hit.t * dy;
-    const Hit mirrored = trace<kRound>(scene, hx, hy, 0.0f, dx, dy, -dz);
+    // The reflection starts at the floor hit, hit.t * |d_xy| farther from the order's point.
+    const float moved = hit.t * std::sqrt(dx * dx + dy * dy);
+    const Hit mirrored = trace<kRound>(scene, order, slack_m + moved, hx, hy, 0.0f, dx, dy, -dz);
     v += fx.floor_gloss *
          shade<kRound>(scene, mirrored, hx, hy, 0.0f, dx, dy, -dz, nullptr, fx, hit.t);
   }
@@ -923,6 +959,12 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
     origins.push_back(std::move(o));
   }
 
+  // The quads ordered from the pose's camera centre; the blur's sub-poses lie within half the
+  // blur of it (plus a millimetre for rounding).
+  const Eigen::Vector3d centre = (world_from_robot * calib.mount.robot_from_cam()).translation;
+  const QuadOrder order =
+      quad_order(frame, static_cast<float>(centre.x()), static_cast<float>(centre.y()));
+  const float order_slack = static_cast<float>(0.5 * options.motion_blur_m + 1e-3);
   cv::Mat out(cam.height_px(), cam.width_px(), CV_32FC1, cv::Scalar(0));
   const float gain = static_cast<float>(255.0 * options.exposure * exposure_factor / traces);
   const Eigen::Vector3f* ray_data = rays.data();
@@ -945,8 +987,8 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
           const Origin& o = origins[j % blur_steps];
           const Eigen::Vector3f& r = ray_data[sample_begin[p] + k];
           const Eigen::Vector3f d = world_from_cam_rotation * r;
-          sum += sample_radiance<kRound>(frame, o.x, o.y, o.z, d.x(), d.y(), d.z(),
-                                         o.quad_side.data(), effects);
+          sum += sample_radiance<kRound>(frame, order, order_slack, o.x, o.y, o.z, d.x(), d.y(),
+                                         d.z(), o.quad_side.data(), effects);
         }
         float v = gain * sum;
         if (!vignette.empty()) v *= vignette[p];  // before clipping: the lens dims, then the sensor

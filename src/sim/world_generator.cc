@@ -163,6 +163,210 @@ Layout t_layout(double behind, double first, double left, double right, double w
   return l;
 }
 
+// --- Building floors (CorridorKind::kBuilding) ---
+
+constexpr double kPlanCellM = 0.1;     // the floor plan's grid: every dimension is whole decimetres
+constexpr double kRoomWallM = 0.1;     // between a room and the corridor it opens on
+constexpr double kBuildingPadM = 8.0;  // the plan's bounds beyond the runs (side corridors fit)
+
+// Whole decimetres.
+double dm(double v) {
+  return std::round(v * 10.0) / 10.0;
+}
+
+// A floor plan on a kPlanCellM grid: cells of floor (opened rectangles) or solid; its walls are the
+// borders between the two, in maximal straight runs.
+class FloorPlan {
+ public:
+  FloorPlan(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
+      : lo_(lo),
+        nx_(static_cast<int>(std::lround((hi.x() - lo.x()) / kPlanCellM))),
+        ny_(static_cast<int>(std::lround((hi.y() - lo.y()) / kPlanCellM))),
+        floor_(static_cast<size_t>(nx_) * ny_, 0) {}
+
+  void open(const Rect& r) {
+    const int i0 = std::max(0, index(r.lo.x(), lo_.x())),
+              i1 = std::min(nx_, index(r.hi.x(), lo_.x()));
+    const int j0 = std::max(0, index(r.lo.y(), lo_.y())),
+              j1 = std::min(ny_, index(r.hi.y(), lo_.y()));
+    for (int j = j0; j < j1; ++j) {
+      for (int i = i0; i < i1; ++i) floor_[static_cast<size_t>(j) * nx_ + i] = 1;
+    }
+  }
+
+  // Each wall once, as a maximal run of border with the floor on the same side.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls() const {
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> out;
+    const auto x = [&](int i) { return fine(lo_.x() + i * kPlanCellM); };
+    const auto y = [&](int j) { return fine(lo_.y() + j * kPlanCellM); };
+    for (int j = 0; j <= ny_; ++j) {  // horizontal borders, between rows j - 1 and j
+      runs(
+          nx_, [&](int i) { return at(i, j - 1) - at(i, j); },
+          [&](int a, int b) {
+            out.push_back({{x(a), y(j)}, {x(b), y(j)}});
+          });
+    }
+    for (int i = 0; i <= nx_; ++i) {  // vertical borders, between columns i - 1 and i
+      runs(
+          ny_, [&](int j) { return at(i - 1, j) - at(i, j); },
+          [&](int a, int b) {
+            out.push_back({{x(i), y(a)}, {x(i), y(b)}});
+          });
+    }
+    return out;
+  }
+
+ private:
+  static int index(double v, double origin) {
+    return static_cast<int>(std::lround((v - origin) / kPlanCellM));
+  }
+  int at(int i, int j) const {
+    return i >= 0 && j >= 0 && i < nx_ && j < ny_ ? floor_[static_cast<size_t>(j) * nx_ + i] : 0;
+  }
+  // Calls emit(a, b) for each maximal run [a, b) of k in [0, n) where side(k) is the same non-zero.
+  template <typename Side, typename Emit>
+  static void runs(int n, Side&& side, Emit&& emit) {
+    int start = 0, current = 0;
+    for (int k = 0; k <= n; ++k) {
+      const int s = k < n ? side(k) : 0;
+      if (s == current) continue;
+      if (current != 0) emit(start, k);
+      start = k;
+      current = s;
+    }
+  }
+
+  Eigen::Vector2d lo_;
+  int nx_, ny_;
+  std::vector<char> floor_;
+};
+
+bool overlaps(const Rect& a, const Rect& b, double margin) {
+  return a.lo.x() < b.hi.x() + margin && b.lo.x() < a.hi.x() + margin &&
+         a.lo.y() < b.hi.y() + margin && b.lo.y() < a.hi.y() + margin;
+}
+
+// A building floor (WorldGeneratorOptions::building_length_m): runs along y joined at alternate
+// ends, cross passages, rooms and side corridors, laid out as open rectangles of a FloorPlan. The
+// start is at the origin heading +y, the start end wall `behind` metres back.
+Layout building_layout(Rng& rng, double behind, double goal_back, const WorldGeneratorOptions& o,
+                       GeneratedWorld* g) {
+  const auto draw = [&](double lo, double hi) { return dm(rng.uniform(lo, hi)); };
+  // Runs of the same length between the connectors' centrelines y = 0 and y = run, as many as
+  // bring the main corridor near the wanted length.
+  const double spacing_mean = 10.0;
+  double run = std::round(rng.uniform(25.0, 45.0));
+  const int n = std::max(1, static_cast<int>(std::lround((o.building_length_m + spacing_mean) /
+                                                         (run + spacing_mean))));
+  run = std::clamp(std::round((o.building_length_m - (n - 1) * spacing_mean) / n), 25.0, 45.0);
+  std::vector<double> xs = {0.0}, widths = {draw(1.8, 2.6)};
+  for (int i = 1; i < n; ++i) {
+    xs.push_back(dm(xs.back() + rng.uniform(9.0, 11.0)));
+    widths.push_back(draw(1.8, 2.6));
+  }
+  Layout l;
+  std::vector<Rect> open;
+  const double dead_end = 1.0;  // the last run's end wall beyond its connector line
+  const double last_y = n % 2 == 1 ? run + dead_end : -dead_end;
+  for (int i = 0; i < n; ++i) {
+    // The connector at this run's bottom (y = 0) joins it to the previous run when i is even and
+    // > 0 or to the next when i is odd; at its top (y = run) to the next when even, the previous
+    // when odd.
+    const auto connector_width = [&](int a, int b) { return std::min(widths[a], widths[b]); };
+    double bottom =
+        i == 0 ? -behind : -0.5 * connector_width(i % 2 == 0 ? i - 1 : i, i % 2 == 0 ? i : i + 1);
+    double top = 0.0;
+    if (i % 2 == 0) {
+      top = i + 1 < n ? run + 0.5 * connector_width(i, i + 1) : last_y;
+    } else {
+      top = run + 0.5 * connector_width(i - 1, i);
+      bottom = i + 1 < n ? -0.5 * connector_width(i, i + 1) : last_y;
+    }
+    const double h = 0.5 * widths[i];
+    open.push_back({{dm(xs[i] - h), dm(bottom)}, {dm(xs[i] + h), dm(top)}});
+    const bool up = i % 2 == 0;
+    l.legs.push_back({{xs[i], up ? 0.0 : run}, {0.0, up ? 1.0 : -1.0}, run, widths[i]});
+    g->leg_lengths_m.push_back(run);
+    g->widths_m.push_back(widths[i]);
+    if (i + 1 == n) break;
+    const double cy = up ? run : 0.0, cw = connector_width(i, i + 1);
+    open.push_back({{xs[i], dm(cy - 0.5 * cw)}, {xs[i + 1], dm(cy + 0.5 * cw)}});
+    l.legs.push_back({{xs[i], cy}, {1.0, 0.0}, xs[i + 1] - xs[i], cw});
+    l.junctions.push_back(
+        rect_of({dm(xs[i] - h), dm(cy - 0.5 * cw)}, {dm(xs[i] + h), dm(cy + 0.5 * cw)}));
+    g->leg_lengths_m.push_back(xs[i + 1] - xs[i]);
+  }
+  const Eigen::Vector2d goal{xs.back(), last_y + (n % 2 == 1 ? -goal_back : goal_back)};
+  l.goals = {fine(goal)};
+
+  // Between neighbouring runs: a cross passage (two gaps in three) and 1-3 rooms, apart from
+  // each other, the connectors and the start by half a metre.
+  for (int i = 0; i + 1 < n; ++i) {
+    const double gap_lo = xs[i] + 0.5 * widths[i], gap_hi = xs[i + 1] - 0.5 * widths[i + 1];
+    std::vector<Rect> taken = {{{gap_lo, -1e9}, {gap_hi, 3.0}},
+                               {{gap_lo, run - 3.0}, {gap_hi, 1e9}}};
+    if (rng.chance(2.0 / 3.0)) {
+      const double w = draw(1.6, 2.2), y = draw(6.0, run - 6.0);
+      const Rect passage{{gap_lo, dm(y - 0.5 * w)}, {gap_hi, dm(y + 0.5 * w)}};
+      open.push_back(passage);
+      taken.push_back(passage);
+      l.legs.push_back({{gap_lo, y}, {1.0, 0.0}, gap_hi - gap_lo, w});
+      l.junctions.push_back(
+          rect_of({xs[i] - 0.5 * widths[i], passage.lo.y()}, {gap_lo, passage.hi.y()}));
+      l.junctions.push_back(
+          rect_of({gap_hi, passage.lo.y()}, {xs[i + 1] + 0.5 * widths[i + 1], passage.hi.y()}));
+      ++g->junctions;
+    }
+    const int rooms = rng.integer(1, 3);
+    for (int r = 0; r < rooms; ++r) {
+      for (int attempt = 0; attempt < 20; ++attempt) {
+        const double along = draw(3.0, 5.0), depth = draw(3.0, 4.0), door = draw(1.0, 1.2);
+        const double y0 = draw(0.0, run - along);
+        const bool on_left_run = rng.chance(0.5);  // opens on run i (else on run i + 1)
+        const double wall = on_left_run ? gap_lo : gap_hi;
+        const double sign = on_left_run ? 1.0 : -1.0;
+        const double inner = dm(wall + sign * kRoomWallM), outer = dm(inner + sign * depth);
+        const Rect room = rect_of({inner, y0}, {outer, dm(y0 + along)});
+        // Half a metre of solid left before the other run.
+        bool free = on_left_run ? room.hi.x() <= gap_hi - 0.5 : room.lo.x() >= gap_lo + 0.5;
+        for (const Rect& t : taken) free = free && !overlaps(room, t, 0.5);
+        if (!free) continue;
+        const double yd = draw(y0 + 0.3, y0 + along - 0.3 - door);
+        open.push_back(room);
+        open.push_back(rect_of({wall, yd}, {inner, dm(yd + door)}));
+        taken.push_back(room);
+        ++g->rooms;
+        break;
+      }
+    }
+  }
+  // Dead-end side corridors off the outer side of the first and the last run.
+  const int sides = rng.integer(1, 2);
+  std::vector<std::pair<int, double>> side_at;  // (run, y) of those placed
+  for (int k = 0; k < sides; ++k) {
+    const bool first = n == 1 || rng.chance(0.5);
+    const int i = first ? 0 : n - 1;
+    const double sign = first ? -1.0 : 1.0;
+    const double length = draw(3.0, 6.0), w = draw(1.6, 2.2), y = draw(5.0, run - 5.0);
+    bool apart = true;  // from another one on the same run
+    for (const auto& [ri, yi] : side_at) apart = apart && (ri != i || std::abs(yi - y) >= 4.0);
+    if (!apart) continue;
+    side_at.emplace_back(i, y);
+    const double face = dm(xs[i] + sign * 0.5 * widths[i]);
+    open.push_back(rect_of({face, dm(y - 0.5 * w)}, {dm(face + sign * length), dm(y + 0.5 * w)}));
+    l.legs.push_back({{face, y}, {sign, 0.0}, length, w});
+    l.junctions.push_back(rect_of({xs[i] - 0.5 * widths[i], dm(y - 0.5 * w)},
+                                  {xs[i] + 0.5 * widths[i], dm(y + 0.5 * w)}));
+    ++g->junctions;
+  }
+
+  FloorPlan plan({-kBuildingPadM, -kBuildingPadM},
+                 {dm(xs.back() + kBuildingPadM), run + kBuildingPadM});
+  for (const Rect& r : open) plan.open(r);
+  l.walls = plan.walls();
+  return l;
+}
+
 void add_panel(World& world, const Wall& wall, double from, double to, double bottom, double top,
                double albedo) {
   const Eigen::Vector2d u = (wall.to - wall.from).normalized();  // exact: walls are axis-aligned
@@ -423,6 +627,8 @@ std::string_view corridor_kind_name(CorridorKind kind) {
       return "L";
     case CorridorKind::kTJunction:
       return "T";
+    case CorridorKind::kBuilding:
+      return "building";
   }
   return "?";
 }
@@ -465,6 +671,8 @@ void WorldGeneratorOptions::check() const {
           "factor and advance must be > 0, margin >= 0");
   require(path_cell_m > 0 && path_cell_m <= 0.2, "path_cell_m", "must be in (0, 0.2]");
   require(clutter_per_10m >= 0 && clutter_per_10m <= 20, "clutter_per_10m", "must be in [0, 20]");
+  require(building_length_m == 0.0 || (building_length_m >= 25.0 && building_length_m <= 2000.0),
+          "building_length_m", "must be 0 (corridors) or in [25, 2000]");
   require(people >= 0 && people <= static_cast<int>(kMaxPeople), "people",
           "must be in [0, " + std::to_string(kMaxPeople) + "]");
 }
@@ -476,14 +684,16 @@ GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGenerato
 
   GeneratedWorld g;
   const int kind = rng.integer(0, 2);
-  g.kind = static_cast<CorridorKind>(kind);
+  g.kind = o.building_length_m > 0.0 ? CorridorKind::kBuilding : static_cast<CorridorKind>(kind);
   const double behind = mm(rng.uniform(0.5, 1.0));
   const auto width = [&] { return mm(rng.uniform(o.min_width_m, o.max_width_m)); };
   const auto goal_back = [&] {
     return mm(rng.uniform(o.goal_setback_min_m, o.goal_setback_max_m));
   };
   Layout layout;
-  if (g.kind == CorridorKind::kStraight) {
+  if (g.kind == CorridorKind::kBuilding) {
+    layout = building_layout(rng, dm(behind), goal_back(), o, &g);
+  } else if (g.kind == CorridorKind::kStraight) {
     const double length = mm(rng.uniform(o.min_straight_length_m, o.max_straight_length_m));
     g.leg_lengths_m = {length};
     g.widths_m = {width()};
@@ -508,9 +718,10 @@ GeneratedWorld generate_world(int index, std::uint64_t seed, const WorldGenerato
   World& w = g.world;
   std::ostringstream name;
   name << "gen_" << std::setw(4) << std::setfill('0') << index << "_"
-       << (g.kind == CorridorKind::kStraight ? "S"
-           : g.kind == CorridorKind::kLTurn  ? "L"
-                                             : "T");
+       << (g.kind == CorridorKind::kStraight   ? "S"
+           : g.kind == CorridorKind::kLTurn    ? "L"
+           : g.kind == CorridorKind::kBuilding ? "B"
+                                               : "T");
   w.name = name.str();
   w.source = "generated:seed=" + std::to_string(seed) + ":index=" + std::to_string(index);
   w.floor_albedo = hundredth(rng.uniform(0.30, 0.40));

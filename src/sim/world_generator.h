@@ -25,9 +25,12 @@ enum class CorridorKind {
   kLTurn,      // a first leg, then a 90-degree turn left or right into a branch
   kTJunction,  // the first leg ends in a crossing corridor going both left and right; a goal in
                // each branch, either counts
+  kBuilding,   // a building's floor (WorldGeneratorOptions::building_length_m): one long corridor
+               // in parallel runs joined at alternate ends, cross passages between neighbouring
+               // runs, dead-end side corridors and rooms off it; the goal at the far end
 };
 
-std::string_view corridor_kind_name(CorridorKind kind);  // "straight", "L", "T"
+std::string_view corridor_kind_name(CorridorKind kind);  // "straight", "L", "T", "building"
 
 struct WorldGeneratorOptions {
   // Corridor width, drawn per leg (first leg; the L's branch; the T's crossing corridor).
@@ -43,6 +46,18 @@ struct WorldGeneratorOptions {
   double max_total_length_m = 30.0;
   double min_ceiling_height_m = 2.4;
   double max_ceiling_height_m = 3.0;
+
+  // Building floors (`worlds generate --building M`): every world a kBuilding one whose main
+  // corridor (start to goal along its centreline) is about building_length_m long (0: the
+  // corridor kinds above, drawn with equal probability). Its parallel runs are 25-45 m long
+  // (whole metres), 1.8-2.6 m wide, 9-11 m apart centre to centre, each joined to the next by a
+  // connector as wide as the narrower of the two; between neighbouring runs one cross passage
+  // (1.6-2.2 m wide) in two of three gaps, and 1-3 rooms (3-5 m along the run, 3-4 m deep,
+  // entered by a 1.0-1.2 m door opening in the corridor wall, walls 0.1 m thick); 1-2 dead-end side
+  // corridors (3-6 m, 1.6-2.2 m wide) off the outer side of the first and the last run.
+  // Dimensions are whole decimetres (the floor plan is laid out on a 0.1 m grid). Wall
+  // decoration, boxes, clutter and people as for the corridors.
+  double building_length_m = 0.0;
 
   // Wall decoration. Doors are drawn as worlds/corner.yaml draws them: a frame (albedo 0.30,
   // 1.02 m x 2.06 m), the leaf (0.45, 0.9 m x 2.0 m) and a handle (0.15); 0..max_doors_per_wall
@@ -98,13 +113,17 @@ struct WorldGeneratorOptions {
 
 // One generated world and what it was drawn from.
 struct GeneratedWorld {
-  World world;  // named "gen_<index, 4 digits>_<S|L|T>", source "generated:seed=<s>:index=<i>"
+  World world;  // named "gen_<index, 4 digits>_<S|L|T|B>", source "generated:seed=<s>:index=<i>"
   CorridorKind kind = CorridorKind::kStraight;
   bool turns_left = false;            // L only: the branch goes to -x
-  std::vector<double> leg_lengths_m;  // first leg, then the branch (L) or left, right (T)
-  std::vector<double> widths_m;       // first leg, then the branch / crossing corridor
-  double length_m = 0.0;              // sum of leg_lengths_m
-  double shortest_path_m = 0.0;       // shortest_free_path_m from the start to a goal
+  std::vector<double> leg_lengths_m;  // first leg, then the branch (L) or left, right (T); the
+                                      // building's runs and connectors in order
+  std::vector<double> widths_m;       // first leg, then the branch / crossing corridor; the
+                                      // building's runs
+  int junctions = 0;                  // a building's: cross passages and side corridors
+  int rooms = 0;
+  double length_m = 0.0;         // sum of leg_lengths_m
+  double shortest_path_m = 0.0;  // shortest_free_path_m from the start to a goal
 };
 
 // World `index` of the set drawn from `seed`: a pure function of (index, seed, options), the
@@ -114,7 +133,8 @@ struct GeneratedWorld {
 GeneratedWorld generate_world(int index, std::uint64_t seed,
                               const WorldGeneratorOptions& options = {});
 
-// Worlds 0..count-1 of `seed`; the kinds are drawn with equal probability.
+// Worlds 0..count-1 of `seed`; the corridor kinds are drawn with equal probability (all buildings
+// with building_length_m).
 std::vector<World> generate_worlds(int count, std::uint64_t seed,
                                    const WorldGeneratorOptions& options = {});
 

@@ -435,6 +435,9 @@ TEST_F(CliTest, WorldsGenerateWritesLoadableWorlds) {
   expect_one_line_error(run({"worlds", "generate", "--count", "2"}), "--out");
   expect_one_line_error(
       run({"worlds", "generate", "--seed", "-3", "--out", (dir_ / "none").string()}), "--seed");
+  expect_one_line_error(
+      run({"worlds", "generate", "--building", "10", "--out", (dir_ / "none").string()}),
+      "--building");
   EXPECT_FALSE(fs::exists(dir_ / "none"));
 }
 

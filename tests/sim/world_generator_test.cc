@@ -137,6 +137,9 @@ TEST_F(GeneratedSet, DimensionsWithinRangesAndMatchTheWalls) {
         EXPECT_NEAR(extent.y(), L[0] + W[1] / 2, 1e-6);
         EXPECT_EQ(w.walls.size(), 8u);
         break;
+      case CorridorKind::kBuilding:
+        ADD_FAILURE() << "not drawn without building_length_m";
+        break;
     }
   }
 }
@@ -343,6 +346,50 @@ TEST(WorldGenerator, OptionsAreChecked) {
   o.max_total_length_m = 12.0;  // three legs of >= 5 m cannot fit
   EXPECT_THROW(generate_world(0, 1, o), InputError);
   EXPECT_THROW(generate_worlds(-1, 1), InputError);
+}
+
+// A building floor: a main corridor of about the wanted length, with junctions and rooms, closed
+// walls on a decimetre grid, the goal reachable at the far end.
+TEST(WorldGenerator, BuildingFloors) {
+  WorldGeneratorOptions o;
+  o.building_length_m = 300.0;
+  for (int index = 0; index < 2; ++index) {
+    const GeneratedWorld g = generate_world(index, 7, o);
+    const World& w = g.world;
+    SCOPED_TRACE(w.name);
+    EXPECT_EQ(g.kind, CorridorKind::kBuilding);
+    EXPECT_EQ(w.name.back(), 'B');
+    EXPECT_NEAR(g.length_m, 300.0, 30.0);
+    EXPECT_GE(g.junctions, 1);
+    EXPECT_GE(g.rooms, 1);
+    EXPECT_GE(g.leg_lengths_m.size(), 11u);  // six runs or more and their connectors
+    // Closed: every wall end meets another wall's end; walls axis-aligned, whole decimetres.
+    std::map<std::pair<long, long>, int> ends;
+    const auto key = [](const Eigen::Vector2d& p) {
+      return std::make_pair(std::lround(p.x() * 10.0), std::lround(p.y() * 10.0));
+    };
+    for (const Wall& wall : w.walls) {
+      EXPECT_TRUE(wall.from.x() == wall.to.x() || wall.from.y() == wall.to.y());
+      for (const Eigen::Vector2d& p : {wall.from, wall.to}) {
+        EXPECT_NEAR(p.x() * 10.0, std::round(p.x() * 10.0), 1e-6);
+        EXPECT_NEAR(p.y() * 10.0, std::round(p.y() * 10.0), 1e-6);
+        ++ends[key(p)];
+      }
+    }
+    for (const auto& [at, count] : ends) EXPECT_GE(count, 2) << at.first << "," << at.second;
+    ASSERT_EQ(w.goals.size(), 1u);
+    EXPECT_GT(w.goals[0].position.x(), 40.0);  // beyond the first runs
+    EXPECT_GT(g.shortest_path_m, 100.0);
+    const World back = parsed(w);
+    EXPECT_EQ(world_to_yaml(back), world_to_yaml(w));
+  }
+  // The same index and seed, the same floor; another seed, another.
+  EXPECT_EQ(world_to_yaml(generate_world(0, 7, o).world),
+            world_to_yaml(generate_world(0, 7, o).world));
+  EXPECT_NE(world_to_yaml(generate_world(0, 7, o).world),
+            world_to_yaml(generate_world(0, 8, o).world));
+  o.building_length_m = 10.0;
+  EXPECT_THROW(o.check(), InputError);
 }
 
 // Free-space shortest paths.
