@@ -170,34 +170,34 @@ struct EdgeStream::State {
   void prepare(const cv::Mat& gray0);
   void screen(const Eigen::Vector3d& running_baseline);
   void follow_into(int k);
-  // Where the final motion `final` (per frame) takes the leg's frames: `poses` every frame with
-  // one, in order (as measure_edges follows them), `tail` those the stream did not reach, and
+  // Where the final motion `final_poses` (per frame) takes the leg's frames: `poses` every frame
+  // with one, in order (as measure_edges follows them), `tail` those the stream did not reach, and
   // whether the stream's frames are the final motion's (`streamed`).
   struct FinalFrames {
     std::vector<FramePose> poses, tail;
     bool streamed = true;
   };
-  FinalFrames final_frames(const std::vector<std::optional<Rigid3d>>& final) const;
+  FinalFrames final_frames(const std::vector<std::optional<Rigid3d>>& final_poses) const;
   // One edge pixel after the leg: rule 0 with the final direction of travel, the stream's
   // follower carried through the tail and settled (settle), or, when it cannot be, the pixel
   // followed again along the final curves (`refollowed`); then the depth and parallax into
   // `point` (written for kKept and kLowParallax).
   EdgeOutcome finish_pixel(Candidate& cand, const FinalFrames& ff,
-                           const std::vector<std::optional<Rigid3d>>& final,
+                           const std::vector<std::optional<Rigid3d>>& final_poses,
                            edge_steps::FollowScratch* scratch, bool* refollowed,
                            EdgePoint* point) const;
   // The stream's winner `h` of `cand` under the final motion: false when the final curve passes
   // farther than running_curve_tolerance_px from the running one at one of its streamed
   // matches, or its last match, when streamed, is lost matched again along the final curve;
   // a second peak alike there makes `track` ambiguous.
-  bool settle(const Candidate& cand, const std::vector<std::optional<Rigid3d>>& final,
+  bool settle(const Candidate& cand, const std::vector<std::optional<Rigid3d>>& final_poses,
               edge_steps::FollowScratch* scratch, edge_steps::Track* track) const;
   // Whether the final motion's curve passes within running_curve_tolerance_px of the running
   // one at every streamed match of `h`.
   bool agrees(const Candidate& cand, const edge_steps::Hypothesis& h,
-              const std::vector<std::optional<Rigid3d>>& final) const;
+              const std::vector<std::optional<Rigid3d>>& final_poses) const;
   // The fraction of the stream's winners (before the tail) that do not agree.
-  double disagreement(const std::vector<std::optional<Rigid3d>>& final) const;
+  double disagreement(const std::vector<std::optional<Rigid3d>>& final_poses) const;
 
   const Camera* camera;
   EdgeOptions options;  // at the camera's scale
@@ -265,32 +265,33 @@ void EdgeStream::State::follow_into(int k) {
 }
 
 EdgeStream::State::FinalFrames EdgeStream::State::final_frames(
-    const std::vector<std::optional<Rigid3d>>& final) const {
+    const std::vector<std::optional<Rigid3d>>& final_poses) const {
   FinalFrames ff;
-  ff.poses = frame_poses(frames, final);
+  ff.poses = frame_poses(frames, final_poses);
   for (const FramePose& fp : ff.poses) {
     if (fp.frame > streamed_until) ff.tail.push_back(fp);
   }
   // Up to streamed_until every frame with an image had a running pose: the final motion must
   // have one for each of them too.
   for (int k = 1; k <= streamed_until; ++k)
-    ff.streamed = ff.streamed && (frames[k].empty() || final[k]);
+    ff.streamed = ff.streamed && (frames[k].empty() || final_poses[k]);
   return ff;
 }
 
 bool EdgeStream::State::agrees(const Candidate& cand, const edge_steps::Hypothesis& h,
-                               const std::vector<std::optional<Rigid3d>>& final) const {
+                               const std::vector<std::optional<Rigid3d>>& final_poses) const {
   for (const auto& [k, rho] : h.matches) {
     if (k > streamed_until) break;
     const edge_steps::EpipolarCurve running_curve(*camera, cand.ray0, running[k]->inverse());
-    const edge_steps::EpipolarCurve final_curve(*camera, cand.ray0, final[k]->inverse());
+    const edge_steps::EpipolarCurve final_curve(*camera, cand.ray0, final_poses[k]->inverse());
     const auto offset = edge_steps::curve_offset_px(running_curve, final_curve, rho);
     if (!offset || *offset > options.running_curve_tolerance_px) return false;
   }
   return true;
 }
 
-double EdgeStream::State::disagreement(const std::vector<std::optional<Rigid3d>>& final) const {
+double EdgeStream::State::disagreement(
+    const std::vector<std::optional<Rigid3d>>& final_poses) const {
   int winners = 0, disagreeing = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : winners, disagreeing)
   for (size_t c = 0; c < candidates.size(); ++c) {
@@ -299,18 +300,18 @@ double EdgeStream::State::disagreement(const std::vector<std::optional<Rigid3d>>
     const edge_steps::Track track = edge_steps::follower_track(cand.follower);
     if (!track.best) continue;
     ++winners;
-    disagreeing += !agrees(cand, *track.best, final);
+    disagreeing += !agrees(cand, *track.best, final_poses);
   }
   return winners > 0 ? static_cast<double>(disagreeing) / winners : 0.0;
 }
 
 bool EdgeStream::State::settle(const Candidate& cand,
-                               const std::vector<std::optional<Rigid3d>>& final,
+                               const std::vector<std::optional<Rigid3d>>& final_poses,
                                edge_steps::FollowScratch* scratch, edge_steps::Track* track) const {
   edge_steps::Hypothesis& h = *track->best;
-  if (!agrees(cand, h, final)) return false;
+  if (!agrees(cand, h, final_poses)) return false;
   if (h.last_frame > streamed_until) return true;  // matched along the final curve already
-  const edge_steps::EpipolarCurve curve(*camera, cand.ray0, final[h.last_frame]->inverse());
+  const edge_steps::EpipolarCurve curve(*camera, cand.ray0, final_poses[h.last_frame]->inverse());
   switch (edge_steps::rematch_last(curve, frames[h.last_frame], rho_min, rho_max, options, scratch,
                                    &h)) {
     case edge_steps::Rematch::kMatched:
@@ -325,13 +326,13 @@ bool EdgeStream::State::settle(const Candidate& cand,
 }
 
 EdgeOutcome EdgeStream::State::finish_pixel(Candidate& cand, const FinalFrames& ff,
-                                            const std::vector<std::optional<Rigid3d>>& final,
+                                            const std::vector<std::optional<Rigid3d>>& final_poses,
                                             edge_steps::FollowScratch* scratch, bool* refollowed,
                                             EdgePoint* point) const {
   using edge_steps::CurveGeometry;
   if (!cand.usable) return EdgeOutcome::kLost;
   const Eigen::Vector2d p0 = cand.pixel.cast<double>();
-  const Eigen::Vector3d& baseline = final[ff.poses.back().frame]->translation;
+  const Eigen::Vector3d& baseline = final_poses[ff.poses.back().frame]->translation;
   switch (edge_steps::edge_curve_geometry(*camera, p0, cand.ray0, cand.gradient, baseline,
                                           min_sin_edge_curve)) {
     case CurveGeometry::kAlongBaseline:
@@ -351,7 +352,7 @@ EdgeOutcome EdgeStream::State::finish_pixel(Candidate& cand, const FinalFrames& 
                                rho_max, options, scratch, &cand.follower);
     }
     track = edge_steps::follower_track(cand.follower);
-    if (track.best) again = !settle(cand, final, scratch, &track);
+    if (track.best) again = !settle(cand, final_poses, scratch, &track);
   }
   if (again) {
     *refollowed = true;
@@ -361,7 +362,7 @@ EdgeOutcome EdgeStream::State::finish_pixel(Candidate& cand, const FinalFrames& 
   if (track.ambiguous) return EdgeOutcome::kAmbiguous;
   if (!track.best || track.best->matched + 1 < options.min_frames || !(track.best->rho > 0.0))
     return EdgeOutcome::kLost;
-  const Eigen::Vector3d& last_centre = final[track.best->last_frame]->translation;
+  const Eigen::Vector3d& last_centre = final_poses[track.best->last_frame]->translation;
   *point = edge_steps::edge_point(p0, cand.gradient, cand.ray0, *track.best, last_centre, options);
   return edge_steps::parallax_rad(cand.ray0, point->position, last_centre) < min_parallax_rad
              ? EdgeOutcome::kLowParallax
@@ -451,11 +452,8 @@ EdgeResult EdgeStream::finish(const std::vector<std::optional<Rigid3d>>& cam0_fr
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
                          const EdgeOptions& options) {
-  EdgeStream stream(camera, options);
-  if (images.empty() || cam0_from_camk.size() != images.size()) {
-    options.check();
-    return {};
-  }
+  EdgeStream stream(camera, options);  // checks the options
+  if (images.empty() || cam0_from_camk.size() != images.size()) return {};
   for (size_t k = 0; k < images.size(); ++k) stream.add(images[k], cam0_from_camk[k]);
   EdgeResult result = stream.finish(cam0_from_camk);
   result.ms += result.during_leg_ms;  // all of it after the fact
