@@ -91,7 +91,7 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
     std::ostringstream line;  // formatted apart, so that io.out keeps its flags
     line << std::left << std::setw(12) << g.world.name << std::setw(11) << kind_label(g)
          << std::setw(17) << ("length " + joined({g.length_m}, "") + " m") << std::setw(20)
-         << ("widths " + joined(g.widths_m, "/") + " m") << "boxes " << g.world.boxes.size();
+         << ("widths " + joined(g.widths_m, "/") + " m ") << "boxes " << g.world.boxes.size();
     if (args.clutter > 0.0) {
       line << "  cylinders " << g.world.cylinders.size() << "  tables " << g.world.tables.size();
     }

@@ -269,22 +269,24 @@ Layout building_layout(Rng& rng, double behind, double goal_back, const WorldGen
   const double dead_end = 1.0;  // the last run's end wall beyond its connector line
   const double last_y = n % 2 == 1 ? run + dead_end : -dead_end;
   for (int i = 0; i < n; ++i) {
-    // The connector at this run's bottom (y = 0) joins it to the previous run when i is even and
-    // > 0 or to the next when i is odd; at its top (y = run) to the next when even, the previous
-    // when odd.
+    // Even runs go up (+y): the previous run joins at the bottom (y = 0), the next at the top
+    // (y = run); odd runs go down: the previous joins at the top, the next at the bottom. A run
+    // reaches half its connector's width past the connector's centreline; the first starts at
+    // the start end wall, the last ends at its dead end.
     const auto connector_width = [&](int a, int b) { return std::min(widths[a], widths[b]); };
-    double bottom =
-        i == 0 ? -behind : -0.5 * connector_width(i % 2 == 0 ? i - 1 : i, i % 2 == 0 ? i : i + 1);
-    double top = 0.0;
-    if (i % 2 == 0) {
-      top = i + 1 < n ? run + 0.5 * connector_width(i, i + 1) : last_y;
+    const double to_prev = i > 0 ? 0.5 * connector_width(i - 1, i) : 0.0;
+    const double to_next = i + 1 < n ? 0.5 * connector_width(i, i + 1) : 0.0;
+    const bool up = i % 2 == 0;
+    double bottom = 0.0, top = 0.0;
+    if (up) {
+      bottom = i == 0 ? -behind : -to_prev;
+      top = i + 1 < n ? run + to_next : last_y;
     } else {
-      top = run + 0.5 * connector_width(i - 1, i);
-      bottom = i + 1 < n ? -0.5 * connector_width(i, i + 1) : last_y;
+      top = run + to_prev;
+      bottom = i + 1 < n ? -to_next : last_y;
     }
     const double h = 0.5 * widths[i];
     open.push_back({{dm(xs[i] - h), dm(bottom)}, {dm(xs[i] + h), dm(top)}});
-    const bool up = i % 2 == 0;
     l.legs.push_back({{xs[i], up ? 0.0 : run}, {0.0, up ? 1.0 : -1.0}, run, widths[i]});
     g->leg_lengths_m.push_back(run);
     g->widths_m.push_back(widths[i]);
