@@ -212,7 +212,6 @@ struct EdgeStream::State {
   // The stream follows frames in order while they have a running pose: the first image without
   // one ends it (the frames from there on are followed after the leg, along the final curves).
   int streamed_until = 0;  // the last frame it followed or skipped (without an image)
-  bool stream_ended = false;
   bool finished = false;
   double during_leg_ms = 0.0;
 };
@@ -314,12 +313,12 @@ bool EdgeStream::State::settle(const Candidate& cand,
   const edge_steps::EpipolarCurve curve(*camera, cand.ray0, final_poses[h.last_frame]->inverse());
   switch (edge_steps::rematch_last(curve, frames[h.last_frame], rho_min, rho_max, options, scratch,
                                    &h)) {
-    case edge_steps::Rematch::kMatched:
+    case edge_steps::WindowMatch::kMatched:
       return true;
-    case edge_steps::Rematch::kAmbiguous:
+    case edge_steps::WindowMatch::kAmbiguous:
       *track = {true, std::nullopt};
       return true;
-    case edge_steps::Rematch::kLost:
+    case edge_steps::WindowMatch::kLost:
       return false;
   }
   return false;
@@ -397,9 +396,8 @@ void EdgeStream::add(const cv::Mat& image, const std::optional<Rigid3d>& running
                              : (frame.empty() ? std::nullopt : running_cam0_from_camk));
   if (k == 0) {
     if (!frame.empty()) s.prepare(gray);
-  } else if (!s.stream_ended) {
-    s.stream_ended = !frame.empty() && !s.running[k];
-    if (!s.stream_ended) s.streamed_until = k;
+  } else if (s.streamed_until == k - 1 && (frame.empty() || s.running[k])) {
+    s.streamed_until = k;  // followed, or skipped without an image
     if (s.running[k] && !s.candidates.empty()) {
       if (!s.screened) s.screen(s.running[k]->translation);
       s.follow_into(k);

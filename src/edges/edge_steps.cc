@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/units.h"
 #include "geometry/bearing.h"
@@ -195,7 +196,7 @@ bool accept_match(const EpipolarCurve& curve, const cv::Mat& frame, int frame_in
   const auto q = curve.pixel(peak.rho);
   const auto gain = curve.gain_px(peak.rho);
   if (!q || !gain) return false;
-  h->before_templ = h->templ;
+  std::swap(h->before_templ, h->templ);  // the appearance searched from becomes the one before
   if (!h->templ.sample(frame, *q)) return false;
   h->before_rho = h->matched > 0 ? h->rho : peak.rho;
   h->before_gain = h->matched > 0 ? h->gain : *gain;
@@ -240,6 +241,14 @@ void window_peaks(const EpipolarCurve& curve, const cv::Mat& frame, double rho, 
   find_peaks(scratch->scores, options.min_score, &scratch->peaks);
 }
 
+// What a window's peaks (best first) say: no peak inside it (kLost: the true one lies outside),
+// two alike (rule 2), or a match at the best.
+WindowMatch window_verdict(const std::vector<Peak>& peaks, const EdgeOptions& options) {
+  if (peaks.empty() || peaks.front().at_window_edge) return WindowMatch::kLost;
+  if (two_peaks_alike(peaks, options)) return WindowMatch::kAmbiguous;
+  return WindowMatch::kMatched;
+}
+
 // A later frame: each live hypothesis searches a window of search_px around its last inverse
 // depth; it dies when nothing matches inside the window (rule 2 when two peaks there match alike).
 Step advance_hypotheses(const EpipolarCurve& curve, const cv::Mat& frame, const FramePose& fp,
@@ -249,13 +258,13 @@ Step advance_hypotheses(const EpipolarCurve& curve, const cv::Mat& frame, const 
   for (Hypothesis& h : *hyps) {
     if (!h.alive) continue;
     window_peaks(curve, frame, h.rho, h.gain, h.templ, rho_min, rho_max, options, scratch);
-    const std::vector<Peak>& peaks = scratch->peaks;
-    if (peaks.empty() || peaks.front().at_window_edge) {
+    const WindowMatch verdict = window_verdict(scratch->peaks, options);
+    if (verdict == WindowMatch::kLost) {
       h.alive = false;
       continue;
     }
-    if (two_peaks_alike(peaks, options)) return Step::kAmbiguous;
-    h.alive = accept_match(curve, frame, fp.frame, peaks.front(), &h);
+    if (verdict == WindowMatch::kAmbiguous) return Step::kAmbiguous;
+    h.alive = accept_match(curve, frame, fp.frame, scratch->peaks.front(), &h);
     any_alive = any_alive || h.alive;
   }
   return any_alive ? Step::kGoing : Step::kEnded;
@@ -306,21 +315,21 @@ Track follow_edge(const Camera& camera, const std::vector<cv::Mat>& frames,
   return follower_track(follower);
 }
 
-Rematch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
-                     double rho_max, const EdgeOptions& options, FollowScratch* scratch,
-                     Hypothesis* h) {
+WindowMatch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
+                         double rho_max, const EdgeOptions& options, FollowScratch* scratch,
+                         Hypothesis* h) {
   window_peaks(curve, frame, h->before_rho, h->before_gain, h->before_templ, rho_min, rho_max,
                options, scratch);
   const std::vector<Peak>& peaks = scratch->peaks;
-  if (peaks.empty() || peaks.front().at_window_edge) return Rematch::kLost;
-  if (two_peaks_alike(peaks, options)) return Rematch::kAmbiguous;
+  const WindowMatch verdict = window_verdict(peaks, options);
+  if (verdict != WindowMatch::kMatched) return verdict;
   const auto gain = curve.gain_px(peaks.front().rho);
-  if (!gain) return Rematch::kLost;
+  if (!gain) return WindowMatch::kLost;
   h->rho = peaks.front().rho;
   h->gain = *gain;
   h->score = peaks.front().score;
   h->matches.back().second = h->rho;
-  return Rematch::kMatched;
+  return WindowMatch::kMatched;
 }
 
 std::optional<double> curve_offset_px(const EpipolarCurve& running_curve,

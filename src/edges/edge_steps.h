@@ -187,16 +187,17 @@ Track follow_edge(const Camera& camera, const std::vector<cv::Mat>& frames,
                   const Patch& templ, double rho_min, double rho_max, const EdgeOptions& options,
                   FollowScratch* scratch);
 
-// The outcome of matching a hypothesis's last frame again along another curve of that frame.
-enum class Rematch { kMatched, kAmbiguous, kLost };
+// The outcome of a window search along a curve (a later frame's step, or rematch_last): a match,
+// two peaks alike (rule 2), or no peak inside the window.
+enum class WindowMatch { kMatched, kAmbiguous, kLost };
 
 // Matches `h`'s last frame again along `curve` (that frame's curve under another motion: the
 // leg's final one), as its last step searched it: a window of search_px around the match before
 // it, with that match's appearance. kMatched updates rho, gain and score; kAmbiguous is rule 2;
 // kLost: no peak inside the window.
-Rematch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
-                     double rho_max, const EdgeOptions& options, FollowScratch* scratch,
-                     Hypothesis* h);
+WindowMatch rematch_last(const EpipolarCurve& curve, const cv::Mat& frame, double rho_min,
+                         double rho_max, const EdgeOptions& options, FollowScratch* scratch,
+                         Hypothesis* h);
 
 // How far apart (pixels, across `final_curve`) the two curves of one frame place the point at
 // inverse depth rho; nullopt when either leaves the valid region.

@@ -6,6 +6,7 @@
 
 #include "camera/image.h"
 #include "common/error.h"
+#include "common/stopwatch.h"
 #include "edges/canny.h"
 
 namespace omninav {
@@ -122,8 +123,7 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
   for (int i = 0; i < bins; ++i) {
     if (out.distance_m[i] >= 0.0) out.points.push_back(nearest[i]);
   }
-  out.ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.ms = ms_since(start);
   return out;
 }
 

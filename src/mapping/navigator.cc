@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/stopwatch.h"
 #include "common/units.h"
 
 namespace omninav {
@@ -151,9 +152,7 @@ const StopRecord& Navigator::step(Robot& robot) {
     decide_from_floor_boundary(last_floor, &rec);
   }
   const double turn = choose_turn(last_floor, &rec);
-  rec.latency_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - last_image_time)
-          .count();
+  rec.latency_ms = ms_since(last_image_time);
   rec.executed_turn_rad = turn_in_place(robot, turn);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
@@ -260,8 +259,7 @@ void Navigator::decide_from_floor_boundary(const FloorBoundary& fb, StopRecord* 
   rec->decision_status = rec->decision.status;
   rec->decided_by = DecidedBy::kFloorBoundary;
   rec->decision_ms =  // the boundary's detection included
-      fb.ms +
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      fb.ms + ms_since(start);
 }
 
 const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {

@@ -547,6 +547,24 @@ void rotation_only_frames(const std::vector<Track>& tracks, const std::vector<in
   out->status = MotionStatus::kInsufficientTranslation;
 }
 
+std::optional<FrameFromZero> two_view_from_frame0(const std::vector<Track>& tracks,
+                                                  const std::vector<char>& rejected, int k,
+                                                  const MotionOptions& options) {
+  std::vector<int> ids;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].seen_in(k)) {
+      ids.push_back(static_cast<int>(i));
+    }
+  }
+  if (static_cast<int>(ids.size()) < options.min_tracks) return std::nullopt;
+  Bearings a, b;
+  pairs_between(tracks, ids, 0, k, &a, &b);
+  const auto rel = two_view_motion(a, b, options);
+  if (!rel || rel->report.num_inliers < options.min_tracks) return std::nullopt;
+  return FrameFromZero{rel->cam1_from_cam0.inverse(),
+                       median_parallax_deg(*rel, a, b) >= options.min_parallax_deg};
+}
+
 std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
                                    const std::vector<char>& rejected,
                                    const std::vector<char>& usable, int last, int anchor,
@@ -563,21 +581,11 @@ std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
         Eigen::Quaterniond::Identity().slerp(std::min(fraction, 1.0), q_anchor).toRotationMatrix();
     init[k].translation = fraction * cam0_from_anchor.translation;
     if (!usable[k] || k > last) continue;
-    std::vector<int> ids;
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      if (!rejected[i] && tracks[i].first_frame() == 0 && tracks[i].spans(0, k)) {
-        ids.push_back(static_cast<int>(i));
-      }
-    }
-    if (static_cast<int>(ids.size()) < options.min_tracks) continue;
-    Bearings a, b;
-    pairs_between(tracks, ids, 0, k, &a, &b);
-    const auto rel_k = two_view_motion(a, b, options);
-    if (!rel_k || rel_k->report.num_inliers < options.min_tracks) continue;
-    const Rigid3d cam0_from_k = rel_k->cam1_from_cam0.inverse();  // unit translation
-    init[k].rotation = cam0_from_k.rotation;
-    if (median_parallax_deg(*rel_k, a, b) >= options.min_parallax_deg) {
-      init[k].translation = fraction * scale * cam0_from_k.translation;
+    const auto from_0 = two_view_from_frame0(tracks, rejected, k, options);
+    if (!from_0) continue;
+    init[k].rotation = from_0->cam0_from_camk.rotation;
+    if (from_0->translation_measured) {
+      init[k].translation = fraction * scale * from_0->cam0_from_camk.translation;
     }
   }
   return init;
@@ -586,17 +594,10 @@ std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
 std::optional<Rigid3d> running_cam0_from_camk(const std::vector<Track>& tracks, int k,
                                               double distance_m, const MotionOptions& options) {
   if (!(distance_m > kMinOdometryDistanceM)) return std::nullopt;
-  std::vector<int> ids;
-  for (size_t i = 0; i < tracks.size(); ++i) {
-    if (tracks[i].first_frame() == 0 && tracks[i].seen_in(k)) ids.push_back(static_cast<int>(i));
-  }
-  if (static_cast<int>(ids.size()) < options.min_tracks) return std::nullopt;
-  Bearings a, b;
-  pairs_between(tracks, ids, 0, k, &a, &b);
-  const auto rel = two_view_motion(a, b, options);
-  if (!rel || rel->report.num_inliers < options.min_tracks) return std::nullopt;
-  Rigid3d cam0_from_k = rel->cam1_from_cam0.inverse();  // unit translation
-  if (median_parallax_deg(*rel, a, b) < options.min_parallax_deg) {
+  const auto from_0 = two_view_from_frame0(tracks, std::vector<char>(tracks.size(), 0), k, options);
+  if (!from_0) return std::nullopt;
+  Rigid3d cam0_from_k = from_0->cam0_from_camk;
+  if (!from_0->translation_measured) {
     // Too little parallax for the direction: the way the robot drives, if known.
     if (!options.forward_direction) return std::nullopt;
     cam0_from_k.translation = options.forward_direction->normalized();

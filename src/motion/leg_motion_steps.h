@@ -63,6 +63,17 @@ struct LegStart {
   double scale = 1.0;
 };
 
+// Frame k's motion from frame 0 by the two-view solver on the tracks seen in both and not
+// `rejected` (min_tracks of them, and as many agreeing): cam0_from_camk with a unit translation,
+// and whether the parallax (min_parallax_deg) measures that translation's direction.
+struct FrameFromZero {
+  Rigid3d cam0_from_camk;
+  bool translation_measured = false;
+};
+std::optional<FrameFromZero> two_view_from_frame0(const std::vector<Track>& tracks,
+                                                  const std::vector<char>& rejected, int k,
+                                                  const MotionOptions& options);
+
 // The running motion of frame k (LegMotionStream::running_pose): the two-view solver on the tracks
 // frame k shares with frame 0 (min_tracks of them agreeing), its translation direction (the
 // forward direction when the parallax is below min_parallax_deg) at the odometry's `distance_m`

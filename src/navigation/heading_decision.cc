@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/stopwatch.h"
 #include "geometry/rigid3.h"
 
 namespace omninav {
@@ -152,8 +153,7 @@ HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
     decide_lines(angles, min_width, &d);
   }
   choose(&d);
-  d.ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  d.ms = ms_since(start);
   return d;
 }
 

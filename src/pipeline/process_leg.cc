@@ -370,7 +370,7 @@ LegResult LegStream::finish(const Leg& leg) {
     result.decision.strategy = options.decision.strategy;
     result.decision.range_m = options.decision.range_m;
   }
-  if (result.edges.during_leg_ms == 0.0) result.edges.during_leg_ms = edges_.during_leg_ms();
+  result.edges.during_leg_ms = edges_.during_leg_ms();  // also when the edges were not finished
   // The leg's whole processing: the tracking and the edges during the leg, the rest after it.
   result.total_ms = result.motion.tracking_ms + result.edges.during_leg_ms + ms_since(start);
   return result;

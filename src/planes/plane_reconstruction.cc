@@ -12,6 +12,7 @@
 #include <unordered_set>
 
 #include "common/error.h"
+#include "common/stopwatch.h"
 
 namespace omninav {
 
@@ -355,6 +356,25 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
   }
 }
 
+// How near a side an edge point must lie to support it, at `x` seen from the first camera centre.
+double support_radius_m(const Eigen::Vector3d& x, const Eigen::Vector3d& first_centre,
+                        const PlaneOptions& options) {
+  return std::max(options.min_support_radius_m,
+                  options.support_radius_per_m * (x - first_centre).norm());
+}
+
+// counts[i] points per item i, written side by side in item order: fill(i, first) writes item
+// i's from `first` on, items in parallel.
+template <typename Fill>
+std::vector<Eigen::Vector3d> concatenated(const std::vector<size_t>& counts, Fill&& fill) {
+  std::vector<size_t> begin(counts.size() + 1, 0);
+  for (size_t i = 0; i < counts.size(); ++i) begin[i + 1] = begin[i] + counts[i];
+  std::vector<Eigen::Vector3d> out(begin.back());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (size_t i = 0; i < counts.size(); ++i) fill(i, out.data() + begin[i]);
+  return out;
+}
+
 // The samples along the sides of `triangles` (each side once: neighbours share theirs), every
 // side_sample_m or closer.
 std::vector<Eigen::Vector3d> side_samples(const std::vector<Eigen::Vector3d>& points,
@@ -370,23 +390,20 @@ std::vector<Eigen::Vector3d> side_samples(const std::vector<Eigen::Vector3d>& po
   }
   __gnu_parallel::sort(sides.begin(), sides.end());
   sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
-  // k steps along each side, written side by side where each side's begin.
+  // k steps along each side.
   std::vector<int> steps(sides.size());
-  std::vector<size_t> begin(sides.size() + 1, 0);
+  std::vector<size_t> counts(sides.size());
   for (size_t si = 0; si < sides.size(); ++si) {
     const double length = (points[sides[si].second] - points[sides[si].first]).norm();
     steps[si] = std::max(2, static_cast<int>(std::ceil(length / options.side_sample_m)));
-    begin[si + 1] = begin[si] + steps[si] + 1;
+    counts[si] = steps[si] + 1;
   }
-  std::vector<Eigen::Vector3d> out(begin.back());
-#pragma omp parallel for schedule(dynamic, 4096)
-  for (size_t si = 0; si < sides.size(); ++si) {
+  return concatenated(counts, [&](size_t si, Eigen::Vector3d* out) {
     const Eigen::Vector3d& p = points[sides[si].first];
     const Eigen::Vector3d& q = points[sides[si].second];
     const int k = steps[si];
-    for (int j = 0; j <= k; ++j) out[begin[si] + j] = p + (static_cast<double>(j) / k) * (q - p);
-  }
-  return out;
+    for (int j = 0; j <= k; ++j) out[j] = p + (static_cast<double>(j) / k) * (q - p);
+  });
 }
 
 // The points of one per cell of `cell_deg` degrees of direction from `centre` (0: every point).
@@ -436,9 +453,9 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
                                 const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
   PlaneMapPoints out;
   // Dense map: samples on the triangles (seed 001 §1's interpolation of textureless areas), n
-  // steps along two sides of each, written side by side where each triangle's begin.
+  // steps along two sides of each.
   std::vector<int> steps(triangles.size());
-  std::vector<size_t> begin(triangles.size() + 1, 0);
+  std::vector<size_t> counts(triangles.size());
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const Triangle& t = triangles[ti];
     const Eigen::Vector3d& a = points[t.vertices[0]];
@@ -447,24 +464,20 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     steps[ti] =
         std::clamp(static_cast<int>(std::ceil(longest / options.interpolation_spacing_m)), 1, 60);
-    begin[ti + 1] = begin[ti] + static_cast<size_t>(steps[ti] + 1) * (steps[ti] + 2) / 2;
+    counts[ti] = static_cast<size_t>(steps[ti] + 1) * (steps[ti] + 2) / 2;
   }
-  out.samples.resize(begin.back());
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (size_t ti = 0; ti < triangles.size(); ++ti) {
+  out.samples = concatenated(counts, [&](size_t ti, Eigen::Vector3d* at) {
     const Triangle& t = triangles[ti];
     const Eigen::Vector3d& a = points[t.vertices[0]];
     const Eigen::Vector3d& b = points[t.vertices[1]];
     const Eigen::Vector3d& c = points[t.vertices[2]];
     const int n = steps[ti];
-    size_t at = begin[ti];
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {
-        out.samples[at++] =
-            a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a);
+        *at++ = a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a);
       }
     }
-  }
+  });
   // The edge points on the sides (the 2-D line segments of seed 000 Fig. 5): a point is on one
   // when a sample of it lies within the support radius at the point. Asked per point of the
   // samples (the first one found answers), not per sample of the points: where edge points
@@ -473,10 +486,7 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
   std::vector<char> on_side(points.size(), 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < points.size(); ++i) {
-    const double radius =
-        std::max(options.min_support_radius_m,
-                 options.support_radius_per_m * (points[i] - first_centre).norm());
-    on_side[i] = samples.any_within(points[i], radius);
+    on_side[i] = samples.any_within(points[i], support_radius_m(points[i], first_centre, options));
   }
   for (size_t i = 0; i < points.size(); ++i) {
     if (on_side[i]) out.support.push_back(static_cast<int>(i));
@@ -526,8 +536,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   std::vector<DirectionGrid> direction_grids;
   for (auto& g : grids_of) direction_grids.push_back(std::move(*g));
   const auto support_radius = [&](const Eigen::Vector3d& x) {
-    return std::max(options.min_support_radius_m,
-                    options.support_radius_per_m * (x - centres.front()).norm());
+    return support_radius_m(x, centres.front(), options);
   };
 
 #pragma omp parallel for schedule(dynamic, 32)
@@ -593,8 +602,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
   PlaneMapPoints map = plane_map_points(points, result.kept, centres.front(), options);
   result.samples = std::move(map.samples);
   result.support = std::move(map.support);
-  result.ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.ms = ms_since(start);
   return result;
 }
 

@@ -607,14 +607,12 @@ struct QuadOrder {
   std::vector<float> near_m;  // each one's floor-plan distance from the point, increasing
 };
 
-QuadOrder quad_order(const Scene& scene, float x, float y) {
+QuadOrder quad_order(const Scene& scene, const Eigen::Vector2d& point) {
   std::vector<std::pair<float, int>> by_distance(scene.quads.size());
   for (size_t i = 0; i < scene.quads.size(); ++i) {
     const Quad& q = scene.quads[i];
-    const float len2 = q.ex * q.ex + q.ey * q.ey;
-    const float wx = x - q.p0x, wy = y - q.p0y;
-    const float u = len2 > 0.0f ? std::clamp((wx * q.ex + wy * q.ey) / len2, 0.0f, 1.0f) : 0.0f;
-    by_distance[i] = {std::hypot(wx - u * q.ex, wy - u * q.ey), static_cast<int>(i)};
+    const Eigen::Vector2d a(q.p0x, q.p0y), b(q.p0x + q.ex, q.p0y + q.ey);
+    by_distance[i] = {static_cast<float>(distance_to_segment(point, a, b)), static_cast<int>(i)};
   }
   std::sort(by_distance.begin(), by_distance.end());
   QuadOrder order;
@@ -641,7 +639,7 @@ inline Hit trace(const Scene& scene, const QuadOrder& order, float slack_m, floa
     hit.kind = kCeiling;
   }
   const Quad* quads = scene.quads.data();
-  const float plan_speed = std::sqrt(dx * dx + dy * dy);  // floor-plan distance per unit of t
+  const float plan_speed = std::hypot(dx, dy);  // floor-plan distance per unit of t
   const int n = static_cast<int>(order.index.size());
   for (int k = 0; k < n; ++k) {
     if (order.near_m[k] - slack_m > hit.t * plan_speed) break;
@@ -780,7 +778,7 @@ inline float sample_radiance(const Scene& scene, const QuadOrder& order, float s
   if (fx.floor_gloss > 0.0f && hit.kind == kFloor) {
     const float hx = ox + hit.t * dx, hy = oy + hit.t * dy;
     // The reflection starts at the floor hit, hit.t * |d_xy| farther from the order's point.
-    const float moved = hit.t * std::sqrt(dx * dx + dy * dy);
+    const float moved = hit.t * std::hypot(dx, dy);
     const Hit mirrored = trace<kRound>(scene, order, slack_m + moved, hx, hy, 0.0f, dx, dy, -dz);
     v += fx.floor_gloss *
          shade<kRound>(scene, mirrored, hx, hy, 0.0f, dx, dy, -dz, nullptr, fx, hit.t);
@@ -959,12 +957,16 @@ cv::Mat Renderer::Impl::radiance(const Rigid3d& world_from_robot, double exposur
     origins.push_back(std::move(o));
   }
 
-  // The quads ordered from the pose's camera centre; the blur's sub-poses lie within half the
-  // blur of it (plus a millimetre for rounding).
-  const Eigen::Vector3d centre = (world_from_robot * calib.mount.robot_from_cam()).translation;
-  const QuadOrder order =
-      quad_order(frame, static_cast<float>(centre.x()), static_cast<float>(centre.y()));
-  const float order_slack = static_cast<float>(0.5 * options.motion_blur_m + 1e-3);
+  // The quads ordered from the pose's camera centre; the slack covers the blur's sub-poses (plus
+  // a millimetre for rounding).
+  const Eigen::Vector2d centre =
+      (world_from_robot * calib.mount.robot_from_cam()).translation.head<2>();
+  const QuadOrder order = quad_order(frame, centre);
+  float order_slack = 1e-3f;
+  for (const Origin& o : origins) {
+    order_slack = std::max(order_slack,
+                           static_cast<float>((Eigen::Vector2d(o.x, o.y) - centre).norm()) + 1e-3f);
+  }
   cv::Mat out(cam.height_px(), cam.width_px(), CV_32FC1, cv::Scalar(0));
   const float gain = static_cast<float>(255.0 * options.exposure * exposure_factor / traces);
   const Eigen::Vector3f* ray_data = rays.data();

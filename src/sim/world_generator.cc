@@ -246,124 +246,148 @@ bool overlaps(const Rect& a, const Rect& b, double margin) {
          a.lo.y() < b.hi.y() + margin && b.lo.y() < a.hi.y() + margin;
 }
 
-// A building floor (WorldGeneratorOptions::building_length_m): runs along y joined at alternate
-// ends, cross passages, rooms and side corridors, laid out as open rectangles of a FloorPlan. The
-// start is at the origin heading +y, the start end wall `behind` metres back.
-Layout building_layout(Rng& rng, double behind, double goal_back, const WorldGeneratorOptions& o,
-                       GeneratedWorld* g) {
-  const auto draw = [&](double lo, double hi) { return dm(rng.uniform(lo, hi)); };
-  // Runs of the same length between the connectors' centrelines y = 0 and y = run, as many as
-  // bring the main corridor near the wanted length.
-  const double spacing_mean = 10.0;
-  double run = std::round(rng.uniform(25.0, 45.0));
-  const int n = std::max(1, static_cast<int>(std::lround((o.building_length_m + spacing_mean) /
-                                                         (run + spacing_mean))));
-  run = std::clamp(std::round((o.building_length_m - (n - 1) * spacing_mean) / n), 25.0, 45.0);
-  std::vector<double> xs = {0.0}, widths = {draw(1.8, 2.6)};
-  for (int i = 1; i < n; ++i) {
-    xs.push_back(dm(xs.back() + rng.uniform(9.0, 11.0)));
-    widths.push_back(draw(1.8, 2.6));
+// A building's parallel runs: centrelines x = xs[i] from the connectors' centreline y = 0 to
+// y = run, each of its width.
+struct Runs {
+  std::vector<double> xs, widths;
+  double run = 0.0;
+  int n() const { return static_cast<int>(xs.size()); }
+  // Run i's cross-section over [y_lo, y_hi]: where a passage or a side corridor meets it.
+  Rect band(int i, double y_lo, double y_hi) const {
+    return rect_of({dm(xs[i] - 0.5 * widths[i]), dm(y_lo)},
+                   {dm(xs[i] + 0.5 * widths[i]), dm(y_hi)});
   }
-  Layout l;
-  std::vector<Rect> open;
+};
+
+// Runs of the same length, as many as bring the main corridor near the wanted length.
+Runs draw_runs(Rng& rng, const WorldGeneratorOptions& o) {
+  const auto draw = [&](double lo, double hi) { return dm(rng.uniform(lo, hi)); };
+  const double spacing_mean = 10.0;
+  Runs r;
+  r.run = std::round(rng.uniform(25.0, 45.0));
+  const int n = std::max(1, static_cast<int>(std::lround((o.building_length_m + spacing_mean) /
+                                                         (r.run + spacing_mean))));
+  r.run = std::clamp(std::round((o.building_length_m - (n - 1) * spacing_mean) / n), 25.0, 45.0);
+  r.xs = {0.0};
+  r.widths = {draw(1.8, 2.6)};
+  for (int i = 1; i < n; ++i) {
+    r.xs.push_back(dm(r.xs.back() + rng.uniform(9.0, 11.0)));
+    r.widths.push_back(draw(1.8, 2.6));
+  }
+  return r;
+}
+
+// The runs and the connectors joining them at alternate ends into `open` and `l` (legs,
+// junctions, the goal), the start end wall `behind` metres back.
+void lay_main_corridor(const Runs& r, double behind, double goal_back, std::vector<Rect>* open,
+                       Layout* l, GeneratedWorld* g) {
+  const int n = r.n();
   const double dead_end = 1.0;  // the last run's end wall beyond its connector line
-  const double last_y = n % 2 == 1 ? run + dead_end : -dead_end;
+  const double last_y = n % 2 == 1 ? r.run + dead_end : -dead_end;
+  const auto connector_width = [&](int a, int b) { return std::min(r.widths[a], r.widths[b]); };
   for (int i = 0; i < n; ++i) {
     // Even runs go up (+y): the previous run joins at the bottom (y = 0), the next at the top
     // (y = run); odd runs go down: the previous joins at the top, the next at the bottom. A run
     // reaches half its connector's width past the connector's centreline; the first starts at
     // the start end wall, the last ends at its dead end.
-    const auto connector_width = [&](int a, int b) { return std::min(widths[a], widths[b]); };
     const double to_prev = i > 0 ? 0.5 * connector_width(i - 1, i) : 0.0;
     const double to_next = i + 1 < n ? 0.5 * connector_width(i, i + 1) : 0.0;
     const bool up = i % 2 == 0;
-    double bottom = 0.0, top = 0.0;
-    if (up) {
-      bottom = i == 0 ? -behind : -to_prev;
-      top = i + 1 < n ? run + to_next : last_y;
-    } else {
-      top = run + to_prev;
-      bottom = i + 1 < n ? -to_next : last_y;
-    }
-    const double h = 0.5 * widths[i];
-    open.push_back({{dm(xs[i] - h), dm(bottom)}, {dm(xs[i] + h), dm(top)}});
-    l.legs.push_back({{xs[i], up ? 0.0 : run}, {0.0, up ? 1.0 : -1.0}, run, widths[i]});
-    g->leg_lengths_m.push_back(run);
-    g->widths_m.push_back(widths[i]);
+    const double bottom = up ? (i == 0 ? -behind : -to_prev) : (i + 1 < n ? -to_next : last_y);
+    const double top = up ? (i + 1 < n ? r.run + to_next : last_y) : r.run + to_prev;
+    open->push_back(r.band(i, bottom, top));
+    l->legs.push_back({{r.xs[i], up ? 0.0 : r.run}, {0.0, up ? 1.0 : -1.0}, r.run, r.widths[i]});
+    g->leg_lengths_m.push_back(r.run);
+    g->widths_m.push_back(r.widths[i]);
     if (i + 1 == n) break;
-    const double cy = up ? run : 0.0, cw = connector_width(i, i + 1);
-    open.push_back({{xs[i], dm(cy - 0.5 * cw)}, {xs[i + 1], dm(cy + 0.5 * cw)}});
-    l.legs.push_back({{xs[i], cy}, {1.0, 0.0}, xs[i + 1] - xs[i], cw});
-    l.junctions.push_back(
-        rect_of({dm(xs[i] - h), dm(cy - 0.5 * cw)}, {dm(xs[i] + h), dm(cy + 0.5 * cw)}));
-    g->leg_lengths_m.push_back(xs[i + 1] - xs[i]);
+    const double cy = up ? r.run : 0.0, cw = connector_width(i, i + 1);
+    open->push_back({{r.xs[i], dm(cy - 0.5 * cw)}, {r.xs[i + 1], dm(cy + 0.5 * cw)}});
+    l->legs.push_back({{r.xs[i], cy}, {1.0, 0.0}, r.xs[i + 1] - r.xs[i], cw});
+    l->junctions.push_back(r.band(i, cy - 0.5 * cw, cy + 0.5 * cw));
+    g->leg_lengths_m.push_back(r.xs[i + 1] - r.xs[i]);
   }
-  const Eigen::Vector2d goal{xs.back(), last_y + (n % 2 == 1 ? -goal_back : goal_back)};
-  l.goals = {fine(goal)};
+  l->goals = {fine(Eigen::Vector2d{r.xs.back(), last_y + (n % 2 == 1 ? -goal_back : goal_back)})};
+}
 
-  // Between neighbouring runs: a cross passage (two gaps in three) and 1-3 rooms, apart from
-  // each other, the connectors and the start by half a metre.
-  for (int i = 0; i + 1 < n; ++i) {
-    const double gap_lo = xs[i] + 0.5 * widths[i], gap_hi = xs[i + 1] - 0.5 * widths[i + 1];
-    std::vector<Rect> taken = {{{gap_lo, -1e9}, {gap_hi, 3.0}},
-                               {{gap_lo, run - 3.0}, {gap_hi, 1e9}}};
-    if (rng.chance(2.0 / 3.0)) {
-      const double w = draw(1.6, 2.2), y = draw(6.0, run - 6.0);
-      const Rect passage{{gap_lo, dm(y - 0.5 * w)}, {gap_hi, dm(y + 0.5 * w)}};
-      open.push_back(passage);
-      taken.push_back(passage);
-      l.legs.push_back({{gap_lo, y}, {1.0, 0.0}, gap_hi - gap_lo, w});
-      l.junctions.push_back(
-          rect_of({xs[i] - 0.5 * widths[i], passage.lo.y()}, {gap_lo, passage.hi.y()}));
-      l.junctions.push_back(
-          rect_of({gap_hi, passage.lo.y()}, {xs[i + 1] + 0.5 * widths[i + 1], passage.hi.y()}));
-      ++g->junctions;
-    }
-    const int rooms = rng.integer(1, 3);
-    for (int r = 0; r < rooms; ++r) {
-      for (int attempt = 0; attempt < 20; ++attempt) {
-        const double along = draw(3.0, 5.0), depth = draw(3.0, 4.0), door = draw(1.0, 1.2);
-        const double y0 = draw(0.0, run - along);
-        const bool on_left_run = rng.chance(0.5);  // opens on run i (else on run i + 1)
-        const double wall = on_left_run ? gap_lo : gap_hi;
-        const double sign = on_left_run ? 1.0 : -1.0;
-        const double inner = dm(wall + sign * kRoomWallM), outer = dm(inner + sign * depth);
-        const Rect room = rect_of({inner, y0}, {outer, dm(y0 + along)});
-        // Half a metre of solid left before the other run.
-        bool free = on_left_run ? room.hi.x() <= gap_hi - 0.5 : room.lo.x() >= gap_lo + 0.5;
-        for (const Rect& t : taken) free = free && !overlaps(room, t, 0.5);
-        if (!free) continue;
-        const double yd = draw(y0 + 0.3, y0 + along - 0.3 - door);
-        open.push_back(room);
-        open.push_back(rect_of({wall, yd}, {inner, dm(yd + door)}));
-        taken.push_back(room);
-        ++g->rooms;
-        break;
-      }
+// Between runs i and i + 1: a cross passage (two gaps in three) and 1-3 rooms, apart from each
+// other and the connectors by half a metre.
+void furnish_gap(const Runs& r, int i, Rng& rng, std::vector<Rect>* open, Layout* l,
+                 GeneratedWorld* g) {
+  const auto draw = [&](double lo, double hi) { return dm(rng.uniform(lo, hi)); };
+  const double gap_lo = r.xs[i] + 0.5 * r.widths[i], gap_hi = r.xs[i + 1] - 0.5 * r.widths[i + 1];
+  std::vector<Rect> taken = {{{gap_lo, -1e9}, {gap_hi, 3.0}},
+                             {{gap_lo, r.run - 3.0}, {gap_hi, 1e9}}};
+  if (rng.chance(2.0 / 3.0)) {
+    const double w = draw(1.6, 2.2), y = draw(6.0, r.run - 6.0);
+    const Rect passage{{gap_lo, dm(y - 0.5 * w)}, {gap_hi, dm(y + 0.5 * w)}};
+    open->push_back(passage);
+    taken.push_back(passage);
+    l->legs.push_back({{gap_lo, y}, {1.0, 0.0}, gap_hi - gap_lo, w});
+    l->junctions.push_back(r.band(i, passage.lo.y(), passage.hi.y()));
+    l->junctions.push_back(r.band(i + 1, passage.lo.y(), passage.hi.y()));
+    ++g->junctions;
+  }
+  const int rooms = rng.integer(1, 3);
+  for (int k = 0; k < rooms; ++k) {
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      const double along = draw(3.0, 5.0), depth = draw(3.0, 4.0), door = draw(1.0, 1.2);
+      const double y0 = draw(0.0, r.run - along);
+      const bool on_left_run = rng.chance(0.5);  // opens on run i (else on run i + 1)
+      const double wall = on_left_run ? gap_lo : gap_hi;
+      const double sign = on_left_run ? 1.0 : -1.0;
+      const double inner = dm(wall + sign * kRoomWallM), outer = dm(inner + sign * depth);
+      const Rect room = rect_of({inner, y0}, {outer, dm(y0 + along)});
+      // Half a metre of solid left before the other run.
+      bool free = on_left_run ? room.hi.x() <= gap_hi - 0.5 : room.lo.x() >= gap_lo + 0.5;
+      for (const Rect& t : taken) free = free && !overlaps(room, t, 0.5);
+      if (!free) continue;
+      const double yd = draw(y0 + 0.3, y0 + along - 0.3 - door);
+      open->push_back(room);
+      open->push_back(rect_of({wall, yd}, {inner, dm(yd + door)}));
+      taken.push_back(room);
+      ++g->rooms;
+      break;
     }
   }
-  // Dead-end side corridors off the outer side of the first and the last run.
+}
+
+// 1-2 dead-end side corridors off the outer side of the first or the last run.
+void add_side_corridors(const Runs& r, Rng& rng, std::vector<Rect>* open, Layout* l,
+                        GeneratedWorld* g) {
+  const auto draw = [&](double lo, double hi) { return dm(rng.uniform(lo, hi)); };
+  const int n = r.n();
   const int sides = rng.integer(1, 2);
   std::vector<std::pair<int, double>> side_at;  // (run, y) of those placed
   for (int k = 0; k < sides; ++k) {
     const bool first = n == 1 || rng.chance(0.5);
     const int i = first ? 0 : n - 1;
     const double sign = first ? -1.0 : 1.0;
-    const double length = draw(3.0, 6.0), w = draw(1.6, 2.2), y = draw(5.0, run - 5.0);
+    const double length = draw(3.0, 6.0), w = draw(1.6, 2.2), y = draw(5.0, r.run - 5.0);
     bool apart = true;  // from another one on the same run
     for (const auto& [ri, yi] : side_at) apart = apart && (ri != i || std::abs(yi - y) >= 4.0);
     if (!apart) continue;
     side_at.emplace_back(i, y);
-    const double face = dm(xs[i] + sign * 0.5 * widths[i]);
-    open.push_back(rect_of({face, dm(y - 0.5 * w)}, {dm(face + sign * length), dm(y + 0.5 * w)}));
-    l.legs.push_back({{face, y}, {sign, 0.0}, length, w});
-    l.junctions.push_back(rect_of({xs[i] - 0.5 * widths[i], dm(y - 0.5 * w)},
-                                  {xs[i] + 0.5 * widths[i], dm(y + 0.5 * w)}));
+    const double face = dm(r.xs[i] + sign * 0.5 * r.widths[i]);
+    open->push_back(rect_of({face, dm(y - 0.5 * w)}, {dm(face + sign * length), dm(y + 0.5 * w)}));
+    l->legs.push_back({{face, y}, {sign, 0.0}, length, w});
+    l->junctions.push_back(r.band(i, y - 0.5 * w, y + 0.5 * w));
     ++g->junctions;
   }
+}
 
+// A building floor (WorldGeneratorOptions::building_length_m): runs along y joined at alternate
+// ends, cross passages, rooms and side corridors, laid out as open rectangles of a FloorPlan. The
+// start is at the origin heading +y, the start end wall `behind` metres back.
+Layout building_layout(Rng& rng, double behind, double goal_back, const WorldGeneratorOptions& o,
+                       GeneratedWorld* g) {
+  const Runs runs = draw_runs(rng, o);
+  Layout l;
+  std::vector<Rect> open;
+  lay_main_corridor(runs, behind, goal_back, &open, &l, g);
+  for (int i = 0; i + 1 < runs.n(); ++i) furnish_gap(runs, i, rng, &open, &l, g);
+  add_side_corridors(runs, rng, &open, &l, g);
   FloorPlan plan({-kBuildingPadM, -kBuildingPadM},
-                 {dm(xs.back() + kBuildingPadM), run + kBuildingPadM});
+                 {dm(runs.xs.back() + kBuildingPadM), runs.run + kBuildingPadM});
   for (const Rect& r : open) plan.open(r);
   l.walls = plan.walls();
   return l;
