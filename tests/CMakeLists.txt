@@ -61,6 +61,7 @@ omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
+  navigation/local_path_test.cc
   DEPS omninav::navigation LABELS unit_asan)
 omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
   DEPS omninav::pipeline LABELS unit)
@@ -90,7 +91,7 @@ omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
   DEPS omninav::mapping LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
   mapping/fused_cloud_test.cc
-  mapping/method_test.cc
+  mapping/method_test.cc mapping/moving_obstacles_test.cc
   DEPS omninav::mapping LABELS unit)
 
 # The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).

@@ -26,6 +26,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   options->path_check_sees_points = false;
   options->free_path_ahead = false;
   options->decide_without_motion = false;
+  options->remember_moving_images = 0;
   options->decide_with_map = false;
   PipelineOptions& p = options->pipeline;
   p.unmeasured_floor_edges = false;

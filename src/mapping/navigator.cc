@@ -30,6 +30,9 @@ void NavigatorOptions::check() const {
   }
   if (max_path_checks < 1)
     throw_input_error("navigator options", 0, "max_path_checks", "must be >= 1");
+  if (remember_moving_images < 0)
+    throw_input_error("navigator options", 0, "remember_moving_images", "must be >= 0");
+  moving.check();
   if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
     throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
   }
@@ -38,6 +41,7 @@ void NavigatorOptions::check() const {
   if (goal && !(goal->radius_m > 0.0))
     throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
   goal_heading.check();
+  local_path_options.check();
   if (!(map_edge_voxel_m > 0.0))
     throw_input_error("navigator options", 0, "map_edge_voxel_m", "must be > 0");
   if (!(map_plane_voxel_m > 0.0))
@@ -62,6 +66,8 @@ std::string to_string(DecidedBy rule) {
       return "fixed_turn";
     case DecidedBy::kFreePath:
       return "free_path";
+    case DecidedBy::kLocalPath:
+      return "local_path";
   }
   return "unknown";
 }
@@ -125,14 +131,20 @@ const StopRecord& Navigator::step(Robot& robot) {
   rec.index = static_cast<int>(stops_.size());
   rec.first_capture = captures_ + 1;
   cv::Mat first = capture(robot, &rec);
-  if (options_.check_path_before_leg) look_before_leg(robot, &first, &rec);
+  // A local path's stretch is looked at as it was planned: the plane samples' false planes are
+  // not in its way.
+  const bool local = next_leg_m_.has_value();
+  rec.leg_length_m = next_leg_m_.value_or(options_.leg_length_m);
+  next_leg_m_.reset();
+  if (options_.check_path_before_leg)
+    look_before_leg(robot, rec.leg_length_m, local ? seen_edges_ : seen_points_, &first, &rec);
   rec.start_estimate = pose_;
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
   // The leg is processed as its images arrive (LegStream): what is left after the last image
   // is the stop's latency.
   LegStream stream(calib_, robot_, options_.pipeline);
-  const Leg leg = drive_leg(robot, std::move(first), &rec, &stream);
+  const Leg leg = drive_leg(robot, rec.leg_length_m, std::move(first), &rec, &stream);
   const auto last_image_time = std::chrono::steady_clock::now();
   rec.leg_images = static_cast<int>(leg.images.size());
   const LegResult result = stream.finish(leg);
@@ -142,9 +154,14 @@ const StopRecord& Navigator::step(Robot& robot) {
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
   pose_ = rec.end_estimate;
+  observe_floor_boundary(last_floor, captures_, &rec);
   seen_points_.clear();
+  seen_edges_.clear();
   if (trusted) {
-    if (options_.path_check_sees_points) seen_points_ = result.floor_points;
+    if (options_.path_check_sees_points) {
+      seen_points_ = result.floor_points;
+      seen_edges_ = result.obstacle_edges;
+    }
     seen_points_heading_rad_ = rec.end_estimate.heading_rad;
     add_to_map(result, rec);
     if (options_.decide_with_map) decide_with_map(result, &rec);
@@ -165,7 +182,7 @@ FloorBoundary Navigator::last_floor_boundary(const Leg& leg, const LegResult& re
   return detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
 }
 
-double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) const {
+double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) {
   if (options_.goal) {
     const Eigen::Vector2d to_goal = options_.goal->position_m - rec->end_estimate.position_m;
     rec->goal_distance_m = to_goal.norm();
@@ -177,10 +194,24 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   const double wanted = rec->goal_bearing_rad.value_or(0.0);
   if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
     return turn;
-  const auto heading = free_heading_near(last_floor, wanted, rec->decision);
-  if (!heading) return turn;
-  rec->decided_by = DecidedBy::kFreePath;
-  return *heading;
+  if (const auto heading = free_heading_near(last_floor, wanted, rec->decision)) {
+    rec->decided_by = DecidedBy::kFreePath;
+    return *heading;
+  }
+  if (!options_.local_path) return turn;
+  const auto path = local_path_near(last_floor, wanted);
+  if (!path) return turn;
+  rec->decided_by = DecidedBy::kLocalPath;
+  next_leg_m_ = path->leg_m;
+  return path->heading_rad;
+}
+
+std::optional<LocalPath> Navigator::local_path_near(const FloorBoundary& fb,
+                                                    double wanted_rad) const {
+  const FloorView view{fb.bin_rad, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
+                       seen_points_now(seen_edges_)};
+  return plan_local_path(view, wanted_rad, robot_.radius_m + options_.path_margin_m,
+                         options_.leg_length_m, options_.local_path_options);
 }
 
 namespace {
@@ -204,14 +235,15 @@ std::optional<double> Navigator::free_heading_near(const FloorBoundary& fb, doub
   // boundary went unseen is filled from its neighbours (a wall's foot unseen over 25 deg next
   // to a door was filled 0.4 m too far, and the rule drove into the wall).
   const PathView view{fb, fb.seen_distance_m(options_.pipeline.unseen_floor_distance_m),
-                      seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
+                      seen_points_now(seen_points_),
+                      options_.pipeline.decision.empty_sector_max_points};
   const double step = options_.free_path_step_deg * kRadPerDeg;
   const double length = options_.leg_length_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 0; k * step <= M_PI_2 + 1e-9; ++k) {
     for (double side : {1.0, -1.0}) {
       const double heading = wrap_angle(wanted_rad + side * k * step);
-      const bool blind = !view.points.empty() &&
+      const bool blind = !seen_points_.empty() &&
                          std::abs(heading) < options_.free_path_blind_deg * kRadPerDeg &&
                          !in_empty_area(decision.empty_areas, heading);
       if (!blind && path_free(view, heading, length, half_width)) return heading;
@@ -237,7 +269,7 @@ double Navigator::decision_turn(const FloorBoundary& fb, StopRecord* rec) const 
   // No empty area after a leg that stopped early: away from what stopped it, the nearest heading
   // free of it (the next stop's look before the leg checks that heading in full).
   if (rec->early_stop && !fb.distance_m.empty()) {
-    const PathView view{fb, fb.seen_distance_m(kNoEvidence), seen_points_now(),
+    const PathView view{fb, fb.seen_distance_m(kNoEvidence), seen_points_now(seen_points_),
                         options_.pipeline.decision.empty_sector_max_points};
     const auto heading = nearest_free_heading(view, options_.path_scan_step_deg * kRadPerDeg,
                                               options_.leg_length_m + robot_.radius_m,
@@ -266,6 +298,9 @@ const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
   // A full turn's looks found no free path with the seen points: the next looks trust the images
   // alone (as without path_check_sees_points), or the robot would stay there for good.
   seen_points_.clear();
+  seen_edges_.clear();
+  moving_m_.clear();
+  moving_capture_.clear();
   rec.end_estimate = pose_;
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
@@ -322,13 +357,14 @@ double Navigator::to_arrival(double driven_m) const {
   return entry > driven_m ? entry - driven_m + 1e-3 : inf;
 }
 
-Leg Navigator::drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream* stream) {
+Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* rec,
+                         LegStream* stream) {
   Leg leg;
   const double start_odometry = robot.odometry_distance_m();
   std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
   stream->add(leg.images.back(), odometry_m.back());
-  const double spacing = options_.leg_length_m / (options_.images_per_leg - 1);
+  const double spacing = leg_m / (options_.images_per_leg - 1);
   const double half_width = robot_.radius_m + options_.path_margin_m;
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     // With a goal the step may end short, where the estimate arrives.
@@ -437,16 +473,48 @@ double Navigator::turn_in_place(Robot& robot, double angle_rad) {
   return turned;
 }
 
-std::vector<Eigen::Vector2d> Navigator::seen_points_now() const {
+std::vector<Eigen::Vector2d> Navigator::seen_points_now(
+    const std::vector<Eigen::Vector2d>& seen) const {
   const Eigen::Rotation2Dd now_from_seen(seen_points_heading_rad_ - pose_.heading_rad);
+  const Pose2 robot_from_map = pose_.inverse();
   std::vector<Eigen::Vector2d> points;
-  points.reserve(seen_points_.size());
-  for (const Eigen::Vector2d& p : seen_points_) points.push_back(now_from_seen * p);
+  points.reserve(seen.size() + moving_m_.size());
+  for (const Eigen::Vector2d& p : seen) points.push_back(now_from_seen * p);
+  for (const Eigen::Vector2d& p : moving_m_) points.push_back(robot_from_map * p);
   return points;
 }
 
-void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
-  const double length = options_.leg_length_m + robot_.radius_m;
+void Navigator::observe_floor_boundary(const FloorBoundary& fb, int capture, StopRecord* rec) {
+  const int keep = options_.remember_moving_images;
+  if (keep == 0) return;
+  size_t kept = 0;
+  for (size_t i = 0; i < moving_m_.size(); ++i) {
+    if (capture - moving_capture_[i] >= keep) continue;
+    moving_m_[kept] = moving_m_[i];
+    moving_capture_[kept++] = moving_capture_[i];
+  }
+  moving_m_.resize(kept);
+  moving_capture_.resize(kept);
+  // The same place: no leg since the last look (a turn in place keeps the position).
+  if ((pose_.position_m - last_look_pose_.position_m).norm() < 1e-9) {
+    const MovingObstacles moved = moving_obstacles(
+        last_look_, fb, wrap_angle(pose_.heading_rad - last_look_pose_.heading_rad),
+        options_.moving);
+    rec->moving_movers += moved.movers;
+    rec->moving_points += static_cast<int>(moved.points.size());
+    for (const Eigen::Vector2d& p : moved.points) {
+      moving_m_.push_back(pose_ * p);
+      moving_capture_.push_back(capture);
+    }
+  }
+  last_look_ = fb;
+  last_look_pose_ = pose_;
+}
+
+void Navigator::look_before_leg(Robot& robot, double leg_m,
+                                const std::vector<Eigen::Vector2d>& seen, cv::Mat* image,
+                                StopRecord* rec) {
+  const double length = leg_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
   const double step = options_.path_scan_step_deg * kRadPerDeg;
   // After max_path_checks turns the last image decides: drive if it shows the path free.
@@ -458,8 +526,9 @@ void Navigator::look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec) {
     }
     const FloorBoundary fb =
         detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
+    observe_floor_boundary(fb, captures_, rec);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
-                        seen_points_now(), options_.pipeline.decision.empty_sector_max_points};
+                        seen_points_now(seen), options_.pipeline.decision.empty_sector_max_points};
     rec->path_clear = path_free(view, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
     // The nearest heading whose path is free, either way; the fixed step when there is none.

@@ -10,6 +10,8 @@
 #include "geometry/rigid3.h"
 #include "mapping/fused_cloud.h"
 #include "mapping/goal_heading.h"
+#include "mapping/moving_obstacles.h"
+#include "navigation/local_path.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
 
@@ -56,6 +58,12 @@ struct NavigatorOptions {
   bool free_path_ahead = true;
   double free_path_step_deg = 5.0;
   double free_path_blind_deg = 15.0;
+  // Extension to the seeds: when free_path_ahead finds no straight path either, a path over the
+  // floor the last image shows (local_path.h: the seen floor, the seen points) to `reach_m` near
+  // the wanted direction, and the next leg is its first straight stretch (shorter than
+  // leg_length_m when the way on is a step aside: an S between clutter).
+  bool local_path = true;
+  LocalPathOptions local_path_options;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
@@ -65,6 +73,16 @@ struct NavigatorOptions {
   // boundary of its last image alone (it needs no motion), with the pose from odometry, instead of
   // turning the fixed step blind.
   bool decide_without_motion = true;
+  // Extension to the seeds, whose world stands still: the floor boundary of the leg's last image
+  // and of each look before the next leg (the same place, the robot turned in between, a stop's
+  // time later) are compared (moving_obstacles.h); what moved, and the way between where it was
+  // and where it is, is remembered for `remember_moving_images` images (placed in the map frame
+  // by the estimated pose) and the path checks (before the leg and the free path after it) see
+  // it, beyond the decision's empty-sector tolerance. A person pacing across the corridor is at
+  // one place in each image: its whole way is what the robot must not drive into, not the place
+  // it happens to stand in when the robot looks. 0: off.
+  int remember_moving_images = 40;
+  MovingObstacleOptions moving;
   // Goal-directed navigation (extension to the seeds, which explore): the goal in the navigator's
   // own map frame (the start pose is the origin, x forward) and its radius. Unset: explore.
   struct Goal {
@@ -114,6 +132,7 @@ enum class DecidedBy {
   kEarlyStop,  // the leg stopped early, no empty area: the nearest heading free of what stopped it
   kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
   kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
+  kLocalPath,  // local_path: no straight path either: the first stretch of a path round
 };
 std::string to_string(DecidedBy rule);
 
@@ -136,7 +155,8 @@ struct StopRecord {
   // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
   bool early_stop = false;
   int early_stop_capture = 0;
-  int leg_images = 0;  // the images the leg was processed with
+  int leg_images = 0;         // the images the leg was processed with
+  double leg_length_m = 0.0;  // the leg commanded (leg_length_m, or a local path's stretch)
   // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
   // the estimated end pose.
   std::optional<double> goal_bearing_rad;
@@ -152,6 +172,9 @@ struct StopRecord {
   int edge_pixels = 0, edges_refollowed = 0;
   int floor_triangles_refuted = 0;     // LegResult::floor_triangles
   int floor_boundary_edge_points = 0;  // seed 000 Fig. 16 (LegResult)
+  // Moving obstacles (NavigatorOptions::remember_moving_images) found at this stop, and the
+  // points remembered of them.
+  int moving_movers = 0, moving_points = 0;
   double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
   // From the leg's last image to the turn commanded: what the robot waits at the stop (the
   // leg's processing, the decision and the navigator's rules after it).
@@ -203,15 +226,17 @@ class Navigator {
   double read_odometry(Robot& robot, double previous_m, double commanded_m, StopRecord* rec) const;
   // Rotates in place and keeps the estimate's heading by the odometry's rotation; returns it.
   double turn_in_place(Robot& robot, double angle_rad);
-  // Look before driving (check_path_before_leg): until the leg's path is seen free in `*image`,
-  // turns to the nearest free heading and captures again. Fills the record's path fields.
-  void look_before_leg(Robot& robot, cv::Mat* image, StopRecord* rec);
+  // Look before driving (check_path_before_leg): until the path of a leg `leg_m` long is seen
+  // free in `*image` and among the `seen` points (seen_points_ or seen_edges_), turns to the
+  // nearest free heading and captures again. Fills the record's path fields.
+  void look_before_leg(Robot& robot, double leg_m, const std::vector<Eigen::Vector2d>& seen,
+                       cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
   // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump
   // fields.
-  Leg drive_leg(Robot& robot, cv::Mat first, StopRecord* rec, LegStream* stream);
+  Leg drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* rec, LegStream* stream);
   // With a goal: the distance still to drive along the leg, from `driven_m` since its start,
   // until the estimate lies goal_arrival_margin_m inside the goal's radius; +inf when the leg's
   // line does not get there (or has passed it).
@@ -230,16 +255,28 @@ class Navigator {
   void decide_from_floor_boundary(const FloorBoundary& last_floor, StopRecord* rec) const;
   // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
   // free path).
-  double choose_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
+  double choose_turn(const FloorBoundary& last_floor, StopRecord* rec);
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
   double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept
   // path the last image's floor boundary and the seen points show free; nullopt when none is.
   std::optional<double> free_heading_near(const FloorBoundary& last_floor, double wanted_rad,
                                           const HeadingDecision& decision) const;
-  // The seen points (path_check_sees_points) in the robot frame at the current estimated pose
-  // (turned since they were seen); none when the option is off.
-  std::vector<Eigen::Vector2d> seen_points_now() const;
+  // local_path: the first stretch of a path round to `wanted_rad` over the last image's floor
+  // (its boundary, the trusted leg's edges standing in the way, the moving obstacles: not the
+  // plane samples, whose false planes across a way the decision's sector tolerance absorbs and
+  // a path's cells would not).
+  std::optional<LocalPath> local_path_near(const FloorBoundary& last_floor,
+                                           double wanted_rad) const;
+  // The seen points (path_check_sees_points: `seen`, seen_points_ or seen_edges_) in the robot
+  // frame at the current estimated pose (turned since they were seen), and the moving obstacles
+  // remembered (remember_moving_images); none when the options are off.
+  std::vector<Eigen::Vector2d> seen_points_now(const std::vector<Eigen::Vector2d>& seen) const;
+  // The floor boundary `fb` of image `capture`, seen at the current estimate: compared with the
+  // last one when that was seen at the same place (remember_moving_images), the moving
+  // obstacles found are remembered (and counted in `rec`); the images older than
+  // remember_moving_images forgotten.
+  void observe_floor_boundary(const FloorBoundary& fb, int capture, StopRecord* rec);
 
   Calibration calib_;
   RobotGeometry robot_;
@@ -251,8 +288,17 @@ class Navigator {
   // The last trusted leg's decision points (path_check_sees_points), robot frame at the end of
   // that leg, whose estimated heading was `seen_points_heading_rad_`.
   std::vector<Eigen::Vector2d> seen_points_;
+  std::vector<Eigen::Vector2d> seen_edges_;  // ... of them, the edges standing in the way
   double seen_points_heading_rad_ = 0.0;
+  // remember_moving_images: the last floor boundary observed and where (map frame), and the
+  // moving obstacles' points in the map frame with the image that found them.
+  FloorBoundary last_look_;
+  Pose2 last_look_pose_;
+  std::vector<Eigen::Vector2d> moving_m_;
+  std::vector<int> moving_capture_;
   cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
+  // The next leg's length: leg_length_m, or a local path's first stretch (local_path).
+  std::optional<double> next_leg_m_;
 };
 
 }  // namespace omninav

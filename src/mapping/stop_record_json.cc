@@ -28,7 +28,7 @@ constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::k
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
 constexpr std::array kDecidedBy = {
     DecidedBy::kPlanes,    DecidedBy::kFloorBoundary, DecidedBy::kPathCheck, DecidedBy::kGoal,
-    DecidedBy::kEarlyStop, DecidedBy::kFixedTurn,     DecidedBy::kFreePath};
+    DecidedBy::kEarlyStop, DecidedBy::kFixedTurn,     DecidedBy::kFreePath,  DecidedBy::kLocalPath};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
 
@@ -149,6 +149,7 @@ json stop_record_json(const StopRecord& r) {
       {"decided_by", to_string(r.decided_by)},
       {"early_stop",
        {{"stopped", r.early_stop}, {"image", r.early_stop_capture}, {"leg_images", r.leg_images}}},
+      {"leg_length_m", r.leg_length_m},
       {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
                                          {"distance_m", r.goal_distance_m},
                                          {"arrived", r.arrived}}
@@ -161,6 +162,7 @@ json stop_record_json(const StopRecord& r) {
       {"kept_triangles", r.kept_triangles},
       {"floor_boundary_edge_points", r.floor_boundary_edge_points},
       {"edge_pixels", {{"detected", r.edge_pixels}, {"refollowed", r.edges_refollowed}}},
+      {"moving_obstacles", {{"movers", r.moving_movers}, {"points", r.moving_points}}},
       {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
       {"image_events", image_events_json(r)},
       {"odometry_events", odometry_events_json(r)},
@@ -190,6 +192,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.early_stop = boolean(early, "stopped");
   r.early_stop_capture = integer(early, "image");
   r.leg_images = integer(early, "leg_images");
+  r.leg_length_m = number(doc, "leg_length_m");
   const json& goal = field(doc, "goal");
   if (!goal.is_null()) {
     r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
@@ -205,6 +208,8 @@ StopRecord stop_record_from_json(const json& doc) {
   r.floor_boundary_edge_points = integer(doc, "floor_boundary_edge_points");
   r.edge_pixels = integer(field(doc, "edge_pixels"), "detected");
   r.edges_refollowed = integer(field(doc, "edge_pixels"), "refollowed");
+  r.moving_movers = integer(field(doc, "moving_obstacles"), "movers");
+  r.moving_points = integer(field(doc, "moving_obstacles"), "points");
   const json& images = field(doc, "images");
   r.first_capture = integer(images, "first");
   r.last_capture = integer(images, "last");

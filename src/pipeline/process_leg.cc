@@ -350,10 +350,10 @@ LegResult LegStream::finish(const Leg& leg) {
       for (const Eigen::Vector3d& p : obstacles.samples) add(p);
     }
     if (options.edge_points_in_decision) {
-      const std::vector<Eigen::Vector2d> blocking =
-          edge_obstacle_points(result.edges, robot_from_cam0, options);
-      result.obstacle_edge_points = static_cast<int>(blocking.size());
-      result.floor_points.insert(result.floor_points.end(), blocking.begin(), blocking.end());
+      result.obstacle_edges = edge_obstacle_points(result.edges, robot_from_cam0, options);
+      result.obstacle_edge_points = static_cast<int>(result.obstacle_edges.size());
+      result.floor_points.insert(result.floor_points.end(), result.obstacle_edges.begin(),
+                                 result.obstacle_edges.end());
     }
     if (!leg.images[last].empty()) {
       result.floor_boundary =

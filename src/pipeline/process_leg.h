@@ -97,6 +97,9 @@ struct LegResult {
       floor_points;              // plane points on the floor, robot frame at the last image, metres
   int floor_edge_points = 0;     // plane points from unmeasured floor edges
   int obstacle_edge_points = 0;  // edge points in the decision (edge_points_in_decision)
+  // ... those points themselves (in floor_points too), robot frame at the last image: measured
+  // edges standing in the way (a table top's edge, a chair's seat), without the plane samples.
+  std::vector<Eigen::Vector2d> obstacle_edges;
   int floor_triangles = 0;  // kept triangles on the floor seen past (markings: not in the decision)
   // Measured edge points on the floor's boundary (seed 000 Fig. 16): within
   // floor_triangle_height_m of the floor, where something stands on the textureless floor.

@@ -578,7 +578,8 @@ void place_clutter(World& w, const Layout& layout, double length_m, Rng& rng,
         table.center = centre;
         w.tables.push_back(table);
       }
-      if (shortest_free_path_m(w, w.start.position_m, w.robot_radius_m, o.path_cell_m)) break;
+      if (shortest_free_path_m(w, w.start.position_m, 0.5 * o.min_clutter_passage_m, o.path_cell_m))
+        break;
       if (kind <= 1) {
         w.cylinders.pop_back();
       } else {
@@ -601,14 +602,14 @@ void add_swept_way(World& world, const Person& person) {
   }
 }
 
-// Whether a robot can still reach a goal when the ways of the people placed and of `person` are
-// all taken at once.
-bool passable_with(const World& w, const Person& person, double cell_m) {
+// Whether a robot can still reach a goal through passages `passage_m` wide when the ways of the
+// people placed and of `person` are all taken at once.
+bool passable_with(const World& w, const Person& person, double passage_m, double cell_m) {
   World blocked = w;
   blocked.people.clear();
   for (const Person& placed : w.people) add_swept_way(blocked, placed);
   add_swept_way(blocked, person);
-  return shortest_free_path_m(blocked, w.start.position_m, w.robot_radius_m, cell_m).has_value();
+  return shortest_free_path_m(blocked, w.start.position_m, 0.5 * passage_m, cell_m).has_value();
 }
 
 // People (WorldGeneratorOptions::people) walking across the corridor from one wall (0.1 m short
@@ -635,7 +636,7 @@ void place_people(World& w, const Layout& layout, Rng& rng, const WorldGenerator
       const bool clear =
           segment_is_clear(person.path[0], person.path[1], obstacles, person.radius_m) &&
           distance_to_segment(w.start.position_m, person.path[0], person.path[1]) >= 1.5 &&
-          passable_with(w, person, o.path_cell_m);
+          passable_with(w, person, o.min_clutter_passage_m, o.path_cell_m);
       if (!clear) continue;
       w.people.push_back(person);
       break;
@@ -697,6 +698,8 @@ void WorldGeneratorOptions::check() const {
           "factor and advance must be > 0, margin >= 0");
   require(path_cell_m > 0 && path_cell_m <= 0.2, "path_cell_m", "must be in (0, 0.2]");
   require(clutter_per_10m >= 0 && clutter_per_10m <= 20, "clutter_per_10m", "must be in [0, 20]");
+  require(min_clutter_passage_m >= 2 * robot_radius_m, "min_clutter_passage_m",
+          "must be at least the robot's diameter");
   require(building_length_m == 0.0 || (building_length_m >= 25.0 && building_length_m <= 2000.0),
           "building_length_m", "must be 0 (corridors) or in [25, 2000]");
   require(people >= 0 && people <= static_cast<int>(kMaxPeople), "people",

@@ -86,13 +86,18 @@ struct WorldGeneratorOptions {
   // +-20 deg) or a chair (a table 0.40-0.50 m square, 0.45 m, legs r 0.015 m), in equal shares,
   // anywhere across a leg, inside the walls, min_box_start_distance_m from the start and clear of
   // the goal disks by 0.3 m. An obstacle is kept only if shortest_free_path_m still finds a path
-  // to a goal (otherwise redrawn, at most 50 draws each). Drawn from a stream of their own, so
-  // the rest of the world is the one drawn without them.
+  // to a goal for a disk min_clutter_passage_m wide (otherwise redrawn, at most 50 draws each).
+  // Drawn from a stream of their own, so the rest of the world is the one drawn without them.
   double clutter_per_10m = 0.0;
+  // The narrowest passage the clutter and the people's ways leave on the way to a goal: the
+  // robot's diameter and 0.15 m a side (a gap the robot fits through only to the centimetre is
+  // no way for a robot that sees its surroundings to a few centimetres).
+  double min_clutter_passage_m = 1.0;
   // People (`--people N`): N people walking across a random leg from wall to wall (0.1 m from
   // each), speed 0.5-1.4 m/s, radius 0.2-0.3 m, height 1.5-1.85 m, albedo 0.3-0.6, a random
   // start along their way; their way keeps its radius from every static obstacle and 1.5 m from
-  // the start (at most 50 draws each; a person with no such way is left out).
+  // the start, and the ways of all people taken at once leave min_clutter_passage_m to a goal
+  // (at most 50 draws each; a person with no such way is left out).
   int people = 0;
   // false (`--no-wall-features`): no doors, posters or baseboards, plain walls (drawn and then
   // dropped, so the rest of the world is unchanged).

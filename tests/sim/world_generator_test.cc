@@ -513,9 +513,12 @@ TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
     cylinders += static_cast<int>(w.cylinders.size());
     tables += static_cast<int>(w.tables.size());
     people += static_cast<int>(w.people.size());
-    // A free path to a goal, the start clear, the people's ways clear of the start.
+    // A free path to a goal, the start clear, the people's ways clear of the start; the path
+    // through passages min_clutter_passage_m wide, not only the robot's width.
     const auto path = shortest_free_path_m(w, w.start.position_m, w.robot_radius_m);
     ASSERT_TRUE(path.has_value());
+    EXPECT_TRUE(shortest_free_path_m(w, w.start.position_m, 0.5 * cluttered.min_clutter_passage_m)
+                    .has_value());
     EXPECT_NEAR(*path, g.shortest_path_m, 1e-9);
     EXPECT_GE(g.shortest_path_m, base.shortest_path_m - 1e-9);
     EXPECT_GT(clearance_m(w, w.start.position_m), w.robot_radius_m);
@@ -524,7 +527,8 @@ TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
       EXPECT_GT(clearance_m(w, p.path[0]), p.radius_m);
       EXPECT_GT(clearance_m(w, p.path[1]), p.radius_m);
     }
-    // Every person's whole way taken at once still leaves a path to a goal (a lane beside them).
+    // Every person's whole way taken at once still leaves a path to a goal (a lane beside them)
+    // through passages min_clutter_passage_m wide.
     World ways_taken = w;
     ways_taken.people.clear();
     for (const Person& p : w.people) {
@@ -532,7 +536,9 @@ TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
         ways_taken.cylinders.push_back(
             {p.path[0] + t * (p.path[1] - p.path[0]), p.radius_m, 1.0, 0.5});
     }
-    EXPECT_TRUE(shortest_free_path_m(ways_taken, w.start.position_m, w.robot_radius_m).has_value());
+    EXPECT_TRUE(
+        shortest_free_path_m(ways_taken, w.start.position_m, 0.5 * cluttered.min_clutter_passage_m)
+            .has_value());
     // The file reads back to the same world.
     const World back = parsed(w);
     EXPECT_EQ(world_to_yaml(back), world_to_yaml(w));
@@ -550,12 +556,18 @@ TEST(WorldGenerator, ClutterPeopleAndPlainWalls) {
   }
   EXPECT_GT(cylinders, 0);
   EXPECT_GT(tables, 0);
-  EXPECT_EQ(people, 2 * 9);  // every corridor has room for someone to cross it
+  // Most corridors have room for two people to cross them beside 3 obstacles per 10 m and the
+  // 1 m passages (a person with no such way is left out: 15 of 18 here).
+  EXPECT_GE(people, 2 * 9 * 3 / 4);
+  EXPECT_LE(people, 2 * 9);
   WorldGeneratorOptions bad;
   bad.clutter_per_10m = -1.0;
   EXPECT_THROW(generate_world(0, 5, bad), InputError);
   bad = {};
   bad.people = 1000;
+  EXPECT_THROW(generate_world(0, 5, bad), InputError);
+  bad = {};
+  bad.min_clutter_passage_m = 0.4;  // narrower than the robot
   EXPECT_THROW(generate_world(0, 5, bad), InputError);
 }
 
