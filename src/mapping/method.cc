@@ -25,6 +25,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   options->early_stop = false;
   options->path_check_sees_points = false;
   options->free_path_ahead = false;
+  options->local_path = false;
   options->decide_without_motion = false;
   options->remember_moving_images = 0;
   options->decide_with_map = false;

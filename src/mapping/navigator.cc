@@ -33,6 +33,7 @@ void NavigatorOptions::check() const {
   if (remember_moving_images < 0)
     throw_input_error("navigator options", 0, "remember_moving_images", "must be >= 0");
   moving.check();
+  raised_edges.check();
   if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
     throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
   }
@@ -365,7 +366,9 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
   leg.images.push_back(std::move(first));
   stream->add(leg.images.back(), odometry_m.back());
   const double spacing = leg_m / (options_.images_per_leg - 1);
-  const double half_width = robot_.radius_m + options_.path_margin_m;
+  FloorBoundary previous;  // the last image's (early_stop with raised_edges)
+  if (options_.early_stop && options_.raised_edges.enabled && !leg.images.back().empty())
+    previous = detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     // With a goal the step may end short, where the estimate arrives.
     const double step = std::min(spacing, to_arrival(odometry_m.back()));
@@ -385,10 +388,8 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
       }
     }
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
-      const FloorBoundary fb =
-          detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
-      const PathView view{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
-      if (!path_free(view, 0.0, left * spacing + robot_.radius_m, half_width)) {
+      const double step_m = odometry_m.back() - odometry_m[odometry_m.size() - 2];
+      if (path_entered(leg.images.back(), left * spacing, step_m, &previous, rec)) {
         rec->early_stop = true;
         rec->early_stop_capture = captures_;
         break;
@@ -398,6 +399,22 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
   rec->odometry_distance_m = odometry_m.back();
   if (rec->odometry_distance_m > kMinOdometryDistanceM) leg.odometry_m = std::move(odometry_m);
   return leg;
+}
+
+bool Navigator::path_entered(const cv::Mat& image, double ahead_m, double step_m,
+                             FloorBoundary* previous, StopRecord* rec) const {
+  FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
+  const double length = ahead_m + robot_.radius_m;
+  const double half_width = robot_.radius_m + options_.path_margin_m;
+  const PathView seen{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
+  bool entered = !path_free(seen, 0.0, length, half_width);
+  if (!entered && options_.raised_edges.enabled) {
+    const PathView raised{fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
+                          raised_edges(*previous, fb, step_m, options_.raised_edges), 0};
+    rec->early_stop_raised = entered = !path_free(raised, 0.0, length, half_width);
+  }
+  *previous = std::move(fb);
+  return entered;
 }
 
 void Navigator::record_result(const LegResult& result, StopRecord* rec) {

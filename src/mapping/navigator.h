@@ -11,6 +11,7 @@
 #include "mapping/fused_cloud.h"
 #include "mapping/goal_heading.h"
 #include "mapping/moving_obstacles.h"
+#include "mapping/raised_edges.h"
 #include "navigation/local_path.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
@@ -69,6 +70,11 @@ struct NavigatorOptions {
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
   // far are processed as a shorter leg.
   bool early_stop = true;
+  // ... and an edge above the floor (a table top's front edge) straight ahead, which the floor
+  // boundary places too far and the leg's motion measures not at all (no parallax along the
+  // direction of travel), stops it too when it comes nearer, between two images, faster than
+  // the floor does (raised_edges.h).
+  RaisedEdgeOptions raised_edges;
   // Extension to the seeds: a leg whose motion could not be estimated still decides, from the floor
   // boundary of its last image alone (it needs no motion), with the pose from odometry, instead of
   // turning the fixed step blind.
@@ -155,8 +161,9 @@ struct StopRecord {
   // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
   bool early_stop = false;
   int early_stop_capture = 0;
-  int leg_images = 0;         // the images the leg was processed with
-  double leg_length_m = 0.0;  // the leg commanded (leg_length_m, or a local path's stretch)
+  bool early_stop_raised = false;  // ... stopped by an edge above the floor (raised_edges)
+  int leg_images = 0;              // the images the leg was processed with
+  double leg_length_m = 0.0;       // the leg commanded (leg_length_m, or a local path's stretch)
   // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
   // the estimated end pose.
   std::optional<double> goal_bearing_rad;
@@ -233,6 +240,12 @@ class Navigator {
                        cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
+  // early_stop: whether the floor boundary (seen bins) of `image`, or an edge above the floor
+  // that came nearer since the previous image (`*previous`, `step_m` behind: raised_edges.h),
+  // is in the swept path still ahead (`ahead_m` and the radius). `*previous` becomes `image`'s
+  // boundary; a raised edge sets the record's early_stop_raised.
+  bool path_entered(const cv::Mat& image, double ahead_m, double step_m, FloorBoundary* previous,
+                    StopRecord* rec) const;
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
   // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump
   // fields.

@@ -137,42 +137,44 @@ json stop_record_json(const StopRecord& r) {
   json decision = heading_decision_json(r.decision);
   decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
   decision["floor_triangles_refuted"] = r.floor_triangles_refuted;
-  return {
-      {"index", r.index},
-      {"estimated_start", pose_json(r.start_estimate)},
-      {"estimated_end", pose_json(r.end_estimate)},
-      {"odometry_distance_m", r.odometry_distance_m},
-      {"bumped", r.bumped},
-      {"motion_status", to_string(r.motion_status)},
-      {"decision", decision},
-      {"turn_deg", r.executed_turn_rad * kDegPerRad},
-      {"decided_by", to_string(r.decided_by)},
-      {"early_stop",
-       {{"stopped", r.early_stop}, {"image", r.early_stop_capture}, {"leg_images", r.leg_images}}},
-      {"leg_length_m", r.leg_length_m},
-      {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
-                                         {"distance_m", r.goal_distance_m},
-                                         {"arrived", r.arrived}}
-                                  : json(nullptr)},
-      {"path_check",
-       {{"images", r.path_checks},
-        {"clear", r.path_clear},
-        {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
-      {"edge_points", r.edge_points},
-      {"kept_triangles", r.kept_triangles},
-      {"floor_boundary_edge_points", r.floor_boundary_edge_points},
-      {"edge_pixels", {{"detected", r.edge_pixels}, {"refollowed", r.edges_refollowed}}},
-      {"moving_obstacles", {{"movers", r.moving_movers}, {"points", r.moving_points}}},
-      {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
-      {"image_events", image_events_json(r)},
-      {"odometry_events", odometry_events_json(r)},
-      {"timings_ms",
-       {{"motion", r.motion_ms},
-        {"edges", r.edges_ms},
-        {"planes", r.planes_ms},
-        {"decision", r.decision_ms},
-        {"total", r.total_ms}}},
-      {"latency_ms", r.latency_ms}};
+  return {{"index", r.index},
+          {"estimated_start", pose_json(r.start_estimate)},
+          {"estimated_end", pose_json(r.end_estimate)},
+          {"odometry_distance_m", r.odometry_distance_m},
+          {"bumped", r.bumped},
+          {"motion_status", to_string(r.motion_status)},
+          {"decision", decision},
+          {"turn_deg", r.executed_turn_rad * kDegPerRad},
+          {"decided_by", to_string(r.decided_by)},
+          {"early_stop",
+           {{"stopped", r.early_stop},
+            {"image", r.early_stop_capture},
+            {"leg_images", r.leg_images},
+            {"raised_edge", r.early_stop_raised}}},
+          {"leg_length_m", r.leg_length_m},
+          {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
+                                             {"distance_m", r.goal_distance_m},
+                                             {"arrived", r.arrived}}
+                                      : json(nullptr)},
+          {"path_check",
+           {{"images", r.path_checks},
+            {"clear", r.path_clear},
+            {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
+          {"edge_points", r.edge_points},
+          {"kept_triangles", r.kept_triangles},
+          {"floor_boundary_edge_points", r.floor_boundary_edge_points},
+          {"edge_pixels", {{"detected", r.edge_pixels}, {"refollowed", r.edges_refollowed}}},
+          {"moving_obstacles", {{"movers", r.moving_movers}, {"points", r.moving_points}}},
+          {"images", {{"first", r.first_capture}, {"last", r.last_capture}}},
+          {"image_events", image_events_json(r)},
+          {"odometry_events", odometry_events_json(r)},
+          {"timings_ms",
+           {{"motion", r.motion_ms},
+            {"edges", r.edges_ms},
+            {"planes", r.planes_ms},
+            {"decision", r.decision_ms},
+            {"total", r.total_ms}}},
+          {"latency_ms", r.latency_ms}};
 }
 
 StopRecord stop_record_from_json(const json& doc) {
@@ -192,6 +194,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.early_stop = boolean(early, "stopped");
   r.early_stop_capture = integer(early, "image");
   r.leg_images = integer(early, "leg_images");
+  r.early_stop_raised = boolean(early, "raised_edge");
   r.leg_length_m = number(doc, "leg_length_m");
   const json& goal = field(doc, "goal");
   if (!goal.is_null()) {

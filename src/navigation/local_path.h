@@ -16,8 +16,9 @@ struct LocalPathOptions {
   double reach_m = 1.8;
   // Of the places on the ring the path may end at (within max_offset_deg of the wanted bearing),
   // the one with the least cost: the detour (path length beyond the ring's radius) plus the
-  // arc from the wanted bearing.
-  double max_offset_deg = 90.0;
+  // arc from the wanted bearing. The navigator asks when the alternative is to turn back: a way
+  // on 130 deg off (an L's branch behind the corner) is still nearer than the way back.
+  double max_offset_deg = 135.0;
   double min_leg_m = 0.3;  // a first straight stretch shorter than this is no leg
 
   void check() const;  // throws InputError naming the option

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -254,13 +255,15 @@ cv::Mat floor_image(const Calibration& calib, const std::function<double(double)
 }
 
 // A robot in a room drawn by floor_image: the floor seen out to `open(azimuth)` until advance
-// `change_at` (1-based; 0: never), then to `changed(azimuth)`. The images agree with each other
-// (no features move: the motion cannot be estimated), odometry is exact.
+// `change_at` (1-based; 0: never) or, with `change_on_turn`, the first turn, then to
+// `changed(azimuth)`. The images agree with each other (no features move: the motion cannot be
+// estimated), odometry is exact.
 class RoomRobot : public Robot {
  public:
   RoomRobot(const Calibration& calib, const std::function<double(double)>& open,
-            const std::function<double(double)>& changed = {}, int change_at = 0)
-      : change_at_(change_at) {
+            const std::function<double(double)>& changed = {}, int change_at = 0,
+            bool change_on_turn = false)
+      : change_at_(change_at), change_on_turn_(change_on_turn) {
     images_[0] = floor_image(calib, open, 0);
     images_[1] = floor_image(calib, open, 1);
     if (changed) {
@@ -270,7 +273,8 @@ class RoomRobot : public Robot {
   }
   cv::Mat capture() override {
     ++captures;
-    const bool changed = change_at_ > 0 && static_cast<int>(advances.size()) >= change_at_;
+    const bool changed = (change_at_ > 0 && static_cast<int>(advances.size()) >= change_at_) ||
+                         (change_on_turn_ && !rotations.empty());
     return (changed ? changed_ : images_)[captures % 2].clone();
   }
   double odometry_distance_m() const override { return distance_; }
@@ -291,6 +295,7 @@ class RoomRobot : public Robot {
  private:
   cv::Mat images_[2], changed_[2];
   int change_at_;
+  bool change_on_turn_;
   double distance_ = 0.0, rotation_ = 0.0;
 };
 
@@ -486,6 +491,102 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
 }
 
 // decided_by, early_stop and goal survive stop_record_json and its inverse (the ROS node's path).
+// The distance along the ray at `az` (robot frame) to the nearest of `segments`, at most 4 m.
+double ray_to_segments(double az, const std::vector<std::array<Eigen::Vector2d, 2>>& segments) {
+  const Eigen::Vector2d d(std::cos(az), std::sin(az));
+  double best = 4.0;
+  for (const auto& [a, b] : segments) {
+    const Eigen::Vector2d e = b - a;
+    const double den = d.x() * e.y() - d.y() * e.x();
+    if (std::abs(den) < 1e-12) continue;
+    const double t = (a.x() * e.y() - a.y() * e.x()) / den;  // along the ray
+    const double u = (a.x() * d.y() - a.y() * d.x()) / den;  // along the segment
+    if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+  }
+  return best;
+}
+
+// A corridor 1.8 m wide, closed 0.5 m behind, with a bar across its right part 0.6 m ahead
+// (to 0.1 m left of the robot's line): no sector is empty out to 2 m, no straight swept path
+// leads on within 90 deg of straight on, but a step to the left and on does.
+double step_aside(double az) {
+  return ray_to_segments(az, {{{{-0.5, 0.9}, {10.0, 0.9}}},
+                              {{{-0.5, -0.9}, {10.0, -0.9}}},
+                              {{{-0.5, -0.9}, {-0.5, 0.9}}},
+                              {{{0.6, -0.9}, {0.6, 0.1}}}});
+}
+
+// The local path: the turn toward the step aside, and the next leg its first stretch, shorter
+// than a whole leg; without it the fixed turn.
+TEST(Navigator, LocalPathStepsAsideWhereNoStraightPathLeadsOn) {
+  const Calibration calib = load_calibration("default");
+  // The room turns with the robot (RoomRobot): its next leg would stop early at the bar.
+  NavigatorOptions options = without_path_check();
+  options.early_stop = false;
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, step_aside);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_EQ(rec.decision_status, DecisionStatus::kNoEmptyArea);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kLocalPath);
+  EXPECT_GT(rec.executed_turn_rad, 20 * kRadPerDeg);
+  EXPECT_LT(rec.executed_turn_rad, 80 * kRadPerDeg);
+  EXPECT_NEAR(rec.leg_length_m, options.leg_length_m, 1e-12);
+  const StopRecord rec2 = navigator.step(robot);
+  EXPECT_GE(rec2.leg_length_m, LocalPathOptions{}.min_leg_m);
+  EXPECT_LT(rec2.leg_length_m, options.leg_length_m - 0.2);
+  EXPECT_NEAR(rec2.odometry_distance_m, rec2.leg_length_m, 1e-9);
+
+  NavigatorOptions off = without_path_check();
+  off.local_path = false;
+  Navigator off_navigator(calib, RobotGeometry{}, off);
+  RoomRobot off_robot(calib, step_aside);
+  const StopRecord& off_rec = off_navigator.step(off_robot);
+  EXPECT_EQ(off_rec.decided_by, DecidedBy::kFixedTurn);
+}
+
+// Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
+double person_at(double az, double y) {
+  const Eigen::Vector2d c(1.0, y), d(std::cos(az), std::sin(az));
+  const double along = c.dot(d), off2 = c.squaredNorm() - along * along, r = 0.25;
+  return along > 0.0 && off2 < r * r ? along - std::sqrt(r * r - off2) : 4.0;
+}
+double person_left(double az) {
+  return person_at(az, 0.6);
+}
+double person_right(double az) {
+  return person_at(az, -0.6);
+}
+
+// A person walks across 1 m ahead, at 0.6 m left until the robot's first turn, at 0.6 m right
+// after it: neither place is in the straight path (0.3 m a side), the way between them is. The
+// leg's last image and the look after the turn (the same place) show the person at both places:
+// the mover and its way are remembered, and the look turns away from the way though the image
+// alone shows the path free; with remember_moving_images 0 the robot drives into it.
+TEST(Navigator, APersonsWayIsNotDrivenInto) {
+  const Calibration calib = load_calibration("default");
+  Navigator navigator(calib, RobotGeometry{}, NavigatorOptions{});
+  RoomRobot robot(calib, person_left, person_right, 0, true);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_TRUE(rec.path_clear);
+  EXPECT_EQ(rec.path_checks, 1);
+  EXPECT_EQ(rec.moving_movers, 0);
+  EXPECT_NEAR(rec.executed_turn_rad, 0.0, 1e-9);
+  const StopRecord rec2 = navigator.step(robot);
+  EXPECT_GE(rec2.moving_movers, 1);
+  EXPECT_GT(rec2.path_checks, 1);
+  EXPECT_GT(std::abs(rec2.pre_turn_rad), 10 * kRadPerDeg);
+
+  NavigatorOptions off;
+  off.remember_moving_images = 0;
+  Navigator off_navigator(calib, RobotGeometry{}, off);
+  RoomRobot off_robot(calib, person_left, person_right, 0, true);
+  off_navigator.step(off_robot);
+  const StopRecord off_rec2 = off_navigator.step(off_robot);
+  EXPECT_EQ(off_rec2.moving_movers, 0);
+  EXPECT_EQ(off_rec2.path_checks, 1);
+  EXPECT_NEAR(off_rec2.pre_turn_rad, 0.0, 1e-12);
+}
+
 TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   StopRecord r;
   r.decided_by = DecidedBy::kEarlyStop;
@@ -507,8 +608,9 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
   EXPECT_NEAR(back.goal_distance_m, 3.25, 1e-12);
   EXPECT_TRUE(back.arrived);
-  for (DecidedBy rule : {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
-                         DecidedBy::kGoal, DecidedBy::kFixedTurn}) {
+  for (DecidedBy rule :
+       {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck, DecidedBy::kGoal,
+        DecidedBy::kFixedTurn, DecidedBy::kFreePath, DecidedBy::kLocalPath}) {
     r.decided_by = rule;
     EXPECT_EQ(stop_record_from_json(stop_record_json(r)).decided_by, rule);
   }

@@ -39,6 +39,8 @@ StopRecord populated_record() {
   r.kept_triangles = 17;
   r.floor_triangles_refuted = 2;
   r.floor_boundary_edge_points = 233;
+  r.moving_movers = 2, r.moving_points = 41;
+  r.leg_length_m = 0.625;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
   r.latency_ms = 391.75;
   return r;
@@ -82,6 +84,9 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(b.kept_triangles, 17);
   EXPECT_EQ(b.floor_triangles_refuted, 2);
   EXPECT_EQ(b.floor_boundary_edge_points, 233);
+  EXPECT_EQ(b.moving_movers, 2);
+  EXPECT_EQ(b.moving_points, 41);
+  EXPECT_DOUBLE_EQ(b.leg_length_m, 0.625);
   EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
   EXPECT_DOUBLE_EQ(b.latency_ms, 391.75);
