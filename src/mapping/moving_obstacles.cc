@@ -96,15 +96,17 @@ void add_way(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double spacing_
 
 }  // namespace
 
+int bins_spanning(const FloorBoundary& fb, double width_deg) {
+  return std::max(1, static_cast<int>(std::ceil(width_deg * kRadPerDeg / fb.bin_rad - 1e-9)));
+}
+
 MovingObstacles moving_obstacles(const FloorBoundary& before, const FloorBoundary& after,
                                  double turn_rad, const MovingObstacleOptions& options) {
   MovingObstacles out;
   if (before.distance_m.empty() || after.distance_m.empty()) return out;
   std::vector<Eigen::Vector2d> moved;
-  const int min_bins = std::max(
-      1, static_cast<int>(std::ceil(options.min_width_deg * kRadPerDeg / after.bin_rad - 1e-9)));
-  const auto runs =
-      change_runs(bin_changes(before, after, turn_rad, options, &moved), moved, min_bins);
+  const auto runs = change_runs(bin_changes(before, after, turn_rad, options, &moved), moved,
+                                bins_spanning(after, options.min_width_deg));
   // Each run that left with the nearest run that arrived: the mover walked from one to the other.
   for (const Run& left : runs) {
     if (left.change != Change::kLeft) continue;

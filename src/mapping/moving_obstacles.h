@@ -37,6 +37,10 @@ struct MovingObstacles {
   int movers = 0;                       // pairs of runs (left, arrived)
 };
 
+// The bins of `fb` a run at least `width_deg` wide spans (at least 1): the runs of
+// moving_obstacles and raised_edges.h.
+int bins_spanning(const FloorBoundary& fb, double width_deg);
+
 // The boundary points that moved between `before` and `after` (taken at one place, the robot
 // turned by `turn_rad` counter-clockwise between them): each mover's place in both and the way
 // between them, in the robot frame of `after`.

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/units.h"
+#include "mapping/moving_obstacles.h"
 
 namespace omninav {
 
@@ -25,8 +26,7 @@ std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const Flo
   std::vector<Eigen::Vector2d> out;
   if (before.distance_m.empty() || after.distance_m.empty() || !(step_m > 0.0)) return out;
   const int n = static_cast<int>(after.distance_m.size());
-  const int min_bins =
-      std::max(1, static_cast<int>(std::ceil(o.min_width_deg * kRadPerDeg / after.bin_rad - 1e-9)));
+  const int min_bins = bins_spanning(after, o.min_width_deg);
   std::vector<Eigen::Vector2d> run;
   const auto close_run = [&] {
     if (static_cast<int>(run.size()) >= min_bins) out.insert(out.end(), run.begin(), run.end());
