@@ -137,8 +137,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   const bool local = next_leg_m_.has_value();
   rec.leg_length_m = next_leg_m_.value_or(options_.leg_length_m);
   next_leg_m_.reset();
-  if (options_.check_path_before_leg)
-    look_before_leg(robot, rec.leg_length_m, local ? seen_edges_ : seen_points_, &first, &rec);
+  if (options_.check_path_before_leg) look_before_leg(robot, local, &first, &rec);
   rec.start_estimate = pose_;
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
 
@@ -528,10 +527,7 @@ void Navigator::observe_floor_boundary(const FloorBoundary& fb, int capture, Sto
   last_look_pose_ = pose_;
 }
 
-void Navigator::look_before_leg(Robot& robot, double leg_m,
-                                const std::vector<Eigen::Vector2d>& seen, cv::Mat* image,
-                                StopRecord* rec) {
-  const double length = leg_m + robot_.radius_m;
+void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec) {
   const double half_width = robot_.radius_m + options_.path_margin_m;
   const double step = options_.path_scan_step_deg * kRadPerDeg;
   // After max_path_checks turns the last image decides: drive if it shows the path free.
@@ -541,16 +537,27 @@ void Navigator::look_before_leg(Robot& robot, double leg_m,
       rec->path_clear = false;
       return;
     }
+    const double length = rec->leg_length_m + robot_.radius_m;
     const FloorBoundary fb =
         detect_floor_boundary(*image, calib_, options_.pipeline.floor_boundary);
     observe_floor_boundary(fb, captures_, rec);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
-                        seen_points_now(seen), options_.pipeline.decision.empty_sector_max_points};
+                        seen_points_now(local ? seen_edges_ : seen_points_),
+                        options_.pipeline.decision.empty_sector_max_points};
     rec->path_clear = path_free(view, 0.0, length, half_width);
     if (rec->path_clear || check == options_.max_path_checks) return;
-    // The nearest heading whose path is free, either way; the fixed step when there is none.
-    const double turn = nearest_free_heading(view, step, length, half_width)
-                            .value_or(options_.turn_step_deg * kRadPerDeg);
+    // A step aside round what blocks the heading chosen (a local path's first stretch, once);
+    // else the nearest heading whose path is free, either way; the fixed step when there is none.
+    const auto path = options_.local_path && !local ? local_path_near(fb, 0.0) : std::nullopt;
+    double turn = options_.turn_step_deg * kRadPerDeg;
+    if (path) {
+      local = true;
+      rec->leg_length_m = path->leg_m;
+      rec->look_stepped_aside = true;
+      turn = path->heading_rad;
+    } else if (const auto free = nearest_free_heading(view, step, length, half_width)) {
+      turn = *free;
+    }
     rec->pre_turn_rad += turn_in_place(robot, turn);
     *image = capture(robot, rec);
   }

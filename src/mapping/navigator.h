@@ -156,6 +156,7 @@ struct StopRecord {
   double pre_turn_rad = 0.0;       // turns before the leg because its path was not seen free
   int path_checks = 0;             // images checked before the leg
   bool path_clear = true;          // the leg's path was seen free before it was driven
+  bool look_stepped_aside = false;  // ... after a local path's step aside (local_path)
   HeadingDecision decision;
   DecidedBy decided_by = DecidedBy::kFixedTurn;
   // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
@@ -233,11 +234,11 @@ class Navigator {
   double read_odometry(Robot& robot, double previous_m, double commanded_m, StopRecord* rec) const;
   // Rotates in place and keeps the estimate's heading by the odometry's rotation; returns it.
   double turn_in_place(Robot& robot, double angle_rad);
-  // Look before driving (check_path_before_leg): until the path of a leg `leg_m` long is seen
-  // free in `*image` and among the `seen` points (seen_points_ or seen_edges_), turns to the
-  // nearest free heading and captures again. Fills the record's path fields.
-  void look_before_leg(Robot& robot, double leg_m, const std::vector<Eigen::Vector2d>& seen,
-                       cv::Mat* image, StopRecord* rec);
+  // Look before driving (check_path_before_leg): until the path of the record's leg is seen
+  // free in `*image` and among the seen points (seen_edges_ for a `local` path's stretch, else
+  // seen_points_), steps aside by a local path (local_path, once: the leg becomes its stretch)
+  // or turns to the nearest free heading, and captures again. Fills the record's path fields.
+  void look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
   // early_stop: whether the floor boundary (seen bins) of `image`, or an edge above the floor

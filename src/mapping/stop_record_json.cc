@@ -159,6 +159,7 @@ json stop_record_json(const StopRecord& r) {
           {"path_check",
            {{"images", r.path_checks},
             {"clear", r.path_clear},
+            {"stepped_aside", r.look_stepped_aside},
             {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
           {"edge_points", r.edge_points},
           {"kept_triangles", r.kept_triangles},
@@ -205,6 +206,7 @@ StopRecord stop_record_from_json(const json& doc) {
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");
   r.path_clear = boolean(path, "clear");
+  r.look_stepped_aside = boolean(path, "stepped_aside");
   r.pre_turn_rad = number(path, "turn_before_leg_deg") * kRadPerDeg;
   r.edge_points = integer(doc, "edge_points");
   r.kept_triangles = integer(doc, "kept_triangles");

@@ -544,6 +544,34 @@ TEST(Navigator, LocalPathStepsAsideWhereNoStraightPathLeadsOn) {
   EXPECT_EQ(off_rec.decided_by, DecidedBy::kFixedTurn);
 }
 
+// The look before the leg: the heading chosen (straight on, the first stop) is blocked by the
+// bar; the look steps aside by the local path (a turn 20-80 deg left, the leg its shorter first
+// stretch) rather than turning to the nearest heading whose whole leg is free. The room opens
+// after the turn, so the stretch is seen free and driven. Off, the leg keeps its length.
+TEST(Navigator, LookBeforeTheLegStepsAsideByTheLocalPath) {
+  const Calibration calib = load_calibration("default");
+  const NavigatorOptions options;
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, step_aside, open_floor, 0, true);
+  const StopRecord& rec = navigator.step(robot);
+  EXPECT_TRUE(rec.look_stepped_aside);
+  EXPECT_TRUE(rec.path_clear);
+  ASSERT_FALSE(robot.rotations.empty());
+  EXPECT_GT(robot.rotations[0], 20 * kRadPerDeg);
+  EXPECT_LT(robot.rotations[0], 80 * kRadPerDeg);
+  EXPECT_GE(rec.leg_length_m, LocalPathOptions{}.min_leg_m);
+  EXPECT_LT(rec.leg_length_m, options.leg_length_m - 0.2);
+  EXPECT_NEAR(rec.odometry_distance_m, rec.leg_length_m, 1e-9);
+
+  NavigatorOptions off;
+  off.local_path = false;
+  Navigator off_navigator(calib, RobotGeometry{}, off);
+  RoomRobot off_robot(calib, step_aside, open_floor, 0, true);
+  const StopRecord& off_rec = off_navigator.step(off_robot);
+  EXPECT_FALSE(off_rec.look_stepped_aside);
+  EXPECT_NEAR(off_rec.leg_length_m, off.leg_length_m, 1e-12);
+}
+
 // Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
 double person_at(double az, double y) {
   const Eigen::Vector2d c(1.0, y), d(std::cos(az), std::sin(az));

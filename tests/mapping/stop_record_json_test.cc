@@ -31,6 +31,7 @@ StopRecord populated_record() {
   r.pre_turn_rad = 0.26;
   r.path_checks = 2;
   r.path_clear = false;
+  r.look_stepped_aside = true;
   r.first_capture = 31;
   r.last_capture = 42;
   r.image_events = {{33, ImageProblem::kRepeated, true}, {34, ImageProblem::kFlat, false}};
@@ -71,6 +72,7 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_NEAR(b.pre_turn_rad, a.pre_turn_rad, 1e-12);
   EXPECT_EQ(b.path_checks, 2);
   EXPECT_FALSE(b.path_clear);
+  EXPECT_TRUE(b.look_stepped_aside);
   EXPECT_EQ(b.first_capture, 31);
   EXPECT_EQ(b.last_capture, 42);
   ASSERT_EQ(b.image_events.size(), 2u);
