@@ -152,10 +152,10 @@ struct StopRecord {
   bool bumped = false;
   MotionStatus motion_status = MotionStatus::kTooFewTracks;
   DecisionStatus decision_status = DecisionStatus::kInsufficientData;
-  double executed_turn_rad = 0.0;  // the turn executed after the leg (decision: the chosen one)
-  double pre_turn_rad = 0.0;       // turns before the leg because its path was not seen free
-  int path_checks = 0;             // images checked before the leg
-  bool path_clear = true;          // the leg's path was seen free before it was driven
+  double executed_turn_rad = 0.0;   // the turn executed after the leg (decision: the chosen one)
+  double pre_turn_rad = 0.0;        // turns before the leg because its path was not seen free
+  int path_checks = 0;              // images checked before the leg
+  bool path_clear = true;           // the leg's path was seen free before it was driven
   bool look_stepped_aside = false;  // ... after a local path's step aside (local_path)
   HeadingDecision decision;
   DecidedBy decided_by = DecidedBy::kFixedTurn;
