@@ -365,9 +365,11 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
   leg.images.push_back(std::move(first));
   stream->add(leg.images.back(), odometry_m.back());
   const double spacing = leg_m / (options_.images_per_leg - 1);
-  FloorBoundary previous;  // the last image's (early_stop with raised_edges)
-  if (options_.early_stop && options_.raised_edges.enabled && !leg.images.back().empty())
-    previous = detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
+  RaisedLook previous;  // the last image's (early_stop with raised_edges)
+  if (options_.early_stop && options_.raised_edges.enabled && !leg.images.back().empty()) {
+    previous.boundary =
+        detect_floor_boundary(leg.images.back(), calib_, options_.pipeline.floor_boundary);
+  }
   for (int k = 1; k < options_.images_per_leg && !rec->bumped; ++k) {
     // With a goal the step may end short, where the estimate arrives.
     const double step = std::min(spacing, to_arrival(odometry_m.back()));
@@ -401,18 +403,22 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
 }
 
 bool Navigator::path_entered(const cv::Mat& image, double ahead_m, double step_m,
-                             FloorBoundary* previous, StopRecord* rec) const {
+                             RaisedLook* previous, StopRecord* rec) const {
   FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
   const double length = ahead_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
   const PathView seen{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
   bool entered = !path_free(seen, 0.0, length, half_width);
-  if (!entered && options_.raised_edges.enabled) {
-    const PathView raised{fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
-                          raised_edges(*previous, fb, step_m, options_.raised_edges), 0};
-    rec->early_stop_raised = entered = !path_free(raised, 0.0, length, half_width);
+  if (options_.raised_edges.enabled) {
+    std::vector<Eigen::Vector2d> raised =
+        raised_edges(previous->boundary, fb, step_m, options_.raised_edges);
+    const PathView confirmed{
+        fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
+        confirmed_raised_edges(previous->raised, raised, step_m, options_.raised_edges), 0};
+    if (!entered) rec->early_stop_raised = entered = !path_free(confirmed, 0.0, length, half_width);
+    previous->raised = std::move(raised);
   }
-  *previous = std::move(fb);
+  previous->boundary = std::move(fb);
   return entered;
 }
 

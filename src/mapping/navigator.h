@@ -241,11 +241,17 @@ class Navigator {
   void look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
+  // early_stop with raised_edges: the last image's floor boundary and the raised edges it and
+  // the image before it showed.
+  struct RaisedLook {
+    FloorBoundary boundary;
+    std::vector<Eigen::Vector2d> raised;
+  };
   // early_stop: whether the floor boundary (seen bins) of `image`, or an edge above the floor
-  // that came nearer since the previous image (`*previous`, `step_m` behind: raised_edges.h),
-  // is in the swept path still ahead (`ahead_m` and the radius). `*previous` becomes `image`'s
-  // boundary; a raised edge sets the record's early_stop_raised.
-  bool path_entered(const cv::Mat& image, double ahead_m, double step_m, FloorBoundary* previous,
+  // that came nearer since the previous image (`*previous`, `step_m` behind: raised_edges.h)
+  // where the pair before had put it too, is in the swept path still ahead (`ahead_m` and the
+  // radius). `*previous` becomes `image`'s; a raised edge sets the record's early_stop_raised.
+  bool path_entered(const cv::Mat& image, double ahead_m, double step_m, RaisedLook* previous,
                     StopRecord* rec) const;
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
   // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump

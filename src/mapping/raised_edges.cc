@@ -1,5 +1,6 @@
 #include "mapping/raised_edges.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -19,6 +20,7 @@ void RaisedEdgeOptions::check() const {
   if (!(max_factor > min_factor)) bad("max_factor", "must be > min_factor");
   if (!(min_approach_m >= 0.0)) bad("min_approach_m", "must be >= 0");
   if (!(min_width_deg > 0.0)) bad("min_width_deg", "must be > 0");
+  if (!(confirm_m > 0.0)) bad("confirm_m", "must be > 0");
 }
 
 std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const FloorBoundary& after,
@@ -54,6 +56,20 @@ std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const Flo
     run.push_back(p / factor);
   }
   close_run();
+  return out;
+}
+
+std::vector<Eigen::Vector2d> confirmed_raised_edges(const std::vector<Eigen::Vector2d>& earlier,
+                                                    const std::vector<Eigen::Vector2d>& now,
+                                                    double step_m, const RaisedEdgeOptions& o) {
+  const Eigen::Vector2d behind(step_m, 0.0);  // the earlier frame's origin, seen from now
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& p : now) {
+    const bool seen_before = std::any_of(earlier.begin(), earlier.end(), [&](const auto& e) {
+      return (e - behind - p).norm() < o.confirm_m;
+    });
+    if (seen_before) out.push_back(p);
+  }
   return out;
 }
 

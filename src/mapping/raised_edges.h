@@ -31,6 +31,10 @@ struct RaisedEdgeOptions {
   // raised edge the bin where the floor point would have been seen shows the floor past it.
   double max_factor = 8.0;
   double min_width_deg = 3.0;  // in runs of raised bins at least this wide
+  // A raised edge counts once two successive pairs of images put it at the same true place
+  // (within confirm_m): the nearest edge of one pair changes for other reasons (an occlusion's
+  // end, an edge come into view), an edge above the floor stays where it stands.
+  double confirm_m = 0.15;
 
   void check() const;  // throws InputError naming the option
 };
@@ -39,5 +43,12 @@ struct RaisedEdgeOptions {
 // factor), where `after` was taken `step_m` straight ahead of `before`.
 std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const FloorBoundary& after,
                                           double step_m, const RaisedEdgeOptions& options);
+
+// Of `now` (raised_edges' places, robot frame of the latest image), those within confirm_m of
+// one of `earlier` (the previous pair's, robot frame of an image `step_m` behind).
+std::vector<Eigen::Vector2d> confirmed_raised_edges(const std::vector<Eigen::Vector2d>& earlier,
+                                                    const std::vector<Eigen::Vector2d>& now,
+                                                    double step_m,
+                                                    const RaisedEdgeOptions& options);
 
 }  // namespace omninav

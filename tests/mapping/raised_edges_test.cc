@@ -52,6 +52,23 @@ TEST(RaisedEdges, TheFloorIsNotRaised) {
   EXPECT_TRUE(raised_edges(unseen, edge_ahead(0.9, 3.85), step, RaisedEdgeOptions{}).empty());
 }
 
+// Three images a step apart: both pairs put the table top 0.8 m and then 0.66 m ahead, the
+// same place seen from a step nearer: confirmed. A nearer edge that only the second pair shows
+// (an occlusion's end: nothing there in the first pair) is not; nor is one the first pair put
+// elsewhere.
+TEST(RaisedEdges, ConfirmedWhereTwoPairsPutIt) {
+  const double k = 1.0 / (1.0 - 0.74), step = 0.14;
+  const RaisedEdgeOptions o;
+  const auto first = raised_edges(edge_ahead(0.8 + step, k), edge_ahead(0.8, k), step, o);
+  const auto second = raised_edges(edge_ahead(0.8, k), edge_ahead(0.8 - step, k), step, o);
+  ASSERT_FALSE(second.empty());
+  EXPECT_EQ(confirmed_raised_edges(first, second, step, o).size(), second.size());
+  EXPECT_TRUE(confirmed_raised_edges({}, second, step, o).empty());
+  std::vector<Eigen::Vector2d> elsewhere = first;
+  for (Eigen::Vector2d& p : elsewhere) p.x() += 0.5;
+  EXPECT_TRUE(confirmed_raised_edges(elsewhere, second, step, o).empty());
+}
+
 TEST(RaisedEdges, OptionsAreChecked) {
   RaisedEdgeOptions o;
   EXPECT_NO_THROW(o.check());
@@ -59,6 +76,9 @@ TEST(RaisedEdges, OptionsAreChecked) {
   EXPECT_THROW(o.check(), InputError);
   o = {};
   o.max_bearing_deg = 90.0;
+  EXPECT_THROW(o.check(), InputError);
+  o = {};
+  o.confirm_m = 0.0;
   EXPECT_THROW(o.check(), InputError);
 }
 
