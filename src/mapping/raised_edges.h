@@ -16,10 +16,11 @@ namespace omninav {
 // floor under the table is seen free.
 struct RaisedEdgeOptions {
   // Off by default: on the cluttered worlds of `worlds generate --seed 9201 --clutter 2
-  // --people 1` a first version (without max_factor) stopped so many legs early (the floor
-  // boundary's nearest edge changes between images for more reasons than height) that 10 of the
-  // first 34 runs reached a goal, against 32 of the same runs without it; not measured since.
-  // Kept, tested, for the table top the navigator can still drive into (README).
+  // --people 1` it stops too many legs early (the floor boundary's nearest edge changes between
+  // images for more reasons than height): a first version (without max_factor) let 10 of the
+  // first 34 runs reach a goal, against 32 of the same runs without it; with max_factor and
+  // confirm_m 21 of the first 28, against 26 (README). Kept, tested, for the table top the
+  // navigator can still drive into.
   bool enabled = false;
   double max_bearing_deg = 40.0;  // bins this far either side of straight ahead
   double max_distance_m = 6.0;    // boundary farther than this in either image: too coarse
