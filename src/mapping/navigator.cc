@@ -409,13 +409,13 @@ bool Navigator::path_entered(const cv::Mat& image, double ahead_m, double step_m
   const double half_width = robot_.radius_m + options_.path_margin_m;
   const PathView seen{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
   bool entered = !path_free(seen, 0.0, length, half_width);
-  if (options_.raised_edges.enabled) {
+  if (!entered && options_.raised_edges.enabled) {  // entered: the leg ends, no next image
     std::vector<Eigen::Vector2d> raised =
         raised_edges(previous->boundary, fb, step_m, options_.raised_edges);
     const PathView confirmed{
         fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
         confirmed_raised_edges(previous->raised, raised, step_m, options_.raised_edges), 0};
-    if (!entered) rec->early_stop_raised = entered = !path_free(confirmed, 0.0, length, half_width);
+    rec->early_stop_raised = entered = !path_free(confirmed, 0.0, length, half_width);
     previous->raised = std::move(raised);
   }
   previous->boundary = std::move(fb);
