@@ -23,10 +23,11 @@ if(OMNINAV_HAVE_ROS)
 endif()
 add_subdirectory(app)
 # ROS 1 (cmake/OmninavRos.cmake): ros_bridge (messages) -> ros_nav (the navigator node, above
-# mapping) and sim_ros (the simulator node, above sim and report). Nothing below links them.
+# mapping) and sim_ros (the simulator node, above sim and report: it lives in src/sim/ros, the
+# simulator's side, and builds into sim_ros). Nothing below links them.
 if(OMNINAV_HAVE_ROS)
   omninav_ros_package()
   add_subdirectory(ros_bridge)
   add_subdirectory(ros_nav)
-  add_subdirectory(sim_ros)
+  add_subdirectory(sim/ros sim_ros)
 endif()

@@ -2,7 +2,7 @@
 // images, odometry, tf and /clock out; the true pose on ~true_pose for evaluation; run.json at
 // the end of the run.
 #include "ros_bridge/node_main.h"
-#include "sim_ros/sim_node.h"
+#include "sim/ros/sim_node.h"
 
 int main(int argc, char** argv) {
   using namespace omninav;

@@ -1,4 +1,4 @@
-#include "sim_ros/sim_node.h"
+#include "sim/ros/sim_node.h"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
