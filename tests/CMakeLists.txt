@@ -61,7 +61,7 @@ omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
-  navigation/local_path_test.cc
+  navigation/local_path_test.cc navigation/way_on_test.cc
   DEPS omninav::navigation LABELS unit_asan)
 omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
   DEPS omninav::pipeline LABELS unit)
@@ -76,7 +76,7 @@ omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc
   LABELS scenario)
 
-omninav_add_test(floor_check_test SOURCES pipeline/floor_check_test.cc
+omninav_add_test(floor_check_test SOURCES pipeline/floor_check_test.cc pipeline/swept_body_test.cc
   DEPS omninav::pipeline LABELS unit)
 omninav_add_test(drive_legs_test SOURCES pipeline/drive_legs_test.cc
   DEPS omninav::pipeline LABELS unit)

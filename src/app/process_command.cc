@@ -35,6 +35,7 @@ struct ProcessArgs {
   std::string motion = "auto";
   double robot_radius_m = RobotGeometry{}.radius_m;
   bool no_floor_check = false;
+  bool no_swept_body = false;
 };
 
 // A leg shorter than a millimetre has no parallax to measure (the seeds' legs are 1.25 m).
@@ -127,6 +128,7 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   PipelineOptions options;
   apply_motion_flag(args.motion, &options.motion);
   options.floor_check.enabled = !args.no_floor_check;
+  options.swept_body.enabled = !args.no_swept_body;
   if (args.images.empty() && args.bag.empty() && args.video.empty()) {
     throw InputError("process: one of --images DIR, --bag FILE or --video FILE is required");
   }
@@ -217,6 +219,8 @@ void add_process_command(CLI::App& app, const Streams& io) {
       ->capture_default_str();
   cmd->add_flag("--no-floor-check", args->no_floor_check,
                 "Keep metric legs whose points lie below the floor (glossy floors: reflections)");
+  cmd->add_flag("--no-swept-body", args->no_swept_body,
+                "Keep edge points inside the body the robot swept (a camera carried, not driven)");
   cmd->callback([args, &io]() {
     if (args->every != 1 && args->bag.empty() && args->video.empty()) {
       throw CLI::ValidationError("--every", "is for --bag and --video");

@@ -26,6 +26,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   options->path_check_sees_points = false;
   options->free_path_ahead = false;
   options->local_path = false;
+  options->keep_way_on = false;
   options->decide_without_motion = false;
   options->remember_moving_images = 0;
   options->decide_with_map = false;
@@ -35,6 +36,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   p.edge_points_in_decision = false;
   p.refute_floor_triangles = false;
   p.floor_check.enabled = false;
+  p.swept_body.enabled = false;
   set_motion_solver(RelativePoseSolver::kEightPoint, &p.motion);
 }
 

@@ -47,6 +47,8 @@ void NavigatorOptions::check() const {
     throw_input_error("navigator options", 0, "map_edge_voxel_m", "must be > 0");
   if (!(map_plane_voxel_m > 0.0))
     throw_input_error("navigator options", 0, "map_plane_voxel_m", "must be > 0");
+  if (!(way_on_retry_m >= 0.0))
+    throw_input_error("navigator options", 0, "way_on_retry_m", "must be >= 0");
   if (!(goal_arrival_margin_m >= 0.0))
     throw_input_error("navigator options", 0, "goal_arrival_margin_m", "must be >= 0");
 }
@@ -140,6 +142,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   if (options_.check_path_before_leg) look_before_leg(robot, local, &first, &rec);
   rec.start_estimate = pose_;
   if (!rec.path_clear) return stay_and_turn(robot, std::move(rec));
+  follow_way_on();
 
   // The leg is processed as its images arrive (LegStream): what is left after the last image
   // is the stop's latency.
@@ -171,9 +174,15 @@ const StopRecord& Navigator::step(Robot& robot) {
   const double turn = choose_turn(last_floor, &rec);
   rec.latency_ms = ms_since(last_image_time);
   rec.executed_turn_rad = turn_in_place(robot, turn);
+  follow_way_on();
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
   return stops_.back();
+}
+
+void Navigator::follow_way_on() {
+  if (options_.keep_way_on && !options_.goal)
+    way_on_.follow(pose_.heading_rad, pose_.position_m, options_.way_on_retry_m);
 }
 
 FloorBoundary Navigator::last_floor_boundary(const Leg& leg, const LegResult& result) const {
@@ -189,9 +198,11 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
     rec->goal_bearing_rad =
         wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - rec->end_estimate.heading_rad);
   }
+  if (options_.keep_way_on && !options_.goal)
+    rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
   const double turn = decision_turn(last_floor, rec);
   if (!options_.free_path_ahead || last_floor.distance_m.empty()) return turn;
-  const double wanted = rec->goal_bearing_rad.value_or(0.0);
+  const double wanted = rec->goal_bearing_rad.value_or(rec->way_on_bearing_rad.value_or(0.0));
   if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
     return turn;
   if (const auto heading = free_heading_near(last_floor, wanted, rec->decision)) {
@@ -427,6 +438,7 @@ void Navigator::record_result(const LegResult& result, StopRecord* rec) {
   rec->decision = result.decision;
   rec->decision_status = result.decision.status;
   rec->edge_points = static_cast<int>(result.edges.points.size());
+  rec->swept_edge_points = result.swept_points;
   rec->edge_pixels = result.edges.detected;
   rec->edges_refollowed = result.edges.refollowed;
   rec->kept_triangles = static_cast<int>(result.planes.kept.size());

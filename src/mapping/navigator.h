@@ -13,6 +13,7 @@
 #include "mapping/moving_obstacles.h"
 #include "mapping/raised_edges.h"
 #include "navigation/local_path.h"
+#include "navigation/way_on.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
 
@@ -65,6 +66,10 @@ struct NavigatorOptions {
   // leg_length_m when the way on is a step aside: an S between clutter).
   bool local_path = true;
   LocalPathOptions local_path_options;
+  // Extension to the seeds: when exploring, the rules above (free_path_ahead, local_path) turn
+  // toward the way on (navigation/way_on.h), not straight on; `way_on_retry_m`: WayOn::follow.
+  bool keep_way_on = true;
+  double way_on_retry_m = 2.0;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
@@ -168,6 +173,9 @@ struct StopRecord {
   // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
   // the estimated end pose.
   std::optional<double> goal_bearing_rad;
+  // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
+  // turn), the direction the rules after the decision turn toward; unset otherwise.
+  std::optional<double> way_on_bearing_rad;
   double goal_distance_m = 0.0;
   bool arrived =
       false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
@@ -175,6 +183,7 @@ struct StopRecord {
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;
   int edge_points = 0, kept_triangles = 0;
+  int swept_edge_points = 0;  // removed inside the robot's swept body (LegResult::swept_points)
   // Frame 0's edge pixels, and those followed after the leg (EdgeResult::refollowed: the
   // running motion did not serve them).
   int edge_pixels = 0, edges_refollowed = 0;
@@ -319,6 +328,9 @@ class Navigator {
   cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
   // The next leg's length: leg_length_m, or a local path's first stretch (local_path).
   std::optional<double> next_leg_m_;
+  // keep_way_on when exploring: the way on and the headings it follows.
+  WayOn way_on_;
+  void follow_way_on();  // the heading and position of the current estimate
 };
 
 }  // namespace omninav

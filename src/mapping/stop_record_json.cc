@@ -152,6 +152,8 @@ json stop_record_json(const StopRecord& r) {
             {"leg_images", r.leg_images},
             {"raised_edge", r.early_stop_raised}}},
           {"leg_length_m", r.leg_length_m},
+          {"way_on_bearing_deg",
+           r.way_on_bearing_rad ? json(*r.way_on_bearing_rad * kDegPerRad) : json(nullptr)},
           {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
                                              {"distance_m", r.goal_distance_m},
                                              {"arrived", r.arrived}}
@@ -162,6 +164,7 @@ json stop_record_json(const StopRecord& r) {
             {"stepped_aside", r.look_stepped_aside},
             {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
           {"edge_points", r.edge_points},
+          {"edge_points_swept", r.swept_edge_points},
           {"kept_triangles", r.kept_triangles},
           {"floor_boundary_edge_points", r.floor_boundary_edge_points},
           {"edge_pixels", {{"detected", r.edge_pixels}, {"refollowed", r.edges_refollowed}}},
@@ -197,6 +200,8 @@ StopRecord stop_record_from_json(const json& doc) {
   r.leg_images = integer(early, "leg_images");
   r.early_stop_raised = boolean(early, "raised_edge");
   r.leg_length_m = number(doc, "leg_length_m");
+  const json& way_on = field(doc, "way_on_bearing_deg");
+  if (!way_on.is_null()) r.way_on_bearing_rad = number(doc, "way_on_bearing_deg") * kRadPerDeg;
   const json& goal = field(doc, "goal");
   if (!goal.is_null()) {
     r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
@@ -209,6 +214,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.look_stepped_aside = boolean(path, "stepped_aside");
   r.pre_turn_rad = number(path, "turn_before_leg_deg") * kRadPerDeg;
   r.edge_points = integer(doc, "edge_points");
+  r.swept_edge_points = integer(doc, "edge_points_swept");
   r.kept_triangles = integer(doc, "kept_triangles");
   r.floor_boundary_edge_points = integer(doc, "floor_boundary_edge_points");
   r.edge_pixels = integer(field(doc, "edge_pixels"), "detected");

@@ -190,7 +190,8 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
   doc["edges"] = {{"detected", e.detected},
                   {"ambiguous", e.ambiguous},
                   {"matched", e.matched},
-                  {"triangulated", e.triangulated}};
+                  {"triangulated", e.triangulated},
+                  {"swept", result.swept_points}};  // removed inside the swept body
   doc["timings_ms"] = {{"tracking", m.tracking_ms},
                        {"ransac", m.ransac_ms},
                        {"bundle_adjustment", m.bundle_adjustment_ms},

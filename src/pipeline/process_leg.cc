@@ -165,6 +165,20 @@ std::vector<Eigen::Vector2d> edge_obstacle_points(const EdgeResult& edges,
   return points;
 }
 
+// swept_body: removes the edge points inside the body the robot swept over the leg.
+int remove_swept_edge_points(const std::vector<std::optional<Rigid3d>>& poses,
+                             const Calibration& calib, const RobotGeometry& robot,
+                             const PipelineOptions& options, EdgeResult* edges) {
+  std::vector<Rigid3d> cameras;
+  for (const auto& pose : poses) {
+    if (pose) cameras.push_back(*pose);
+  }
+  const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
+  const SweptBody body = swept_body(cameras, robot_from_cam, robot.radius_m, options.swept_body);
+  return remove_swept_points(body, robot_from_cam, options.obstacle_edge_min_height_m,
+                             options.max_obstacle_height_m, &edges->points);
+}
+
 }  // namespace
 
 void PipelineOptions::check() const {
@@ -187,6 +201,7 @@ void PipelineOptions::check() const {
   }
   floor_boundary.check();
   floor_check.check();
+  swept_body.check();
   if (!(obstacle_edge_min_height_m >= 0.0 && obstacle_edge_min_height_m < max_obstacle_height_m)) {
     throw_input_error("pipeline options", 0, "obstacle_edge_min_height_m",
                       "must be in [0, max_obstacle_height_m)");
@@ -291,6 +306,8 @@ LegResult LegStream::finish(const Leg& leg) {
       if (!result.floor_check.passed) {
         reject_leg_motion(&result.motion, MotionStatus::kPointsBelowFloor);
         result.edges = {};
+      } else if (options.swept_body.enabled) {
+        result.swept_points = remove_swept_edge_points(poses, calib, robot, options, &result.edges);
       }
     }
   }

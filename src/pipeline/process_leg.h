@@ -11,6 +11,7 @@
 #include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
 #include "pipeline/floor_check.h"
+#include "pipeline/swept_body.h"
 #include "planes/plane_reconstruction.h"
 
 namespace omninav {
@@ -83,14 +84,19 @@ struct PipelineOptions {
   // Extension to the seeds: a metric leg whose points lie below the floor is rejected
   // (kPointsBelowFloor): its odometry counted distance that was not driven.
   FloorCheckOptions floor_check;
+  // Extension to the seeds: a metric leg's edge points inside the body the robot swept, above
+  // obstacle_edge_min_height_m (lower: the floor it drove over) and not above
+  // max_obstacle_height_m, are removed (pipeline/swept_body.h).
+  SweptBodyOptions swept_body;
 
   void check() const;  // throws InputError naming the option
 };
 
 struct LegResult {
   LegMotion motion;
-  EdgeResult edges;                           // empty unless the motion was estimated
-  FloorCheck floor_check;                     // of a metric leg's edges
+  EdgeResult edges;        // empty unless the motion was estimated
+  FloorCheck floor_check;  // of a metric leg's edges
+  int swept_points = 0;    // edge points removed inside the robot's swept body (swept_body)
   std::vector<Eigen::Vector3d> plane_points;  // points planes are built from (frame 0, metres)
   PlaneResult planes;                         // triangles index plane_points
   std::vector<Eigen::Vector2d>

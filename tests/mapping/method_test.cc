@@ -26,6 +26,8 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   ASSERT_TRUE(defaults.pipeline.edge_points_in_decision);
   ASSERT_TRUE(defaults.pipeline.refute_floor_triangles);
   ASSERT_TRUE(defaults.pipeline.floor_check.enabled);
+  ASSERT_TRUE(defaults.pipeline.swept_body.enabled);
+  ASSERT_TRUE(defaults.keep_way_on);
   ASSERT_NE(defaults.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
 
   NavigatorOptions o;
@@ -42,6 +44,8 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   EXPECT_FALSE(o.pipeline.edge_points_in_decision);
   EXPECT_FALSE(o.pipeline.refute_floor_triangles);
   EXPECT_FALSE(o.pipeline.floor_check.enabled);
+  EXPECT_FALSE(o.pipeline.swept_body.enabled);
+  EXPECT_FALSE(o.keep_way_on);
   EXPECT_EQ(o.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
   EXPECT_FALSE(o.pipeline.motion.floor_prior);
   // What the seeds have stays: the decision, the leg, the goal.
@@ -68,6 +72,8 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
     EXPECT_EQ(a.pipeline.edge_points_in_decision, b.pipeline.edge_points_in_decision);
     EXPECT_EQ(a.pipeline.refute_floor_triangles, b.pipeline.refute_floor_triangles);
     EXPECT_EQ(a.pipeline.floor_check.enabled, b.pipeline.floor_check.enabled);
+    EXPECT_EQ(a.pipeline.swept_body.enabled, b.pipeline.swept_body.enabled);
+    EXPECT_EQ(a.keep_way_on, b.keep_way_on);
     EXPECT_EQ(a.pipeline.motion.solver, b.pipeline.motion.solver);
     EXPECT_EQ(a.pipeline.motion.floor_prior, b.pipeline.motion.floor_prior);
     EXPECT_EQ(a.pipeline.decision.strategy, b.pipeline.decision.strategy);
@@ -89,6 +95,8 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   flipped.pipeline.edge_points_in_decision = false;
   flipped.pipeline.refute_floor_triangles = false;
   flipped.pipeline.floor_check.enabled = false;
+  flipped.pipeline.swept_body.enabled = false;
+  flipped.keep_way_on = false;
   set_motion_solver(RelativePoseSolver::kPlanar, &flipped.pipeline.motion);
   NavigatorOptions p = flipped;
   apply_method(Method::kFull, &p);

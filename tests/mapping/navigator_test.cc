@@ -572,6 +572,38 @@ TEST(Navigator, LookBeforeTheLegStepsAsideByTheLocalPath) {
   EXPECT_NEAR(off_rec.leg_length_m, off.leg_length_m, 1e-12);
 }
 
+// Something 0.6 m away all round but behind (120 deg either way of straight on).
+double open_behind_only(double az) {
+  return std::abs(az) > 120 * kRadPerDeg ? 4.0 : 0.6;
+}
+
+// The look finds only the way back free and the robot drives it; then the room opens (the
+// person who stood there walked on). Exploring, the next turn is back to the way on, the start
+// heading (the free-path rule turning toward it); without keep_way_on, straight on after the
+// look's turn, on away from where it was going.
+TEST(Navigator, ExploringTurnsBackToTheWayOn) {
+  const Calibration calib = load_calibration("default");
+  const NavigatorOptions options;
+  Navigator navigator(calib, RobotGeometry{}, options);
+  RoomRobot robot(calib, open_behind_only, open_floor, 0, true);
+  const StopRecord& rec = navigator.step(robot);
+  ASSERT_TRUE(rec.path_clear);
+  ASSERT_GT(std::abs(rec.pre_turn_rad), 120 * kRadPerDeg);
+  ASSERT_TRUE(rec.way_on_bearing_rad.has_value());
+  EXPECT_NEAR(*rec.way_on_bearing_rad, wrap_angle(-rec.pre_turn_rad), 1e-9);
+  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_NEAR(wrap_angle(rec.pre_turn_rad + rec.executed_turn_rad), 0.0, 5 * kRadPerDeg);
+
+  NavigatorOptions off;
+  off.keep_way_on = false;
+  Navigator off_navigator(calib, RobotGeometry{}, off);
+  RoomRobot off_robot(calib, open_behind_only, open_floor, 0, true);
+  const StopRecord& off_rec = off_navigator.step(off_robot);
+  EXPECT_FALSE(off_rec.way_on_bearing_rad.has_value());
+  EXPECT_GT(std::abs(wrap_angle(off_rec.pre_turn_rad + off_rec.executed_turn_rad)),
+            120 * kRadPerDeg);
+}
+
 // Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
 double person_at(double az, double y) {
   const Eigen::Vector2d c(1.0, y), d(std::cos(az), std::sin(az));

@@ -37,6 +37,8 @@ StopRecord populated_record() {
   r.image_events = {{33, ImageProblem::kRepeated, true}, {34, ImageProblem::kFlat, false}};
   r.odometry_events = {{36, 0.44, 0.139, true}};
   r.edge_points = 812;
+  r.swept_edge_points = 6;
+  r.way_on_bearing_rad = -2.5;
   r.kept_triangles = 17;
   r.floor_triangles_refuted = 2;
   r.floor_boundary_edge_points = 233;
@@ -83,6 +85,9 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(b.odometry_events[0].step_m, 0.44);
   EXPECT_TRUE(b.odometry_events[0].reread_ok);
   EXPECT_EQ(b.edge_points, 812);
+  EXPECT_EQ(b.swept_edge_points, 6);
+  ASSERT_TRUE(b.way_on_bearing_rad.has_value());
+  EXPECT_NEAR(*b.way_on_bearing_rad, -2.5, 1e-12);
   EXPECT_EQ(b.kept_triangles, 17);
   EXPECT_EQ(b.floor_triangles_refuted, 2);
   EXPECT_EQ(b.floor_boundary_edge_points, 233);

@@ -6,6 +6,7 @@
 
 #include "common/units.h"
 #include "pipeline/process_leg.h"
+#include "pipeline/swept_body.h"
 #include "sim/ground_truth.h"
 #include "sim/robot.h"
 #include "support/rendered_leg.h"
@@ -143,6 +144,49 @@ TEST(DecisionScenarios, ATableAheadIsNotDrivenUnder) {
   ASSERT_LT(swept_run_m(leg.world, end, 0.0), 1.0);  // the case: straight ahead hits the table
   EXPECT_GE(swept_run_m(leg.world, end, r.decision.heading_change_rad), 1.5)
       << "heading change " << r.decision.heading_change_rad * kDegPerRad << " deg";
+}
+
+// Issue 13: a person walks across the far end of a corridor, 8.8 m ahead, near the direction of
+// travel. Its sideways motion over the leg's first images is what the parallax of a point at the
+// leg's end looks like: edges follow it through 4 to 6 images with a depth sigma of 2 cm and
+// place it where the robot's body then was. The swept body removes them: nothing that stands
+// still was there, or the robot would have bumped into it. (The leg of gen_0010_S, seed 0,
+// stop 3, in the closed loop: every heading but the way back looked blocked after it.)
+TEST(DecisionScenarios, APersonCrossingTheFarEndLeavesNoPointWhereTheRobotDrove) {
+  testing::LegSpec spec = testing::corridor_leg(-0.018, 3.753, 98.17, 0.0);
+  spec.world = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/person_far_end.yaml";
+  spec.start_time_s = 12.49;  // the loop's time at that leg: the person near the corridor's axis
+  const testing::RenderedLeg leg = testing::render_leg(spec);
+  Leg input;
+  input.images = leg.images;
+  input.odometry_m = leg.odometry_m;
+  PipelineOptions kept;
+  kept.swept_body.enabled = false;
+  const LegResult before = process_leg(input, leg.calib, RobotGeometry{}, kept);
+  const LegResult after = process_leg(input, leg.calib, RobotGeometry{}, PipelineOptions{});
+  ASSERT_EQ(after.motion.status, MotionStatus::kOk);
+  ASSERT_TRUE(after.motion.metric);
+  std::vector<Rigid3d> cameras;
+  for (const FrameMotion& f : after.motion.frames) {
+    if (f.cam0_from_camk) cameras.push_back(*f.cam0_from_camk);
+  }
+  const Rigid3d robot_from_cam = leg.calib.mount.robot_from_cam();
+  const SweptBody body = swept_body(cameras, robot_from_cam, RobotGeometry{}.radius_m, {});
+  const PipelineOptions defaults;
+  const auto inside = [&](const LegResult& r) {
+    return std::count_if(r.edges.points.begin(), r.edges.points.end(), [&](const EdgePoint& e) {
+      return body.contains(robot_from_cam * e.position, defaults.obstacle_edge_min_height_m,
+                           defaults.max_obstacle_height_m);
+    });
+  };
+  const auto was_inside = inside(before);
+  std::cout << was_inside << " edge points inside the swept body, " << after.swept_points
+            << " removed\n";
+  ASSERT_GE(was_inside, 8);  // the case: the person's false points
+  EXPECT_EQ(before.swept_points, 0);
+  EXPECT_GE(after.swept_points, was_inside - 2);  // the motions differ a little
+  EXPECT_EQ(inside(after), 0);
+  EXPECT_EQ(after.edges.points.size() + after.swept_points, after.edges.triangulated);
 }
 
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {

@@ -61,7 +61,9 @@ RenderedLeg render_leg(const LegSpec& spec, const Calibration& calib) {
     leg.odometry_m.push_back(leg.distance_m);
     leg.poses.push_back(pose);
     const Rigid3d world_from_robot = pose.world_from_robot() * tilt(spec, k);
-    leg.images.push_back(renderer.render(world_from_robot, spec.seed * 1000 + k));
+    const double time_s =
+        spec.start_time_s ? *spec.start_time_s + leg.distance_m / leg.world.robot_speed_mps : 0.0;
+    leg.images.push_back(renderer.render(world_from_robot, spec.seed * 1000 + k, time_s));
     const Rigid3d world_from_cam = world_from_robot * robot_from_cam;
     if (k == 0) cam0_from_world = world_from_cam.inverse();
     leg.cam0_from_camk.push_back(cam0_from_world * world_from_cam);

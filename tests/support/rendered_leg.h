@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct LegSpec {
   double last_step_fraction = 1.0;
   sim::RenderOptions render;
   uint64_t seed = 1;
+  // Where the world's people are: image k at this time plus the distance driven to it at the
+  // world's robot speed (unset: every image at time 0, people standing where they start).
+  std::optional<double> start_time_s;
 };
 
 LegSpec corridor_leg(double x, double y, double heading_deg, double drift_deg = 0.5);

@@ -1,0 +1,60 @@
+#include "pipeline/swept_body.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "common/error.h"
+
+namespace omninav {
+
+void SweptBodyOptions::check() const {
+  if (!(margin_m >= 0.0)) throw_input_error("swept body options", 0, "margin_m", "must be >= 0");
+}
+
+namespace {
+
+// Distance from `p` to the segment a-b on the floor plan.
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                        const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+bool SweptBody::contains(const Eigen::Vector3d& p, double min_height_m, double max_height_m) const {
+  if (path.empty() || !(p.z() > min_height_m && p.z() <= max_height_m)) return false;
+  const Eigen::Vector2d q = p.head<2>();
+  double nearest = (q - path.front()).norm();
+  for (size_t i = 1; i < path.size(); ++i)
+    nearest = std::min(nearest, segment_distance(q, path[i - 1], path[i]));
+  return nearest < radius_m;
+}
+
+SweptBody swept_body(const std::vector<Rigid3d>& cam0_from_camk, const Rigid3d& robot_from_cam,
+                     double robot_radius_m, const SweptBodyOptions& options) {
+  SweptBody body;
+  body.radius_m = std::max(0.0, robot_radius_m - options.margin_m);
+  const Rigid3d cam_from_robot = robot_from_cam.inverse();
+  for (const Rigid3d& cam0_from_cam : cam0_from_camk) {
+    const Rigid3d robot0_from_robot = robot_from_cam * cam0_from_cam * cam_from_robot;
+    body.path.push_back(robot0_from_robot.translation.head<2>());
+  }
+  return body;
+}
+
+int remove_swept_points(const SweptBody& body, const Rigid3d& robot_from_cam, double min_height_m,
+                        double max_height_m, std::vector<EdgePoint>* points) {
+  const auto before = points->size();
+  points->erase(std::remove_if(points->begin(), points->end(),
+                               [&](const EdgePoint& e) {
+                                 return body.contains(robot_from_cam * e.position, min_height_m,
+                                                      max_height_m);
+                               }),
+                points->end());
+  return static_cast<int>(before - points->size());
+}
+
+}  // namespace omninav
