@@ -46,8 +46,8 @@ struct NavigatorOptions {
   // the decision saw.
   bool path_check_sees_points = true;
   // Extension to the seeds: when the turn after a leg would turn the robot more than 90 deg away
-  // from where it wants to go (straight on when exploring, the goal's bearing with a goal), or
-  // there is none but the fixed turn, the nearest heading to that direction, in steps of
+  // from where it wants to go (the way on when exploring, keep_way_on, the goal's bearing with a
+  // goal), or there is none but the fixed turn, the nearest heading to that direction, in steps of
   // `free_path_step_deg` up to 90 deg either way, whose swept path the last image and the seen
   // points show free (as the look before the leg checks it, but unseen bins of the floor
   // boundary block: free means seen to be floor) wins. The seeds' 2 m sectors need
@@ -67,7 +67,9 @@ struct NavigatorOptions {
   bool local_path = true;
   LocalPathOptions local_path_options;
   // Extension to the seeds: when exploring, the rules above (free_path_ahead, local_path) turn
-  // toward the way on (navigation/way_on.h), not straight on; `way_on_retry_m`: WayOn::follow.
+  // toward the way on (navigation/way_on.h), not straight on: a look before the leg that turned
+  // the robot away from it is turned back from at the leg's end. `way_on_retry_m`: WayOn's
+  // retry_m.
   bool keep_way_on = true;
   double way_on_retry_m = 2.0;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
@@ -173,12 +175,13 @@ struct StopRecord {
   // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
   // the estimated end pose.
   std::optional<double> goal_bearing_rad;
-  // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
-  // turn), the direction the rules after the decision turn toward; unset otherwise.
-  std::optional<double> way_on_bearing_rad;
   double goal_distance_m = 0.0;
   bool arrived =
       false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
+  // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
+  // turn), the direction free_path_ahead and local_path turn toward; unset with a goal, without
+  // keep_way_on, and on a stop that drove no leg (its looks found no path free).
+  std::optional<double> way_on_bearing_rad;
   int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
   std::vector<ImageEvent> image_events;
   std::vector<OdometryEvent> odometry_events;

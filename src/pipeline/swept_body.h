@@ -10,7 +10,8 @@ namespace omninav {
 
 // Extension to the seeds: the robot's own body is a sensor. It drove the leg without bumping, so
 // nothing that stands still occupied the space its body swept: an edge point measured inside it,
-// above the floor and no higher than the robot, is false or was on something that moved away. A
+// above the floor and low enough to block the robot (process_leg: obstacle_edge_min_height_m to
+// max_obstacle_height_m), is false or was on something that moved away. A
 // person walking across the far end of a corridor moves sideways over the leg's first images as
 // a point at the leg's end would by parallax; the edge following takes its outline for such a
 // point and placed it where the robot then stood, and every heading but the way back looked

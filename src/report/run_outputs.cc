@@ -73,6 +73,8 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"early_stop", n.early_stop},
                     {"path_check_sees_points", n.path_check_sees_points},
                     {"free_path_ahead", n.free_path_ahead},
+                    {"local_path", n.local_path},
+                    {"keep_way_on", n.keep_way_on},
                     {"decide_without_motion", n.decide_without_motion},
                     {"decide_with_map", n.decide_with_map},
                     {"unmeasured_floor_edges", p.unmeasured_floor_edges},
@@ -80,6 +82,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"edge_points_in_decision", p.edge_points_in_decision},
                     {"refute_floor_triangles", p.refute_floor_triangles},
                     {"floor_check", p.floor_check.enabled},
+                    {"swept_body", p.swept_body.enabled},
                     {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)
                                                     : nlohmann::json(nullptr)}};
   // The goal success means (world frame), or null: any of the world's goals (exploring).

@@ -101,6 +101,15 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(stop_record_json(b).dump(), stop_record_json(a).dump());
 }
 
+// A goal, or the seeds' method: no way on, written as null and read back as none.
+TEST(StopRecordJson, NoWayOnRoundTripsAsNull) {
+  StopRecord a = populated_record();
+  a.way_on_bearing_rad.reset();
+  const nlohmann::json doc = stop_record_json(a);
+  EXPECT_TRUE(doc["way_on_bearing_deg"].is_null());
+  EXPECT_FALSE(stop_record_from_json(nlohmann::json::parse(doc.dump())).way_on_bearing_rad);
+}
+
 TEST(StopRecordJson, AMissingOrMalformedFieldIsNamed) {
   nlohmann::json doc = stop_record_json(populated_record());
   doc.erase("bumped");

@@ -37,6 +37,23 @@ TEST(WayOn, KeepsItThroughOneTurnAwayPerPlace) {
   EXPECT_FALSE(way.turned_away_at.has_value());
 }
 
+// The navigator hands the turn after a stop and the next leg's start the same heading at the
+// same place: a turn away the robot then drives is the way on.
+TEST(WayOn, ATurnAwayDrivenFromThatPlaceIsTheWayOn) {
+  WayOn way;
+  way.follow(170 * kDeg, {4.0, 1.0}, kRetryM);  // the turn after the stop
+  EXPECT_NEAR(way.heading_rad, 0.0, 1e-12);
+  way.follow(170 * kDeg, {4.0, 1.0}, kRetryM);  // the next leg starts that way
+  EXPECT_NEAR(way.heading_rad, 170 * kDeg, 1e-12);
+  EXPECT_FALSE(way.turned_away_at.has_value());
+
+  WayOn back;  // the look before the next leg turned the robot back toward it first
+  back.follow(170 * kDeg, {4.0, 1.0}, kRetryM);
+  back.follow(20 * kDeg, {4.0, 1.0}, kRetryM);
+  EXPECT_NEAR(back.heading_rad, 20 * kDeg, 1e-12);
+  EXPECT_TRUE(back.turned_away_at.has_value());
+}
+
 TEST(WayOn, BearingIsWrapped) {
   WayOn way;
   way.heading_rad = 170 * kDeg;

@@ -15,11 +15,14 @@ constexpr double kMinHeightM = 0.05, kMaxHeightM = 1.5;
 
 // A leg 1.25 m straight along the robot's x axis in ten images, the camera of the default
 // calibration.
+// `mount_yaw_deg`: the camera turned on the robot (its +x then is not the way the robot drives).
 struct StraightLeg {
   Calibration calib = load_calibration("default");
-  Rigid3d robot_from_cam = calib.mount.robot_from_cam();
+  Rigid3d robot_from_cam;
   std::vector<Rigid3d> cam0_from_camk;
-  StraightLeg() {
+  explicit StraightLeg(double mount_yaw_deg = 0.0) {
+    calib.mount.yaw_rad = mount_yaw_deg * M_PI / 180.0;
+    robot_from_cam = calib.mount.robot_from_cam();
     for (int k = 0; k < 10; ++k) {
       const Rigid3d robot0_from_robotk{Eigen::Matrix3d::Identity(),
                                        Eigen::Vector3d(1.25 * k / 9.0, 0.0, 0.0)};
@@ -66,6 +69,19 @@ TEST(SweptBody, RemovesOnlyWhatTheBodyPassedThrough) {
     EXPECT_FALSE(body.contains(r, kMinHeightM, kMaxHeightM)) << r.transpose();
   }
   EXPECT_NEAR((leg.robot_from_cam * points[0].position).y(), 0.30, 1e-9);
+}
+
+// The body lies along the robot's way whatever the camera's yaw on it: in camera frame 0 a
+// camera turned 90 deg left sees the robot drive along its -y.
+TEST(SweptBody, FollowsTheRobotNotTheCameraAxes) {
+  const StraightLeg leg(90.0);
+  const SweptBody body = swept_body(leg.cam0_from_camk, leg.robot_from_cam, kRadiusM, {});
+  EXPECT_NEAR((body.path.back() - Eigen::Vector2d(1.25, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(leg.cam0_from_camk.back().translation.y(), -1.25, 1e-9);
+  std::vector<EdgePoint> points = {leg.at(0.6, 0.10, 0.9), leg.at(0.10, 0.6, 0.9)};
+  EXPECT_EQ(remove_swept_points(body, leg.robot_from_cam, kMinHeightM, kMaxHeightM, &points), 1);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR((leg.robot_from_cam * points[0].position).y(), 0.6, 1e-9);
 }
 
 // A robot that did not move swept its own disc only.

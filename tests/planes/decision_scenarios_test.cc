@@ -166,12 +166,12 @@ TEST(DecisionScenarios, APersonCrossingTheFarEndLeavesNoPointWhereTheRobotDrove)
   const LegResult after = process_leg(input, leg.calib, RobotGeometry{}, PipelineOptions{});
   ASSERT_EQ(after.motion.status, MotionStatus::kOk);
   ASSERT_TRUE(after.motion.metric);
-  std::vector<Rigid3d> cameras;
-  for (const FrameMotion& f : after.motion.frames) {
-    if (f.cam0_from_camk) cameras.push_back(*f.cam0_from_camk);
-  }
+  // The body the robot truly swept (the rendered poses), less the estimate's few millimetres.
   const Rigid3d robot_from_cam = leg.calib.mount.robot_from_cam();
-  const SweptBody body = swept_body(cameras, robot_from_cam, RobotGeometry{}.radius_m, {});
+  SweptBodyOptions truth_margin;
+  truth_margin.margin_m = SweptBodyOptions{}.margin_m + 0.01;
+  const SweptBody body =
+      swept_body(leg.cam0_from_camk, robot_from_cam, RobotGeometry{}.radius_m, truth_margin);
   const PipelineOptions defaults;
   const auto inside = [&](const LegResult& r) {
     return std::count_if(r.edges.points.begin(), r.edges.points.end(), [&](const EdgePoint& e) {
@@ -184,9 +184,10 @@ TEST(DecisionScenarios, APersonCrossingTheFarEndLeavesNoPointWhereTheRobotDrove)
             << " removed\n";
   ASSERT_GE(was_inside, 8);  // the case: the person's false points
   EXPECT_EQ(before.swept_points, 0);
-  EXPECT_GE(after.swept_points, was_inside - 2);  // the motions differ a little
+  EXPECT_GE(after.swept_points, was_inside - 2);  // the estimated body is not the true one
   EXPECT_EQ(inside(after), 0);
-  EXPECT_EQ(after.edges.points.size() + after.swept_points, after.edges.triangulated);
+  EXPECT_EQ(static_cast<int>(after.edges.points.size()) + after.swept_points,
+            after.edges.triangulated);
 }
 
 TEST(DecisionScenarios, CorridorCentreHeadingStraight) {
