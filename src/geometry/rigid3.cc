@@ -14,6 +14,14 @@ double rotation_angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b
   return std::acos(cos_angle);
 }
 
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - p).norm();
+}
+
 double wrap_angle(double angle_rad) {
   double a = std::remainder(angle_rad, 2.0 * M_PI);  // in [-pi, pi]
   if (a <= -M_PI) a += 2.0 * M_PI;

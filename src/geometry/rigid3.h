@@ -33,6 +33,10 @@ double rotation_angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b
 // Wraps an angle to (-pi, pi].
 double wrap_angle(double angle_rad);
 
+// Distance from `p` to the segment a-b (2-D).
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b);
+
 // A robot pose on the floor: position in the world frame (x right, y forward, z up, metres) and
 // heading counter-clockwise from world +x. As a transform it is `world_from_robot`, the robot
 // frame having x forward, y left, z up, origin on the floor.

@@ -11,25 +11,12 @@ void SweptBodyOptions::check() const {
   if (!(margin_m >= 0.0)) throw_input_error("swept body options", 0, "margin_m", "must be >= 0");
 }
 
-namespace {
-
-// Distance from `p` to the segment a-b on the floor plan.
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                        const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-}  // namespace
-
 bool SweptBody::contains(const Eigen::Vector3d& p, double min_height_m, double max_height_m) const {
   if (path.empty() || !(p.z() > min_height_m && p.z() <= max_height_m)) return false;
   const Eigen::Vector2d q = p.head<2>();
   double nearest = (q - path.front()).norm();
   for (size_t i = 1; i < path.size(); ++i)
-    nearest = std::min(nearest, segment_distance(q, path[i - 1], path[i]));
+    nearest = std::min(nearest, distance_to_segment(q, path[i - 1], path[i]));
   return nearest < radius_m;
 }
 

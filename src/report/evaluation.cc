@@ -30,7 +30,7 @@ std::optional<double> nearest_wall_direction(const std::vector<sim::Segment2>& s
   double best = std::numeric_limits<double>::infinity();
   std::optional<double> dir;
   for (const sim::Segment2& s : segments) {
-    const double d = sim::distance_to_segment(p, s.a, s.b);
+    const double d = distance_to_segment(p, s.a, s.b);
     if (d < best) {
       best = d;
       dir = std::atan2(s.b.y() - s.a.y(), s.b.x() - s.a.x());

@@ -61,14 +61,6 @@ Eigen::Vector2d Person::position_at(double time_s) const {
   return path.back();
 }
 
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
-
 std::vector<Segment2> obstacle_segments(const World& world) {
   std::vector<Segment2> segments;
   for (const Wall& w : world.walls) segments.push_back({w.from, w.to});

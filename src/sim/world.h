@@ -165,7 +165,4 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> floor_plan_bounds(const World& world
 // axis directions) and at least 0.3 m from any wall.
 std::vector<Light> default_lights(const World& world);
 
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b);
-
 }  // namespace omninav::sim

@@ -148,8 +148,7 @@ void SimNode::tick(double dt) {
   t_ += dt;
   const Eigen::Vector2d after = robot_.true_pose().position_m;
   for (const sim::Goal& g : world_.goals) {
-    goal_reached_ =
-        goal_reached_ || sim::distance_to_segment(g.position, before, after) <= g.radius_m;
+    goal_reached_ = goal_reached_ || distance_to_segment(g.position, before, after) <= g.radius_m;
   }
   result_.min_clearance_m = std::min(result_.min_clearance_m, sim::clearance_m(world_, after));
   // The odometry frame integrates the wheels' readings.
