@@ -27,6 +27,7 @@ void apply_method(Method method, NavigatorOptions* options) {
   options->free_path_ahead = false;
   options->local_path = false;
   options->keep_way_on = false;
+  options->avoid_visited = false;
   options->decide_without_motion = false;
   options->remember_moving_images = 0;
   options->decide_with_map = false;

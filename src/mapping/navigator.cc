@@ -43,6 +43,7 @@ void NavigatorOptions::check() const {
     throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
   goal_heading.check();
   local_path_options.check();
+  unvisited.check();
   if (!(map_edge_voxel_m > 0.0))
     throw_input_error("navigator options", 0, "map_edge_voxel_m", "must be > 0");
   if (!(map_plane_voxel_m > 0.0))
@@ -71,6 +72,8 @@ std::string to_string(DecidedBy rule) {
       return "free_path";
     case DecidedBy::kLocalPath:
       return "local_path";
+    case DecidedBy::kUnvisited:
+      return "unvisited";
   }
   return "unknown";
 }
@@ -201,6 +204,10 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   if (options_.keep_way_on && !options_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
   const double turn = decision_turn(last_floor, rec);
+  if (const auto away = unvisited_turn(*rec, turn)) {
+    rec->decided_by = DecidedBy::kUnvisited;
+    return *away;
+  }
   if (!options_.free_path_ahead || last_floor.distance_m.empty()) return turn;
   const double wanted = rec->goal_bearing_rad.value_or(rec->way_on_bearing_rad.value_or(0.0));
   if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
@@ -215,6 +222,22 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   rec->decided_by = DecidedBy::kLocalPath;
   next_leg_m_ = path->leg_m;
   return path->heading_rad;
+}
+
+std::optional<double> Navigator::unvisited_turn(const StopRecord& rec, double turn) const {
+  if (!options_.avoid_visited || options_.goal) return std::nullopt;
+  if (rec.decided_by != DecidedBy::kPlanes && rec.decided_by != DecidedBy::kFloorBoundary)
+    return std::nullopt;
+  std::vector<Eigen::Vector2d> track;
+  if (!stops_.empty()) track.push_back(stops_.front().start_estimate.position_m);
+  for (const StopRecord& s : stops_) track.push_back(s.end_estimate.position_m);
+  track.push_back(rec.end_estimate.position_m);
+  const Pose2& pose = rec.end_estimate;
+  if (!leads_back(track, pose.position_m, pose.heading_rad + turn, options_.unvisited))
+    return std::nullopt;
+  const auto area = closest_new_area(rec.decision.empty_areas, track, pose, options_.unvisited);
+  if (!area) return std::nullopt;
+  return rec.decision.empty_areas[*area].centre_rad;
 }
 
 std::optional<LocalPath> Navigator::local_path_near(const FloorBoundary& fb,

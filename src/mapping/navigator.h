@@ -13,6 +13,7 @@
 #include "mapping/moving_obstacles.h"
 #include "mapping/raised_edges.h"
 #include "navigation/local_path.h"
+#include "navigation/unvisited.h"
 #include "navigation/way_on.h"
 #include "pipeline/process_leg.h"
 #include "robot/robot.h"
@@ -72,6 +73,11 @@ struct NavigatorOptions {
   // retry_m.
   bool keep_way_on = true;
   double way_on_retry_m = 2.0;
+  // Extension to the seeds: when exploring, a decision whose empty area leads back the way the
+  // robot just came (navigation/unvisited.h) gives way to the empty area closest to the heading
+  // that leads somewhere new (decided_by kUnvisited); the rules after it are not tried then.
+  bool avoid_visited = true;
+  UnvisitedOptions unvisited;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
   // floor) enters the swept path still ahead (the rest of the leg plus the radius). The images so
@@ -146,6 +152,7 @@ enum class DecidedBy {
   kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
   kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
   kLocalPath,  // local_path: no straight path either: the first stretch of a path round
+  kUnvisited,  // avoid_visited: the decision's area led back; the nearest one leading somewhere new
 };
 std::string to_string(DecidedBy rule);
 
@@ -288,6 +295,10 @@ class Navigator {
   // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
   // free path).
   double choose_turn(const FloorBoundary& last_floor, StopRecord* rec);
+  // avoid_visited, exploring: when the decision's turn `turn` leads back the way the robot just
+  // came (the track: the estimated stop positions, this stop's end included), the centre of the
+  // empty area closest to the heading that leads somewhere new; nullopt otherwise.
+  std::optional<double> unvisited_turn(const StopRecord& rec, double turn) const;
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
   double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept

@@ -27,8 +27,9 @@ constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::k
                                           DecisionStatus::kInsufficientData};
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
 constexpr std::array kDecidedBy = {
-    DecidedBy::kPlanes,    DecidedBy::kFloorBoundary, DecidedBy::kPathCheck, DecidedBy::kGoal,
-    DecidedBy::kEarlyStop, DecidedBy::kFixedTurn,     DecidedBy::kFreePath,  DecidedBy::kLocalPath};
+    DecidedBy::kPlanes,   DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
+    DecidedBy::kGoal,     DecidedBy::kEarlyStop,     DecidedBy::kFixedTurn,
+    DecidedBy::kFreePath, DecidedBy::kLocalPath,     DecidedBy::kUnvisited};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
 

@@ -75,6 +75,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                     {"free_path_ahead", n.free_path_ahead},
                     {"local_path", n.local_path},
                     {"keep_way_on", n.keep_way_on},
+                    {"avoid_visited", n.avoid_visited},
                     {"decide_without_motion", n.decide_without_motion},
                     {"decide_with_map", n.decide_with_map},
                     {"unmeasured_floor_edges", p.unmeasured_floor_edges},

@@ -28,6 +28,7 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   ASSERT_TRUE(defaults.pipeline.floor_check.enabled);
   ASSERT_TRUE(defaults.pipeline.swept_body.enabled);
   ASSERT_TRUE(defaults.keep_way_on);
+  ASSERT_TRUE(defaults.avoid_visited);
   ASSERT_NE(defaults.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
 
   NavigatorOptions o;
@@ -46,6 +47,7 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   EXPECT_FALSE(o.pipeline.floor_check.enabled);
   EXPECT_FALSE(o.pipeline.swept_body.enabled);
   EXPECT_FALSE(o.keep_way_on);
+  EXPECT_FALSE(o.avoid_visited);
   EXPECT_EQ(o.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
   EXPECT_FALSE(o.pipeline.motion.floor_prior);
   // What the seeds have stays: the decision, the leg, the goal.
@@ -74,6 +76,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
     EXPECT_EQ(a.pipeline.floor_check.enabled, b.pipeline.floor_check.enabled);
     EXPECT_EQ(a.pipeline.swept_body.enabled, b.pipeline.swept_body.enabled);
     EXPECT_EQ(a.keep_way_on, b.keep_way_on);
+    EXPECT_EQ(a.avoid_visited, b.avoid_visited);
     EXPECT_EQ(a.pipeline.motion.solver, b.pipeline.motion.solver);
     EXPECT_EQ(a.pipeline.motion.floor_prior, b.pipeline.motion.floor_prior);
     EXPECT_EQ(a.pipeline.decision.strategy, b.pipeline.decision.strategy);
@@ -97,6 +100,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   flipped.pipeline.floor_check.enabled = false;
   flipped.pipeline.swept_body.enabled = false;
   flipped.keep_way_on = false;
+  flipped.avoid_visited = false;
   set_motion_solver(RelativePoseSolver::kPlanar, &flipped.pipeline.motion);
   NavigatorOptions p = flipped;
   apply_method(Method::kFull, &p);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -604,6 +605,89 @@ TEST(Navigator, ExploringTurnsBackToTheWayOn) {
             120 * kRadPerDeg);
 }
 
+// A room whose floor, as the robot sees it, changes in stages: `first` until `advances_to_second`
+// advances, `second` until the robot turns more than 2 rad, `third` after that (robot frame
+// throughout: the images do not depend on where the robot is). As RoomRobot: no features, exact
+// odometry.
+class StagedRoomRobot : public Robot {
+ public:
+  StagedRoomRobot(const Calibration& calib,
+                  const std::array<std::function<double(double)>, 3>& stage, int advances_to_second)
+      : advances_to_second_(advances_to_second) {
+    for (int i = 0; i < 3; ++i) {
+      images_[i][0] = floor_image(calib, stage[i], 0);
+      images_[i][1] = floor_image(calib, stage[i], 1);
+    }
+  }
+  cv::Mat capture() override {
+    ++captures_;
+    const bool turned = std::any_of(rotations_.begin(), rotations_.end(),
+                                    [](double r) { return std::abs(r) > 2.0; });
+    const int stage = turned ? 2 : advances_ >= advances_to_second_ ? 1 : 0;
+    return images_[stage][captures_ % 2].clone();
+  }
+  double odometry_distance_m() const override { return distance_; }
+  double odometry_rotation_rad() const override { return rotation_; }
+  bool advance(double distance_m) override {
+    ++advances_;
+    distance_ += distance_m;
+    return true;
+  }
+  void rotate(double angle_rad) override {
+    rotations_.push_back(angle_rad);
+    rotation_ += angle_rad;
+  }
+
+ private:
+  cv::Mat images_[3][2];
+  int advances_to_second_;
+  int captures_ = 0, advances_ = 0;
+  std::vector<double> rotations_;
+  double distance_ = 0.0, rotation_ = 0.0;
+};
+
+// Floor open straight ahead (+-30 deg) and to the left (70 to 110 deg), a wall 1 m off elsewhere.
+double ahead_and_left(double az) {
+  const bool ahead = std::abs(az) < 30 * kRadPerDeg;
+  const bool left = std::abs(az - 90 * kRadPerDeg) < 20 * kRadPerDeg;
+  return ahead || left ? 4.0 : 1.0;
+}
+
+// Two legs up a stem into a dead end (only the way back open): every area leads back, so the
+// robot turns back as the seeds do. One leg back down, the floor is open ahead (down the stem
+// it came up) and to the left (a branch it has not been in): the seeds' rule would go on down
+// the stem; avoid_visited takes the branch.
+TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options;
+  options.leg_length_m = 1.75;  // one leg back down, the looks down the stem end behind the start
+  // The stages change the floor between a leg's last image and the look after the turn, at the
+  // same place: that is what a person walking looks like (remember_moving_images). And the dead
+  // end's turn back is the decision's, not a local path's stretch of another length.
+  options.remember_moving_images = 0;
+  options.local_path = false;
+  const int advances_per_leg = options.images_per_leg - 1;
+  const auto run = [&](const NavigatorOptions& o) {
+    Navigator navigator(calib, RobotGeometry{}, o);
+    StagedRoomRobot robot(calib, {open_floor, open_behind_only, ahead_and_left},
+                          2 * advances_per_leg);
+    std::vector<StopRecord> stops;
+    for (int i = 0; i < 3; ++i) stops.push_back(navigator.step(robot));
+    return stops;
+  };
+  const std::vector<StopRecord> stops = run(options);
+  ASSERT_EQ(stops[1].decided_by, DecidedBy::kFloorBoundary);  // the dead end: back, as the seeds
+  EXPECT_GT(std::abs(stops[1].executed_turn_rad), 150 * kRadPerDeg);
+  EXPECT_NEAR(stops[2].end_estimate.position_m.x(), 1.75, 0.05);
+  EXPECT_EQ(stops[2].decided_by, DecidedBy::kUnvisited);
+  EXPECT_NEAR(stops[2].executed_turn_rad, M_PI_2, 10 * kRadPerDeg);
+
+  options.avoid_visited = false;
+  const std::vector<StopRecord> seeds_rule = run(options);
+  EXPECT_EQ(seeds_rule[2].decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_NEAR(seeds_rule[2].executed_turn_rad, 0.0, 10 * kRadPerDeg);
+}
+
 // Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
 double person_at(double az, double y) {
   const Eigen::Vector2d c(1.0, y), d(std::cos(az), std::sin(az));
@@ -668,9 +752,9 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
   EXPECT_NEAR(back.goal_distance_m, 3.25, 1e-12);
   EXPECT_TRUE(back.arrived);
-  for (DecidedBy rule :
-       {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck, DecidedBy::kGoal,
-        DecidedBy::kFixedTurn, DecidedBy::kFreePath, DecidedBy::kLocalPath}) {
+  for (DecidedBy rule : {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
+                         DecidedBy::kGoal, DecidedBy::kFixedTurn, DecidedBy::kFreePath,
+                         DecidedBy::kLocalPath, DecidedBy::kUnvisited}) {
     r.decided_by = rule;
     EXPECT_EQ(stop_record_from_json(stop_record_json(r)).decided_by, rule);
   }
