@@ -98,19 +98,34 @@ struct PathView {
   int max_points = 0;
 };
 
+// Whether `p_robot` lies in the swept rectangle ahead of a heading.
+bool in_swept_path(const Eigen::Vector2d& p_robot, double heading_rad, double length_m,
+                   double half_width_m) {
+  const Eigen::Vector2d p = Eigen::Rotation2Dd(-heading_rad) * p_robot;
+  return p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m;
+}
+
+// The floor boundary's points at `floor_m` (per bin, robot frame) in the swept rectangle ahead
+// of a heading.
+std::vector<Eigen::Vector2d> floor_in_path(const FloorBoundary& fb,
+                                           const std::vector<double>& floor_m, double heading_rad,
+                                           double length_m, double half_width_m) {
+  std::vector<Eigen::Vector2d> in;
+  for (size_t i = 0; i < floor_m.size(); ++i) {
+    const double az = fb.bin_centre_rad(static_cast<int>(i));
+    const Eigen::Vector2d p = floor_m[i] * Eigen::Vector2d(std::cos(az), std::sin(az));
+    if (in_swept_path(p, heading_rad, length_m, half_width_m)) in.push_back(p);
+  }
+  return in;
+}
+
 // Whether the swept rectangle ahead of a heading is free in `view`.
 bool path_free(const PathView& view, double heading_rad, double length_m, double half_width_m) {
-  const Eigen::Rotation2Dd to_path(-heading_rad);
-  const auto inside = [&](const Eigen::Vector2d& p_robot) {
-    const Eigen::Vector2d p = to_path * p_robot;
-    return p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m;
-  };
-  for (size_t i = 0; i < view.floor_m.size(); ++i) {
-    const double az = view.fb.bin_centre_rad(static_cast<int>(i));
-    const double d = view.floor_m[i];
-    if (inside(Eigen::Vector2d(d * std::cos(az), d * std::sin(az)))) return false;
-  }
-  const auto in_path = std::count_if(view.points.begin(), view.points.end(), inside);
+  if (!floor_in_path(view.fb, view.floor_m, heading_rad, length_m, half_width_m).empty())
+    return false;
+  const auto in_path = std::count_if(view.points.begin(), view.points.end(), [&](const auto& p) {
+    return in_swept_path(p, heading_rad, length_m, half_width_m);
+  });
   return in_path <= view.max_points;
 }
 
@@ -228,12 +243,12 @@ std::optional<double> Navigator::unvisited_turn(const StopRecord& rec, double tu
   if (!options_.avoid_visited || options_.goal) return std::nullopt;
   if (rec.decided_by != DecidedBy::kPlanes && rec.decided_by != DecidedBy::kFloorBoundary)
     return std::nullopt;
-  std::vector<Eigen::Vector2d> track;
-  if (!stops_.empty()) track.push_back(stops_.front().start_estimate.position_m);
+  std::vector<Eigen::Vector2d> track = {
+      (stops_.empty() ? rec : stops_.front()).start_estimate.position_m};
   for (const StopRecord& s : stops_) track.push_back(s.end_estimate.position_m);
   track.push_back(rec.end_estimate.position_m);
   const Pose2& pose = rec.end_estimate;
-  if (!leads_back(track, pose.position_m, pose.heading_rad + turn, options_.unvisited))
+  if (leads_somewhere_new(track, pose.position_m, pose.heading_rad + turn, options_.unvisited))
     return std::nullopt;
   const auto area = closest_new_area(rec.decision.empty_areas, track, pose, options_.unvisited);
   if (!area) return std::nullopt;
@@ -424,9 +439,11 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
     }
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
       const double step_m = odometry_m.back() - odometry_m[odometry_m.size() - 2];
-      if (path_entered(leg.images.back(), left * spacing, step_m, &previous, rec)) {
+      std::vector<Eigen::Vector2d> stopped_by;
+      if (path_entered(leg.images.back(), left * spacing, step_m, &previous, &stopped_by, rec)) {
         rec->early_stop = true;
         rec->early_stop_capture = captures_;
+        remember_stopped_by(stopped_by, odometry_m.back(), rec);
         break;
       }
     }
@@ -437,12 +454,13 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
 }
 
 bool Navigator::path_entered(const cv::Mat& image, double ahead_m, double step_m,
-                             RaisedLook* previous, StopRecord* rec) const {
+                             RaisedLook* previous, std::vector<Eigen::Vector2d>* stopped_by,
+                             StopRecord* rec) const {
   FloorBoundary fb = detect_floor_boundary(image, calib_, options_.pipeline.floor_boundary);
   const double length = ahead_m + robot_.radius_m;
   const double half_width = robot_.radius_m + options_.path_margin_m;
-  const PathView seen{fb, fb.seen_distance_m(kNoEvidence), {}, 0};
-  bool entered = !path_free(seen, 0.0, length, half_width);
+  *stopped_by = floor_in_path(fb, fb.seen_distance_m(kNoEvidence), 0.0, length, half_width);
+  bool entered = !stopped_by->empty();
   if (!entered && options_.raised_edges.enabled) {  // entered: the leg ends, no next image
     std::vector<Eigen::Vector2d> raised =
         raised_edges(previous->boundary, fb, step_m, options_.raised_edges);
@@ -539,6 +557,17 @@ std::vector<Eigen::Vector2d> Navigator::seen_points_now(
   for (const Eigen::Vector2d& p : seen) points.push_back(now_from_seen * p);
   for (const Eigen::Vector2d& p : moving_m_) points.push_back(robot_from_map * p);
   return points;
+}
+
+void Navigator::remember_stopped_by(const std::vector<Eigen::Vector2d>& points, double driven_m,
+                                    StopRecord* rec) {
+  if (options_.remember_moving_images == 0) return;
+  const Pose2 at = pose_ * Pose2{Eigen::Vector2d(driven_m, 0.0), 0.0};
+  for (const Eigen::Vector2d& p : points) {
+    moving_m_.push_back(at * p);
+    moving_capture_.push_back(captures_);
+  }
+  rec->early_stop_points = static_cast<int>(points.size());
 }
 
 void Navigator::observe_floor_boundary(const FloorBoundary& fb, int capture, StopRecord* rec) {

@@ -73,8 +73,8 @@ struct NavigatorOptions {
   // retry_m.
   bool keep_way_on = true;
   double way_on_retry_m = 2.0;
-  // Extension to the seeds: when exploring, a decision whose empty area leads back the way the
-  // robot just came (navigation/unvisited.h) gives way to the empty area closest to the heading
+  // Extension to the seeds: when exploring, a decision whose empty area leads only where the
+  // robot has been (navigation/unvisited.h) gives way to the empty area closest to the heading
   // that leads somewhere new (decided_by kUnvisited); the rules after it are not tried then.
   bool avoid_visited = true;
   UnvisitedOptions unvisited;
@@ -99,7 +99,8 @@ struct NavigatorOptions {
   // by the estimated pose) and the path checks (before the leg and the free path after it) see
   // it, beyond the decision's empty-sector tolerance. A person pacing across the corridor is at
   // one place in each image: its whole way is what the robot must not drive into, not the place
-  // it happens to stand in when the robot looks. 0: off.
+  // it happens to stand in when the robot looks. The floor boundary that stopped a leg early is
+  // remembered with them (remember_stopped_by). 0: off.
   int remember_moving_images = 40;
   MovingObstacleOptions moving;
   // Goal-directed navigation (extension to the seeds, which explore): the goal in the navigator's
@@ -152,7 +153,7 @@ enum class DecidedBy {
   kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
   kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
   kLocalPath,  // local_path: no straight path either: the first stretch of a path round
-  kUnvisited,  // avoid_visited: the decision's area led back; the nearest one leading somewhere new
+  kUnvisited,  // avoid_visited: the decision's area led where the robot had been: the nearest new
 };
 std::string to_string(DecidedBy rule);
 
@@ -177,6 +178,7 @@ struct StopRecord {
   bool early_stop = false;
   int early_stop_capture = 0;
   bool early_stop_raised = false;  // ... stopped by an edge above the floor (raised_edges)
+  int early_stop_points = 0;       // the floor boundary's points that stopped it, remembered
   int leg_images = 0;              // the images the leg was processed with
   double leg_length_m = 0.0;       // the leg commanded (leg_length_m, or a local path's stretch)
   // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
@@ -269,9 +271,15 @@ class Navigator {
   // early_stop: whether the floor boundary (seen bins) of `image`, or an edge above the floor
   // that came nearer since the previous image (`*previous`, `step_m` behind: raised_edges.h)
   // where the pair before had put it too, is in the swept path still ahead (`ahead_m` and the
-  // radius). `*previous` becomes `image`'s; a raised edge sets the record's early_stop_raised.
+  // radius). `*previous` becomes `image`'s; `*stopped_by` the floor boundary's points in the
+  // path (robot frame); a raised edge sets the record's early_stop_raised.
   bool path_entered(const cv::Mat& image, double ahead_m, double step_m, RaisedLook* previous,
-                    StopRecord* rec) const;
+                    std::vector<Eigen::Vector2d>* stopped_by, StopRecord* rec) const;
+  // The floor boundary's points that stopped a leg (robot frame at the image `driven_m` into
+  // the leg) are remembered with the moving obstacles (remember_moving_images): a person who
+  // stepped into the path and back out of it before the next look is still in the way.
+  void remember_stopped_by(const std::vector<Eigen::Vector2d>& points, double driven_m,
+                           StopRecord* rec);
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
   // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump
   // fields.
@@ -295,9 +303,9 @@ class Navigator {
   // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
   // free path).
   double choose_turn(const FloorBoundary& last_floor, StopRecord* rec);
-  // avoid_visited, exploring: when the decision's turn `turn` leads back the way the robot just
-  // came (the track: the estimated stop positions, this stop's end included), the centre of the
-  // empty area closest to the heading that leads somewhere new; nullopt otherwise.
+  // avoid_visited, exploring: when the decision's turn `turn` leads only where the robot has been
+  // (the track: the estimated stop positions, this stop's end included), the centre of the empty
+  // area closest to the heading that leads somewhere new; nullopt otherwise.
   std::optional<double> unvisited_turn(const StopRecord& rec, double turn) const;
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
   double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;

@@ -151,7 +151,8 @@ json stop_record_json(const StopRecord& r) {
            {{"stopped", r.early_stop},
             {"image", r.early_stop_capture},
             {"leg_images", r.leg_images},
-            {"raised_edge", r.early_stop_raised}}},
+            {"raised_edge", r.early_stop_raised},
+            {"remembered_points", r.early_stop_points}}},
           {"leg_length_m", r.leg_length_m},
           {"way_on_bearing_deg",
            r.way_on_bearing_rad ? json(*r.way_on_bearing_rad * kDegPerRad) : json(nullptr)},
@@ -200,6 +201,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.early_stop_capture = integer(early, "image");
   r.leg_images = integer(early, "leg_images");
   r.early_stop_raised = boolean(early, "raised_edge");
+  r.early_stop_points = integer(early, "remembered_points");
   r.leg_length_m = number(doc, "leg_length_m");
   const json& way_on = field(doc, "way_on_bearing_deg");
   if (!way_on.is_null()) r.way_on_bearing_rad = number(doc, "way_on_bearing_deg") * kRadPerDeg;

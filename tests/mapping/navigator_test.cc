@@ -605,26 +605,21 @@ TEST(Navigator, ExploringTurnsBackToTheWayOn) {
             120 * kRadPerDeg);
 }
 
-// A room whose floor, as the robot sees it, changes in stages: `first` until `advances_to_second`
-// advances, `second` until the robot turns more than 2 rad, `third` after that (robot frame
-// throughout: the images do not depend on where the robot is). As RoomRobot: no features, exact
-// odometry.
+// A room whose floor, as the robot sees it, changes in stages: image k shows the floor of
+// `floor[stage(k, advances, rotations)]` (robot frame throughout: the images do not depend on
+// where the robot is). As RoomRobot: no features, exact odometry.
 class StagedRoomRobot : public Robot {
  public:
-  StagedRoomRobot(const Calibration& calib,
-                  const std::array<std::function<double(double)>, 3>& stage, int advances_to_second)
-      : advances_to_second_(advances_to_second) {
-    for (int i = 0; i < 3; ++i) {
-      images_[i][0] = floor_image(calib, stage[i], 0);
-      images_[i][1] = floor_image(calib, stage[i], 1);
-    }
+  using Stage = std::function<int(int capture, int advances, const std::vector<double>& turns)>;
+  StagedRoomRobot(const Calibration& calib, const std::vector<std::function<double(double)>>& floor,
+                  Stage stage)
+      : stage_(std::move(stage)) {
+    for (const auto& f : floor)
+      images_.push_back({floor_image(calib, f, 0), floor_image(calib, f, 1)});
   }
   cv::Mat capture() override {
     ++captures_;
-    const bool turned = std::any_of(rotations_.begin(), rotations_.end(),
-                                    [](double r) { return std::abs(r) > 2.0; });
-    const int stage = turned ? 2 : advances_ >= advances_to_second_ ? 1 : 0;
-    return images_[stage][captures_ % 2].clone();
+    return images_.at(stage_(captures_, advances_, rotations_))[captures_ % 2].clone();
   }
   double odometry_distance_m() const override { return distance_; }
   double odometry_rotation_rad() const override { return rotation_; }
@@ -639,8 +634,8 @@ class StagedRoomRobot : public Robot {
   }
 
  private:
-  cv::Mat images_[3][2];
-  int advances_to_second_;
+  std::vector<std::array<cv::Mat, 2>> images_;
+  Stage stage_;
   int captures_ = 0, advances_ = 0;
   std::vector<double> rotations_;
   double distance_ = 0.0, rotation_ = 0.0;
@@ -653,14 +648,14 @@ double ahead_and_left(double az) {
   return ahead || left ? 4.0 : 1.0;
 }
 
-// Two legs up a stem into a dead end (only the way back open): every area leads back, so the
-// robot turns back as the seeds do. One leg back down, the floor is open ahead (down the stem
+// Two legs up a stem into a dead end (only the way back open): no area leads anywhere new, so
+// the robot turns back as the seeds do. One leg back down, the floor is open ahead (down the stem
 // it came up) and to the left (a branch it has not been in): the seeds' rule would go on down
 // the stem; avoid_visited takes the branch.
 TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
-  options.leg_length_m = 1.75;  // one leg back down, the looks down the stem end behind the start
+  options.leg_length_m = 1.75;  // one leg back down, the look down the stem lands near the start
   // The stages change the floor between a leg's last image and the look after the turn, at the
   // same place: that is what a person walking looks like (remember_moving_images). And the dead
   // end's turn back is the decision's, not a local path's stretch of another length.
@@ -669,8 +664,14 @@ TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   const int advances_per_leg = options.images_per_leg - 1;
   const auto run = [&](const NavigatorOptions& o) {
     Navigator navigator(calib, RobotGeometry{}, o);
+    // The stem until the second leg's end, the dead end until the turn back, then the branch.
     StagedRoomRobot robot(calib, {open_floor, open_behind_only, ahead_and_left},
-                          2 * advances_per_leg);
+                          [&](int, int advances, const std::vector<double>& turns) {
+                            const bool back = std::any_of(turns.begin(), turns.end(), [](double t) {
+                              return std::abs(t) > 2.0;
+                            });
+                            return back ? 2 : advances >= 2 * advances_per_leg ? 1 : 0;
+                          });
     std::vector<StopRecord> stops;
     for (int i = 0; i < 3; ++i) stops.push_back(navigator.step(robot));
     return stops;
@@ -686,6 +687,55 @@ TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   const std::vector<StopRecord> seeds_rule = run(options);
   EXPECT_EQ(seeds_rule[2].decided_by, DecidedBy::kFloorBoundary);
   EXPECT_NEAR(seeds_rule[2].executed_turn_rad, 0.0, 10 * kRadPerDeg);
+}
+
+// A corridor along the robot's heading, walls 1.2 m either side.
+double corridor(double az) {
+  const double s = std::abs(std::sin(az));
+  return s < 0.3 ? 4.0 : std::min(4.0, 1.2 / s);
+}
+// ... and a person's foot (a disk of radius 0.12 m) at (0.8, 0.12): in the left of the path.
+double corridor_person(double az) {
+  const Eigen::Vector2d c(0.8, 0.12), d(std::cos(az), std::sin(az));
+  const double along = c.dot(d), off2 = c.squaredNorm() - along * along, r = 0.12;
+  const double person = along > 0.0 && off2 < r * r ? along - std::sqrt(r * r - off2) : 4.0;
+  return std::min(corridor(az), person);
+}
+
+// A person steps into the path during the first leg (its fourth image only) and back out: the
+// leg stops early and turns a little right past where the person stood. The look after the turn
+// sees the corridor empty, but what stopped the leg is remembered: the look turns farther from it
+// before driving. With remember_moving_images 0, the robot drives past the person's place at the
+// first look.
+TEST(Navigator, WhatStoppedALegIsRememberedForTheNextLook) {
+  const Calibration calib = load_calibration("default");
+  NavigatorOptions options;
+  // These images turn with the robot, walls included, which the comparison of the leg's last
+  // image with the look after the turn would take for movers: it looks at nothing here.
+  options.moving.max_range_m = 0.1;
+  const auto run = [&](const NavigatorOptions& o) {
+    Navigator navigator(calib, RobotGeometry{}, o);
+    StagedRoomRobot robot(
+        calib, {corridor, corridor_person},
+        [](int capture, int, const std::vector<double>&) { return capture == 4 ? 1 : 0; });
+    std::vector<StopRecord> stops;
+    for (int i = 0; i < 2; ++i) stops.push_back(navigator.step(robot));
+    return stops;
+  };
+  const std::vector<StopRecord> stops = run(options);
+  ASSERT_TRUE(stops[0].early_stop);
+  EXPECT_EQ(stops[0].early_stop_capture, 4);
+  EXPECT_GT(stops[0].early_stop_points, 0);
+  EXPECT_EQ(stops[1].moving_movers, 0);
+  EXPECT_GT(stops[1].path_checks, 1);
+  EXPECT_GT(std::abs(stops[1].pre_turn_rad), 1e-6);
+
+  NavigatorOptions off = options;
+  off.remember_moving_images = 0;
+  const std::vector<StopRecord> off_stops = run(off);
+  ASSERT_TRUE(off_stops[0].early_stop);
+  EXPECT_EQ(off_stops[0].early_stop_points, 0);
+  EXPECT_EQ(off_stops[1].path_checks, 1);
 }
 
 // Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
@@ -736,6 +786,7 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   r.decided_by = DecidedBy::kEarlyStop;
   r.early_stop = true;
   r.early_stop_capture = 7;
+  r.early_stop_points = 5;
   r.leg_images = 4;
   r.goal_bearing_rad = 0.5;
   r.goal_distance_m = 3.25;
@@ -747,6 +798,7 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   EXPECT_EQ(back.decided_by, DecidedBy::kEarlyStop);
   EXPECT_TRUE(back.early_stop);
   EXPECT_EQ(back.early_stop_capture, 7);
+  EXPECT_EQ(back.early_stop_points, 5);
   EXPECT_EQ(back.leg_images, 4);
   ASSERT_TRUE(back.goal_bearing_rad);
   EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
