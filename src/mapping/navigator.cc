@@ -175,6 +175,7 @@ const StopRecord& Navigator::step(Robot& robot) {
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
   pose_ = rec.end_estimate;
+  remember_stopped_by(&rec);
   observe_floor_boundary(last_floor, captures_, &rec);
   seen_points_.clear();
   seen_edges_.clear();
@@ -409,6 +410,7 @@ double Navigator::to_arrival(double driven_m) const {
 Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* rec,
                          LegStream* stream) {
   Leg leg;
+  stopped_by_.clear();
   const double start_odometry = robot.odometry_distance_m();
   std::vector<double> odometry_m = {0.0};  // per image, since the first
   leg.images.push_back(std::move(first));
@@ -439,11 +441,9 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
     }
     if (options_.early_stop && left > 0 && !rec->bumped && !leg.images.back().empty()) {
       const double step_m = odometry_m.back() - odometry_m[odometry_m.size() - 2];
-      std::vector<Eigen::Vector2d> stopped_by;
-      if (path_entered(leg.images.back(), left * spacing, step_m, &previous, &stopped_by, rec)) {
+      if (path_entered(leg.images.back(), left * spacing, step_m, &previous, &stopped_by_, rec)) {
         rec->early_stop = true;
         rec->early_stop_capture = captures_;
-        remember_stopped_by(stopped_by, odometry_m.back(), rec);
         break;
       }
     }
@@ -559,15 +559,15 @@ std::vector<Eigen::Vector2d> Navigator::seen_points_now(
   return points;
 }
 
-void Navigator::remember_stopped_by(const std::vector<Eigen::Vector2d>& points, double driven_m,
-                                    StopRecord* rec) {
-  if (options_.remember_moving_images == 0) return;
-  const Pose2 at = pose_ * Pose2{Eigen::Vector2d(driven_m, 0.0), 0.0};
-  for (const Eigen::Vector2d& p : points) {
-    moving_m_.push_back(at * p);
-    moving_capture_.push_back(captures_);
+void Navigator::remember_stopped_by(StopRecord* rec) {
+  if (options_.remember_moving_images > 0) {
+    for (const Eigen::Vector2d& p : stopped_by_) {
+      moving_m_.push_back(pose_ * p);
+      moving_capture_.push_back(captures_);
+    }
+    rec->early_stop_points = static_cast<int>(stopped_by_.size());
   }
-  rec->early_stop_points = static_cast<int>(points.size());
+  stopped_by_.clear();
 }
 
 void Navigator::observe_floor_boundary(const FloorBoundary& fb, int capture, StopRecord* rec) {

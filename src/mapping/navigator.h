@@ -153,7 +153,7 @@ enum class DecidedBy {
   kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
   kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
   kLocalPath,  // local_path: no straight path either: the first stretch of a path round
-  kUnvisited,  // avoid_visited: the decision's area led where the robot had been: the nearest new
+  kUnvisited,  // avoid_visited: the decision's area led where the robot had been; a new one
 };
 std::string to_string(DecidedBy rule);
 
@@ -275,11 +275,11 @@ class Navigator {
   // path (robot frame); a raised edge sets the record's early_stop_raised.
   bool path_entered(const cv::Mat& image, double ahead_m, double step_m, RaisedLook* previous,
                     std::vector<Eigen::Vector2d>* stopped_by, StopRecord* rec) const;
-  // The floor boundary's points that stopped a leg (robot frame at the image `driven_m` into
-  // the leg) are remembered with the moving obstacles (remember_moving_images): a person who
-  // stepped into the path and back out of it before the next look is still in the way.
-  void remember_stopped_by(const std::vector<Eigen::Vector2d>& points, double driven_m,
-                           StopRecord* rec);
+  // The floor boundary's points that stopped the leg (stopped_by_: the leg's last image, the
+  // current estimate) are remembered with the moving obstacles (remember_moving_images): a
+  // person who stepped into the path and back out of it before the next look is still in the
+  // way. Counted in the record's early_stop_points.
+  void remember_stopped_by(StopRecord* rec);
   // Advances the leg capturing images at equal spacing (the first, `first`, at the stop), each
   // added to `stream` as it is taken; stops at a bump. Fills the record's odometry and bump
   // fields.
@@ -348,6 +348,8 @@ class Navigator {
   std::vector<Eigen::Vector2d> moving_m_;
   std::vector<int> moving_capture_;
   cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
+  // early_stop: the floor boundary's points that stopped the leg, robot frame at its last image.
+  std::vector<Eigen::Vector2d> stopped_by_;
   // The next leg's length: leg_length_m, or a local path's first stretch (local_path).
   std::optional<double> next_leg_m_;
   // keep_way_on when exploring: the way on and the headings it follows.

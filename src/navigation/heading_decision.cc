@@ -52,6 +52,17 @@ void DecisionOptions::check() const {
     bad("min_width_deg", "must be in (0, 360)");
 }
 
+std::optional<int> closest_area(const std::vector<EmptyArea>& areas,
+                                const std::function<bool(const EmptyArea&)>& keep) {
+  std::optional<int> best;
+  for (size_t i = 0; i < areas.size(); ++i) {
+    if (!keep(areas[i])) continue;
+    if (!best || std::abs(areas[i].centre_rad) < std::abs(areas[*best].centre_rad))
+      best = static_cast<int>(i);
+  }
+  return best;
+}
+
 namespace {
 
 // The area closest to the current heading (0): the smallest |centre|; a heading inside an area
@@ -61,12 +72,9 @@ void choose(HeadingDecision* d) {
     d->status = DecisionStatus::kNoEmptyArea;
     return;
   }
-  const EmptyArea* best = nullptr;
-  for (const EmptyArea& a : d->empty_areas) {
-    if (!best || std::abs(a.centre_rad) < std::abs(best->centre_rad)) best = &a;
-  }
+  const int best = *closest_area(d->empty_areas, [](const EmptyArea&) { return true; });
   d->status = DecisionStatus::kOk;
-  d->heading_change_rad = best->centre_rad;
+  d->heading_change_rad = d->empty_areas[best].centre_rad;
 }
 
 void decide_sectors(const std::vector<double>& angles, const DecisionOptions& o, double min_width,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,11 @@ struct HeadingDecision {
   int points_in_range = 0;
   double ms = 0.0;
 };
+
+// The seeds' rule among `areas` that `keep` holds: the index of the one whose centre is closest
+// to the current heading (0), the smallest |centre|; nullopt when `keep` holds none.
+std::optional<int> closest_area(const std::vector<EmptyArea>& areas,
+                                const std::function<bool(const EmptyArea&)>& keep);
 
 // Chooses the new heading from plane points projected on the floor, in the robot frame (x
 // forward, y left; heights already dropped): the centre of the empty area closest to the current

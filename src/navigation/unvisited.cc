@@ -8,7 +8,8 @@
 namespace omninav {
 
 void UnvisitedOptions::check() const {
-  if (!(look_m > 0.0)) throw_input_error("unvisited options", 0, "look_m", "must be > 0");
+  if (!(look_m > 0.0 && std::isfinite(look_m)))
+    throw_input_error("unvisited options", 0, "look_m", "must be finite and > 0");
   if (!(seen_radius_m > 0.0 && seen_radius_m < look_m)) {
     throw_input_error("unvisited options", 0, "seen_radius_m",
                       "must be in (0, look_m): nothing would lead anywhere new");
@@ -37,14 +38,9 @@ bool leads_somewhere_new(const std::vector<Eigen::Vector2d>& track_m, const Eige
 std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas,
                                     const std::vector<Eigen::Vector2d>& track_m, const Pose2& pose,
                                     const UnvisitedOptions& options) {
-  std::optional<int> best;
-  for (size_t i = 0; i < areas.size(); ++i) {
-    const double centre = areas[i].centre_rad;
-    if (!leads_somewhere_new(track_m, pose.position_m, pose.heading_rad + centre, options))
-      continue;
-    if (!best || std::abs(centre) < std::abs(areas[*best].centre_rad)) best = static_cast<int>(i);
-  }
-  return best;
+  return closest_area(areas, [&](const EmptyArea& a) {
+    return leads_somewhere_new(track_m, pose.position_m, pose.heading_rad + a.centre_rad, options);
+  });
 }
 
 }  // namespace omninav

@@ -17,9 +17,11 @@ namespace omninav {
 //
 // The track is the polyline through the estimated stop positions (map frame). A heading leads
 // somewhere new when the point `look_m` along it lies farther than `seen_radius_m` from the
-// track: the robot saw some 2 m round every stop (the decision's range), so the other half of a
-// corridor it drove is not new, an L's branch beside it is, and straight on along a first pass
-// always is.
+// track: the robot saw some 2 m round every stop (the default decision range; the radius is its
+// own option, not tied to DecisionOptions::range_m), so the other half of a corridor it drove is
+// not new, an L's branch beside it is, and straight on along a first pass always is. As in the
+// seeds' rule, an area's candidate heading is its centre: an area spanning both the way back and
+// a branch (in the open: one area all round, centred straight ahead) offers one heading only.
 struct UnvisitedOptions {
   double look_m = 3.5;
   double seen_radius_m = 2.0;

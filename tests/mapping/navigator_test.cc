@@ -655,7 +655,9 @@ double ahead_and_left(double az) {
 TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
-  options.leg_length_m = 1.75;  // one leg back down, the look down the stem lands near the start
+  // Longer legs than the default make a short stem: one leg back down, the look down the stem
+  // lands 1.75 m from the start (with 1.25 m legs it would land 2.25 m off a two-leg stem: new).
+  options.leg_length_m = 1.75;
   // The stages change the floor between a leg's last image and the look after the turn, at the
   // same place: that is what a person walking looks like (remember_moving_images). And the dead
   // end's turn back is the decision's, not a local path's stretch of another length.
@@ -728,7 +730,15 @@ TEST(Navigator, WhatStoppedALegIsRememberedForTheNextLook) {
   EXPECT_GT(stops[0].early_stop_points, 0);
   EXPECT_EQ(stops[1].moving_movers, 0);
   EXPECT_GT(stops[1].path_checks, 1);
-  EXPECT_GT(std::abs(stops[1].pre_turn_rad), 1e-6);
+  EXPECT_LT(stops[1].pre_turn_rad, 0.0);  // away from the person, at +y
+  // The second leg passes the person's place (the map frame: the leg stopped after three of its
+  // nine steps) with room for both; at the first look's heading it would have touched it.
+  const Eigen::Vector2d person = Eigen::Vector2d(1.25 / 3.0, 0.0) + Eigen::Vector2d(0.8, 0.12);
+  const auto clearance = [&](const StopRecord& leg) {
+    return distance_to_segment(person, leg.start_estimate.position_m, leg.end_estimate.position_m) -
+           0.12 - RobotGeometry{}.radius_m;
+  };
+  EXPECT_GT(clearance(stops[1]), 0.0);
 
   NavigatorOptions off = options;
   off.remember_moving_images = 0;
@@ -736,6 +746,7 @@ TEST(Navigator, WhatStoppedALegIsRememberedForTheNextLook) {
   ASSERT_TRUE(off_stops[0].early_stop);
   EXPECT_EQ(off_stops[0].early_stop_points, 0);
   EXPECT_EQ(off_stops[1].path_checks, 1);
+  EXPECT_LT(clearance(off_stops[1]), 0.0);
 }
 
 // Open floor and a person (a disk of radius 0.25 m) 1 m ahead, at `y` across.
