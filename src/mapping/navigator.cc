@@ -220,7 +220,7 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   if (options_.keep_way_on && !options_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
   const double turn = decision_turn(last_floor, rec);
-  if (const auto away = unvisited_turn(*rec, turn)) {
+  if (const auto away = unvisited_turn(last_floor, *rec, turn)) {
     rec->decided_by = DecidedBy::kUnvisited;
     return *away;
   }
@@ -240,7 +240,8 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   return path->heading_rad;
 }
 
-std::optional<double> Navigator::unvisited_turn(const StopRecord& rec, double turn) const {
+std::optional<double> Navigator::unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
+                                                double turn) const {
   if (!options_.avoid_visited || options_.goal) return std::nullopt;
   if (rec.decided_by != DecidedBy::kPlanes && rec.decided_by != DecidedBy::kFloorBoundary)
     return std::nullopt;
@@ -248,10 +249,18 @@ std::optional<double> Navigator::unvisited_turn(const StopRecord& rec, double tu
       (stops_.empty() ? rec : stops_.front()).start_estimate.position_m};
   for (const StopRecord& s : stops_) track.push_back(s.end_estimate.position_m);
   track.push_back(rec.end_estimate.position_m);
+  // Unseen runs take the nearer of their ends (a wall whose foot did not show goes on); no
+  // image, no limit.
+  const std::vector<double> floor_m = fb.filled_distance_m(kNoEvidence);
+  const FloorReach reach = [&](double bearing_rad) {
+    return floor_m.empty() ? kNoEvidence : floor_m[fb.bin_of(wrap_angle(bearing_rad))];
+  };
   const Pose2& pose = rec.end_estimate;
-  if (leads_somewhere_new(track, pose.position_m, pose.heading_rad + turn, options_.unvisited))
+  if (leads_somewhere_new(track, pose.position_m, pose.heading_rad + turn, reach(turn),
+                          options_.unvisited))
     return std::nullopt;
-  const auto area = closest_new_area(rec.decision.empty_areas, track, pose, options_.unvisited);
+  const auto area =
+      closest_new_area(rec.decision.empty_areas, track, pose, reach, options_.unvisited);
   if (!area) return std::nullopt;
   return rec.decision.empty_areas[*area].centre_rad;
 }

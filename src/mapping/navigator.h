@@ -305,8 +305,10 @@ class Navigator {
   double choose_turn(const FloorBoundary& last_floor, StopRecord* rec);
   // avoid_visited, exploring: when the decision's turn `turn` leads only where the robot has been
   // (the track: the estimated stop positions, this stop's end included), the centre of the empty
-  // area closest to the heading that leads somewhere new; nullopt otherwise.
-  std::optional<double> unvisited_turn(const StopRecord& rec, double turn) const;
+  // area closest to the heading that leads somewhere new (the floor's reach along each from the
+  // last image's floor boundary `fb`); nullopt otherwise.
+  std::optional<double> unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
+                                       double turn) const;
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
   double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept

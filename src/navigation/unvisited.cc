@@ -1,5 +1,6 @@
 #include "navigation/unvisited.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,17 +30,19 @@ double distance_to_track(const Eigen::Vector2d& p, const std::vector<Eigen::Vect
 }  // namespace
 
 bool leads_somewhere_new(const std::vector<Eigen::Vector2d>& track_m, const Eigen::Vector2d& from_m,
-                         double heading_rad, const UnvisitedOptions& options) {
+                         double heading_rad, double reach_m, const UnvisitedOptions& options) {
+  const double look_m = std::min(options.look_m, reach_m);
   const Eigen::Vector2d look =
-      from_m + options.look_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
+      from_m + look_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
   return distance_to_track(look, track_m) > options.seen_radius_m;
 }
 
 std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas,
                                     const std::vector<Eigen::Vector2d>& track_m, const Pose2& pose,
-                                    const UnvisitedOptions& options) {
+                                    const FloorReach& reach, const UnvisitedOptions& options) {
   return closest_area(areas, [&](const EmptyArea& a) {
-    return leads_somewhere_new(track_m, pose.position_m, pose.heading_rad + a.centre_rad, options);
+    return leads_somewhere_new(track_m, pose.position_m, pose.heading_rad + a.centre_rad,
+                               reach(a.centre_rad), options);
   });
 }
 

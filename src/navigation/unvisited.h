@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -16,12 +17,14 @@ namespace omninav {
 // down the whole stem; this rule takes the branch the next stop sees empty.
 //
 // The track is the polyline through the estimated stop positions (map frame). A heading leads
-// somewhere new when the point `look_m` along it lies farther than `seen_radius_m` from the
-// track: the robot saw some 2 m round every stop (the default decision range; the radius is its
-// own option, not tied to DecisionOptions::range_m), so the other half of a corridor it drove is
-// not new, an L's branch beside it is, and straight on along a first pass always is. As in the
-// seeds' rule, an area's candidate heading is its centre: an area spanning both the way back and
-// a branch (in the open: one area all round, centred straight ahead) offers one heading only.
+// somewhere new when the point `look_m` along it, or where the floor seen along it ends when
+// nearer (a wall 2.1 m behind the start: beyond it nothing is reachable), lies farther than
+// `seen_radius_m` from the track: the robot saw some 2 m round every stop (the default decision
+// range; the radius is its own option, not tied to DecisionOptions::range_m), so the other half of
+// a corridor it drove is not new, an L's branch beside it is, and straight on along a first pass
+// always is. As in the seeds' rule, an area's candidate heading is its centre: an area spanning
+// both the way back and a branch (in the open: one area all round, centred straight ahead) offers
+// one heading only.
 struct UnvisitedOptions {
   double look_m = 3.5;
   double seen_radius_m = 2.0;
@@ -29,16 +32,20 @@ struct UnvisitedOptions {
   void check() const;  // throws InputError naming the option
 };
 
-// Whether heading `heading_rad` (map frame) from `from_m` leads farther than seen_radius_m from
-// the track `track_m` (map frame; none: everywhere is new).
+// The free floor along a bearing (robot frame), metres: where the seen floor ends.
+using FloorReach = std::function<double(double bearing_rad)>;
+
+// Whether heading `heading_rad` (map frame) from `from_m`, with the floor free for `reach_m`
+// along it, leads farther than seen_radius_m from the track `track_m` (map frame; none:
+// everywhere is new).
 bool leads_somewhere_new(const std::vector<Eigen::Vector2d>& track_m, const Eigen::Vector2d& from_m,
-                         double heading_rad, const UnvisitedOptions& options);
+                         double heading_rad, double reach_m, const UnvisitedOptions& options);
 
 // The empty area (robot frame at `pose`, map frame) whose centre is closest to the robot's
-// heading among those leading somewhere new (the seeds' rule among them); nullopt when none
-// does.
+// heading among those leading somewhere new (the seeds' rule among them), the floor's reach
+// along each centre given by `reach`; nullopt when none does.
 std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas,
                                     const std::vector<Eigen::Vector2d>& track_m, const Pose2& pose,
-                                    const UnvisitedOptions& options);
+                                    const FloorReach& reach, const UnvisitedOptions& options);
 
 }  // namespace omninav
