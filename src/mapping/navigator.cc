@@ -240,15 +240,27 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   return path->heading_rad;
 }
 
+Visited Navigator::where_visited(const StopRecord& rec) const {
+  const double back = options_.unvisited.turned_back_deg * kRadPerDeg;
+  Visited v;
+  v.track_m = {(stops_.empty() ? rec : stops_.front()).start_estimate.position_m};
+  const auto add = [&](const StopRecord& s, bool turned) {
+    if (std::abs(s.pre_turn_rad) >= back) v.turned_back_m.push_back(s.start_estimate.position_m);
+    v.track_m.push_back(s.end_estimate.position_m);
+    if (turned && std::abs(s.executed_turn_rad) >= back)
+      v.turned_back_m.push_back(s.end_estimate.position_m);
+  };
+  for (const StopRecord& s : stops_) add(s, true);
+  add(rec, false);  // its turn is being chosen
+  return v;
+}
+
 std::optional<double> Navigator::unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
                                                 double turn) const {
   if (!options_.avoid_visited || options_.goal) return std::nullopt;
   if (rec.decided_by != DecidedBy::kPlanes && rec.decided_by != DecidedBy::kFloorBoundary)
     return std::nullopt;
-  std::vector<Eigen::Vector2d> track = {
-      (stops_.empty() ? rec : stops_.front()).start_estimate.position_m};
-  for (const StopRecord& s : stops_) track.push_back(s.end_estimate.position_m);
-  track.push_back(rec.end_estimate.position_m);
+  const Visited visited = where_visited(rec);
   // Unseen runs take the nearer of their ends (a wall whose foot did not show goes on); no
   // image, no limit.
   const std::vector<double> floor_m = fb.filled_distance_m(kNoEvidence);
@@ -256,11 +268,11 @@ std::optional<double> Navigator::unvisited_turn(const FloorBoundary& fb, const S
     return floor_m.empty() ? kNoEvidence : floor_m[fb.bin_of(wrap_angle(bearing_rad))];
   };
   const Pose2& pose = rec.end_estimate;
-  if (leads_somewhere_new(track, pose.position_m, pose.heading_rad + turn, reach(turn),
+  if (leads_somewhere_new(visited, pose.position_m, pose.heading_rad + turn, reach(turn),
                           options_.unvisited))
     return std::nullopt;
   const auto area =
-      closest_new_area(rec.decision.empty_areas, track, pose, reach, options_.unvisited);
+      closest_new_area(rec.decision.empty_areas, visited, pose, reach, options_.unvisited);
   if (!area) return std::nullopt;
   return rec.decision.empty_areas[*area].centre_rad;
 }

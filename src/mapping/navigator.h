@@ -309,6 +309,9 @@ class Navigator {
   // last image's floor boundary `fb`); nullopt otherwise.
   std::optional<double> unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
                                        double turn) const;
+  // Where the robot has been: the estimated stop positions up to `rec`'s end, and where it
+  // turned back (a look's turns before a leg, at the leg's start; the turn after it, at its end).
+  Visited where_visited(const StopRecord& rec) const;
   // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
   double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
   // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept

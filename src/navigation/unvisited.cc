@@ -15,11 +15,16 @@ void UnvisitedOptions::check() const {
     throw_input_error("unvisited options", 0, "seen_radius_m",
                       "must be in (0, look_m): nothing would lead anywhere new");
   }
+  if (!(turned_back_radius_m >= 0.0))
+    throw_input_error("unvisited options", 0, "turned_back_radius_m", "must be >= 0");
+  if (!(turned_back_deg > 0.0 && turned_back_deg <= 180.0))
+    throw_input_error("unvisited options", 0, "turned_back_deg", "must be in (0, 180]");
 }
 
 namespace {
 
 double distance_to_track(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& track_m) {
+  if (track_m.empty()) return std::numeric_limits<double>::infinity();
   if (track_m.size() == 1) return (p - track_m[0]).norm();
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < track_m.size(); ++i)
@@ -29,19 +34,23 @@ double distance_to_track(const Eigen::Vector2d& p, const std::vector<Eigen::Vect
 
 }  // namespace
 
-bool leads_somewhere_new(const std::vector<Eigen::Vector2d>& track_m, const Eigen::Vector2d& from_m,
-                         double heading_rad, double reach_m, const UnvisitedOptions& options) {
+bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, double heading_rad,
+                         double reach_m, const UnvisitedOptions& options) {
   const double look_m = std::min(options.look_m, reach_m);
   const Eigen::Vector2d look =
       from_m + look_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
-  return distance_to_track(look, track_m) > options.seen_radius_m;
+  const double r = options.turned_back_radius_m;
+  for (const Eigen::Vector2d& p : visited.turned_back_m) {
+    if ((p - from_m).norm() > r && distance_to_segment(p, from_m, look) < r) return false;
+  }
+  return distance_to_track(look, visited.track_m) > options.seen_radius_m;
 }
 
-std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas,
-                                    const std::vector<Eigen::Vector2d>& track_m, const Pose2& pose,
-                                    const FloorReach& reach, const UnvisitedOptions& options) {
+std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas, const Visited& visited,
+                                    const Pose2& pose, const FloorReach& reach,
+                                    const UnvisitedOptions& options) {
   return closest_area(areas, [&](const EmptyArea& a) {
-    return leads_somewhere_new(track_m, pose.position_m, pose.heading_rad + a.centre_rad,
+    return leads_somewhere_new(visited, pose.position_m, pose.heading_rad + a.centre_rad,
                                reach(a.centre_rad), options);
   });
 }

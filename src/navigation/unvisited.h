@@ -22,30 +22,41 @@ namespace omninav {
 // `seen_radius_m` from the track: the robot saw some 2 m round every stop (the default decision
 // range; the radius is its own option, not tied to DecisionOptions::range_m), so the other half of
 // a corridor it drove is not new, an L's branch beside it is, and straight on along a first pass
-// always is. As in the seeds' rule, an area's candidate heading is its centre: an area spanning
-// both the way back and a branch (in the open: one area all round, centred straight ahead) offers
-// one heading only.
+// always is. Nor is a heading whose way to that point passes within `turned_back_radius_m` of a
+// place ahead where the robot turned back (something there turned it: a table top the floor
+// boundary places too far, a person; beyond it the robot has not been, and turning back to it
+// from a leg away, then back again, it went to and fro). As in the seeds' rule, an area's
+// candidate heading is its centre: an area spanning both the way back and a branch (in the open:
+// one area all round, centred straight ahead) offers one heading only.
 struct UnvisitedOptions {
   double look_m = 3.5;
   double seen_radius_m = 2.0;
+  double turned_back_radius_m = 0.5;
+  double turned_back_deg = 135.0;  // a turn at least this large, at a stop or a look, turns back
 
   void check() const;  // throws InputError naming the option
+};
+
+// Where the robot has been (map frame): the polyline through its estimated stop positions, and
+// the places where it turned back.
+struct Visited {
+  std::vector<Eigen::Vector2d> track_m;
+  std::vector<Eigen::Vector2d> turned_back_m;
 };
 
 // The free floor along a bearing (robot frame), metres: where the seen floor ends.
 using FloorReach = std::function<double(double bearing_rad)>;
 
 // Whether heading `heading_rad` (map frame) from `from_m`, with the floor free for `reach_m`
-// along it, leads farther than seen_radius_m from the track `track_m` (map frame; none:
-// everywhere is new).
-bool leads_somewhere_new(const std::vector<Eigen::Vector2d>& track_m, const Eigen::Vector2d& from_m,
-                         double heading_rad, double reach_m, const UnvisitedOptions& options);
+// along it, leads somewhere new (an empty track: everywhere is new).
+bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, double heading_rad,
+                         double reach_m, const UnvisitedOptions& options);
 
 // The empty area (robot frame at `pose`, map frame) whose centre is closest to the robot's
 // heading among those leading somewhere new (the seeds' rule among them), the floor's reach
 // along each centre given by `reach`; nullopt when none does.
-std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas,
-                                    const std::vector<Eigen::Vector2d>& track_m, const Pose2& pose,
-                                    const FloorReach& reach, const UnvisitedOptions& options);
+std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas, const Visited& visited,
+                                    const Pose2& pose, const FloorReach& reach,
+                                    const UnvisitedOptions& options);
 
 }  // namespace omninav

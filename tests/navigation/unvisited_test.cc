@@ -26,16 +26,20 @@ const std::vector<Eigen::Vector2d> kStem = {{0.0, 0.0}, {0.0, 1.25}, {0.0, 2.5},
 TEST(Unvisited, SomewhereNewIsFarFromTheTrack) {
   const UnvisitedOptions o;
   const Eigen::Vector2d at(0.0, 7.5);
-  EXPECT_TRUE(leads_somewhere_new(kStem, at, 0.0, kFar, o));          // an L's branch: 3.5 m off
-  EXPECT_TRUE(leads_somewhere_new(kStem, at, 90 * kDeg, kFar, o));    // on past the stem's end
-  EXPECT_FALSE(leads_somewhere_new(kStem, at, -90 * kDeg, kFar, o));  // straight back down the stem
+  EXPECT_TRUE(
+      leads_somewhere_new(Visited{kStem, {}}, at, 0.0, kFar, o));  // an L's branch: 3.5 m off
+  EXPECT_TRUE(
+      leads_somewhere_new(Visited{kStem, {}}, at, 90 * kDeg, kFar, o));  // on past the stem's end
+  EXPECT_FALSE(leads_somewhere_new(Visited{kStem, {}}, at, -90 * kDeg, kFar,
+                                   o));  // straight back down the stem
   // Down the stem's other half, 45 deg off straight back: 2.5 m off, so new at 2 m ...
-  EXPECT_TRUE(leads_somewhere_new(kStem, at, -45 * kDeg, kFar, o));
+  EXPECT_TRUE(leads_somewhere_new(Visited{kStem, {}}, at, -45 * kDeg, kFar, o));
   // ... but 30 deg off it lands 1.75 m off the stem, where the robot saw from it.
-  EXPECT_FALSE(leads_somewhere_new(kStem, at, -60 * kDeg, kFar, o));
-  EXPECT_TRUE(leads_somewhere_new({}, at, 0.0, kFar, o));  // no track: everywhere is new
-  EXPECT_FALSE(leads_somewhere_new({{3.5, 0.0}}, {0.0, 0.0}, 0.0, kFar, o));  // one place seen
-  EXPECT_TRUE(leads_somewhere_new({{3.5, 0.0}}, {0.0, 0.0}, M_PI, kFar, o));
+  EXPECT_FALSE(leads_somewhere_new(Visited{kStem, {}}, at, -60 * kDeg, kFar, o));
+  EXPECT_TRUE(leads_somewhere_new(Visited{}, at, 0.0, kFar, o));  // no track: everywhere is new
+  EXPECT_FALSE(
+      leads_somewhere_new(Visited{{{3.5, 0.0}}, {}}, {0.0, 0.0}, 0.0, kFar, o));  // one place seen
+  EXPECT_TRUE(leads_somewhere_new(Visited{{{3.5, 0.0}}, {}}, {0.0, 0.0}, M_PI, kFar, o));
 }
 
 // One leg up from the start, turned back: the start's wall 2.07 m ahead ends the floor there, so
@@ -43,12 +47,27 @@ TEST(Unvisited, SomewhereNewIsFarFromTheTrack) {
 TEST(Unvisited, TheLookEndsWhereTheFloorEnds) {
   const UnvisitedOptions o;
   const std::vector<Eigen::Vector2d> track = {{0.0, 0.0}, {0.0, 1.25}};
-  EXPECT_FALSE(leads_somewhere_new(track, {0.0, 1.25}, -90 * kDeg, 2.07, o));
-  EXPECT_TRUE(leads_somewhere_new(track, {0.0, 1.25}, -90 * kDeg, kFar, o));
+  EXPECT_FALSE(leads_somewhere_new(Visited{track, {}}, {0.0, 1.25}, -90 * kDeg, 2.07, o));
+  EXPECT_TRUE(leads_somewhere_new(Visited{track, {}}, {0.0, 1.25}, -90 * kDeg, kFar, o));
   const Pose2 pose{{0.0, 1.25}, -90 * kDeg};
   const FloorReach walled = [](double bearing) { return std::abs(bearing) < 0.5 ? 2.07 : 0.5; };
-  EXPECT_FALSE(closest_new_area({area_at(0.0)}, track, pose, walled, o).has_value());
-  EXPECT_TRUE(closest_new_area({area_at(0.0)}, track, pose, far, o).has_value());
+  EXPECT_FALSE(closest_new_area({area_at(0.0)}, Visited{track, {}}, pose, walled, o).has_value());
+  EXPECT_TRUE(closest_new_area({area_at(0.0)}, Visited{track, {}}, pose, far, o).has_value());
+}
+
+// Turned back at (5.75, 0) (something there: a table top, a person), one leg back toward the
+// start: on toward that place leads past it, 2.25 m from the track's end, but not somewhere new:
+// the robot would only turn back there again. Beside it is another matter.
+TEST(Unvisited, PastWhereTheRobotTurnedBackIsNotNew) {
+  const UnvisitedOptions o;
+  const std::vector<Eigen::Vector2d> track = {{0.0, 0.0}, {1.25, 0.0}, {2.5, 0.0}, {3.75, 0.0},
+                                              {5.0, 0.0}, {5.75, 0.0}, {4.5, 0.0}};
+  const Eigen::Vector2d at(4.5, 0.0);
+  EXPECT_TRUE(leads_somewhere_new(Visited{track, {}}, at, 0.0, kFar, o));
+  EXPECT_FALSE(leads_somewhere_new(Visited{track, {{5.75, 0.0}}}, at, 0.0, kFar, o));
+  EXPECT_TRUE(leads_somewhere_new(Visited{track, {{5.75, 0.0}}}, at, 60 * kDeg, kFar, o));
+  // Standing where it turned back, the place does not block every heading from itself.
+  EXPECT_TRUE(leads_somewhere_new(Visited{track, {{4.5, 0.0}}}, at, 0.0, kFar, o));
 }
 
 // Driven up the stem and down it again to its bottom (a dead end), turned round: up the stem a
@@ -59,9 +78,9 @@ TEST(Unvisited, WhereEverythingWasSeenNothingIsNew) {
   std::vector<Eigen::Vector2d> track = kStem;
   for (int i = 5; i >= 0; --i) track.push_back(kStem[i]);
   const Pose2 pose{{0.0, 0.0}, 90 * kDeg};
-  EXPECT_FALSE(leads_somewhere_new(track, pose.position_m, pose.heading_rad, kFar, o));
+  EXPECT_FALSE(leads_somewhere_new(Visited{track, {}}, pose.position_m, pose.heading_rad, kFar, o));
   const std::vector<EmptyArea> areas = {area_at(0.0), area_at(30.0), area_at(-30.0)};
-  EXPECT_FALSE(closest_new_area(areas, track, pose, far, o).has_value());
+  EXPECT_FALSE(closest_new_area(areas, Visited{track, {}}, pose, far, o).has_value());
 }
 
 // Turned back at the stem's end (heading down it): the seeds' rule takes the area straight ahead,
@@ -71,11 +90,11 @@ TEST(Unvisited, TheClosestNewAreaWins) {
   const UnvisitedOptions o;
   const Pose2 pose{{0.0, 7.5}, -90 * kDeg};
   const std::vector<EmptyArea> areas = {area_at(0.0), area_at(120.0), area_at(90.0)};
-  const auto best = closest_new_area(areas, kStem, pose, far, o);
+  const auto best = closest_new_area(areas, Visited{kStem, {}}, pose, far, o);
   ASSERT_TRUE(best.has_value());
   EXPECT_EQ(*best, 2);
   const std::vector<EmptyArea> back_only = {area_at(0.0), area_at(20.0)};
-  EXPECT_FALSE(closest_new_area(back_only, kStem, pose, far, o).has_value());
+  EXPECT_FALSE(closest_new_area(back_only, Visited{kStem, {}}, pose, far, o).has_value());
 }
 
 TEST(Unvisited, OptionsAreChecked) {
@@ -86,6 +105,12 @@ TEST(Unvisited, OptionsAreChecked) {
   o.seen_radius_m = o.look_m;  // the look would never leave what was seen from its start
   EXPECT_THROW(o.check(), InputError);
   o.seen_radius_m = 0.0;
+  EXPECT_THROW(o.check(), InputError);
+  o = UnvisitedOptions{};
+  o.turned_back_radius_m = -0.1;
+  EXPECT_THROW(o.check(), InputError);
+  o = UnvisitedOptions{};
+  o.turned_back_deg = 190.0;
   EXPECT_THROW(o.check(), InputError);
   EXPECT_NO_THROW(UnvisitedOptions{}.check());
 }
