@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace omninav {
 
@@ -20,6 +21,14 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   const double len2 = ab.squaredNorm();
   const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + s * ab - p).norm();
+}
+
+double distance_to_polyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& points) {
+  if (points.empty()) return std::numeric_limits<double>::infinity();
+  double nearest = (p - points.front()).norm();
+  for (size_t i = 1; i < points.size(); ++i)
+    nearest = std::min(nearest, distance_to_segment(p, points[i - 1], points[i]));
+  return nearest;
 }
 
 double wrap_angle(double angle_rad) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace omninav {
 
@@ -36,6 +37,9 @@ double wrap_angle(double angle_rad);
 // Distance from `p` to the segment a-b (2-D).
 double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                            const Eigen::Vector2d& b);
+// Distance from `p` to the polyline through `points` (2-D; one point: the distance to it; none:
+// infinity).
+double distance_to_polyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& points);
 
 // A robot pose on the floor: position in the world frame (x right, y forward, z up, metres) and
 // heading counter-clockwise from world +x. As a transform it is `world_from_robot`, the robot

@@ -105,6 +105,12 @@ bool in_swept_path(const Eigen::Vector2d& p_robot, double heading_rad, double le
   return p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m;
 }
 
+// Bin i's floor boundary point at `floor_m[i]`, robot frame.
+Eigen::Vector2d floor_point(const FloorBoundary& fb, const std::vector<double>& floor_m, size_t i) {
+  const double az = fb.bin_centre_rad(static_cast<int>(i));
+  return floor_m[i] * Eigen::Vector2d(std::cos(az), std::sin(az));
+}
+
 // The floor boundary's points at `floor_m` (per bin, robot frame) in the swept rectangle ahead
 // of a heading.
 std::vector<Eigen::Vector2d> floor_in_path(const FloorBoundary& fb,
@@ -112,21 +118,22 @@ std::vector<Eigen::Vector2d> floor_in_path(const FloorBoundary& fb,
                                            double length_m, double half_width_m) {
   std::vector<Eigen::Vector2d> in;
   for (size_t i = 0; i < floor_m.size(); ++i) {
-    const double az = fb.bin_centre_rad(static_cast<int>(i));
-    const Eigen::Vector2d p = floor_m[i] * Eigen::Vector2d(std::cos(az), std::sin(az));
+    const Eigen::Vector2d p = floor_point(fb, floor_m, i);
     if (in_swept_path(p, heading_rad, length_m, half_width_m)) in.push_back(p);
   }
   return in;
 }
 
-// Whether the swept rectangle ahead of a heading is free in `view`.
+// Whether the swept rectangle ahead of a heading is free in `view` (stops at the first floor
+// point in it: the path checks scan many headings).
 bool path_free(const PathView& view, double heading_rad, double length_m, double half_width_m) {
-  if (!floor_in_path(view.fb, view.floor_m, heading_rad, length_m, half_width_m).empty())
-    return false;
-  const auto in_path = std::count_if(view.points.begin(), view.points.end(), [&](const auto& p) {
+  const auto inside = [&](const Eigen::Vector2d& p) {
     return in_swept_path(p, heading_rad, length_m, half_width_m);
-  });
-  return in_path <= view.max_points;
+  };
+  for (size_t i = 0; i < view.floor_m.size(); ++i) {
+    if (inside(floor_point(view.fb, view.floor_m, i))) return false;
+  }
+  return std::count_if(view.points.begin(), view.points.end(), inside) <= view.max_points;
 }
 
 // Unseen bins far away: the floor boundary's seen bins only, evidence of something in the way,

@@ -21,19 +21,6 @@ void UnvisitedOptions::check() const {
     throw_input_error("unvisited options", 0, "turned_back_deg", "must be in (0, 180]");
 }
 
-namespace {
-
-double distance_to_track(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& track_m) {
-  if (track_m.empty()) return std::numeric_limits<double>::infinity();
-  if (track_m.size() == 1) return (p - track_m[0]).norm();
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < track_m.size(); ++i)
-    best = std::min(best, distance_to_segment(p, track_m[i], track_m[i + 1]));
-  return best;
-}
-
-}  // namespace
-
 bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, double heading_rad,
                          double reach_m, const UnvisitedOptions& options) {
   const double look_m = std::min(options.look_m, reach_m);
@@ -43,7 +30,7 @@ bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, 
   for (const Eigen::Vector2d& p : visited.turned_back_m) {
     if ((p - from_m).norm() > r && distance_to_segment(p, from_m, look) < r) return false;
   }
-  return distance_to_track(look, visited.track_m) > options.seen_radius_m;
+  return distance_to_polyline(look, visited.track_m) > options.seen_radius_m;
 }
 
 std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas, const Visited& visited,

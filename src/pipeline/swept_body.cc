@@ -12,12 +12,8 @@ void SweptBodyOptions::check() const {
 }
 
 bool SweptBody::contains(const Eigen::Vector3d& p, double min_height_m, double max_height_m) const {
-  if (path.empty() || !(p.z() > min_height_m && p.z() <= max_height_m)) return false;
-  const Eigen::Vector2d q = p.head<2>();
-  double nearest = (q - path.front()).norm();
-  for (size_t i = 1; i < path.size(); ++i)
-    nearest = std::min(nearest, distance_to_segment(q, path[i - 1], path[i]));
-  return nearest < radius_m;
+  if (!(p.z() > min_height_m && p.z() <= max_height_m)) return false;
+  return distance_to_polyline(p.head<2>(), path) < radius_m;
 }
 
 SweptBody swept_body(const std::vector<Rigid3d>& cam0_from_camk, const Rigid3d& robot_from_cam,

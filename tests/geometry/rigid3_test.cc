@@ -7,6 +7,16 @@
 namespace omninav {
 namespace {
 
+// The nearest of a polyline's segments; one point is a place, none is nowhere.
+TEST(Distance, ToAPolyline) {
+  const std::vector<Eigen::Vector2d> l = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}};
+  EXPECT_NEAR(distance_to_polyline({1.0, 0.5}, l), 0.5, 1e-12);
+  EXPECT_NEAR(distance_to_polyline({3.0, 1.0}, l), 1.0, 1e-12);
+  EXPECT_NEAR(distance_to_polyline({-3.0, 4.0}, l), 5.0, 1e-12);  // past the first end
+  EXPECT_NEAR(distance_to_polyline({3.0, 4.0}, {{0.0, 0.0}}), 5.0, 1e-12);
+  EXPECT_TRUE(std::isinf(distance_to_polyline({0.0, 0.0}, {})));
+}
+
 // Pose2 composition agrees with the 3-D transforms it stands for.
 TEST(Pose2, InverseUndoesIt) {
   const Pose2 a_from_b{Eigen::Vector2d(1.5, -0.7), 2.8};

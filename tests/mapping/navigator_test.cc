@@ -255,28 +255,22 @@ cv::Mat floor_image(const Calibration& calib, const std::function<double(double)
   return image;
 }
 
-// A robot in a room drawn by floor_image: the floor seen out to `open(azimuth)` until advance
-// `change_at` (1-based; 0: never) or, with `change_on_turn`, the first turn, then to
-// `changed(azimuth)`. The images agree with each other (no features move: the motion cannot be
-// estimated), odometry is exact.
-class RoomRobot : public Robot {
+// A room whose floor, as the robot sees it, changes in stages: each image shows the floor of
+// `floor[stage(robot)]`, the robot's counts and moves so far (captures already counting this
+// image) deciding the stage (robot frame throughout: the images do not depend on where the robot
+// is). No features move: the motion cannot be estimated; odometry is exact.
+class StagedRoomRobot : public Robot {
  public:
-  RoomRobot(const Calibration& calib, const std::function<double(double)>& open,
-            const std::function<double(double)>& changed = {}, int change_at = 0,
-            bool change_on_turn = false)
-      : change_at_(change_at), change_on_turn_(change_on_turn) {
-    images_[0] = floor_image(calib, open, 0);
-    images_[1] = floor_image(calib, open, 1);
-    if (changed) {
-      changed_[0] = floor_image(calib, changed, 0);
-      changed_[1] = floor_image(calib, changed, 1);
-    }
+  using Stage = std::function<int(const StagedRoomRobot&)>;
+  StagedRoomRobot(const Calibration& calib, const std::vector<std::function<double(double)>>& floor,
+                  Stage stage)
+      : stage_(std::move(stage)) {
+    for (const auto& f : floor)
+      images_.push_back({floor_image(calib, f, 0), floor_image(calib, f, 1)});
   }
   cv::Mat capture() override {
     ++captures;
-    const bool changed = (change_at_ > 0 && static_cast<int>(advances.size()) >= change_at_) ||
-                         (change_on_turn_ && !rotations.empty());
-    return (changed ? changed_ : images_)[captures % 2].clone();
+    return images_.at(stage_(*this))[captures % 2].clone();
   }
   double odometry_distance_m() const override { return distance_; }
   double odometry_rotation_rad() const override { return rotation_; }
@@ -294,10 +288,27 @@ class RoomRobot : public Robot {
   std::vector<double> advances, rotations;
 
  private:
-  cv::Mat images_[2], changed_[2];
-  int change_at_;
-  bool change_on_turn_;
+  std::vector<std::array<cv::Mat, 2>> images_;
+  Stage stage_;
   double distance_ = 0.0, rotation_ = 0.0;
+};
+
+// A robot in a room drawn by floor_image: the floor seen out to `open(azimuth)` until advance
+// `change_at` (1-based; 0: never) or, with `change_on_turn`, the first turn, then to
+// `changed(azimuth)`.
+class RoomRobot : public StagedRoomRobot {
+ public:
+  RoomRobot(const Calibration& calib, const std::function<double(double)>& open,
+            const std::function<double(double)>& changed = {}, int change_at = 0,
+            bool change_on_turn = false)
+      : StagedRoomRobot(calib, changed ? std::vector{open, changed} : std::vector{open},
+                        [has_changed = static_cast<bool>(changed), change_at,
+                         change_on_turn](const StagedRoomRobot& r) {
+                          const bool now =
+                              (change_at > 0 && static_cast<int>(r.advances.size()) >= change_at) ||
+                              (change_on_turn && !r.rotations.empty());
+                          return has_changed && now ? 1 : 0;
+                        }) {}
 };
 
 // Walls 1.8 m around (inside the 2 m range, beyond the leg), but an opening from 40 to 80 deg where
@@ -605,42 +616,6 @@ TEST(Navigator, ExploringTurnsBackToTheWayOn) {
             120 * kRadPerDeg);
 }
 
-// A room whose floor, as the robot sees it, changes in stages: image k shows the floor of
-// `floor[stage(k, advances, rotations)]` (robot frame throughout: the images do not depend on
-// where the robot is). As RoomRobot: no features, exact odometry.
-class StagedRoomRobot : public Robot {
- public:
-  using Stage = std::function<int(int capture, int advances, const std::vector<double>& turns)>;
-  StagedRoomRobot(const Calibration& calib, const std::vector<std::function<double(double)>>& floor,
-                  Stage stage)
-      : stage_(std::move(stage)) {
-    for (const auto& f : floor)
-      images_.push_back({floor_image(calib, f, 0), floor_image(calib, f, 1)});
-  }
-  cv::Mat capture() override {
-    ++captures_;
-    return images_.at(stage_(captures_, advances_, rotations_))[captures_ % 2].clone();
-  }
-  double odometry_distance_m() const override { return distance_; }
-  double odometry_rotation_rad() const override { return rotation_; }
-  bool advance(double distance_m) override {
-    ++advances_;
-    distance_ += distance_m;
-    return true;
-  }
-  void rotate(double angle_rad) override {
-    rotations_.push_back(angle_rad);
-    rotation_ += angle_rad;
-  }
-
- private:
-  std::vector<std::array<cv::Mat, 2>> images_;
-  Stage stage_;
-  int captures_ = 0, advances_ = 0;
-  std::vector<double> rotations_;
-  double distance_ = 0.0, rotation_ = 0.0;
-};
-
 // Floor open straight ahead (+-30 deg) and to the left (70 to 110 deg), a wall 1 m off elsewhere.
 double ahead_and_left(double az) {
   const bool ahead = std::abs(az) < 30 * kRadPerDeg;
@@ -667,13 +642,13 @@ TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   const auto run = [&](const NavigatorOptions& o) {
     Navigator navigator(calib, RobotGeometry{}, o);
     // The stem until the second leg's end, the dead end until the turn back, then the branch.
-    StagedRoomRobot robot(calib, {open_floor, open_behind_only, ahead_and_left},
-                          [&](int, int advances, const std::vector<double>& turns) {
-                            const bool back = std::any_of(turns.begin(), turns.end(), [](double t) {
-                              return std::abs(t) > 2.0;
-                            });
-                            return back ? 2 : advances >= 2 * advances_per_leg ? 1 : 0;
-                          });
+    StagedRoomRobot robot(
+        calib, {open_floor, open_behind_only, ahead_and_left}, [&](const StagedRoomRobot& r) {
+          const bool back = std::any_of(r.rotations.begin(), r.rotations.end(),
+                                        [](double t) { return std::abs(t) > 2.0; });
+          const int advances = static_cast<int>(r.advances.size());
+          return back ? 2 : advances >= 2 * advances_per_leg ? 1 : 0;
+        });
     std::vector<StopRecord> stops;
     for (int i = 0; i < 3; ++i) stops.push_back(navigator.step(robot));
     return stops;
@@ -717,9 +692,8 @@ TEST(Navigator, WhatStoppedALegIsRememberedForTheNextLook) {
   options.moving.max_range_m = 0.1;
   const auto run = [&](const NavigatorOptions& o) {
     Navigator navigator(calib, RobotGeometry{}, o);
-    StagedRoomRobot robot(
-        calib, {corridor, corridor_person},
-        [](int capture, int, const std::vector<double>&) { return capture == 4 ? 1 : 0; });
+    StagedRoomRobot robot(calib, {corridor, corridor_person},
+                          [](const StagedRoomRobot& r) { return r.captures == 4 ? 1 : 0; });
     std::vector<StopRecord> stops;
     for (int i = 0; i < 2; ++i) stops.push_back(navigator.step(robot));
     return stops;
