@@ -90,7 +90,7 @@ endif()
 omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
   DEPS omninav::mapping LABELS unit)
 omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
-  mapping/fused_cloud_test.cc
+  mapping/fused_cloud_test.cc mapping/heading_rules_test.cc mapping/toy_rule_test.cc
   mapping/method_test.cc mapping/moving_obstacles_test.cc mapping/raised_edges_test.cc
   DEPS omninav::mapping LABELS unit)
 

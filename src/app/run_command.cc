@@ -101,8 +101,8 @@ void run_run(const RunArgs& args, const Streams& io) {
         io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
                << " edge points, decision " << to_string(r.decision_status) << ", turn "
                << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad << " deg ("
-               << to_string(r.decided_by) << "), at (" << std::setprecision(2)
-               << s.true_end.position_m.x() << ", " << s.true_end.position_m.y() << ") estimated ("
+               << r.decided_by << "), at (" << std::setprecision(2) << s.true_end.position_m.x()
+               << ", " << s.true_end.position_m.y() << ") estimated ("
                << s.estimated_end.position_m.x() << ", " << s.estimated_end.position_m.y()
                << "), clearance " << s.clearance_m << " m, " << std::setprecision(0) << r.total_ms
                << " ms\n"

@@ -24,10 +24,9 @@ void apply_method(Method method, NavigatorOptions* options) {
   options->check_path_before_leg = false;
   options->early_stop = false;
   options->path_check_sees_points = false;
-  options->free_path_ahead = false;
-  options->local_path = false;
+  options->heading_rules = {"goal", "planes", std::string(kFixedTurnRule)};
+  options->look_steps_aside = false;
   options->keep_way_on = false;
-  options->avoid_visited = false;
   options->decide_without_motion = false;
   options->remember_moving_images = 0;
   options->decide_with_map = false;

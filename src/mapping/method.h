@@ -17,14 +17,14 @@ std::string to_string(Method method);
 std::optional<Method> parse_method(const std::string& name);
 
 // The one place that says what a method changes in the navigator's options. kFull leaves them as
-// they are. kSeeds switches off every extension to the seeds (README, "Extension to the seeds"):
-// no look before the leg, no early stop, no decision without motion or with the map, no
-// unmeasured floor edges, the floor boundary and the edge points out of the decision, no
-// floor-triangle refutation, no floor check of the leg's scale; and it puts the motion on the
-// seeds' path (the 8-point and bundle adjustment on the rays alone, no floor prior), which a
-// caller's explicit choice of motion may replace afterwards. A goal stays: the navigator heads for
-// it among the empty areas the seeds' decision finds (choose_goal_heading), and success means
-// reaching it.
+// they are. kSeeds runs the seeds' heading rules alone (the goal's, the planes', the fixed turn)
+// and switches off every other extension to the seeds: no look before the leg, no early stop, no
+// decision without motion or with the map, no unmeasured floor edges, the floor boundary and the
+// edge points out of the decision, no floor-triangle refutation, no floor check of the leg's scale;
+// and it puts the motion on the seeds' path (the 8-point and bundle adjustment on the rays alone,
+// no floor prior), which a caller's explicit choice of motion may replace afterwards. A goal stays:
+// the navigator heads for it among the empty areas the seeds' decision finds (choose_goal_heading),
+// and success means reaching it.
 void apply_method(Method method, NavigatorOptions* options);
 
 }  // namespace omninav

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/stopwatch.h"
 #include "common/units.h"
+#include "mapping/path_check.h"
 
 namespace omninav {
 
@@ -54,105 +55,15 @@ void NavigatorOptions::check() const {
     throw_input_error("navigator options", 0, "goal_arrival_margin_m", "must be >= 0");
 }
 
-std::string to_string(DecidedBy rule) {
-  switch (rule) {
-    case DecidedBy::kPlanes:
-      return "planes";
-    case DecidedBy::kFloorBoundary:
-      return "floor_boundary";
-    case DecidedBy::kPathCheck:
-      return "path_check";
-    case DecidedBy::kGoal:
-      return "goal";
-    case DecidedBy::kEarlyStop:
-      return "early_stop";
-    case DecidedBy::kFixedTurn:
-      return "fixed_turn";
-    case DecidedBy::kFreePath:
-      return "free_path";
-    case DecidedBy::kLocalPath:
-      return "local_path";
-    case DecidedBy::kUnvisited:
-      return "unvisited";
-  }
-  return "unknown";
-}
-
-Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options)
+Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options,
+                     const HeadingRuleRegistry& rules)
     : calib_(std::move(calib)), robot_(robot), options_(std::move(options)) {
   robot_.check();
   options_.check();
+  rules_ = rules.make(options_.heading_rules, options_, robot_);
   map_.edges = FusedCloud(options_.map_edge_voxel_m);
   map_.planes = FusedCloud(options_.map_plane_voxel_m);
 }
-
-namespace {
-
-// What a path check looks at, robot frame where the robot stands: the floor's boundary (per bin
-// of `fb`: unseen bins filled as in FloorBoundary::filled_distance_m, or far) and the points seen
-// standing in the way, of which a path tolerates `max_points`.
-struct PathView {
-  const FloorBoundary& fb;
-  std::vector<double> floor_m;
-  std::vector<Eigen::Vector2d> points;
-  int max_points = 0;
-};
-
-// Whether `p_robot` lies in the swept rectangle ahead of a heading.
-bool in_swept_path(const Eigen::Vector2d& p_robot, double heading_rad, double length_m,
-                   double half_width_m) {
-  const Eigen::Vector2d p = Eigen::Rotation2Dd(-heading_rad) * p_robot;
-  return p.x() > 0.0 && p.x() < length_m && std::abs(p.y()) < half_width_m;
-}
-
-// Bin i's floor boundary point at `floor_m[i]`, robot frame.
-Eigen::Vector2d floor_point(const FloorBoundary& fb, const std::vector<double>& floor_m, size_t i) {
-  const double az = fb.bin_centre_rad(static_cast<int>(i));
-  return floor_m[i] * Eigen::Vector2d(std::cos(az), std::sin(az));
-}
-
-// The floor boundary's points at `floor_m` (per bin, robot frame) in the swept rectangle ahead
-// of a heading.
-std::vector<Eigen::Vector2d> floor_in_path(const FloorBoundary& fb,
-                                           const std::vector<double>& floor_m, double heading_rad,
-                                           double length_m, double half_width_m) {
-  std::vector<Eigen::Vector2d> in;
-  for (size_t i = 0; i < floor_m.size(); ++i) {
-    const Eigen::Vector2d p = floor_point(fb, floor_m, i);
-    if (in_swept_path(p, heading_rad, length_m, half_width_m)) in.push_back(p);
-  }
-  return in;
-}
-
-// Whether the swept rectangle ahead of a heading is free in `view` (stops at the first floor
-// point in it: the path checks scan many headings).
-bool path_free(const PathView& view, double heading_rad, double length_m, double half_width_m) {
-  const auto inside = [&](const Eigen::Vector2d& p) {
-    return in_swept_path(p, heading_rad, length_m, half_width_m);
-  };
-  for (size_t i = 0; i < view.floor_m.size(); ++i) {
-    if (inside(floor_point(view.fb, view.floor_m, i))) return false;
-  }
-  return std::count_if(view.points.begin(), view.points.end(), inside) <= view.max_points;
-}
-
-// Unseen bins far away: the floor boundary's seen bins only, evidence of something in the way,
-// not lack of evidence of floor. The early stop uses it, so an image that shows nothing does not
-// stop a leg the look before it found free.
-constexpr double kNoEvidence = std::numeric_limits<double>::infinity();
-
-// The nearest heading, in steps of `step_rad` either way (the positive first), whose path is free;
-// nullopt when none is.
-std::optional<double> nearest_free_heading(const PathView& view, double step_rad, double length_m,
-                                           double half_width_m) {
-  for (int k = 1; k * step_rad <= M_PI + 1e-9; ++k) {
-    if (path_free(view, k * step_rad, length_m, half_width_m)) return k * step_rad;
-    if (path_free(view, -k * step_rad, length_m, half_width_m)) return -k * step_rad;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
 
 const StopRecord& Navigator::step(Robot& robot) {
   StopRecord rec;
@@ -226,139 +137,20 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   }
   if (options_.keep_way_on && !options_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
-  const double turn = decision_turn(last_floor, rec);
-  if (const auto away = unvisited_turn(last_floor, *rec, turn)) {
-    rec->decided_by = DecidedBy::kUnvisited;
-    return *away;
-  }
-  if (!options_.free_path_ahead || last_floor.distance_m.empty()) return turn;
-  const double wanted = rec->goal_bearing_rad.value_or(rec->way_on_bearing_rad.value_or(0.0));
-  if (rec->decided_by != DecidedBy::kFixedTurn && std::abs(wrap_angle(turn - wanted)) <= M_PI_2)
-    return turn;
-  if (const auto heading = free_heading_near(last_floor, wanted, rec->decision)) {
-    rec->decided_by = DecidedBy::kFreePath;
-    return *heading;
-  }
-  if (!options_.local_path) return turn;
-  const auto path = local_path_near(last_floor, wanted);
-  if (!path) return turn;
-  rec->decided_by = DecidedBy::kLocalPath;
-  next_leg_m_ = path->leg_m;
-  return path->heading_rad;
-}
-
-Visited Navigator::where_visited(const StopRecord& rec) const {
-  const double back = options_.unvisited.turned_back_deg * kRadPerDeg;
-  Visited v;
-  v.track_m = {(stops_.empty() ? rec : stops_.front()).start_estimate.position_m};
-  const auto add = [&](const StopRecord& s, bool turned) {
-    if (std::abs(s.pre_turn_rad) >= back) v.turned_back_m.push_back(s.start_estimate.position_m);
-    v.track_m.push_back(s.end_estimate.position_m);
-    if (turned && std::abs(s.executed_turn_rad) >= back)
-      v.turned_back_m.push_back(s.end_estimate.position_m);
-  };
-  for (const StopRecord& s : stops_) add(s, true);
-  add(rec, false);  // its turn is being chosen
-  return v;
-}
-
-std::optional<double> Navigator::unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
-                                                double turn) const {
-  if (!options_.avoid_visited || options_.goal) return std::nullopt;
-  if (rec.decided_by != DecidedBy::kPlanes && rec.decided_by != DecidedBy::kFloorBoundary)
-    return std::nullopt;
-  const Visited visited = where_visited(rec);
-  // Unseen runs take the nearer of their ends (a wall whose foot did not show goes on); no
-  // image, no limit.
-  const std::vector<double> floor_m = fb.filled_distance_m(kNoEvidence);
-  const FloorReach reach = [&](double bearing_rad) {
-    return floor_m.empty() ? kNoEvidence : floor_m[fb.bin_of(wrap_angle(bearing_rad))];
-  };
-  const Pose2& pose = rec.end_estimate;
-  if (leads_somewhere_new(visited, pose.position_m, pose.heading_rad + turn, reach(turn),
-                          options_.unvisited))
-    return std::nullopt;
-  const auto area =
-      closest_new_area(rec.decision.empty_areas, visited, pose, reach, options_.unvisited);
-  if (!area) return std::nullopt;
-  return rec.decision.empty_areas[*area].centre_rad;
+  const std::vector<Eigen::Vector2d> points = seen_points_now(seen_points_);
+  const std::vector<Eigen::Vector2d> edges = seen_points_now(seen_edges_);
+  const StopView view{*rec, stops_, last_floor, points, edges, !seen_points_.empty()};
+  TurnChoice chosen = run_heading_rules(rules_, view, options_.turn_step_deg * kRadPerDeg);
+  rec->decided_by = std::move(chosen.rule);
+  if (chosen.next_leg_m) next_leg_m_ = chosen.next_leg_m;
+  return chosen.turn_rad;
 }
 
 std::optional<LocalPath> Navigator::local_path_near(const FloorBoundary& fb,
                                                     double wanted_rad) const {
-  const FloorView view{fb.bin_rad, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
-                       seen_points_now(seen_edges_)};
-  return plan_local_path(view, wanted_rad, robot_.radius_m + options_.path_margin_m,
-                         options_.leg_length_m, options_.local_path_options);
-}
-
-namespace {
-
-// Whether one of `areas` holds `heading_rad` (robot frame).
-bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad) {
-  const auto ccw = [](double a) {  // in [0, 2 pi)
-    const double r = std::fmod(a, 2.0 * M_PI);
-    return r < 0.0 ? r + 2.0 * M_PI : r;
-  };
-  return std::any_of(areas.begin(), areas.end(), [&](const EmptyArea& a) {
-    return ccw(heading_rad - a.start_rad) <= ccw(a.end_rad - a.start_rad);
-  });
-}
-
-}  // namespace
-
-std::optional<double> Navigator::free_heading_near(const FloorBoundary& fb, double wanted_rad,
-                                                   const HeadingDecision& decision) const {
-  // Free means seen to be floor: this rule overrides the decision, so no bin where the floor's
-  // boundary went unseen is filled from its neighbours (a wall's foot unseen over 25 deg next
-  // to a door was filled 0.4 m too far, and the rule drove into the wall).
-  const PathView view{fb, fb.seen_distance_m(options_.pipeline.unseen_floor_distance_m),
-                      seen_points_now(seen_points_),
-                      options_.pipeline.decision.empty_sector_max_points};
-  const double step = options_.free_path_step_deg * kRadPerDeg;
-  const double length = options_.leg_length_m + robot_.radius_m;
-  const double half_width = robot_.radius_m + options_.path_margin_m;
-  for (int k = 0; k * step <= M_PI_2 + 1e-9; ++k) {
-    for (double side : {1.0, -1.0}) {
-      const double heading = wrap_angle(wanted_rad + side * k * step);
-      const bool blind = !seen_points_.empty() &&
-                         std::abs(heading) < options_.free_path_blind_deg * kRadPerDeg &&
-                         !in_empty_area(decision.empty_areas, heading);
-      if (!blind && path_free(view, heading, length, half_width)) return heading;
-    }
-  }
-  return std::nullopt;
-}
-
-double Navigator::decision_turn(const FloorBoundary& fb, StopRecord* rec) const {
-  if (rec->decision_status == DecisionStatus::kOk) {
-    if (rec->goal_bearing_rad) {
-      const auto h = choose_goal_heading(rec->decision.empty_areas, *rec->goal_bearing_rad,
-                                         options_.pipeline.decision.min_width_rad(robot_),
-                                         options_.goal_heading);
-      if (h) {
-        rec->decided_by = DecidedBy::kGoal;
-        return h->heading_change_rad;
-      }
-    }
-    if (rec->decided_by != DecidedBy::kFloorBoundary) rec->decided_by = DecidedBy::kPlanes;
-    return rec->decision.heading_change_rad;
-  }
-  // No empty area after a leg that stopped early: away from what stopped it, the nearest heading
-  // free of it (the next stop's look before the leg checks that heading in full).
-  if (rec->early_stop && !fb.distance_m.empty()) {
-    const PathView view{fb, fb.seen_distance_m(kNoEvidence), seen_points_now(seen_points_),
-                        options_.pipeline.decision.empty_sector_max_points};
-    const auto heading = nearest_free_heading(view, options_.path_scan_step_deg * kRadPerDeg,
-                                              options_.leg_length_m + robot_.radius_m,
-                                              robot_.radius_m + options_.path_margin_m);
-    if (heading) {
-      rec->decided_by = DecidedBy::kEarlyStop;
-      return *heading;
-    }
-  }
-  rec->decided_by = DecidedBy::kFixedTurn;
-  return options_.turn_step_deg * kRadPerDeg;
+  return local_path_over(
+      fb, options_.pipeline.unseen_floor_distance_m, seen_points_now(seen_edges_), wanted_rad,
+      robot_.radius_m + options_.path_margin_m, options_.leg_length_m, options_.local_path_options);
 }
 
 void Navigator::decide_from_floor_boundary(const FloorBoundary& fb, StopRecord* rec) const {
@@ -367,7 +159,7 @@ void Navigator::decide_from_floor_boundary(const FloorBoundary& fb, StopRecord* 
   rec->decision = decide_heading(floor_boundary_points(fb, options_.pipeline), robot_,
                                  options_.pipeline.decision);
   rec->decision_status = rec->decision.status;
-  rec->decided_by = DecidedBy::kFloorBoundary;
+  rec->decision_on_floor_boundary = true;
   rec->decision_ms =  // the boundary's detection included
       fb.ms + ms_since(start);
 }
@@ -382,7 +174,7 @@ const StopRecord& Navigator::stay_and_turn(Robot& robot, StopRecord rec) {
   rec.end_estimate = pose_;
   rec.motion_status = MotionStatus::kInsufficientTranslation;
   rec.decision_status = DecisionStatus::kNoEmptyArea;
-  rec.decided_by = DecidedBy::kPathCheck;
+  rec.decided_by = kDecidedByPathCheck;
   rec.executed_turn_rad = turn_in_place(robot, options_.turn_step_deg * kRadPerDeg);
   rec.last_capture = captures_;
   stops_.push_back(std::move(rec));
@@ -646,7 +438,7 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     if (rec->path_clear || check == options_.max_path_checks) return;
     // A step aside round what blocks the heading chosen (a local path's first stretch, once);
     // else the nearest heading whose path is free, either way; the fixed step when there is none.
-    const auto path = options_.local_path && !local ? local_path_near(fb, 0.0) : std::nullopt;
+    const auto path = options_.look_steps_aside && !local ? local_path_near(fb, 0.0) : std::nullopt;
     double turn = options_.turn_step_deg * kRadPerDeg;
     if (path) {
       local = true;

@@ -10,8 +10,11 @@
 #include "geometry/rigid3.h"
 #include "mapping/fused_cloud.h"
 #include "mapping/goal_heading.h"
+#include "mapping/heading_rule.h"
 #include "mapping/moving_obstacles.h"
 #include "mapping/raised_edges.h"
+#include "mapping/rules/rules.h"
+#include "mapping/stop_record.h"
 #include "navigation/local_path.h"
 #include "navigation/unvisited.h"
 #include "navigation/way_on.h"
@@ -46,37 +49,29 @@ struct NavigatorOptions {
   // stands above the floor (a table top) too far, so alone it would turn the robot under a table
   // the decision saw.
   bool path_check_sees_points = true;
-  // Extension to the seeds: when the turn after a leg would turn the robot more than 90 deg away
-  // from where it wants to go (the way on when exploring, keep_way_on, the goal's bearing with a
-  // goal), or there is none but the fixed turn, the nearest heading to that direction, in steps of
-  // `free_path_step_deg` up to 90 deg either way, whose swept path the last image and the seen
-  // points show free (as the look before the leg checks it, but unseen bins of the floor
-  // boundary block: free means seen to be floor) wins. The seeds' 2 m sectors need
-  // 2 m of free depth over 19 deg: between clutter a 1 m lane beside a pillar is free for the leg
-  // but no sector sees it, and the robot turned back and forth in front of it.
-  // Near the leg's direction of travel nothing has parallax: the points cannot show a table top
-  // there, and the floor boundary places it too far. After a trusted leg, a free path within
-  // `free_path_blind_deg` of that direction is taken only where the decision's empty areas
-  // hold it.
-  bool free_path_ahead = true;
+  // The rules for the turn after a leg, in order (mapping/heading_rule.h; each rule's file in
+  // mapping/rules/ says what it does): a rule sees the choice of the rules before it and may
+  // leave, replace or settle it; the fixed turn when none chose. A method is a list of rules
+  // (mapping/method.cc); the names are builtin_heading_rules()'s, or a registry's the navigator
+  // is given.
+  std::vector<std::string> heading_rules = {"goal",       "planes",     "floor_boundary",
+                                            "early_stop", "fixed_turn", "unvisited",
+                                            "free_path",  "local_path"};
+  // The free_path rule: its scan step and its blind cone round the direction of travel.
   double free_path_step_deg = 5.0;
   double free_path_blind_deg = 15.0;
-  // Extension to the seeds: when free_path_ahead finds no straight path either, a path over the
-  // floor the last image shows (local_path.h: the seen floor, the seen points) to `reach_m` near
-  // the wanted direction, and the next leg is its first straight stretch (shorter than
-  // leg_length_m when the way on is a step aside: an S between clutter).
-  bool local_path = true;
+  // The local_path rule's planner, and the look before the leg's step aside.
   LocalPathOptions local_path_options;
-  // Extension to the seeds: when exploring, the rules above (free_path_ahead, local_path) turn
-  // toward the way on (navigation/way_on.h), not straight on: a look before the leg that turned
-  // the robot away from it is turned back from at the leg's end. `way_on_retry_m`: WayOn's
-  // retry_m.
+  // Extension to the seeds: when the heading the look before the leg checks is blocked, it
+  // steps aside by a local path (local_path.h; the leg becomes its first stretch) before turning
+  // to the nearest heading whose whole leg is free.
+  bool look_steps_aside = true;
+  // Extension to the seeds: when exploring, the free_path and local_path rules turn toward the
+  // way on (navigation/way_on.h), not straight on: a look before the leg that turned the robot
+  // away from it is turned back from at the leg's end. `way_on_retry_m`: WayOn's retry_m.
   bool keep_way_on = true;
   double way_on_retry_m = 2.0;
-  // Extension to the seeds: when exploring, a decision whose empty area leads only where the
-  // robot has been (navigation/unvisited.h) gives way to the empty area closest to the heading
-  // that leads somewhere new (decided_by kUnvisited); the rules after it are not tried then.
-  bool avoid_visited = true;
+  // The unvisited rule's options.
   UnvisitedOptions unvisited;
   // Extension to the seeds: every image captured during a leg is checked too, and the leg ends
   // early when the floor boundary seen in it (seen bins only: an obstacle's foot, not unseen
@@ -123,93 +118,6 @@ struct NavigatorOptions {
   void check() const;  // throws InputError naming the option
 };
 
-// An image the navigator found unusable (image_problem) and what it did: retook it (the robot
-// stands where the image was taken) or, after kMaxRetakes, went on without a good one.
-struct ImageEvent {
-  int capture = 0;  // the navigator's image count, 1-based
-  ImageProblem problem = ImageProblem::kMissing;
-  bool retaken = false;
-  const char* action() const { return retaken ? "retaken" : "went on without a good image"; }
-};
-
-// An odometry reading the navigator did not believe: a step longer than the wheels can drive
-// (kMaxOdometryStepRatio of the step commanded) or backwards on a forward leg. It reads again;
-// `reread_ok` says whether a believable reading came.
-struct OdometryEvent {
-  int capture = 0;      // the image the reading belongs to
-  double step_m = 0.0;  // the disbelieved step
-  double commanded_m = 0.0;
-  bool reread_ok = false;
-  const char* action() const { return reread_ok ? "read again" : "no believable reading"; }
-};
-
-// Which rule decided the heading a stop left with (StopRecord::decided_by).
-enum class DecidedBy {
-  kPlanes,         // the decision on a trusted leg's planes (and its last image's floor boundary)
-  kFloorBoundary,  // the decision on the last image's floor boundary alone (motion unestimated)
-  kPathCheck,      // the path was not seen free before the leg: no leg, the fixed turn
-  kGoal,           // the goal rule among the decision's empty areas (choose_goal_heading)
-  kEarlyStop,  // the leg stopped early, no empty area: the nearest heading free of what stopped it
-  kFixedTurn,  // no empty area (or no decision): the fixed turn to look again
-  kFreePath,   // free_path_ahead: the nearest free path to the wanted direction, not turning back
-  kLocalPath,  // local_path: no straight path either: the first stretch of a path round
-  kUnvisited,  // avoid_visited: the decision's area led where the robot had been; a new one
-};
-std::string to_string(DecidedBy rule);
-
-// One stop of the loop: the leg just driven and what was decided at its end. Poses are the
-// navigator's estimates in its map frame (the start pose is the origin, x forward), never truth.
-struct StopRecord {
-  int index = 0;
-  Pose2 start_estimate;  // where the leg began
-  Pose2 end_estimate;    // where it ended (before the turn)
-  double odometry_distance_m = 0.0;
-  bool bumped = false;
-  MotionStatus motion_status = MotionStatus::kTooFewTracks;
-  DecisionStatus decision_status = DecisionStatus::kInsufficientData;
-  double executed_turn_rad = 0.0;   // the turn executed after the leg (decision: the chosen one)
-  double pre_turn_rad = 0.0;        // turns before the leg because its path was not seen free
-  int path_checks = 0;              // images checked before the leg
-  bool path_clear = true;           // the leg's path was seen free before it was driven
-  bool look_stepped_aside = false;  // ... after a local path's step aside (local_path)
-  HeadingDecision decision;
-  DecidedBy decided_by = DecidedBy::kFixedTurn;
-  // The leg stopped early (NavigatorOptions::early_stop) at this image (navigator's count; 0: no).
-  bool early_stop = false;
-  int early_stop_capture = 0;
-  bool early_stop_raised = false;  // ... stopped by an edge above the floor (raised_edges)
-  int early_stop_points = 0;       // the floor boundary's points that stopped it, remembered
-  int leg_images = 0;              // the images the leg was processed with
-  double leg_length_m = 0.0;       // the leg commanded (leg_length_m, or a local path's stretch)
-  // With a goal: its bearing (robot frame at the leg's end, before the turn) and distance from
-  // the estimated end pose.
-  std::optional<double> goal_bearing_rad;
-  double goal_distance_m = 0.0;
-  bool arrived =
-      false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
-  // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
-  // turn), the direction free_path_ahead and local_path turn toward; unset with a goal, without
-  // keep_way_on, and on a stop that drove no leg (its looks found no path free).
-  std::optional<double> way_on_bearing_rad;
-  int first_capture = 0, last_capture = 0;  // the images this stop took (navigator's count)
-  std::vector<ImageEvent> image_events;
-  std::vector<OdometryEvent> odometry_events;
-  int edge_points = 0, kept_triangles = 0;
-  int swept_edge_points = 0;  // removed inside the robot's swept body (LegResult::swept_points)
-  // Frame 0's edge pixels, and those followed after the leg (EdgeResult::refollowed: the
-  // running motion did not serve them).
-  int edge_pixels = 0, edges_refollowed = 0;
-  int floor_triangles_refuted = 0;     // LegResult::floor_triangles
-  int floor_boundary_edge_points = 0;  // seed 000 Fig. 16 (LegResult)
-  // Moving obstacles (NavigatorOptions::remember_moving_images) found at this stop, and the
-  // points remembered of them.
-  int moving_movers = 0, moving_points = 0;
-  double motion_ms = 0, edges_ms = 0, planes_ms = 0, decision_ms = 0, total_ms = 0;
-  // From the leg's last image to the turn commanded: what the robot waits at the stop (the
-  // leg's processing, the decision and the navigator's rules after it).
-  double latency_ms = 0;
-};
-
 // The map: edge points and plane points of every stop in the map frame, fused into voxels
 // (NavigatorOptions::map_edge_voxel_m, map_plane_voxel_m) so that it grows with the space seen,
 // not with the stops.
@@ -231,8 +139,10 @@ struct EnvironmentMap {
 class Navigator {
  public:
   // Checks the robot and the options once (InputError naming the field): every stop's
-  // process_leg and decide_heading take them as checked.
-  Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options);
+  // process_leg and decide_heading take them as checked. The heading rules are made from
+  // `rules` by the names NavigatorOptions::heading_rules lists.
+  Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options,
+            const HeadingRuleRegistry& rules = builtin_heading_rules());
 
   // Retakes of an unusable image before going on with it.
   static constexpr int kMaxRetakes = 2;
@@ -257,7 +167,8 @@ class Navigator {
   double turn_in_place(Robot& robot, double angle_rad);
   // Look before driving (check_path_before_leg): until the path of the record's leg is seen
   // free in `*image` and among the seen points (seen_edges_ for a `local` path's stretch, else
-  // seen_points_), steps aside by a local path (local_path, once: the leg becomes its stretch)
+  // seen_points_), steps aside by a local path (look_steps_aside, once: the leg becomes its
+  // stretch)
   // or turns to the nearest free heading, and captures again. Fills the record's path fields.
   void look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec);
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
@@ -300,28 +211,12 @@ class Navigator {
   FloorBoundary last_floor_boundary(const Leg& leg, const LegResult& result) const;
   // decide_without_motion: the decision on the last image's floor boundary alone.
   void decide_from_floor_boundary(const FloorBoundary& last_floor, StopRecord* rec) const;
-  // The turn after the leg and the rule that chose it (decision, goal, early stop, fixed turn,
-  // free path).
+  // The turn after the leg and the rule that chose it (the heading rules, in order).
   double choose_turn(const FloorBoundary& last_floor, StopRecord* rec);
-  // avoid_visited, exploring: when the decision's turn `turn` leads only where the robot has been
-  // (the track: the estimated stop positions, this stop's end included), the centre of the empty
-  // area closest to the heading that leads somewhere new (the floor's reach along each from the
-  // last image's floor boundary `fb`); nullopt otherwise.
-  std::optional<double> unvisited_turn(const FloorBoundary& fb, const StopRecord& rec,
-                                       double turn) const;
-  // Where the robot has been: the estimated stop positions up to `rec`'s end, and where it
-  // turned back (a look's turns before a leg, at the leg's start; the turn after it, at its end).
-  Visited where_visited(const StopRecord& rec) const;
-  // The turn by the decision, the goal rule, the early stop's free heading or the fixed turn.
-  double decision_turn(const FloorBoundary& last_floor, StopRecord* rec) const;
-  // free_path_ahead: the heading change nearest `wanted_rad` (within 90 deg of it) whose swept
-  // path the last image's floor boundary and the seen points show free; nullopt when none is.
-  std::optional<double> free_heading_near(const FloorBoundary& last_floor, double wanted_rad,
-                                          const HeadingDecision& decision) const;
-  // local_path: the first stretch of a path round to `wanted_rad` over the last image's floor
-  // (its boundary, the trusted leg's edges standing in the way, the moving obstacles: not the
-  // plane samples, whose false planes across a way the decision's sector tolerance absorbs and
-  // a path's cells would not).
+  // The look's step aside: the first stretch of a local path to `wanted_rad` over the image's
+  // floor (its boundary, the trusted leg's edges standing in the way, the moving obstacles: not
+  // the plane samples, whose false planes across a way the decision's sector tolerance absorbs
+  // and a path's cells would not).
   std::optional<LocalPath> local_path_near(const FloorBoundary& last_floor,
                                            double wanted_rad) const;
   // The seen points (path_check_sees_points: `seen`, seen_points_ or seen_edges_) in the robot
@@ -337,6 +232,7 @@ class Navigator {
   Calibration calib_;
   RobotGeometry robot_;
   NavigatorOptions options_;
+  HeadingRules rules_;
   Pose2 pose_;  // map frame: the start is the origin heading along +x
   std::vector<StopRecord> stops_;
   EnvironmentMap map_;
@@ -355,7 +251,8 @@ class Navigator {
   cv::Mat last_image_;  // the last image captured (a stuck camera repeats it)
   // early_stop: the floor boundary's points that stopped the leg, robot frame at its last image.
   std::vector<Eigen::Vector2d> stopped_by_;
-  // The next leg's length: leg_length_m, or a local path's first stretch (local_path).
+  // The next leg's length: leg_length_m, or a local path's first stretch (the local_path
+  // rule, the look's step aside).
   std::optional<double> next_leg_m_;
   // keep_way_on when exploring: the way on and the headings it follows.
   WayOn way_on_;

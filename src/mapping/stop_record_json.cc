@@ -1,5 +1,6 @@
 #include "mapping/stop_record_json.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -26,15 +27,24 @@ constexpr std::array kMotionStatuses = {MotionStatus::kOk,
 constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::kNoEmptyArea,
                                           DecisionStatus::kInsufficientData};
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
-constexpr std::array kDecidedBy = {
-    DecidedBy::kPlanes,   DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
-    DecidedBy::kGoal,     DecidedBy::kEarlyStop,     DecidedBy::kFixedTurn,
-    DecidedBy::kFreePath, DecidedBy::kLocalPath,     DecidedBy::kUnvisited};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
 
 [[noreturn]] void bad_field(const std::string& field, const std::string& why) {
   throw InputError("stop record: field '" + field + "': " + why);
+}
+
+const nlohmann::json& field(const nlohmann::json& doc, const std::string& name);
+
+// A heading rule's name: lower-case letters, digits and '_', not empty.
+std::string rule_name(const nlohmann::json& doc, const std::string& name) {
+  const nlohmann::json& v = field(doc, name);
+  const std::string s = v.is_string() ? v.get<std::string>() : std::string();
+  const bool ok = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+  if (!ok) bad_field(name, "expected a rule name (lower-case letters, digits, '_')");
+  return s;
 }
 
 const json& field(const json& doc, const std::string& name) {
@@ -146,7 +156,7 @@ json stop_record_json(const StopRecord& r) {
           {"motion_status", to_string(r.motion_status)},
           {"decision", decision},
           {"turn_deg", r.executed_turn_rad * kDegPerRad},
-          {"decided_by", to_string(r.decided_by)},
+          {"decided_by", r.decided_by},
           {"early_stop",
            {{"stopped", r.early_stop},
             {"image", r.early_stop_capture},
@@ -195,7 +205,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.decision_status = r.decision.status;
   r.floor_triangles_refuted = integer(field(doc, "decision"), "floor_triangles_refuted");
   r.executed_turn_rad = number(doc, "turn_deg") * kRadPerDeg;
-  r.decided_by = enum_field(doc, "decided_by", kDecidedBy);
+  r.decided_by = rule_name(doc, "decided_by");
   const json& early = field(doc, "early_stop");
   r.early_stop = boolean(early, "stopped");
   r.early_stop_capture = integer(early, "image");

@@ -19,7 +19,6 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   ASSERT_TRUE(defaults.check_path_before_leg);
   ASSERT_TRUE(defaults.early_stop);
   ASSERT_TRUE(defaults.path_check_sees_points);
-  ASSERT_TRUE(defaults.free_path_ahead);
   ASSERT_TRUE(defaults.decide_without_motion);
   ASSERT_TRUE(defaults.pipeline.unmeasured_floor_edges);
   ASSERT_TRUE(defaults.pipeline.floor_boundary_in_decision);
@@ -28,7 +27,7 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   ASSERT_TRUE(defaults.pipeline.floor_check.enabled);
   ASSERT_TRUE(defaults.pipeline.swept_body.enabled);
   ASSERT_TRUE(defaults.keep_way_on);
-  ASSERT_TRUE(defaults.avoid_visited);
+  ASSERT_TRUE(defaults.look_steps_aside);
   ASSERT_NE(defaults.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
 
   NavigatorOptions o;
@@ -37,7 +36,6 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   EXPECT_FALSE(o.check_path_before_leg);
   EXPECT_FALSE(o.early_stop);
   EXPECT_FALSE(o.path_check_sees_points);
-  EXPECT_FALSE(o.free_path_ahead);
   EXPECT_FALSE(o.decide_without_motion);
   EXPECT_FALSE(o.decide_with_map);
   EXPECT_FALSE(o.pipeline.unmeasured_floor_edges);
@@ -47,7 +45,10 @@ TEST(Method, SeedsTurnsEachExtensionOff) {
   EXPECT_FALSE(o.pipeline.floor_check.enabled);
   EXPECT_FALSE(o.pipeline.swept_body.enabled);
   EXPECT_FALSE(o.keep_way_on);
-  EXPECT_FALSE(o.avoid_visited);
+  EXPECT_FALSE(o.look_steps_aside);
+  // The seeds' heading rules alone: the goal's among the decision's areas, the decision's own
+  // area, the fixed turn.
+  EXPECT_EQ(o.heading_rules, (std::vector<std::string>{"goal", "planes", "fixed_turn"}));
   EXPECT_EQ(o.pipeline.motion.solver, RelativePoseSolver::kEightPoint);
   EXPECT_FALSE(o.pipeline.motion.floor_prior);
   // What the seeds have stays: the decision, the leg, the goal.
@@ -66,7 +67,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
     EXPECT_EQ(a.check_path_before_leg, b.check_path_before_leg);
     EXPECT_EQ(a.early_stop, b.early_stop);
     EXPECT_EQ(a.path_check_sees_points, b.path_check_sees_points);
-    EXPECT_EQ(a.free_path_ahead, b.free_path_ahead);
+    EXPECT_EQ(a.heading_rules, b.heading_rules);
     EXPECT_EQ(a.decide_without_motion, b.decide_without_motion);
     EXPECT_EQ(a.decide_with_map, b.decide_with_map);
     EXPECT_EQ(a.pipeline.unmeasured_floor_edges, b.pipeline.unmeasured_floor_edges);
@@ -76,7 +77,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
     EXPECT_EQ(a.pipeline.floor_check.enabled, b.pipeline.floor_check.enabled);
     EXPECT_EQ(a.pipeline.swept_body.enabled, b.pipeline.swept_body.enabled);
     EXPECT_EQ(a.keep_way_on, b.keep_way_on);
-    EXPECT_EQ(a.avoid_visited, b.avoid_visited);
+    EXPECT_EQ(a.look_steps_aside, b.look_steps_aside);
     EXPECT_EQ(a.pipeline.motion.solver, b.pipeline.motion.solver);
     EXPECT_EQ(a.pipeline.motion.floor_prior, b.pipeline.motion.floor_prior);
     EXPECT_EQ(a.pipeline.decision.strategy, b.pipeline.decision.strategy);
@@ -90,7 +91,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   flipped.check_path_before_leg = false;
   flipped.early_stop = false;
   flipped.path_check_sees_points = false;
-  flipped.free_path_ahead = false;
+  flipped.heading_rules = {"planes", "free_path"};
   flipped.decide_without_motion = false;
   flipped.decide_with_map = true;
   flipped.pipeline.unmeasured_floor_edges = false;
@@ -100,7 +101,7 @@ TEST(Method, FullLeavesTheOptionsUntouched) {
   flipped.pipeline.floor_check.enabled = false;
   flipped.pipeline.swept_body.enabled = false;
   flipped.keep_way_on = false;
-  flipped.avoid_visited = false;
+  flipped.look_steps_aside = false;
   set_motion_solver(RelativePoseSolver::kPlanar, &flipped.pipeline.motion);
   NavigatorOptions p = flipped;
   apply_method(Method::kFull, &p);

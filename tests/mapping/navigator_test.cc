@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "common/error.h"
 #include "common/units.h"
 #include "mapping/stop_record_json.h"
 
@@ -54,6 +55,12 @@ class FakeRobot : public Robot {
   double distance_ = 0.0, rotation_ = 0.0;
 };
 
+// The options without the heading rule `name`.
+void drop_rule(NavigatorOptions* options, const std::string& name) {
+  auto& rules = options->heading_rules;
+  rules.erase(std::remove(rules.begin(), rules.end(), name), rules.end());
+}
+
 NavigatorOptions without_path_check() {
   NavigatorOptions options;
   options.check_path_before_leg = false;
@@ -74,7 +81,7 @@ TEST(Navigator, PathNeverSeenFreeTurnsAndDoesNotDrive) {
   ASSERT_EQ(robot.rotations.size(), static_cast<size_t>(options.max_path_checks + 1));
   for (double r : robot.rotations) EXPECT_NEAR(r, options.turn_step_deg * kRadPerDeg, 1e-12);
   EXPECT_EQ(rec.decision_status, DecisionStatus::kNoEmptyArea);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kPathCheck);
+  EXPECT_EQ(rec.decided_by, "path_check");
   const double turned = (options.max_path_checks + 1) * options.turn_step_deg * kRadPerDeg;
   EXPECT_NEAR(navigator.pose_estimate().heading_rad, wrap_angle(turned), 1e-12);
   EXPECT_NEAR(navigator.pose_estimate().position_m.norm(), 0.0, 1e-12);
@@ -113,7 +120,7 @@ TEST(Navigator, FailedLegMovesByOdometryAndTurnsTheFixedStep) {
   ASSERT_EQ(robot.rotations.size(), 1u);
   EXPECT_NEAR(robot.rotations[0], options.turn_step_deg * kRadPerDeg, 1e-12);
   // The flat last image shows no floor either: no empty area, the fixed turn.
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFixedTurn);
+  EXPECT_EQ(rec.decided_by, "fixed_turn");
   EXPECT_FALSE(rec.early_stop);
   EXPECT_EQ(rec.leg_images, options.images_per_leg);
   EXPECT_NEAR(rec.executed_turn_rad, 0.8 * options.turn_step_deg * kRadPerDeg, 1e-12);
@@ -338,24 +345,25 @@ TEST(Navigator, StarvedLegStillDecidesFromTheFloorBoundary) {
   EXPECT_EQ(robot.advances.size(), static_cast<size_t>(options.images_per_leg - 1));
   EXPECT_NEAR(rec.end_estimate.position_m.x(), options.leg_length_m, 1e-9);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_EQ(rec.decided_by, "floor_boundary");
   EXPECT_NEAR(rec.executed_turn_rad * kDegPerRad, 60.0, 8.0);
 
   // Turned off, the same leg turns the fixed step blind; with the free-path rule still on, that
   // rule looks instead: the walls 1.8 m away leave the 1.5 m path straight on free.
   NavigatorOptions blind = without_path_check();
   blind.decide_without_motion = false;
-  blind.free_path_ahead = false;
+  drop_rule(&blind, "free_path");
+  drop_rule(&blind, "local_path");  // tried when no free path is found
   Navigator blind_navigator(calib, RobotGeometry{}, blind);
   RoomRobot blind_robot(calib, opening_at_60_deg);
   const StopRecord& blind_rec = blind_navigator.step(blind_robot);
-  EXPECT_EQ(blind_rec.decided_by, DecidedBy::kFixedTurn);
+  EXPECT_EQ(blind_rec.decided_by, "fixed_turn");
   EXPECT_NEAR(blind_rec.executed_turn_rad, blind.turn_step_deg * kRadPerDeg, 1e-12);
-  blind.free_path_ahead = true;
+  blind.heading_rules = NavigatorOptions{}.heading_rules;
   Navigator path_navigator(calib, RobotGeometry{}, blind);
   RoomRobot path_robot(calib, opening_at_60_deg);
   const StopRecord& path_rec = path_navigator.step(path_robot);
-  EXPECT_EQ(path_rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_EQ(path_rec.decided_by, "free_path");
   EXPECT_NEAR(path_rec.executed_turn_rad, 0.0, 1e-12);
 }
 
@@ -374,14 +382,15 @@ TEST(Navigator, FreePathAheadInsteadOfTurningBack) {
   EXPECT_TRUE(rec.path_clear);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
   EXPECT_GT(std::abs(rec.decision.heading_change_rad), 150 * kRadPerDeg);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_EQ(rec.decided_by, "free_path");
   EXPECT_NEAR(rec.executed_turn_rad, 0.0, 1e-12);
 
-  options.free_path_ahead = false;
+  drop_rule(&options, "free_path");
+  drop_rule(&options, "local_path");  // tried when no free path is found
   Navigator off(calib, RobotGeometry{}, options);
   RoomRobot off_robot(calib, closed_but_behind);
   const StopRecord& off_rec = off.step(off_robot);
-  EXPECT_EQ(off_rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_EQ(off_rec.decided_by, "floor_boundary");
   EXPECT_GT(std::abs(off_rec.executed_turn_rad), 150 * kRadPerDeg);
 }
 
@@ -407,7 +416,7 @@ TEST(Navigator, EarlyStopWhenSomethingEntersThePathAhead) {
   // The decision's one empty area runs from the obstacle's one side round the back to its other
   // side: its centre is behind. The free-path rule turns just clear of the obstacle instead.
   EXPECT_GT(std::abs(rec.decision.heading_change_rad), 150 * kRadPerDeg);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_EQ(rec.decided_by, "free_path");
   EXPECT_GT(std::abs(rec.executed_turn_rad), 25 * kRadPerDeg);
   EXPECT_LT(std::abs(rec.executed_turn_rad), 90 * kRadPerDeg);
 
@@ -419,7 +428,7 @@ TEST(Navigator, EarlyStopWhenSomethingEntersThePathAhead) {
   RoomRobot r2(calib, open_floor, obstacle_ahead, 3);
   const StopRecord& rec2 = n2.step(r2);
   EXPECT_TRUE(rec2.early_stop);
-  EXPECT_EQ(rec2.decided_by, DecidedBy::kEarlyStop);
+  EXPECT_EQ(rec2.decided_by, "early_stop");
   EXPECT_GE(std::abs(rec2.executed_turn_rad), 30 * kRadPerDeg - 1e-9);
   EXPECT_LE(std::abs(rec2.executed_turn_rad), 60 * kRadPerDeg + 1e-9);
 
@@ -458,7 +467,7 @@ TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
   EXPECT_NEAR(*rec.goal_bearing_rad, bearing, 1e-9);
   EXPECT_NEAR(rec.goal_distance_m, std::hypot(3.0, options.leg_length_m), 1e-9);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kGoal);
+  EXPECT_EQ(rec.decided_by, "goal");
   EXPECT_NEAR(rec.executed_turn_rad, bearing, 1e-9);
 }
 
@@ -484,21 +493,22 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
   NavigatorOptions options = without_path_check();
   options.goal = NavigatorOptions::Goal{Eigen::Vector2d(1.25, -5.0), 0.75};  // at -90 deg
   options.goal_heading.max_offset_deg = 60.0;
-  options.free_path_ahead = false;
+  drop_rule(&options, "free_path");
+  drop_rule(&options, "local_path");  // tried when no free path is found
   Navigator navigator(calib, RobotGeometry{}, options);
   RoomRobot robot(calib, opening_at_60_deg);
   const StopRecord& rec = navigator.step(robot);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_EQ(rec.decided_by, "floor_boundary");
   EXPECT_NEAR(rec.executed_turn_rad, rec.decision.heading_change_rad, 1e-12);
 
   // With the free-path rule, a turn 150 deg from the goal's bearing is not taken while the walls
   // (1.8 m away) leave the 1.5 m path toward the goal free: it turns straight at it.
-  options.free_path_ahead = true;
+  options.heading_rules = NavigatorOptions{}.heading_rules;
   Navigator toward(calib, RobotGeometry{}, options);
   RoomRobot toward_robot(calib, opening_at_60_deg);
   const StopRecord& toward_rec = toward.step(toward_robot);
-  EXPECT_EQ(toward_rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_EQ(toward_rec.decided_by, "free_path");
   EXPECT_NEAR(toward_rec.executed_turn_rad, *toward_rec.goal_bearing_rad, 1e-9);
 }
 
@@ -539,7 +549,7 @@ TEST(Navigator, LocalPathStepsAsideWhereNoStraightPathLeadsOn) {
   RoomRobot robot(calib, step_aside);
   const StopRecord& rec = navigator.step(robot);
   EXPECT_EQ(rec.decision_status, DecisionStatus::kNoEmptyArea);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kLocalPath);
+  EXPECT_EQ(rec.decided_by, "local_path");
   EXPECT_GT(rec.executed_turn_rad, 20 * kRadPerDeg);
   EXPECT_LT(rec.executed_turn_rad, 80 * kRadPerDeg);
   EXPECT_NEAR(rec.leg_length_m, options.leg_length_m, 1e-12);
@@ -549,11 +559,11 @@ TEST(Navigator, LocalPathStepsAsideWhereNoStraightPathLeadsOn) {
   EXPECT_NEAR(rec2.odometry_distance_m, rec2.leg_length_m, 1e-9);
 
   NavigatorOptions off = without_path_check();
-  off.local_path = false;
+  drop_rule(&off, "local_path");
   Navigator off_navigator(calib, RobotGeometry{}, off);
   RoomRobot off_robot(calib, step_aside);
   const StopRecord& off_rec = off_navigator.step(off_robot);
-  EXPECT_EQ(off_rec.decided_by, DecidedBy::kFixedTurn);
+  EXPECT_EQ(off_rec.decided_by, "fixed_turn");
 }
 
 // The look before the leg: the heading chosen (straight on, the first stop) is blocked by the
@@ -576,7 +586,7 @@ TEST(Navigator, LookBeforeTheLegStepsAsideByTheLocalPath) {
   EXPECT_NEAR(rec.odometry_distance_m, rec.leg_length_m, 1e-9);
 
   NavigatorOptions off;
-  off.local_path = false;
+  off.look_steps_aside = false;
   Navigator off_navigator(calib, RobotGeometry{}, off);
   RoomRobot off_robot(calib, step_aside, open_floor, 0, true);
   const StopRecord& off_rec = off_navigator.step(off_robot);
@@ -603,7 +613,7 @@ TEST(Navigator, ExploringTurnsBackToTheWayOn) {
   ASSERT_GT(std::abs(rec.pre_turn_rad), 120 * kRadPerDeg);
   ASSERT_TRUE(rec.way_on_bearing_rad.has_value());
   EXPECT_NEAR(*rec.way_on_bearing_rad, wrap_angle(-rec.pre_turn_rad), 1e-9);
-  EXPECT_EQ(rec.decided_by, DecidedBy::kFreePath);
+  EXPECT_EQ(rec.decided_by, "free_path");
   EXPECT_NEAR(wrap_angle(rec.pre_turn_rad + rec.executed_turn_rad), 0.0, 5 * kRadPerDeg);
 
   NavigatorOptions off;
@@ -637,7 +647,8 @@ TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
   // same place: that is what a person walking looks like (remember_moving_images). And the dead
   // end's turn back is the decision's, not a local path's stretch of another length.
   options.remember_moving_images = 0;
-  options.local_path = false;
+  drop_rule(&options, "local_path");
+  options.look_steps_aside = false;
   const int advances_per_leg = options.images_per_leg - 1;
   const auto run = [&](const NavigatorOptions& o) {
     Navigator navigator(calib, RobotGeometry{}, o);
@@ -654,15 +665,15 @@ TEST(Navigator, ExploringTakesTheBranchNotTheWayBack) {
     return stops;
   };
   const std::vector<StopRecord> stops = run(options);
-  ASSERT_EQ(stops[1].decided_by, DecidedBy::kFloorBoundary);  // the dead end: back, as the seeds
+  ASSERT_EQ(stops[1].decided_by, "floor_boundary");  // the dead end: back, as the seeds
   EXPECT_GT(std::abs(stops[1].executed_turn_rad), 150 * kRadPerDeg);
   EXPECT_NEAR(stops[2].end_estimate.position_m.x(), 1.75, 0.05);
-  EXPECT_EQ(stops[2].decided_by, DecidedBy::kUnvisited);
+  EXPECT_EQ(stops[2].decided_by, "unvisited");
   EXPECT_NEAR(stops[2].executed_turn_rad, M_PI_2, 10 * kRadPerDeg);
 
-  options.avoid_visited = false;
+  drop_rule(&options, "unvisited");
   const std::vector<StopRecord> seeds_rule = run(options);
-  EXPECT_EQ(seeds_rule[2].decided_by, DecidedBy::kFloorBoundary);
+  EXPECT_EQ(seeds_rule[2].decided_by, "floor_boundary");
   EXPECT_NEAR(seeds_rule[2].executed_turn_rad, 0.0, 10 * kRadPerDeg);
 }
 
@@ -768,7 +779,7 @@ TEST(Navigator, APersonsWayIsNotDrivenInto) {
 
 TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   StopRecord r;
-  r.decided_by = DecidedBy::kEarlyStop;
+  r.decided_by = "early_stop";
   r.early_stop = true;
   r.early_stop_capture = 7;
   r.early_stop_points = 5;
@@ -780,7 +791,7 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   EXPECT_EQ(doc["decided_by"], "early_stop");
   EXPECT_EQ(doc["early_stop"]["image"], 7);
   const StopRecord back = stop_record_from_json(doc);
-  EXPECT_EQ(back.decided_by, DecidedBy::kEarlyStop);
+  EXPECT_EQ(back.decided_by, "early_stop");
   EXPECT_TRUE(back.early_stop);
   EXPECT_EQ(back.early_stop_capture, 7);
   EXPECT_EQ(back.early_stop_points, 5);
@@ -789,11 +800,24 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   EXPECT_NEAR(*back.goal_bearing_rad, 0.5, 1e-12);
   EXPECT_NEAR(back.goal_distance_m, 3.25, 1e-12);
   EXPECT_TRUE(back.arrived);
-  for (DecidedBy rule : {DecidedBy::kPlanes, DecidedBy::kFloorBoundary, DecidedBy::kPathCheck,
-                         DecidedBy::kGoal, DecidedBy::kFixedTurn, DecidedBy::kFreePath,
-                         DecidedBy::kLocalPath, DecidedBy::kUnvisited}) {
+  const NavigatorOptions defaults;
+  for (const std::string& rule : defaults.heading_rules) {
     r.decided_by = rule;
     EXPECT_EQ(stop_record_from_json(stop_record_json(r)).decided_by, rule);
+  }
+  r.decided_by = kDecidedByPathCheck;
+  EXPECT_EQ(stop_record_from_json(stop_record_json(r)).decided_by, kDecidedByPathCheck);
+  // Not a rule's name: refused, naming the field.
+  nlohmann::json bad = stop_record_json(r);
+  for (const nlohmann::json& name :
+       {nlohmann::json(""), nlohmann::json("Planes"), nlohmann::json("a b"), nlohmann::json(3)}) {
+    bad["decided_by"] = name;
+    try {
+      stop_record_from_json(bad);
+      ADD_FAILURE() << name << " was read as a rule's name";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("decided_by"), std::string::npos) << e.what();
+    }
   }
   r.goal_bearing_rad.reset();
   EXPECT_TRUE(stop_record_json(r)["goal"].is_null());

@@ -42,7 +42,9 @@ TEST(LocalPath, StepsAsideRoundWhatBlocksTheWayAhead) {
   EXPECT_GE(path->leg_m, LocalPathOptions{}.min_leg_m);
   EXPECT_LE(path->leg_m, 1.25 + 1e-9);
   for (const Eigen::Vector2d& p : path->points) {
-    if (p.norm() > 0.1) EXPECT_GE(clearance(v, p), half_width - 1e-9) << p.transpose();
+    if (p.norm() > 0.1) {
+      EXPECT_GE(clearance(v, p), half_width - 1e-9) << p.transpose();
+    }
   }
   // It ends past the bar, ahead.
   EXPECT_GT(path->points.back().x(), 1.2);

@@ -102,7 +102,7 @@ TEST(SimRun, CornerGoalWorldReachedWithSplAbove0_9) {
   EXPECT_FALSE(run.collision);
   EXPECT_GE(r.spl, 0.9);
   int by_goal = 0;
-  for (const JudgedStop& s : run.stops) by_goal += s.stop.decided_by == DecidedBy::kGoal;
+  for (const JudgedStop& s : run.stops) by_goal += s.stop.decided_by == "goal";
   EXPECT_GE(by_goal, static_cast<int>(run.stops.size()) / 2);
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
   EXPECT_NEAR(doc["goal"]["x"].get<double>(), options.goal->position.x(), 1e-12);
@@ -121,9 +121,8 @@ TEST(SimRun, SeedsMethodRunsWithoutTheExtensions) {
       run_simulation(sim::load_world("corridor_20m"), load_calibration("default"), options);
   ASSERT_GE(run.stops.size(), 2u);
   for (const JudgedStop& s : run.stops) {
-    EXPECT_TRUE(s.stop.decided_by == DecidedBy::kPlanes ||
-                s.stop.decided_by == DecidedBy::kFixedTurn)
-        << to_string(s.stop.decided_by);
+    EXPECT_TRUE(s.stop.decided_by == "planes" || s.stop.decided_by == "fixed_turn")
+        << s.stop.decided_by;
     EXPECT_EQ(s.stop.path_checks, 0);
     EXPECT_FALSE(s.stop.early_stop);
     EXPECT_EQ(s.stop.floor_triangles_refuted, 0);
