@@ -15,6 +15,7 @@ add_library(omninav_test_util INTERFACE)
 target_include_directories(omninav_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
 omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc common/stats_test.cc
+                              common/options_test.cc
   DEPS omninav::common LABELS unit_asan)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/calibration_test.cc
                               camera/camera_models_test.cc camera/foreign_calibration_test.cc
@@ -96,6 +97,10 @@ omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_r
 
 # The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+# Every field of a declared options struct is an option (omninav options is complete).
+add_test(NAME options_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_options.py
+                                    ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(options_check PROPERTIES LABELS unit)
 set_tests_properties(format_check PROPERTIES LABELS unit)
 
 # Deterministic mutation fuzzing of the input parsers (tests/fuzz/fuzz_inputs.cc): a bounded

@@ -2,7 +2,7 @@
 # library, so tests drive the exact code the binary runs); main.cc only forwards argv.
 omninav_add_library(app
   SOURCES cli.cc render_command.cc camera_command.cc worlds_command.cc process_command.cc run_command.cc eval_command.cc inspect_command.cc
-          calibrate_command.cc
+          calibrate_command.cc options_command.cc
   DEPS omninav::report omninav::pipeline omninav::sim omninav::calibrate omninav::camera omninav::common CLI11::CLI11
   PRIVATE_DEPS opencv_imgcodecs)
 target_compile_definitions(omninav_app PRIVATE OMNINAV_VERSION="${PROJECT_VERSION}")

@@ -41,6 +41,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_inspect_command(app, io);
   add_calibrate_command(app, io);
   add_worlds_command(app, io);
+  add_options_command(app, io);
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // the program name
@@ -115,6 +116,23 @@ void apply_motion_flag(const std::string& value, MotionOptions* options) {
     throw InputError("--motion: expected auto, planar or 8point, got '" + value + "'");
   }
   set_motion_solver(*solver, options);
+}
+
+std::vector<Setting> SettingsFlags::settings() const {
+  std::vector<Setting> all;
+  if (!options_file.empty()) all = read_options_file(options_file);
+  for (const std::string& s : set) all.push_back(parse_setting(s, "--set"));
+  return all;
+}
+
+void add_settings_flags(CLI::App* cmd, SettingsFlags* flags) {
+  cmd->add_option("--options", flags->options_file,
+                  "Options file (YAML: option names as keys, nested or dotted; `omninav options "
+                  "--yaml` writes one with every default)");
+  cmd->add_option("--set", flags->set,
+                  "NAME=VALUE: set one option (repeatable; after --options; `omninav options` "
+                  "lists every name)")
+      ->take_all();
 }
 
 Method method_flag(const std::string& value) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/options.h"
 #include "mapping/method.h"
 #include "motion/leg_motion.h"
 
@@ -44,6 +45,17 @@ void add_run_command(CLI::App& app, const Streams& io);
 void add_eval_command(CLI::App& app, const Streams& io);
 void add_inspect_command(CLI::App& app, const Streams& io);
 void add_calibrate_command(CLI::App& app, const Streams& io);
+void add_options_command(CLI::App& app, const Streams& io);
+
+// `--options FILE.yaml` and `--set NAME=VALUE` (repeatable) of run, eval and process: the
+// user's settings of the declared options (common/options.h; `omninav options` lists them),
+// applied after the method's preset and the other flags, the file's before --set's.
+struct SettingsFlags {
+  std::string options_file;
+  std::vector<std::string> set;
+  std::vector<Setting> settings() const;  // reads the file (InputError naming it)
+};
+void add_settings_flags(CLI::App* cmd, SettingsFlags* flags);
 
 // `--motion NAME` (process, run, eval) applied to motion options: auto or planar (the solver,
 // with the floor prior in bundle adjustment) or 8point (the seeds' path: the 8-point and

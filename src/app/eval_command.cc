@@ -31,6 +31,7 @@ struct EvalArgs {
   std::string methods = "full";
   std::optional<std::string> motion;  // unset: each method's (auto for full, 8point for seeds)
   std::string goal;  // empty: explore; "world": each world's goal nearest to its start
+  SettingsFlags settings;
 };
 
 // The worlds: every *.yaml of a directory (in name order), or a comma-separated list of files and
@@ -114,6 +115,7 @@ void run_eval(const EvalArgs& args, const Streams& io) {
     throw InputError("--goal: expected 'world' (each world's goal nearest to its start), got '" +
                      args.goal + "'");
   options.goal_world = args.goal == "world";
+  options.settings = args.settings.settings();
   options.check();
   const Calibration calib = load_calibration(args.calib);
   const std::vector<sim::World> worlds = load_worlds(args.worlds, args.limit);
@@ -150,7 +152,8 @@ void run_eval(const EvalArgs& args, const Streams& io) {
         dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
     OutputBatch outputs;
-    report::RunOptions run_options = report::run_options_for(r.config, r.seed, options.motion);
+    report::RunOptions run_options =
+        report::run_options_for(r.config, r.seed, options.motion, options.settings);
     run_options.goal = run.goal;
     outputs.add_text(run_dir / "run.json", report::run_json(run, run_options));
     report::add_topview_png(outputs, run_dir / "topview.png", run,
@@ -204,6 +207,7 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--goal", args->goal,
                   "'world': each world's goal nearest to its start is the goal (success and SPL "
                   "mean it); default: explore, any goal counts");
+  add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() {
     naming_flags({{"eval options", "seeds", "--seeds"},
                   {"eval options", "jobs", "--jobs"},

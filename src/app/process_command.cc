@@ -36,6 +36,7 @@ struct ProcessArgs {
   double robot_radius_m = RobotGeometry{}.radius_m;
   bool no_floor_check = false;
   bool no_swept_body = false;
+  SettingsFlags settings;  // of the pipeline's options (pipeline.*, as run names them)
 };
 
 // A leg shorter than a millimetre has no parallax to measure (the seeds' legs are 1.25 m).
@@ -129,6 +130,11 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   apply_motion_flag(args.motion, &options.motion);
   options.floor_check.enabled = !args.no_floor_check;
   options.swept_body.enabled = !args.no_swept_body;
+  {
+    OptionTable table;
+    table.nest("pipeline", &options);
+    apply_settings(table, args.settings.settings());
+  }
   if (args.images.empty() && args.bag.empty() && args.video.empty()) {
     throw InputError("process: one of --images DIR, --bag FILE or --video FILE is required");
   }
@@ -221,6 +227,7 @@ void add_process_command(CLI::App& app, const Streams& io) {
                 "Keep metric legs whose points lie below the floor (glossy floors: reflections)");
   cmd->add_flag("--no-swept-body", args->no_swept_body,
                 "Keep edge points inside the body the robot swept (a camera carried, not driven)");
+  add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() {
     if (args->every != 1 && args->bag.empty() && args->video.empty()) {
       throw CLI::ValidationError("--every", "is for --bag and --video");

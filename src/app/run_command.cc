@@ -30,6 +30,7 @@ struct RunArgs {
   std::string method = "full";
   std::optional<std::string> motion;  // unset: the method's (auto for full, 8point for seeds)
   std::string goal;                   // empty: explore
+  SettingsFlags settings;
 };
 
 // --goal X,Y[,R] (world frame, metres; R default 0.75 m) or 'world' (the world's goal nearest to
@@ -70,6 +71,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   options.method = method_flag(args.method);
   apply_method(options.method, &options.navigator);
   if (args.motion) apply_motion_flag(*args.motion, &options.navigator.pipeline.motion);
+  apply_settings(option_table(&options.navigator), args.settings.settings());
   options.navigator.check();
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
@@ -172,6 +174,7 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--goal", args->goal,
                   "Goal X,Y[,R] in the world frame (metres; R default 0.75), or 'world' (the "
                   "world's goal nearest to the start); default: explore, any goal counts");
+  add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() { run_run(*args, io); });
 }
 

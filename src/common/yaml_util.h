@@ -21,6 +21,7 @@ class YamlField {
   int line() const { return line_; }  // 1-based; 0 when unknown
   bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }
+  const YAML::Node& node() const { return node_; }  // for walks the accessors below do not cover
 
   // Map access. check_keys() rejects unknown keys (at the key's line) and missing required ones.
   void check_keys(std::initializer_list<std::string_view> required,

@@ -14,32 +14,59 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, EdgeOptions& o) {
+  t.add("canny_low", &o.canny_low, "Canny hysteresis low threshold on the Sobel gradient magnitude",
+        Bounds::greater(0));
+  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)");
+  t.add("pixel_step", &o.pixel_step, "use every n-th edge pixel (row-major), bounding the cost",
+        Bounds::at_least(1));
+  t.add("mask_margin_px", &o.mask_margin_px,
+        "edge pixels this close to the annulus edges are ignored (px, reference scale)",
+        Bounds::at_least(0));
+  t.add("patch_radius_px", &o.patch_radius_px, "matching template radius r: (2r+1)^2 pixels",
+        Bounds::in(1, 10));
+  t.add("min_depth_m", &o.min_depth_m, "nearest depth searched along the epipolar curve",
+        Bounds::greater(0));
+  t.add("max_depth_m", &o.max_depth_m,
+        "farthest depth searched along the epipolar curve (> min_depth_m)");
+  t.add("sample_spacing_px", &o.sample_spacing_px,
+        "spacing of the candidate positions along the curve", Bounds::greater(0));
+  t.add("search_px", &o.search_px, "after the first match, the search window along the curve",
+        Bounds::greater(0));
+  t.add("min_score", &o.min_score, "ZNCC below this ends the point's track",
+        Bounds::between(-1, 1));
+  t.add("hypothesis_margin", &o.hypothesis_margin,
+        "first frame: every peak within this of the best is followed", Bounds::at_least(0));
+  t.add("max_hypotheses", &o.max_hypotheses,
+        "more such peaks than this: ambiguous (repetitive pattern)", Bounds::at_least(1));
+  t.add("ambiguity_margin", &o.ambiguity_margin,
+        "later frames: a second peak within this of the best is ambiguous", Bounds::at_least(0));
+  t.add("ambiguity_separation_px", &o.ambiguity_separation_px,
+        "... when at least this far from the best along the curve", Bounds::greater(0));
+  t.add("min_edge_curve_angle_deg", &o.min_edge_curve_angle_deg,
+        "edges closer than this to the epipolar curve are ambiguous", Bounds::from_below(0, 90));
+  t.add("min_parallax_deg", &o.min_parallax_deg, "between the first and the last supporting ray",
+        Bounds::at_least(0));
+  t.add("min_frames", &o.min_frames, "frames a point must be followed through",
+        Bounds::at_least(2));
+  t.add("localization_sigma_px", &o.localization_sigma_px,
+        "matching precision, for the depth uncertainty", Bounds::greater(0));
+  t.add("motion_angle_sigma_deg", &o.motion_angle_sigma_deg,
+        "angular uncertainty of the estimated motion, for the depth uncertainty",
+        Bounds::from_below(0, 90));
+  t.add("running_curve_tolerance_px", &o.running_curve_tolerance_px,
+        "streaming: an edge followed along the running motion's curves is kept when the final "
+        "curves pass within this of them");
+}
+
 void EdgeOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("edge options", 0, field, why);
-  };
-  if (!(canny_low > 0.0 && canny_high >= canny_low))
-    bad("canny_low", "need 0 < canny_low <= canny_high");
-  if (pixel_step < 1) bad("pixel_step", "must be >= 1");
-  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
-  if (patch_radius_px < 1 || patch_radius_px > 10) bad("patch_radius_px", "must be in [1, 10]");
-  if (!(min_depth_m > 0.0 && max_depth_m > min_depth_m))
-    bad("min_depth_m", "need 0 < min_depth_m < max_depth_m");
-  if (!(sample_spacing_px > 0.0)) bad("sample_spacing_px", "must be > 0");
-  if (!(search_px > 0.0)) bad("search_px", "must be > 0");
-  if (!(min_score > -1.0 && min_score < 1.0)) bad("min_score", "must be in (-1, 1)");
-  if (!(ambiguity_margin >= 0.0)) bad("ambiguity_margin", "must be >= 0");
-  if (!(hypothesis_margin >= 0.0)) bad("hypothesis_margin", "must be >= 0");
-  if (!(ambiguity_separation_px > 0.0)) bad("ambiguity_separation_px", "must be > 0");
-  if (max_hypotheses < 1) bad("max_hypotheses", "must be >= 1");
-  if (!(min_edge_curve_angle_deg >= 0.0 && min_edge_curve_angle_deg < 90.0)) {
-    bad("min_edge_curve_angle_deg", "must be in [0, 90)");
+  check_declared(*this, "edge options");
+  // Relations between fields:
+  if (!(canny_high >= canny_low)) {
+    throw_input_error("edge options", 0, "canny_low", "need 0 < canny_low <= canny_high");
   }
-  if (!(min_parallax_deg >= 0.0)) bad("min_parallax_deg", "must be >= 0");
-  if (min_frames < 2) bad("min_frames", "must be >= 2");
-  if (!(localization_sigma_px > 0.0)) bad("localization_sigma_px", "must be > 0");
-  if (!(motion_angle_sigma_deg >= 0.0 && motion_angle_sigma_deg < 90.0)) {
-    bad("motion_angle_sigma_deg", "must be in [0, 90)");
+  if (!(max_depth_m > min_depth_m)) {
+    throw_input_error("edge options", 0, "min_depth_m", "need 0 < min_depth_m < max_depth_m");
   }
 }
 

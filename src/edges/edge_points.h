@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "common/options.h"
 #include "geometry/rigid3.h"
 
 namespace omninav {
@@ -47,6 +48,7 @@ struct EdgeOptions {
   // candidates per radian of edge stay the same) scaled, precisions unchanged.
   EdgeOptions at_scale(double pixel_scale) const;
 };
+void declare_options(OptionTable& t, EdgeOptions& o);
 
 // A measured 3-D edge point, in the first camera's frame (frame 0 of the leg).
 struct EdgePoint {

@@ -11,18 +11,30 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, FloorBoundaryOptions& o) {
+  t.add("bin_deg", &o.bin_deg, "azimuth resolution (divides 360)", Bounds::above_to(0, 45));
+  t.add("canny_low", &o.canny_low, "Canny hysteresis low threshold, as the edge stage",
+        Bounds::at_least(0));
+  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)");
+  t.add("mask_margin_px", &o.mask_margin_px,
+        "edge pixels this close to the annulus edges are ignored (px, reference scale)",
+        Bounds::at_least(0));
+  t.add("min_depression_deg", &o.min_depression_deg,
+        "edges closer to the horizon than this are not floor evidence", Bounds::from_below(0, 90));
+  t.add("min_edge_pixels", &o.min_edge_pixels,
+        "edge chains (8-connected) of fewer pixels are not floor evidence (reference scale)",
+        Bounds::at_least(1));
+}
+
 void FloorBoundaryOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("floor boundary options", 0, field, why);
-  };
-  if (!(bin_deg > 0.0 && bin_deg <= 45.0)) bad("bin_deg", "must be in (0, 45]");
-  if (std::abs(std::remainder(360.0, bin_deg)) > 1e-9) bad("bin_deg", "must divide 360");
-  if (!(canny_low >= 0.0 && canny_high >= canny_low))
-    bad("canny_high", "must be >= canny_low >= 0");
-  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
-  if (min_edge_pixels < 1) bad("min_edge_pixels", "must be >= 1");
-  if (!(min_depression_deg >= 0.0 && min_depression_deg < 90.0))
-    bad("min_depression_deg", "must be in [0, 90)");
+  check_declared(*this, "floor boundary options");
+  // What Bounds cannot say, and relations between fields:
+  if (std::abs(std::remainder(360.0, bin_deg)) > 1e-9) {
+    throw_input_error("floor boundary options", 0, "bin_deg", "must divide 360");
+  }
+  if (!(canny_high >= canny_low)) {
+    throw_input_error("floor boundary options", 0, "canny_high", "must be >= canny_low >= 0");
+  }
 }
 
 FloorBoundaryOptions FloorBoundaryOptions::at_scale(double s) const {

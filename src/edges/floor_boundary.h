@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "common/options.h"
 
 namespace omninav {
 
@@ -30,6 +31,7 @@ struct FloorBoundaryOptions {
   void check() const;                                       // throws InputError naming the option
   FloorBoundaryOptions at_scale(double pixel_scale) const;  // the margin scaled (pixel_scale.h)
 };
+void declare_options(OptionTable& t, FloorBoundaryOptions& o);
 
 struct FloorBoundary {
   double bin_rad = 0.0;

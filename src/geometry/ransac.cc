@@ -6,17 +6,34 @@
 
 namespace omninav {
 
+std::string to_string(EpipolarResidual residual) {
+  return residual == EpipolarResidual::kAlgebraic ? "algebraic" : "angular";
+}
+
+void declare_options(OptionTable& t, RansacOptions& o) {
+  t.add("max_iterations", &o.max_iterations, "RANSAC iterations at most", Bounds::at_least(1));
+  t.add("min_iterations", &o.min_iterations, "RANSAC iterations at least (<= max_iterations)",
+        Bounds::at_least(0));
+  t.add("confidence", &o.confidence, "adaptive stop: P(an all-inlier sample was drawn)",
+        Bounds::between(0, 1));
+  t.add("adaptive", &o.adaptive,
+        "stop at the confidence; false: always run max_iterations (like-for-like comparisons)");
+  t.add_named(
+      "residual", &o.residual, {EpipolarResidual::kAlgebraic, EpipolarResidual::kAngular},
+      [](EpipolarResidual r) { return to_string(r); },
+      "inlier measure: algebraic |r1^T E r0| (unitless) or angular (mean angle to the epipolar "
+      "planes, rad)");
+  t.add("threshold", &o.threshold, "inlier threshold, in the residual's unit", Bounds::greater(0));
+  t.add("refine_rounds", &o.refine_rounds,
+        "re-estimate on all inliers, re-select inliers, this many times", Bounds::at_least(0));
+  // not options: seed (the run's --seed sets it; a table holds no 64-bit integers)
+}
+
 void RansacOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("ransac options", 0, field, why);
-  };
-  if (max_iterations < 1) bad("max_iterations", "must be >= 1");
-  if (min_iterations < 0 || min_iterations > max_iterations) {
-    bad("min_iterations", "must be in [0, max_iterations]");
+  check_declared(*this, "ransac options");
+  if (min_iterations > max_iterations) {
+    throw_input_error("ransac options", 0, "min_iterations", "must be in [0, max_iterations]");
   }
-  if (!(confidence > 0.0 && confidence < 1.0)) bad("confidence", "must be in (0, 1)");
-  if (!(threshold > 0.0)) bad("threshold", "must be > 0");
-  if (refine_rounds < 0) bad("refine_rounds", "must be >= 0");
 }
 
 std::vector<int> RansacReport::inliers() const {

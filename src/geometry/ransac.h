@@ -3,8 +3,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "common/options.h"
 #include "geometry/bearing.h"
 #include "geometry/rigid3.h"
 
@@ -14,6 +16,7 @@ enum class EpipolarResidual {
   kAlgebraic,  // |r1^T E r0| < threshold (seed 001 Eq. (4)); threshold is unitless
   kAngular,    // mean angle to the epipolar planes < threshold; threshold in radians
 };
+std::string to_string(EpipolarResidual residual);  // "algebraic" or "angular"
 
 // A pair's residual under E by the chosen measure (essential.h: algebraic_residual,
 // angular_residual).
@@ -32,6 +35,7 @@ struct RansacOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, RansacOptions& o);
 
 struct RansacReport {
   int iterations = 0;

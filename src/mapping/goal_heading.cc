@@ -9,11 +9,17 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, GoalHeadingOptions& o) {
+  t.add("max_offset_deg", &o.max_offset_deg,
+        "an empty area faces the goal when its bearing lies within this of it",
+        Bounds::above_to(0.0, 180.0));
+  t.add("hysteresis_deg", &o.hysteresis_deg,
+        "the area driven in keeps winning unless another is this much closer to the goal",
+        Bounds::from_below(0.0, 180.0));
+}
+
 void GoalHeadingOptions::check() const {
-  if (!(max_offset_deg > 0.0 && max_offset_deg <= 180.0))
-    throw_input_error("goal heading options", 0, "max_offset_deg", "must be in (0, 180]");
-  if (!(hysteresis_deg >= 0.0 && hysteresis_deg < 180.0))
-    throw_input_error("goal heading options", 0, "hysteresis_deg", "must be in [0, 180)");
+  check_declared(*this, "goal heading options");
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/options.h"
 #include "navigation/heading_decision.h"
 
 namespace omninav {
@@ -19,6 +20,7 @@ struct GoalHeadingOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, GoalHeadingOptions& o);
 
 struct GoalHeading {
   double heading_change_rad = 0.0;  // counter-clockwise, robot frame

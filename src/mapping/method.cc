@@ -19,25 +19,31 @@ std::optional<Method> parse_method(const std::string& name) {
   return std::nullopt;
 }
 
+std::vector<Setting> method_settings(Method method) {
+  if (method == Method::kFull) return {};
+  const std::string source = "--method seeds";
+  std::vector<Setting> settings;
+  const auto set = [&](const char* name, const std::string& value) {
+    settings.push_back({name, value, source});
+  };
+  set("heading_rules", "goal,planes," + std::string(kFixedTurnRule));
+  for (const char* off :
+       {"check_path_before_leg", "early_stop", "path_check_sees_points", "look_steps_aside",
+        "keep_way_on", "decide_without_motion", "decide_with_map",
+        "pipeline.unmeasured_floor_edges", "pipeline.floor_boundary_in_decision",
+        "pipeline.edge_points_in_decision", "pipeline.refute_floor_triangles",
+        "pipeline.floor_check.enabled", "pipeline.swept_body.enabled",
+        // The seeds' motion: the 8-point and bundle adjustment on the rays alone
+        // (set_motion_solver's pairing).
+        "pipeline.motion.floor_prior"})
+    set(off, "false");
+  set("remember_moving_images", "0");
+  set("pipeline.motion.solver", to_string(RelativePoseSolver::kEightPoint));
+  return settings;
+}
+
 void apply_method(Method method, NavigatorOptions* options) {
-  if (method == Method::kFull) return;
-  options->check_path_before_leg = false;
-  options->early_stop = false;
-  options->path_check_sees_points = false;
-  options->heading_rules = {"goal", "planes", std::string(kFixedTurnRule)};
-  options->look_steps_aside = false;
-  options->keep_way_on = false;
-  options->decide_without_motion = false;
-  options->remember_moving_images = 0;
-  options->decide_with_map = false;
-  PipelineOptions& p = options->pipeline;
-  p.unmeasured_floor_edges = false;
-  p.floor_boundary_in_decision = false;
-  p.edge_points_in_decision = false;
-  p.refute_floor_triangles = false;
-  p.floor_check.enabled = false;
-  p.swept_body.enabled = false;
-  set_motion_solver(RelativePoseSolver::kEightPoint, &p.motion);
+  apply_settings(option_table(options), method_settings(method));
 }
 
 }  // namespace omninav

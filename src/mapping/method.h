@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mapping/navigator.h"
 
@@ -26,5 +27,7 @@ std::optional<Method> parse_method(const std::string& name);
 // the navigator heads for it among the empty areas the seeds' decision finds (choose_goal_heading),
 // and success means reaching it.
 void apply_method(Method method, NavigatorOptions* options);
+// The settings apply_method makes, by the options' names (common/options.h): none for kFull.
+std::vector<Setting> method_settings(Method method);
 
 }  // namespace omninav

@@ -10,16 +10,23 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, MovingObstacleOptions& o) {
+  t.add("min_change_m", &o.min_change_m, "a bin's floor distance changed by at least this",
+        Bounds::greater(0.0));
+  t.add("min_relative_change", &o.min_relative_change, "... and by this fraction of it",
+        Bounds::at_least(0.0));
+  t.add("min_width_deg", &o.min_width_deg, "runs of changed bins at least this wide count",
+        Bounds::between(0.0, 360.0));
+  t.add("max_range_m", &o.max_range_m, "changes farther than this are not looked at",
+        Bounds::greater(0.0));
+  t.add("max_pair_distance_m", &o.max_pair_distance_m,
+        "a place left and one arrived at at most this far apart are one mover",
+        Bounds::at_least(0.0));
+  t.add("way_spacing_m", &o.way_spacing_m, "points along a mover's way", Bounds::greater(0.0));
+}
+
 void MovingObstacleOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("moving obstacle options", 0, field, why);
-  };
-  if (!(min_change_m > 0.0)) bad("min_change_m", "must be > 0");
-  if (!(min_relative_change >= 0.0)) bad("min_relative_change", "must be >= 0");
-  if (!(min_width_deg > 0.0 && min_width_deg < 360.0)) bad("min_width_deg", "must be in (0, 360)");
-  if (!(max_range_m > 0.0)) bad("max_range_m", "must be > 0");
-  if (!(max_pair_distance_m >= 0.0)) bad("max_pair_distance_m", "must be >= 0");
-  if (!(way_spacing_m > 0.0)) bad("way_spacing_m", "must be > 0");
+  check_declared(*this, "moving obstacle options");
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/options.h"
 #include "edges/floor_boundary.h"
 
 namespace omninav {
@@ -31,6 +32,7 @@ struct MovingObstacleOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, MovingObstacleOptions& o);
 
 struct MovingObstacles {
   std::vector<Eigen::Vector2d> points;  // robot frame of the second image

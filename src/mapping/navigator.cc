@@ -12,54 +12,82 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, NavigatorOptions& o) {
+  t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres", Bounds::greater(0.0));
+  t.add("images_per_leg", &o.images_per_leg,
+        "images per leg, equally spaced, the first at the stop", Bounds::at_least(3));
+  t.add("turn_step_deg", &o.turn_step_deg, "the fixed turn when there is no empty area",
+        Bounds::between(0.0, 360.0));
+  t.add("decide_with_map", &o.decide_with_map,
+        "the decision also sees the earlier stops' plane points nearby");
+  t.add("check_path_before_leg", &o.check_path_before_leg,
+        "look before each leg: its swept path must be seen free");
+  t.add("path_margin_m", &o.path_margin_m, "the swept path's margin beside the robot, a side",
+        Bounds::at_least(0.0));
+  t.add("path_scan_step_deg", &o.path_scan_step_deg,
+        "the look's and the early stop's scan step for a free heading",
+        Bounds::above_to(0.0, 180.0));
+  t.add("max_path_checks", &o.max_path_checks, "turns before a leg at most", Bounds::at_least(1));
+  t.add("path_check_sees_points", &o.path_check_sees_points,
+        "the path checks also see the last trusted leg's points");
+  t.add("heading_rules", &o.heading_rules,
+        "the rules for the turn after a leg, in order (docs/design/navigation-rules.md)");
+  t.add("free_path_step_deg", &o.free_path_step_deg, "free_path rule: its scan step",
+        Bounds::above_to(0.0, 90.0));
+  t.add("free_path_blind_deg", &o.free_path_blind_deg,
+        "free_path rule: the cone round the direction of travel taken only inside an empty area",
+        Bounds::from_below(0.0, 90.0));
+  t.nest("local_path_options", &o.local_path_options);
+  t.add("look_steps_aside", &o.look_steps_aside,
+        "the look before a blocked leg steps aside by a local path first");
+  t.add("keep_way_on", &o.keep_way_on, "exploring, the rules turn toward the way on");
+  t.add("way_on_retry_m", &o.way_on_retry_m,
+        "a second turn away from the way on within this of the first takes it",
+        Bounds::at_least(0.0));
+  t.nest("unvisited", &o.unvisited);
+  t.add("early_stop", &o.early_stop, "a leg ends early when something enters its path ahead");
+  t.nest("raised_edges", &o.raised_edges);
+  t.add("decide_without_motion", &o.decide_without_motion,
+        "a leg without a motion decides on its last image's floor boundary");
+  t.add("remember_moving_images", &o.remember_moving_images,
+        "moving obstacles are remembered for this many images (0: off)", Bounds::at_least(0));
+  t.nest("moving", &o.moving);
+  t.nest("goal_heading", &o.goal_heading);
+  t.add("goal_arrival_margin_m", &o.goal_arrival_margin_m,
+        "with a goal, a leg ends this far inside the goal's radius", Bounds::at_least(0.0));
+  t.add("map_edge_voxel_m", &o.map_edge_voxel_m, "the map's voxel for edge points",
+        Bounds::greater(0.0));
+  t.add("map_plane_voxel_m", &o.map_plane_voxel_m, "the map's voxel for plane points",
+        Bounds::greater(0.0));
+  t.nest("pipeline", &o.pipeline);
+}
+
 void NavigatorOptions::check() const {
+  check_declared(*this, "navigator options");
   pipeline.check();
-  if (!(leg_length_m > 0.0))
-    throw_input_error("navigator options", 0, "leg_length_m", "must be > 0");
-  if (images_per_leg < 3)
-    throw_input_error("navigator options", 0, "images_per_leg", "must be >= 3");
-  if (!(path_margin_m >= 0.0))
-    throw_input_error("navigator options", 0, "path_margin_m", "must be >= 0");
-  if (!(free_path_blind_deg >= 0.0 && free_path_blind_deg < 90.0)) {
-    throw_input_error("navigator options", 0, "free_path_blind_deg", "must be in [0, 90)");
-  }
-  if (!(free_path_step_deg > 0.0 && free_path_step_deg <= 90.0)) {
-    throw_input_error("navigator options", 0, "free_path_step_deg", "must be in (0, 90]");
-  }
-  if (!(path_scan_step_deg > 0.0 && path_scan_step_deg <= 180.0)) {
-    throw_input_error("navigator options", 0, "path_scan_step_deg", "must be in (0, 180]");
-  }
-  if (max_path_checks < 1)
-    throw_input_error("navigator options", 0, "max_path_checks", "must be >= 1");
-  if (remember_moving_images < 0)
-    throw_input_error("navigator options", 0, "remember_moving_images", "must be >= 0");
   moving.check();
   raised_edges.check();
-  if (!(turn_step_deg > 0.0 && turn_step_deg < 360.0)) {
-    throw_input_error("navigator options", 0, "turn_step_deg", "must be in (0, 360)");
-  }
-  if (goal && !(goal->position_m.allFinite()))
-    throw_input_error("navigator options", 0, "goal", "position must be finite");
-  if (goal && !(goal->radius_m > 0.0))
-    throw_input_error("navigator options", 0, "goal.radius_m", "must be > 0");
   goal_heading.check();
   local_path_options.check();
   unvisited.check();
-  if (!(map_edge_voxel_m > 0.0))
-    throw_input_error("navigator options", 0, "map_edge_voxel_m", "must be > 0");
-  if (!(map_plane_voxel_m > 0.0))
-    throw_input_error("navigator options", 0, "map_plane_voxel_m", "must be > 0");
-  if (!(way_on_retry_m >= 0.0))
-    throw_input_error("navigator options", 0, "way_on_retry_m", "must be >= 0");
-  if (!(goal_arrival_margin_m >= 0.0))
-    throw_input_error("navigator options", 0, "goal_arrival_margin_m", "must be >= 0");
+}
+
+void NavigationTask::check() const {
+  if (goal && !(goal->position_m.allFinite()))
+    throw_input_error("navigation task", 0, "goal", "position must be finite");
+  if (goal && !(goal->radius_m > 0.0 && std::isfinite(goal->radius_m)))
+    throw_input_error("navigation task", 0, "goal.radius_m", "must be > 0 and finite");
 }
 
 Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options,
-                     const HeadingRuleRegistry& rules)
-    : calib_(std::move(calib)), robot_(robot), options_(std::move(options)) {
+                     NavigationTask task, const HeadingRuleRegistry& rules)
+    : calib_(std::move(calib)),
+      robot_(robot),
+      options_(std::move(options)),
+      task_(std::move(task)) {
   robot_.check();
   options_.check();
+  task_.check();
   rules_ = rules.make(options_.heading_rules, options_, robot_);
   map_.edges = FusedCloud(options_.map_edge_voxel_m);
   map_.planes = FusedCloud(options_.map_plane_voxel_m);
@@ -118,7 +146,7 @@ const StopRecord& Navigator::step(Robot& robot) {
 }
 
 void Navigator::follow_way_on() {
-  if (options_.keep_way_on && !options_.goal)
+  if (options_.keep_way_on && !task_.goal)
     way_on_.follow(pose_.heading_rad, pose_.position_m, options_.way_on_retry_m);
 }
 
@@ -129,13 +157,13 @@ FloorBoundary Navigator::last_floor_boundary(const Leg& leg, const LegResult& re
 }
 
 double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) {
-  if (options_.goal) {
-    const Eigen::Vector2d to_goal = options_.goal->position_m - rec->end_estimate.position_m;
+  if (task_.goal) {
+    const Eigen::Vector2d to_goal = task_.goal->position_m - rec->end_estimate.position_m;
     rec->goal_distance_m = to_goal.norm();
     rec->goal_bearing_rad =
         wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - rec->end_estimate.heading_rad);
   }
-  if (options_.keep_way_on && !options_.goal)
+  if (options_.keep_way_on && !task_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
   const std::vector<Eigen::Vector2d> points = seen_points_now(seen_points_);
   const std::vector<Eigen::Vector2d> edges = seen_points_now(seen_edges_);
@@ -217,10 +245,10 @@ double Navigator::read_odometry(Robot& robot, double previous_m, double commande
 
 double Navigator::to_arrival(double driven_m) const {
   const double inf = std::numeric_limits<double>::infinity();
-  if (!options_.goal) return inf;
+  if (!task_.goal) return inf;
   // The goal in the frame of the leg's start; the leg runs along its x axis.
-  const Eigen::Vector2d goal = pose_.inverse() * options_.goal->position_m;
-  const double r = options_.goal->radius_m - options_.goal_arrival_margin_m;
+  const Eigen::Vector2d goal = pose_.inverse() * task_.goal->position_m;
+  const double r = task_.goal->radius_m - options_.goal_arrival_margin_m;
   if (!(r > 0.0) || goal.y() * goal.y() >= r * r) return inf;
   const double entry = goal.x() - std::sqrt(r * r - goal.y() * goal.y());
   // A millimetre past the entry, so that the estimate is inside when the step ends.
@@ -251,10 +279,10 @@ Leg Navigator::drive_leg(Robot& robot, double leg_m, cv::Mat first, StopRecord* 
     odometry_m.push_back(reading - start_odometry);
     stream->add(leg.images.back(), odometry_m.back());
     const int left = options_.images_per_leg - 1 - k;  // advances still ahead
-    if (options_.goal && left > 0) {
+    if (task_.goal && left > 0) {
       const Eigen::Vector2d at = pose_ * Eigen::Vector2d(odometry_m.back(), 0.0);
-      if ((options_.goal->position_m - at).norm() <
-          options_.goal->radius_m - options_.goal_arrival_margin_m) {
+      if ((task_.goal->position_m - at).norm() <
+          task_.goal->radius_m - options_.goal_arrival_margin_m) {
         rec->arrived = true;
         break;
       }

@@ -98,13 +98,6 @@ struct NavigatorOptions {
   // remembered with them (remember_stopped_by). 0: off.
   int remember_moving_images = 40;
   MovingObstacleOptions moving;
-  // Goal-directed navigation (extension to the seeds, which explore): the goal in the navigator's
-  // own map frame (the start pose is the origin, x forward) and its radius. Unset: explore.
-  struct Goal {
-    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
-    double radius_m = 0.75;
-  };
-  std::optional<Goal> goal;
   GoalHeadingOptions goal_heading;
   // With a goal, a leg ends at the first image whose estimated position (the leg's start and the
   // odometry) lies this far inside the goal's radius: the robot stops where it believes it has
@@ -116,6 +109,21 @@ struct NavigatorOptions {
   double map_plane_voxel_m = 0.05;
 
   void check() const;  // throws InputError naming the option
+};
+// Every option above under its field's name (common/options.h).
+void declare_options(OptionTable& t, NavigatorOptions& o);
+
+// What the navigator is asked to do: explore, or reach a goal. The task, not a tuning: no option.
+struct NavigationTask {
+  // Goal-directed navigation (extension to the seeds, which explore): the goal in the
+  // navigator's own map frame (the start pose is the origin, x forward) and its radius.
+  struct Goal {
+    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+    double radius_m = 0.75;
+  };
+  std::optional<Goal> goal;  // unset: explore
+
+  void check() const;  // throws InputError naming the field
 };
 
 // The map: edge points and plane points of every stop in the map frame, fused into voxels
@@ -138,11 +146,11 @@ struct EnvironmentMap {
 // turn to the chosen heading (or by a fixed step when there is no empty area), and keep the map.
 class Navigator {
  public:
-  // Checks the robot and the options once (InputError naming the field): every stop's
-  // process_leg and decide_heading take them as checked. The heading rules are made from
+  // Checks the robot, the options and the task once (InputError naming the field): every
+  // stop's process_leg and decide_heading take them as checked. The heading rules are made from
   // `rules` by the names NavigatorOptions::heading_rules lists.
   Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options,
-            const HeadingRuleRegistry& rules = builtin_heading_rules());
+            NavigationTask task = {}, const HeadingRuleRegistry& rules = builtin_heading_rules());
 
   // Retakes of an unusable image before going on with it.
   static constexpr int kMaxRetakes = 2;
@@ -232,6 +240,7 @@ class Navigator {
   Calibration calib_;
   RobotGeometry robot_;
   NavigatorOptions options_;
+  NavigationTask task_;
   HeadingRules rules_;
   Pose2 pose_;  // map frame: the start is the origin heading along +x
   std::vector<StopRecord> stops_;

@@ -9,18 +9,28 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, RaisedEdgeOptions& o) {
+  t.add("enabled", &o.enabled, "the early stop also watches edges above the floor ahead");
+  t.add("max_bearing_deg", &o.max_bearing_deg, "bins this far either side of straight ahead",
+        Bounds::between(0.0, 90.0));
+  t.add("max_distance_m", &o.max_distance_m,
+        "boundary farther than this in either image: too coarse", Bounds::greater(0.0));
+  t.add("min_factor", &o.min_factor, "an edge coming nearer this many times as fast as the floor",
+        Bounds::greater(1.0));
+  t.add("min_approach_m", &o.min_approach_m, "... and at least this much nearer",
+        Bounds::at_least(0.0));
+  t.add("max_factor", &o.max_factor,
+        "faster than this: not an edge that stands still (> min_factor)");
+  t.add("min_width_deg", &o.min_width_deg, "in runs of raised bins at least this wide",
+        Bounds::greater(0.0));
+  t.add("confirm_m", &o.confirm_m, "two successive pairs put it within this of each other",
+        Bounds::greater(0.0));
+}
+
 void RaisedEdgeOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("raised edge options", 0, field, why);
-  };
-  if (!(max_bearing_deg > 0.0 && max_bearing_deg < 90.0))
-    bad("max_bearing_deg", "must be in (0, 90)");
-  if (!(max_distance_m > 0.0)) bad("max_distance_m", "must be > 0");
-  if (!(min_factor > 1.0)) bad("min_factor", "must be > 1");
-  if (!(max_factor > min_factor)) bad("max_factor", "must be > min_factor");
-  if (!(min_approach_m >= 0.0)) bad("min_approach_m", "must be >= 0");
-  if (!(min_width_deg > 0.0)) bad("min_width_deg", "must be > 0");
-  if (!(confirm_m > 0.0)) bad("confirm_m", "must be > 0");
+  check_declared(*this, "raised edge options");
+  if (!(max_factor > min_factor))
+    throw_input_error("raised edge options", 0, "max_factor", "must be > min_factor");
 }
 
 std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const FloorBoundary& after,

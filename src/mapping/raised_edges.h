@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/options.h"
 #include "edges/floor_boundary.h"
 
 namespace omninav {
@@ -39,6 +40,7 @@ struct RaisedEdgeOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, RaisedEdgeOptions& o);
 
 // The raised edges' true places (robot frame of `after`: the boundary point divided by its
 // factor), where `after` was taken `step_m` straight ahead of `before`.

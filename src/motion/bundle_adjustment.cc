@@ -31,12 +31,18 @@ void FloorPrior::check() const {
   }
 }
 
+void declare_options(OptionTable& t, BundleOptions& o) {
+  t.add("loss_scale_rad", &o.loss_scale_rad, "Cauchy loss scale on the angular residual (rad)",
+        Bounds::greater(0));
+  t.add("max_iterations", &o.max_iterations, "solver iterations per adjustment",
+        Bounds::at_least(1));
+  t.add("num_threads", &o.num_threads, "solver threads", Bounds::at_least(1));
+  // not options: floor_prior (estimate_leg_motion sets it from MotionOptions' floor_* and level_*)
+}
+
 void BundleOptions::check() const {
   if (floor_prior) floor_prior->check();
-  if (!(loss_scale_rad > 0.0))
-    throw_input_error("bundle options", 0, "loss_scale_rad", "must be > 0");
-  if (max_iterations < 1) throw_input_error("bundle options", 0, "max_iterations", "must be >= 1");
-  if (num_threads < 1) throw_input_error("bundle options", 0, "num_threads", "must be >= 1");
+  check_declared(*this, "bundle options");
 }
 
 namespace {

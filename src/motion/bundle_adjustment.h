@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/options.h"
 #include "geometry/rigid3.h"
 
 namespace omninav {
@@ -55,6 +56,7 @@ struct BundleOptions {
 
   void check() const;
 };
+void declare_options(OptionTable& t, BundleOptions& o);
 
 struct BundleReport {
   bool converged = false;

@@ -19,13 +19,25 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, FeatureCountOptions& o) {
+  t.add("automatic", &o.automatic,
+        "choose how many of the strongest features to use from the outlier curve's slope (seed "
+        "001 Eq. (5)-(6)); false: all of them");
+  t.add("step", &o.step, "the outlier curve is sampled every this many features",
+        Bounds::at_least(1));
+  t.add("window_a", &o.window_a, "a of Eq. (5), in features (>= step)");
+  t.add("slope_t", &o.slope_t, "t of Eq. (6), outliers per extra feature", Bounds::greater(0));
+}
+
 void FeatureCountOptions::check() const {
-  if (step < 1) throw_input_error("motion options", 0, "feature_count.step", "must be >= 1");
+  // Named as within MotionOptions, as its messages always have.
+  FeatureCountOptions copy = *this;
+  OptionTable table;
+  table.nest("feature_count", &copy);
+  check_bounds(table, "motion options");
   if (window_a < step) {
     throw_input_error("motion options", 0, "feature_count.window_a", "must be >= step");
   }
-  if (!(slope_t > 0.0))
-    throw_input_error("motion options", 0, "feature_count.slope_t", "must be > 0");
 }
 
 void set_motion_solver(RelativePoseSolver solver, MotionOptions* options) {
@@ -33,61 +45,93 @@ void set_motion_solver(RelativePoseSolver solver, MotionOptions* options) {
   options->floor_prior = solver != RelativePoseSolver::kEightPoint;
 }
 
+void declare_options(OptionTable& t, MotionOptions& o) {
+  t.nest("tracker", &o.tracker);
+  t.nest("ransac", &o.ransac);
+  t.add_named(
+      "solver", &o.solver,
+      {RelativePoseSolver::kEightPoint, RelativePoseSolver::kPlanar, RelativePoseSolver::kAuto},
+      [](RelativePoseSolver s) { return to_string(s); },
+      "two-view motion (--motion): 8point (the seeds'), planar 2-point, or auto (planar, refit "
+      "with the 8-point when it explains clearly more pairs)");
+  t.add("eight_point_min_inliers", &o.eight_point_min_inliers,
+        "auto: with fewer pairs than this, planar only", Bounds::at_least(8));
+  t.add("eight_point_min_gain", &o.eight_point_min_gain,
+        "auto: the 8-point estimate is kept when its inliers exceed the planar's by this fraction",
+        Bounds::at_least(0));
+  t.add("floor_prior", &o.floor_prior,
+        "bundle adjustment keeps every frame level with frame 0 and at its height (within the "
+        "floor_* tolerances)");
+  t.add("floor_tilt_sigma_deg", &o.floor_tilt_sigma_deg, "floor prior: 1 sigma of a frame's tilt",
+        Bounds::greater(0));
+  t.add("floor_height_sigma", &o.floor_height_sigma,
+        "floor prior: 1 sigma of a frame's height, per unit of the scale frame's distance",
+        Bounds::greater(0));
+  t.add("level_model", &o.level_model,
+        "with the floor prior, also adjust as a planar motion (the level_* tolerances) and keep it "
+        "unless the free model is clearly better");
+  t.add("level_tilt_sigma_deg", &o.level_tilt_sigma_deg, "level model: 1 sigma of a frame's tilt",
+        Bounds::greater(0));
+  t.add("level_height_sigma", &o.level_height_sigma,
+        "level model: 1 sigma of a frame's height, per unit of the scale frame's distance",
+        Bounds::greater(0));
+  t.add("level_max_rms_excess", &o.level_max_rms_excess,
+        "the level model is kept unless the free one lowers the final RMS by more than this "
+        "fraction",
+        Bounds::at_least(0));
+  t.nest("feature_count", &o.feature_count);
+  t.nest("bundle", &o.bundle);
+  t.add("min_tracks", &o.min_tracks, "tracks spanning frame 0 and the anchor frame, at least",
+        Bounds::at_least(8));
+  t.add("min_parallax_deg", &o.min_parallax_deg,
+        "median rotation-compensated ray angle; below: no translation", Bounds::at_least(0));
+  t.add("unusable_stddev", &o.unusable_stddev,
+        "a frame whose annulus has a smaller grey-level spread is unusable (finite)",
+        Bounds::at_least(0));
+  t.add("outlier_angle_rad", &o.outlier_angle_rad,
+        "after bundle adjustment, observations worse than this are dropped", Bounds::greater(0));
+  t.add("bundle_adjustment", &o.bundle_adjustment, "adjust the leg's poses and points (Ceres)");
+  t.add("max_direction_deviation_deg", &o.max_direction_deviation_deg,
+        "the estimated translation may deviate this much from the direction of travel",
+        Bounds::above_to(0, 180));
+  t.add("track_precision_px", &o.track_precision_px,
+        "quality gate: tracking precision, 1 sigma per image axis (px, finite)",
+        Bounds::greater(0));
+  t.add("max_rms_noise_ratio", &o.max_rms_noise_ratio,
+        "quality gate: final RMS at most this multiple of the tracking noise", Bounds::greater(0));
+  t.add("max_rms_growth", &o.max_rms_growth,
+        "quality gate: final RMS at most this multiple of the initial RMS", Bounds::greater(0));
+  t.add("min_last_frame_inliers", &o.min_last_frame_inliers,
+        "quality gate: the last frame's inlier rays, at least", Bounds::at_least(0));
+  t.add("min_ray_spread_deg", &o.min_ray_spread_deg,
+        "quality gate: RMS angle of those rays from their best-fitting plane through the camera, "
+        "at least",
+        Bounds::from_below(0, 90));
+  t.add("max_progress_error", &o.max_progress_error,
+        "quality gate: largest error of a frame's distance from frame 0, fraction of the leg",
+        Bounds::greater(0));
+  t.add("max_lateral_error", &o.max_lateral_error,
+        "quality gate: largest distance of a frame from the line of travel, fraction of the leg",
+        Bounds::greater(0));
+  // not options: up_direction, forward_direction (set from the mount by process_leg)
+}
+
 void MotionOptions::check() const {
+  // The nested options first, under their own names (tracker options, ...).
   tracker.check();
   ransac.check();
   feature_count.check();
   bundle.check();
-  if (min_tracks < 8) throw_input_error("motion options", 0, "min_tracks", "must be >= 8");
-  if (!(min_parallax_deg >= 0.0)) {
-    throw_input_error("motion options", 0, "min_parallax_deg", "must be >= 0");
-  }
+  check_declared(*this, "motion options");
+  // What Bounds cannot say:
   if (forward_direction && !(forward_direction->norm() > 0.0)) {
     throw_input_error("motion options", 0, "forward_direction", "must be non-zero");
   }
-  if (!(max_direction_deviation_deg > 0.0 && max_direction_deviation_deg <= 180.0)) {
-    throw_input_error("motion options", 0, "max_direction_deviation_deg", "must be in (0, 180]");
-  }
-  if (!(unusable_stddev >= 0.0 && std::isfinite(unusable_stddev))) {
+  if (!std::isfinite(unusable_stddev)) {
     throw_input_error("motion options", 0, "unusable_stddev", "must be a number >= 0");
   }
-  if (!(outlier_angle_rad > 0.0)) {
-    throw_input_error("motion options", 0, "outlier_angle_rad", "must be > 0");
-  }
-  if (!(track_precision_px > 0.0 && std::isfinite(track_precision_px))) {
+  if (!std::isfinite(track_precision_px)) {
     throw_input_error("motion options", 0, "track_precision_px", "must be a number > 0");
-  }
-  if (!(max_rms_noise_ratio > 0.0)) {
-    throw_input_error("motion options", 0, "max_rms_noise_ratio", "must be > 0");
-  }
-  if (!(max_rms_growth > 0.0))
-    throw_input_error("motion options", 0, "max_rms_growth", "must be > 0");
-  if (min_last_frame_inliers < 0) {
-    throw_input_error("motion options", 0, "min_last_frame_inliers", "must be >= 0");
-  }
-  if (!(min_ray_spread_deg >= 0.0 && min_ray_spread_deg < 90.0)) {
-    throw_input_error("motion options", 0, "min_ray_spread_deg", "must be in [0, 90)");
-  }
-  if (!(max_progress_error > 0.0)) {
-    throw_input_error("motion options", 0, "max_progress_error", "must be > 0");
-  }
-  if (!(max_lateral_error > 0.0)) {
-    throw_input_error("motion options", 0, "max_lateral_error", "must be > 0");
-  }
-  if (!(floor_tilt_sigma_deg > 0.0)) {
-    throw_input_error("motion options", 0, "floor_tilt_sigma_deg", "must be > 0");
-  }
-  if (!(floor_height_sigma > 0.0)) {
-    throw_input_error("motion options", 0, "floor_height_sigma", "must be > 0");
-  }
-  if (!(level_tilt_sigma_deg > 0.0)) {
-    throw_input_error("motion options", 0, "level_tilt_sigma_deg", "must be > 0");
-  }
-  if (!(level_height_sigma > 0.0)) {
-    throw_input_error("motion options", 0, "level_height_sigma", "must be > 0");
-  }
-  if (!(level_max_rms_excess >= 0.0)) {
-    throw_input_error("motion options", 0, "level_max_rms_excess", "must be >= 0");
   }
   relative_pose_options(*this).check();
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "common/options.h"
 #include "geometry/planar_motion.h"
 #include "geometry/ransac.h"
 #include "geometry/rigid3.h"
@@ -24,6 +25,7 @@ struct FeatureCountOptions {
 
   void check() const;
 };
+void declare_options(OptionTable& t, FeatureCountOptions& o);
 
 struct MotionOptions {
   TrackerOptions tracker;
@@ -95,6 +97,7 @@ struct MotionOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, MotionOptions& o);
 
 // The two-view solver's options within MotionOptions.
 RelativePoseOptions relative_pose_options(const MotionOptions& options);

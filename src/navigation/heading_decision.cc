@@ -37,19 +37,32 @@ double DecisionOptions::min_width_rad(const RobotGeometry& robot) const {
   return 2.0 * std::asin(std::min(1.0, (robot.radius_m + clearance_margin_m) / range_m));
 }
 
+void declare_options(OptionTable& t, DecisionOptions& o) {
+  t.add_named(
+      "strategy", &o.strategy, {DecisionStrategy::kSectors, DecisionStrategy::kLines},
+      [](DecisionStrategy s) { return to_string(s); },
+      "empty areas from sectors with few points (seed 000) or from the angles between lines to "
+      "the points (seed 001)");
+  t.add("range_m", &o.range_m, "points farther than this are ignored (seed 000 §V.B)",
+        Bounds::greater(0));
+  t.add("sector_width_deg", &o.sector_width_deg, "sectors strategy: sector width (divides 360)",
+        Bounds::above_to(0, 90));
+  t.add("empty_sector_max_points", &o.empty_sector_max_points,
+        "a sector with at most this many points is empty (seed 000 Fig. 6)", Bounds::at_least(0));
+  t.add("clearance_margin_m", &o.clearance_margin_m, "clearance on each side of the robot",
+        Bounds::at_least(0));
+  t.add("min_width_deg", &o.min_width_deg,
+        "minimum width of an empty area; none: the angle the robot's width plus margins subtends "
+        "at the search range",
+        Bounds::between(0, 360));
+}
+
 void DecisionOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("decision options", 0, field, why);
-  };
-  if (!(range_m > 0.0)) bad("range_m", "must be > 0");
-  if (!(sector_width_deg > 0.0 && sector_width_deg <= 90.0))
-    bad("sector_width_deg", "must be in (0, 90]");
-  if (std::abs(std::remainder(360.0, sector_width_deg)) > 1e-9)
-    bad("sector_width_deg", "must divide 360");
-  if (empty_sector_max_points < 0) bad("empty_sector_max_points", "must be >= 0");
-  if (!(clearance_margin_m >= 0.0)) bad("clearance_margin_m", "must be >= 0");
-  if (min_width_deg && !(*min_width_deg > 0.0 && *min_width_deg < 360.0))
-    bad("min_width_deg", "must be in (0, 360)");
+  check_declared(*this, "decision options");
+  // What Bounds cannot say:
+  if (std::abs(std::remainder(360.0, sector_width_deg)) > 1e-9) {
+    throw_input_error("decision options", 0, "sector_width_deg", "must divide 360");
+  }
 }
 
 std::optional<int> closest_area(const std::vector<EmptyArea>& areas,

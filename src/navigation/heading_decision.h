@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/options.h"
+
 namespace omninav {
 
 enum class DecisionStrategy {
@@ -35,6 +37,7 @@ struct DecisionOptions {
   double min_width_rad(const RobotGeometry& robot) const;
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, DecisionOptions& o);
 
 struct Sector {
   double start_rad = 0.0;  // counter-clockwise from the robot's forward direction

@@ -11,15 +11,22 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, LocalPathOptions& o) {
+  t.add("cell_m", &o.cell_m, "the grid's resolution", Bounds::above_to(0, 0.5));
+  t.add("reach_m", &o.reach_m, "the path searched reaches this far from the robot (> 2 cell_m)",
+        Bounds::above_to(0, 10));
+  t.add("max_offset_deg", &o.max_offset_deg,
+        "the path may end on the ring within this of the wanted bearing", Bounds::above_to(0, 180));
+  t.add("min_leg_m", &o.min_leg_m, "a first straight stretch shorter than this is no leg",
+        Bounds::at_least(0));
+}
+
 void LocalPathOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("local path options", 0, field, why);
-  };
-  if (!(cell_m > 0.0 && cell_m <= 0.5)) bad("cell_m", "must be in (0, 0.5]");
-  if (!(reach_m > 2.0 * cell_m && reach_m <= 10.0)) bad("reach_m", "must be in (2 cell_m, 10]");
-  if (!(max_offset_deg > 0.0 && max_offset_deg <= 180.0))
-    bad("max_offset_deg", "must be in (0, 180]");
-  if (!(min_leg_m >= 0.0)) bad("min_leg_m", "must be >= 0");
+  check_declared(*this, "local path options");
+  // A relation between fields (the bound above, 0 < reach_m, follows from it):
+  if (!(reach_m > 2.0 * cell_m)) {
+    throw_input_error("local path options", 0, "reach_m", "must be in (2 cell_m, 10]");
+  }
 }
 
 namespace {

@@ -4,6 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include "common/options.h"
+
 namespace omninav {
 
 // A short path over the floor the robot sees (extension to the seeds, whose robot only turns to
@@ -23,6 +25,7 @@ struct LocalPathOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, LocalPathOptions& o);
 
 // The view the path is planned on, robot frame: per azimuth bin (bin i covers
 // [-pi + i*bin, -pi + (i+1)*bin)), the distance out to which the floor is seen free, and the

@@ -8,17 +8,31 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, UnvisitedOptions& o) {
+  t.add("look_m", &o.look_m,
+        "a heading leads somewhere new when the point this far along it (finite) is far from the "
+        "track",
+        Bounds::greater(0));
+  t.add("seen_radius_m", &o.seen_radius_m,
+        "... farther than this from it: what the robot saw round its stops (< look_m)",
+        Bounds::greater(0));
+  t.add("turned_back_radius_m", &o.turned_back_radius_m,
+        "nor a heading whose way passes within this of a place ahead where the robot turned back",
+        Bounds::at_least(0));
+  t.add("turned_back_deg", &o.turned_back_deg,
+        "a turn at least this large, at a stop or a look, turns back", Bounds::above_to(0, 180));
+}
+
 void UnvisitedOptions::check() const {
-  if (!(look_m > 0.0 && std::isfinite(look_m)))
+  check_declared(*this, "unvisited options");
+  // What Bounds cannot say, and a relation between fields:
+  if (!std::isfinite(look_m)) {
     throw_input_error("unvisited options", 0, "look_m", "must be finite and > 0");
-  if (!(seen_radius_m > 0.0 && seen_radius_m < look_m)) {
+  }
+  if (!(seen_radius_m < look_m)) {
     throw_input_error("unvisited options", 0, "seen_radius_m",
                       "must be in (0, look_m): nothing would lead anywhere new");
   }
-  if (!(turned_back_radius_m >= 0.0))
-    throw_input_error("unvisited options", 0, "turned_back_radius_m", "must be >= 0");
-  if (!(turned_back_deg > 0.0 && turned_back_deg <= 180.0))
-    throw_input_error("unvisited options", 0, "turned_back_deg", "must be in (0, 180]");
 }
 
 bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, double heading_rad,

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/options.h"
 #include "geometry/rigid3.h"
 #include "navigation/heading_decision.h"
 
@@ -36,6 +37,7 @@ struct UnvisitedOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, UnvisitedOptions& o);
 
 // Where the robot has been (map frame): the polyline through its estimated stop positions, and
 // the places where it turned back.

@@ -7,16 +7,26 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, FloorCheckOptions& o) {
+  t.add("enabled", &o.enabled, "reject a metric leg whose points lie below the floor");
+  t.add("tolerance", &o.tolerance,
+        "a point is below the floor when more than this fraction of the camera's height beneath it",
+        Bounds::between(0, 1));
+  t.add("max_below_fraction", &o.max_below_fraction,
+        "the leg fails when more than this fraction of the points looking down is below the floor",
+        Bounds::from_below(0, 1));
+  t.add("min_points", &o.min_points, "fewer points looking down: the test cannot tell",
+        Bounds::at_least(1));
+  t.add("min_depression_deg", &o.min_depression_deg,
+        "points at least this far below the horizon are the ones that can reach the floor",
+        Bounds::from_below(0, 90));
+  t.add("max_relative_sigma", &o.max_relative_sigma,
+        "only points whose depth sigma is at most this fraction of their distance count",
+        Bounds::greater(0));
+}
+
 void FloorCheckOptions::check() const {
-  if (!(tolerance > 0.0 && tolerance < 1.0))
-    throw_input_error("floor check options", 0, "tolerance", "must be in (0, 1)");
-  if (!(max_below_fraction >= 0.0 && max_below_fraction < 1.0))
-    throw_input_error("floor check options", 0, "max_below_fraction", "must be in [0, 1)");
-  if (min_points < 1) throw_input_error("floor check options", 0, "min_points", "must be >= 1");
-  if (!(min_depression_deg >= 0.0 && min_depression_deg < 90.0))
-    throw_input_error("floor check options", 0, "min_depression_deg", "must be in [0, 90)");
-  if (!(max_relative_sigma > 0.0))
-    throw_input_error("floor check options", 0, "max_relative_sigma", "must be > 0");
+  check_declared(*this, "floor check options");
 }
 
 FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_height_m,

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "common/options.h"
 #include "edges/edge_points.h"
 
 namespace omninav {
@@ -29,6 +30,7 @@ struct FloorCheckOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, FloorCheckOptions& o);
 
 struct FloorCheck {
   int points = 0;        // well-measured points looking down

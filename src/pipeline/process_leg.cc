@@ -181,42 +181,66 @@ int remove_swept_edge_points(const std::vector<std::optional<Rigid3d>>& poses,
 
 }  // namespace
 
+void declare_options(OptionTable& t, PipelineOptions& o) {
+  t.nest("motion", &o.motion);
+  t.nest("edges", &o.edges);
+  t.add("assumed_leg_length_m", &o.assumed_leg_length_m,
+        "a leg without odometry is taken to be this long", Bounds::greater(0));
+  t.nest("planes", &o.planes);
+  t.add("planes_max_depth_sigma_m", &o.planes_max_depth_sigma_m,
+        "edge points less certain than this do not make planes", Bounds::greater(0));
+  t.nest("decision", &o.decision);
+  t.add("unmeasured_floor_edges", &o.unmeasured_floor_edges,
+        "edge pixels with no 3-D point looking down at the floor are placed where their ray meets "
+        "it");
+  t.add("max_obstacle_height_m", &o.max_obstacle_height_m,
+        "plane and edge points higher than this above the floor cannot block the robot",
+        Bounds::greater(0));
+  t.add("floor_edge_min_depression_deg", &o.floor_edge_min_depression_deg,
+        "unmeasured floor edges: at least this far below the horizon", Bounds::from_below(0, 90));
+  t.add("edge_points_in_decision", &o.edge_points_in_decision,
+        "well-measured edge points above the floor join the decision's points");
+  t.add("obstacle_edge_min_height_m", &o.obstacle_edge_min_height_m,
+        "such edge points: higher than this above the floor, plus twice their height's sigma "
+        "(< max_obstacle_height_m)",
+        Bounds::at_least(0));
+  t.add("obstacle_edge_max_relative_sigma", &o.obstacle_edge_max_relative_sigma,
+        "such edge points: depth sigma within this fraction of their distance", Bounds::greater(0));
+  t.add("floor_triangle_height_m", &o.floor_triangle_height_m,
+        "a kept triangle with its corners within this of the floor lies on it "
+        "(< max_obstacle_height_m)",
+        Bounds::at_least(0));
+  t.add("refute_floor_triangles", &o.refute_floor_triangles,
+        "floor triangles with measured edge points seen past them stay out of the decision");
+  t.add("floor_boundary_in_decision", &o.floor_boundary_in_decision,
+        "the floor's boundary in the last image joins the decision's points");
+  t.nest("floor_boundary", &o.floor_boundary);
+  t.add("unseen_floor_distance_m", &o.unseen_floor_distance_m,
+        "floor boundary: the distance taken where none was seen at all", Bounds::greater(0));
+  t.add("floor_boundary_range_m", &o.floor_boundary_range_m,
+        "how far the floor must be seen; none: the decision's range_m", Bounds::greater(0));
+  t.nest("floor_check", &o.floor_check);
+  t.nest("swept_body", &o.swept_body);
+}
+
 void PipelineOptions::check() const {
+  // The nested options first, under their own names (motion options, ...).
   motion.check();
   edges.check();
   planes.check();
   decision.check();
-  if (!(floor_edge_min_depression_deg >= 0.0 && floor_edge_min_depression_deg < 90.0)) {
-    throw_input_error("pipeline options", 0, "floor_edge_min_depression_deg", "must be in [0, 90)");
-  }
-  if (!(max_obstacle_height_m > 0.0)) {
-    throw_input_error("pipeline options", 0, "max_obstacle_height_m", "must be > 0");
-  }
-  if (!(floor_triangle_height_m >= 0.0 && floor_triangle_height_m < max_obstacle_height_m)) {
-    throw_input_error("pipeline options", 0, "floor_triangle_height_m",
-                      "must be in [0, max_obstacle_height_m)");
-  }
-  if (!(planes_max_depth_sigma_m > 0.0)) {
-    throw_input_error("pipeline options", 0, "planes_max_depth_sigma_m", "must be > 0");
-  }
   floor_boundary.check();
   floor_check.check();
   swept_body.check();
-  if (!(obstacle_edge_min_height_m >= 0.0 && obstacle_edge_min_height_m < max_obstacle_height_m)) {
-    throw_input_error("pipeline options", 0, "obstacle_edge_min_height_m",
+  check_declared(*this, "pipeline options");
+  // Relations between fields:
+  if (!(floor_triangle_height_m < max_obstacle_height_m)) {
+    throw_input_error("pipeline options", 0, "floor_triangle_height_m",
                       "must be in [0, max_obstacle_height_m)");
   }
-  if (!(obstacle_edge_max_relative_sigma > 0.0)) {
-    throw_input_error("pipeline options", 0, "obstacle_edge_max_relative_sigma", "must be > 0");
-  }
-  if (floor_boundary_range_m && !(*floor_boundary_range_m > 0.0)) {
-    throw_input_error("pipeline options", 0, "floor_boundary_range_m", "must be > 0");
-  }
-  if (!(unseen_floor_distance_m > 0.0)) {
-    throw_input_error("pipeline options", 0, "unseen_floor_distance_m", "must be > 0");
-  }
-  if (!(assumed_leg_length_m > 0.0)) {
-    throw_input_error("pipeline options", 0, "assumed_leg_length_m", "must be > 0");
+  if (!(obstacle_edge_min_height_m < max_obstacle_height_m)) {
+    throw_input_error("pipeline options", 0, "obstacle_edge_min_height_m",
+                      "must be in [0, max_obstacle_height_m)");
   }
 }
 

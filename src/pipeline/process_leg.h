@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera/calibration.h"
+#include "common/options.h"
 #include "edges/edge_points.h"
 #include "edges/floor_boundary.h"
 #include "motion/leg_motion.h"
@@ -91,6 +92,7 @@ struct PipelineOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, PipelineOptions& o);
 
 struct LegResult {
   LegMotion motion;

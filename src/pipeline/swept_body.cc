@@ -7,8 +7,14 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, SweptBodyOptions& o) {
+  t.add("enabled", &o.enabled, "remove a metric leg's edge points inside the body the robot swept");
+  t.add("margin_m", &o.margin_m, "the body carved is the robot's radius less this",
+        Bounds::at_least(0));
+}
+
 void SweptBodyOptions::check() const {
-  if (!(margin_m >= 0.0)) throw_input_error("swept body options", 0, "margin_m", "must be >= 0");
+  check_declared(*this, "swept body options");
 }
 
 bool SweptBody::contains(const Eigen::Vector3d& p, double min_height_m, double max_height_m) const {

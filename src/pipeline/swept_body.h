@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/options.h"
 #include "edges/edge_points.h"
 #include "geometry/rigid3.h"
 
@@ -24,6 +25,7 @@ struct SweptBodyOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, SweptBodyOptions& o);
 
 // The robot's body over the leg: the robot's centre at each image (floor plan of the robot frame
 // at frame 0), the polyline between them, and the robot's radius less the margin.

@@ -16,29 +16,49 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, PlaneOptions& o) {
+  t.add("density_cells_deg", &o.density_cells_deg,
+        "candidate triangulations: one point per grid cell of this many degrees, per density "
+        "(0: every point); at least one",
+        Bounds::in(0, 90));
+  t.add("max_side_m", &o.max_side_m, "longer triangle sides are not considered",
+        Bounds::greater(0));
+  t.add("min_height_ratio", &o.min_height_ratio,
+        "slivers: a candidate lower than this fraction of its longest side is not considered "
+        "(0: off)",
+        Bounds::from_below(0, 1));
+  t.add("side_sample_m", &o.side_sample_m, "density test: sample spacing along each side",
+        Bounds::greater(0));
+  t.add("min_support_radius_m", &o.min_support_radius_m,
+        "density test: a sample is supported by an edge point within this radius at least",
+        Bounds::greater(0));
+  t.add("support_radius_per_m", &o.support_radius_per_m,
+        "density test: the radius grown per metre of distance from the camera",
+        Bounds::at_least(0));
+  t.add("min_side_density", &o.min_side_density,
+        "density test: a side is dense when at least this fraction of its samples is supported",
+        Bounds::in(0, 1));
+  t.add("min_dense_sides", &o.min_dense_sides, "density test: dense sides needed, of the three",
+        Bounds::in(0, 3));
+  t.add("visibility_margin_m", &o.visibility_margin_m,
+        "visibility: a point seen through a triangle this far in front of it rejects it",
+        Bounds::at_least(0));
+  t.add("visibility_margin_per_m", &o.visibility_margin_per_m,
+        "visibility: the margin grown per metre of the point's distance", Bounds::at_least(0));
+  t.add("grid_cells_per_deg", &o.grid_cells_per_deg,
+        "resolution of the direction grid used to find such points", Bounds::in(1, 10));
+  t.add("interpolation_spacing_m", &o.interpolation_spacing_m,
+        "sampling of kept triangles for the dense map", Bounds::greater(0));
+  t.add("test_every_candidate", &o.test_every_candidate,
+        "run the visibility test on every candidate (statistics per stage); else only on the "
+        "dense ones");
+}
+
 void PlaneOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("plane options", 0, field, why);
-  };
-  if (density_cells_deg.empty()) bad("density_cells_deg", "needs at least one density");
-  for (double d : density_cells_deg) {
-    if (!(d >= 0.0 && d <= 90.0)) bad("density_cells_deg", "each must be in [0, 90]");
+  if (density_cells_deg.empty()) {
+    throw_input_error("plane options", 0, "density_cells_deg", "needs at least one density");
   }
-  if (!(max_side_m > 0.0)) bad("max_side_m", "must be > 0");
-  if (!(min_height_ratio >= 0.0 && min_height_ratio < 1.0))
-    bad("min_height_ratio", "must be in [0, 1)");
-  if (!(side_sample_m > 0.0)) bad("side_sample_m", "must be > 0");
-  if (!(min_support_radius_m > 0.0)) bad("min_support_radius_m", "must be > 0");
-  if (!(support_radius_per_m >= 0.0)) bad("support_radius_per_m", "must be >= 0");
-  if (!(min_side_density >= 0.0 && min_side_density <= 1.0))
-    bad("min_side_density", "must be in [0, 1]");
-  if (min_dense_sides < 0 || min_dense_sides > 3) bad("min_dense_sides", "must be in [0, 3]");
-  if (!(visibility_margin_m >= 0.0 && visibility_margin_per_m >= 0.0)) {
-    bad("visibility_margin_m", "margins must be >= 0");
-  }
-  if (grid_cells_per_deg < 1 || grid_cells_per_deg > 10)
-    bad("grid_cells_per_deg", "must be in [1, 10]");
-  if (!(interpolation_spacing_m > 0.0)) bad("interpolation_spacing_m", "must be > 0");
+  check_declared(*this, "plane options");
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "common/options.h"
 #include "geometry/rigid3.h"
 
 namespace omninav {
@@ -39,6 +40,7 @@ struct PlaneOptions {
 
   void check() const;  // throws InputError naming the option
 };
+void declare_options(OptionTable& t, PlaneOptions& o);
 
 struct Triangle {
   std::array<int, 3> vertices;  // indices into the input points

@@ -69,10 +69,15 @@ void EvalOptions::check() const {
   }
   sim::apply_conditions(sim::RenderOptions{}, conditions);  // throws naming "conditions"
   if (motion) motion->check();  // before any run, not once per run (each Navigator checks it again)
+  // The settings name options and give values of their types, and the options they make pass
+  // their checks, before any run.
+  for (const EvalConfig& config : configs)
+    run_options_for(config, 0, motion, settings).navigator.check();
 }
 
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
-                           const std::optional<MotionOptions>& motion) {
+                           const std::optional<MotionOptions>& motion,
+                           const std::vector<Setting>& settings) {
   RunOptions options;
   options.seed = seed;
   options.method = config.method;
@@ -90,6 +95,7 @@ RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
     d.range_m = kUnlimitedRangeM;
     options.navigator.pipeline.floor_boundary_range_m = defaults.range_m;
   }
+  apply_settings(option_table(&options.navigator), settings);
   return options;
 }
 
@@ -181,7 +187,8 @@ std::vector<EvalRecord> run_evaluation(
       EvalRecord record;
       RunResult run;
       try {
-        RunOptions run_options = run_options_for(t.config, t.seed, options.motion);
+        RunOptions run_options =
+            run_options_for(t.config, t.seed, options.motion, options.settings);
         run_options.render = render;
         run_options.faults = options.faults;
         if (options.goal_world) run_options.goal = nearest_goal(world);

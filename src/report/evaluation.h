@@ -37,6 +37,9 @@ struct EvalOptions {
   // Goal-directed runs: each world's goal nearest to its start (report::nearest_goal) is the goal,
   // success and SPL mean that goal. False: explore, any goal counts.
   bool goal_world = false;
+  // The user's settings of the declared options (common/options.h: `--set`, `--options`), applied
+  // to every run after its configuration's method and strategy.
+  std::vector<Setting> settings;
   void check() const;  // throws InputError naming the option (the motion's too)
 };
 
@@ -89,8 +92,10 @@ struct EvalSummary {
 
 // The options a configuration runs with (its method's, apply_method; the navigator's defaults
 // otherwise), with `motion` (EvalOptions::motion) when given.
+// The user's `settings` (EvalOptions::settings) come last.
 RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
-                           const std::optional<MotionOptions>& motion = std::nullopt);
+                           const std::optional<MotionOptions>& motion = std::nullopt,
+                           const std::vector<Setting>& settings = {});
 
 // Judges one finished run (SPL, Fig. 11 parallel headings, median stage times). With a goal
 // (RunResult::goal), SPL's shortest path is to that goal.

@@ -61,30 +61,13 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
   json doc;
   doc["world"] = run.world;
   doc["seed"] = run.seed;
-  const PipelineOptions& p = n.pipeline;
-  doc["options"] = {{"method", to_string(options.method)},
-                    {"strategy", to_string(p.decision.strategy)},
-                    {"range_m", p.decision.range_m},
-                    {"motion", to_string(p.motion.solver)},
-                    {"leg_length_m", n.leg_length_m},
-                    {"images_per_leg", n.images_per_leg},
-                    {"turn_step_deg", n.turn_step_deg},
-                    {"check_path_before_leg", n.check_path_before_leg},
-                    {"early_stop", n.early_stop},
-                    {"path_check_sees_points", n.path_check_sees_points},
-                    {"heading_rules", n.heading_rules},
-                    {"look_steps_aside", n.look_steps_aside},
-                    {"keep_way_on", n.keep_way_on},
-                    {"decide_without_motion", n.decide_without_motion},
-                    {"decide_with_map", n.decide_with_map},
-                    {"unmeasured_floor_edges", p.unmeasured_floor_edges},
-                    {"floor_boundary_in_decision", p.floor_boundary_in_decision},
-                    {"edge_points_in_decision", p.edge_points_in_decision},
-                    {"refute_floor_triangles", p.refute_floor_triangles},
-                    {"floor_check", p.floor_check.enabled},
-                    {"swept_body", p.swept_body.enabled},
-                    {"max_stops", options.max_stops ? nlohmann::json(*options.max_stops)
-                                                    : nlohmann::json(nullptr)}};
+  // Every option as the navigator ran with it (common/options.h: the names `--set` takes), with
+  // the method and the stops.
+  NavigatorOptions echoed = n;
+  json echo = options_json(option_table(&echoed));
+  echo["method"] = to_string(options.method);
+  echo["max_stops"] = options.max_stops ? json(*options.max_stops) : json(nullptr);
+  doc["options"] = std::move(echo);
   // The goal success means (world frame), or null: any of the world's goals (exploring).
   doc["goal"] = run.goal ? json{{"x", run.goal->position.x()},
                                 {"y", run.goal->position.y()},

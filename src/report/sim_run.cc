@@ -153,13 +153,13 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   result.goal = options.goal;
   // With a goal, the robot's goal test sees that goal only.
   const sim::World world = world_for_goal(world_in, options.goal);
-  NavigatorOptions nav_options = options.navigator;
+  NavigationTask task;
   if (options.goal) {
     // The navigator never sees the world frame: its map frame is the robot at its start.
-    nav_options.goal = NavigatorOptions::Goal{world.start.inverse() * options.goal->position,
-                                              options.goal->radius_m};
+    task.goal = NavigationTask::Goal{world.start.inverse() * options.goal->position,
+                                     options.goal->radius_m};
   }
-  Navigator navigator(calib, RobotGeometry{world.robot_radius_m}, nav_options);
+  Navigator navigator(calib, RobotGeometry{world.robot_radius_m}, options.navigator, task);
   sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
   // Faults have a stream of their own: the same seed with and without them renders alike.
   sim::FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);

@@ -1,10 +1,15 @@
 #include "ros_nav/navigator_node.h"
 
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "camera/calibration.h"
 #include "common/error.h"
+#include "common/options.h"
 #include "common/units.h"
+#include "mapping/method.h"
 
 namespace omninav::ros_nav {
 namespace {
@@ -12,6 +17,52 @@ namespace {
 template <typename T>
 void param(const ros::NodeHandle& nh, const std::string& name, T* value) {
   nh.param(name, *value, *value);
+}
+
+// A parameter's value as the option's text (common/options.h: value_text's forms).
+std::optional<std::string> param_text(XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return static_cast<bool>(v) ? "true" : "false";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return std::to_string(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble: {
+      std::ostringstream out;
+      out.precision(17);
+      out << static_cast<double>(v);
+      return out.str();
+    }
+    case XmlRpc::XmlRpcValue::TypeString:
+      return static_cast<std::string>(v);
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      std::string text;
+      for (int i = 0; i < v.size(); ++i) {
+        const auto item = param_text(v[i]);
+        if (!item) return std::nullopt;
+        if (i) text += ",";
+        text += *item;
+      }
+      return text;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+// Every declared navigator option (common/options.h) set as a parameter, `~name` with each '.'
+// a '/' (`~pipeline/decision/range_m`, or a nested map in a launch file's rosparam).
+std::vector<Setting> option_params(const ros::NodeHandle& nh, const OptionTable& table) {
+  std::vector<Setting> settings;
+  for (const OptionEntry& e : table.entries()) {
+    std::string key = e.name;
+    for (char& c : key) c = c == '.' ? '/' : c;
+    XmlRpc::XmlRpcValue v;
+    if (!nh.getParam(key, v)) continue;
+    const auto text = param_text(v);
+    if (!text) throw InputError("parameter ~" + key + ": expected a " + e.type());
+    settings.push_back({e.name, *text, "parameter ~" + key});
+  }
+  return settings;
 }
 
 std::string stop_status(const StopRecord& r) {
@@ -32,20 +83,25 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
   param(nh, "calib", &o.calib);
   param(nh, "max_stops", &o.max_stops);
   NavigatorOptions& n = o.navigator;
-  param(nh, "leg_length_m", &n.leg_length_m);
-  param(nh, "images_per_leg", &n.images_per_leg);
-  param(nh, "turn_step_deg", &n.turn_step_deg);
-  param(nh, "check_path_before_leg", &n.check_path_before_leg);
-  std::string strategy = to_string(n.pipeline.decision.strategy);
-  param(nh, "strategy", &strategy);
-  if (strategy == "sectors") {
-    n.pipeline.decision.strategy = DecisionStrategy::kSectors;
-  } else if (strategy == "lines") {
-    n.pipeline.decision.strategy = DecisionStrategy::kLines;
-  } else {
-    throw InputError("parameter strategy: expected sectors or lines, got '" + strategy + "'");
+  std::string method = to_string(Method::kFull);
+  param(nh, "method", &method);
+  const auto parsed = parse_method(method);
+  if (!parsed) throw InputError("parameter method: expected full or seeds, got '" + method + "'");
+  apply_method(*parsed, &n);
+  // The short names of earlier versions, before the options' own names (which win).
+  std::vector<Setting> settings;
+  for (const auto& [alias, name] :
+       {std::pair<const char*, const char*>{"strategy", "pipeline.decision.strategy"},
+        {"range_m", "pipeline.decision.range_m"}}) {
+    XmlRpc::XmlRpcValue v;
+    if (!nh.getParam(alias, v)) continue;
+    const auto text = param_text(v);
+    if (!text) throw InputError(std::string("parameter ~") + alias + ": expected a value");
+    settings.push_back({name, *text, std::string("parameter ~") + alias});
   }
-  param(nh, "range_m", &n.pipeline.decision.range_m);
+  const OptionTable table = option_table(&n);
+  for (Setting& s : option_params(nh, table)) settings.push_back(std::move(s));
+  apply_settings(table, settings);
   param(nh, "robot_radius_m", &o.robot.radius_m);
   RosRobotOptions& r = o.ros_robot;
   param(nh, "image_topic", &r.image_topic);

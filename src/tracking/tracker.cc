@@ -10,24 +10,43 @@
 
 namespace omninav {
 
+void declare_options(OptionTable& t, TrackerOptions& o) {
+  t.add("max_features", &o.max_features, "Shi-Tomasi corners kept per detection, strongest first",
+        Bounds::at_least(8));
+  t.add("quality_level", &o.quality_level,
+        "corner strength relative to the frame's strongest corner", Bounds::between(0, 1));
+  t.add("min_corner_strength", &o.min_corner_strength,
+        "corner strength in absolute terms (cv::cornerMinEigenVal units)", Bounds::at_least(0));
+  t.add("min_distance_px", &o.min_distance_px,
+        "between corners, and from live tracks when replenishing (px, reference scale)",
+        Bounds::at_least(0));
+  t.add("block_size", &o.block_size, "corner detection block size (px, reference scale)",
+        Bounds::at_least(3));
+  t.add("mask_margin_px", &o.mask_margin_px,
+        "corners stay this far inside the mirror's annulus (px, reference scale)",
+        Bounds::at_least(0));
+  t.add("window_px", &o.window_px, "Lucas-Kanade window, odd (px, reference scale)",
+        Bounds::at_least(5));
+  t.add("pyramid_levels", &o.pyramid_levels, "Lucas-Kanade pyramid levels", Bounds::in(0, 8));
+  t.add("max_forward_backward_px", &o.max_forward_backward_px,
+        "forward-backward check: largest round-trip error (px)", Bounds::greater(0));
+  t.add("replenish", &o.replenish, "detect new corners where tracks died");
+  t.add("subpixel_window_px", &o.subpixel_window_px,
+        "> 0: refine every position with cv::cornerSubPix, this half window (0: off)",
+        Bounds::at_least(0));
+  t.add("max_subpixel_shift_px", &o.max_subpixel_shift_px,
+        "a refinement moving a point further ends its track (px)", Bounds::greater(0));
+  t.add("exposure_compensation_threshold", &o.exposure_compensation_threshold,
+        "a frame's mean grey level differing from the previous one's by more than this fraction "
+        "is scaled to it before tracking (0: never)",
+        Bounds::at_least(0));
+}
+
 void TrackerOptions::check() const {
-  const auto bad = [](const char* field, const char* why) {
-    throw_input_error("tracker options", 0, field, why);
-  };
-  if (max_features < 8) bad("max_features", "must be >= 8");
-  if (!(quality_level > 0.0 && quality_level < 1.0)) bad("quality_level", "must be in (0, 1)");
-  if (!(min_corner_strength >= 0.0)) bad("min_corner_strength", "must be >= 0");
-  if (!(min_distance_px >= 0.0)) bad("min_distance_px", "must be >= 0");
-  if (block_size < 3) bad("block_size", "must be >= 3");
-  if (!(mask_margin_px >= 0.0)) bad("mask_margin_px", "must be >= 0");
-  if (window_px < 5 || window_px % 2 == 0) bad("window_px", "must be odd and >= 5");
-  if (pyramid_levels < 0 || pyramid_levels > 8) bad("pyramid_levels", "must be in [0, 8]");
-  if (!(max_forward_backward_px > 0.0)) bad("max_forward_backward_px", "must be > 0");
-  if (subpixel_window_px < 0) bad("subpixel_window_px", "must be >= 0");
-  if (!(max_subpixel_shift_px > 0.0)) bad("max_subpixel_shift_px", "must be > 0");
-  if (!(exposure_compensation_threshold >= 0.0)) {
-    bad("exposure_compensation_threshold", "must be >= 0");
-  }
+  check_declared(*this, "tracker options");
+  // What Bounds cannot say:
+  if (window_px % 2 == 0)
+    throw_input_error("tracker options", 0, "window_px", "must be odd and >= 5");
 }
 
 TrackerOptions TrackerOptions::at_scale(double s) const {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "common/options.h"
 
 namespace omninav {
 
@@ -32,6 +33,7 @@ struct TrackerOptions {
   // The options for a camera of this pixel scale: extents scaled, precisions unchanged.
   TrackerOptions at_scale(double pixel_scale) const;
 };
+void declare_options(OptionTable& t, TrackerOptions& o);
 
 // One feature followed through a leg: its pixel and ray vector in each frame where it was seen.
 // Frames are increasing; unusable frames (missing, blank) are bridged, so they may be absent in

@@ -262,14 +262,14 @@ TEST_F(CliTest, SeedsMethodTakesTheSeedsMotionUnlessGivenOne) {
   };
   const nlohmann::json seeds = options_of({"--method", "seeds"});
   EXPECT_EQ(seeds["method"], "seeds");
-  EXPECT_EQ(seeds["motion"], "8point");
+  EXPECT_EQ(seeds["pipeline"]["motion"]["solver"], "8point");
   EXPECT_EQ(seeds["early_stop"], false);
   const nlohmann::json given = options_of({"--method", "seeds", "--motion", "planar"});
   EXPECT_EQ(given["method"], "seeds");
-  EXPECT_EQ(given["motion"], "planar");
+  EXPECT_EQ(given["pipeline"]["motion"]["solver"], "planar");
   const nlohmann::json full = options_of({});
   EXPECT_EQ(full["method"], "full");
-  EXPECT_EQ(full["motion"], "auto");
+  EXPECT_EQ(full["pipeline"]["motion"]["solver"], "auto");
   EXPECT_EQ(full["early_stop"], true);
 }
 

@@ -458,8 +458,8 @@ TEST(Navigator, NoEarlyStopOnOpenFloor) {
 TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
-  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(0.0, 3.0), 0.75};
-  Navigator navigator(calib, RobotGeometry{}, options);
+  const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(0.0, 3.0), 0.75}};
+  Navigator navigator(calib, RobotGeometry{}, options, task);
   RoomRobot robot(calib, open_floor);
   const StopRecord& rec = navigator.step(robot);
   ASSERT_TRUE(rec.goal_bearing_rad);
@@ -476,8 +476,8 @@ TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
 TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
-  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(0.7, 0.0), 0.75};
-  Navigator navigator(calib, RobotGeometry{}, options);
+  const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(0.7, 0.0), 0.75}};
+  Navigator navigator(calib, RobotGeometry{}, options, task);
   RoomRobot robot(calib, open_floor);
   const StopRecord& rec = navigator.step(robot);
   EXPECT_TRUE(rec.arrived);
@@ -491,11 +491,11 @@ TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
 TEST(Navigator, GoalNoAreaFacingItExplores) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options = without_path_check();
-  options.goal = NavigatorOptions::Goal{Eigen::Vector2d(1.25, -5.0), 0.75};  // at -90 deg
+  const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(1.25, -5.0), 0.75}};  // at -90 deg
   options.goal_heading.max_offset_deg = 60.0;
   drop_rule(&options, "free_path");
   drop_rule(&options, "local_path");  // tried when no free path is found
-  Navigator navigator(calib, RobotGeometry{}, options);
+  Navigator navigator(calib, RobotGeometry{}, options, task);
   RoomRobot robot(calib, opening_at_60_deg);
   const StopRecord& rec = navigator.step(robot);
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
@@ -505,7 +505,7 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
   // With the free-path rule, a turn 150 deg from the goal's bearing is not taken while the walls
   // (1.8 m away) leave the 1.5 m path toward the goal free: it turns straight at it.
   options.heading_rules = NavigatorOptions{}.heading_rules;
-  Navigator toward(calib, RobotGeometry{}, options);
+  Navigator toward(calib, RobotGeometry{}, options, task);
   RoomRobot toward_robot(calib, opening_at_60_deg);
   const StopRecord& toward_rec = toward.step(toward_robot);
   EXPECT_EQ(toward_rec.decided_by, "free_path");

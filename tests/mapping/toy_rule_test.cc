@@ -66,11 +66,11 @@ TEST(ToyRule, ARuleAddedFromOutsideDecidesWithoutEditingTheNavigator) {
   NavigatorOptions without = options;
   without.heading_rules = {"fixed_turn"};
   GreyRobot plain_robot(calib);
-  Navigator plain(calib, RobotGeometry{}, without, registry);
+  Navigator plain(calib, RobotGeometry{}, without, {}, registry);
   EXPECT_EQ(plain.step(plain_robot).decided_by, "fixed_turn");
 
   GreyRobot robot(calib);
-  Navigator navigator(calib, RobotGeometry{}, options, registry);
+  Navigator navigator(calib, RobotGeometry{}, options, {}, registry);
   const StopRecord& rec = navigator.step(robot);
   EXPECT_EQ(rec.decided_by, "prefer_left");
   ASSERT_EQ(robot.rotations.size(), 1u);

@@ -32,6 +32,8 @@ struct StraightLeg {
   EdgePoint at(double x, double y, double z) const {  // robot frame at frame 0
     EdgePoint p;
     p.position = robot_from_cam.inverse() * Eigen::Vector3d(x, y, z);
+    p.pixel.setZero();  // not read here; set so that copies copy no indeterminate values
+    p.gradient.setZero();
     return p;
   }
 };

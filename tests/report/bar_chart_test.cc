@@ -57,7 +57,8 @@ TEST(FloorBoundaryEdgePointsPng, OneBarPerStopAsHighAsRunJsonSays) {
   EXPECT_EQ(l.y_max, 250.0);  // 212 rounded up to the tick spacing of 50
   const int above_axis = l.plot.br().y - 1;
   EXPECT_EQ(runs_on_row(png, above_axis, chart.colour), static_cast<int>(counts.size()));
-  const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  const RunOptions default_options;  // (a temporary here trips GCC 12's -Wmaybe-uninitialized)
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, default_options));
   for (size_t i = 0; i < counts.size(); ++i) {
     const int drawn = doc["per_stop"][i]["floor_boundary_edge_points"].get<int>();
     EXPECT_EQ(drawn, counts[i]);

@@ -209,14 +209,15 @@ TEST(Evaluation, GoalRunsJudgedAgainstTheirGoalAndEarlyStopsCounted) {
   const std::string md = eval_markdown(s, {r}, options);
   EXPECT_NE(md.find("sectors@2m 1 of 3 stops"), std::string::npos) << md;
   // run.json names the goal and counts the early stops.
-  const nlohmann::json run_doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  const RunOptions default_options;  // (a temporary here trips GCC 12's -Wmaybe-uninitialized)
+  const nlohmann::json run_doc = nlohmann::json::parse(run_json(run, default_options));
   EXPECT_NEAR(run_doc["goal"]["y"].get<double>(), 10.0, 1e-12);
   EXPECT_NEAR(run_doc["goal"]["radius_m"].get<double>(), 0.75, 1e-12);
   EXPECT_EQ(run_doc["early_stops"], 1);
   EXPECT_EQ(run_doc["per_stop"][1]["early_stop"]["stopped"], true);
   EXPECT_EQ(run_doc["per_stop"][1]["decided_by"], "fixed_turn");
   RunResult exploring;
-  EXPECT_TRUE(nlohmann::json::parse(run_json(exploring, RunOptions{}))["goal"].is_null());
+  EXPECT_TRUE(nlohmann::json::parse(run_json(exploring, default_options))["goal"].is_null());
   // The judged world keeps that goal only.
   EXPECT_EQ(world_for_goal(world, run.goal).goals.size(), 1u);
   EXPECT_EQ(world_for_goal(world, std::nullopt).goals.size(), world.goals.size());
@@ -252,7 +253,7 @@ TEST(Evaluation, BadOptionsAreNamed) {
     o.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "motion options: min_tracks: must be >= 8");
+    EXPECT_EQ(std::string(e.what()), "motion options: min_tracks: must be >= 8 (got 3)");
   }
 }
 

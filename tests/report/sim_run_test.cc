@@ -56,7 +56,8 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
   EXPECT_EQ(static_cast<size_t>(std::count(ply.begin() + body, ply.end(), '\n')), vertices);
   // run.json keeps each stop's whole decision: the sectors' counts add up to the points in range
   // (so that a closed mouth can be told from the report).
-  const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  const RunOptions default_options;  // (a temporary here trips GCC 12's -Wmaybe-uninitialized)
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, default_options));
   int with_sectors = 0;
   for (const auto& stop : doc["per_stop"]) {
     const auto& d = stop["decision"];
@@ -130,8 +131,9 @@ TEST(SimRun, SeedsMethodRunsWithoutTheExtensions) {
   EXPECT_EQ(run.stops[0].stop.motion_status, MotionStatus::kOk);
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
   EXPECT_EQ(doc["options"]["method"], "seeds");
-  EXPECT_EQ(doc["options"]["motion"], "8point");
-  EXPECT_EQ(doc["options"]["floor_boundary_in_decision"], false);
+  EXPECT_EQ(doc["options"]["pipeline"]["motion"]["solver"], "8point");
+  EXPECT_EQ(doc["options"]["pipeline"]["floor_boundary_in_decision"], false);
+  EXPECT_EQ(doc["options"]["heading_rules"].size(), 3u);
   // Fig. 16's chart draws run.json's per-stop counts; a trusted leg measures some.
   const BarChart chart = floor_boundary_edge_points_chart(run);
   ASSERT_EQ(chart.values.size(), run.stops.size());
@@ -183,7 +185,8 @@ TEST(SimRunFaults, BadImagesAreNoticedAndRetaken) {
   int trusted = 0;
   for (const JudgedStop& s : run.stops) trusted += s.trusted;
   EXPECT_GE(trusted, 2);
-  const nlohmann::json doc = nlohmann::json::parse(run_json(run, RunOptions{}));
+  const RunOptions default_options;  // (a temporary here trips GCC 12's -Wmaybe-uninitialized)
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, default_options));
   EXPECT_EQ(doc["faults"]["injected"].size(), run.faults.size());
   EXPECT_NE(doc["faults"]["injected"][0]["response"].get<std::string>().find("retaken"),
             std::string::npos);
