@@ -121,20 +121,31 @@ std::optional<Rigid3d> planar_pose_from_rays(const std::vector<Eigen::Vector3d>&
   return Rigid3d{rsvd.matrixU() * d * rsvd.matrixV().transpose(), scale * extent * h.col(2)};
 }
 
-// Reprojection residual of one corner under a fixed model: only the board's pose is free
-// (numeric derivatives: the models' project() is not templated, and this runs once per view).
+// A board corner in the camera frame at the pose parameters `pose` (pose_parameters), on any
+// scalar type.
+template <typename T>
+Eigen::Matrix<T, 3, 1> cam_from_board_point(const T* pose, const Eigen::Vector3d& corner) {
+  const T corner_t[3] = {T(corner.x()), T(corner.y()), T(corner.z())};
+  T p[3];
+  ceres::AngleAxisRotatePoint(pose, corner_t, p);
+  return Eigen::Matrix<T, 3, 1>(p[0] + pose[3], p[1] + pose[4], p[2] + pose[5]);
+}
+
+// Reprojection residual of one corner under a fixed model (its params()): only the board's pose
+// is free, differentiated through the model's own projection (Model::project_with).
 template <typename Model>
 struct PoseOnlyResidual {
-  bool operator()(const double* pose, double* residual) const {
-    std::array<double, 6> p;
-    std::copy(pose, pose + 6, p.begin());
-    const auto pixel = model->project(pose_from_parameters(p) * corner);
+  template <typename T>
+  bool operator()(const T* pose, T* residual) const {
+    std::array<T, Model::kNumParams> params;
+    for (int i = 0; i < Model::kNumParams; ++i) params[i] = T(model_params[i]);
+    const auto pixel = Model::project_with(params.data(), cam_from_board_point(pose, corner));
     if (!pixel) return false;
-    residual[0] = pixel->x() - observed.x();
-    residual[1] = pixel->y() - observed.y();
+    residual[0] = pixel->x() - T(observed.x());
+    residual[1] = pixel->y() - T(observed.y());
     return true;
   }
-  const Model* model;
+  std::array<double, Model::kNumParams> model_params;
   Eigen::Vector3d corner;
   Eigen::Vector2d observed;
 };
@@ -165,8 +176,8 @@ std::optional<Rigid3d> fit_board_pose(const Model& model, const BoardView& view,
   ceres::Problem problem;
   for (size_t k = 0; k < corners.size(); ++k) {
     problem.AddResidualBlock(
-        new ceres::NumericDiffCostFunction<PoseOnlyResidual<Model>, ceres::CENTRAL, 2, 6>(
-            new PoseOnlyResidual<Model>{&model, corners[k], view.corners_px[k]}),
+        new ceres::AutoDiffCostFunction<PoseOnlyResidual<Model>, 2, 6>(
+            new PoseOnlyResidual<Model>{model.params(), corners[k], view.corners_px[k]}),
         nullptr, p.data());
   }
   ceres::Solver::Options options;
@@ -310,54 +321,54 @@ std::optional<BoardFit<MeiModel>> fit_mei(const std::vector<BoardView>& views,
   return fit;
 }
 
-std::optional<HyperboloidModel> hyperboloid_from_mei(const MeiModel& mei, double b_m) {
-  if (!(mei.xi > 0.0 && mei.xi < 1.0)) return std::nullopt;
-  const double s = std::sqrt(1.0 - mei.xi * mei.xi);
-  HyperboloidModel h;
-  h.b_m = b_m;
-  h.a_m = b_m * std::sqrt(2.0 * s / (1.0 - s));
-  h.focal_px = std::sqrt(mei.fx * mei.fy) / s;
-  h.principal_point_px = {mei.cx, mei.cy};
-  h.k1 = mei.k1 / (s * s);
-  h.k2 = mei.k2 / (s * s * s * s);
-  return h;
-}
-
 namespace {
 
-// Reprojection residual of one corner under the seeds' hyperboloid (hyperboloid_model.h, project):
-//   (u, v) = f a^2 (x, y) / (2 b c |X| - (a^2 + 2 b^2) z),  c = sqrt(a^2 + b^2),
-// then the radial distortion (1 + k1 rho^2 + k2 rho^4), rho = |(u, v)| / f, and the principal
-// point. Since a^2 + 2 b^2 = sqrt(4 b^2 c^2 + a^4), this is
-//   (u, v) = gamma (x, y) / (xi |X| - z),  rho^2 = (1 - xi^2) |(x, y) / (xi |X| - z)|^2
-// with the model's mei_xi() and mei_gamma_px(), and the fit runs in these: a and f (with b fixed)
-// are coupled so tightly (gamma ~ f a^2) that Levenberg-Marquardt crawls along their valley.
-// Parameters: (xi, gamma, cx, cy, k1 (1 - xi^2), k2 (1 - xi^2)^2), the board pose.
+// hyperboloid_from_mei on any scalar type: HyperboloidModel::params() from Mei's equivalent
+// parameters `mei` = (xi, gamma, cx, cy, k1, k2) (k1, k2 on Mei's normalised plane), b fixed.
+template <typename T>
+void hyperboloid_params_from_mei(const T* mei, const T& b_m, T* params) {
+  using std::sqrt;
+  const T s = sqrt(T(1.0) - mei[0] * mei[0]);
+  params[HyperboloidModel::kA] = b_m * sqrt(T(2.0) * s / (T(1.0) - s));
+  params[HyperboloidModel::kB] = b_m;
+  params[HyperboloidModel::kFocal] = mei[1] / s;
+  params[HyperboloidModel::kCx] = mei[2];
+  params[HyperboloidModel::kCy] = mei[3];
+  params[HyperboloidModel::kK1] = mei[4] / (s * s);
+  params[HyperboloidModel::kK2] = mei[5] / (s * s * s * s);
+}
+
+// Reprojection residual of one corner under the seeds' hyperboloid, through the model's own
+// projection (HyperboloidModel::project_with), with the intrinsics in Mei's equivalent
+// parameters (xi, gamma, cx, cy, k1 (1 - xi^2), k2 (1 - xi^2)^2) (hyperboloid_from_mei), and the
+// board pose. The fit runs in these rather than in (a, f, ...): with b fixed, a and f are coupled
+// so tightly (gamma = f a^2 / (a^2 + 2 b^2)) that Levenberg-Marquardt crawls along their valley,
+// while xi and gamma are nearly independent (hyperboloid_model.h, mei_xi and mei_gamma_px).
 struct HyperboloidResidual {
   template <typename T>
-  bool operator()(const T* intrinsics, const T* pose, T* residual) const {
-    const T corner_t[3] = {T(corner.x()), T(corner.y()), T(corner.z())};
-    T p[3];
-    ceres::AngleAxisRotatePoint(pose, corner_t, p);
-    for (int i = 0; i < 3; ++i) p[i] += pose[3 + i];
-    const T& xi = intrinsics[0];
-    const T n = ceres::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    // The ray must meet the mirror: z / |X| < b / c = sqrt((1 - s) / (1 + s)), s = sqrt(1 - xi^2).
-    const T s = ceres::sqrt(T(1.0) - xi * xi);
-    if (!(p[2] < n * ceres::sqrt((T(1.0) - s) / (T(1.0) + s)))) return false;
-    const T den = xi * n - p[2];
-    const T mx = p[0] / den, my = p[1] / den;
-    const T m2 = mx * mx + my * my;
-    const T radial = T(1.0) + m2 * (intrinsics[4] + intrinsics[5] * m2);
-    residual[0] = intrinsics[2] + intrinsics[1] * mx * radial - T(observed.x());
-    residual[1] = intrinsics[3] + intrinsics[1] * my * radial - T(observed.y());
+  bool operator()(const T* mei_intrinsics, const T* pose, T* residual) const {
+    T params[HyperboloidModel::kNumParams];
+    hyperboloid_params_from_mei(mei_intrinsics, T(b_m), params);
+    const auto pixel = HyperboloidModel::project_with(params, cam_from_board_point(pose, corner));
+    if (!pixel) return false;  // the ray misses the mirror, or lies past the distortion's fold
+    residual[0] = pixel->x() - T(observed.x());
+    residual[1] = pixel->y() - T(observed.y());
     return true;
   }
+  double b_m;
   Eigen::Vector3d corner;
   Eigen::Vector2d observed;
 };
 
 }  // namespace
+
+std::optional<HyperboloidModel> hyperboloid_from_mei(const MeiModel& mei, double b_m) {
+  if (!(mei.xi > 0.0 && mei.xi < 1.0)) return std::nullopt;
+  const double equivalent[6] = {mei.xi, std::sqrt(mei.fx * mei.fy), mei.cx, mei.cy, mei.k1, mei.k2};
+  std::array<double, HyperboloidModel::kNumParams> params;
+  hyperboloid_params_from_mei(equivalent, b_m, params.data());
+  return HyperboloidModel::from_params(params.data());
+}
 
 std::optional<BoardFit<HyperboloidModel>> fit_hyperboloid(const std::vector<BoardView>& views,
                                                           const BoardSpec& board,
@@ -382,9 +393,10 @@ std::optional<BoardFit<HyperboloidModel>> fit_hyperboloid(const std::vector<Boar
     if (!start.cam_from_board[v] || !std::isfinite(start.rms_px[v])) continue;
     poses[v] = pose_parameters(*start.cam_from_board[v]);
     for (size_t k = 0; k < corners.size(); ++k) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HyperboloidResidual, 2, 6, 6>(
-                                   new HyperboloidResidual{corners[k], views[v].corners_px[k]}),
-                               nullptr, intrinsics.data(), poses[v].data());
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<HyperboloidResidual, 2, 6, 6>(
+              new HyperboloidResidual{options.b_m, corners[k], views[v].corners_px[k]}),
+          nullptr, intrinsics.data(), poses[v].data());
     }
   }
   if (problem.NumResidualBlocks() == 0) return std::nullopt;

@@ -6,13 +6,27 @@
 
 namespace omninav {
 
+std::array<double, HyperboloidModel::kNumParams> HyperboloidModel::params() const {
+  return {a_m, b_m, focal_px, principal_point_px.x(), principal_point_px.y(), k1, k2};
+}
+
+HyperboloidModel HyperboloidModel::from_params(const double* params) {
+  HyperboloidModel m;
+  m.a_m = params[kA];
+  m.b_m = params[kB];
+  m.focal_px = params[kFocal];
+  m.principal_point_px = {params[kCx], params[kCy]};
+  m.k1 = params[kK1];
+  m.k2 = params[kK2];
+  return m;
+}
+
 double HyperboloidModel::c_m() const {
   return std::sqrt(a_m * a_m + b_m * b_m);
 }
 
 Eigen::Vector2d HyperboloidModel::distort(const Eigen::Vector2d& ideal_uv) const {
-  const double rho2 = ideal_uv.squaredNorm() / (focal_px * focal_px);
-  return ideal_uv * (1.0 + rho2 * (k1 + k2 * rho2));
+  return distort_with(params().data(), ideal_uv);
 }
 
 std::optional<Eigen::Vector2d> HyperboloidModel::undistort(
@@ -65,43 +79,7 @@ std::optional<Eigen::Vector3d> HyperboloidModel::unproject(const Eigen::Vector2d
 
 std::optional<Eigen::Vector2d> HyperboloidModel::project(
     const Eigen::Vector3d& point, Eigen::Matrix<double, 2, 3>* d_pixel_d_point) const {
-  const double n = point.norm();
-  if (!(n > 0.0)) return std::nullopt;
-  const double a2 = a_m * a_m;
-  const double b2 = b_m * b_m;
-  const double c = c_m();
-  // The mirror point on the ray is P = a^2 X / (b |X| - c z) (the positive root of the mirror
-  // equation along the ray); it exists while z/|X| < b/c, i.e. below the asymptote.
-  if (!(b_m * n - c * point.z() > 0.0)) return std::nullopt;
-  // Perspective projection of P from the lens centre (0,0,-2c), simplified:
-  //   (u, v) = f a^2 (x, y) / (2 b c |X| - (a^2 + 2 b^2) z).
-  const double den = 2.0 * b_m * c * n - (a2 + 2.0 * b2) * point.z();
-  const double k = focal_px * a2;
-  const Eigen::Vector2d ideal(k * point.x() / den, k * point.y() / den);
-  // Past the distortion's fold the ray would land on a pixel of another ray.
-  if (!(ideal.squaredNorm() / (focal_px * focal_px) < radial_fold_q(k1, k2))) return std::nullopt;
-  const Eigen::Vector2d observed = distort(ideal);
-  const Eigen::Vector2d pixel = principal_point_px + observed;
-
-  if (d_pixel_d_point != nullptr) {
-    // d ideal / d X
-    Eigen::Vector3d d_den = (2.0 * b_m * c / n) * point;
-    d_den.z() -= a2 + 2.0 * b2;
-    Eigen::Matrix<double, 2, 3> d_ideal;
-    d_ideal.row(0) = -(ideal.x() / den) * d_den.transpose();
-    d_ideal.row(1) = -(ideal.y() / den) * d_den.transpose();
-    d_ideal(0, 0) += k / den;
-    d_ideal(1, 1) += k / den;
-    // d observed / d ideal
-    const double inv_f2 = 1.0 / (focal_px * focal_px);
-    const double rho2 = ideal.squaredNorm() * inv_f2;
-    const double factor = 1.0 + rho2 * (k1 + k2 * rho2);
-    const double d_factor_d_rho2 = k1 + 2.0 * k2 * rho2;
-    Eigen::Matrix2d d_obs = factor * Eigen::Matrix2d::Identity() +
-                            (2.0 * inv_f2 * d_factor_d_rho2) * ideal * ideal.transpose();
-    *d_pixel_d_point = d_obs * d_ideal;
-  }
-  return pixel;
+  return project_with(params().data(), point, d_pixel_d_point);
 }
 
 double HyperboloidModel::elevation_at_radius(double radius_px) const {
