@@ -17,9 +17,10 @@ target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
 omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc common/stats_test.cc
   DEPS omninav::common LABELS unit_asan)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/calibration_test.cc
-                              camera/camera_models_test.cc camera/foreign_calibration_test.cc
-                              camera/image_test.cc
-  DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc LABELS unit_asan)
+                              camera/camera_models_test.cc camera/camera_model_contract_test.cc
+                              camera/foreign_calibration_test.cc camera/image_test.cc
+  DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc Ceres::ceres
+  LABELS unit_asan)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
                            sim/faults_test.cc
   DEPS omninav::sim omninav_test_util LABELS unit_asan)

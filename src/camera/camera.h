@@ -39,6 +39,25 @@ struct Annulus {
 // rather than calling `in_valid_region` per pixel.
 class Camera {
  public:
+  // Adding a camera model:
+  //  1. camera/xxx_model.{h,cc}: a value type with named parameters and defaults; the formulas,
+  //     the toolbox's conventions and the frame flip to ours (above) in the header comment, the
+  //     domain documented next to the formula.
+  //  2. The members every model has: center_px(); unproject(pixel) -> unit ray; project(point,
+  //     d_pixel_d_point = nullptr) -> pixel with the analytic 2x3 Jacobian; find_problem(...).
+  //     Outside the domain they return nullopt (never NaN), and project is one-to-one: it stops
+  //     where a distortion folds over rather than give two rays one pixel.
+  //  3. To be fitted by calibrate/: `enum Param {..., kNumParams}`, params() / from_params(), and
+  //     the projection written once, `template <typename T> static project_with(const T* params,
+  //     point, J)`, which project() calls and the cost functions autodiff (calibrate/board_fit.cc;
+  //     no second copy of the formula). Jet-safe code only: `using std::sqrt; sqrt(x)`, branches
+  //     only for the domain. (OcamModel is not: its project is a root search on a polynomial of
+  //     any degree, and nothing fits it.)
+  //  4. The variant below and model_name() (a compile error until done); the YAML in
+  //     camera/calibration.cc (parse and write), a toolbox's file in camera/foreign_calibration.cc.
+  //  5. Tests: contract_cases<XxxModel>() (its domain from the formulas) and the type in
+  //     AllModels (and ScalarTemplatedModels for 3.) of tests/camera/camera_model_contract_test.cc;
+  //     and the model against the toolbox or paper that defines it.
   using Model = std::variant<HyperboloidModel, MeiModel, OcamModel>;
 
   Camera() = default;  // an empty camera: 0 x 0 pixels, nothing valid

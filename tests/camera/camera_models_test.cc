@@ -1,8 +1,9 @@
 // The camera models against independent references: the Mei model against OpenCV's own
 // cv::omnidir, the OCam model against a re-implementation of OCamCalib's C functions on the
 // toolbox's sample file, the hyperboloid against the Mei model through the mirror's focal
-// distance and latus rectum; the Jacobians against finite differences; and Camera's valid region
-// against the annulus, the mask and each model's domain computed here from the formulas.
+// distance and latus rectum; and Camera's valid region against the annulus and the mask. The
+// contract every model keeps (round trips, Jacobians, nothing outside the domain) is
+// camera_model_contract_test.cc.
 
 #include <gtest/gtest.h>
 
@@ -503,96 +504,6 @@ TEST(HyperboloidIsMei, SameRaysSamePixels) {
 }
 
 // ================================================================================================
-// Jacobians vs central differences
-// ================================================================================================
-
-using ProjectFn = std::function<std::optional<Eigen::Vector2d>(const Eigen::Vector3d&,
-                                                               Eigen::Matrix<double, 2, 3>*)>;
-
-// max |J - J_fd| / max |J| over the given points.
-double jacobian_error(const ProjectFn& project, const std::vector<Eigen::Vector3d>& points) {
-  double worst = 0.0;
-  const double h = 1e-6;
-  for (const Eigen::Vector3d& p : points) {
-    Eigen::Matrix<double, 2, 3> J;
-    EXPECT_TRUE(project(p, &J).has_value());
-    Eigen::Matrix<double, 2, 3> fd;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d step = h * p.norm() * Eigen::Vector3d::Unit(k);
-      const auto plus = project(p + step, nullptr);
-      const auto minus = project(p - step, nullptr);
-      EXPECT_TRUE(plus && minus);
-      if (!plus || !minus) return 1e9;
-      fd.col(k) = (*plus - *minus) / (2.0 * step.norm());
-    }
-    worst = std::max(worst, (J - fd).cwiseAbs().maxCoeff() / J.cwiseAbs().maxCoeff());
-  }
-  return worst;
-}
-
-TEST(Jacobians, MeiWithDistortionAndSkew) {
-  for (const MeiCase& c : mei_cases()) {
-    SCOPED_TRACE(c.name);
-    std::vector<Eigen::Vector3d> points = mei_domain_rays(c.model, 300, 41);
-    for (size_t i = 0; i < points.size(); ++i) points[i] *= 0.5 + 0.01 * static_cast<double>(i);
-    points.emplace_back(0.0, 0.0, -1.5);  // the axis: the centre pixel
-    const double err =
-        jacobian_error([&](const Eigen::Vector3d& p,
-                           Eigen::Matrix<double, 2, 3>* J) { return c.model.project(p, J); },
-                       points);
-    std::printf("[ measured ] Mei %s Jacobian vs central differences: %.3g (relative)\n",
-                c.name.c_str(), err);
-    EXPECT_LT(err, 1e-6);
-  }
-}
-
-TEST(Jacobians, OcamSample) {
-  const OcamModel& m = sample_ocam().model;
-  std::vector<Eigen::Vector3d> points;
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> col(0.0, 747.0), row(0.0, 479.0);
-  while (points.size() < 300) {
-    const Eigen::Vector2d pixel(col(rng), row(rng));
-    if ((pixel - m.center_px()).norm() < 3.0) continue;  // the axis: direction undefined
-    const auto ray = m.unproject(pixel);
-    if (ray && (pixel - m.center_px()).norm() < 0.97 * m.max_radius) points.push_back(2.0 * *ray);
-  }
-  const double err = jacobian_error(
-      [&](const Eigen::Vector3d& p, Eigen::Matrix<double, 2, 3>* J) { return m.project(p, J); },
-      points);
-  std::printf("[ measured ] OCam sample Jacobian vs central differences: %.3g (relative)\n", err);
-  EXPECT_LT(err, 1e-6);
-  // On the axis too (straight down: the centre pixel), where the ray's azimuth is undefined but
-  // the pixel is smooth in the point.
-  Eigen::Matrix<double, 2, 3> J;
-  J.setConstant(std::nan(""));
-  ASSERT_TRUE(m.project(Eigen::Vector3d(0.0, 0.0, -2.0), &J).has_value());
-  ASSERT_TRUE(J.allFinite()) << J;
-  EXPECT_LT(jacobian_error([&](const Eigen::Vector3d& p,
-                               Eigen::Matrix<double, 2, 3>* Jp) { return m.project(p, Jp); },
-                           {Eigen::Vector3d(0.0, 0.0, -2.0)}),
-            1e-6);
-}
-
-TEST(Jacobians, HyperboloidWithDistortion) {
-  HyperboloidModel h;
-  h.k1 = 0.04;
-  h.k2 = -0.01;
-  std::vector<Eigen::Vector3d> points;
-  std::mt19937 rng(9);
-  while (points.size() < 300) {
-    const Eigen::Vector3d ray = testing::random_unit(rng);
-    if (ray.z() < 0.4 * ray.head<2>().norm() && ray.z() > -0.95) points.push_back(3.0 * ray);
-  }
-  points.emplace_back(0.0, 0.0, -1.5);  // the axis: the centre pixel
-  const double err = jacobian_error(
-      [&](const Eigen::Vector3d& p, Eigen::Matrix<double, 2, 3>* J) { return h.project(p, J); },
-      points);
-  std::printf("[ measured ] hyperboloid Jacobian vs central differences: %.3g (relative)\n", err);
-  EXPECT_LT(err, 1e-6);
-}
-
-// ================================================================================================
 // Camera: the valid region
 // ================================================================================================
 
@@ -619,11 +530,6 @@ void expect_mask(const Camera& camera,
   }
   EXPECT_EQ(wrong, 0);
   if (valid_count != nullptr) *valid_count = count;
-}
-
-std::optional<bool> band_verdict(double value, double threshold, double band) {
-  if (std::abs(value - threshold) < band) return std::nullopt;
-  return value < threshold;
 }
 
 TEST(CameraRegion, AnnulusAndMaskAndPlainMeiDomain) {
@@ -672,42 +578,8 @@ TEST(CameraRegion, AnnulusAndMaskAndPlainMeiDomain) {
   EXPECT_FALSE(plain.in_valid_region({10.0, 239.5}));
 }
 
-TEST(CameraRegion, MeiDomainWithXiAboveOne) {
-  // xi > 1, no distortion: pixels beyond gamma / sqrt(xi^2 - 1) from the centre have no ray.
-  const MeiModel m = mei(1.5, 150.0, 150.0, 0.0, 160.0, 120.0);
-  const Camera camera(m, 320, 240);
-  const double edge_px = 150.0 / std::sqrt(1.5 * 1.5 - 1.0);  // 134.2 px
-  int count = 0;
-  expect_mask(
-      camera,
-      [&](const Eigen::Vector2d& p) {
-        return band_verdict((p - m.center_px()).norm(), edge_px, 1.0);
-      },
-      &count);
-  EXPECT_GT(count, 0);
-  EXPECT_LT(count, 320 * 240);
-  EXPECT_FALSE(camera.unproject({5.0, 5.0}).has_value());
-  EXPECT_FALSE(m.unproject({5.0, 5.0}).has_value());
-}
-
-TEST(CameraRegion, MeiDomainWithStrongDistortion) {
-  // k1 = -0.3: the distorted radius r (1 - 0.3 r^2) peaks at r = 1/sqrt(0.9); no pixel beyond
-  // that peak has a ray.
-  const MeiModel m = mei(0.8, 200.0, 200.0, 0.0, 160.0, 120.0, -0.3);
-  const Camera camera(m, 320, 240);
-  const double r_peak = 1.0 / std::sqrt(0.9);
-  const double edge_px = 200.0 * r_peak * (1.0 - 0.3 * r_peak * r_peak);  // 140.5 px
-  int count = 0;
-  expect_mask(
-      camera,
-      [&](const Eigen::Vector2d& p) {
-        return band_verdict((p - m.center_px()).norm(), edge_px, 2.0);
-      },
-      &count);
-  EXPECT_LT(count, 320 * 240 - 10000);
-}
-
-TEST(CameraRegion, OcamDomainEndsWherePolynomialTurnsOver) {
+// The valid region of this camera against the turning point is in camera_model_contract_test.cc.
+TEST(CameraRegion, OcamMaxRadiusIsWherePolynomialTurnsOver) {
   // ss(r) = -200 + 0.004 r^2 - 1.2e-8 r^4: the elevation atan2(ss, r) rises while
   // r ss' - ss = 200 + 0.004 r^2 - 3.6e-8 r^4 > 0, i.e. out to r^2 = (0.004 + sqrt(0.004^2 +
   // 4 * 3.6e-8 * 200)) / (2 * 3.6e-8).
@@ -720,12 +592,6 @@ TEST(CameraRegion, OcamDomainEndsWherePolynomialTurnsOver) {
       std::sqrt((0.004 + std::sqrt(0.004 * 0.004 + 4.0 * 3.6e-8 * 200.0)) / (2.0 * 3.6e-8));
   EXPECT_NEAR(m.max_radius, turn, 0.5);
   const Camera camera(m, 800, 600);
-  int count = 0;
-  expect_mask(
-      camera,
-      [&](const Eigen::Vector2d& p) { return band_verdict((p - m.center_px()).norm(), turn, 1.0); },
-      &count);
-  EXPECT_LT(count, 800 * 600 - 10000);
   // A ray above the highest elevation the domain reaches has no pixel.
   const double top = m.elevation(m.max_radius);
   const Eigen::Vector3d above(std::cos(top + 0.01), 0.0, std::sin(top + 0.01));

@@ -126,68 +126,26 @@ TEST(HyperboloidModel, FSqrtVariantOfEq2IsNotOnTheMirror) {
   EXPECT_GT(worst_angle * 180 / M_PI, 1.0);
 }
 
-void expect_pixel_round_trip(const Camera& cam) {
-  double worst = 0.0;
-  for (const Eigen::Vector2d& pixel : annulus_pixels(2000, 4)) {
-    const auto ray = cam.unproject(pixel);
-    ASSERT_TRUE(ray.has_value()) << pixel.transpose();
-    const auto back = cam.project(*ray);
-    ASSERT_TRUE(back.has_value()) << pixel.transpose();
-    worst = std::max(worst, (*back - pixel).norm());
-  }
-  EXPECT_LT(worst, 1e-9);
-}
-
-TEST(HyperboloidModel, PixelRoundTrip) {
-  expect_pixel_round_trip(camera_of(default_model()));
-}
-TEST(HyperboloidModel, PixelRoundTripWithDistortion) {
-  expect_pixel_round_trip(camera_of(distorted_model()));
-}
-
-TEST(HyperboloidModel, RayRoundTripAtAnyScale) {
-  const HyperboloidModel model = distorted_model();
-  const Camera cam = camera_of(model);
-  const double z_lo = std::sin(model.elevation_at_radius(default_annulus().inner_px));
-  const double z_hi = std::sin(model.elevation_at_radius(default_annulus().outer_px));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> z(z_lo + 1e-6, z_hi - 1e-6), az(-M_PI, M_PI),
-      scale(0.01, 100.0);
-  int checked = 0;
-  for (int i = 0; i < 2000; ++i) {
-    const double zz = z(rng), a = az(rng), h = std::sqrt(1 - zz * zz);
-    const Eigen::Vector3d ray(h * std::cos(a), h * std::sin(a), zz);
-    const auto pixel = cam.project(scale(rng) * ray);
-    if (!pixel) continue;  // a corner of the annulus may fall outside the image
-    ++checked;
-    const auto back = cam.unproject(*pixel);
-    ASSERT_TRUE(back.has_value());
-    EXPECT_LT((*back - ray).norm(), 1e-9);
-  }
-  EXPECT_GT(checked, 1900);
-}
-
-TEST(HyperboloidModel, ProjectJacobianMatchesFiniteDifferences) {
+// Round trips and the Jacobian are the contract of every model (camera_model_contract_test.cc);
+// here, that the default calibration's camera has them over its whole annulus: every pixel of the
+// annulus has a ray, and every ray between the annulus' elevations a pixel (but where a corner of
+// the annulus falls outside the image).
+TEST(HyperboloidModel, DefaultCameraCoversItsAnnulus) {
   for (const HyperboloidModel& model : {default_model(), distorted_model()}) {
     const Camera cam = camera_of(model);
-    for (const Eigen::Vector2d& pixel : annulus_pixels(300, 6)) {
-      // Shrink toward the centre so that +-h steps stay inside the annulus.
-      const Eigen::Vector2d c = model.principal_point_px;
-      const Eigen::Vector2d inner = c + 0.98 * (pixel - c);
-      if (!cam.in_valid_region(inner)) continue;
-      const Eigen::Vector3d point = 3.0 * *cam.unproject(inner);
-      Eigen::Matrix<double, 2, 3> jac;
-      ASSERT_TRUE(cam.project(point, &jac).has_value());
-      for (int k = 0; k < 3; ++k) {
-        const double h = 1e-6;
-        Eigen::Vector3d plus = point, minus = point;
-        plus[k] += h;
-        minus[k] -= h;
-        const Eigen::Vector2d numeric = (*cam.project(plus) - *cam.project(minus)) / (2 * h);
-        EXPECT_LT((numeric - jac.col(k)).norm(), 1e-5 * (1.0 + jac.col(k).norm()))
-            << "column " << k << " at pixel " << inner.transpose();
-      }
+    for (const Eigen::Vector2d& pixel : annulus_pixels(2000, 4)) {
+      EXPECT_TRUE(cam.unproject(pixel).has_value()) << pixel.transpose();
     }
+    const double z_lo = std::sin(model.elevation_at_radius(default_annulus().inner_px));
+    const double z_hi = std::sin(model.elevation_at_radius(default_annulus().outer_px));
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> z(z_lo + 1e-6, z_hi - 1e-6), az(-M_PI, M_PI);
+    int projected = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const double zz = z(rng), a = az(rng), h = std::sqrt(1 - zz * zz);
+      projected += cam.project(Eigen::Vector3d(h * std::cos(a), h * std::sin(a), zz)).has_value();
+    }
+    EXPECT_GT(projected, 1900);
   }
 }
 
