@@ -14,7 +14,7 @@ target_include_directories(relpose_bench SYSTEM PRIVATE ${opengv_includes})
 add_executable(edges_bench edges_bench.cc)
 target_link_libraries(edges_bench PRIVATE omninav::pipeline omninav::sim benchmark::benchmark omninav_warnings)
 
-# Seed 000 Fig. 10 in simulation: floor-wall boundary edge points vs. driving angle (CSV + PNG).
+# [Textureless-Nav] Fig. 10 in simulation: floor-wall boundary edge points vs. driving angle (CSV + PNG).
 add_executable(edge_angle_study edge_angle_study.cc)
 target_link_libraries(edge_angle_study PRIVATE
   omninav::pipeline omninav::sim opencv_imgcodecs opencv_imgproc omninav_warnings)

@@ -1,7 +1,7 @@
-// Reproduces, in simulation, Fig. 10 of seed 000 (section V.B): the number of 3-D edge points
-// measured on the floor-wall boundary as a function of the angle between the robot's direction
-// and the wall (0..90 deg in 10 deg steps, 10 trials per angle), in a corridor of two parallel
-// plain walls and a floor (here 5 m wide and 30 m long, no panels, default lighting).
+// Reproduces, in simulation, Fig. 10 of [Textureless-Nav] (section V.B): the number of 3-D edge
+// points measured on the floor-wall boundary as a function of the angle between the robot's
+// direction and the wall (0..90 deg in 10 deg steps, 10 trials per angle), in a corridor of two
+// parallel plain walls and a floor (here 5 m wide and 30 m long, no panels, default lighting).
 //
 // Each trial is one leg of 10 images over 1.25 m at heading 90 - angle deg (angle 90 faces the
 // wall x = +2.5), centred near the origin with a seeded random lateral offset (+-0.3 m) and

@@ -1,4 +1,4 @@
-<!-- The omninav navigator on a robot (README "ROS"):
+<!-- The omninav navigator on a robot (docs/reference/ros.md):
        source build/release/ros/setup.bash
        roslaunch omninav omninav_ros.launch calib:=my_camera.yaml image_topic:=/camera/image_raw
      It subscribes the camera and the odometry, publishes cmd_vel, and per stop its point clouds,
@@ -19,6 +19,9 @@
   <arg name="image_timeout_s" default="0.5" doc="no image for this long: the robot stops"/>
   <arg name="odometry_timeout_s" default="0.5"/>
   <arg name="max_stops" default="0" doc="0: until stopped"/>
+  <arg name="method" default="full" doc="full or seeds (the papers' method)"/>
+  <arg name="options" default=""
+       doc="an options file (omninav options --yaml), loaded as the node's private parameters"/>
 
   <node pkg="omninav" type="omninav_ros" name="omninav_ros" output="screen">
     <param name="calib" value="$(arg calib)"/>
@@ -36,5 +39,7 @@
     <param name="image_timeout_s" value="$(arg image_timeout_s)"/>
     <param name="odometry_timeout_s" value="$(arg odometry_timeout_s)"/>
     <param name="max_stops" value="$(arg max_stops)"/>
+    <param name="method" value="$(arg method)"/>
+    <rosparam if="$(eval arg('options') != '')" command="load" file="$(arg options)"/>
   </node>
 </launch>

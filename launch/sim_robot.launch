@@ -1,5 +1,5 @@
 <!-- The whole robot in simulation: the built-in simulator as a ROS robot and the navigator,
-     on simulation time (README "ROS"). scripts/ros-sim.sh does the same on a private master and
+     on simulation time (docs/reference/ros.md). scripts/ros-sim.sh does the same on a private master and
      collects run.json; this launch file is for watching it in RViz:
        source build/release/ros/setup.bash
        roslaunch omninav sim_robot.launch world:=corner out:=/tmp/ros-run -->

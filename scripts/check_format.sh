@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails (listing the files) when a C++ source or header under src/, tests/ or bench/ differs from
-# what clang-format makes of it with the repository's .clang-format (the style the README claims).
+# what clang-format makes of it with the repository's .clang-format (docs/reference/building.md, "Code style").
 # Fix with: clang-format -i FILE...
 set -euo pipefail
 cd "$(dirname "$0")/.."

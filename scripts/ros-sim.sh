@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole ROS robot in simulation, one command (README "ROS"): a private rosmaster on a free
+# The whole ROS robot in simulation, one command (docs/reference/ros.md): a private rosmaster on a free
 # loopback port, the simulator node (omninav_sim_ros) and the navigator node (omninav_ros) with
 # simulation time, until the run ends (goal, collision, stops used up, the navigator stopping, or
 # the time limit); then everything is shut down and DIR/run.json is written like `omninav run`'s,

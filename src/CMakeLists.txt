@@ -1,6 +1,7 @@
 # Modules link strictly downward:
 #   common -> geometry -> camera -> tracking -> motion -> edges, planes, navigation -> pipeline
-#   -> mapping (the Navigator: the closed loop on any robot/Robot) -> report (runs judged on truth)
+#   -> navigator (the Navigator: the closed loop on any robot/Robot, its heading rules and map)
+#   -> report (runs judged on truth)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
 #   perception side may depend on sim. bag (recorded ROS 1 bags, only with ROS) depends on
 #   pipeline. app (the omninav CLI) sits on top.
@@ -12,10 +13,10 @@ add_subdirectory(tracking)
 add_subdirectory(motion)
 add_subdirectory(edges)
 add_subdirectory(planes)
+add_subdirectory(robot)
 add_subdirectory(navigation)
 add_subdirectory(pipeline)
-add_subdirectory(robot)
-add_subdirectory(mapping)
+add_subdirectory(navigator)
 add_subdirectory(sim)
 add_subdirectory(report)
 if(OMNINAV_HAVE_ROS)
@@ -23,11 +24,11 @@ if(OMNINAV_HAVE_ROS)
 endif()
 add_subdirectory(app)
 # ROS 1 (cmake/OmninavRos.cmake): ros_bridge (messages) -> ros_nav (the navigator node, above
-# mapping) and sim_ros (the simulator node, above sim and report: it lives in src/sim/ros, the
-# simulator's side, and builds into sim_ros). Nothing below links them.
+# navigator) and sim_ros (the simulator node and its judge, beside ros_nav above sim and report:
+# the evaluation side of the ground-truth line). Nothing below links them.
 if(OMNINAV_HAVE_ROS)
   omninav_ros_package()
   add_subdirectory(ros_bridge)
   add_subdirectory(ros_nav)
-  add_subdirectory(sim/ros sim_ros)
+  add_subdirectory(sim_ros)
 endif()

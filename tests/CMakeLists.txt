@@ -2,7 +2,7 @@ include(GoogleTest)
 # Labels (one per test): unit (seconds), unit_asan (unit tests of the modules below the pipeline
 # and the fuzz cases, which CI also runs under the sanitizers: scripts/asan.sh; `ctest -L unit`
 # selects both), scenario (rendered legs and runs, minutes in all).
-# Real catadioptric images made by others (README "Real images"): not in the repository; tests
+# Real catadioptric images made by others (docs/reference/real-images.md): not in the repository; tests
 # that need them fail loudly when the folder is missing.
 if(NOT DEFINED OMNINAV_REALDATA_DIR)
   set(OMNINAV_REALDATA_DIR "${PROJECT_SOURCE_DIR}/../shared/realdata")
@@ -89,14 +89,14 @@ if(OMNINAV_HAVE_ROS)
     LABELS unit)
   omninav_ros_target(process_bag_test)
 endif()
-omninav_add_test(goal_heading_test SOURCES mapping/goal_heading_test.cc
-  DEPS omninav::mapping LABELS unit)
-omninav_add_test(navigator_test SOURCES mapping/navigator_test.cc mapping/stop_record_json_test.cc
-  mapping/fused_cloud_test.cc mapping/heading_rules_test.cc mapping/toy_rule_test.cc
-  mapping/method_test.cc mapping/moving_obstacles_test.cc mapping/raised_edges_test.cc
-  DEPS omninav::mapping LABELS unit)
+omninav_add_test(goal_heading_test SOURCES navigator/goal_heading_test.cc
+  DEPS omninav::navigator LABELS unit)
+omninav_add_test(navigator_test SOURCES navigator/navigator_test.cc navigator/stop_record_json_test.cc
+  navigator/fused_cloud_test.cc navigator/heading_rules_test.cc navigator/toy_rule_test.cc
+  navigator/method_test.cc navigator/moving_obstacles_test.cc navigator/raised_edges_test.cc
+  DEPS omninav::navigator LABELS unit)
 
-# The code style the README claims (scripts/check_format.sh; clang-format from scripts/deps.sh).
+# The code style of docs/reference/building.md (scripts/check_format.sh; clang-format from scripts/deps.sh).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 # Every field of a declared options struct is an option (omninav options is complete).
 add_test(NAME options_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_options.py

@@ -1,6 +1,6 @@
 # Scaling world (issue 15): a straight corridor 2.2 m wide and 300 m long, a door every 3-6 m on
 # each wall (drawn as the generator draws them: frame, leaf, handle), a baseboard along each wall,
-# the goal 1.5 m before the far end. Made by a script (random seed 5); README.md, "Performance":
+# the goal 1.5 m before the far end. Made by a script (random seed 5); docs/experiments/2026-12-18-performance.md:
 #   omninav run --world bench/worlds/long_300m.yaml --out run300
 name: long_300m
 floor: {albedo: 0.33}

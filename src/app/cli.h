@@ -8,8 +8,8 @@
 
 #include "common/error.h"
 #include "common/options.h"
-#include "mapping/method.h"
 #include "motion/leg_motion.h"
+#include "navigator/method.h"
 
 namespace CLI {
 class App;
@@ -58,18 +58,18 @@ struct SettingsFlags {
 void add_settings_flags(CLI::App* cmd, SettingsFlags* flags);
 
 // `--motion NAME` (process, run, eval) applied to motion options: auto or planar (the solver,
-// with the floor prior in bundle adjustment) or 8point (the seeds' path: the 8-point and
+// with the floor prior in bundle adjustment) or 8point (the papers' path: the 8-point and
 // adjustment on the rays alone). InputError naming the flag for anything else.
 void apply_motion_flag(const std::string& value, MotionOptions* options);
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
-    "prior), planar (planar 2-point, floor prior) or 8point (the seeds' path)";
+    "prior), planar (planar 2-point, floor prior) or 8point (the papers' path)";
 
-// `--method NAME` (run, eval): full or seeds (mapping/method.h). InputError naming the flag for
+// `--method NAME` (run, eval): full or seeds (navigator/method.h). InputError naming the flag for
 // anything else.
 Method method_flag(const std::string& value);
 inline constexpr const char* kMethodFlagHelp =
-    "full (every extension to the seeds) or seeds (the seeds' pipeline alone; a goal still "
+    "full (every extension to the papers) or seeds (the papers' pipeline alone; a goal still "
     "applies)";
 // --motion where a method chooses the default.
 inline constexpr const char* kMotionFlagMethodHelp =

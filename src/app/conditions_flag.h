@@ -20,7 +20,7 @@ inline std::string conditions_flag_help() {
   std::string names;
   for (const std::string& n : sim::condition_names()) names += (names.empty() ? "" : ", ") + n;
   return "Imaging conditions of real cameras, comma-separated: " + names +
-         " (real = all; README \"Imaging conditions\")";
+         " (real = all; docs/design/renderer.md)";
 }
 
 // `--faults SPEC` (run, eval): sim::parse_fault_spec.

@@ -149,7 +149,8 @@ void run_eval(const EvalArgs& args, const Streams& io) {
                           const report::RunResult& run) {
     if (!args.keep_runs) return;
     const std::filesystem::path run_dir =
-        dir / "runs" / (r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
+        dir / "runs" /
+        safe_file_name(r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
     std::filesystem::create_directories(run_dir, ec);
     OutputBatch outputs;
     report::RunOptions run_options =
@@ -200,7 +201,7 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--faults", args->faults, kFaultsFlagHelp);
   cmd->add_option("--method", args->methods,
                   "Comma-separated methods, each a configuration: full (every extension to the "
-                  "seeds) or seeds (the seeds' pipeline alone)")
+                  "seeds) or seeds (the papers' pipeline alone)")
       ->capture_default_str();
   cmd->add_option_function<std::string>(
       "--motion", [args](const std::string& v) { args->motion = v; }, kMotionFlagMethodHelp);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "app/cli.h"
 #include "camera/calibration.h"
@@ -18,7 +19,7 @@ struct InspectArgs {
   std::string image;
   std::string calib = "default";
   std::string out;
-  double mount_height = std::nan("");
+  std::optional<double> mount_height;  // unset: the calibration's
   int max_width = 0;
 };
 
@@ -42,9 +43,9 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".png")
     throw InputError("--out: must name a .png file (got '" + args.out + "')");
-  if (!std::isnan(args.mount_height) &&
-      !(args.mount_height > 0.0 && std::isfinite(args.mount_height))) {
-    throw InputError("--mount-height: must be a positive number of metres");
+  if (args.mount_height && !(*args.mount_height > 0.0 && *args.mount_height <= kMaxMountHeightM)) {
+    throw InputError("--mount-height: must be a positive number of metres, at most " +
+                     std::to_string(static_cast<int>(kMaxMountHeightM)));
   }
   if (args.max_width != 0 && args.max_width < 64) {
     throw InputError("--max-width: must be 0 (full size) or at least 64 pixels");
@@ -54,7 +55,7 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   overlay.check();
 
   Calibration calib = load_calibration(args.calib);
-  if (!std::isnan(args.mount_height)) calib.mount.height_m = args.mount_height;
+  if (args.mount_height) calib.mount.height_m = *args.mount_height;
   const cv::Mat image = load_image(args.image, calib.camera);
 
   const report::ImageStage stage = report::run_image_stage(image, calib, PipelineOptions{});
@@ -89,9 +90,11 @@ void add_inspect_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--calib", args->calib, "Calibration YAML file or built-in name")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "The overlay to write (PNG)");
-  cmd->add_option("--mount-height", args->mount_height,
-                  "Camera (mirror focus) height above the floor, metres; overrides the "
-                  "calibration's mount.height_m");
+  cmd->add_option_function<double>(
+         "--mount-height", [args](double v) { args->mount_height = v; },
+         "Camera (mirror focus) height above the floor, metres; overrides the calibration's "
+         "mount.height_m")
+      ->check(finite_number());
   cmd->add_option("--max-width", args->max_width,
                   "Scale the overlay down to at most this many pixels wide (0: full size)")
       ->capture_default_str();

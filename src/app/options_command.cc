@@ -3,8 +3,8 @@
 
 #include "app/cli.h"
 #include "common/options.h"
-#include "mapping/method.h"
-#include "mapping/navigator.h"
+#include "navigator/method.h"
+#include "navigator/navigator.h"
 
 namespace omninav::app {
 namespace {

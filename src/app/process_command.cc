@@ -39,7 +39,7 @@ struct ProcessArgs {
   SettingsFlags settings;  // of the pipeline's options (pipeline.*, as run names them)
 };
 
-// A leg shorter than a millimetre has no parallax to measure (the seeds' legs are 1.25 m).
+// A leg shorter than a millimetre has no parallax to measure (the papers' legs are 1.25 m).
 constexpr double kMinDistanceM = 1e-3;
 
 void check_distance_flag(double distance_m) {

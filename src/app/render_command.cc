@@ -123,8 +123,9 @@ void add_render_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--seed", args->seed, "Noise seed (image i of --poses uses seed + i)")
       ->check(seed_value())
       ->capture_default_str();
-  cmd->add_option("--time", args->time_s,
-                  "Simulation time, seconds: where the world's people are (README, World file)")
+  cmd->add_option(
+         "--time", args->time_s,
+         "Simulation time, seconds: where the world's people are (docs/reference/world-format.md)")
       ->capture_default_str();
   cmd->add_option("--conditions", args->conditions, conditions_flag_help())->capture_default_str();
   cmd->callback([args, cmd, &io]() {

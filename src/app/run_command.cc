@@ -51,10 +51,24 @@ std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& wo
   sim::Goal g;
   g.position = {(*v)[0], (*v)[1]};
   if (fields == 3) g.radius_m = (*v)[2];
+  // A goal the robot could reach: on the world's floor plan (within a metre of it), a radius no
+  // larger than the world.
+  const auto [lo, hi] = sim::floor_plan_bounds(world);
+  const Eigen::Vector2d margin(1.0, 1.0);
+  if (!((g.position.array() >= (lo - margin).array()).all() &&
+        (g.position.array() <= (hi + margin).array()).all())) {
+    throw InputError("--goal: (" + text + ") lies outside world '" + world.name +
+                     "' (its floor plan spans x " + std::to_string(lo.x()) + " to " +
+                     std::to_string(hi.x()) + ", y " + std::to_string(lo.y()) + " to " +
+                     std::to_string(hi.y()) + ")");
+  }
+  if (!(g.radius_m <= sim::kMaxWorldSpanM))
+    throw InputError("--goal: the radius must be at most the world's largest span, 1000 m");
   return g;
 }
 
-void run_run(const RunArgs& args, const Streams& io) {
+// The run's options from the flags: the method, then the other flags, then --options and --set.
+report::RunOptions run_options_of(const RunArgs& args) {
   report::RunOptions options;
   options.seed = args.seed;
   if (args.max_stops > 0) options.max_stops = args.max_stops;
@@ -75,43 +89,37 @@ void run_run(const RunArgs& args, const Streams& io) {
   options.navigator.check();
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
+  return options;
+}
 
-  const sim::World world = sim::load_world(args.world);
-  options.goal = goal_flag(args.goal, world);
-  const Calibration calib = load_calibration(args.calib);
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  if (!std::filesystem::is_directory(args.out)) {
-    throw InputError("--out: cannot create directory '" + args.out + "'");
+// The line printed after each stop.
+void print_stop(const report::JudgedStop& s, int max, std::ostream& out) {
+  const StopRecord& r = s.stop;
+  out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": ";
+  if (std::abs(r.pre_turn_rad) > 0.0) {
+    out << "path not seen free, turned " << std::fixed << std::setprecision(1)
+        << r.pre_turn_rad * kDegPerRad << " deg first, ";
   }
+  if (!r.image_events.empty()) out << r.image_events.size() << " unusable images, ";
+  if (!r.odometry_events.empty()) {
+    out << r.odometry_events.size() << " odometry readings disbelieved, ";
+  }
+  if (r.bumped) out << "bumped, ";
+  if (r.early_stop) out << "stopped early, ";
+  if (r.arrived) out << "arrived (estimate), ";
+  out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
+      << " edge points, decision " << to_string(r.decision_status) << ", turn " << std::fixed
+      << std::setprecision(1) << r.executed_turn_rad * kDegPerRad << " deg (" << r.decided_by
+      << "), at (" << std::setprecision(2) << s.true_end.position_m.x() << ", "
+      << s.true_end.position_m.y() << ") estimated (" << s.estimated_end.position_m.x() << ", "
+      << s.estimated_end.position_m.y() << "), clearance " << s.clearance_m << " m, "
+      << std::setprecision(0) << r.total_ms << " ms\n"
+      << std::flush;
+}
 
-  const report::RunResult run =
-      report::run_simulation(world, calib, options, [&](const report::JudgedStop& s, int max) {
-        const StopRecord& r = s.stop;
-        io.out << "stop " << std::setw(2) << r.index + 1 << "/" << max << ": ";
-        if (std::abs(r.pre_turn_rad) > 0.0) {
-          io.out << "path not seen free, turned " << std::fixed << std::setprecision(1)
-                 << r.pre_turn_rad * kDegPerRad << " deg first, ";
-        }
-        if (!r.image_events.empty()) io.out << r.image_events.size() << " unusable images, ";
-        if (!r.odometry_events.empty()) {
-          io.out << r.odometry_events.size() << " odometry readings disbelieved, ";
-        }
-        if (r.bumped) io.out << "bumped, ";
-        if (r.early_stop) io.out << "stopped early, ";
-        if (r.arrived) io.out << "arrived (estimate), ";
-        io.out << "motion " << to_string(r.motion_status) << ", " << r.edge_points
-               << " edge points, decision " << to_string(r.decision_status) << ", turn "
-               << std::fixed << std::setprecision(1) << r.executed_turn_rad * kDegPerRad << " deg ("
-               << r.decided_by << "), at (" << std::setprecision(2) << s.true_end.position_m.x()
-               << ", " << s.true_end.position_m.y() << ") estimated ("
-               << s.estimated_end.position_m.x() << ", " << s.estimated_end.position_m.y()
-               << "), clearance " << s.clearance_m << " m, " << std::setprecision(0) << r.total_ms
-               << " ms\n"
-               << std::flush;
-      });
-
-  const std::filesystem::path dir(args.out);
+// The run's files, all or none (OutputBatch).
+void write_run_outputs(const std::filesystem::path& dir, const report::RunResult& run,
+                       const report::RunOptions& options, const sim::World& world) {
   OutputBatch outputs;
   outputs.add_text(dir / "run.json", report::run_json(run, options));
   outputs.add_text(dir / "map.ply", report::map_ply(run));
@@ -122,6 +130,24 @@ void run_run(const RunArgs& args, const Streams& io) {
   report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, judged);
   report::add_floor_boundary_edge_points_png(outputs, dir / "floor_boundary_edge_points.png", run);
   outputs.commit();
+}
+
+void run_run(const RunArgs& args, const Streams& io) {
+  report::RunOptions options = run_options_of(args);
+  const sim::World world = sim::load_world(args.world);
+  options.goal = goal_flag(args.goal, world);
+  const Calibration calib = load_calibration(args.calib);
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (!std::filesystem::is_directory(args.out)) {
+    throw InputError("--out: cannot create directory '" + args.out + "'");
+  }
+
+  const report::RunResult run = report::run_simulation(
+      world, calib, options,
+      [&](const report::JudgedStop& s, int max) { print_stop(s, max, io.out); });
+  const std::filesystem::path dir(args.out);
+  write_run_outputs(dir, run, options, world);
   if (options.goal) {
     io.out << "goal (" << std::setprecision(2) << std::fixed << options.goal->position.x() << ", "
            << options.goal->position.y() << ") radius " << options.goal->radius_m << " m: ";

@@ -10,6 +10,7 @@
 #include "camera/calibration.h"
 #include "common/atomic_write.h"
 #include "common/error.h"
+#include "common/text_parse.h"
 #include "sim/world_generator.h"
 #include "sim/world_io.h"
 
@@ -86,7 +87,7 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
            << extra_flags.str() << ": world " << i << ", " << kind_label(g) << ", legs "
            << joined(g.leg_lengths_m, " + ") << " m, widths " << joined(g.widths_m, " / ")
            << " m, shortest free path " << g.shortest_path_m << " m\n";
-    write_text_atomically(dir / (g.world.name + ".yaml"),
+    write_text_atomically(dir / safe_file_name(g.world.name + ".yaml"),
                           header.str() + sim::world_to_yaml(g.world));
     std::ostringstream line;  // formatted apart, so that io.out keeps its flags
     line << std::left << std::setw(12) << g.world.name << std::setw(11) << kind_label(g)

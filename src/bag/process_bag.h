@@ -33,7 +33,7 @@ struct BagLegOutcome {
 // `omninav process` runs it on a folder of images): the bag's images cut into legs by its
 // odometry (split_drive) or by frame count, each leg's images read from the bag only when its
 // turn comes. Writes `out`/leg_NNN/{motion,decision}.json (and edges.ply, planes.ply when the
-// motion was estimated) and `out`/summary.json (README.md, "Output files"), all together or none
+// motion was estimated) and `out`/summary.json (docs/reference/outputs.md), all together or none
 // (OutputBatch; directories made for a run that fails are removed); files of an earlier run's
 // legs beyond this run's are removed. A line per leg on `progress`. Bad input (the bag, a topic,
 // images of another size than the calibration's, no legs) is an InputError, raised before any

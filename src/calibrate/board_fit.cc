@@ -338,7 +338,7 @@ void hyperboloid_params_from_mei(const T* mei, const T& b_m, T* params) {
   params[HyperboloidModel::kK2] = mei[5] / (s * s * s * s);
 }
 
-// Reprojection residual of one corner under the seeds' hyperboloid, through the model's own
+// Reprojection residual of one corner under the papers' hyperboloid, through the model's own
 // projection (HyperboloidModel::project_with), with the intrinsics in Mei's equivalent
 // parameters (xi, gamma, cx, cy, k1 (1 - xi^2), k2 (1 - xi^2)^2) (hyperboloid_from_mei), and the
 // board pose. The fit runs in these rather than in (a, f, ...): with b fixed, a and f are coupled

@@ -63,14 +63,14 @@ struct HyperboloidFitOptions {
   void check() const;
 };
 
-// The seeds' hyperboloid equivalent of a Mei model (hyperboloid_model.h, mei_xi / mei_gamma_px
+// The papers' hyperboloid equivalent of a Mei model (hyperboloid_model.h, mei_xi / mei_gamma_px
 // inverted): a^2 / b^2 = 2 s / (1 - s) with s = sqrt(1 - xi^2), f = gamma / s, and the radial
 // distortion rescaled from Mei's normalised plane to the hyperboloid's rho = |uv| / f
 // (k1 / s^2, k2 / s^4). Mei's tangential terms and fx != fy have no hyperboloid counterpart and
 // are dropped (gamma = sqrt(fx fy)). nullopt unless 0 < xi < 1 (a hyperboloid's range).
 std::optional<HyperboloidModel> hyperboloid_from_mei(const MeiModel& mei, double b_m);
 
-// The seeds' hyperboloid (f, principal point, k1, k2, a with b fixed) and the board poses by
+// The papers' hyperboloid (f, principal point, k1, k2, a with b fixed) and the board poses by
 // Levenberg-Marquardt on the reprojection error (Ceres), in Mei's equivalent parameters (xi,
 // gamma: better conditioned than a and f), started from `start`'s model (xi clamped into
 // (0.05, max_xi]) and poses: first the intrinsics alone, then everything. Views `start` has no

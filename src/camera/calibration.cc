@@ -73,8 +73,6 @@ struct ImageRegion {
   cv::Mat mask;                          // 255 = usable
 };
 
-constexpr double kMaxMountHeightM = 100.0;
-
 CameraMount parse_mount(const YamlField& root) {
   CameraMount mount;
   if (!root.has("mount")) return mount;
@@ -317,8 +315,8 @@ Calibration parse_root(const YamlField& root, const std::string& base_dir) {
 }
 
 // A toolbox's file given directly: the model's domain inside the image is the valid region, the
-// mount is the default one (README "Calibration files": wrap it in an omninav YAML to add a mask,
-// an annulus or the mount).
+// mount is the default one (docs/reference/calibration.md: wrap it in an omninav YAML to add a
+// mask, an annulus or the mount).
 Calibration foreign_calibration(const std::string& path, CalibrationKind kind) {
   Calibration calib;
   if (kind == CalibrationKind::kOcamResults) {

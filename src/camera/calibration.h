@@ -8,6 +8,9 @@
 
 namespace omninav {
 
+// The highest camera a calibration or a flag may give (mount.height_m, `--mount-height`).
+inline constexpr double kMaxMountHeightM = 100.0;
+
 // How the camera sits on the robot: z axis up, the camera frame's origin (the mirror focus, the
 // model's single viewpoint) `height_m` above the floor, camera +x at `yaw_rad` counter-clockwise
 // from the robot's forward direction.
@@ -31,7 +34,7 @@ struct Calibration {
   std::string source;  // file path or "builtin:<name>", for messages and reports
 };
 
-// Loads a calibration (formats in README.md, "Calibration files"): a built-in name ("default"),
+// Loads a calibration (formats in docs/reference/calibration.md): a built-in name ("default"),
 // omninav's YAML (model hyperboloid, mei or ocam), an OpenCV FileStorage file (YAML or XML) as
 // cv::omnidir's calibration writes it, or OCamCalib's calib_results.txt. The kind is recognised
 // from the content. Unknown or missing keys and impossible values are InputErrors naming the

@@ -24,7 +24,7 @@ struct Annulus {
 
 // The one camera interface every perception stage, the floor boundary, the navigator and the
 // renderer use: pixel <-> unit ray in the camera frame (x along the image column, y along the row,
-// the image centre looking down, -z; DESIGN.md "Cameras"), and the image's valid region.
+// the image centre looking down, -z; docs/design/cameras.md), and the image's valid region.
 //
 // A Camera is a small value: one of the models (each a value type with its own formulas, tests
 // and toolbox conventions), the image size, and the valid region, which is the intersection of

@@ -66,13 +66,13 @@ std::optional<Eigen::Vector3d> HyperboloidModel::unproject(const Eigen::Vector2d
   // (s u, s v, s f - 2c). Substituting into the mirror equation gives
   //   (a^2 f^2 - b^2 rho^2) s^2 - 2 a^2 f c s + a^4 = 0,
   // whose roots are s = a^2 (f c +- b sqrt(rho^2 + f^2)) / (a^2 f^2 - b^2 rho^2).
-  // Seed Eq. (2): the '+' root is the upper sheet (the mirror; at rho = 0 it gives the vertex
-  // Z = b), and the radical is b sqrt(u^2 + v^2 + f^2). (The f sqrt(...) printed in one seed
+  // the papers' Eq. (2): the '+' root is the upper sheet (the mirror; at rho = 0 it gives the
+  // vertex Z = b), and the radical is b sqrt(u^2 + v^2 + f^2). (The f sqrt(...) printed in one seed
   // text does not satisfy the mirror equation; tests/camera prove this.)
   const double denom = a2 * f * f - b2 * rho2;
   if (!(denom > 0.0)) return std::nullopt;  // beyond the asymptote: no mirror there
   const double s = a2 * (f * c + b_m * std::sqrt(rho2 + f * f)) / denom;
-  // Seed Eq. (1): r = [s u, s v, s f - 2c], normalised.
+  // the papers' Eq. (1): r = [s u, s v, s f - 2c], normalised.
   const Eigen::Vector3d r(s * uv->x(), s * uv->y(), s * f - 2.0 * c);
   return r.normalized();
 }

@@ -11,16 +11,16 @@
 
 namespace omninav {
 
-// The hyperboloid-mirror omnidirectional camera of the seeds (Eq. 1-2).
+// The hyperboloid-mirror omnidirectional camera of the papers (Eq. 1-2).
 //
 // Geometry. In mirror coordinates the mirror is the upper sheet (Z >= b) of
 //     (X^2 + Y^2) / a^2 - Z^2 / b^2 = -1,   c = sqrt(a^2 + b^2),
 // with the mirror focus at (0, 0, c) and the lens centre at (0, 0, -c). A perspective camera of
 // focal length f (pixels) at the lens centre looks up the axis at the mirror.
 //
-// Camera frame (seed Eq. 1): origin at the mirror focus, x along increasing image column u, y
-// along increasing image row v, z along the mirror axis from the lens toward the mirror. In it the
-// lens centre is (0, 0, -2c). A pixel's "ray vector" is the unit vector from the focus to the
+// Camera frame (the papers' Eq. 1): origin at the mirror focus, x along increasing image column u,
+// y along increasing image row v, z along the mirror axis from the lens toward the mirror. In it
+// the lens centre is (0, 0, -2c). A pixel's "ray vector" is the unit vector from the focus to the
 // point where the pixel's line of sight meets the mirror; by the focal property of the
 // hyperboloid every scene point seen at that pixel lies on that ray.
 //
@@ -81,8 +81,9 @@ struct HyperboloidModel {
   // distance from the principal point; handy for reasoning about the field of view.
   double elevation_at_radius(double radius_px) const;
 
-  // Seed Eq. (1-2) as the unified (Mei) model: the same pixels and rays, up to the frame flip of
-  // camera/mei_model.h. xi = 2bc / sqrt(4b^2c^2 + a^4), gamma = f a^2 / sqrt(4b^2c^2 + a^4).
+  // the papers' Eq. (1-2) as the unified (Mei) model: the same pixels and rays, up to the frame
+  // flip of camera/mei_model.h. xi = 2bc / sqrt(4b^2c^2 + a^4), gamma = f a^2 / sqrt(4b^2c^2 +
+  // a^4).
   double mei_xi() const;
   double mei_gamma_px() const;
 

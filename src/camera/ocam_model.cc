@@ -143,6 +143,12 @@ std::optional<ModelProblem> OcamModel::find_problem() const {
     return std::optional<ModelProblem>(ModelProblem{field, reason});
   };
   if (ss.size() < 2) return problem("ocam.ss", "needs at least 2 coefficients");
+  // The toolbox fits ss of degree 4 or so and invpol of some 10-20 terms; a polynomial far longer
+  // is not a calibration, and evaluating one over the image would not end in reasonable time.
+  if (ss.size() > kMaxOcamCoefficients)
+    return problem("ocam.ss", "more than 32 coefficients (OCamCalib fits degree 4 or so)");
+  if (invpol.size() > kMaxOcamCoefficients)
+    return problem("ocam.invpol", "more than 32 coefficients (OCamCalib fits some 10-20)");
   for (const double v : ss) {
     if (!std::isfinite(v)) return problem("ocam.ss", "coefficients must be finite");
   }

@@ -29,6 +29,9 @@ namespace omninav {
 //
 // Domain: radii r in [0, max_radius], the largest radius (up to the image's farthest corner)
 // over which the elevation atan2(ss(r), r) increases strictly, so each ray has one pixel.
+// Coefficients of either polynomial at most (find_problem).
+inline constexpr size_t kMaxOcamCoefficients = 32;
+
 struct OcamModel {
   std::vector<double> ss;      // direct polynomial, ss[0] + ss[1] r + ... (ss[1] is 0 by design)
   std::vector<double> invpol;  // inverse polynomial in theta (may be empty: project needs only ss)

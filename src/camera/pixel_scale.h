@@ -17,8 +17,8 @@ constexpr double kReferencePixelsPerRadian = 300.0;
 // A coarser one keeps the reference sizes: a Lucas-Kanade window or a matching template needs its
 // number of pixels for a reliable statistic, whatever angle they cover. (Measured: a 640 x 480 Mei
 // camera of 176 px/rad reached the goal in 20 of 20 corridor and corner runs with this rule, 19 of
-// 20 with the windows shrunk in proportion, where a 5 x 5 template matched badly; README
-// "Camera-independent parameters".)
+// 20 with the windows shrunk in proportion, where a 5 x 5 template matched badly;
+// docs/experiments/2026-12-15-cameras-and-calibration.md.)
 inline double pixel_scale_for(double pixels_per_radian) {
   return pixels_per_radian > 0.0 ? std::max(1.0, pixels_per_radian / kReferencePixelsPerRadian)
                                  : 1.0;

@@ -131,4 +131,31 @@ std::vector<std::string> split_commas(std::string_view text) {
   return items;
 }
 
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  quoted += '"';
+  return quoted;
+}
+
+std::string safe_file_name(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.' || c == '@';
+    out += keep ? c : '_';
+  }
+  // No leading dot: neither the folder itself, nor its parent, nor a hidden file.
+  for (char& c : out) {
+    if (c != '.') break;
+    c = '_';
+  }
+  if (out.empty()) out.push_back('_');
+  return out;
+}
+
 }  // namespace omninav

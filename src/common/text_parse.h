@@ -33,4 +33,14 @@ void check_plain_text(std::string_view text, const std::string& display_name);
 inline constexpr size_t kMaxTextFileBytes = size_t{64} << 20;  // 64 MiB
 std::string read_text_file(const std::filesystem::path& file);
 
+// A field of a CSV row (RFC 4180): as it is when it holds no comma, quote or line break, else in
+// double quotes with each quote doubled. Every CSV omninav writes goes through it.
+std::string csv_field(std::string_view text);
+
+// A name someone else chose (a world's `name:`) as one file name inside a folder omninav writes:
+// letters, digits, '-', '_', '.' and '@' kept, anything else (a '/', a blank, a NUL) becomes '_',
+// and so do leading dots (never the folder itself, its parent or a hidden file); "" becomes "_".
+// Every such name becomes a file name only through it.
+std::string safe_file_name(std::string_view name);
+
 }  // namespace omninav

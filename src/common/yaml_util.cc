@@ -1,5 +1,8 @@
 #include "common/yaml_util.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -177,10 +180,54 @@ double YamlField::as_fraction() const {
 
 namespace {
 
+// What a YAML document may not hold, refused while it is read event by event, before any node is
+// built: an alias (`*a`: nine nested levels of ten aliases expand to 10^9 nodes, and yaml-cpp's
+// nodes share them, so that a walk over the tree never ends), a NUL in a scalar (a double-quoted
+// "\0" cuts every message and file name made of it), a second document (`---`: silently
+// ignored, whatever it held).
+class RefuseUnsafe : public YAML::EventHandler {
+ public:
+  explicit RefuseUnsafe(const std::string& display_name) : name_(display_name) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) refuse(mark, "a second YAML document (---) is not accepted");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    refuse(mark, "YAML aliases (*name) are not accepted: write the value out");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    if (value.find('\0') != std::string::npos) refuse(mark, "a NUL character in a value");
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  [[noreturn]] void refuse(const YAML::Mark& mark, const std::string& problem) const {
+    throw_input_error(name_, mark.line >= 0 ? mark.line + 1 : 0, "", problem);
+  }
+  std::string name_;
+  int documents_ = 0;
+};
+
+void refuse_unsafe_yaml(const std::string& text, const std::string& display_name) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  RefuseUnsafe handler(display_name);
+  while (parser.HandleNextDocument(handler)) {
+  }
+}
+
 // The document of text already known to be plain text (check_plain_text).
 YamlField parse_yaml(const std::string& text, const std::string& display_name) {
   YAML::Node root;
   try {
+    refuse_unsafe_yaml(text, display_name);
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw_input_error(display_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",

@@ -11,7 +11,7 @@ namespace omninav {
 // values) ignores the edges and texture that would inflate a mean.
 double image_noise_sigma(const cv::Mat& gray, const cv::Mat& region = {});
 
-// The Canny edge map (Canny 1986, the seeds' [16]) that every edge stage uses — the 3-D edge
+// The Canny edge map (Canny 1986, the papers' [16]) that every edge stage uses — the 3-D edge
 // points, the floor boundary and `omninav inspect`: the image as 8-bit grey, a 3x3 Sobel aperture,
 // the L2 gradient norm, hysteresis thresholds `low` / `high`, each raised to keep noise out when
 // the image is noisier than they were set for: the Sobel magnitude of noise alone (a Rayleigh

@@ -75,8 +75,8 @@ enum class EdgeOutcome : unsigned char {
 struct EdgeResult {
   std::vector<EdgePoint> points;
   // Frame-0 rays of the edge pixels that gave no 3-D point (ambiguous, lost or without parallax):
-  // something is there (typically a floor-wall boundary parallel to the motion, seed 000 Fig. 9),
-  // its depth is unknown.
+  // something is there (typically a floor-wall boundary parallel to the motion, [Textureless-Nav]
+  // Fig. 9), its depth is unknown.
   std::vector<Eigen::Vector3d> unmeasured_rays;
   std::vector<Eigen::Vector2d> unmeasured_pixels;  // the same edge pixels, in frame 0
   std::vector<EdgeOutcome> unmeasured_outcomes;    // and why each gave no point
@@ -92,13 +92,13 @@ struct EdgeResult {
   double during_leg_ms = 0.0;  // as the images arrived (EdgeStream::add)
 };
 
-// Measures 3-D edge points of one leg (seed 000 §III.B): Canny edges of frame 0, each followed
-// frame by frame along its epipolar curve (the rays of its epipolar plane, projected through the
-// camera model, sampled in inverse depth) by ZNCC template matching against its appearance in the
-// previous frame, refined to sub-pixel, then triangulated (the steps: edges/edge_steps.h).
-// `cam0_from_camk[k]` is the leg's motion, translations in metres (process_leg scales a leg
-// without odometry to an assumed length); frames without one are skipped. This is an EdgeStream
-// fed the leg with the final motion as its running one.
+// Measures 3-D edge points of one leg ([Textureless-Nav] §III.B): Canny edges of frame 0, each
+// followed frame by frame along its epipolar curve (the rays of its epipolar plane, projected
+// through the camera model, sampled in inverse depth) by ZNCC template matching against its
+// appearance in the previous frame, refined to sub-pixel, then triangulated (the steps:
+// edges/edge_steps.h). `cam0_from_camk[k]` is the leg's motion, translations in metres (process_leg
+// scales a leg without odometry to an assumed length); frames without one are skipped. This is an
+// EdgeStream fed the leg with the final motion as its running one.
 EdgeResult measure_edges(const std::vector<cv::Mat>& images, const Camera& camera,
                          const std::vector<std::optional<Rigid3d>>& cam0_from_camk,
                          const EdgeOptions& options);

@@ -4,8 +4,8 @@
 // unit tests. Internal to the edges module: other modules call measure_edges only.
 //
 // One edge pixel p0 of frame 0, with ray r0, is followed frame by frame along its epipolar curve
-// (seed 000 §III.B and Fig. 8: template matching "along an epipolar line, which is a line of
-// sight from one viewpoint projected to the other image frame"). The line of sight is sampled in
+// ([Textureless-Nav] §III.B and Fig. 8: template matching "along an epipolar line, which is a line
+// of sight from one viewpoint projected to the other image frame"). The line of sight is sampled in
 // inverse depth rho: in frame k, with camk_from_cam0 = (R, t), the point at depth 1/rho along r0
 // lies along R r0 + rho t, linear in rho.
 
@@ -103,7 +103,7 @@ enum class CurveGeometry {
   kOffImage,       // the curve's direction at p0 cannot be found (it leaves the valid region)
 };
 
-// Rule 0 (seed 000 Fig. 9, "the epipolar line coincides with the boundary"): an edge whose
+// Rule 0 ([Textureless-Nav] Fig. 9, "the epipolar line coincides with the boundary"): an edge whose
 // direction is close to the curve's matches equally well all along it. `gradient` is the unit
 // image gradient at p0, `baseline` the position of the leg's last camera in frame 0.
 CurveGeometry edge_curve_geometry(const Camera& camera, const Eigen::Vector2d& p0,
@@ -115,7 +115,7 @@ CurveGeometry edge_curve_geometry(const Camera& camera, const Eigen::Vector2d& p
 std::vector<Peak> hypothesis_starts(const std::vector<Peak>& peaks, const EdgeOptions& options);
 
 // Rule 1: more than max_hypotheses starts: a repetitive pattern along the curve ("too many
-// candidates", seed 000 §V).
+// candidates", [Textureless-Nav] §V).
 bool too_many_hypotheses(const std::vector<Peak>& starts, const EdgeOptions& options);
 
 // Rule 2 (later frames, small windows): a second peak within ambiguity_margin of the best and at

@@ -10,12 +10,13 @@
 
 namespace omninav {
 
-// The floor's boundary seen in one omnidirectional image (seed 000 Fig. 16, as an image-side
-// measurement): the floor is textureless, so looking outward from the robot along any azimuth
-// the floor ends at the first edge. For every azimuth bin this finds the nearest Canny edge pixel
-// below the horizon and places it where its ray meets the floor (the camera's height is known).
-// The distance is exact for an obstacle's foot and an over-estimate for an edge above the floor,
-// so it bounds the free floor from above: nothing is claimed free that was not seen to be floor.
+// The floor's boundary seen in one omnidirectional image ([Textureless-Nav] Fig. 16, as an
+// image-side measurement): the floor is textureless, so looking outward from the robot along any
+// azimuth the floor ends at the first edge. For every azimuth bin this finds the nearest Canny edge
+// pixel below the horizon and places it where its ray meets the floor (the camera's height is
+// known). The distance is exact for an obstacle's foot and an over-estimate for an edge above the
+// floor, so it bounds the free floor from above: nothing is claimed free that was not seen to be
+// floor.
 struct FloorBoundaryOptions {
   double bin_deg = 1.0;     // azimuth resolution
   double canny_low = 10.0;  // as the edge stage

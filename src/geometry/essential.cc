@@ -23,7 +23,8 @@ int essential_8pt(const Bearings& r0, const Bearings& r1, const std::vector<int>
   const size_t n = subset.empty() ? r0.size() : subset.size();
   if (n < 8 || r0.size() != r1.size()) return 0;
   // U^T U accumulated directly (9x9), from rows
-  // u = [x x', y x', z x', x y', y y', z y', x z', y z', z z'] (seed Eq. (4)), r = r0, r' = r1.
+  // u = [x x', y x', z x', x y', y y', z y', x z', y z', z z'] (the papers' Eq. (4)), r = r0, r' =
+  // r1.
   Eigen::Matrix<double, 9, 9> utu = Eigen::Matrix<double, 9, 9>::Zero();
   for_each_index(subset, r0.size(), [&](int i) {
     const Eigen::Vector3d& a = r0[i];
@@ -33,7 +34,8 @@ int essential_8pt(const Bearings& r0, const Bearings& r1, const std::vector<int>
         a.x() * b.z(), a.y() * b.z(), a.z() * b.z();
     utu.selfadjointView<Eigen::Lower>().rankUpdate(u);
   });
-  // Seed Eq. (5): e = argmin |U e|, |e| = 1: the eigenvector of the smallest eigenvalue of U^T U.
+  // the papers' Eq. (5): e = argmin |U e|, |e| = 1: the eigenvector of the smallest eigenvalue of
+  // U^T U.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(
       utu.selfadjointView<Eigen::Lower>());
   if (eig.info() != Eigen::Success) return 0;

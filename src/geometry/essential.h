@@ -12,9 +12,9 @@ namespace omninav {
 // Epipolar convention throughout omninav: for corresponding bearings r0 (first camera) and r1
 // (second camera) and the motion cam1_from_cam0 = (R, t),
 //     r1^T E r0 = 0,   E = [t]_x R.
-// (Seed Eq. (3) writes r'^T E r with r' the later image; the same relation.)
+// (the papers' Eq. (3) writes r'^T E r with r' the later image; the same relation.)
 
-// Seed Eq. (4)-(5): the linear 8-point algorithm on ray vectors. Each pair gives one row
+// the papers' Eq. (4)-(5): the linear 8-point algorithm on ray vectors. Each pair gives one row
 // u^T e = 0 of U; e is the right singular vector of U for the smallest singular value (the
 // eigenvector of U^T U for its smallest eigenvalue), then projected to the closest essential
 // matrix. Uses the pairs `subset` (all when empty); needs at least 8. Unit bearings are already
@@ -27,7 +27,8 @@ int essential_8pt(const Bearings& r0, const Bearings& r1, const std::vector<int>
 // = 2.
 Eigen::Matrix3d closest_essential(const Eigen::Matrix3d& M);
 
-// The four motions (R, t), |t| = 1, with E ~ [t]_x R, as cam1_from_cam0 (seed Eq. (6), by SVD).
+// The four motions (R, t), |t| = 1, with E ~ [t]_x R, as cam1_from_cam0 (the papers' Eq. (6), by
+// SVD).
 std::array<Rigid3d, 4> decompose_essential(const Eigen::Matrix3d& E);
 
 // Depths (d0, d1) along both rays of the point seen as r0 in camera 0 and r1 in camera 1, by the
@@ -46,9 +47,9 @@ int count_in_front(const Rigid3d& cam1_from_cam0, const Bearings& r0, const Bear
 int pose_from_essential(const Eigen::Matrix3d& E, const Bearings& r0, const Bearings& r1,
                         const std::vector<int>& subset, Rigid3d* cam1_from_cam0);
 
-// Residuals of a pair under E. Algebraic: |r1^T E r0| (seed Eq. (4)); not uniform over the sphere
-// (it shrinks near the epipoles). Angular: the mean of the angles between r1 and the epipolar plane
-// of r0 (normal E r0) and between r0 and the plane of r1 (normal E^T r1), radians.
+// Residuals of a pair under E. Algebraic: |r1^T E r0| (the papers' Eq. (4)); not uniform over the
+// sphere (it shrinks near the epipoles). Angular: the mean of the angles between r1 and the
+// epipolar plane of r0 (normal E r0) and between r0 and the plane of r1 (normal E^T r1), radians.
 double algebraic_residual(const Eigen::Matrix3d& E, const Eigen::Vector3d& r0,
                           const Eigen::Vector3d& r1);
 double angular_residual(const Eigen::Matrix3d& E, const Eigen::Vector3d& r0,

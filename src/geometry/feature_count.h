@@ -5,7 +5,7 @@
 
 namespace omninav {
 
-// Seed 001 §3.3, Eq. (5): the least-squares slope of the outlier count O_i against the number of
+// [IAS-12] §3.3, Eq. (5): the least-squares slope of the outlier count O_i against the number of
 // extracted features i over the window i in [k, k + a],
 //   zeta(k) = ((a+1) sum i O_i - sum i sum O_i) / ((a+1) sum i^2 - (sum i)^2),
 // evaluated on a sampled curve: `feature_counts` (increasing) and the `outlier_counts` measured
@@ -14,7 +14,7 @@ namespace omninav {
 std::optional<double> outlier_slope(const std::vector<int>& feature_counts,
                                     const std::vector<int>& outlier_counts, int k, int a);
 
-// Seed 001 Eq. (6): the largest sampled k with zeta(k) < t: the most features that still keep the
+// [IAS-12] Eq. (6): the largest sampled k with zeta(k) < t: the most features that still keep the
 // outlier increase per extra feature below t. nullopt when no window qualifies.
 std::optional<int> choose_feature_count(const std::vector<int>& feature_counts,
                                         const std::vector<int>& outlier_counts, int a, double t);

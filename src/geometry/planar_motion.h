@@ -48,7 +48,7 @@ std::optional<RelativePose> ransac_planar_relative_pose(const Bearings& r0, cons
                                                         int min_inliers = 8);
 
 // How a relative pose is estimated (MotionOptions::solver, `--motion`):
-//   kEightPoint: the seeds' 8-point RANSAC (six degrees of freedom).
+//   kEightPoint: the papers' 8-point RANSAC (six degrees of freedom).
 //   kPlanar: the planar 2-point RANSAC; the motion is exactly planar.
 //   kAuto: the planar RANSAC (few samples, robust with few features) and, with at least
 //     `eight_point_min_inliers` pairs, the 8-point RANSAC too; the 8-point estimate is used when

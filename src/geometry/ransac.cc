@@ -52,7 +52,7 @@ double epipolar_residual(EpipolarResidual kind, const Eigen::Matrix3d& E, const 
 
 namespace {
 
-// RANSAC estimator for the essential matrix from bearing pairs (8-point, seed Eq. (3)-(5)).
+// RANSAC estimator for the essential matrix from bearing pairs (8-point, the papers' Eq. (3)-(5)).
 class EssentialEstimator : public EpipolarEstimatorBase {
  public:
   static constexpr int kSampleSize = 8;

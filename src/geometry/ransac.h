@@ -13,7 +13,7 @@
 namespace omninav {
 
 enum class EpipolarResidual {
-  kAlgebraic,  // |r1^T E r0| < threshold (seed 001 Eq. (4)); threshold is unitless
+  kAlgebraic,  // |r1^T E r0| < threshold ([IAS-12] Eq. (4)); threshold is unitless
   kAngular,    // mean angle to the epipolar planes < threshold; threshold in radians
 };
 std::string to_string(EpipolarResidual residual);  // "algebraic" or "angular"
@@ -51,7 +51,7 @@ struct RelativePose {
   RansacReport report;
 };
 
-// Seed 001 §3.2: repeated minimal 8-point fits on random samples, inliers by the residual under the
+// [IAS-12] §3.2: repeated minimal 8-point fits on random samples, inliers by the residual under the
 // threshold, the model with the most inliers re-estimated on all of them. Reproducible for a
 // given options.seed. nullopt when fewer than 8 pairs or no model gathers 8 inliers.
 std::optional<RelativePose> ransac_relative_pose(const Bearings& r0, const Bearings& r1,

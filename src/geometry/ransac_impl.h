@@ -39,7 +39,7 @@ class EpipolarEstimatorBase {
 //   bool fit_nonminimal(const std::vector<int>& inliers, Model* model) const;
 //   double residual(const Model& model, int i) const;
 // Score: the inlier count (residual < threshold), ties broken by the smaller sum of inlier
-// residuals. The best model is re-estimated on all its inliers `refine_rounds` times (seed 001
+// residuals. The best model is re-estimated on all its inliers `refine_rounds` times ([IAS-12]
 // §3.2), keeping a refit only when it does not lose inliers.
 template <typename Estimator>
 RansacReport ransac(const Estimator& estimator, const RansacOptions& options,

@@ -147,6 +147,29 @@ std::vector<double> angular_residuals(const BundleProblem& problem) {
   return out;
 }
 
+namespace {
+
+// Solves `problem` with the adjustment's solver settings.
+ceres::Solver::Summary solve_quietly(const BundleOptions& options, ceres::Problem* problem) {
+  // Ceres reports a degenerate step (a leg whose rays barely constrain a pose) as a glog warning
+  // on stderr; the caller gets the outcome in the summary, so keep the library quiet below errors.
+  static std::once_flag quiet_glog;
+  std::call_once(quiet_glog, [] { FLAGS_minloglevel = google::GLOG_ERROR; });
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.num_threads = options.num_threads;
+  solver_options.function_tolerance = 1e-8;
+  solver_options.gradient_tolerance = 1e-12;
+  solver_options.parameter_tolerance = 1e-9;
+  solver_options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, problem, &summary);
+  return summary;
+}
+
+}  // namespace
+
 BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options) {
   options.check();
   BundleReport report;
@@ -207,20 +230,7 @@ BundleReport bundle_adjust(BundleProblem* problem, const BundleOptions& options)
     if (k == last) ceres_problem.SetManifold(positions[k].data(), &sphere_manifold);
   }
 
-  // Ceres reports a degenerate step (a leg whose rays barely constrain a pose) as a glog warning
-  // on stderr; the caller gets the outcome in the summary, so keep the library quiet below errors.
-  static std::once_flag quiet_glog;
-  std::call_once(quiet_glog, [] { FLAGS_minloglevel = google::GLOG_ERROR; });
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = options.num_threads;
-  solver_options.function_tolerance = 1e-8;
-  solver_options.gradient_tolerance = 1e-12;
-  solver_options.parameter_tolerance = 1e-9;
-  solver_options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &ceres_problem, &summary);
+  const ceres::Solver::Summary summary = solve_quietly(options, &ceres_problem);
 
   for (int k = 1; k < num_frames; ++k) {
     const Eigen::Quaterniond q(rotations[k][0], rotations[k][1], rotations[k][2], rotations[k][3]);

@@ -49,10 +49,10 @@ struct BundleOptions {
   double loss_scale_rad = 0.004;  // Cauchy loss scale on the angular residual
   // Per adjustment. Legs whose rays barely fix a pose creep to the minimum: at 50, 7 of 76 good
   // rendered legs (four cameras) stopped with the cost still falling; at 200 all 300 good legs
-  // measured converge (README, "The quality gate").
+  // measured converge (docs/design/motion.md, "The quality gate").
   int max_iterations = 200;
   int num_threads = 1;
-  std::optional<FloorPrior> floor_prior;  // unset: rays alone (the seeds' adjustment)
+  std::optional<FloorPrior> floor_prior;  // unset: rays alone (the papers' adjustment)
 
   void check() const;
 };

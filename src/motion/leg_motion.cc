@@ -52,7 +52,7 @@ void declare_options(OptionTable& t, MotionOptions& o) {
       "solver", &o.solver,
       {RelativePoseSolver::kEightPoint, RelativePoseSolver::kPlanar, RelativePoseSolver::kAuto},
       [](RelativePoseSolver s) { return to_string(s); },
-      "two-view motion (--motion): 8point (the seeds'), planar 2-point, or auto (planar, refit "
+      "two-view motion (--motion): 8point (the papers'), planar 2-point, or auto (planar, refit "
       "with the 8-point when it explains clearly more pairs)");
   t.add("eight_point_min_inliers", &o.eight_point_min_inliers,
         "auto: with fewer pairs than this, planar only", Bounds::at_least(8));
@@ -731,7 +731,7 @@ std::optional<LegStart> anchored_start(const std::vector<Track>& tracks,
   LegStart start{
       {}, std::vector<char>(tracks.size(), 0), anchor.frame, positions.distance_to(anchor.frame)};
   for (size_t i = 0; i < used.size(); ++i) start.rejected[used[i]] = !rel->report.inlier_mask[i];
-  // Frame-0 corners weaker than the chosen count are not used (seed 001 §3.3).
+  // Frame-0 corners weaker than the chosen count are not used ([IAS-12] §3.3).
   for (size_t i = chosen; i < anchor.spanning.size(); ++i) start.rejected[anchor.spanning[i]] = 1;
 
   if (median_parallax_deg(*rel, r0, rl) < options.min_parallax_deg) {

@@ -15,7 +15,7 @@
 
 namespace omninav {
 
-// Seed 001 §3.3: choose how many of the strongest features to use from the slope of the outlier
+// [IAS-12] §3.3: choose how many of the strongest features to use from the slope of the outlier
 // count (Eq. (5)-(6)).
 struct FeatureCountOptions {
   bool automatic = true;
@@ -33,7 +33,7 @@ struct MotionOptions {
   // Two-view motion (geometry/planar_motion.h, `--motion`): kAuto draws planar 2-point hypotheses
   // (the robot drives on a floor) and refits six degrees of freedom with the 8-point on their
   // inliers when there are at least eight_point_min_inliers, kept when it explains at least
-  // eight_point_min_gain more of the pairs (the motion was not planar); kEightPoint is the seeds'
+  // eight_point_min_gain more of the pairs (the motion was not planar); kEightPoint is the papers'
   // path.
   RelativePoseSolver solver = RelativePoseSolver::kAuto;
   int eight_point_min_inliers = 30;
@@ -74,7 +74,7 @@ struct MotionOptions {
   double max_direction_deviation_deg = 15.0;
   // Quality gate, applied to every estimated leg; a leg failing a check gets the
   // check's status and no poses. Thresholds calibrated on rendered legs of several cameras
-  // (README, "The quality gate").
+  // (docs/design/motion.md, "The quality gate").
   // Tracking precision (1 sigma per image axis, pixels): over the camera's median px/rad, the
   // angular noise the bundle adjustment's residuals are compared with.
   double track_precision_px = 0.3;
@@ -103,7 +103,8 @@ void declare_options(OptionTable& t, MotionOptions& o);
 RelativePoseOptions relative_pose_options(const MotionOptions& options);
 
 // Chooses the solver (`--motion`, `--method seeds`) with the floor prior that goes with it: the
-// planar paths (kAuto, kPlanar) know the robot drives on a floor, the seeds' 8-point path does not.
+// planar paths (kAuto, kPlanar) know the robot drives on a floor, the papers' 8-point path does
+// not.
 void set_motion_solver(RelativePoseSolver solver, MotionOptions* options);
 
 enum class MotionStatus {
@@ -161,7 +162,7 @@ struct LegMotion {
   std::vector<FrameMotion> frames;
   TrackingResult tracking;
   std::vector<MotionPoint> points;
-  // Feature-count selection (seed 001 Eq. (5)-(6)): the sampled curve and the choice.
+  // Feature-count selection ([IAS-12] Eq. (5)-(6)): the sampled curve and the choice.
   std::vector<int> feature_counts;
   std::vector<int> outlier_counts;
   int chosen_feature_count = 0;

@@ -47,7 +47,7 @@ struct Anchor {
 Anchor choose_anchor(const std::vector<Track>& tracks, const std::vector<char>& usable, int last,
                      const MotionOptions& options);
 
-// Seed 001 §3.3: how many of the anchor's strongest spanning features to use, from the slope of
+// [IAS-12] §3.3: how many of the anchor's strongest spanning features to use, from the slope of
 // the outlier count (Eq. (5)-(6)), sampled every feature_count.step features; all of them when
 // the count is not automatic, the curve too short, or it gives no choice of min_tracks or more.
 // The sampled curve goes to `out`.
@@ -99,7 +99,7 @@ std::vector<Rigid3d> initial_poses(const std::vector<Track>& tracks,
                                    const Rigid3d& cam0_from_anchor, double scale,
                                    const std::vector<double>& along, const MotionOptions& options);
 
-// The seeds' path: the feature-count rule (seed 001 Eq. (5)-(6)), the two-view motion of frame 0
+// The papers' path: the feature-count rule ([IAS-12] Eq. (5)-(6)), the two-view motion of frame 0
 // and the anchor with RANSAC, then every frame's initial pose from the anchor's, the anchor the
 // gauge. nullopt: no start, its status in `out` (too few inliers; the rotation-only case, a median
 // parallax below min_parallax_deg, whose rotations go to `out`; an anchor the robot never moved

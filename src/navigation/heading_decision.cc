@@ -26,12 +26,6 @@ std::string to_string(DecisionStatus status) {
   return "unknown";
 }
 
-void RobotGeometry::check() const {
-  if (!(radius_m > 0.0 && radius_m <= 5.0)) {
-    throw_input_error("robot", 0, "radius_m", "must be in (0, 5] metres");
-  }
-}
-
 double DecisionOptions::min_width_rad(const RobotGeometry& robot) const {
   if (min_width_deg) return *min_width_deg * M_PI / 180.0;
   return 2.0 * std::asin(std::min(1.0, (robot.radius_m + clearance_margin_m) / range_m));
@@ -41,14 +35,16 @@ void declare_options(OptionTable& t, DecisionOptions& o) {
   t.add_named(
       "strategy", &o.strategy, {DecisionStrategy::kSectors, DecisionStrategy::kLines},
       [](DecisionStrategy s) { return to_string(s); },
-      "empty areas from sectors with few points (seed 000) or from the angles between lines to "
-      "the points (seed 001)");
-  t.add("range_m", &o.range_m, "points farther than this are ignored (seed 000 §V.B)",
+      "empty areas from sectors with few points ([Textureless-Nav]) or from the angles between "
+      "lines to "
+      "the points ([IAS-12])");
+  t.add("range_m", &o.range_m, "points farther than this are ignored ([Textureless-Nav] §V.B)",
         Bounds::greater(0));
   t.add("sector_width_deg", &o.sector_width_deg, "sectors strategy: sector width (divides 360)",
         Bounds::above_to(0, 90));
   t.add("empty_sector_max_points", &o.empty_sector_max_points,
-        "a sector with at most this many points is empty (seed 000 Fig. 6)", Bounds::at_least(0));
+        "a sector with at most this many points is empty ([Textureless-Nav] Fig. 6)",
+        Bounds::at_least(0));
   t.add("clearance_margin_m", &o.clearance_margin_m, "clearance on each side of the robot",
         Bounds::at_least(0));
   t.add("min_width_deg", &o.min_width_deg,

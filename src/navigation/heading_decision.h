@@ -7,26 +7,21 @@
 #include <vector>
 
 #include "common/options.h"
+#include "robot/robot_geometry.h"
 
 namespace omninav {
 
 enum class DecisionStrategy {
-  kSectors,  // seed 000 §V.A: sectors with at most a few points are empty; runs of them are areas
-  kLines,    // seed 001 §5: lines to every point; a wide enough angle between adjacent lines
+  kSectors,  // [Textureless-Nav] §V.A: sectors with at most a few points are empty; runs of them
+             // are areas
+  kLines,    // [IAS-12] §5: lines to every point; a wide enough angle between adjacent lines
 };
 std::string to_string(DecisionStrategy strategy);
 
-// What the decision needs of the robot's body: it is a disk of this radius. Given once, where the
-// robot is known (the Navigator's owner, `omninav process`), not as an option of each stage.
-struct RobotGeometry {
-  double radius_m = 0.25;
-  void check() const;  // throws InputError naming the field
-};
-
 struct DecisionOptions {
   DecisionStrategy strategy = DecisionStrategy::kSectors;
-  double range_m = 2.0;             // points farther than this are ignored (seed 000 §V.B)
-  double sector_width_deg = 5.0;    // sectors strategy
+  double range_m = 2.0;           // points farther than this are ignored ([Textureless-Nav] §V.B)
+  double sector_width_deg = 5.0;  // sectors strategy
   int empty_sector_max_points = 3;  // a sector with at most this many points is empty (Fig. 6)
   double clearance_margin_m =
       0.08;  // on each side of the robot (19 deg at 2 m: four 5-deg sectors)
@@ -64,15 +59,15 @@ struct HeadingDecision {
   double ms = 0.0;
 };
 
-// The seeds' rule among `areas` that `keep` holds: the index of the one whose centre is closest
+// The papers' rule among `areas` that `keep` holds: the index of the one whose centre is closest
 // to the current heading (0), the smallest |centre|; nullopt when `keep` holds none.
 std::optional<int> closest_area(const std::vector<EmptyArea>& areas,
                                 const std::function<bool(const EmptyArea&)>& keep);
 
 // Chooses the new heading from plane points projected on the floor, in the robot frame (x
 // forward, y left; heights already dropped): the centre of the empty area closest to the current
-// heading (seed 000 Fig. 7). kNoEmptyArea when there is none (the robot then turns in place and
-// measures again). Expects a checked robot and options (RobotGeometry::check,
+// heading ([Textureless-Nav] Fig. 7). kNoEmptyArea when there is none (the robot then turns in
+// place and measures again). Expects a checked robot and options (RobotGeometry::check,
 // DecisionOptions::check, where they entered: common/error.h expect_checked).
 HeadingDecision decide_heading(const std::vector<Eigen::Vector2d>& points_robot,
                                const RobotGeometry& robot, const DecisionOptions& options);

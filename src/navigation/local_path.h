@@ -8,7 +8,7 @@
 
 namespace omninav {
 
-// A short path over the floor the robot sees (extension to the seeds, whose robot only turns to
+// A short path over the floor the robot sees (extension to the papers, whose robot only turns to
 // an empty sector and drives straight): between clutter the way on is often an S, a step aside
 // and on, which no straight leg from where the robot stands holds.
 struct LocalPathOptions {

@@ -11,10 +11,10 @@
 
 namespace omninav {
 
-// Extension to the seeds, whose robot turns to the empty area closest to its heading wherever it
+// Extension to the papers, whose robot turns to the empty area closest to its heading wherever it
 // has been: exploring, a decision whose area leads only where the robot has been gives way to
 // an empty area that leads somewhere new. After a turn back at an L's corner (a pillar in the
-// branch's mouth, a person in it) or round a table, the seeds' rule keeps the robot going back,
+// branch's mouth, a person in it) or round a table, the papers' rule keeps the robot going back,
 // down the whole stem; this rule takes the branch the next stop sees empty.
 //
 // The track is the polyline through the estimated stop positions (map frame). A heading leads
@@ -26,7 +26,7 @@ namespace omninav {
 // always is. Nor is a heading whose way to that point passes within `turned_back_radius_m` of a
 // place ahead where the robot turned back (something there turned it: a table top the floor
 // boundary places too far, a person; beyond it the robot has not been, and turning back to it
-// from a leg away, then back again, it went to and fro). As in the seeds' rule, an area's
+// from a leg away, then back again, it went to and fro). As in the papers' rule, an area's
 // candidate heading is its centre: an area spanning both the way back and a branch (in the open:
 // one area all round, centred straight ahead) offers one heading only.
 struct UnvisitedOptions {
@@ -55,7 +55,7 @@ bool leads_somewhere_new(const Visited& visited, const Eigen::Vector2d& from_m, 
                          double reach_m, const UnvisitedOptions& options);
 
 // The empty area (robot frame at `pose`, map frame) whose centre is closest to the robot's
-// heading among those leading somewhere new (the seeds' rule among them), the floor's reach
+// heading among those leading somewhere new (the papers' rule among them), the floor's reach
 // along each centre given by `reach`; nullopt when none does.
 std::optional<int> closest_new_area(const std::vector<EmptyArea>& areas, const Visited& visited,
                                     const Pose2& pose, const FloorReach& reach,

@@ -5,7 +5,7 @@
 
 namespace omninav {
 
-// Extension to the seeds, which turn to "the empty area closest to its heading": when exploring,
+// Extension to the papers, which turn to "the empty area closest to its heading": when exploring,
 // straight on is the way on, not the heading the robot happens to have after a detour. The
 // navigator hands it each heading it takes twice a stop: when the leg starts (after the look
 // before it) and after the turn at the leg's end. The way on follows every heading within 90 deg

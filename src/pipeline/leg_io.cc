@@ -120,9 +120,11 @@ nlohmann::json leg_summary_json(int index, const Leg& leg, const LegResult& resu
   return entry;
 }
 
-std::string motion_json(const Leg& leg, const LegResult& result) {
+namespace {
+
+// motion.json's frames: per image its name, pose (cam0_from_camk) or null, inliers and status.
+nlohmann::json frames_json(const Leg& leg, const LegMotion& m) {
   using nlohmann::json;
-  const LegMotion& m = result.motion;
   json frames = json::array();
   for (size_t k = 0; k < m.frames.size(); ++k) {
     const FrameMotion& f = m.frames[k];
@@ -142,6 +144,15 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
     frame["status"] = to_string(f.status);
     frames.push_back(frame);
   }
+  return frames;
+}
+
+}  // namespace
+
+std::string motion_json(const Leg& leg, const LegResult& result) {
+  using nlohmann::json;
+  const LegMotion& m = result.motion;
+  const json frames = frames_json(leg, m);
   json curve = json::array();
   for (size_t i = 0; i < m.feature_counts.size(); ++i) {
     curve.push_back({{"features", m.feature_counts[i]}, {"outliers", m.outlier_counts[i]}});

@@ -28,12 +28,12 @@ Leg load_video_leg(const std::filesystem::path& file, const Camera& camera, int 
 void add_leg_outputs(const std::filesystem::path& dir, const Leg& leg, const LegResult& result,
                      OutputBatch* outputs);
 
-// summary.json's entry for one leg of a recorded drive (README.md, "Output files"): its index,
+// summary.json's entry for one leg of a recorded drive (docs/reference/outputs.md): its index,
 // image count, first and last time stamps, odometry distance, motion and decision status and
 // heading change.
 nlohmann::json leg_summary_json(int index, const Leg& leg, const LegResult& result);
 
-// motion.json (format: README.md, "Output files"): per frame the cam0_from_camk rotation
+// motion.json (format: docs/reference/outputs.md): per frame the cam0_from_camk rotation
 // (row-major) and translation, the supporting feature count and the status; the scale; timings;
 // the first and last images' time stamps when the leg has them.
 std::string motion_json(const Leg& leg, const LegResult& result);
@@ -47,7 +47,7 @@ std::string edges_ply(const EdgeResult& edges);
 // (vertices), first camera frame.
 std::string planes_ply(const LegResult& result);
 
-// decision.json (README.md, "Output files"): the heading change and how it was found.
+// decision.json (docs/reference/outputs.md): the heading change and how it was found.
 std::string decision_json(const LegResult& result);
 // The decision itself (status, heading change, strategy, range, points in range, sectors with
 // their counts, empty areas; degrees): decision.json's core and each stop's in run.json.

@@ -296,6 +296,12 @@ void LegStream::add(const cv::Mat& image, std::optional<double> odometry_m) {
   edges_.add(image, motion_.running_pose());
 }
 
+FloorBoundary look_at_floor(const cv::Mat& image, const Calibration& calib,
+                            const PipelineOptions& options) {
+  if (image.empty()) return {};
+  return detect_floor_boundary(image, calib, options.floor_boundary);
+}
+
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
                       const PipelineOptions& options) {
   LegStream stream(calib, robot, options);
@@ -306,10 +312,117 @@ LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeome
   return stream.finish(leg);
 }
 
+namespace {
+
+using LegPoses = std::vector<std::optional<Rigid3d>>;
+
+// A metric leg's edges checked against the floor (a leg whose points lie below it is rejected:
+// kPointsBelowFloor) and cleared of what lies inside the body the robot swept.
+void check_metric_leg(const LegPoses& poses, const Calibration& calib, const RobotGeometry& robot,
+                      const PipelineOptions& options, LegResult* result) {
+  if (!result->motion.metric) return;
+  result->floor_check =
+      check_floor(result->edges.points, calib.mount.height_m, options.floor_check);
+  if (!result->floor_check.passed) {
+    reject_leg_motion(&result->motion, MotionStatus::kPointsBelowFloor);
+    result->edges = {};
+  } else if (options.swept_body.enabled) {
+    result->swept_points = remove_swept_edge_points(poses, calib, robot, options, &result->edges);
+  }
+}
+
+// The cameras of the frames with a pose, and the leg's last such frame.
+struct LegCameras {
+  std::vector<Rigid3d> cameras;  // cam0_from_camk
+  int last = -1;                 // the last frame with a pose
+};
+
+// The planes of a leg with a motion ([Textureless-Nav] §IV) from its edge points (and the
+// unmeasured floor edges).
+LegCameras reconstruct_leg_planes(const LegPoses& poses, const Calibration& calib,
+                                  const PipelineOptions& options, LegResult* result) {
+  const auto t_planes = std::chrono::steady_clock::now();
+  result->plane_points =
+      plane_input_points(result->edges, calib, options, &result->floor_edge_points);
+  LegCameras legs;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    if (poses[k]) {
+      legs.cameras.push_back(*poses[k]);
+      legs.last = static_cast<int>(k);
+    }
+  }
+  result->planes = reconstruct_planes(result->plane_points, legs.cameras, options.planes);
+  result->planes_ms = ms_since(t_planes);
+  return legs;
+}
+
+// The kept triangles the decision sees: those on the floor that the view past them refutes are
+// no obstacle's foot (refuted_floor_triangles), counted in floor_triangles.
+std::vector<Triangle> upright_triangles(const Rigid3d& robot_from_cam0,
+                                        const PipelineOptions& options, LegResult* result) {
+  std::vector<Eigen::Vector3d> corners_robot;
+  corners_robot.reserve(result->plane_points.size());
+  for (const Eigen::Vector3d& p : result->plane_points)
+    corners_robot.push_back(robot_from_cam0 * p);
+  const std::vector<char> refuted =
+      options.refute_floor_triangles
+          ? refuted_floor_triangles(result->planes.kept, corners_robot, result->edges,
+                                    robot_from_cam0, options)
+          : std::vector<char>(result->planes.kept.size(), 0);
+  std::vector<Triangle> upright;
+  for (size_t ti = 0; ti < refuted.size(); ++ti) {
+    if (refuted[ti]) {
+      ++result->floor_triangles;
+    } else {
+      upright.push_back(result->planes.kept[ti]);
+    }
+  }
+  return upright;
+}
+
+// The decision's points on the floor around the robot at the last image, heights dropped
+// ([Textureless-Nav] §V): the plane points (the edge points on kept triangles' sides and the
+// points sampled on them), the edges standing in the way, the floor boundary; and the decision.
+void decide_leg(const cv::Mat& last_image, const LegCameras& legs, const Calibration& calib,
+                const RobotGeometry& robot, const PipelineOptions& options, LegResult* result) {
+  const auto t_decision = std::chrono::steady_clock::now();
+  const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * legs.cameras.back().inverse();
+  for (const EdgePoint& e : result->edges.points) {
+    result->floor_boundary_edge_points +=
+        std::abs((robot_from_cam0 * e.position).z()) <= options.floor_triangle_height_m;
+  }
+  const auto add = [&](const Eigen::Vector3d& p_cam0) {
+    if (const auto q = obstacle_point(robot_from_cam0 * p_cam0, options))
+      result->floor_points.push_back(*q);
+  };
+  const std::vector<Triangle> upright = upright_triangles(robot_from_cam0, options, result);
+  if (result->floor_triangles == 0) {
+    for (int i : result->planes.support) add(result->plane_points[i]);
+    for (const Eigen::Vector3d& p : result->planes.samples) add(p);
+  } else {
+    const PlaneMapPoints obstacles = plane_map_points(
+        result->plane_points, upright, legs.cameras.front().translation, options.planes);
+    for (int i : obstacles.support) add(result->plane_points[i]);
+    for (const Eigen::Vector3d& p : obstacles.samples) add(p);
+  }
+  if (options.edge_points_in_decision) {
+    result->obstacle_edges = edge_obstacle_points(result->edges, robot_from_cam0, options);
+    result->obstacle_edge_points = static_cast<int>(result->obstacle_edges.size());
+    result->floor_points.insert(result->floor_points.end(), result->obstacle_edges.begin(),
+                                result->obstacle_edges.end());
+  }
+  result->floor_boundary = look_at_floor(last_image, calib, options);
+  if (options.floor_boundary_in_decision) {
+    for (const Eigen::Vector2d& p : floor_boundary_points(result->floor_boundary, options))
+      result->floor_points.push_back(p);
+  }
+  result->decision = decide_heading(result->floor_points, robot, options.decision);
+  result->decision_ms = ms_since(t_decision);
+}
+
+}  // namespace
+
 LegResult LegStream::finish(const Leg& leg) {
-  const Calibration& calib = calib_;
-  const RobotGeometry& robot = robot_;
-  const PipelineOptions& options = options_;
   if (static_cast<int>(leg.images.size()) != motion_.frames()) {  // the caller's bug
     throw std::invalid_argument("LegStream::finish: " + std::to_string(leg.images.size()) +
                                 " images, " + std::to_string(motion_.frames()) + " added");
@@ -318,98 +431,21 @@ LegResult LegStream::finish(const Leg& leg) {
   LegResult result;
   result.motion = motion_.finish(leg.odometry_m);
   // From here on every stage measures in metres, assumed ones without odometry.
-  assume_leg_length(options.assumed_leg_length_m, static_cast<int>(leg.images.size()),
+  assume_leg_length(options_.assumed_leg_length_m, static_cast<int>(leg.images.size()),
                     &result.motion);
-  std::vector<std::optional<Rigid3d>> poses;
+  LegPoses poses;
   if (result.motion.status == MotionStatus::kOk) {
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
     result.edges = edges_.finish(poses);
-    if (result.motion.metric) {
-      result.floor_check =
-          check_floor(result.edges.points, calib.mount.height_m, options.floor_check);
-      if (!result.floor_check.passed) {
-        reject_leg_motion(&result.motion, MotionStatus::kPointsBelowFloor);
-        result.edges = {};
-      } else if (options.swept_body.enabled) {
-        result.swept_points = remove_swept_edge_points(poses, calib, robot, options, &result.edges);
-      }
-    }
+    check_metric_leg(poses, calib_, robot_, options_, &result);
   }
   if (result.motion.status == MotionStatus::kOk) {  // still, after the floor check
-    const auto t_planes = std::chrono::steady_clock::now();
-    result.plane_points =
-        plane_input_points(result.edges, calib, options, &result.floor_edge_points);
-    std::vector<Rigid3d> cameras;
-    int last = -1;
-    for (size_t k = 0; k < poses.size(); ++k) {
-      if (poses[k]) {
-        cameras.push_back(*poses[k]);
-        last = static_cast<int>(k);
-      }
-    }
-    result.planes = reconstruct_planes(result.plane_points, cameras, options.planes);
-    result.planes_ms = ms_since(t_planes);
-
-    // Plane points (the edge points on kept triangles' sides and the points sampled on them)
-    // on the floor around the robot at the last image, heights dropped (seed 000 §V).
-    const auto t_decision = std::chrono::steady_clock::now();
-    const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * poses[last]->inverse();
-    for (const EdgePoint& e : result.edges.points) {
-      result.floor_boundary_edge_points +=
-          std::abs((robot_from_cam0 * e.position).z()) <= options.floor_triangle_height_m;
-    }
-    const auto add = [&](const Eigen::Vector3d& p_cam0) {
-      if (const auto q = obstacle_point(robot_from_cam0 * p_cam0, options))
-        result.floor_points.push_back(*q);
-    };
-    // Triangles on the floor that the view past them refutes are no obstacle's foot
-    // (refuted_floor_triangles).
-    std::vector<Eigen::Vector3d> corners_robot;
-    corners_robot.reserve(result.plane_points.size());
-    for (const Eigen::Vector3d& p : result.plane_points)
-      corners_robot.push_back(robot_from_cam0 * p);
-    const std::vector<char> refuted =
-        options.refute_floor_triangles
-            ? refuted_floor_triangles(result.planes.kept, corners_robot, result.edges,
-                                      robot_from_cam0, options)
-            : std::vector<char>(result.planes.kept.size(), 0);
-    std::vector<Triangle> upright;
-    for (size_t ti = 0; ti < refuted.size(); ++ti) {
-      if (refuted[ti]) {
-        ++result.floor_triangles;
-      } else {
-        upright.push_back(result.planes.kept[ti]);
-      }
-    }
-    if (result.floor_triangles == 0) {
-      for (int i : result.planes.support) add(result.plane_points[i]);
-      for (const Eigen::Vector3d& p : result.planes.samples) add(p);
-    } else {
-      const PlaneMapPoints obstacles = plane_map_points(
-          result.plane_points, upright, cameras.front().translation, options.planes);
-      for (int i : obstacles.support) add(result.plane_points[i]);
-      for (const Eigen::Vector3d& p : obstacles.samples) add(p);
-    }
-    if (options.edge_points_in_decision) {
-      result.obstacle_edges = edge_obstacle_points(result.edges, robot_from_cam0, options);
-      result.obstacle_edge_points = static_cast<int>(result.obstacle_edges.size());
-      result.floor_points.insert(result.floor_points.end(), result.obstacle_edges.begin(),
-                                 result.obstacle_edges.end());
-    }
-    if (!leg.images[last].empty()) {
-      result.floor_boundary =
-          detect_floor_boundary(leg.images[last], calib, options.floor_boundary);
-    }
-    if (options.floor_boundary_in_decision) {
-      for (const Eigen::Vector2d& p : floor_boundary_points(result.floor_boundary, options))
-        result.floor_points.push_back(p);
-    }
-    result.decision = decide_heading(result.floor_points, robot, options.decision);
-    result.decision_ms = ms_since(t_decision);
+    const LegCameras legs = reconstruct_leg_planes(poses, calib_, options_, &result);
+    decide_leg(leg.images[legs.last], legs, calib_, robot_, options_, &result);
   } else {
     result.decision.status = DecisionStatus::kInsufficientData;
-    result.decision.strategy = options.decision.strategy;
-    result.decision.range_m = options.decision.range_m;
+    result.decision.strategy = options_.decision.strategy;
+    result.decision.range_m = options_.decision.range_m;
   }
   result.edges.during_leg_ms = edges_.during_leg_ms();  // also when the edges were not finished
   // The leg's whole processing: the tracking and the edges during the leg, the rest after it.

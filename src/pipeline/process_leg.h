@@ -40,7 +40,7 @@ struct PipelineOptions {
   PlaneOptions planes;
   double planes_max_depth_sigma_m = 0.03;  // edge points less certain than this do not make planes
   DecisionOptions decision;
-  // Extension to the seeds: edge pixels that gave no 3-D point (ambiguous or lost) and look down
+  // Extension to the papers: edge pixels that gave no 3-D point (ambiguous or lost) and look down
   // at the floor (at least this far below the horizon) are placed where their ray meets the floor
   // (the camera's height is known from the calibration) and join the edge points that planes are
   // built from. Driving parallel to a wall, its floor boundary is exactly such an edge and would
@@ -50,7 +50,7 @@ struct PipelineOptions {
   // the tops of walls) and are left out of the decision.
   double max_obstacle_height_m = 1.5;
   double floor_edge_min_depression_deg = 10.0;
-  // Extension to the seeds: what stands in the way need not be a plane. Measured edge points
+  // Extension to the papers: what stands in the way need not be a plane. Measured edge points
   // whose depth sigma is within `obstacle_edge_max_relative_sigma` of their distance, higher above
   // the floor than `obstacle_edge_min_height_m` plus twice their height's uncertainty and not
   // higher than max_obstacle_height_m, join the decision's points: a table top's front edge (its
@@ -67,9 +67,9 @@ struct PipelineOptions {
   // on (a floor marking, a threshold, a step of the lighting across an opening), and its points
   // stay out of the decision (still in the planes and the map).
   double floor_triangle_height_m = 0.03;
-  // Extension to the seeds: the test above (off: every kept triangle enters the decision).
+  // Extension to the papers: the test above (off: every kept triangle enters the decision).
   bool refute_floor_triangles = true;
-  // Extension to the seeds: free means seen to be floor. The floor's boundary in the last image
+  // Extension to the papers: free means seen to be floor. The floor's boundary in the last image
   // (edges/floor_boundary.h) joins the decision's points: one point per azimuth bin where the
   // floor ends within the search range; bins where no boundary was seen take the nearer distance
   // seen at the ends of their run (`unseen_floor_distance_m` when nothing was seen at all). Without
@@ -79,13 +79,13 @@ struct PipelineOptions {
   FloorBoundaryOptions floor_boundary;
   double unseen_floor_distance_m = 0.5;
   // How far the floor must be seen; unset: the decision's search range. (With an unlimited
-  // search range the floor's boundary is always somewhere; the seed's 2 m is then the sensible
+  // search range the floor's boundary is always somewhere; the papers' 2 m is then the sensible
   // reach of this test.)
   std::optional<double> floor_boundary_range_m;
-  // Extension to the seeds: a metric leg whose points lie below the floor is rejected
+  // Extension to the papers: a metric leg whose points lie below the floor is rejected
   // (kPointsBelowFloor): its odometry counted distance that was not driven.
   FloorCheckOptions floor_check;
-  // Extension to the seeds: a metric leg's edge points inside the body the robot swept, above
+  // Extension to the papers: a metric leg's edge points inside the body the robot swept, above
   // obstacle_edge_min_height_m (lower: the floor it drove over) and not above
   // max_obstacle_height_m, are removed (pipeline/swept_body.h).
   SweptBodyOptions swept_body;
@@ -109,7 +109,7 @@ struct LegResult {
   // edges standing in the way (a table top's edge, a chair's seat), without the plane samples.
   std::vector<Eigen::Vector2d> obstacle_edges;
   int floor_triangles = 0;  // kept triangles on the floor seen past (markings: not in the decision)
-  // Measured edge points on the floor's boundary (seed 000 Fig. 16): within
+  // Measured edge points on the floor's boundary ([Textureless-Nav] Fig. 16): within
   // floor_triangle_height_m of the floor, where something stands on the textureless floor.
   int floor_boundary_edge_points = 0;
   FloorBoundary floor_boundary;  // in the last image (robot frame there)
@@ -130,6 +130,12 @@ std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point
 // motion could not be estimated.
 std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& boundary,
                                                    const PipelineOptions& options);
+
+// The look at one image that needs no motion (the look before a leg, each image during it, the
+// leg's last): its floor boundary (edges/floor_boundary.h) with the pipeline's options; empty for
+// an empty image. The one way the navigator and the reports see an image's floor.
+FloorBoundary look_at_floor(const cv::Mat& image, const Calibration& calib,
+                            const PipelineOptions& options);
 
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the

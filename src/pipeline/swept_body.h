@@ -9,7 +9,7 @@
 
 namespace omninav {
 
-// Extension to the seeds: the robot's own body is a sensor. It drove the leg without bumping, so
+// Extension to the papers: the robot's own body is a sensor. It drove the leg without bumping, so
 // nothing that stands still occupied the space its body swept: an edge point measured inside it,
 // above the floor and low enough to block the robot (process_leg: obstacle_edge_min_height_m to
 // max_obstacle_height_m), is false or was on something that moved away. A

@@ -1,4 +1,4 @@
-# Planes from 3-D edge points (after Tomono, as seeds 000 §IV / 001 §4 describe it): Delaunay
+# Planes from 3-D edge points (after Tomono, as [Textureless-Nav] §IV / 001 §4 describe it): Delaunay
 # candidate triangles, the visibility constraint, false-plane rejection by side density.
 omninav_add_library(planes
   SOURCES plane_reconstruction.cc

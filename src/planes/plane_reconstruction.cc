@@ -472,7 +472,7 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<Triangle>& triangles,
                                 const Eigen::Vector3d& first_centre, const PlaneOptions& options) {
   PlaneMapPoints out;
-  // Dense map: samples on the triangles (seed 001 §1's interpolation of textureless areas), n
+  // Dense map: samples on the triangles ([IAS-12] §1's interpolation of textureless areas), n
   // steps along two sides of each.
   std::vector<int> steps(triangles.size());
   std::vector<size_t> counts(triangles.size());
@@ -498,8 +498,8 @@ PlaneMapPoints plane_map_points(const std::vector<Eigen::Vector3d>& points,
       }
     }
   });
-  // The edge points on the sides (the 2-D line segments of seed 000 Fig. 5): a point is on one
-  // when a sample of it lies within the support radius at the point. Asked per point of the
+  // The edge points on the sides (the 2-D line segments of [Textureless-Nav] Fig. 5): a point is on
+  // one when a sample of it lies within the support radius at the point. Asked per point of the
   // samples (the first one found answers), not per sample of the points: where edge points
   // crowd, hundreds lie within each sample's radius.
   const PointGrid samples(side_samples(points, triangles, options), kPointGridCellM);
@@ -565,7 +565,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
     const Eigen::Vector3d& a = points[t.vertices[0]];
     const Eigen::Vector3d& b = points[t.vertices[1]];
     const Eigen::Vector3d& c = points[t.vertices[2]];
-    // Fit and density (seed 000 §II): the edge points must lie along the triangle's sides.
+    // Fit and density ([Textureless-Nav] §II): the edge points must lie along the triangle's sides.
     int dense = 0;
     const Eigen::Vector3d corners[3] = {a, b, c};
     for (int s = 0; s < 3; ++s) {
@@ -585,7 +585,7 @@ PlaneResult reconstruct_planes(const std::vector<Eigen::Vector3d>& points,
       result.visible_ok[ti] = 0;  // not tested: rejected already
       continue;
     }
-    // Visibility (seed 000 §IV): no observed point may be seen through the triangle.
+    // Visibility ([Textureless-Nav] §IV): no observed point may be seen through the triangle.
     bool visible_ok = true;
     for (const DirectionGrid& dg : direction_grids) {
       const Eigen::Vector3d& o = dg.centre();

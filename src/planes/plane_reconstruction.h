@@ -20,8 +20,8 @@ struct PlaneOptions {
   // Slivers (three points of nearly one line, such as one door jamb) span no plane: a candidate
   // whose height over its longest side is less than this fraction of that side is not considered.
   double min_height_ratio = 0.0;  // 0: off (the default; slivers still carry the edges' lines)
-  // Fit / density (seed 000 §II, §VI): a side is dense when at least `min_side_density` of the
-  // samples along it (every `side_sample_m`) have an edge point within
+  // Fit / density ([Textureless-Nav] §II, §VI): a side is dense when at least `min_side_density` of
+  // the samples along it (every `side_sample_m`) have an edge point within
   // max(min_support_radius_m, support_radius_per_m * distance from the camera).
   double side_sample_m = 0.05;
   double min_support_radius_m = 0.03;
@@ -60,7 +60,7 @@ struct PlaneResult {
   double ms = 0.0;
 };
 
-// The dense map of some triangles (seed 001 §1): points sampled on each every
+// The dense map of some triangles ([IAS-12] §1): points sampled on each every
 // `interpolation_spacing_m`, and the input points lying on their sides (within the side-density
 // test's support radius, which grows with the distance from `first_centre`).
 struct PlaneMapPoints {

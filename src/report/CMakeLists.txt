@@ -3,6 +3,6 @@
 omninav_add_library(report
   SOURCES sim_run.cc run_outputs.cc top_view.cc evaluation.cc image_overlay.cc drawing.cc
           bar_chart.cc
-  DEPS omninav::mapping omninav::sim omninav::common
+  DEPS omninav::navigator omninav::sim omninav::common
   PRIVATE_DEPS Threads::Threads OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs
                nlohmann_json::nlohmann_json)

@@ -8,8 +8,8 @@
 
 namespace omninav::report {
 
-// A bar chart as the seeds plot their counts (seed 000 Fig. 10, Fig. 16): one bar per category,
-// left to right, on a y axis from zero.
+// A bar chart as the papers plot their counts ([Textureless-Nav] Fig. 10, Fig. 16): one bar per
+// category, left to right, on a y axis from zero.
 struct BarChart {
   std::string title, subtitle;  // each one line, made smaller when too wide for the image
   std::string x_label, y_label;

@@ -16,6 +16,7 @@
 #include "common/error.h"
 #include "common/json_text.h"
 #include "common/stats.h"
+#include "common/text_parse.h"
 #include "sim/free_path.h"
 #include "sim/render_conditions.h"
 
@@ -333,10 +334,7 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
        "error\n";
   o << std::setprecision(6);
   for (const EvalRecord& r : records) {
-    std::string error = r.error;
-    std::replace(error.begin(), error.end(), ',', ';');
-    std::replace(error.begin(), error.end(), '\n', ' ');
-    o << r.world << "," << r.source << "," << r.config.label() << ","
+    o << csv_field(r.world) << "," << csv_field(r.source) << "," << r.config.label() << ","
       << to_string(r.config.strategy) << "," << r.config.range_m.value_or(0.0) << ","
       << to_string(r.config.method) << "," << r.seed << "," << r.success << "," << r.collision
       << "," << r.stops << "," << r.path_length_m << ","
@@ -344,7 +342,8 @@ std::string eval_csv(const std::vector<EvalRecord>& records) {
       << r.min_clearance_m << "," << r.decisions << "," << r.parallel_headings << ","
       << r.median_motion_ms << "," << r.median_edges_ms << "," << r.median_planes_ms << ","
       << r.median_decision_ms << "," << r.median_stop_ms << "," << r.median_latency_ms << ","
-      << r.max_latency_ms << "," << r.map_drift_m << "," << r.wall_time_s << "," << error << "\n";
+      << r.max_latency_ms << "," << r.map_drift_m << "," << r.wall_time_s << ","
+      << csv_field(r.error) << "\n";
   }
   return o.str();
 }
@@ -443,7 +442,8 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
        "max(path, "
        "shortest)). Parallel headings: chosen headings within "
     << std::setprecision(0) << options.parallel_tolerance_deg
-    << " deg of the nearest wall's direction (seed 000 Fig. 11). Times: medians of the runs' "
+    << " deg of the nearest wall's direction ([Textureless-Nav] Fig. 11). Times: medians of the "
+       "runs' "
        "per-stop medians.\n\n";
   if (options.conditions != "clean") o << "Imaging conditions: " << options.conditions << ".\n\n";
   if (options.motion && options.motion->solver != RelativePoseSolver::kAuto) {
@@ -451,7 +451,7 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   }
   if (std::any_of(options.configs.begin(), options.configs.end(),
                   [](const EvalConfig& c) { return c.method == Method::kSeeds; })) {
-    o << "Method seeds (configurations named seeds-...): the seeds' pipeline alone, every "
+    o << "Method seeds (configurations named seeds-...): the papers' pipeline alone, every "
          "extension off (no look before the leg, no early stop, no decision without motion, no "
          "unmeasured floor edges, no floor boundary or edge points in the decision, no "
          "floor-triangle refutation, no floor check), motion "

@@ -30,7 +30,7 @@ struct EvalOptions {
   int jobs = 1;   // runs in parallel
   std::vector<EvalConfig> configs = {EvalConfig{}};
   double parallel_tolerance_deg =
-      10.0;  // seed 000 Fig. 11: a heading this close to a wall's direction
+      10.0;  // [Textureless-Nav] Fig. 11: a heading this close to a wall's direction
   // The imaging conditions of every run (sim::apply_conditions on the default RenderOptions).
   std::string conditions = "clean";
   sim::FaultSpec faults;  // injected in every run (sim/faults.h)

@@ -10,7 +10,7 @@
 #include "common/atomic_write.h"
 #include "common/json_text.h"
 #include "common/units.h"
-#include "mapping/stop_record_json.h"
+#include "navigator/stop_record_json.h"
 #include "pipeline/leg_io.h"
 #include "report/top_view.h"
 
@@ -154,7 +154,7 @@ void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& fil
 
 BarChart floor_boundary_edge_points_chart(const RunResult& run) {
   BarChart chart;
-  chart.title = "Edge points on the floor boundary at each stop (seed 000 Fig. 16)";
+  chart.title = "Edge points on the floor boundary at each stop ([Textureless-Nav] Fig. 16)";
   chart.subtitle = run.world + ", seed " + std::to_string(run.seed) + ", " +
                    std::to_string(run.stops.size()) + " stops";
   chart.x_label = "stop";

@@ -13,7 +13,7 @@ namespace omninav::report {
 // A PNG file in `batch`.
 void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image);
 
-// run.json (README.md, "Run outputs").
+// run.json (docs/reference/outputs.md, "run.json").
 std::string run_json(const RunResult& run, const RunOptions& options);
 // map.ply: the map's edge points (blue) and plane points (orange), world frame, ASCII PLY.
 std::string map_ply(const RunResult& run);
@@ -23,14 +23,15 @@ void add_topview_png(OutputBatch& batch, const std::filesystem::path& file, cons
 // topview.svg: the same scene as vectors (draw_topview_svg: map points thinned to one per 2 cm
 // cell), metres in the world frame scaled to about 1000 px; opens in any browser or Inkscape.
 std::string topview_svg(const RunResult& run, const sim::World& world);
-// floor_boundary.csv: the floor boundary seen at each stop (seed 000 Fig. 16), world frame,
-// one row "stop,x_m,y_m" per point, after a header line.
+// floor_boundary.csv: the floor boundary seen at each stop ([Textureless-Nav] Fig. 16), world
+// frame, one row "stop,x_m,y_m" per point, after a header line.
 std::string floor_boundary_csv(const RunResult& run);
 // floor_boundary.png: those points coloured by stop over the faint true walls, with the stops.
 void add_floor_boundary_png(OutputBatch& batch, const std::filesystem::path& file,
                             const RunResult& run, const sim::World& world);
-// Seed 000 Fig. 16 as the seed draws it: per stop (x, numbered from 1), the measured edge points
-// on the floor's boundary (StopRecord::floor_boundary_edge_points, run.json's per-stop field).
+// [Textureless-Nav] Fig. 16 as the seed draws it: per stop (x, numbered from 1), the measured edge
+// points on the floor's boundary (StopRecord::floor_boundary_edge_points, run.json's per-stop
+// field).
 BarChart floor_boundary_edge_points_chart(const RunResult& run);
 // floor_boundary_edge_points.png: that chart (draw_bar_chart_png).
 void add_floor_boundary_edge_points_png(OutputBatch& batch, const std::filesystem::path& file,

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "mapping/method.h"
-#include "mapping/navigator.h"
+#include "navigator/method.h"
+#include "navigator/navigator.h"
 #include "sim/faults.h"
 #include "sim/renderer.h"
 #include "sim/world.h"

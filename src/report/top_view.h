@@ -50,13 +50,13 @@ struct TopViewScene {
   std::vector<TopViewLayer> layers;
 };
 
-// The top view of a run in the style of seed 000 Fig. 15/17: the true walls faintly, the map's
-// edge and plane points, each stop's leg (grey) with its current (green) and chosen (red)
+// The top view of a run in the style of [Textureless-Nav] Fig. 15/17: the true walls faintly, the
+// map's edge and plane points, each stop's leg (grey) with its current (green) and chosen (red)
 // headings, the start (triangle), the end (square) and the goals.
 TopViewScene topview_scene(const RunResult& run, const sim::World& world);
 
-// floor_boundary.png (seed 000 Fig. 16): the true walls faintly, the floor boundary seen in the
-// last image of each stop and each stop's estimated end, coloured by stop.
+// floor_boundary.png ([Textureless-Nav] Fig. 16): the true walls faintly, the floor boundary seen
+// in the last image of each stop and each stop's estimated end, coloured by stop.
 TopViewScene floor_boundary_scene(const RunResult& run, const sim::World& world);
 // The colour of stop k's layers (eight, cycling).
 Rgb stop_colour(int stop);

@@ -9,7 +9,7 @@
 #include "common/error.h"
 #include "common/options.h"
 #include "common/units.h"
-#include "mapping/method.h"
+#include "navigator/method.h"
 
 namespace omninav::ros_nav {
 namespace {

@@ -4,14 +4,14 @@
 
 #include <string>
 
-#include "mapping/navigator.h"
+#include "navigator/navigator.h"
 #include "ros_nav/ros_robot.h"
 #include "ros_nav/stop_publisher.h"
 
 namespace omninav::ros_nav {
 
-// The navigator node's parameters (private namespace, ROS params; README "ROS"): the camera,
-// the loop, the robot over ROS, the frames.
+// The navigator node's parameters (private namespace, ROS params; docs/reference/ros.md): the
+// camera, the loop, the robot over ROS, the frames.
 struct NodeOptions {
   std::string calib = "default";
   NavigatorOptions navigator;

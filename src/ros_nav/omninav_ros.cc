@@ -1,5 +1,6 @@
-// omninav_ros: the navigator on a robot over ROS 1 (README "ROS"). Parameters in the node's
-// private namespace; topics: camera image and odometry in, cmd_vel out, per-stop products out.
+// omninav_ros: the navigator on a robot over ROS 1 (docs/reference/ros.md). Parameters in the
+// node's private namespace; topics: camera image and odometry in, cmd_vel out, per-stop products
+// out.
 #include "ros_bridge/node_main.h"
 #include "ros_nav/navigator_node.h"
 

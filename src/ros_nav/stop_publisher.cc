@@ -7,7 +7,7 @@
 
 #include "common/json_text.h"
 #include "common/units.h"
-#include "mapping/stop_record_json.h"
+#include "navigator/stop_record_json.h"
 #include "ros_bridge/messages.h"
 
 namespace omninav::ros_nav {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "mapping/navigator.h"
+#include "navigator/navigator.h"
 
 namespace omninav::ros_nav {
 

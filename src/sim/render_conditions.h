@@ -8,7 +8,7 @@
 namespace omninav::sim {
 
 // Named imaging conditions of real cameras, each switching on one RenderOptions effect at a
-// preset value (README.md, "Imaging conditions"):
+// preset value (docs/design/renderer.md, "Imaging conditions"):
 //   clean       nothing (the options as given)
 //   exposure    exposure_jitter = 0.3   (automatic exposure, +-30 % between frames)
 //   vignetting  vignetting = 0.4        (40 % darker at the annulus' outer edge)

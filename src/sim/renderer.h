@@ -17,8 +17,9 @@ struct RenderOptions {
   double ambient = 0.35;       // irradiance reaching every surface by inter-reflection
   double exposure = 1.4;       // grey level = 255 * exposure * albedo * irradiance, clipped
 
-  // What real cameras do (README.md, "Imaging conditions"; named presets: render_conditions.h).
-  // Every one is off at its default, and then the image is exactly what it was without it.
+  // What real cameras do (docs/design/renderer.md, "Imaging conditions"; named presets:
+  // render_conditions.h). Every one is off at its default, and then the image is exactly what it
+  // was without it.
   //
   // Automatic exposure changing between frames: render(pose, seed) multiplies the exposure by a
   // factor drawn uniformly in [1 - j, 1 + j] from the seed. render_radiance is never jittered.

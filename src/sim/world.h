@@ -9,8 +9,8 @@
 
 namespace omninav::sim {
 
-// A textureless indoor world (format: README.md, "World file"). World frame: x right, y forward,
-// z up, metres, floor at z = 0. Angles are radians here; the file uses degrees.
+// A textureless indoor world (format: docs/reference/world-format.md). World frame: x right, y
+// forward, z up, metres, floor at z = 0. Angles are radians here; the file uses degrees.
 struct Wall {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
@@ -89,8 +89,8 @@ struct Goal {
   double radius_m = 0.75;
 };
 
-// What the simulator handles in bounded time and memory (README "World file", "Limits"): a world
-// file beyond them is refused, naming the field and the limit.
+// What the simulator handles in bounded time and memory (docs/reference/world-format.md, "Limits"):
+// a world file beyond them is refused, naming the field and the limit.
 inline constexpr double kMaxWorldSpanM = 1000.0;    // the world's extent, along each axis
 inline constexpr double kMaxCoordinateM = 10000.0;  // |x|, |y| (the renderer works in floats)
 inline constexpr double kMaxCeilingM = 100.0;

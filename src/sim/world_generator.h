@@ -8,15 +8,16 @@
 
 namespace omninav::sim {
 
-// Random corridor worlds for evaluation (`omninav worlds generate`; README.md, "World file").
-// Every world starts like the built-in ones: the robot at the origin in the middle of the first
-// leg, heading +y, 0.5-1.0 m in front of the closed start end wall. Lengths are centreline
-// lengths from end wall to end wall: the first leg of an L or T runs from the start end wall to
-// the centreline of the branch (crossing) corridor, a branch from the first leg's centreline to
-// its end wall. Goals (radius `goal_radius_m`) sit on the centreline `goal_setback_min_m` to
-// `goal_setback_max_m` before the far end wall(s): a robot that stops 1.25 m apart and turns back
-// when the end wall is within its 2 m search range passes through such a region wherever its
-// stops fall. Walls are the ceiling's height; albedos: walls 0.65-0.85 (one shade per world,
+// Random corridor worlds for evaluation (`omninav worlds generate`;
+// docs/reference/world-format.md). Every world starts like the built-in ones: the robot at the
+// origin in the middle of the first leg, heading +y, 0.5-1.0 m in front of the closed start end
+// wall. Lengths are centreline lengths from end wall to end wall: the first leg of an L or T runs
+// from the start end wall to the centreline of the branch (crossing) corridor, a branch from the
+// first leg's centreline to its end wall. Goals (radius `goal_radius_m`) sit on the centreline
+// `goal_setback_min_m` to `goal_setback_max_m` before the far end wall(s): a robot that stops 1.25
+// m apart and turns back when the end wall is within its 2 m search range passes through such a
+// region wherever its stops fall. Walls are the ceiling's height; albedos: walls 0.65-0.85 (one
+// shade per world,
 // +-0.03 per wall), floor 0.30-0.40, ceiling 0.80-0.90. Lighting is the default one, exactly as
 // the loader produces it, so a world round-trips through world_to_yaml / parse_world. All
 // lengths are whole millimetres (derived points whole tenths of a millimetre).

@@ -1,5 +1,6 @@
 #include "sim/world_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -320,6 +321,13 @@ World parse_root(const YamlField& root) {
                    "max_stops"});
   World world;
   world.name = root["name"].as_string();
+  // A name is shown in tables and lines (and becomes a file name only through safe_file_name):
+  // one line of printable text.
+  const bool printable = std::all_of(world.name.begin(), world.name.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  });
+  root["name"].require(!world.name.empty() && world.name.size() <= 200 && printable,
+                       "must be one line of printable text, 1 to 200 characters");
   world.source = root.file();
   parse_surfaces(root, world);
   WorldExtent extent;

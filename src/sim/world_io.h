@@ -9,8 +9,8 @@
 namespace omninav::sim {
 
 // Loads a world by built-in name ("corridor_20m", "corner") or by file path. The format is a
-// public contract (README.md, "World file"): unknown keys, missing keys and impossible values are
-// InputErrors "file:line: field: problem".
+// public contract (docs/reference/world-format.md): unknown keys, missing keys and impossible
+// values are InputErrors "file:line: field: problem".
 World load_world(const std::string& name_or_path);
 World parse_world(const std::string& yaml_text, const std::string& display_name);
 

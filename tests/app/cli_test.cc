@@ -247,7 +247,7 @@ TEST_F(CliTest, MethodIsNamedAndBadNamesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "eval"));
 }
 
-// --method seeds takes the seeds' motion (8point) unless --motion says otherwise; run.json records
+// --method seeds takes the papers' motion (8point) unless --motion says otherwise; run.json records
 // both (one stop each).
 TEST_F(CliTest, SeedsMethodTakesTheSeedsMotionUnlessGivenOne) {
   const auto options_of = [&](std::vector<std::string> extra) {
@@ -271,6 +271,57 @@ TEST_F(CliTest, SeedsMethodTakesTheSeedsMotionUnlessGivenOne) {
   EXPECT_EQ(full["method"], "full");
   EXPECT_EQ(full["pipeline"]["motion"]["solver"], "auto");
   EXPECT_EQ(full["early_stop"], true);
+}
+
+// Reliability cases D10 and D11: a world's name became a path (../../escaped wrote outside
+// --out) and broke eval.csv's rows. The run's folder is named through safe_file_name; the CSV
+// quotes the name; nothing is written outside --out.
+TEST_F(CliTest, EvalKeepsAWorldsNameInsideItsOutput) {
+  const Result shown = run({"worlds", "show", "corridor_20m"});
+  ASSERT_EQ(shown.status, 0) << shown.err;
+  std::string world = shown.out;
+  const size_t name = world.find("\nname: corridor_20m\n");
+  ASSERT_NE(name, std::string::npos);
+  world.replace(name, std::string("\nname: corridor_20m\n").size(),
+                "\nname: \"../../escaped, with \\\"quotes\\\"\"\n");
+  const size_t stops = world.find("\nmax_stops: ");
+  ASSERT_NE(stops, std::string::npos);
+  world.replace(stops, world.find('\n', stops + 1) - stops, "\nmax_stops: 1");
+  const fs::path out = dir_ / "deep" / "out";
+  const std::string tiny = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/hostile/tiny.yaml";
+  const Result r = run({"eval", "--worlds", write("w.yaml", world), "--seeds", "1", "--calib", tiny,
+                        "--out", out.string()});
+  ASSERT_NE(r.status, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "escaped, with \"quotes\""));
+  EXPECT_FALSE(fs::exists(dir_ / "deep" / "escaped, with \"quotes\""));
+  int runs = 0;
+  for (const auto& e : fs::directory_iterator(out / "runs")) {
+    ++runs;
+    EXPECT_TRUE(fs::exists(e.path() / "run.json")) << e.path();
+  }
+  EXPECT_EQ(runs, 1);
+  std::ifstream csv(out / "eval.csv");
+  std::string header, row, extra;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_FALSE(std::getline(csv, extra));
+  EXPECT_EQ(row.rfind("\"../../escaped, with \"\"quotes\"\"\",", 0), 0u) << row;
+}
+
+// Flags out of range are refused at the entry (issue 35): a goal off the world's floor plan or
+// of a radius larger than any world, a mount height of 1e308 or nan.
+TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
+  const std::string out = (dir_ / "run").string();
+  expect_one_line_error(run({"run", "--goal", "-1e308,0", "--out", out}), "--goal");
+  expect_one_line_error(run({"run", "--goal", "0,20,1e308", "--out", out}), "--goal");
+  expect_one_line_error(run({"run", "--goal", "100000,100000", "--out", out}), "--goal");
+  EXPECT_FALSE(fs::exists(out));
+  const std::string png = (dir_ / "o.png").string();
+  expect_one_line_error(run({"inspect", "--image", png, "--out", png, "--mount-height", "1e308"}),
+                        "--mount-height");
+  expect_one_line_error(run({"inspect", "--image", png, "--out", png, "--mount-height", "nan"}),
+                        "--mount-height");
+  EXPECT_FALSE(fs::exists(png));
 }
 
 // Bad input exits 2, a programming error inside the library 3 (not a user's mistake), each with

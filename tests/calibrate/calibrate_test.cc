@@ -262,8 +262,8 @@ TEST(CalibrateRealData, OcamcalibVmr) {
   check_real_set("ocamcalib-vmr", BoardSpec{6, 7, 0.03}, 10);
 }
 
-// The README's 6x7 is a part of the board: findChessboardCornersSB finds any 6x7 patch of it (in
-// two images only); the whole board is 7x11.
+// The realdata README's 6x7 is a part of the board: findChessboardCornersSB finds any 6x7 patch of
+// it (in two images only); the whole board is 7x11.
 TEST(CalibrateRealData, OcamcalibMiniOmni) {
   check_real_set("ocamcalib-miniomni", BoardSpec{7, 11, 0.03}, 13);
 }

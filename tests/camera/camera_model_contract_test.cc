@@ -68,8 +68,8 @@ double first_turn(const std::function<double(double)>& slope, double limit, doub
 // The cases
 // ================================================================================================
 
-// Seed Eq. (1-2): the domain ends at the asymptote, ideal radius a f / b (elevation atan(b / a)),
-// or nearer where the radial distortion turns over.
+// the papers' Eq. (1-2): the domain ends at the asymptote, ideal radius a f / b (elevation atan(b /
+// a)), or nearer where the radial distortion turns over.
 ContractCase<HyperboloidModel> hyperboloid_case(const std::string& name, const HyperboloidModel& m,
                                                 int width_px, int height_px,
                                                 int min_outside_px = 0) {

@@ -314,6 +314,20 @@ TEST_F(ForeignCalibrationTest, RealOpencvDataFileWithoutCalibration) {
 // OCamCalib
 // ------------------------------------------------------------------------------------------------
 
+// Reliability case D02: a polynomial of 5000 coefficients hung `camera info`; the toolbox writes
+// some 5 (ss) and 10-20 (invpol). Refused at once, naming the polynomial.
+TEST_F(ForeignCalibrationTest, OcamPolynomialsAreBounded) {
+  std::string text = read_file(ocam_sample_path());
+  const std::string ss = "5 -2.063866e+02 0.000000e+00 2.165610e-03 -4.495456e-06 1.810639e-08 ";
+  ASSERT_NE(text.find(ss), std::string::npos);
+  std::string long_ss = "5000 -2.063866e+02";
+  for (int k = 1; k < 5000; ++k) long_ss += " 0";
+  text.replace(text.find(ss), ss.size(), long_ss);
+  const std::string msg = error_of_file(write("long_ss.txt", text));
+  EXPECT_NE(msg.find("ss"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("32"), std::string::npos) << msg;
+}
+
 TEST_F(ForeignCalibrationTest, OcamFileLoadsDirectlyAndThroughYaml) {
   const std::string text = read_file(ocam_sample_path());
   EXPECT_EQ(detect_calibration_kind(text), CalibrationKind::kOcamResults);

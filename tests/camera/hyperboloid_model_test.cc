@@ -57,7 +57,7 @@ double mirror_implicit(const HyperboloidModel& cam, const Eigen::Vector3d& p) {
 }
 
 // Where the lens's line of sight through an (ideal) pixel meets the mirror's upper sheet, found by
-// bisection on the mirror equation alone: no use of seed Eq. (2).
+// bisection on the mirror equation alone: no use of the papers' Eq. (2).
 Eigen::Vector3d mirror_point_by_bisection(const HyperboloidModel& cam, const Eigen::Vector2d& uv) {
   const double c = cam.c_m();
   const Eigen::Vector3d lens(0.0, 0.0, -2.0 * c);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 namespace omninav {
 namespace {
 
@@ -24,6 +27,31 @@ TEST(ParseNumbers, RejectsWrongCountAndGarbage) {
   EXPECT_FALSE(parse_numbers("1;2", 2).has_value());
   EXPECT_FALSE(parse_numbers("nan,1", 2).has_value());
   EXPECT_FALSE(parse_numbers("", 1).has_value());
+}
+
+// Reliability case D11: a world's name with a newline, a comma or a quote broke eval.csv's rows.
+TEST(CsvField, QuotesWhatWouldBreakARow) {
+  EXPECT_EQ(csv_field("gen_0001_S"), "gen_0001_S");
+  EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_field(""), "");
+}
+
+// Reliability case D10: a world named ../../escaped or /abs/path made eval write outside --out.
+TEST(SafeFileName, NeverLeavesTheFolder) {
+  EXPECT_EQ(safe_file_name("gen_0001_S.yaml"), "gen_0001_S.yaml");
+  EXPECT_EQ(safe_file_name("../../escaped"), "___.._escaped");
+  EXPECT_EQ(safe_file_name("/tmp/abs"), "_tmp_abs");
+  EXPECT_EQ(safe_file_name(".."), "__");
+  EXPECT_EQ(safe_file_name(".hidden"), "_hidden");
+  EXPECT_EQ(safe_file_name(""), "_");
+  EXPECT_EQ(safe_file_name(std::string("a\0b c", 5)), "a_b_c");
+  for (const std::string name : {"../../escaped", "/tmp/abs", "..", "a/b/../../.."}) {
+    const std::filesystem::path p = std::filesystem::path("out") / safe_file_name(name);
+    EXPECT_EQ(p.parent_path(), "out") << name;
+    EXPECT_NE(p.filename().string().front(), '.') << name;
+  }
 }
 
 }  // namespace

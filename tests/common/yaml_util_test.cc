@@ -177,5 +177,43 @@ TEST(OutputBatch, AllOrNothing) {
   fs::remove_all(dir);
 }
 
+// An alias is refused before any node is built: nine nested levels of ten aliases (the
+// "billion laughs", reliability case D01) hung every walk over the tree.
+TEST(YamlUtil, AliasesAreRefusedAtOnce) {
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    laughs += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int k = 0; k < 10; ++k) laughs += (k ? ", " : "") + prev;
+    laughs += "]\n";
+  }
+  std::string what;
+  try {
+    load_yaml_string(laughs, "laughs.yaml");
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  EXPECT_EQ(what, "laughs.yaml:2: YAML aliases (*name) are not accepted: write the value out");
+  // An anchor alone is harmless.
+  EXPECT_NO_THROW(load_yaml_string("a: &x 1\nb: 2\n", "anchor.yaml"));
+}
+
+// A second document (reliability case D22: it held max_stops: -5) is refused, not ignored; so is
+// a NUL in a double-quoted value (D11), which would cut every message and file name made of it.
+TEST(YamlUtil, SecondDocumentsAndNulsAreRefused) {
+  const auto error_of = [](const std::string& text) {
+    try {
+      load_yaml_string(text, "d.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("a: 1\n---\nmax_stops: -5\n"),
+            "d.yaml:2: a second YAML document (---) is not accepted");
+  EXPECT_EQ(error_of("a: 1\nname: \"x\\0y\"\n"), "d.yaml:2: a NUL character in a value");
+  EXPECT_EQ(error_of("a: 1\n"), "");
+}
+
 }  // namespace
 }  // namespace omninav

@@ -327,7 +327,7 @@ int main(int argc, char** argv) {
     g_case = i;
     Mutator mutator(seed * 1000003u + static_cast<uint64_t>(i), numbers_only);
     const std::string& base = seeds[static_cast<size_t>(i) % seeds.size()];
-    // Case 0 of each seed is the seed itself: the seeds must parse.
+    // Case 0 of each seed is the seed itself: the papers must parse.
     const bool pristine = i < static_cast<int>(seeds.size());
     const std::string input = pristine ? base : mutator.mutate(base);
     const fs::path file = dir / ("case" + target.extension);

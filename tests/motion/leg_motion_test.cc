@@ -350,7 +350,7 @@ TEST(LegMotionGate, NearlyBlankLegIsRefusedOrRight) {
   expect_refused(
       estimate_leg_motion(keep_wedge(leg, 20.0), leg.calib.camera, leg.distance_m, options),
       "20 deg wedge");
-  // A 40 deg wedge (the seeds' 8-point alone refused it): with the planar solver and the floor
+  // A 40 deg wedge (the papers' 8-point alone refused it): with the planar solver and the floor
   // prior it may be estimated, then right.
   const LegMotion m =
       estimate_leg_motion(keep_wedge(leg, 40.0), leg.calib.camera, leg.distance_m, options);

@@ -71,7 +71,8 @@ TEST(HeadingDecision, EnclosedGivesNoEmptyArea) {
 
 TEST(HeadingDecision, SectorsTolerateAFewFalsePlanePoints) {
   std::vector<Eigen::Vector2d> points = corridor(0.0, 0.0);
-  points.push_back({1.5, 0.02});  // stray points spread ahead, one per sector (seed 000 Fig. 6)
+  points.push_back(
+      {1.5, 0.02});  // stray points spread ahead, one per sector ([Textureless-Nav] Fig. 6)
   points.push_back({1.4, -0.03});
   points.push_back({1.6, 0.25});
   points.push_back({1.5, 0.35});

@@ -71,7 +71,7 @@ TEST(Unvisited, PastWhereTheRobotTurnedBackIsNotNew) {
 }
 
 // Driven up the stem and down it again to its bottom (a dead end), turned round: up the stem a
-// second time leads where the robot has been, and so does every area there: the seeds' rule
+// second time leads where the robot has been, and so does every area there: the papers' rule
 // stands.
 TEST(Unvisited, WhereEverythingWasSeenNothingIsNew) {
   const UnvisitedOptions o;
@@ -83,7 +83,7 @@ TEST(Unvisited, WhereEverythingWasSeenNothingIsNew) {
   EXPECT_FALSE(closest_new_area(areas, Visited{track, {}}, pose, far, o).has_value());
 }
 
-// Turned back at the stem's end (heading down it): the seeds' rule takes the area straight ahead,
+// Turned back at the stem's end (heading down it): the papers' rule takes the area straight ahead,
 // back down the stem; among the areas leading somewhere new, the one closest to the heading is
 // the branch to the left (+x), not the one farther round.
 TEST(Unvisited, TheClosestNewAreaWins) {

@@ -71,8 +71,8 @@ TEST(Planes, CorridorLegs) {
 TEST(Planes, CornerLegs) {
   // The first leg, an oblique leg toward the turn, and a leg in the second branch. (A leg that
   // ends at the junction facing the end wall is not here: that wall lies at the direction of
-  // travel, where no parallax measures it; README "Planes and the heading decision" gives its
-  // figures.)
+  // travel, where no parallax measures it; docs/experiments/2026-12-14-planes-and-decision.md gives
+  // its figures.)
   for (const auto& [x, y, heading, drift] :
        {std::array{0.0, 1.5, 90.0, 0.3}, {-0.2, 2.0, 60.0, 0.3}, {1.5, 6.0, 0.0, -0.4}}) {
     testing::LegSpec spec = testing::corridor_leg(x, y, heading, drift);

@@ -70,8 +70,8 @@ TEST(SimRun, Corridor20mReachesTheGoal) {
   EXPECT_GT(with_sectors, 0);
 }
 
-// The L-shaped corner of seed 000 Fig. 14: the robot must find the turn (the branch to the right)
-// and pass the closed doors beside the way without turning into them.
+// The L-shaped corner of [Textureless-Nav] Fig. 14: the robot must find the turn (the branch to the
+// right) and pass the closed doors beside the way without turning into them.
 TEST(SimRun, CornerTurnsIntoTheBranchAndReachesTheGoal) {
   const sim::World world = sim::load_world("corner");
   const RunResult run = run_seed_1(world);
@@ -110,7 +110,7 @@ TEST(SimRun, CornerGoalWorldReachedWithSplAbove0_9) {
   EXPECT_EQ(doc["per_stop"][0]["decided_by"], "goal");
 }
 
-// The seeds' method alone (--method seeds) runs the closed loop with every extension off: no stop
+// The papers' method alone (--method seeds) runs the closed loop with every extension off: no stop
 // is decided by an extension's rule (floor boundary alone, path check, early stop), nothing looks
 // before a leg or refutes a floor triangle, and run.json says so. (Its outcome is what eval
 // measures; on this corridor it drifts toward a wall it does not see.)

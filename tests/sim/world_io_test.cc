@@ -70,6 +70,17 @@ TEST(WorldIo, BuiltinWorldsLoadWithDefaultLighting) {
   EXPECT_NEAR(hi.y() - lo.y(), 22.0, 1e-12);
 }
 
+// A world's name is one line of printable text (reliability case D11: a newline broke eval.csv).
+TEST(WorldIo, NameIsOneLineOfPrintableText) {
+  EXPECT_NE(
+      error_of(replace_once(kWorld, "name: test_world", "name: \"two\\nlines\"")).find("name"),
+      std::string::npos);
+  EXPECT_NE(error_of(replace_once(kWorld, "name: test_world", "name: \"\"")).find("name"),
+            std::string::npos);
+  EXPECT_NO_THROW(parse_world(
+      replace_once(kWorld, "name: test_world", "name: ../odd, but one line"), "w.yaml"));
+}
+
 TEST(WorldIo, YamlRoundTrip) {
   const World w = parse_world(kWorld, "w.yaml");
   const World back = parse_world(world_to_yaml(w), "back.yaml");

@@ -58,9 +58,9 @@ inline Eigen::Vector3d random_unit(std::mt19937& rng) {
   return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
 }
 
-// A file or folder of the real catadioptric images made by others (../shared/realdata, README
-// "Real images"; OMNINAV_REALDATA_DIR at configure time). They are not in the repository: a test
-// that needs them fails loudly when they are missing, it never skips.
+// A file or folder of the real catadioptric images made by others (../shared/realdata,
+// docs/reference/real-images.md "Real images"; OMNINAV_REALDATA_DIR at configure time). They are
+// not in the repository: a test that needs them fails loudly when they are missing, it never skips.
 inline std::string realdata_path(const std::string& relative) {
 #ifdef OMNINAV_REALDATA_DIR
   const std::filesystem::path path = std::filesystem::path(OMNINAV_REALDATA_DIR) / relative;

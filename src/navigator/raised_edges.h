@@ -1,0 +1,57 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "common/options.h"
+#include "edges/floor_boundary.h"
+
+namespace omninav {
+
+// What stands above the floor in the direction of travel, from the floor boundary of two images
+// a forward step apart (an extension to the papers). The floor boundary puts every edge on the
+// floor: an edge at height h seen by a camera at height H lands k = H / (H - h) times as far as
+// it stands. Driving a step s toward it, a floor edge comes s nearer, that one k s: a table top's
+// front edge 0.74 m high comes nearly four times as fast as the floor. The edges measured from
+// the leg's motion cannot see it there (no parallax along the direction of travel), and the
+// floor under the table is seen free.
+struct RaisedEdgeOptions {
+  // Off by default: on the cluttered worlds of `worlds generate --seed 9201 --clutter 2
+  // --people 1` it stops too many legs early (the floor boundary's nearest edge changes between
+  // images for more reasons than height): a first version (without max_factor) let 10 of the
+  // first 34 runs reach a goal, against 32 of the same runs without it; with max_factor and
+  // confirm_m 21 of the first 28, against 26 (docs/experiments/2026-12-24-clutter-and-people.md).
+  // Kept, tested, for the table top the navigator can still drive into.
+  bool enabled = false;
+  double max_bearing_deg = 40.0;  // bins this far either side of straight ahead
+  double max_distance_m = 6.0;    // boundary farther than this in either image: too coarse
+  // A boundary point that came at least this many times the step nearer (and at least
+  // min_approach_m) is raised: k = 1.6 is an edge 0.375 of the camera's height above the floor.
+  double min_factor = 1.6;
+  double min_approach_m = 0.1;
+  // A point that seems to come faster than this is not one edge seen twice: at the end of a
+  // raised edge the bin where the floor point would have been seen shows the floor past it.
+  double max_factor = 8.0;
+  double min_width_deg = 3.0;  // in runs of raised bins at least this wide
+  // A raised edge counts once two successive pairs of images put it at the same true place
+  // (within confirm_m): the nearest edge of one pair changes for other reasons (an occlusion's
+  // end, an edge come into view), an edge above the floor stays where it stands.
+  double confirm_m = 0.15;
+
+  void check() const;  // throws InputError naming the option
+};
+void declare_options(OptionTable& t, RaisedEdgeOptions& o);
+
+// The raised edges' true places (robot frame of `after`: the boundary point divided by its
+// factor), where `after` was taken `step_m` straight ahead of `before`.
+std::vector<Eigen::Vector2d> raised_edges(const FloorBoundary& before, const FloorBoundary& after,
+                                          double step_m, const RaisedEdgeOptions& options);
+
+// Of `now` (raised_edges' places, robot frame of the latest image), those within confirm_m of
+// one of `earlier` (the previous pair's, robot frame of an image `step_m` behind).
+std::vector<Eigen::Vector2d> confirmed_raised_edges(const std::vector<Eigen::Vector2d>& earlier,
+                                                    const std::vector<Eigen::Vector2d>& now,
+                                                    double step_m,
+                                                    const RaisedEdgeOptions& options);
+
+}  // namespace omninav
