@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text_parse.h"
 #include "common/yaml_util.h"
 
 namespace omninav {
@@ -71,14 +72,9 @@ std::optional<int> parse_integer(const std::string& text) {
   }
 }
 
+// A list's items (split_commas); "" is the empty list.
 std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> parts;
-  if (text.empty()) return parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, ',')) parts.push_back(part);
-  if (text.back() == ',') parts.emplace_back();
-  return parts;
+  return text.empty() ? std::vector<std::string>{} : split_commas(text);
 }
 
 // Sets `entry` from `text`; false when the text is not a value of its type.

@@ -20,6 +20,14 @@ TurnChoice HeadingRule::choice(double turn_rad) const {
   return c;
 }
 
+TurnChoice fixed_turn_choice(double turn_rad) {
+  TurnChoice fixed;
+  fixed.turn_rad = turn_rad;
+  fixed.rule = std::string(kFixedTurnRule);
+  fixed.looks_again = true;
+  return fixed;
+}
+
 bool heads_on(const StopView& stop, const std::optional<TurnChoice>& so_far) {
   return so_far && !so_far->looks_again &&
          std::abs(wrap_angle(so_far->turn_rad - stop.wanted_rad())) <= M_PI_2;
@@ -71,12 +79,7 @@ TurnChoice run_heading_rules(const HeadingRules& rules, const StopView& stop,
     if (choice && choice->settled) break;
     if (auto proposed = rule->propose(stop, choice)) choice = std::move(proposed);
   }
-  if (choice) return *choice;
-  TurnChoice fixed;
-  fixed.turn_rad = fixed_turn_rad;
-  fixed.rule = std::string(kFixedTurnRule);
-  fixed.looks_again = true;
-  return fixed;
+  return choice ? *choice : fixed_turn_choice(fixed_turn_rad);
 }
 
 }  // namespace omninav

@@ -94,6 +94,10 @@ class HeadingRuleRegistry {
   std::vector<std::pair<std::string, HeadingRuleFactory>> entries_;
 };
 
+// The fixed turn by `turn_rad` to look again (kFixedTurnRule): the fixed_turn rule's choice, and
+// the list's when no rule chose.
+TurnChoice fixed_turn_choice(double turn_rad);
+
 // Whether the choice so far heads where the robot wants to go (StopView::wanted_rad): a turn
 // toward something seen free, within 90 deg of that direction.
 bool heads_on(const StopView& stop, const std::optional<TurnChoice>& so_far);

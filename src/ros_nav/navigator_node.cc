@@ -2,7 +2,6 @@
 
 #include <optional>
 #include <sstream>
-#include <utility>
 #include <vector>
 
 #include "camera/calibration.h"
@@ -49,20 +48,26 @@ std::optional<std::string> param_text(XmlRpc::XmlRpcValue& v) {
   }
 }
 
+// Parameter `~key`, when set, as a setting of option `name`; InputError "expected <what>" when
+// its value is none of the forms an option takes.
+void add_param_setting(const ros::NodeHandle& nh, const std::string& key, const std::string& name,
+                       const std::string& what, std::vector<Setting>* settings) {
+  XmlRpc::XmlRpcValue v;
+  if (!nh.getParam(key, v)) return;
+  const auto text = param_text(v);
+  if (!text) throw InputError("parameter ~" + key + ": expected " + what);
+  settings->push_back({name, *text, "parameter ~" + key});
+}
+
 // Every declared navigator option (common/options.h) set as a parameter, `~name` with each '.'
 // a '/' (`~pipeline/decision/range_m`, or a nested map in a launch file's rosparam).
-std::vector<Setting> option_params(const ros::NodeHandle& nh, const OptionTable& table) {
-  std::vector<Setting> settings;
+void add_option_params(const ros::NodeHandle& nh, const OptionTable& table,
+                       std::vector<Setting>* settings) {
   for (const OptionEntry& e : table.entries()) {
     std::string key = e.name;
     for (char& c : key) c = c == '.' ? '/' : c;
-    XmlRpc::XmlRpcValue v;
-    if (!nh.getParam(key, v)) continue;
-    const auto text = param_text(v);
-    if (!text) throw InputError("parameter ~" + key + ": expected a " + e.type());
-    settings.push_back({e.name, *text, "parameter ~" + key});
+    add_param_setting(nh, key, e.name, "a " + e.type(), settings);
   }
-  return settings;
 }
 
 std::string stop_status(const StopRecord& r) {
@@ -90,17 +95,10 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
   apply_method(*parsed, &n);
   // The short names of earlier versions, before the options' own names (which win).
   std::vector<Setting> settings;
-  for (const auto& [alias, name] :
-       {std::pair<const char*, const char*>{"strategy", "pipeline.decision.strategy"},
-        {"range_m", "pipeline.decision.range_m"}}) {
-    XmlRpc::XmlRpcValue v;
-    if (!nh.getParam(alias, v)) continue;
-    const auto text = param_text(v);
-    if (!text) throw InputError(std::string("parameter ~") + alias + ": expected a value");
-    settings.push_back({name, *text, std::string("parameter ~") + alias});
-  }
+  add_param_setting(nh, "strategy", "pipeline.decision.strategy", "a value", &settings);
+  add_param_setting(nh, "range_m", "pipeline.decision.range_m", "a value", &settings);
   const OptionTable table = option_table(&n);
-  for (Setting& s : option_params(nh, table)) settings.push_back(std::move(s));
+  add_option_params(nh, table, &settings);
   apply_settings(table, settings);
   param(nh, "robot_radius_m", &o.robot.radius_m);
   RosRobotOptions& r = o.ros_robot;

@@ -16,9 +16,7 @@ class FixedTurnRule : public HeadingRule {
   std::optional<TurnChoice> propose(const StopView&,
                                     const std::optional<TurnChoice>& so_far) override {
     if (so_far) return std::nullopt;
-    TurnChoice c = choice(turn_rad_);
-    c.looks_again = true;
-    return c;
+    return fixed_turn_choice(turn_rad_);
   }
 
  private:
