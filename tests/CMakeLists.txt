@@ -58,7 +58,7 @@ omninav_add_test(canny_test SOURCES edges/canny_test.cc
 omninav_add_test(edge_steps_test SOURCES edges/edge_steps_test.cc
   DEPS omninav::edges LABELS unit_asan)
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_test.cc
-  edges/floor_boundary_test.cc
+  edges/floor_boundary_test.cc edges/floor_reflections_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)

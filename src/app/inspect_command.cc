@@ -74,6 +74,11 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   } else {
     io.out << "none";
   }
+  io.out << ", " << fb.reflection_pixels << " edge pixels taken for floor reflections";
+  if (!fb.reflection_heights_m.empty()) {
+    io.out << " of things " << std::setprecision(1) << fb.reflection_heights_m.front() << "-"
+           << fb.reflection_heights_m.back() << " m high";
+  }
   io.out << " (mount height " << std::setprecision(2) << calib.mount.height_m << " m); wrote "
          << args.out << "\n";
 }

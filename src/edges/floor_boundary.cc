@@ -24,6 +24,7 @@ void declare_options(OptionTable& t, FloorBoundaryOptions& o) {
   t.add("min_edge_pixels", &o.min_edge_pixels,
         "edge chains (8-connected) of fewer pixels are not floor evidence (reference scale)",
         Bounds::at_least(1));
+  t.nest("reflections", &o.reflections);
 }
 
 void FloorBoundaryOptions::check() const {
@@ -35,12 +36,16 @@ void FloorBoundaryOptions::check() const {
   if (!(canny_high >= canny_low)) {
     throw_input_error("floor boundary options", 0, "canny_high", "must be >= canny_low >= 0");
   }
+  reflections.check();
 }
 
 FloorBoundaryOptions FloorBoundaryOptions::at_scale(double s) const {
   FloorBoundaryOptions o = *this;
   o.mask_margin_px = scale_px(mask_margin_px, s);
   o.min_edge_pixels = static_cast<int>(std::lround(scale_px(min_edge_pixels, s)));
+  o.reflections.min_votes = static_cast<int>(std::lround(scale_px(reflections.min_votes, s)));
+  o.reflections.min_chain_pixels =
+      static_cast<int>(std::lround(scale_px(reflections.min_chain_pixels, s)));
   return o;
 }
 
@@ -111,12 +116,19 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
   const Rigid3d robot_from_cam = calib.mount.robot_from_cam();
   const cv::Mat valid = camera.valid_mask(options.mask_margin_px);
   const double min_depression_rad = options.min_depression_deg * M_PI / 180.0;
+  FloorReflections reflections =
+      find_floor_reflections(image, edges, valid, calib, min_depression_rad, options.reflections);
+  out.reflection_pixels = reflections.pixels;
+  out.reflection_heights_m = std::move(reflections.heights_m);
+  out.reflection_mask = reflections.mask;
+  const cv::Mat& reflected = reflections.mask;
   std::vector<Eigen::Vector2d> nearest(bins);
   for (int row = 0; row < edges.rows; ++row) {
     const unsigned char* e = edges.ptr<unsigned char>(row);
     const unsigned char* ok = valid.ptr<unsigned char>(row);
     for (int col = 0; col < edges.cols; ++col) {
       if (!e[col] || !ok[col]) continue;
+      if (!reflected.empty() && reflected.at<unsigned char>(row, col)) continue;
       const Eigen::Vector2d px(col, row);
       const auto ray = camera.unproject(px);
       if (!ray) continue;

@@ -7,6 +7,7 @@
 
 #include "camera/calibration.h"
 #include "common/options.h"
+#include "edges/floor_reflections.h"
 
 namespace omninav {
 
@@ -28,6 +29,10 @@ struct FloorBoundaryOptions {
   // specks are noise, compression blotches or floor texture (with noise of 3 grey levels and
   // JPEG at quality 75 their chains reach 25 px: at 20, 27 of 308 floor bins were seen too near).
   int min_edge_pixels = 30;
+  // Edges explained as the floor's mirror images (edges/floor_reflections.h) are not floor
+  // evidence: a polished floor's reflections of the lamps and the ceiling's edges lie nearer
+  // than the wall's foot.
+  ReflectionOptions reflections;
 
   void check() const;                                       // throws InputError naming the option
   FloorBoundaryOptions at_scale(double pixel_scale) const;  // the margin scaled (pixel_scale.h)
@@ -43,6 +48,11 @@ struct FloorBoundary {
   // spots).
   std::vector<double> distance_m;
   std::vector<Eigen::Vector2d> points;  // the seen boundary points, robot frame, metres
+  // The edges taken for the floor's reflections and left out (FloorBoundaryOptions::reflections):
+  // their pixels, and the heights of what they mirror.
+  int reflection_pixels = 0;
+  std::vector<double> reflection_heights_m;
+  cv::Mat reflection_mask;  // CV_8UC1, 255 = left out; empty when none
   double ms = 0.0;
 
   int unseen_bins() const;

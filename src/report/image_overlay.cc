@@ -67,11 +67,12 @@ void OverlayOptions::check() const {
 
 namespace {
 
-const cv::Scalar kEdgeBgr(255, 255, 0);    // cyan
-const cv::Scalar kBoundaryBgr(0, 0, 255);  // red
-const cv::Scalar kRobotBgr(0, 160, 0);     // green
-constexpr double kInvalidShade = 0.3;      // the invalid region's brightness, relative
-constexpr double kEdgeAlpha = 0.6;         // the edges' opacity
+const cv::Scalar kEdgeBgr(255, 255, 0);        // cyan
+const cv::Scalar kBoundaryBgr(0, 0, 255);      // red
+const cv::Scalar kRobotBgr(0, 160, 0);         // green
+const cv::Scalar kReflectionBgr(255, 0, 255);  // magenta
+constexpr double kInvalidShade = 0.3;          // the invalid region's brightness, relative
+constexpr double kEdgeAlpha = 0.6;             // the edges' opacity
 
 double auto_range_m(const FloorBoundary& boundary) {
   std::vector<double> seen;
@@ -137,6 +138,10 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
   cv::resize(stage.valid, small_valid, image_size, 0, 0, interpolation);
   // An output pixel shows an edge when any input pixel under it is one (area averaging > 0).
   cv::resize(stage.edges, small_edges, image_size, 0, 0, interpolation);
+  cv::Mat small_reflections;  // the edges taken for the floor's reflections
+  const cv::Mat& reflections = stage.floor_boundary.reflection_mask;
+  if (!reflections.empty() && reflections.size() == gray.size())
+    cv::resize(reflections, small_reflections, image_size, 0, 0, interpolation);
 
   cv::Mat canvas(image_size.height, image_size.width + column, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::Mat left = canvas(cv::Rect(0, 0, image_size.width, image_size.height));
@@ -144,15 +149,19 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
     const unsigned char* g = small_gray.ptr<unsigned char>(row);
     const unsigned char* ok = small_valid.ptr<unsigned char>(row);
     const unsigned char* e = small_edges.ptr<unsigned char>(row);
+    const unsigned char* m =
+        small_reflections.empty() ? nullptr : small_reflections.ptr<unsigned char>(row);
     cv::Vec3b* out = left.ptr<cv::Vec3b>(row);
     for (int col = 0; col < image_size.width; ++col) {
       const unsigned char v =
           ok[col] >= 128 ? g[col] : static_cast<unsigned char>(kInvalidShade * g[col]);
       out[col] = cv::Vec3b(v, v, v);
-      if (e[col] > 0) {  // half cyan, half the image: the edges stay readable where they are dense
+      // Half cyan (magenta: a reflection), half the image: the edges stay readable where dense.
+      const bool reflection = m && m[col] > 0;
+      if (e[col] > 0 || reflection) {
+        const cv::Scalar& colour = reflection ? kReflectionBgr : kEdgeBgr;
         for (int c = 0; c < 3; ++c) {
-          out[col][c] =
-              static_cast<unsigned char>(kEdgeAlpha * kEdgeBgr[c] + (1.0 - kEdgeAlpha) * v);
+          out[col][c] = static_cast<unsigned char>(kEdgeAlpha * colour[c] + (1.0 - kEdgeAlpha) * v);
         }
       }
     }
@@ -191,6 +200,9 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
   put_text(canvas, edges.str() + " (cyan)", {x, y += line}, text_scale, cv::Scalar(160, 120, 0));
   put_text(canvas, seen.str() + " (red)", {x, y += line}, text_scale, cv::Scalar(0, 0, 200));
   put_text(canvas, median.str(), {x, y += line}, text_scale, cv::Scalar(0, 0, 200));
+  std::ostringstream mirrored;
+  mirrored << "reflections: " << fb.reflection_pixels << " px (magenta)";
+  put_text(canvas, mirrored.str(), {x, y += line}, text_scale, cv::Scalar(160, 0, 160));
   put_text(canvas, "dark: outside the valid region", {x, y += line}, text_scale,
            cv::Scalar(60, 60, 60));
   return canvas;

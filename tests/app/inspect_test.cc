@@ -35,16 +35,18 @@ Result run(std::vector<std::string> args) {
   return {status, out.str(), err.str()};
 }
 
-// The numbers of the summary line: edge pixels, seen bins, bins, median distance (m).
+// The numbers of the summary line: edge pixels, seen bins, bins, median distance (m), edge pixels
+// taken for floor reflections.
 struct Summary {
-  int edges = -1, seen = -1, bins = -1;
+  int edges = -1, seen = -1, bins = -1, reflections = -1;
   double median_m = -1.0;
 };
 
 Summary parse_summary(const std::string& out) {
   static const std::regex re(
       R"(^inspect: (\d+) edge pixels in the valid region \(\d+ px\), floor boundary seen in )"
-      R"((\d+)/(\d+) bins, median distance ([0-9.]+) m \(mount height [0-9.]+ m\); wrote .+\n$)");
+      R"((\d+)/(\d+) bins, median distance ([0-9.]+) m, (\d+) edge pixels taken for floor )"
+      R"(reflections( of things [0-9.]+-[0-9.]+ m high)? \(mount height [0-9.]+ m\); wrote .+\n$)");
   std::smatch m;
   Summary s;
   if (!std::regex_match(out, m, re)) {
@@ -55,6 +57,7 @@ Summary parse_summary(const std::string& out) {
   s.seen = std::stoi(m[2]);
   s.bins = std::stoi(m[3]);
   s.median_m = std::stod(m[4]);
+  s.reflections = std::stoi(m[5]);
   return s;
 }
 
@@ -107,6 +110,7 @@ TEST_F(InspectTest, DrawsARenderedImageAndSummarisesIt) {
   // Side walls 0.9 m away, the end wall 3 m behind, the far end beyond 18 m ahead.
   EXPECT_GT(s.median_m, 0.9);
   EXPECT_LT(s.median_m, 2.0);
+  EXPECT_EQ(s.reflections, 0);  // a matte floor
   const cv::Mat drawing = cv::imread(out, cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(drawing.empty());
   EXPECT_EQ(drawing.type(), CV_8UC3);
@@ -257,6 +261,8 @@ TEST_F(RealHypercatTest, CommandWritesTheOverlay) {
   EXPECT_EQ(s.bins, 360);
   EXPECT_GT(s.median_m, 0.5);  // the white wall's foot is about 3 m away at the assumed 1 m height
   EXPECT_LT(s.median_m, 5.0);
+  // The floor is polished: the mirror images of edges standing on the walls' feet are found.
+  EXPECT_GT(s.reflections, 100);
   const cv::Mat drawing = cv::imread(out, cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(drawing.empty());
   EXPECT_LE(drawing.cols, 900);
