@@ -21,6 +21,7 @@ struct InspectArgs {
   std::string out;
   std::optional<double> mount_height;  // unset: the calibration's
   int max_width = 0;
+  SettingsFlags settings;  // of the pipeline's options (pipeline.*, as run names them)
 };
 
 // The image as `process` reads it (pipeline/leg_io.cc: 8-bit grey), checked against the camera.
@@ -58,7 +59,13 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   if (args.mount_height) calib.mount.height_m = *args.mount_height;
   const cv::Mat image = load_image(args.image, calib.camera);
 
-  const report::ImageStage stage = report::run_image_stage(image, calib, PipelineOptions{});
+  PipelineOptions options;
+  {
+    OptionTable table;
+    table.nest("pipeline", &options);
+    apply_settings(table, args.settings.settings());
+  }
+  const report::ImageStage stage = report::run_image_stage(image, calib, options);
   const cv::Mat drawing = report::draw_image_overlay(image, stage, overlay);
   write_file_atomically(args.out, [&](const std::filesystem::path& tmp) {
     return cv::imwrite(tmp.string(), drawing, {cv::IMWRITE_PNG_COMPRESSION, 9});
@@ -103,6 +110,7 @@ void add_inspect_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--max-width", args->max_width,
                   "Scale the overlay down to at most this many pixels wide (0: full size)")
       ->capture_default_str();
+  add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() { run_inspect(*args, io); });
 }
 

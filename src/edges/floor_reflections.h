@@ -26,8 +26,12 @@ namespace omninav {
 // (a wall's foot touching its own reflection stays). Only sources above the camera are looked for:
 // what is lower (a box's top) is seen below the horizon itself, and its reflection, nearer than its
 // foot, stays an obstacle.
+//
+// Off by default: on matte floors a chain can be explained by chance (in a cluttered world of
+// seed 7778 a bin's round outline was, at 1.7 m, and left out); the parallax of the leg is to
+// confirm it first (issue 32).
 struct ReflectionOptions {
-  bool enabled = true;
+  bool enabled = false;
   // The heights H looked for: from min_height_above_camera_m above the camera to max_height_m
   // above the floor, in steps of height_step_m.
   double min_height_above_camera_m = 0.2;

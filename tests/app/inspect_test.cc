@@ -101,7 +101,8 @@ class InspectTest : public ::testing::Test {
 TEST_F(InspectTest, DrawsARenderedImageAndSummarisesIt) {
   const std::string image = render_corridor();
   const std::string out = path("overlay.png");
-  const Result r = run({"inspect", "--image", image, "--out", out});
+  const Result r = run({"inspect", "--image", image, "--out", out, "--set",
+                        "pipeline.floor_boundary.reflections.enabled=true"});
   ASSERT_EQ(r.status, 0) << r.err;
   const Summary s = parse_summary(r.out);
   EXPECT_GT(s.edges, 1000);
@@ -253,8 +254,9 @@ TEST_F(RealHypercatTest, ValidRegionIsTheMaskRingAndEdgesStayInIt) {
 
 TEST_F(RealHypercatTest, CommandWritesTheOverlay) {
   const std::string out = path("hypercat_02.png");
-  const Result r = run(
-      {"inspect", "--image", image_, "--calib", calib_file_, "--out", out, "--max-width", "900"});
+  const Result r =
+      run({"inspect", "--image", image_, "--calib", calib_file_, "--out", out, "--max-width", "900",
+           "--set", "pipeline.floor_boundary.reflections.enabled=true"});
   ASSERT_EQ(r.status, 0) << r.err;
   const Summary s = parse_summary(r.out);
   EXPECT_GE(s.seen, 340);

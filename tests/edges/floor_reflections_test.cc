@@ -55,6 +55,12 @@ FloorBoundaryOptions without_reflection_test() {
   return o;
 }
 
+FloorBoundaryOptions with_reflection_test() {  // off by default (floor_reflections.h)
+  FloorBoundaryOptions o;
+  o.reflections.enabled = true;
+  return o;
+}
+
 // The failure built on purpose: on a glossy floor the ceiling's edges along the corridor are
 // mirrored 0.25 m either side of the robot's way, and without the test they are taken for the
 // floor's end. With it, they are found as the mirror images of something at the ceiling's height
@@ -66,7 +72,7 @@ TEST(FloorReflections, GlossyCorridorCeilingEdgesLeftOut) {
   const Pose2 pose = corridor_pose();
   const cv::Mat image = renderer.render(pose, 3);
   const FloorBoundary before = detect_floor_boundary(image, calib, without_reflection_test());
-  const FloorBoundary after = detect_floor_boundary(image, calib);
+  const FloorBoundary after = detect_floor_boundary(image, calib, with_reflection_test());
   const Counts b = count_bins(before, world, pose), a = count_bins(after, world, pose);
   std::cout << "too near: " << b.too_near << " of " << b.checked << " bins without the test, "
             << a.too_near << " of " << a.checked << " with it; " << after.reflection_pixels
@@ -84,7 +90,7 @@ TEST(FloorReflections, MatteCorridorFindsNone) {
   const sim::World world = sim::load_world("corridor_20m");
   const sim::Renderer renderer(world, calib);
   const cv::Mat image = renderer.render(corridor_pose(), 3);
-  const FloorBoundary with = detect_floor_boundary(image, calib);
+  const FloorBoundary with = detect_floor_boundary(image, calib, with_reflection_test());
   const FloorBoundary without = detect_floor_boundary(image, calib, without_reflection_test());
   EXPECT_EQ(with.reflection_pixels, 0);
   EXPECT_TRUE(with.reflection_heights_m.empty());
@@ -104,7 +110,8 @@ TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
   world.boxes.push_back(box);
   const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
   const Pose2 pose = corridor_pose();
-  const FloorBoundary fb = detect_floor_boundary(renderer.render(pose, 3), calib);
+  const FloorBoundary fb =
+      detect_floor_boundary(renderer.render(pose, 3), calib, with_reflection_test());
   int ahead = 0, stopped = 0;
   for (size_t i = 0; i < fb.distance_m.size(); ++i) {
     const double az = fb.bin_centre_rad(static_cast<int>(i));
