@@ -81,7 +81,7 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   } else {
     io.out << "none";
   }
-  io.out << ", " << fb.reflection_pixels << " edge pixels taken for floor reflections";
+  io.out << ", " << fb.mirror_pixels << " edge pixels mirror images";
   if (!fb.reflection_heights_m.empty()) {
     io.out << " of things " << std::setprecision(1) << fb.reflection_heights_m.front() << "-"
            << fb.reflection_heights_m.back() << " m high";

@@ -7,6 +7,7 @@
 
 #include "camera/calibration.h"
 #include "common/options.h"
+#include "edges/floor_parallax.h"
 #include "edges/floor_reflections.h"
 
 namespace omninav {
@@ -33,6 +34,17 @@ struct FloorBoundaryOptions {
   // evidence: a polished floor's reflections of the lamps and the ceiling's edges lie nearer
   // than the wall's foot.
   ReflectionOptions reflections;
+  // With an earlier image (FloorLook::earlier), edges that move between the two as points below
+  // the floor do are not floor evidence either (edges/floor_parallax.h), and edges on the floor
+  // or above it are, whatever the mirror test said.
+  ParallaxOptions parallax;
+  // Remembered reflections (FloorLook::reflections) match an edge whose floor point is this near
+  // (metres, plus `remembered_fraction` of its distance: the turn's odometry error).
+  // At most this many edges are left out per bin (the walk outward along it, each edge tested,
+  // stops there: the next is the boundary).
+  int max_left_out_per_bin = 64;
+  double remembered_tolerance_m = 0.03;
+  double remembered_fraction = 0.03;
 
   void check() const;                                       // throws InputError naming the option
   FloorBoundaryOptions at_scale(double pixel_scale) const;  // the margin scaled (pixel_scale.h)
@@ -48,11 +60,21 @@ struct FloorBoundary {
   // spots).
   std::vector<double> distance_m;
   std::vector<Eigen::Vector2d> points;  // the seen boundary points, robot frame, metres
-  // The edges taken for the floor's reflections and left out (FloorBoundaryOptions::reflections):
-  // their pixels, and the heights of what they mirror.
-  int reflection_pixels = 0;
+  // The mirror test (FloorBoundaryOptions::reflections): the edge pixels it explains as mirror
+  // images and the heights of what they mirror. One image alone cannot refute a chance
+  // explanation (floor_reflections.h): they are left out only with an earlier image that does
+  // not put them on the floor or above (FloorLook::earlier).
+  int mirror_pixels = 0;
   std::vector<double> reflection_heights_m;
-  cv::Mat reflection_mask;  // CV_8UC1, 255 = left out; empty when none
+  // The edges left out as reflections: their count, and those with the mirror images (255).
+  int reflection_pixels = 0;
+  cv::Mat reflection_mask;  // CV_8UC1; empty when none
+  // The floor points (robot frame) of the edges left out that were looked at (the walk along a
+  // bin stops at its boundary): what a look after a turn in place remembers (FloorLook).
+  std::vector<Eigen::Vector2d> reflection_points;
+  int parallax_below = 0;  // edges looked at that the earlier images put below the floor
+  int parallax_floor_bins =
+      0;  // bins whose nearest edge they put on the floor (the motion's check)
   double ms = 0.0;
 
   int unseen_bins() const;
@@ -69,7 +91,20 @@ struct FloorBoundary {
   std::vector<double> seen_distance_m(double unseen_m) const;
 };
 
+// What the floor boundary may use besides the image: earlier images with the motion since
+// (parallax), and the floor points of reflections found before (robot frame now: a look after a
+// turn in place sees the same reflections on the same rays).
+struct FloorLook {
+  const std::vector<EarlierView>* earlier = nullptr;  // empty or null: none
+  const std::vector<Eigen::Vector2d>* reflections = nullptr;
+};
+
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,
-                                    const FloorBoundaryOptions& options = {});
+                                    const FloorBoundaryOptions& options = {},
+                                    const FloorLook& look = {});
+// The edge map the floor boundary looks at (Canny, short chains removed), for an image of the
+// calibration's size; `options` at the camera's scale (FloorBoundaryOptions::at_scale).
+cv::Mat floor_edge_map(const cv::Mat& image, const Calibration& calib,
+                       const FloorBoundaryOptions& scaled_options);
 
 }  // namespace omninav

@@ -31,7 +31,7 @@ namespace omninav {
 // seed 7778 a bin's round outline was, at 1.7 m, and left out); the parallax of the leg is to
 // confirm it first (issue 32).
 struct ReflectionOptions {
-  bool enabled = false;
+  bool enabled = true;
   // The heights H looked for: from min_height_above_camera_m above the camera to max_height_m
   // above the floor, in steps of height_step_m.
   double min_height_above_camera_m = 0.2;

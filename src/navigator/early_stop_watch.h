@@ -37,6 +37,9 @@ class EarlyStopWatch {
   const PipelineOptions& pipeline_;
   RaisedEdgeOptions raised_options_;
   double half_width_m_, radius_m_;
+  // The leg's images so far and the odometry since its first (the parallax's earlier images).
+  std::vector<cv::Mat> images_;
+  std::vector<double> odometry_m_;
   FloorBoundary previous_;                        // the last image's floor boundary
   std::vector<Eigen::Vector2d> previous_raised_;  // ... and the raised edges it showed
   std::vector<Eigen::Vector2d> stopped_by_;

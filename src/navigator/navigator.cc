@@ -41,6 +41,10 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
   t.nest("local_path_options", &o.local_path_options);
   t.add("look_steps_aside", &o.look_steps_aside,
         "the look before a blocked leg steps aside by a local path first");
+  t.add("cautious_leg", &o.cautious_leg,
+        "a blocked look on a mirroring floor drives a cautious leg up to what blocks it");
+  t.add("cautious_leg_min_m", &o.cautious_leg_min_m, "the shortest cautious leg (m)",
+        Bounds::greater(0.0));
   t.add("keep_way_on", &o.keep_way_on, "exploring, the rules turn toward the way on");
   t.add("way_on_retry_m", &o.way_on_retry_m,
         "a second turn away from the way on within this of the first takes it",
@@ -125,6 +129,8 @@ const StopRecord& Navigator::step(Robot& robot) {
   pose_ = rec.end_estimate;
   remember_stopped_by(&rec);
   observe_floor_boundary(last_floor, captures_, &rec);
+  reflections_ = last_floor.reflection_points;
+  reflections_heading_rad_ = rec.end_estimate.heading_rad;
   seen_points_.clear();
   seen_edges_.clear();
   if (trusted) {
@@ -155,7 +161,7 @@ void Navigator::follow_way_on() {
 FloorBoundary Navigator::last_floor_boundary(const Leg& leg, const LegResult& result) const {
   if (!result.floor_boundary.distance_m.empty() || leg.images.back().empty())
     return result.floor_boundary;
-  return look_at_floor(leg.images.back(), calib_, options_.pipeline);
+  return look_at_floor_in_leg(leg, leg.images.size() - 1, calib_, options_.pipeline);
 }
 
 double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) {
@@ -402,6 +408,29 @@ void Navigator::observe_floor_boundary(const FloorBoundary& fb, int capture, Sto
   rec->moving_points += static_cast<int>(moved.points.size());
 }
 
+std::vector<Eigen::Vector2d> Navigator::reflections_now() const {
+  const Eigen::Rotation2Dd now_from_then(reflections_heading_rad_ - pose_.heading_rad);
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(reflections_.size());
+  for (const Eigen::Vector2d& p : reflections_) points.push_back(now_from_then * p);
+  return points;
+}
+
+std::optional<double> Navigator::cautious_leg_m(const PathView& view, double half_width) const {
+  if (!options_.cautious_leg || view.fb.reflection_heights_m.empty()) return std::nullopt;
+  // The nearest thing in the strip ahead: the floor boundary's points and the seen points.
+  double nearest = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const Eigen::Vector2d& p) {
+    if (p.x() > 0.0 && std::abs(p.y()) < half_width) nearest = std::min(nearest, p.x());
+  };
+  for (const Eigen::Vector2d& p : floor_in_path(view.fb, view.floor_m, 0.0, 1e9, half_width))
+    consider(p);
+  for (const Eigen::Vector2d& p : view.points) consider(p);
+  const double leg = nearest - robot_.radius_m - options_.path_margin_m;
+  if (!(leg >= options_.cautious_leg_min_m)) return std::nullopt;
+  return std::min(leg, options_.leg_length_m);
+}
+
 void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec) {
   const double half_width = robot_.radius_m + options_.path_margin_m;
   const double step = options_.path_scan_step_deg * kRadPerDeg;
@@ -413,13 +442,22 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
       return;
     }
     const double length = rec->leg_length_m + robot_.radius_m;
-    const FloorBoundary fb = look_at_floor(*image, calib_, options_.pipeline);
+    const std::vector<Eigen::Vector2d> remembered = reflections_now();
+    const FloorBoundary fb =
+        look_at_floor(*image, calib_, options_.pipeline, FloorLook{nullptr, &remembered});
     observe_floor_boundary(fb, captures_, rec);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
                         seen_points_now(local ? seen_edges_ : seen_points_),
                         options_.pipeline.decision.empty_sector_max_points};
     rec->path_clear = path_free(view, 0.0, length, half_width);
-    if (rec->path_clear || check == options_.max_path_checks) return;
+    if (rec->path_clear) return;
+    // A mirroring floor: one image cannot tell; a cautious leg lets the parallax decide.
+    if (const auto cautious = cautious_leg_m(view, half_width)) {
+      rec->leg_length_m = std::min(rec->leg_length_m, *cautious);
+      rec->look_cautious = rec->path_clear = true;
+      return;
+    }
+    if (check == options_.max_path_checks) return;
     // A step aside round what blocks the heading chosen (a local path's first stretch, once);
     // else the nearest heading whose path is free, either way; the fixed step when there is none.
     const auto path = options_.look_steps_aside && !local ? local_path_near(fb, 0.0) : std::nullopt;

@@ -16,6 +16,7 @@
 #include "navigator/heading_rule.h"
 #include "navigator/moving_memory.h"
 #include "navigator/moving_obstacles.h"
+#include "navigator/path_check.h"
 #include "navigator/raised_edges.h"
 #include "navigator/rules/rules.h"
 #include "navigator/stop_record.h"
@@ -67,6 +68,14 @@ struct NavigatorOptions {
   // steps aside by a local path (local_path.h; the leg becomes its first stretch) before turning
   // to the nearest heading whose whole leg is free.
   bool look_steps_aside = true;
+  // Extension to the papers: where the look before the leg finds its path blocked and the image
+  // shows a mirroring floor (the floor boundary's mirror test found heights), one image cannot
+  // tell a reflection from an obstacle: the robot drives a cautious leg up to the nearest thing
+  // in its path (stopping `path_margin_m` short of it), at least `cautious_leg_min_m` long, and
+  // the leg's parallax decides (PipelineOptions::floor_parallax). The reflections a leg left out
+  // are remembered for the looks after it (the same rays after a turn in place).
+  bool cautious_leg = true;
+  double cautious_leg_min_m = 0.1;
   // Extension to the papers: when exploring, the free_path and local_path rules turn toward the
   // way on (navigation/way_on.h), not straight on: a look before the leg that turned the robot
   // away from it is turned back from at the leg's end. `way_on_retry_m`: WayOn's retry_m.
@@ -181,6 +190,12 @@ class Navigator {
   // stretch)
   // or turns to the nearest free heading, and captures again. Fills the record's path fields.
   void look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec);
+  // The remembered reflections (reflections_) in the robot frame now.
+  std::vector<Eigen::Vector2d> reflections_now() const;
+  // The cautious leg's length (cautious_leg) where `view`, blocked, shows a mirroring floor:
+  // up to path_margin_m short of the nearest thing in the strip ahead; nullopt when it is off,
+  // the floor does not mirror or the leg would be shorter than cautious_leg_min_m.
+  std::optional<double> cautious_leg_m(const PathView& view, double half_width) const;
   // The path was not seen free: no leg; turn by turn_step_deg to look again.
   const StopRecord& stay_and_turn(Robot& robot, StopRecord rec);
   // The floor boundary's points that stopped the leg (stopped_by_: the leg's last image, the
@@ -238,6 +253,10 @@ class Navigator {
   std::vector<Eigen::Vector2d> seen_points_;
   std::vector<Eigen::Vector2d> seen_edges_;  // ... of them, the edges standing in the way
   double seen_points_heading_rad_ = 0.0;
+  // The floor points of the reflections the last leg's floor boundary left out (robot frame at
+  // its last image, whose estimated heading was `reflections_heading_rad_`).
+  std::vector<Eigen::Vector2d> reflections_;
+  double reflections_heading_rad_ = 0.0;
   MovingMemory moving_;  // remember_moving_images
   cv::Mat last_image_;   // the last image captured (a stuck camera repeats it)
   // early_stop: the floor boundary's points that stopped the leg, robot frame at its last image.

@@ -50,6 +50,7 @@ struct StopRecord {
   int path_checks = 0;              // images checked before the leg
   bool path_clear = true;           // the leg's path was seen free before it was driven
   bool look_stepped_aside = false;  // ... after a local path's step aside (local_path)
+  bool look_cautious = false;       // ... or not seen free: a cautious leg (cautious_leg)
   HeadingDecision decision;
   // The decision came from the last image's floor boundary alone (the leg's motion was not
   // estimated: NavigatorOptions::decide_without_motion), not from the leg's planes.

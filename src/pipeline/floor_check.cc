@@ -17,6 +17,9 @@ void declare_options(OptionTable& t, FloorCheckOptions& o) {
         Bounds::from_below(0, 1));
   t.add("min_points", &o.min_points, "fewer points looking down: the test cannot tell",
         Bounds::at_least(1));
+  t.add("mirror_depth_heights", &o.mirror_depth_heights,
+        "points deeper than this many camera heights below the floor are mirror images",
+        Bounds::greater(0));
   t.add("min_depression_deg", &o.min_depression_deg,
         "points at least this far below the horizon are the ones that can reach the floor",
         Bounds::from_below(0, 90));
@@ -35,10 +38,12 @@ FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_heigh
   if (!options.enabled) return out;
   const double min_tan = std::tan(options.min_depression_deg * kRadPerDeg);
   const double floor_z = -camera_height_m * (1.0 + options.tolerance);
+  const double mirror_z = -camera_height_m * (1.0 + options.mirror_depth_heights);
   for (const EdgePoint& p : points) {
     const Eigen::Vector3d& x = p.position;
     if (p.depth_sigma > options.max_relative_sigma * x.norm()) continue;
     if (-x.z() < min_tan * x.head<2>().norm()) continue;
+    if (x.z() < mirror_z) continue;  // a reflection
     ++out.points;
     out.below += x.z() < floor_z;
   }

@@ -22,6 +22,11 @@ struct FloorCheckOptions {
   // them in the corridors measured).
   double max_below_fraction = 0.1;
   int min_points = 20;  // fewer points looking down: the test cannot tell
+  // Points deeper than this many camera heights below the floor are mirror images (a glossy
+  // floor's reflections lie as deep as what they mirror is high) and count neither way: a wrong
+  // scale sinks the floor's own points by its excess (a scale 1.5 times too large: half a camera
+  // height), never by more than the odometry's own bounds allow.
+  double mirror_depth_heights = 1.0;
   // Points at least this far below the horizon are the ones that can reach the floor.
   double min_depression_deg = 10.0;
   // Only points whose depth sigma is at most this fraction of their distance count: relative, so

@@ -13,7 +13,7 @@ namespace omninav {
 
 std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
                                                 const PipelineOptions& options,
-                                                int* floor_edge_points) {
+                                                int* floor_edge_points, const cv::Mat& mirrored) {
   std::vector<Eigen::Vector3d> points;
   for (const EdgePoint& p : edges.points) {
     if (p.depth_sigma <= options.planes_max_depth_sigma_m) points.push_back(p.position);
@@ -21,7 +21,15 @@ std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const C
   int added = 0;
   if (options.unmeasured_floor_edges) {
     const double min_depression_rad = options.floor_edge_min_depression_deg * M_PI / 180.0;
-    for (const Eigen::Vector3d& r : edges.unmeasured_rays) {
+    for (size_t i = 0; i < edges.unmeasured_rays.size(); ++i) {
+      const Eigen::Vector3d& r = edges.unmeasured_rays[i];
+      if (!mirrored.empty() && i < edges.unmeasured_pixels.size()) {
+        const Eigen::Vector2d& px = edges.unmeasured_pixels[i];
+        const cv::Point q(static_cast<int>(std::lround(px.x())),
+                          static_cast<int>(std::lround(px.y())));
+        if (q.inside(cv::Rect(0, 0, mirrored.cols, mirrored.rows)) && mirrored.at<unsigned char>(q))
+          continue;  // a mirror image: nothing there
+      }
       const auto on_floor = calib.mount.floor_point_in_cam(r, min_depression_rad);
       if (!on_floor) continue;
       points.push_back(*on_floor);
@@ -215,6 +223,13 @@ void declare_options(OptionTable& t, PipelineOptions& o) {
   t.add("floor_boundary_in_decision", &o.floor_boundary_in_decision,
         "the floor's boundary in the last image joins the decision's points");
   t.nest("floor_boundary", &o.floor_boundary);
+  t.add("mirror_depth_m", &o.mirror_depth_m,
+        "points deeper than this below the floor are mirror images, no obstacles (m)",
+        Bounds::greater(0));
+  t.add("floor_parallax", &o.floor_parallax,
+        "a leg's floor boundary is told by the parallax against an earlier image of it");
+  t.add("floor_parallax_baseline_m", &o.floor_parallax_baseline_m,
+        "the earlier image is the latest this far back (m)", Bounds::greater(0));
   t.add("unseen_floor_distance_m", &o.unseen_floor_distance_m,
         "floor boundary: the distance taken where none was seen at all", Bounds::greater(0));
   t.add("floor_boundary_range_m", &o.floor_boundary_range_m,
@@ -247,6 +262,7 @@ void PipelineOptions::check() const {
 std::optional<Eigen::Vector2d> obstacle_point(const Eigen::Vector3d& robot_point,
                                               const PipelineOptions& options) {
   if (robot_point.z() > options.max_obstacle_height_m) return std::nullopt;
+  if (robot_point.z() < -options.mirror_depth_m) return std::nullopt;  // a reflection
   return robot_point.head<2>();
 }
 
@@ -297,9 +313,45 @@ void LegStream::add(const cv::Mat& image, std::optional<double> odometry_m) {
 }
 
 FloorBoundary look_at_floor(const cv::Mat& image, const Calibration& calib,
-                            const PipelineOptions& options) {
+                            const PipelineOptions& options, const FloorLook& look) {
   if (image.empty()) return {};
-  return detect_floor_boundary(image, calib, options.floor_boundary);
+  return detect_floor_boundary(image, calib, options.floor_boundary, look);
+}
+
+std::vector<EarlierView> earlier_in_leg(const std::vector<cv::Mat>& images,
+                                        const std::vector<double>& odometry_m, size_t index,
+                                        const PipelineOptions& options) {
+  std::vector<EarlierView> views;
+  if (!options.floor_parallax || index >= images.size() || odometry_m.size() != images.size())
+    return views;
+  // The latest image at least the baseline back, and the latest at least half of it back (the
+  // first image when none is that far).
+  std::vector<size_t> chosen;
+  for (const double target :
+       {options.floor_parallax_baseline_m, 0.5 * options.floor_parallax_baseline_m}) {
+    size_t earlier = 0;
+    for (size_t j = index; j-- > 0;) {
+      if (odometry_m[index] - odometry_m[j] >= target) {
+        earlier = j;
+        break;
+      }
+    }
+    if (std::find(chosen.begin(), chosen.end(), earlier) == chosen.end()) chosen.push_back(earlier);
+  }
+  for (size_t j : chosen) {
+    const double baseline = odometry_m[index] - odometry_m[j];
+    if (j >= index || !(baseline > 0.0) || images[j].empty()) continue;
+    // The robot then was `baseline` behind: a point now is that much farther ahead of it.
+    views.push_back({images[j], {Eigen::Matrix3d::Identity(), {baseline, 0.0, 0.0}}});
+  }
+  return views;
+}
+
+FloorBoundary look_at_floor_in_leg(const Leg& leg, size_t index, const Calibration& calib,
+                                   const PipelineOptions& options) {
+  const std::vector<EarlierView> earlier =
+      earlier_in_leg(leg.images, leg.odometry_m, index, options);
+  return look_at_floor(leg.images[index], calib, options, FloorLook{&earlier, nullptr});
 }
 
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
@@ -339,11 +391,17 @@ struct LegCameras {
 
 // The planes of a leg with a motion ([Textureless-Nav] §IV) from its edge points (and the
 // unmeasured floor edges).
-LegCameras reconstruct_leg_planes(const LegPoses& poses, const Calibration& calib,
+LegCameras reconstruct_leg_planes(const Leg& leg, const LegPoses& poses, const Calibration& calib,
                                   const PipelineOptions& options, LegResult* result) {
   const auto t_planes = std::chrono::steady_clock::now();
+  // The first image's mirror images (a polished floor's reflections of the ceiling's edges along
+  // the way give no parallax and no 3-D point) are not placed on the floor.
+  cv::Mat mirrored;
+  if (options.unmeasured_floor_edges && options.floor_boundary.reflections.enabled &&
+      !leg.images.empty())
+    mirrored = look_at_floor(leg.images.front(), calib, options).reflection_mask;
   result->plane_points =
-      plane_input_points(result->edges, calib, options, &result->floor_edge_points);
+      plane_input_points(result->edges, calib, options, &result->floor_edge_points, mirrored);
   LegCameras legs;
   for (size_t k = 0; k < poses.size(); ++k) {
     if (poses[k]) {
@@ -383,7 +441,7 @@ std::vector<Triangle> upright_triangles(const Rigid3d& robot_from_cam0,
 // The decision's points on the floor around the robot at the last image, heights dropped
 // ([Textureless-Nav] §V): the plane points (the edge points on kept triangles' sides and the
 // points sampled on them), the edges standing in the way, the floor boundary; and the decision.
-void decide_leg(const cv::Mat& last_image, const LegCameras& legs, const Calibration& calib,
+void decide_leg(const Leg& leg, const LegCameras& legs, const Calibration& calib,
                 const RobotGeometry& robot, const PipelineOptions& options, LegResult* result) {
   const auto t_decision = std::chrono::steady_clock::now();
   const Rigid3d robot_from_cam0 = calib.mount.robot_from_cam() * legs.cameras.back().inverse();
@@ -411,7 +469,7 @@ void decide_leg(const cv::Mat& last_image, const LegCameras& legs, const Calibra
     result->floor_points.insert(result->floor_points.end(), result->obstacle_edges.begin(),
                                 result->obstacle_edges.end());
   }
-  result->floor_boundary = look_at_floor(last_image, calib, options);
+  result->floor_boundary = look_at_floor_in_leg(leg, legs.last, calib, options);
   if (options.floor_boundary_in_decision) {
     for (const Eigen::Vector2d& p : floor_boundary_points(result->floor_boundary, options))
       result->floor_points.push_back(p);
@@ -440,8 +498,8 @@ LegResult LegStream::finish(const Leg& leg) {
     check_metric_leg(poses, calib_, robot_, options_, &result);
   }
   if (result.motion.status == MotionStatus::kOk) {  // still, after the floor check
-    const LegCameras legs = reconstruct_leg_planes(poses, calib_, options_, &result);
-    decide_leg(leg.images[legs.last], legs, calib_, robot_, options_, &result);
+    const LegCameras legs = reconstruct_leg_planes(leg, poses, calib_, options_, &result);
+    decide_leg(leg, legs, calib_, robot_, options_, &result);
   } else {
     result.decision.status = DecisionStatus::kInsufficientData;
     result.decision.strategy = options_.decision.strategy;

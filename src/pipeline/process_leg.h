@@ -49,6 +49,9 @@ struct PipelineOptions {
   // Plane points higher than this above the floor cannot block the robot (ceiling, lamps' glare,
   // the tops of walls) and are left out of the decision.
   double max_obstacle_height_m = 1.5;
+  // Points deeper than this below the floor are mirror images (a glossy floor's reflections of
+  // the lamps and the ceiling), no obstacles.
+  double mirror_depth_m = 0.3;
   double floor_edge_min_depression_deg = 10.0;
   // Extension to the papers: what stands in the way need not be a plane. Measured edge points
   // whose depth sigma is within `obstacle_edge_max_relative_sigma` of their distance, higher above
@@ -77,6 +80,13 @@ struct PipelineOptions {
   // wall's planes that the decision takes for an opening.
   bool floor_boundary_in_decision = true;
   FloorBoundaryOptions floor_boundary;
+  // Extension to the papers: the floor boundary of an image of a leg (its last, and each one the
+  // early stop looks at) is told by the parallax against the latest image at least
+  // `floor_parallax_baseline_m` before it (the first when none is; by the odometry, the leg driven
+  // straight): what moves as a point below the floor does is a reflection and not floor evidence
+  // (edges/floor_parallax.h). Off: one image's edges alone.
+  bool floor_parallax = true;
+  double floor_parallax_baseline_m = 0.3;
   double unseen_floor_distance_m = 0.5;
   // How far the floor must be seen; unset: the decision's search range. (With an unlimited
   // search range the floor's boundary is always somewhere; the papers' 2 m is then the sensible
@@ -135,7 +145,19 @@ std::vector<Eigen::Vector2d> floor_boundary_points(const FloorBoundary& boundary
 // leg's last): its floor boundary (edges/floor_boundary.h) with the pipeline's options; empty for
 // an empty image. The one way the navigator and the reports see an image's floor.
 FloorBoundary look_at_floor(const cv::Mat& image, const Calibration& calib,
-                            const PipelineOptions& options);
+                            const PipelineOptions& options, const FloorLook& look = {});
+
+// The earlier images the floor boundary of a leg's image `index` is told against
+// (PipelineOptions::floor_parallax): the latest at least floor_parallax_baseline_m back and the
+// latest at least half that back (the first when none is), from the images and their odometry
+// (distance driven since the first, straight ahead); none without odometry, or when the robot had
+// not moved.
+std::vector<EarlierView> earlier_in_leg(const std::vector<cv::Mat>& images,
+                                        const std::vector<double>& odometry_m, size_t index,
+                                        const PipelineOptions& options);
+// look_at_floor of a leg's image `index`, with the parallax against earlier_in_leg.
+FloorBoundary look_at_floor_in_leg(const Leg& leg, size_t index, const Calibration& calib,
+                                   const PipelineOptions& options);
 
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the
@@ -170,10 +192,12 @@ class LegStream {
 };
 
 // The points planes are built from: the edge points whose depth is certain enough, and (with
-// `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor. Frame 0, metres.
+// `unmeasured_floor_edges`) the unmeasured floor edges placed on the floor, but for those in
+// `mirrored` (frame 0's mirror images, FloorBoundary::reflection_mask; CV_8UC1). Frame 0, metres.
 std::vector<Eigen::Vector3d> plane_input_points(const EdgeResult& edges, const Calibration& calib,
                                                 const PipelineOptions& options,
-                                                int* floor_edge_points = nullptr);
+                                                int* floor_edge_points = nullptr,
+                                                const cv::Mat& mirrored = {});
 
 // A leg estimated without odometry has unit scale (its scale frame's translation is a unit
 // vector). This scales it to metres once, right after the motion, by assuming the leg was

@@ -201,7 +201,7 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
   put_text(canvas, seen.str() + " (red)", {x, y += line}, text_scale, cv::Scalar(0, 0, 200));
   put_text(canvas, median.str(), {x, y += line}, text_scale, cv::Scalar(0, 0, 200));
   std::ostringstream mirrored;
-  mirrored << "reflections: " << fb.reflection_pixels << " px (magenta)";
+  mirrored << "mirror images: " << fb.mirror_pixels << " px (magenta)";
   put_text(canvas, mirrored.str(), {x, y += line}, text_scale, cv::Scalar(160, 0, 160));
   put_text(canvas, "dark: outside the valid region", {x, y += line}, text_scale,
            cv::Scalar(60, 60, 60));

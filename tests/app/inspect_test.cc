@@ -45,8 +45,8 @@ struct Summary {
 Summary parse_summary(const std::string& out) {
   static const std::regex re(
       R"(^inspect: (\d+) edge pixels in the valid region \(\d+ px\), floor boundary seen in )"
-      R"((\d+)/(\d+) bins, median distance ([0-9.]+) m, (\d+) edge pixels taken for floor )"
-      R"(reflections( of things [0-9.]+-[0-9.]+ m high)? \(mount height [0-9.]+ m\); wrote .+\n$)");
+      R"((\d+)/(\d+) bins, median distance ([0-9.]+) m, (\d+) edge pixels mirror images)"
+      R"(( of things [0-9.]+-[0-9.]+ m high)? \(mount height [0-9.]+ m\); wrote .+\n$)");
   std::smatch m;
   Summary s;
   if (!std::regex_match(out, m, re)) {

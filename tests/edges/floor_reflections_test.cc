@@ -55,72 +55,145 @@ FloorBoundaryOptions without_reflection_test() {
   return o;
 }
 
-FloorBoundaryOptions with_reflection_test() {  // off by default (floor_reflections.h)
-  FloorBoundaryOptions o;
-  o.reflections.enabled = true;
-  return o;
+// Earlier images 0.3 m and 0.15 m back along the way (the leg's parallax, as earlier_in_leg
+// picks them).
+std::vector<EarlierView> views_behind(const sim::Renderer& renderer, const Pose2& now) {
+  std::vector<EarlierView> earlier;
+  for (const double back : {0.3, 0.15}) {
+    Pose2 then = now;
+    then.position_m +=
+        -back * Eigen::Vector2d(std::cos(now.heading_rad), std::sin(now.heading_rad));
+    earlier.push_back(
+        {renderer.render(then, 3), {Eigen::Matrix3d::Identity(), Eigen::Vector3d(back, 0, 0)}});
+  }
+  return earlier;
 }
 
-// The failure built on purpose: on a glossy floor the ceiling's edges along the corridor are
-// mirrored 0.25 m either side of the robot's way, and without the test they are taken for the
-// floor's end. With it, they are found as the mirror images of something at the ceiling's height
-// (2.6 m) standing on the walls' feet, and left out; no bin is claimed free beyond the walls.
-TEST(FloorReflections, GlossyCorridorCeilingEdgesLeftOut) {
+Pose2 ahead_in_corridor() {
+  Pose2 now = corridor_pose();
+  now.position_m.y() += 0.3;
+  return now;
+}
+
+// The bins within `half_deg` of straight ahead.
+std::vector<int> bins_ahead(const FloorBoundary& fb, double half_deg) {
+  std::vector<int> out;
+  for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+    if (std::abs(fb.bin_centre_rad(static_cast<int>(i))) < half_deg * M_PI / 180.0)
+      out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+// On a glossy floor the ceiling's edges along the corridor are mirrored 0.25 m either side of
+// the robot's way: the mirror test finds them as the mirror images of something at the ceiling's
+// height (2.6 m) standing on the walls' feet. One image cannot refute a chance explanation, so
+// alone it leaves nothing out.
+TEST(FloorReflections, GlossyCorridorMirrorImagesFoundAtTheCeilingsHeight) {
   const Calibration calib = load_calibration("default");
   const sim::World world = sim::load_world("corridor_20m");
   const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
-  const Pose2 pose = corridor_pose();
-  const cv::Mat image = renderer.render(pose, 3);
-  const FloorBoundary before = detect_floor_boundary(image, calib, without_reflection_test());
-  const FloorBoundary after = detect_floor_boundary(image, calib, with_reflection_test());
-  const Counts b = count_bins(before, world, pose), a = count_bins(after, world, pose);
-  std::cout << "too near: " << b.too_near << " of " << b.checked << " bins without the test, "
-            << a.too_near << " of " << a.checked << " with it; " << after.reflection_pixels
-            << " pixels left out\n";
-  EXPECT_GE(b.too_near, 30);  // the failure is there
-  EXPECT_LE(a.too_near, b.too_near / 2);
-  EXPECT_EQ(a.too_far, b.too_far);  // nothing behind the walls becomes free
-  ASSERT_FALSE(after.reflection_heights_m.empty());
-  for (double H : after.reflection_heights_m) EXPECT_NEAR(H, world.ceiling_height_m, 0.2);
+  const cv::Mat image = renderer.render(corridor_pose(), 3);
+  const FloorBoundary fb = detect_floor_boundary(image, calib);
+  const FloorBoundary without = detect_floor_boundary(image, calib, without_reflection_test());
+  EXPECT_GT(fb.mirror_pixels, 100);
+  ASSERT_FALSE(fb.reflection_heights_m.empty());
+  for (double H : fb.reflection_heights_m) EXPECT_NEAR(H, world.ceiling_height_m, 0.2);
+  EXPECT_EQ(fb.reflection_pixels, 0);
+  EXPECT_EQ(fb.distance_m, without.distance_m);
 }
 
-// On a matte floor nothing is a mirror image: the boundary is the one without the test.
-TEST(FloorReflections, MatteCorridorFindsNone) {
+// The failure built on purpose: the lamps' reflections straight ahead, some 0.6 m away, are the
+// floor's end in one image and the look before the leg never sees its way free. Against images
+// 0.3 m and 0.15 m back they move as points 2-3 m below the floor do, and are left out; nothing
+// behind the walls becomes free.
+TEST(FloorReflections, ParallaxLeavesOutTheLampsAhead) {
+  const Calibration calib = load_calibration("default");
+  const sim::World world = sim::load_world("corridor_20m");
+  const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
+  const Pose2 now = ahead_in_corridor();
+  const std::vector<EarlierView> earlier = views_behind(renderer, now);
+  const cv::Mat image = renderer.render(now, 3);
+  const FloorBoundary alone = detect_floor_boundary(image, calib);
+  const FloorBoundary told = detect_floor_boundary(image, calib, {}, FloorLook{&earlier, nullptr});
+  const Counts a = count_bins(alone, world, now), t = count_bins(told, world, now);
+  std::cout << "too near: " << a.too_near << " of " << a.checked << " bins alone, " << t.too_near
+            << " of " << t.checked << " told; " << told.parallax_below << " below the floor, "
+            << told.reflection_pixels << " left out\n";
+  const std::vector<int> ahead = bins_ahead(told, 5.0);
+  ASSERT_FALSE(ahead.empty());
+  for (int i : ahead) {
+    EXPECT_LT(alone.distance_m[i], 0.8) << "the failure is not there, bin " << i;
+    EXPECT_GT(told.distance_m[i], 1.2) << "bin " << i;
+  }
+  EXPECT_GT(told.parallax_below, 0);
+  EXPECT_EQ(t.too_far, a.too_far);
+}
+
+// On a matte floor nothing is a mirror image, and nothing moves as if below the floor: the
+// boundary is the one without the tests.
+TEST(FloorReflections, MatteCorridorLeavesNothingOut) {
   const Calibration calib = load_calibration("default");
   const sim::World world = sim::load_world("corridor_20m");
   const sim::Renderer renderer(world, calib);
-  const cv::Mat image = renderer.render(corridor_pose(), 3);
-  const FloorBoundary with = detect_floor_boundary(image, calib, with_reflection_test());
+  const Pose2 now = ahead_in_corridor();
+  const std::vector<EarlierView> earlier = views_behind(renderer, now);
+  const cv::Mat image = renderer.render(now, 3);
+  const FloorBoundary with = detect_floor_boundary(image, calib, {}, FloorLook{&earlier, nullptr});
   const FloorBoundary without = detect_floor_boundary(image, calib, without_reflection_test());
+  EXPECT_EQ(with.mirror_pixels, 0);
   EXPECT_EQ(with.reflection_pixels, 0);
-  EXPECT_TRUE(with.reflection_heights_m.empty());
   EXPECT_EQ(with.distance_m, without.distance_m);
 }
 
-// A low box straight ahead on the glossy floor is no reflection: its foot (and its own
-// reflection, nearer still) stays the floor's end ahead.
+// A low box straight ahead on the glossy floor is no reflection: its foot moves as the floor does
+// (its own reflection, nearer still, stays too), so it stays the floor's end ahead.
 TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
   const Calibration calib = load_calibration("default");
   sim::World world = sim::load_world("corridor_20m");
   sim::Box box;
-  box.center = {0.0, 1.2};
+  box.center = {0.0, 1.5};
   box.size_m = {0.4, 0.3};
   box.height_m = 0.3;
   box.albedo = 0.6;
   world.boxes.push_back(box);
   const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
-  const Pose2 pose = corridor_pose();
+  const Pose2 now = ahead_in_corridor();
+  const std::vector<EarlierView> earlier = views_behind(renderer, now);
   const FloorBoundary fb =
-      detect_floor_boundary(renderer.render(pose, 3), calib, with_reflection_test());
-  int ahead = 0, stopped = 0;
-  for (size_t i = 0; i < fb.distance_m.size(); ++i) {
-    const double az = fb.bin_centre_rad(static_cast<int>(i));
-    if (std::abs(az) > 5.0 * M_PI / 180.0) continue;  // the box spans some +-9 deg
-    ++ahead;
-    const double truth = true_floor_run(world, pose, az);
+      detect_floor_boundary(renderer.render(now, 3), calib, {}, FloorLook{&earlier, nullptr});
+  int stopped = 0;
+  const std::vector<int> ahead = bins_ahead(fb, 5.0);  // the box spans some +-10 deg
+  for (int i : ahead) {
+    const double truth = true_floor_run(world, now, fb.bin_centre_rad(i));
+    EXPECT_LT(truth, 1.2);  // the box, 1.05 m ahead
     stopped += fb.distance_m[i] >= 0.0 && fb.distance_m[i] <= 1.05 * truth;
   }
-  EXPECT_EQ(stopped, ahead) << stopped << " of " << ahead << " bins ahead stop at the box";
+  EXPECT_EQ(stopped, static_cast<int>(ahead.size())) << "bins ahead that stop at the box";
+}
+
+// The failure built on purpose: a robot held back (its wheels slipping, the odometry counting
+// 0.3 m not driven) sees the same image again; taken at its word, the odometry would put the
+// floor's own edges below the floor and leave the walls' feet out. The floor does not confirm the
+// motion (its edges are seen unmoved), so the parallax is not trusted and nothing is left out.
+TEST(FloorReflections, RobotHeldBackLeavesNothingOut) {
+  const Calibration calib = load_calibration("default");
+  sim::World world = sim::load_world("corridor_20m");
+  sim::Box box;
+  box.center = {0.0, 1.5};
+  box.size_m = {0.4, 0.3};
+  box.height_m = 0.3;
+  world.boxes.push_back(box);
+  const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
+  const Pose2 now = ahead_in_corridor();
+  const cv::Mat image = renderer.render(now, 3);
+  std::vector<EarlierView> earlier;
+  for (const double back : {0.3, 0.15})
+    earlier.push_back({image.clone(), {Eigen::Matrix3d::Identity(), Eigen::Vector3d(back, 0, 0)}});
+  const FloorBoundary told = detect_floor_boundary(image, calib, {}, FloorLook{&earlier, nullptr});
+  const FloorBoundary alone = detect_floor_boundary(image, calib);
+  EXPECT_EQ(told.reflection_pixels, 0);
+  EXPECT_EQ(told.distance_m, alone.distance_m);
 }
 
 TEST(FloorReflections, BadOptionsAreNamed) {
