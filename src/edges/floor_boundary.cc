@@ -255,7 +255,6 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
       unmoved += still;
     }
     out.parallax_floor_bins = confirmed;
-    fprintf(stderr, "parallax: %d floor bins, %d unmoved\n", confirmed, unmoved);
     if (confirmed < options.parallax.min_floor_bins || confirmed < 2 * unmoved) parallax.reset();
   }
   out.mirror_pixels = reflections.pixels;
@@ -276,8 +275,6 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
       ++out.reflection_pixels;
     }
   }
-  fprintf(stderr, "  left out %d below %d mirror %d\n", out.reflection_pixels, out.parallax_below,
-          out.mirror_pixels);
   if (out.reflection_pixels == 0 && out.mirror_pixels == 0) out.reflection_mask.release();
   out.ms = ms_since(start);
   return out;
