@@ -73,8 +73,9 @@ struct NavigatorOptions {
   // tell a reflection from an obstacle: the robot drives a cautious leg up to the nearest thing
   // in its path (stopping `path_margin_m` short of it), at least `cautious_leg_min_m` long, and
   // the leg's parallax decides (PipelineOptions::floor_parallax). The reflections a leg left out
-  // are remembered for the looks after it (the same rays after a turn in place).
-  bool cautious_leg = true;
+  // are remembered for the looks after it (the same rays after a turn in place). Off by default:
+  // under `gloss` on 30 fresh worlds one cautious leg touched a wall (the experiment log).
+  bool cautious_leg = false;
   double cautious_leg_min_m = 0.1;
   // Extension to the papers: when exploring, the free_path and local_path rules turn toward the
   // way on (navigation/way_on.h), not straight on: a look before the leg that turned the robot
