@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "edges/floor_boundary.h"
+#include "edges/floor_truth.h"
 #include "sim/ground_truth.h"
 #include "sim/render_conditions.h"
 #include "sim/renderer.h"
@@ -14,15 +15,6 @@
 
 namespace omninav {
 namespace {
-
-// The true free floor along a robot-frame azimuth: distance at floor level to the first wall.
-double true_floor_run(const sim::World& world, const Pose2& pose, double azimuth) {
-  const double yaw = pose.heading_rad + azimuth;
-  const auto d =
-      sim::ray_depth(world, Eigen::Vector3d(pose.position_m.x(), pose.position_m.y(), 0.003),
-                     Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0));
-  return d ? *d : 1e9;
-}
 
 struct Counts {
   int checked = 0;
