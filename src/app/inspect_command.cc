@@ -21,7 +21,9 @@ struct InspectArgs {
   std::string out;
   std::optional<double> mount_height;  // unset: the calibration's
   int max_width = 0;
-  SettingsFlags settings;  // of the pipeline's options (pipeline.*, as run names them)
+  std::vector<std::string> earlier;  // FILE@METRES: an image taken that far straight behind
+  bool measured = false;             // FloorLook::motion_measured
+  SettingsFlags settings;            // of the pipeline's options (pipeline.*, as run names them)
 };
 
 // The image as `process` reads it (pipeline/leg_io.cc: 8-bit grey), checked against the camera.
@@ -35,6 +37,27 @@ cv::Mat load_image(const std::string& path, const Camera& camera) {
                           std::to_string(camera.height_px()));
   }
   return image;
+}
+
+// `--earlier FILE@METRES`: the image and the robot's place then, METRES straight behind (as a
+// leg's earlier images are, pipeline/process_leg.h earlier_in_leg).
+EarlierView load_earlier(const std::string& arg, const Camera& camera) {
+  const size_t at = arg.rfind('@');
+  double behind_m = std::nan("");
+  if (at != std::string::npos) {
+    try {
+      size_t used = 0;
+      behind_m = std::stod(arg.substr(at + 1), &used);
+      if (used != arg.size() - at - 1) behind_m = std::nan("");
+    } catch (const std::exception&) {
+    }
+  }
+  if (!(behind_m > 0.0 && behind_m <= 10.0)) {
+    throw InputError("--earlier: '" + arg +
+                     "' must be FILE@METRES, the metres driven since (in (0, 10])");
+  }
+  return {load_image(arg.substr(0, at), camera),
+          {Eigen::Matrix3d::Identity(), Eigen::Vector3d(behind_m, 0.0, 0.0)}};
 }
 
 void run_inspect(const InspectArgs& args, const Streams& io) {
@@ -58,6 +81,8 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   Calibration calib = load_calibration(args.calib);
   if (args.mount_height) calib.mount.height_m = *args.mount_height;
   const cv::Mat image = load_image(args.image, calib.camera);
+  std::vector<EarlierView> earlier;
+  for (const std::string& e : args.earlier) earlier.push_back(load_earlier(e, calib.camera));
 
   PipelineOptions options;
   {
@@ -65,7 +90,8 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
     table.nest("pipeline", &options);
     apply_settings(table, args.settings.settings());
   }
-  const report::ImageStage stage = report::run_image_stage(image, calib, options);
+  const report::ImageStage stage =
+      report::run_image_stage(image, calib, options, FloorLook{&earlier, nullptr, args.measured});
   const cv::Mat drawing = report::draw_image_overlay(image, stage, overlay);
   write_file_atomically(args.out, [&](const std::filesystem::path& tmp) {
     return cv::imwrite(tmp.string(), drawing, {cv::IMWRITE_PNG_COMPRESSION, 9});
@@ -85,6 +111,10 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   if (!fb.reflection_heights_m.empty()) {
     io.out << " of things " << std::setprecision(1) << fb.reflection_heights_m.front() << "-"
            << fb.reflection_heights_m.back() << " m high";
+  }
+  if (!earlier.empty()) {
+    io.out << ", " << fb.reflection_pixels << " left out as reflections (" << fb.parallax_floor_bins
+           << " bins seen on the floor by the parallax)";
   }
   io.out << " (mount height " << std::setprecision(2) << calib.mount.height_m << " m); wrote "
          << args.out << "\n";
@@ -110,6 +140,13 @@ void add_inspect_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--max-width", args->max_width,
                   "Scale the overlay down to at most this many pixels wide (0: full size)")
       ->capture_default_str();
+  cmd->add_option("--earlier", args->earlier,
+                  "FILE@METRES: an image taken METRES straight behind (repeatable): the floor "
+                  "boundary's parallax tells reflections below the floor from obstacles");
+  cmd->add_flag("--measured", args->measured,
+                "The motion since the --earlier images was measured, as a leg's estimated motion "
+                "is: the parallax needs no confirmation from the floor's own edges")
+      ->needs(cmd->get_option("--earlier"));
   add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() { run_inspect(*args, io); });
 }

@@ -242,10 +242,10 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
         candidates.begin(), candidates.end(),  // ties: the first in raster order
         [](const FloorEdge& a, const FloorEdge& b) { return a.distance_m < b.distance_m; });
   }
-  // The parallax is trusted only when the floor itself confirms the motion: enough bins whose
-  // nearest edge the earlier images see on the floor, and twice as many of them as of bins whose
-  // nearest edge they see unmoved (a robot held back, its odometry counting distance not driven,
-  // would put the floor's own edges below it).
+  // Unless the motion was measured, the parallax is trusted only when the floor itself confirms
+  // it: enough bins whose nearest edge the earlier images see on the floor, and twice as many of
+  // them as of bins whose nearest edge they see unmoved (a robot held back, its odometry counting
+  // distance not driven, would put the floor's own edges below it).
   if (parallax) {
     int confirmed = 0, unmoved = 0;
     for (const auto& candidates : per_bin) {
@@ -255,7 +255,9 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
       unmoved += still;
     }
     out.parallax_floor_bins = confirmed;
-    if (confirmed < options.parallax.min_floor_bins || confirmed < 2 * unmoved) parallax.reset();
+    if (!look.motion_measured &&
+        (confirmed < options.parallax.min_floor_bins || confirmed < 2 * unmoved))
+      parallax.reset();
   }
   out.mirror_pixels = reflections.pixels;
   out.reflection_mask = mirrored.empty() ? cv::Mat::zeros(edges.size(), CV_8UC1) : mirrored.clone();

@@ -73,8 +73,8 @@ struct FloorBoundary {
   // bin stops at its boundary): what a look after a turn in place remembers (FloorLook).
   std::vector<Eigen::Vector2d> reflection_points;
   int parallax_below = 0;  // edges looked at that the earlier images put below the floor
-  int parallax_floor_bins =
-      0;  // bins whose nearest edge they put on the floor (the motion's check)
+  // Bins whose nearest edge the earlier images put on the floor (the motion's check).
+  int parallax_floor_bins = 0;
   double ms = 0.0;
 
   int unseen_bins() const;
@@ -97,6 +97,10 @@ struct FloorBoundary {
 struct FloorLook {
   const std::vector<EarlierView>* earlier = nullptr;  // empty or null: none
   const std::vector<Eigen::Vector2d>* reflections = nullptr;
+  // The motion since the earlier images was measured (a leg's motion estimated `ok`), not only
+  // counted by the odometry: the parallax needs no confirmation from the floor then (a straight
+  // corridor's floor edges, its walls' feet, run along the way and tell nothing).
+  bool motion_measured = false;
 };
 
 FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& calib,

@@ -36,6 +36,20 @@ struct ParallaxOptions {
   // An edge whose hypotheses hold at this fraction of them all lies along its own curve (a line
   // parallel to the way): untold.
   double max_hit_fraction = 0.6;
+  // Near the line the camera moved along (within tip_max_azimuth_deg of it, ahead or behind), an
+  // edge running along that line (a lamp's reflection straight ahead, a chair's leg) lies along
+  // its own curve, but where it ends shows: the floor boundary's edge is the nearest along its
+  // azimuth, the end of what it belongs to, and that end is where the deepest hypothesis of the
+  // first run of those holding is seen, when at least tip_min_misses hypotheses beyond it find no
+  // edge at all (a line that runs on, a wall's foot, ends at the ray's own direction instead).
+  double tip_max_azimuth_deg = 30.0;
+  int tip_min_misses = 3;
+  // Hypotheses nearer than this to the camera's axis are inside the robot: not tested (seen from
+  // the earlier place they fall near the way's far end, where edges crowd).
+  double min_distance_m = 0.15;
+  // The floor's hypotheses holding, with at least this many holding off the floor on both sides
+  // of them: a line along the way (the floor's own or a reflection's), untold.
+  int line_run = 2;
   int samples = 48;  // hypotheses on each side of the floor
   // The floor boundary trusts the parallax only when at least this many bins' nearest edges are
   // seen on the floor by it: the floor's own edges confirm the motion (a robot held back, its
@@ -75,6 +89,16 @@ class ParallaxTest {
     Rigid3d cam_then_from_robot_now;
     cv::Mat distance;  // CV_32F: to the nearest earlier edge, pixels
   };
+  enum class Hit { kNone, kFloor, kOff, kUnmoved };  // kUnmoved: at the ray's own direction
+  // Whether `ray_robot` lies within tip_max_azimuth_deg of the line every view's camera moved
+  // along (ParallaxOptions::tip_max_azimuth_deg).
+  bool near_travel_line(const Eigen::Vector3d& ray_robot) const;
+  // Where the edge ends along its own curve, from the hypotheses ordered by s (nearest first).
+  Standing standing_of_tip(const std::vector<std::pair<double, Hit>>& hyp,
+                           double min_below_s) const;
+  // Whether the floor's hypotheses that hold are part of a run that goes on off the floor on
+  // both sides (ParallaxOptions::line_run).
+  bool floor_run_is_a_line(const std::vector<std::pair<double, Hit>>& hyp) const;
   struct Match {
     bool edge;        // the earlier view shows an edge where the point is seen
     double to_floor;  // how far (pixels) that is from where the ray's floor point is seen

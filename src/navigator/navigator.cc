@@ -131,6 +131,10 @@ const StopRecord& Navigator::step(Robot& robot) {
   observe_floor_boundary(last_floor, captures_, &rec);
   reflections_ = last_floor.reflection_points;
   reflections_heading_rad_ = rec.end_estimate.heading_rad;
+  if (!leg.images.empty())
+    behind_ = earlier_in_leg(leg.images, leg.odometry_m, leg.images.size() - 1, options_.pipeline);
+  behind_heading_rad_ = rec.end_estimate.heading_rad;
+  behind_measured_ = trusted;
   seen_points_.clear();
   seen_edges_.clear();
   if (trusted) {
@@ -416,6 +420,18 @@ std::vector<Eigen::Vector2d> Navigator::reflections_now() const {
   return points;
 }
 
+std::vector<EarlierView> Navigator::behind_now() const {
+  // Turned in place by `turned` since: the robot then is the leg's end turned back.
+  const double turned = pose_.heading_rad - behind_heading_rad_;
+  const Rigid3d end_from_now{Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                             Eigen::Vector3d::Zero()};
+  std::vector<EarlierView> views;
+  views.reserve(behind_.size());
+  for (const EarlierView& v : behind_)
+    views.push_back({v.image, v.earlier_from_now * end_from_now});
+  return views;
+}
+
 std::optional<double> Navigator::cautious_leg_m(const PathView& view, double half_width) const {
   if (!options_.cautious_leg || view.fb.reflection_heights_m.empty()) return std::nullopt;
   // The nearest thing in the strip ahead: the floor boundary's points and the seen points.
@@ -443,8 +459,9 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     }
     const double length = rec->leg_length_m + robot_.radius_m;
     const std::vector<Eigen::Vector2d> remembered = reflections_now();
-    const FloorBoundary fb =
-        look_at_floor(*image, calib_, options_.pipeline, FloorLook{nullptr, &remembered});
+    const std::vector<EarlierView> behind = behind_now();
+    const FloorBoundary fb = look_at_floor(*image, calib_, options_.pipeline,
+                                           FloorLook{&behind, &remembered, behind_measured_});
     observe_floor_boundary(fb, captures_, rec);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
                         seen_points_now(local ? seen_edges_ : seen_points_),

@@ -193,6 +193,9 @@ class Navigator {
   void look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRecord* rec);
   // The remembered reflections (reflections_) in the robot frame now.
   std::vector<Eigen::Vector2d> reflections_now() const;
+  // The last leg's images behind its end (behind_), as seen from the robot now (turned in place
+  // since).
+  std::vector<EarlierView> behind_now() const;
   // The cautious leg's length (cautious_leg) where `view`, blocked, shows a mirroring floor:
   // up to path_margin_m short of the nearest thing in the strip ahead; nullopt when it is off,
   // the floor does not mirror or the leg would be shorter than cautious_leg_min_m.
@@ -258,6 +261,12 @@ class Navigator {
   // its last image, whose estimated heading was `reflections_heading_rad_`).
   std::vector<Eigen::Vector2d> reflections_;
   double reflections_heading_rad_ = 0.0;
+  // The last leg's images behind its end (earlier_in_leg of its last image), for the parallax of
+  // the looks after turns in place there; its estimated heading then, and whether its motion was
+  // measured (a trusted leg).
+  std::vector<EarlierView> behind_;
+  double behind_heading_rad_ = 0.0;
+  bool behind_measured_ = false;
   MovingMemory moving_;  // remember_moving_images
   cv::Mat last_image_;   // the last image captured (a stuck camera repeats it)
   // early_stop: the floor boundary's points that stopped the leg, robot frame at its last image.

@@ -20,6 +20,13 @@ void declare_options(OptionTable& t, FloorCheckOptions& o) {
   t.add("mirror_depth_heights", &o.mirror_depth_heights,
         "points deeper than this many camera heights below the floor are mirror images",
         Bounds::greater(0));
+  t.add("floor_layer_tolerance", &o.floor_layer_tolerance,
+        "the floor's layer: points within this fraction of the camera's height of the floor",
+        Bounds::between(0, 1));
+  t.add("mirror_floor_ratio", &o.mirror_floor_ratio,
+        "over a mirroring floor a leg passes when its floor layer holds this many times the points "
+        "below the floor",
+        Bounds::greater(0));
   t.add("min_depression_deg", &o.min_depression_deg,
         "points at least this far below the horizon are the ones that can reach the floor",
         Bounds::from_below(0, 90));
@@ -33,12 +40,13 @@ void FloorCheckOptions::check() const {
 }
 
 FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_height_m,
-                       const FloorCheckOptions& options) {
+                       bool floor_mirrors, const FloorCheckOptions& options) {
   FloorCheck out;
   if (!options.enabled) return out;
   const double min_tan = std::tan(options.min_depression_deg * kRadPerDeg);
   const double floor_z = -camera_height_m * (1.0 + options.tolerance);
   const double mirror_z = -camera_height_m * (1.0 + options.mirror_depth_heights);
+  const double layer_m = camera_height_m * options.floor_layer_tolerance;
   for (const EdgePoint& p : points) {
     const Eigen::Vector3d& x = p.position;
     if (p.depth_sigma > options.max_relative_sigma * x.norm()) continue;
@@ -46,9 +54,12 @@ FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_heigh
     if (x.z() < mirror_z) continue;  // a reflection
     ++out.points;
     out.below += x.z() < floor_z;
+    out.on_floor += std::abs(x.z() + camera_height_m) <= layer_m;
   }
   out.checked = out.points >= options.min_points;
   out.passed = !out.checked || out.below <= options.max_below_fraction * out.points;
+  if (!out.passed && floor_mirrors && out.on_floor >= options.mirror_floor_ratio * out.below)
+    out.passed = out.mirrored = true;
   return out;
 }
 

@@ -27,6 +27,15 @@ struct FloorCheckOptions {
   // scale sinks the floor's own points by its excess (a scale 1.5 times too large: half a camera
   // height), never by more than the odometry's own bounds allow.
   double mirror_depth_heights = 1.0;
+  // A mirroring floor (its reflections found in the leg's first image) sinks the mirror images of
+  // what stands lower than the camera (a door's handle, a baseboard) within those depths too, each
+  // as deep as it is high: spread below the floor, while the floor's own edges (the walls' feet)
+  // stay in one layer at the camera's height. A wrong scale moves that layer with everything
+  // else. So over a mirroring floor the leg also passes when the floor layer (within
+  // floor_layer_tolerance of the camera's height) holds at least `mirror_floor_ratio` times the
+  // points below the floor.
+  double floor_layer_tolerance = 0.05;
+  double mirror_floor_ratio = 1.0;
   // Points at least this far below the horizon are the ones that can reach the floor.
   double min_depression_deg = 10.0;
   // Only points whose depth sigma is at most this fraction of their distance count: relative, so
@@ -38,14 +47,17 @@ struct FloorCheckOptions {
 void declare_options(OptionTable& t, FloorCheckOptions& o);
 
 struct FloorCheck {
-  int points = 0;        // well-measured points looking down
-  int below = 0;         // ... of those below the floor
-  bool checked = false;  // enough points to tell
-  bool passed = true;    // not checked, or not too many below the floor
+  int points = 0;         // well-measured points looking down
+  int below = 0;          // ... of those below the floor
+  int on_floor = 0;       // ... of those in the floor's layer (floor_layer_tolerance)
+  bool mirrored = false;  // passed because a mirroring floor explains the points below it
+  bool checked = false;   // enough points to tell
+  bool passed = true;     // not checked, or not too many below the floor
 };
 
-// The test on the leg's edge points (frame 0 of a z-up camera, metres).
+// The test on the leg's edge points (frame 0 of a z-up camera, metres); `floor_mirrors`: the
+// leg's first image shows a glossy floor's reflections.
 FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_height_m,
-                       const FloorCheckOptions& options);
+                       bool floor_mirrors, const FloorCheckOptions& options);
 
 }  // namespace omninav

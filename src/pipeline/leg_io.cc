@@ -191,12 +191,11 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
                     {"lateral_error", q.lateral_error},
                     {"direction_deviation_deg", q.direction_deviation_deg}};
   // The floor check (pipeline/floor_check.h): metric legs' points looking down, and how many of
-  // them lie below the floor.
+  // them lie below the floor or in its layer; `mirrored`: passed because the floor mirrors.
   const FloorCheck& fc = result.floor_check;
-  doc["floor_check"] = {{"points", fc.points},
-                        {"below_floor", fc.below},
-                        {"checked", fc.checked},
-                        {"passed", fc.passed}};
+  doc["floor_check"] = {{"points", fc.points},     {"below_floor", fc.below},
+                        {"on_floor", fc.on_floor}, {"checked", fc.checked},
+                        {"passed", fc.passed},     {"mirrored", fc.mirrored}};
   const EdgeResult& e = result.edges;
   doc["edges"] = {{"detected", e.detected},
                   {"ambiguous", e.ambiguous},

@@ -348,10 +348,11 @@ std::vector<EarlierView> earlier_in_leg(const std::vector<cv::Mat>& images,
 }
 
 FloorBoundary look_at_floor_in_leg(const Leg& leg, size_t index, const Calibration& calib,
-                                   const PipelineOptions& options) {
+                                   const PipelineOptions& options, bool motion_measured) {
   const std::vector<EarlierView> earlier =
       earlier_in_leg(leg.images, leg.odometry_m, index, options);
-  return look_at_floor(leg.images[index], calib, options, FloorLook{&earlier, nullptr});
+  return look_at_floor(leg.images[index], calib, options,
+                       FloorLook{&earlier, nullptr, motion_measured});
 }
 
 LegResult process_leg(const Leg& leg, const Calibration& calib, const RobotGeometry& robot,
@@ -371,10 +372,10 @@ using LegPoses = std::vector<std::optional<Rigid3d>>;
 // A metric leg's edges checked against the floor (a leg whose points lie below it is rejected:
 // kPointsBelowFloor) and cleared of what lies inside the body the robot swept.
 void check_metric_leg(const LegPoses& poses, const Calibration& calib, const RobotGeometry& robot,
-                      const PipelineOptions& options, LegResult* result) {
+                      const PipelineOptions& options, bool floor_mirrors, LegResult* result) {
   if (!result->motion.metric) return;
   result->floor_check =
-      check_floor(result->edges.points, calib.mount.height_m, options.floor_check);
+      check_floor(result->edges.points, calib.mount.height_m, floor_mirrors, options.floor_check);
   if (!result->floor_check.passed) {
     reject_leg_motion(&result->motion, MotionStatus::kPointsBelowFloor);
     result->edges = {};
@@ -389,17 +390,20 @@ struct LegCameras {
   int last = -1;                 // the last frame with a pose
 };
 
+// The leg's first image seen alone: the mirror test's reflections (an empty look when the test is
+// off).
+FloorBoundary first_look(const Leg& leg, const Calibration& calib, const PipelineOptions& options) {
+  if (!options.floor_boundary.reflections.enabled || leg.images.empty()) return {};
+  return look_at_floor(leg.images.front(), calib, options);
+}
+
 // The planes of a leg with a motion ([Textureless-Nav] §IV) from its edge points (and the
-// unmeasured floor edges).
-LegCameras reconstruct_leg_planes(const Leg& leg, const LegPoses& poses, const Calibration& calib,
-                                  const PipelineOptions& options, LegResult* result) {
+// unmeasured floor edges, but for the first image's mirror images, `mirrored`: a polished floor's
+// reflections of the ceiling's edges along the way give no parallax and no 3-D point).
+LegCameras reconstruct_leg_planes(const LegPoses& poses, const Calibration& calib,
+                                  const PipelineOptions& options, const cv::Mat& mirrored,
+                                  LegResult* result) {
   const auto t_planes = std::chrono::steady_clock::now();
-  // The first image's mirror images (a polished floor's reflections of the ceiling's edges along
-  // the way give no parallax and no 3-D point) are not placed on the floor.
-  cv::Mat mirrored;
-  if (options.unmeasured_floor_edges && options.floor_boundary.reflections.enabled &&
-      !leg.images.empty())
-    mirrored = look_at_floor(leg.images.front(), calib, options).reflection_mask;
   result->plane_points =
       plane_input_points(result->edges, calib, options, &result->floor_edge_points, mirrored);
   LegCameras legs;
@@ -469,7 +473,7 @@ void decide_leg(const Leg& leg, const LegCameras& legs, const Calibration& calib
     result->floor_points.insert(result->floor_points.end(), result->obstacle_edges.begin(),
                                 result->obstacle_edges.end());
   }
-  result->floor_boundary = look_at_floor_in_leg(leg, legs.last, calib, options);
+  result->floor_boundary = look_at_floor_in_leg(leg, legs.last, calib, options, true);
   if (options.floor_boundary_in_decision) {
     for (const Eigen::Vector2d& p : floor_boundary_points(result->floor_boundary, options))
       result->floor_points.push_back(p);
@@ -492,13 +496,16 @@ LegResult LegStream::finish(const Leg& leg) {
   assume_leg_length(options_.assumed_leg_length_m, static_cast<int>(leg.images.size()),
                     &result.motion);
   LegPoses poses;
+  FloorBoundary first;
   if (result.motion.status == MotionStatus::kOk) {
     for (const FrameMotion& f : result.motion.frames) poses.push_back(f.cam0_from_camk);
     result.edges = edges_.finish(poses);
-    check_metric_leg(poses, calib_, robot_, options_, &result);
+    first = first_look(leg, calib_, options_);
+    check_metric_leg(poses, calib_, robot_, options_, !first.reflection_heights_m.empty(), &result);
   }
   if (result.motion.status == MotionStatus::kOk) {  // still, after the floor check
-    const LegCameras legs = reconstruct_leg_planes(leg, poses, calib_, options_, &result);
+    const LegCameras legs =
+        reconstruct_leg_planes(poses, calib_, options_, first.reflection_mask, &result);
     decide_leg(leg, legs, calib_, robot_, options_, &result);
   } else {
     result.decision.status = DecisionStatus::kInsufficientData;

@@ -155,9 +155,10 @@ FloorBoundary look_at_floor(const cv::Mat& image, const Calibration& calib,
 std::vector<EarlierView> earlier_in_leg(const std::vector<cv::Mat>& images,
                                         const std::vector<double>& odometry_m, size_t index,
                                         const PipelineOptions& options);
-// look_at_floor of a leg's image `index`, with the parallax against earlier_in_leg.
+// look_at_floor of a leg's image `index`, with the parallax against earlier_in_leg;
+// `motion_measured`: the leg's motion was estimated (FloorLook::motion_measured).
 FloorBoundary look_at_floor_in_leg(const Leg& leg, size_t index, const Calibration& calib,
-                                   const PipelineOptions& options);
+                                   const PipelineOptions& options, bool motion_measured = false);
 
 // The whole perception pipeline for one stop: camera motion, 3-D edge points, planes, and the
 // heading decision relative to the robot's heading at the last image. `omninav process` and the

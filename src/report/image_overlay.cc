@@ -18,7 +18,7 @@
 namespace omninav::report {
 
 ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
-                           const PipelineOptions& options) {
+                           const PipelineOptions& options, const FloorLook& look) {
   options.edges.check();
   options.floor_boundary.check();
   const Camera& camera = calib.camera;
@@ -40,7 +40,7 @@ ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
                                camera.valid_mask(edge_options.mask_margin_px));
   stage.edge_pixels = cv::countNonZero(stage.edges);
 
-  stage.floor_boundary = look_at_floor(image, calib, options);
+  stage.floor_boundary = look_at_floor(image, calib, options, look);
   const Rigid3d cam_from_robot = calib.mount.robot_from_cam().inverse();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Eigen::Vector2d& p : stage.floor_boundary.points) {

@@ -33,8 +33,9 @@ struct ImageStage {
 // `options.floor_boundary`, the options `process` uses (both at the camera's pixel scale, as the
 // stages apply them). The image must have the camera's size
 // (an InputError otherwise); any depth and channel count `to_gray8` accepts.
+// `look`: what else the floor boundary sees (earlier images for the parallax).
 ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
-                           const PipelineOptions& options = {});
+                           const PipelineOptions& options = {}, const FloorLook& look = {});
 
 struct OverlayOptions {
   int max_width_px = 0;        // the drawing is scaled down to at most this width; 0: full size

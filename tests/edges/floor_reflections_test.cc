@@ -140,28 +140,50 @@ TEST(FloorReflections, MatteCorridorLeavesNothingOut) {
 
 // A low box straight ahead on the glossy floor is no reflection: its foot moves as the floor does
 // (its own reflection, nearer still, stays too), so it stays the floor's end ahead.
-TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
+// Also when the motion was measured (a trusted leg's last image: the parallax then needs no
+// confirmation from the floor).
+void expect_box_stays(const sim::Box& box, double half_width_deg) {
   const Calibration calib = load_calibration("default");
   sim::World world = sim::load_world("corridor_20m");
+  world.boxes.push_back(box);
+  const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
+  const Pose2 now = ahead_in_corridor();
+  const std::vector<EarlierView> earlier = views_behind(renderer, now);
+  const cv::Mat image = renderer.render(now, 3);
+  for (const bool measured : {false, true}) {
+    const FloorBoundary fb =
+        detect_floor_boundary(image, calib, {}, FloorLook{&earlier, nullptr, measured});
+    int stopped = 0;
+    const std::vector<int> ahead = bins_ahead(fb, half_width_deg);
+    ASSERT_FALSE(ahead.empty());
+    for (int i : ahead) {
+      const double truth = true_floor_run(world, now, fb.bin_centre_rad(i));
+      EXPECT_LT(truth, 1.2);  // the box, about 1 m ahead
+      stopped += fb.distance_m[i] >= 0.0 && fb.distance_m[i] <= 1.05 * truth;
+    }
+    EXPECT_EQ(stopped, static_cast<int>(ahead.size()))
+        << "bins ahead that stop at the box, measured " << measured;
+  }
+}
+
+TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
   sim::Box box;
   box.center = {0.0, 1.5};
   box.size_m = {0.4, 0.3};
   box.height_m = 0.3;
   box.albedo = 0.6;
-  world.boxes.push_back(box);
-  const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
-  const Pose2 now = ahead_in_corridor();
-  const std::vector<EarlierView> earlier = views_behind(renderer, now);
-  const FloorBoundary fb =
-      detect_floor_boundary(renderer.render(now, 3), calib, {}, FloorLook{&earlier, nullptr});
-  int stopped = 0;
-  const std::vector<int> ahead = bins_ahead(fb, 5.0);  // the box spans some +-10 deg
-  for (int i : ahead) {
-    const double truth = true_floor_run(world, now, fb.bin_centre_rad(i));
-    EXPECT_LT(truth, 1.2);  // the box, 1.05 m ahead
-    stopped += fb.distance_m[i] >= 0.0 && fb.distance_m[i] <= 1.05 * truth;
-  }
-  EXPECT_EQ(stopped, static_cast<int>(ahead.size())) << "bins ahead that stop at the box";
+  expect_box_stays(box, 5.0);  // the box spans some +-10 deg
+}
+
+// A chair's leg straight ahead, on the line the camera moved along: its edges run along their own
+// curves in the earlier images, and where they end (its foot) moves as the floor does.
+TEST(FloorReflections, ThinPostStraightAheadOnGlossyFloorStaysAnObstacle) {
+  sim::Box post;
+  post.center = {0.0, 1.5};
+  post.size_m = {0.05, 0.05};
+  post.height_m = 0.7;
+  post.albedo = 0.2;
+  expect_box_stays(post, 1.0);  // the post spans some +-1.5 deg
 }
 
 // The failure built on purpose: a robot held back (its wheels slipping, the odometry counting

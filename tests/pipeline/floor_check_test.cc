@@ -33,7 +33,7 @@ std::vector<EdgePoint> corridor_points(double scale) {
 }
 
 TEST(FloorCheck, PassesTheTrueScale) {
-  const FloorCheck c = check_floor(corridor_points(1.0), kHeightM, FloorCheckOptions{});
+  const FloorCheck c = check_floor(corridor_points(1.0), kHeightM, false, FloorCheckOptions{});
   EXPECT_TRUE(c.checked);
   EXPECT_TRUE(c.passed);
   EXPECT_EQ(c.points, 40);
@@ -43,7 +43,7 @@ TEST(FloorCheck, PassesTheTrueScale) {
 // The odometry counted more than was driven (a slip): the points sink below the floor.
 TEST(FloorCheck, FailsAScaleTooLarge) {
   for (double scale : {1.3, 2.0}) {
-    const FloorCheck c = check_floor(corridor_points(scale), kHeightM, FloorCheckOptions{});
+    const FloorCheck c = check_floor(corridor_points(scale), kHeightM, false, FloorCheckOptions{});
     EXPECT_TRUE(c.checked);
     EXPECT_FALSE(c.passed) << scale;
     EXPECT_GE(c.below, 20) << scale;
@@ -53,7 +53,7 @@ TEST(FloorCheck, FailsAScaleTooLarge) {
 // One-sided: a scale too small lifts the points off the floor, as a scene without floor edges
 // does; the test passes it (it cannot tell).
 TEST(FloorCheck, CannotTellAScaleTooSmall) {
-  EXPECT_TRUE(check_floor(corridor_points(0.5), kHeightM, FloorCheckOptions{}).passed);
+  EXPECT_TRUE(check_floor(corridor_points(0.5), kHeightM, false, FloorCheckOptions{}).passed);
 }
 
 TEST(FloorCheck, CountsOnlyWellMeasuredPointsLookingDown) {
@@ -63,7 +63,7 @@ TEST(FloorCheck, CountsOnlyWellMeasuredPointsLookingDown) {
     points.push_back(point(3.0, 0.1 * i, 0.2));   // above the horizon
     points.push_back(point(8.0, 0.1 * i, -1.3));  // 9 deg below it: could be anything
   }
-  const FloorCheck c = check_floor(points, kHeightM, FloorCheckOptions{});
+  const FloorCheck c = check_floor(points, kHeightM, false, FloorCheckOptions{});
   EXPECT_EQ(c.points, 0);
   EXPECT_FALSE(c.checked);
   EXPECT_TRUE(c.passed);
@@ -72,7 +72,41 @@ TEST(FloorCheck, CountsOnlyWellMeasuredPointsLookingDown) {
 TEST(FloorCheck, AStrayPointDoesNotFailALeg) {
   std::vector<EdgePoint> points = corridor_points(1.0);
   points.push_back(point(1.0, 1.0, -2.5));  // a mismatch, far below
-  EXPECT_TRUE(check_floor(points, kHeightM, FloorCheckOptions{}).passed);
+  EXPECT_TRUE(check_floor(points, kHeightM, false, FloorCheckOptions{}).passed);
+}
+
+// A glossy floor: beside the corridor's points, the mirror images of what stands on the walls
+// lower than the camera (each as deep below the floor as it is high above it), spread over the
+// depths down to two camera heights; `scale` times their true place.
+std::vector<EdgePoint> glossy_corridor_points(double scale) {
+  std::vector<EdgePoint> points = corridor_points(scale);
+  for (int i = 0; i < 12; ++i) {
+    const double z = -kHeightM - 0.2 - 0.065 * i;
+    points.push_back(point(scale * (0.6 + 0.2 * i), scale * (i % 2 ? 1.0 : -1.0), scale * z));
+  }
+  return points;
+}
+
+TEST(FloorCheck, AMirroringFloorExplainsThePointsBelowIt) {
+  const std::vector<EdgePoint> points = glossy_corridor_points(1.0);
+  const FloorCheck matte = check_floor(points, kHeightM, false, FloorCheckOptions{});
+  EXPECT_FALSE(matte.passed);  // a fifth of the points below the floor
+  EXPECT_EQ(matte.below, 12);
+  const FloorCheck glossy = check_floor(points, kHeightM, true, FloorCheckOptions{});
+  EXPECT_TRUE(glossy.passed);
+  EXPECT_TRUE(glossy.mirrored);
+  EXPECT_EQ(glossy.on_floor, 20);  // the walls' feet
+}
+
+// A wrong scale sinks the floor's layer with the rest: the mirror explains nothing then.
+TEST(FloorCheck, AMirroringFloorStillFailsAScaleTooLarge) {
+  for (double scale : {1.2, 1.3, 2.0}) {
+    const FloorCheck c =
+        check_floor(glossy_corridor_points(scale), kHeightM, true, FloorCheckOptions{});
+    EXPECT_FALSE(c.passed) << scale;
+    EXPECT_FALSE(c.mirrored) << scale;
+    EXPECT_LT(c.on_floor, c.below) << scale;
+  }
 }
 
 TEST(ImageProblem, MissingFlatRepeatedOrUsable) {
