@@ -12,12 +12,21 @@ namespace omninav::app {
 namespace {
 
 // A message on one line: line breaks (OpenCV's messages end with one) become spaces, trailing
-// blanks go.
+// blanks go, and what it quotes is cut to kMaxErrorChars (a 1 MB number in a file made a 1 MB
+// line): its start, which names the file and the field, stays.
+constexpr size_t kMaxErrorChars = 500;
+
 std::string one_line(std::string text) {
   for (char& ch : text) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   }
   while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > kMaxErrorChars) {
+    size_t keep = kMaxErrorChars;  // not inside a UTF-8 sequence
+    while (keep > 0 && (static_cast<unsigned char>(text[keep]) & 0xC0) == 0x80) --keep;
+    const size_t cut = text.size() - keep;
+    text = text.substr(0, keep) + "... (" + std::to_string(cut) + " more characters)";
+  }
   return text;
 }
 

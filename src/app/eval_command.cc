@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 
@@ -55,7 +56,17 @@ std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
   }
   if (limit > 0 && static_cast<int>(names.size()) > limit) names.resize(limit);
   std::vector<sim::World> worlds;
-  for (const std::string& n : names) worlds.push_back(sim::load_world(n));
+  for (const std::string& n : names) {
+    worlds.push_back(sim::load_world(n));
+    // Each world's runs go to runs/<its name>: two worlds of one name would share them.
+    for (size_t k = 0; k + 1 < worlds.size(); ++k) {
+      if (worlds[k].name == worlds.back().name) {
+        throw InputError("--worlds: '" + names[k] + "' and '" + n + "' are both named '" +
+                         worlds.back().name + "' (their runs would share runs/" +
+                         worlds.back().name + ")");
+      }
+    }
+  }
   return worlds;
 }
 
@@ -82,14 +93,18 @@ std::vector<report::EvalConfig> parse_configs(const std::string& methods,
   std::vector<std::optional<double>> values;
   for (const std::string& item : split_commas(ranges)) {
     if (item == "unlimited") {
+      if (std::find(values.begin(), values.end(), std::nullopt) != values.end())
+        throw InputError("--range-m: unlimited given twice");
       values.push_back(std::nullopt);
       continue;
     }
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(v > 0.0)) {
+    if (item.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
       throw InputError("--range-m: expected positive metres or 'unlimited', got '" + item + "'");
     }
+    if (std::find(values.begin(), values.end(), std::optional<double>(v)) != values.end())
+      throw InputError("--range-m: " + item + " given twice");
     values.push_back(v);
   }
   std::vector<report::EvalConfig> configs;

@@ -72,7 +72,10 @@ report::RunOptions run_options_of(const RunArgs& args) {
   report::RunOptions options;
   options.seed = args.seed;
   if (args.max_stops > 0) options.max_stops = args.max_stops;
-  if (args.max_stops < 0) throw InputError("--max-stops: must be >= 0 (0: the world's max_stops)");
+  if (args.max_stops < 0 || args.max_stops > sim::kMaxStops) {
+    throw InputError("--max-stops: must be >= 0 (0: the world's max_stops) and at most " +
+                     std::to_string(sim::kMaxStops));
+  }
   if (args.strategy == "sectors") {
     options.navigator.pipeline.decision.strategy = DecisionStrategy::kSectors;
   } else if (args.strategy == "lines") {
@@ -80,7 +83,8 @@ report::RunOptions run_options_of(const RunArgs& args) {
   } else {
     throw InputError("--strategy: expected sectors or lines, got '" + args.strategy + "'");
   }
-  if (!(args.range_m > 0.0)) throw InputError("--range-m: must be > 0");
+  if (!(args.range_m > 0.0 && std::isfinite(args.range_m)))
+    throw InputError("--range-m: must be a finite number of metres > 0");
   options.navigator.pipeline.decision.range_m = args.range_m;
   options.method = method_flag(args.method);
   apply_method(options.method, &options.navigator);

@@ -1,7 +1,10 @@
 #include "sim/faults.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "common/error.h"
 #include "common/text_parse.h"
@@ -62,6 +65,7 @@ FaultSpec parse_fault_spec(const std::string& text, const std::string& field) {
   FaultSpec spec;
   if (text.empty() || text == "none") return spec;
   const std::string names = "drop, black, freeze, blur, exposure, slip, odom_spike, bump";
+  std::vector<std::string> seen;
   for (const std::string& item : split_commas(text)) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos) {
@@ -70,6 +74,9 @@ FaultSpec parse_fault_spec(const std::string& text, const std::string& field) {
     const std::string name = item.substr(0, eq);
     const auto kind = fault_kind(name);
     if (!kind) throw InputError(field + ": unknown fault '" + name + "' (one of " + names + ")");
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      throw InputError(field + ": fault '" + name + "' given twice");
+    seen.push_back(name);
     const auto p = parse_numbers(item.substr(eq + 1), 1);
     if (!p || !((*p)[0] >= 0.0 && (*p)[0] <= 1.0)) {
       throw InputError(field + ": " + name + ": the probability must be a number in [0, 1], got '" +

@@ -6,6 +6,7 @@
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -844,6 +845,12 @@ constexpr float kPersonTexelM = 0.1f;
 Renderer::Renderer(const World& world, const Calibration& calib, const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   options.check();
+  if (!(calib.mount.height_m < world.ceiling_height_m)) {
+    std::ostringstream what;
+    what << "the camera, " << calib.mount.height_m << " m up, must be below the ceiling of world '"
+         << world.name << "', " << world.ceiling_height_m << " m";
+    throw_input_error(calib.source, 0, "mount.height_m", what.str());
+  }
   impl_->calib = calib;
   impl_->options = options;
   impl_->scene = build_scene(world, options);

@@ -94,6 +94,8 @@ struct Goal {
 inline constexpr double kMaxWorldSpanM = 1000.0;    // the world's extent, along each axis
 inline constexpr double kMaxCoordinateM = 10000.0;  // |x|, |y| (the renderer works in floats)
 inline constexpr double kMaxCeilingM = 100.0;
+inline constexpr double kMinCeilingM = 0.5;  // a camera fits under it (the renderer checks its own)
+inline constexpr double kMaxLightIntensity = 100.0;  // the default lamp's is 1
 inline constexpr double kMaxRobotRadiusM = 5.0;
 inline constexpr double kMaxLampSizeM = 10.0;
 inline constexpr double kMaxAngleDeg = 360.0;

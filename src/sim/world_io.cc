@@ -87,7 +87,9 @@ void parse_surfaces(const YamlField& root, World& world) {
   const YamlField ceiling = root["ceiling"];
   ceiling.check_keys({"height"}, {"albedo"});
   world.ceiling_height_m = ceiling["height"].as_positive();
-  ceiling["height"].require(world.ceiling_height_m <= kMaxCeilingM, at_most(kMaxCeilingM, "m"));
+  ceiling["height"].require(
+      world.ceiling_height_m >= kMinCeilingM && world.ceiling_height_m <= kMaxCeilingM,
+      "must be between " + quantity(kMinCeilingM, "") + " and " + quantity(kMaxCeilingM, "m"));
   world.ceiling_albedo = optional_fraction(ceiling, "albedo", world.ceiling_albedo);
 }
 
@@ -259,6 +261,7 @@ void parse_panels(const YamlField& panels, World& world) {
     panel.bottom_m = p["bottom"].as_nonnegative();
     panel.top_m = p["top"].as_positive();
     p["top"].require(panel.top_m > panel.bottom_m, "must be above bottom");
+    p["top"].require(panel.top_m <= world.ceiling_height_m + 1e-9, "exceeds the ceiling height");
     panel.albedo = optional_fraction(p, "albedo", panel.albedo);
     bool on_wall = false;
     for (const Wall& w : world.walls) on_wall = on_wall || panel_on_wall(panel, w);
@@ -277,7 +280,11 @@ void parse_lights(const YamlField& lights, WorldExtent& extent, World& world) {
     l["position"].require(
         light.position.z() > 0.0 && light.position.z() <= world.ceiling_height_m + 1e-9,
         "height must be between the floor and the ceiling");
-    if (l.has("intensity")) light.intensity = l["intensity"].as_nonnegative();
+    if (l.has("intensity")) {
+      light.intensity = l["intensity"].as_nonnegative();
+      l["intensity"].require(light.intensity <= kMaxLightIntensity,
+                             at_most(kMaxLightIntensity, "(the default lamp's is 1)"));
+    }
     if (l.has("size")) {
       light.size_m = l["size"].as_nonnegative();
       l["size"].require(light.size_m <= kMaxLampSizeM, at_most(kMaxLampSizeM, "m"));

@@ -184,6 +184,9 @@ TEST_F(CliTest, BadFaultSpecsAreOneLineErrors) {
   expect_one_line_error(run({"eval", "--worlds", "corridor_20m", "--faults", "slip=2", "--out",
                              (dir_ / "eval").string()}),
                         "--faults: slip: the probability must be a number in [0, 1], got '2'");
+  expect_one_line_error(
+      run({"run", "--faults", "drop=0.5,drop=0.6", "--out", (dir_ / "run").string()}),
+      "--faults: fault 'drop' given twice");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
@@ -315,7 +318,22 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
   expect_one_line_error(run({"run", "--goal", "-1e308,0", "--out", out}), "--goal");
   expect_one_line_error(run({"run", "--goal", "0,20,1e308", "--out", out}), "--goal");
   expect_one_line_error(run({"run", "--goal", "100000,100000", "--out", out}), "--goal");
+  expect_one_line_error(run({"run", "--max-stops", "10001", "--out", out}),
+                        "--max-stops: must be >= 0 (0: the world's max_stops) and at most 10000");
+  expect_one_line_error(run({"run", "--range-m", "inf", "--out", out}),
+                        "--range-m: must be a finite number of metres > 0");
   EXPECT_FALSE(fs::exists(out));
+  const std::string eval = (dir_ / "eval").string();
+  expect_one_line_error(
+      run({"eval", "--worlds", "corridor_20m", "--range-m", "inf", "--out", eval}),
+      "--range-m: expected positive metres or 'unlimited', got 'inf'");
+  expect_one_line_error(
+      run({"eval", "--worlds", "corridor_20m", "--range-m", "2,2", "--out", eval}),
+      "--range-m: 2 given twice");
+  expect_one_line_error(
+      run({"eval", "--worlds", "corridor_20m,corner,corridor_20m", "--out", eval}),
+      "--worlds: 'corridor_20m' and 'corridor_20m' are both named 'corridor_20m'");
+  EXPECT_FALSE(fs::exists(eval));
   const std::string png = (dir_ / "o.png").string();
   expect_one_line_error(run({"inspect", "--image", png, "--out", png, "--mount-height", "1e308"}),
                         "--mount-height");
@@ -351,6 +369,15 @@ TEST(ExitStatus, InputErrorsExit2AndInternalErrorsExit3OnOneLine) {
   EXPECT_NE(msg.find("1 + 1 == 3"), std::string::npos) << msg;
   EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1) << msg;
   EXPECT_EQ(msg.back(), '\n');
+  // What an error quotes is cut (reliability case D21: a 1 MB number in a world made a 1 MB line);
+  // its start, naming the file and the field, stays.
+  EXPECT_EQ(
+      status([]() -> int { throw_input_error("w.yaml", 3, "walls", std::string(1 << 20, '7')); },
+             &msg),
+      2);
+  EXPECT_EQ(msg.rfind("omninav: error: w.yaml:3: walls: 777", 0), 0u);
+  EXPECT_LT(msg.size(), 600u);
+  EXPECT_NE(msg.find("more characters)\n"), std::string::npos);
   EXPECT_EQ(status([]() -> int { throw 42; }, &msg), 3);
   EXPECT_EQ(msg, "omninav: internal error: an exception of unknown type\n");
 }

@@ -378,6 +378,19 @@ TEST(Renderer, RejectsImpossibleOptions) {
   EXPECT_THROW(Renderer(world, calib, options), InputError);
 }
 
+// A camera at or above the ceiling sees nothing the renderer can draw (reliability case D23: a
+// ceiling 0.01 m up under a 1 m camera): refused, naming the calibration's field and the world.
+TEST(Renderer, RefusesACameraAboveTheCeiling) {
+  const World world = load_world("corridor_20m");
+  Calibration calib = load_calibration("default");
+  calib.mount.height_m = world.ceiling_height_m;
+  const std::string msg = omninav::testing::input_error_of([&] { const Renderer r(world, calib); });
+  EXPECT_NE(msg.find("mount.height_m"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("corridor_20m"), std::string::npos) << msg;
+  calib.mount.height_m = 0.99 * world.ceiling_height_m;
+  EXPECT_NO_THROW(const Renderer r(world, calib));
+}
+
 }  // namespace
 TEST(Renderer, ExposingTheRadianceIsRendering) {
   // A camera standing still re-exposes one radiance (the ROS simulator does): the same images.

@@ -163,7 +163,16 @@ TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
          "boxes[0].yaw_deg: magnitude at most 360 degrees");
   expect(replace_once(kWorld, "heading_deg: 90.0", "heading_deg: -1e308"),
          "start.heading_deg: magnitude at most 360 degrees");
-  expect(replace_once(kWorld, "height: 2.5,", "height: 1e300,"), "ceiling.height: at most 100 m");
+  expect(replace_once(kWorld, "height: 2.5,", "height: 1e300,"),
+         "ceiling.height: must be between 0.5 and 100 m");
+  // Values without sense (the reliability cases D23): a ceiling no camera fits under, a panel
+  // through the ceiling, a lamp 1e308 times the default.
+  expect(replace_once(kWorld, "height: 2.5,", "height: 0.01,"),
+         "ceiling.height: must be between 0.5 and 100 m");
+  expect(replace_once(kWorld, "bottom: 0.0, top: 2.0", "bottom: 0.0, top: 1e30"),
+         "panels[0].top: exceeds the ceiling height");
+  expect(replace_once(kWorld, "intensity: 2.0", "intensity: 1e308"),
+         "lights[0].intensity: at most 100 (the default lamp's is 1)");
   expect(replace_once(kWorld, "robot: {radius: 0.3}", "robot: {radius: 1e9}"),
          "robot.radius: at most 5 m");
   expect(replace_once(kWorld, "max_stops: 12", "max_stops: 1000000"),
