@@ -67,8 +67,9 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".png")
     throw InputError("--out: must name a .png file (got '" + args.out + "')");
-  if (args.mount_height && !(*args.mount_height > 0.0 && *args.mount_height <= kMaxMountHeightM)) {
-    throw InputError("--mount-height: must be a positive number of metres, at most " +
+  if (args.mount_height &&
+      !(*args.mount_height >= kMinMountHeightM && *args.mount_height <= kMaxMountHeightM)) {
+    throw InputError("--mount-height: must be a number of metres between 0.05 and " +
                      std::to_string(static_cast<int>(kMaxMountHeightM)));
   }
   if (args.max_width != 0 && args.max_width < 64) {

@@ -79,7 +79,8 @@ CameraMount parse_mount(const YamlField& root) {
   const YamlField m = root["mount"];
   m.check_keys({"height_m"}, {"yaw_deg"});
   mount.height_m = m["height_m"].as_positive();
-  m["height_m"].require(mount.height_m <= kMaxMountHeightM, "at most 100 m");
+  m["height_m"].require(mount.height_m >= kMinMountHeightM && mount.height_m <= kMaxMountHeightM,
+                        "must be between 0.05 and 100 m");
   if (m.has("yaw_deg")) {
     const double yaw_deg = m["yaw_deg"].as_double();
     m["yaw_deg"].require(std::abs(yaw_deg) <= 360.0, "magnitude at most 360 degrees");
@@ -155,6 +156,10 @@ HyperboloidModel parse_hyperboloid(const YamlField& root) {
   mirror.check_keys({"a", "b"});
   m.a_m = mirror["a"].as_positive();
   m.b_m = mirror["b"].as_positive();
+  // A mirror flattened to a plane or a line (b or a vanishing beside the other) has no single
+  // viewpoint the model can use.
+  mirror["b"].require(m.b_m >= kMinMirrorRatio * m.a_m && m.b_m <= m.a_m / kMinMirrorRatio,
+                      "b / a must be between 0.001 and 1000 (a degenerate mirror)");
   m.focal_px = root["focal_px"].as_positive();
   m.principal_point_px = root["principal_point"].as_vec2();
   if (root.has("distortion")) {
@@ -341,12 +346,26 @@ void emit_number(std::ostream& out, double v) {
   out << std::setprecision(17) << v;
 }
 
+// A model that maps a radian to less than a pixel or to more than the widest image has no
+// usable rays (a focal length of 1e-300, a polynomial whose rays all point up): refused, naming
+// the file.
+void check_usable_model(const Calibration& calib) {
+  const double scale = calib.camera.median_pixels_per_radian();
+  if (!(scale >= kMinPixelsPerRadian && scale <= kMaxPixelsPerRadian)) {
+    std::ostringstream what;
+    what << "the model maps a radian to " << scale << " px in the valid region (expected "
+         << kMinPixelsPerRadian << " to " << kMaxPixelsPerRadian << "): a degenerate model";
+    throw_input_error(calib.source, 0, "model", what.str());
+  }
+}
+
 }  // namespace
 
 Calibration parse_calibration(const std::string& yaml_text, const std::string& display_name,
                               const std::string& base_dir) {
   Calibration calib = parse_root(load_yaml_string(yaml_text, display_name), base_dir);
   calib.source = display_name;
+  check_usable_model(calib);
   return calib;
 }
 
@@ -362,6 +381,7 @@ Calibration load_calibration(const std::string& file_or_name) {
           ? parse_calibration(text, file_or_name, fs::path(file_or_name).parent_path().string())
           : foreign_calibration(file_or_name, kind);
   calib.source = file_or_name;
+  check_usable_model(calib);
   return calib;
 }
 

@@ -8,8 +8,15 @@
 
 namespace omninav {
 
-// The highest camera a calibration or a flag may give (mount.height_m, `--mount-height`).
+// The lowest and the highest camera a calibration or a flag may give (mount.height_m,
+// `--mount-height`).
 inline constexpr double kMaxMountHeightM = 100.0;
+inline constexpr double kMinMountHeightM = 0.05;
+// A calibration's model is usable when its median scale over the valid region lies in these
+// (px/rad); a hyperboloid's b / a within kMinMirrorRatio of 1 either way.
+inline constexpr double kMinPixelsPerRadian = 1.0;
+inline constexpr double kMaxPixelsPerRadian = 1e5;
+inline constexpr double kMinMirrorRatio = 1e-3;
 
 // How the camera sits on the robot: z axis up, the camera frame's origin (the mirror focus, the
 // model's single viewpoint) `height_m` above the floor, camera +x at `yaw_rad` counter-clockwise

@@ -130,7 +130,39 @@ TEST(Calibration, ImpossibleSizesAndAnglesAreRefused) {
   expect(replace_once(kValid, "width: 640", "width: 0"), "image: width and height must be > 0");
   expect(replace_once(kValid, "yaw_deg: 90.0", "yaw_deg: 1e308"),
          "mount.yaw_deg: magnitude at most 360 degrees");
-  expect(replace_once(kValid, "height_m: 0.8", "height_m: 1e9"), "mount.height_m: at most 100 m");
+  expect(replace_once(kValid, "height_m: 0.8", "height_m: 1e9"),
+         "mount.height_m: must be between 0.05 and 100 m");
+}
+
+// Models without usable rays (the reliability cases D14): a mirror flattened to a line, a focal
+// length of 1e-300, a polynomial whose rays all point up, a camera 1e-300 m above the floor.
+TEST(Calibration, DegenerateModelsAreRefused) {
+  const auto expect = [](const std::string& text, const std::string& needle) {
+    const std::string msg = error_of(text);
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  };
+  expect(replace_once(kValid, "b: 0.020", "b: 1e-300"),
+         "calib.yaml:3: mirror.b: b / a must be between 0.001 and 1000 (a degenerate mirror)");
+  expect(replace_once(kValid, "height_m: 0.8", "height_m: 1e-300"),
+         "mount.height_m: must be between 0.05 and 100 m");
+  const std::string mei = R"(model: mei
+mei: {xi: 0.85, fx: 16.05, fy: 16.05, skew: 0.0, cx: 32.0, cy: 24.0, k1: -0.01, k2: 0.002, p1: 0.0, p2: 0.0}
+image: {width: 64, height: 48}
+valid_radius_px: [3.0, 23.0]
+)";
+  EXPECT_NO_THROW(parse_calibration(mei, "calib.yaml"));
+  expect(replace_once(mei, "fx: 16.05", "fx: 1e-300"),
+         "calib.yaml: model: the model maps a radian to");
+  const std::string ocam = R"(model: ocam
+ocam:
+  ss: [-100, 0, 1, 1, 1]
+  invpol: [237.644448, 296.943487, 247.780197, 251.635687, 280.474344, 405.546854, 591.380180, 619.739436, 397.924565, 139.046680, 20.227529]
+  center_row_col: [383.6, 511.3]
+  affine: [1.0004, 0.0011, -0.0007]
+image: {width: 1024, height: 768}
+valid_radius_px: [60.0, 370.0]
+)";
+  expect(ocam, "a degenerate model");
 }
 
 TEST(Calibration, MalformedYamlAndMissingFile) {
