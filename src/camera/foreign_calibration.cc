@@ -1,9 +1,11 @@
 #include "camera/foreign_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "common/error.h"
@@ -72,11 +74,23 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
       const cv::FileNode d = node[name];
       return d.isInt() ? static_cast<int>(d) : -1;
     };
-    if (!node.isMap() || dimension("rows") * static_cast<long>(dimension("cols")) != rows * cols ||
-        dimension("rows") < 1) {
+    // A vector may be written as a row or a column; a matrix has its own shape (a 9x1 matrix is
+    // no camera matrix).
+    const int r = dimension("rows"), c = dimension("cols");
+    const bool vector = rows == 1 || cols == 1;
+    const bool shaped = vector ? (r == 1 || c == 1) && r * static_cast<long>(c) == rows * cols
+                               : r == rows && c == cols;
+    if (!node.isMap() || !shaped) {
       throw_input_error(
           path, 0, key,
           "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix");
+    }
+    // Integer element types truncate or saturate what the file says (dt: u read cx 320.4 as 255).
+    const cv::FileNode dt = node["dt"];
+    const std::string type = dt.isString() ? static_cast<std::string>(dt) : "";
+    if (type != "d" && type != "f") {
+      throw_input_error(path, 0, std::string(key) + ".dt",
+                        "expected d or f (floating point), got '" + type + "'");
     }
     try {
       node >> m;
@@ -121,6 +135,14 @@ namespace {
 
 OpencvOmnidirFile parse_opencv_omnidir(const cv::FileStorage& fs, const std::string& path) {
   if (!fs.root().isMap()) throw_input_error(path, 0, "", "expected a map of named values");
+  // FileStorage keeps the first of two equal keys silently; omninav's own YAML refuses them.
+  std::vector<std::string> keys;
+  for (const cv::FileNode& node : fs.root()) {
+    const std::string name = node.name();
+    if (std::find(keys.begin(), keys.end(), name) != keys.end())
+      throw_input_error(path, 0, name, "given twice");
+    keys.push_back(name);
+  }
   OpencvOmnidirFile out;
   const cv::Mat K = read_matrix(fs, path, "camera_matrix", 3, 3);
   const cv::Mat D = read_matrix(fs, path, "distortion_coefficients", 1, 4);

@@ -285,6 +285,32 @@ TEST_F(ForeignCalibrationTest, OpencvBadInput) {
     EXPECT_TRUE(contains(wrapped, "wrap.yaml:1: image: missing required key")) << wrapped;
   }
   {
+    // A camera matrix of nine numbers in one column is no 3x3 matrix.
+    OpencvWrite how;
+    how.camera_matrix = (cv::Mat_<double>(9, 1) << 600, 0, 400, 0, 600, 300, 0, 0, 1);
+    write_opencv_file(path("k91.yaml"), m, 800, 600, how);
+    EXPECT_EQ(error_of_file(path("k91.yaml")),
+              path("k91.yaml") + ": camera_matrix: expected a 3x3 matrix");
+  }
+  {
+    // The reliability cases D12 and D13: FileStorage keeps the first of two `xi` silently, and an
+    // integer element type saturates cx 320.4 to 255.
+    const std::string head =
+        "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+        "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+        "   data: [ 160., 0., 320.4, 0., 160.5, 240.6, 0., 0., 1. ]\n"
+        "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 4\n   dt: d\n"
+        "   data: [ -0.01, 0.002, 0., 0. ]\nxi: 0.85\n";
+    EXPECT_NO_THROW(load_calibration(write("good.yaml", head)));
+    const std::string twice = write("twice.yaml", head + "xi: 0.95\n");
+    EXPECT_EQ(error_of_file(twice), twice + ": xi: given twice");
+    std::string saturating = head;
+    saturating.replace(saturating.find("dt: d"), 5, "dt: u");
+    const std::string u = write("dt_u.yaml", saturating);
+    EXPECT_EQ(error_of_file(u),
+              u + ": camera_matrix.dt: expected d or f (floating point), got 'u'");
+  }
+  {
     const std::string file = write("garbage.yml", "%YAML:1.0\n---\ncamera_matrix: [1, 2\n");
     const std::string msg = error_of_file(file);
     EXPECT_TRUE(contains(msg, file + ": not a readable OpenCV FileStorage file")) << msg;
