@@ -4,7 +4,7 @@
 omninav_add_library(bag
   SOURCES drive_bag.cc process_bag.cc
   DEPS omninav::pipeline omninav::camera omninav::common opencv_core
-  PRIVATE_DEPS omninav_rosbag_deps)
+  PRIVATE_DEPS omninav::ros_bridge omninav_rosbag_deps)
 # ROS 1's generated message headers use std::allocator<void>::rebind, which C++20 removed: this
 # target is compiled as C++17 (the omninav headers it includes are C++17-clean).
 omninav_ros_target(omninav_bag)

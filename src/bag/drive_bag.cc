@@ -1,21 +1,21 @@
 #include "bag/drive_bag.h"
 
-#include <cv_bridge/cv_bridge.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
-#include <sensor_msgs/image_encodings.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 #include "camera/image.h"
 #include "common/error.h"
+#include "ros_bridge/messages.h"
 
 namespace omninav {
 namespace {
@@ -23,6 +23,7 @@ namespace {
 constexpr const char* kImageType = "sensor_msgs/Image";
 constexpr const char* kCompressedType = "sensor_msgs/CompressedImage";
 constexpr const char* kOdometryType = "nav_msgs/Odometry";
+constexpr double kMaxOdometryM = 1e6;
 
 std::string stamp_text(const ros::Time& t) {
   char text[32];
@@ -120,13 +121,7 @@ struct DriveBag::Impl {
       const auto msg = m.instantiate<sensor_msgs::Image>();
       if (!msg) throw_input_error(image_name(index), 0, "", "cannot read the message");
       check_raw(index, *msg);
-      try {
-        grey = cv_bridge::toCvCopy(*msg, sensor_msgs::image_encodings::MONO8)->image;
-      } catch (const cv_bridge::Exception& e) {
-        throw_input_error(
-            image_name(index), 0, "",
-            "encoding '" + msg->encoding + "' does not convert to mono8: " + e.what());
-      }
+      grey = ros_bridge::grey_image(*msg, image_name(index));
     }
     check_size(index, static_cast<uint32_t>(grey.cols), static_cast<uint32_t>(grey.rows));
     return grey;
@@ -207,6 +202,15 @@ DriveBag::DriveBag(const std::filesystem::path& file, const BagTopics& topics, c
                                 stamp_text(stamp) + ") has no valid pose (position " +
                                 std::to_string(sample.x_m) + ", " + std::to_string(sample.y_m) +
                                 ", orientation of norm " + std::to_string(norm) + ")");
+        }
+        // A drive's odometry stays within kMaxOdometryM of its origin (1e300 m made a leg of
+        // 2.5e300 m, processed).
+        if (std::max(std::abs(sample.x_m), std::abs(sample.y_m)) > kMaxOdometryM) {
+          std::ostringstream what;
+          what << "odometry message " << d.odometry.size() << " (stamp " << stamp_text(stamp)
+               << ") lies at (" << sample.x_m << ", " << sample.y_m << "), beyond " << kMaxOdometryM
+               << " m of the origin";
+          throw_input_error(d.file, 0, d.odometry_topic, what.str());
         }
         d.odometry.push_back(sample);
       }

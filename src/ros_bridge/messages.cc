@@ -1,9 +1,11 @@
 #include "ros_bridge/messages.h"
 
+#include <arpa/inet.h>
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,13 +14,37 @@
 
 namespace omninav::ros_bridge {
 
+namespace {
+
+// The message with its data in this machine's byte order: cv_bridge reads multi-byte pixels as
+// they lie (a big-endian mono16 image came out garbled or as an OpenCV assertion).
+sensor_msgs::Image native_byte_order(const sensor_msgs::Image& msg) {
+  sensor_msgs::Image out = msg;
+  const bool host_big = htons(1) == 1;
+  if (static_cast<bool>(msg.is_bigendian) == host_big) return out;
+  const int bytes = sensor_msgs::image_encodings::bitDepth(msg.encoding) / 8;
+  if (bytes > 1) {
+    for (size_t i = 0; i + bytes <= out.data.size(); i += bytes)
+      std::reverse(out.data.begin() + i, out.data.begin() + i + bytes);
+  }
+  out.is_bigendian = host_big;
+  return out;
+}
+
+}  // namespace
+
 cv::Mat grey_image(const sensor_msgs::Image& msg, const std::string& topic) {
+  cv::Mat grey;
   try {
-    return cv_bridge::toCvCopy(msg, sensor_msgs::image_encodings::MONO8)->image;
-  } catch (const std::exception& e) {
+    grey = cv_bridge::toCvCopy(native_byte_order(msg), sensor_msgs::image_encodings::MONO8)->image;
+  } catch (const std::exception& e) {  // cv_bridge's and OpenCV's: the message's fault
     throw InputError(topic + ": cannot convert a '" + msg.encoding + "' image to grey (" +
                      e.what() + ")");
   }
+  if (grey.type() != CV_8UC1) {
+    throw InputError(topic + ": a '" + msg.encoding + "' image did not convert to 8-bit grey");
+  }
+  return grey;
 }
 
 cv::Mat grey_image(const sensor_msgs::CompressedImage& msg, const std::string& topic) {

@@ -351,6 +351,16 @@ TEST_F(BadBagTest, BadInputIsOneLineNamingItAndWritesNothing) {
   }
   expect_one_line_error(run({"process", "--bag", (*dir_ / "unset.bag").string(), "--out", o}),
                         {"unset.bag", "/odom", "stamp 1700000002.000000000", "orientation"});
+  // Odometry 5e299 m from its origin (the reliability case D16: a 2.5e300 m leg was processed).
+  {
+    rosbag::Bag far((*dir_ / "far.bag").string(), rosbag::bagmode::Write);
+    nav_msgs::Odometry msg = odometry_at(2.0);
+    msg.pose.pose.position.y = 5e299;
+    far.write("/odom", ros::Time(kStart + 2.0), msg);
+    far.write(kRaw, ros::Time(kStart + 2.0), raw_image((*images_)[0], kStart + 2.0, "mono8"));
+  }
+  expect_one_line_error(run({"process", "--bag", (*dir_ / "far.bag").string(), "--out", o}),
+                        {"far.bag", "/odom", "5e+299", "beyond 1e+06 m of the origin"});
   EXPECT_FALSE(fs::exists(out));
 }
 

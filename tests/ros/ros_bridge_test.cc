@@ -39,6 +39,20 @@ TEST(RosBridge, GreyFromMonoAndColourEncodings) {
   EXPECT_LE(cv::norm(grey_image(raw(wide, "mono16"), "cam"), grey, cv::NORM_INF), 1.0);
 }
 
+// A big-endian 16-bit image (the reliability case D04: an OpenCV assertion, exit 3) converts as
+// its little-endian twin does.
+TEST(RosBridge, BigEndianMono16ConvertsLikeLittleEndian) {
+  const cv::Mat grey = gradient();
+  cv::Mat wide;
+  grey.convertTo(wide, CV_16UC1, 257.0);
+  sensor_msgs::Image big = raw(wide, "mono16");
+  for (size_t i = 0; i + 1 < big.data.size(); i += 2) std::swap(big.data[i], big.data[i + 1]);
+  big.is_bigendian = 1;
+  EXPECT_LE(cv::norm(grey_image(big, "cam"), grey, cv::NORM_INF), 1.0);
+  EXPECT_EQ(cv::norm(grey_image(big, "cam"), grey_image(raw(wide, "mono16"), "cam"), cv::NORM_INF),
+            0.0);
+}
+
 TEST(RosBridge, GreyFromCompressedPngAndJpeg) {
   const cv::Mat grey = gradient();
   sensor_msgs::CompressedImage msg;
