@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -350,6 +351,9 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
     const Direction d = direction_of(points[i] - centre);
     const auto az = static_cast<float>(d.azimuth_deg);
     const auto el = static_cast<float>(d.elevation_deg);
+    // A point at the view's centre has no direction (Subdiv2D throws for what lies outside its
+    // rectangle, NaN included).
+    if (!(std::abs(az) <= 180.0f && std::abs(el) <= 90.0f)) continue;
     sites.push_back(site(az, el, i));
     if (az > 150.0f) sites.push_back(site(az - 360.0f, el, i));
     if (az < -150.0f) sites.push_back(site(az + 360.0f, el, i));
@@ -453,11 +457,21 @@ std::vector<std::array<int, 3>> candidate_triples(const std::vector<Eigen::Vecto
                                                   const PlaneOptions& options) {
   const size_t densities = options.density_cells_deg.size();
   std::vector<std::vector<std::array<int, 3>>> per_task(views.size() * densities);
+  // No exception may leave a parallel region (it terminates the process): each task's is kept
+  // and the first rethrown after it.
+  std::vector<std::exception_ptr> failed(per_task.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (size_t task = 0; task < per_task.size(); ++task) {
-    const Eigen::Vector3d& centre = views[task / densities];
-    const double cell = options.density_cells_deg[task % densities];
-    delaunay_directions(points, density_subset(points, centre, cell), centre, &per_task[task]);
+    try {
+      const Eigen::Vector3d& centre = views[task / densities];
+      const double cell = options.density_cells_deg[task % densities];
+      delaunay_directions(points, density_subset(points, centre, cell), centre, &per_task[task]);
+    } catch (...) {
+      failed[task] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
   }
   std::vector<std::array<int, 3>> triples;
   for (const auto& t : per_task) triples.insert(triples.end(), t.begin(), t.end());

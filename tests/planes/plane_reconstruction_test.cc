@@ -61,6 +61,23 @@ void check_leg(const testing::LegSpec& spec) {
   EXPECT_GE(recall, 0.8);
 }
 
+// A point at a view's centre has no direction: the triangulation from that view leaves it out
+// (Subdiv2D threw for its NaN direction inside the parallel region, which terminated the process:
+// a 500 m leg, issue 35). The other points still make their triangles.
+TEST(Planes, APointAtAViewsCentreIsLeftOut) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) points.emplace_back(2.0, -0.5 + 0.2 * i, -0.5 + 0.2 * j);
+  }
+  const std::vector<Rigid3d> cameras = {Rigid3d{}, {Eigen::Matrix3d::Identity(), {0.5, 0, 0}}};
+  const PlaneResult without = reconstruct_planes(points, cameras, PlaneOptions{});
+  points.push_back(cameras[1].translation);  // exactly at the second view's centre
+  PlaneResult with;
+  EXPECT_NO_THROW(with = reconstruct_planes(points, cameras, PlaneOptions{}));
+  EXPECT_GT(without.candidates.size(), 0u);
+  EXPECT_GT(with.candidates.size(), 0u);
+}
+
 TEST(Planes, CorridorLegs) {
   check_leg(testing::corridor_leg(0.0, 2.0, 90.0, 0.5));
   check_leg(testing::corridor_leg(0.25, 8.0, 80.0, -0.8));
