@@ -51,14 +51,22 @@ FloorCheck check_floor(const std::vector<EdgePoint>& points, double camera_heigh
     const Eigen::Vector3d& x = p.position;
     if (p.depth_sigma > options.max_relative_sigma * x.norm()) continue;
     if (-x.z() < min_tan * x.head<2>().norm()) continue;
-    if (x.z() < mirror_z) continue;  // a reflection
+    if (x.z() < mirror_z) {  // a reflection, or a leg scaled far too large
+      ++out.deep;
+      continue;
+    }
     ++out.points;
     out.below += x.z() < floor_z;
     out.on_floor += std::abs(x.z() + camera_height_m) <= layer_m;
   }
-  out.checked = out.points >= options.min_points;
-  out.passed = !out.checked || out.below <= options.max_below_fraction * out.points;
-  if (!out.passed && floor_mirrors && out.on_floor >= options.mirror_floor_ratio * out.below)
+  // Reflections come beside the floor's own points, never instead of them: most points deeper
+  // than a mirror image lies is a scale many times too large (odometry of 500 m for a 1.25 m leg
+  // sank every point hundreds of metres).
+  const bool sunk = out.deep >= options.min_points && out.deep > out.points;
+  out.checked = out.points >= options.min_points || sunk;
+  out.passed = !out.checked || (!sunk && out.below <= options.max_below_fraction * out.points);
+  if (!out.passed && !sunk && floor_mirrors &&
+      out.on_floor >= options.mirror_floor_ratio * out.below)
     out.passed = out.mirrored = true;
   return out;
 }

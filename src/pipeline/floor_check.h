@@ -47,9 +47,11 @@ struct FloorCheckOptions {
 void declare_options(OptionTable& t, FloorCheckOptions& o);
 
 struct FloorCheck {
-  int points = 0;         // well-measured points looking down
-  int below = 0;          // ... of those below the floor
-  int on_floor = 0;       // ... of those in the floor's layer (floor_layer_tolerance)
+  int points = 0;    // well-measured points looking down
+  int below = 0;     // ... of those below the floor
+  int on_floor = 0;  // ... of those in the floor's layer (floor_layer_tolerance)
+  int deep = 0;  // well-measured points looking down deeper than mirror_depth_heights (not counted
+                 // in `points`)
   bool mirrored = false;  // passed because a mirroring floor explains the points below it
   bool checked = false;   // enough points to tell
   bool passed = true;     // not checked, or not too many below the floor

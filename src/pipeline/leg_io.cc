@@ -194,8 +194,9 @@ std::string motion_json(const Leg& leg, const LegResult& result) {
   // them lie below the floor or in its layer; `mirrored`: passed because the floor mirrors.
   const FloorCheck& fc = result.floor_check;
   doc["floor_check"] = {{"points", fc.points},     {"below_floor", fc.below},
-                        {"on_floor", fc.on_floor}, {"checked", fc.checked},
-                        {"passed", fc.passed},     {"mirrored", fc.mirrored}};
+                        {"on_floor", fc.on_floor}, {"deep", fc.deep},
+                        {"checked", fc.checked},   {"passed", fc.passed},
+                        {"mirrored", fc.mirrored}};
   const EdgeResult& e = result.edges;
   doc["edges"] = {{"detected", e.detected},
                   {"ambiguous", e.ambiguous},

@@ -329,8 +329,15 @@ void delaunay_directions(const std::vector<Eigen::Vector3d>& points, const std::
     std::memcpy(&by, &q.y, 4);
     const uint64_t k = (static_cast<uint64_t>(bx) << 32) | by;
     if (owner.count(k)) return;
+    // Where the point location cannot place a point (directions crowded within float precision:
+    // a leg whose odometry counts 400 times the distance driven puts every point hundreds of
+    // metres away), Subdiv2D throws before it changes anything: that point is left out.
+    try {
+      subdiv.insert(q);
+    } catch (const cv::Exception&) {
+      return;
+    }
     owner[k] = index;
-    subdiv.insert(q);
   };
   // Inserted along a Hilbert curve over the inserted coordinates (the repeats too, where they
   // are inserted): each insertion's point location starts next to the last one (in arbitrary

@@ -109,6 +109,24 @@ TEST(FloorCheck, AMirroringFloorStillFailsAScaleTooLarge) {
   }
 }
 
+// A scale many times too large sinks every point deeper than any mirror image lies (odometry of
+// 500 m for a 1.25 m leg, issue 35): refused, mirroring floor or not.
+TEST(FloorCheck, FailsAScaleManyTimesTooLarge) {
+  for (const bool mirrors : {false, true}) {
+    const FloorCheck c =
+        check_floor(glossy_corridor_points(400.0), kHeightM, mirrors, FloorCheckOptions{});
+    EXPECT_TRUE(c.checked);
+    EXPECT_FALSE(c.passed);
+    EXPECT_GT(c.deep, c.points);
+  }
+  // ... while a glossy corridor's reflections of the ceiling, deeper still, do not fail it.
+  std::vector<EdgePoint> points = glossy_corridor_points(1.0);
+  for (int i = 0; i < 15; ++i) points.push_back(point(1.0 + 0.1 * i, 1.0, -3.6 * kHeightM));
+  const FloorCheck c = check_floor(points, kHeightM, true, FloorCheckOptions{});
+  EXPECT_EQ(c.deep, 15);
+  EXPECT_TRUE(c.passed);
+}
+
 TEST(ImageProblem, MissingFlatRepeatedOrUsable) {
   const Calibration calib = load_calibration("default");
   const cv::Size size(calib.camera.width_px(), calib.camera.height_px());
