@@ -53,6 +53,7 @@ ParallaxTest::ParallaxTest(const std::vector<EarlierView>& earlier,
   for (size_t k = 0; k < earlier.size() && k < earlier_edges.size(); ++k) {
     View v;
     v.cam_then_from_robot_now = robot_from_cam.inverse() * earlier[k].earlier_from_now;
+    v.baseline = v.cam_then_from_robot_now.inverse().translation - camera_now_;
     cv::Mat not_edge;
     cv::compare(earlier_edges[k], 0, not_edge, cv::CMP_EQ);
     cv::distanceTransform(not_edge, v.distance, cv::DIST_L2, 3, CV_32F);
@@ -63,8 +64,7 @@ ParallaxTest::ParallaxTest(const std::vector<EarlierView>& earlier,
 bool ParallaxTest::near_travel_line(const Eigen::Vector3d& ray_robot) const {
   const double max_rad = options_.tip_max_azimuth_deg * M_PI / 180.0;
   for (const View& v : views_) {
-    // The camera's centre then, in the robot frame now, seen from the camera now.
-    const Eigen::Vector3d then = v.cam_then_from_robot_now.inverse().translation - camera_now_;
+    const Eigen::Vector3d& then = v.baseline;  // seen from the camera now
     const double angle = std::abs(std::remainder(
         std::atan2(ray_robot.y(), ray_robot.x()) - std::atan2(then.y(), then.x()), M_PI));
     if (!(then.head<2>().norm() > 0.0) || angle > max_rad) return false;

@@ -87,7 +87,8 @@ class ParallaxTest {
  private:
   struct View {
     Rigid3d cam_then_from_robot_now;
-    cv::Mat distance;  // CV_32F: to the nearest earlier edge, pixels
+    Eigen::Vector3d baseline;  // the camera's centre then less its centre now, robot frame now
+    cv::Mat distance;          // CV_32F: to the nearest earlier edge, pixels
   };
   enum class Hit { kNone, kFloor, kOff, kUnmoved };  // kUnmoved: at the ray's own direction
   // Whether `ray_robot` lies within tip_max_azimuth_deg of the line every view's camera moved

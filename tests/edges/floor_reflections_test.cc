@@ -166,24 +166,25 @@ void expect_box_stays(const sim::Box& box, double half_width_deg) {
   }
 }
 
-TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
+// A box on the way, 1.5 m along the corridor (about 1 m ahead of ahead_in_corridor).
+sim::Box box_ahead(const Eigen::Vector2d& size_m, double height_m,
+                   double albedo = sim::Box{}.albedo) {
   sim::Box box;
   box.center = {0.0, 1.5};
-  box.size_m = {0.4, 0.3};
-  box.height_m = 0.3;
-  box.albedo = 0.6;
-  expect_box_stays(box, 5.0);  // the box spans some +-10 deg
+  box.size_m = size_m;
+  box.height_m = height_m;
+  box.albedo = albedo;
+  return box;
+}
+
+TEST(FloorReflections, LowBoxOnGlossyFloorStaysAnObstacle) {
+  expect_box_stays(box_ahead({0.4, 0.3}, 0.3, 0.6), 5.0);  // the box spans some +-10 deg
 }
 
 // A chair's leg straight ahead, on the line the camera moved along: its edges run along their own
 // curves in the earlier images, and where they end (its foot) moves as the floor does.
 TEST(FloorReflections, ThinPostStraightAheadOnGlossyFloorStaysAnObstacle) {
-  sim::Box post;
-  post.center = {0.0, 1.5};
-  post.size_m = {0.05, 0.05};
-  post.height_m = 0.7;
-  post.albedo = 0.2;
-  expect_box_stays(post, 1.0);  // the post spans some +-1.5 deg
+  expect_box_stays(box_ahead({0.05, 0.05}, 0.7, 0.2), 1.0);  // the post spans some +-1.5 deg
 }
 
 // The failure built on purpose: a robot held back (its wheels slipping, the odometry counting
@@ -193,11 +194,7 @@ TEST(FloorReflections, ThinPostStraightAheadOnGlossyFloorStaysAnObstacle) {
 TEST(FloorReflections, RobotHeldBackLeavesNothingOut) {
   const Calibration calib = load_calibration("default");
   sim::World world = sim::load_world("corridor_20m");
-  sim::Box box;
-  box.center = {0.0, 1.5};
-  box.size_m = {0.4, 0.3};
-  box.height_m = 0.3;
-  world.boxes.push_back(box);
+  world.boxes.push_back(box_ahead({0.4, 0.3}, 0.3));
   const sim::Renderer renderer(world, calib, sim::apply_conditions({}, "gloss"));
   const Pose2 now = ahead_in_corridor();
   const cv::Mat image = renderer.render(now, 3);
