@@ -16,8 +16,28 @@ function(omninav_add_library module)
   set(stage ${CMAKE_BINARY_DIR}/include_stage/${module})
   file(MAKE_DIRECTORY ${stage})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${stage}/${module} SYMBOLIC)
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${stage}>)
-  target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} omninav_warnings)
+  # Installed (omninav_install_modules), the headers are <prefix>/include/omninav/<module>/x.h and
+  # included the same way.
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${stage}>
+                                              $<INSTALL_INTERFACE:include/omninav>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
+  target_link_libraries(${target} PUBLIC ${ARG_DEPS}
+                        PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:omninav_warnings>)
+endfunction()
+
+# omninav_install_modules(<module>...)
+# Installs each module's library and its headers (src/<module>/**/*.h to
+# include/omninav/<module>/) into the export set omninavTargets, which cmake/omninavConfig.cmake.in
+# turns into the package find_package(omninav) finds: targets omninav::<module>.
+function(omninav_install_modules)
+  foreach(module ${ARGN})
+    install(TARGETS omninav_${module} EXPORT omninavTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${module}/
+            DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omninav/${module}
+            FILES_MATCHING PATTERN "*.h")
+  endforeach()
 endfunction()
 
 # omninav_add_test(<name> SOURCES ... DEPS ...)

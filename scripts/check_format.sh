@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v clang-format >/dev/null || { echo "check_format: clang-format not installed (scripts/deps.sh installs it)" >&2; exit 1; }
-mapfile -t files < <(find src tests bench -name '*.cc' -o -name '*.h' | sort)
+mapfile -t files < <(find src tests bench python examples -name '*.cc' -o -name '*.h' | sort)
 # One clang-format run over all files; its complaints name file:line:col.
 if ! report=$(clang-format --dry-run --Werror "${files[@]}" 2>&1); then
   mapfile -t bad < <(grep -o '^[^:]*\.\(cc\|h\):' <<<"$report" | sort -u | tr -d ':')

@@ -9,6 +9,8 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopengv-dev
   clang-format
+  # The Python module (python/) and its tests; Chromium opens report.html in the browser test.
+  pybind11-dev python3-dev python3-numpy python3-pytest chromium
   # ROS 1 (src/ros, src/bag): roscpp and the messages, rosbag, cv_bridge, tf2, rosmaster, roslaunch.
   # rosbag's headers include pluginlib's, which need class_loader, rcpputils, rcutils, ament_index.
   ros-core-dev libcv-bridge-dev libtf2-ros-dev python3-rosmaster python3-roslaunch

@@ -72,6 +72,7 @@ omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
   DEPS omninav::report LABELS scenario)
 omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc report/top_view_test.cc
+  report/run_report_test.cc
   report/bar_chart_test.cc
   DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS unit)
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
@@ -153,4 +154,28 @@ if(OMNINAV_HAVE_ROS)
   omninav_add_test(ros_robot_test SOURCES ros/ros_robot_test.cc
     DEPS omninav::ros_nav LABELS ros)
   omninav_ros_target(ros_robot_test)
+endif()
+
+# omninav used from outside the tree (docs/reference/library.md): the installed CMake package
+# consumed by examples/consumer, and the Python module under pytest.
+add_test(NAME Install.ConsumerProjectFindsThePackage
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.ConsumerProjectFindsThePackage PROPERTIES LABELS scenario TIMEOUT 900)
+if(OMNINAV_HAVE_PYTHON)
+  add_test(NAME Python.Pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(Python.Pytest PROPERTIES LABELS scenario TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMNINAV_CLI=$<TARGET_FILE:omninav>")
+endif()
+# report.html in headless Chromium (Debian's chromium, scripts/deps.sh), read back through the
+# Python module.
+if(OMNINAV_HAVE_PYTHON)
+  find_program(OMNINAV_CHROMIUM NAMES chromium chromium-browser)
+  add_test(NAME Report.OpensInTheBrowser
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/tests/report/test_report_html.py)
+  set_tests_properties(Report.OpensInTheBrowser PROPERTIES LABELS scenario TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMNINAV_CLI=$<TARGET_FILE:omninav>;CHROMIUM=${OMNINAV_CHROMIUM}")
 endif()

@@ -11,6 +11,7 @@
 #include "common/text_parse.h"
 #include "common/units.h"
 #include "report/run_outputs.h"
+#include "report/run_report.h"
 #include "report/sim_run.h"
 #include "sim/world_io.h"
 
@@ -91,6 +92,7 @@ report::RunOptions run_options_of(const RunArgs& args) {
   if (args.motion) apply_motion_flag(*args.motion, &options.navigator.pipeline.motion);
   apply_settings(option_table(&options.navigator), args.settings.settings());
   options.navigator.check();
+  options.navigator.keep_stop_snapshots = true;  // report.html shows each stop's last image
   options.render = conditions_flag(sim::RenderOptions{}, args.conditions);
   options.faults = sim::parse_fault_spec(args.faults, "--faults");
   return options;
@@ -133,6 +135,7 @@ void write_run_outputs(const std::filesystem::path& dir, const report::RunResult
   outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
   report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, judged);
   report::add_floor_boundary_edge_points_png(outputs, dir / "floor_boundary_edge_points.png", run);
+  outputs.add_text(dir / "report.html", report::run_report_html(run, options, judged));
   outputs.commit();
 }
 

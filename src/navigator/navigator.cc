@@ -14,6 +14,7 @@
 namespace omninav {
 
 void declare_options(OptionTable& t, NavigatorOptions& o) {
+  // not options: keep_stop_snapshots (what a run keeps for its report, set by the command)
   t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres", Bounds::greater(0.0));
   t.add("images_per_leg", &o.images_per_leg,
         "images per leg, equally spaced, the first at the stop", Bounds::at_least(3));
@@ -123,6 +124,10 @@ const StopRecord& Navigator::step(Robot& robot) {
   const LegResult result = stream.finish(leg);
   record_result(result, &rec);
   const FloorBoundary last_floor = last_floor_boundary(leg, result);
+  if (options_.keep_stop_snapshots && !leg.images.empty()) {
+    rec.snapshot = stop_snapshot(leg.images.back(), last_floor, calib_);
+    add_leg_to_snapshot(result, calib_, &*rec.snapshot);
+  }
   // A leg's points and poses are metric and trusted only with a good motion and odometry.
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
@@ -463,6 +468,7 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     const FloorBoundary fb = look_at_floor(*image, calib_, options_.pipeline,
                                            FloorLook{&behind, &remembered, behind_measured_});
     observe_floor_boundary(fb, captures_, rec);
+    if (options_.keep_stop_snapshots) rec->snapshot = stop_snapshot(*image, fb, calib_);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
                         seen_points_now(local ? seen_edges_ : seen_points_),
                         options_.pipeline.decision.empty_sector_max_points};

@@ -118,6 +118,9 @@ struct NavigatorOptions {
   // points are sampled every PlaneOptions::interpolation_spacing_m.
   double map_edge_voxel_m = 0.02;
   double map_plane_voxel_m = 0.05;
+  // Each stop keeps its last image and what was measured in it (StopRecord::snapshot) for the run's
+  // report (report.html): one image per stop in memory. An output choice, not a tuning.
+  bool keep_stop_snapshots = false;
 
   void check() const;  // throws InputError naming the option
 };

@@ -8,6 +8,7 @@
 #include "geometry/rigid3.h"
 #include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
+#include "navigator/stop_snapshot.h"
 
 namespace omninav {
 
@@ -92,6 +93,8 @@ struct StopRecord {
   // From the leg's last image to the turn commanded: what the robot waits at the stop (the
   // leg's processing, the decision and the navigator's rules after it).
   double latency_ms = 0;
+  // With NavigatorOptions::keep_stop_snapshots: the stop's last image and what it measured there.
+  std::optional<StopSnapshot> snapshot;
 };
 
 // StopRecord::decided_by of a stop that drove no leg: the look before it never saw the path free

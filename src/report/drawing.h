@@ -16,6 +16,10 @@ inline constexpr Rgb kPlanePointRgb{250, 150, 30};  // orange
 
 // OpenCV's colour order.
 cv::Scalar bgr(const Rgb& c);
+// "#rrggbb", as SVG and HTML take it.
+std::string hex(const Rgb& c);
+// Text for an XML or HTML element or attribute: & < > " escaped (a world's name is free text).
+std::string xml_text(const std::string& text);
 // One line of text, anti-aliased, its baseline's left end at `at`.
 void put_text(cv::Mat& img, const std::string& text, cv::Point at, double scale,
               const cv::Scalar& colour);

@@ -32,33 +32,6 @@ std::vector<Eigen::Vector2d> floor_projection(const Points& points) {
   return out;
 }
 
-// Text for an XML element: & < > escaped (a world's name is free text).
-std::string xml_text(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
-
-std::string hex(const Rgb& c) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
-  return text;
-}
-
 // OpenCV draws whole pixels: a 2.5 px stroke is 2 px, and nothing is thinner than 1 px.
 int whole_px(double size_px) {
   return std::max(1, static_cast<int>(size_px));

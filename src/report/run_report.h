@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "report/sim_run.h"
+#include "sim/world.h"
+
+namespace omninav::report {
+
+// report.html (docs/reference/outputs.md, "report.html"): one self-contained page a browser
+// opens from the run's folder, no network needed. The run's summary; the top view (map, path,
+// stops, the true walls); latency and drift along the run; and a slider through the stops, one
+// <article class="stop" data-stop="N"> each: its last image overlaid with the feature tracks, the
+// edge points and the floor boundary (when the run kept them: NavigatorOptions::
+// keep_stop_snapshots), the decision's sectors as a polar plot, the rule that decided, statuses,
+// timings and the judge's errors.
+std::string run_report_html(const RunResult& run, const RunOptions& options,
+                            const sim::World& world);
+
+// The stop's last image with what was measured in it (BGR, at most `max_width_px` wide): tracks
+// yellow, edge points cyan, the floor boundary red.
+cv::Mat draw_stop_snapshot(const StopSnapshot& snapshot, int max_width_px);
+
+// Standard base64 (RFC 4648, with padding), for data: URLs.
+std::string base64(const std::string& bytes);
+
+}  // namespace omninav::report

@@ -1,0 +1,77 @@
+#include "report/run_report.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/world_io.h"
+
+namespace omninav::report {
+namespace {
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(RunReport, Base64IsRfc4648) {  // the RFC's own test vectors
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+JudgedStop stop(int index, bool with_snapshot) {
+  JudgedStop s;
+  s.stop.index = index;
+  s.stop.decided_by = "planes";
+  s.stop.decision.range_m = 2.0;
+  for (int k = 0; k < 36; ++k) s.stop.decision.sectors.push_back({-M_PI + k * M_PI / 18, k % 5});
+  s.stop.decision.empty_areas.push_back({-0.3, 0.3, 0.0});
+  if (with_snapshot) {
+    StopSnapshot snapshot;
+    snapshot.image = cv::Mat(480, 640, CV_8UC1, cv::Scalar(90));
+    snapshot.tracks = {{100.0, 100.0}};
+    snapshot.edge_points = {{200.0, 200.0}};
+    snapshot.floor_boundary = {{300.0, 300.0}};
+    s.stop.snapshot = snapshot;
+  }
+  return s;
+}
+
+// One article per stop, numbered as the stops are, an image only where the run kept one, and a
+// world's free-text name escaped.
+TEST(RunReport, HasAnArticlePerStopAndEscapesNames) {
+  RunResult run;
+  run.world = "a <script>alert(1)</script> & \"b\"";
+  run.stops = {stop(0, true), stop(1, false), stop(2, true)};
+  const std::string html = run_report_html(run, RunOptions{}, sim::load_world("corridor_20m"));
+  EXPECT_EQ(count(html, "<article class=\"stop\" data-stop="), 3u);
+  EXPECT_EQ(count(html, "data-stop=\"1\""), 1u);
+  EXPECT_EQ(count(html, "data:image/jpeg;base64,"), 2u);
+  EXPECT_EQ(count(html, "<script>alert"), 0u);
+  EXPECT_GE(count(html, "a &lt;script&gt;alert(1)&lt;/script&gt; &amp; &quot;b&quot;"), 1u);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
+// The overlay marks what the stop measured where it lies in the (scaled) image.
+TEST(RunReport, SnapshotOverlayMarksThePixels) {
+  const JudgedStop s = stop(0, true);
+  const cv::Mat full = draw_stop_snapshot(*s.stop.snapshot, 640);
+  ASSERT_EQ(full.size(), cv::Size(640, 480));
+  EXPECT_EQ(full.at<cv::Vec3b>(10, 10), cv::Vec3b(90, 90, 90));    // untouched grey
+  EXPECT_NE(full.at<cv::Vec3b>(100, 100), cv::Vec3b(90, 90, 90));  // a track
+  EXPECT_NE(full.at<cv::Vec3b>(300, 300), cv::Vec3b(90, 90, 90));  // the floor boundary
+  const cv::Mat half = draw_stop_snapshot(*s.stop.snapshot, 320);
+  ASSERT_EQ(half.size(), cv::Size(320, 240));
+  EXPECT_NE(half.at<cv::Vec3b>(100, 100), cv::Vec3b(90, 90, 90));  // the edge point at (200, 200)
+}
+
+}  // namespace
+}  // namespace omninav::report
