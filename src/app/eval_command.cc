@@ -12,6 +12,7 @@
 #include "common/text_parse.h"
 #include "report/evaluation.h"
 #include "report/run_outputs.h"
+#include "report/run_report.h"
 #include "sim/world_io.h"
 
 namespace omninav::app {
@@ -184,9 +185,10 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   outputs.add_text(dir / "eval.csv", report::eval_csv(records));
   outputs.add_text(dir / "eval.json", report::eval_json(records, summary, options));
   outputs.add_text(dir / "eval.md", md);
+  outputs.add_text(dir / "report.html", report::eval_report_html(md));
   outputs.commit();
   io.out << md << "wrote " << (dir / "eval.csv").string() << ", " << (dir / "eval.json").string()
-         << ", " << (dir / "eval.md").string() << "\n";
+         << ", " << (dir / "eval.md").string() << ", " << (dir / "report.html").string() << "\n";
 }
 
 }  // namespace

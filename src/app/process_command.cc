@@ -12,6 +12,7 @@
 #include "pipeline/drive_legs.h"
 #include "pipeline/leg_io.h"
 #include "pipeline/process_leg.h"
+#include "report/run_report.h"
 #if OMNINAV_HAVE_ROS
 #include "bag/process_bag.h"
 #endif
@@ -70,6 +71,7 @@ void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string&
   const std::filesystem::path out(args.out);
   OutputBatch outputs;
   add_leg_outputs(out, leg, result, &outputs);
+  outputs.add_text(out / "report.html", report::leg_report_html(leg, result, calib, source));
   outputs.commit();
 
   const LegMotion& m = result.motion;
@@ -89,10 +91,10 @@ void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string&
            << std::setprecision(1) << result.decision.heading_change_rad * 180.0 / M_PI << " deg\n";
     io.out << "wrote " << (out / "motion.json").string() << ", " << (out / "edges.ply").string()
            << ", " << (out / "planes.ply").string() << ", " << (out / "decision.json").string()
-           << "\n";
+           << ", " << (out / "report.html").string() << "\n";
   } else {
     io.out << "wrote " << (out / "motion.json").string() << ", " << (out / "decision.json").string()
-           << "\n";
+           << ", " << (out / "report.html").string() << "\n";
   }
   // A leg whose motion could not be estimated is a failed run of the command, not bad input.
   if (m.status != MotionStatus::kOk) io.status = 1;

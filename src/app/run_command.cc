@@ -173,8 +173,8 @@ void run_run(const RunArgs& args, const Streams& io) {
            << noticed << " noticed by the navigator; " << run.wrong_trusted_legs
            << " trusted legs wrong (run.json \"faults\")\n";
   }
-  io.out << "wrote " << (dir / "run.json").string()
-         << ", topview.png, topview.svg, floor_boundary.csv, "
+  io.out << "wrote " << (dir / "report.html").string()
+         << " (open it in a browser), run.json, topview.png, topview.svg, floor_boundary.csv, "
          << "floor_boundary.png, floor_boundary_edge_points.png, map.ply\n";
   if (!run.success) io.status = 1;
 }

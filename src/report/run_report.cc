@@ -46,6 +46,7 @@ th { font-weight: 600; color: #555; }
 .stop { border-top: 1px solid #ddd; padding: .5em 0; }
 .stop .row { display: flex; flex-wrap: wrap; gap: 1.5em; align-items: flex-start; }
 .stop img { border: 1px solid #ccc; }
+table.eval td, table.eval th { border-bottom: 1px solid #e4e4e4; padding: 3px 12px 3px 0; }
 .legend span { margin-right: 1em; } .swatch { display: inline-block; width: .8em; height: .8em; }
 )css";
 
@@ -140,8 +141,7 @@ std::string line_chart_svg(const std::string& title, const std::string& unit,
 
 // The decision's sectors as seen from above, forward up, counter-clockwise positive: each sector
 // shaded by its point count, the empty areas green, the heading chosen red.
-std::string polar_plot_svg(const JudgedStop& judged) {
-  const HeadingDecision& d = judged.stop.decision;
+std::string polar_plot_svg(const HeadingDecision& d, double chosen_rad) {
   constexpr double kR = 90.0, kC = 100.0;
   // Robot frame angle a (CCW from forward) to the plot: forward up, left to the left.
   const auto at = [&](double a, double r) {
@@ -178,7 +178,7 @@ std::string polar_plot_svg(const JudgedStop& judged) {
   const Eigen::Vector2d ahead = at(0.0, kR);
   o << "<line x1=\"100\" y1=\"100\" x2=\"" << ahead.x() << "\" y2=\"" << ahead.y()
     << "\" stroke=\"#333\" stroke-dasharray=\"4 3\"/>\n";
-  const Eigen::Vector2d chosen = at(judged.stop.executed_turn_rad, kR);
+  const Eigen::Vector2d chosen = at(chosen_rad, kR);
   o << "<line x1=\"100\" y1=\"100\" x2=\"" << chosen.x() << "\" y2=\"" << chosen.y()
     << "\" stroke=\"" << hex(kChosenRgb) << "\" stroke-width=\"3\"/>\n"
     << "<circle cx=\"100\" cy=\"100\" r=\"4\" fill=\"#333\"/>\n"
@@ -234,8 +234,51 @@ std::string stop_article(const JudgedStop& judged) {
                   "\">\n<h3>Stop " + std::to_string(s.index) + " &mdash; " +
                   xml_text(s.decided_by) + "</h3>\n" + "<div class=\"row\">\n";
   if (s.snapshot && !s.snapshot->image.empty()) a += snapshot_img(*s.snapshot);
-  a += polar_plot_svg(judged) + stop_table(judged) + "</div>\n</article>\n";
+  a +=
+      polar_plot_svg(s.decision, s.executed_turn_rad) + stop_table(judged) + "</div>\n</article>\n";
   return a;
+}
+
+// The page around `body`: the head with the style, the title as its heading unless the body
+// has its own, and the slider's script at the end.
+std::string page(const std::string& title, const std::string& body, bool heading = true) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+         xml_text(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" +
+         (heading ? "<h1>" + xml_text(title) + "</h1>\n" : "") + body + "<script>" + kScript +
+         "</script>\n</body>\n</html>\n";
+}
+
+bool table_line(const std::string& line) {
+  return line.size() >= 2 && line.front() == '|';
+}
+
+// The cells of a Markdown table row "| a | b |", trimmed.
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (size_t i = 1; i < line.size(); ++i) {
+    if (line[i] != '|') {
+      cell += line[i];
+      continue;
+    }
+    const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    cell.clear();
+  }
+  return out;
+}
+
+std::string table_html(const std::vector<std::string>& rows) {
+  std::string t = "<table class=\"eval\">\n";
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (r == 1 && rows[r].find_first_not_of("|-: ") == std::string::npos) continue;  // |---|
+    const char* tag = r == 0 ? "th" : "td";
+    t += "<tr>";
+    for (const std::string& c : cells(rows[r]))
+      t += std::string("<") + tag + ">" + xml_text(c) + "</" + tag + ">";
+    t += "</tr>\n";
+  }
+  return t + "</table>\n";
 }
 
 std::string legend() {
@@ -290,13 +333,11 @@ std::string run_report_html(const RunResult& run, const RunOptions& options,
     latency.push_back(s.stop.latency_ms);
     drift.push_back((s.estimated_end.position_m - s.true_end.position_m).norm());
   }
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                  xml_text(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  h += "<h1>" + xml_text(title) + "</h1>\n<div class=\"top\">\n<div>" +
-       summary_table(run, options) +
-       "<p>The top view: the map's edge points blue and plane points orange, each stop's heading "
-       "green and the heading chosen red, the start a triangle, the end a square, the goals "
-       "green circles, the true walls grey.</p></div>\n";
+  std::string h =
+      "<div class=\"top\">\n<div>" + summary_table(run, options) +
+      "<p>The top view: the map's edge points blue and plane points orange, each stop's heading "
+      "green and the heading chosen red, the start a triangle, the end a square, the goals "
+      "green circles, the true walls grey.</p></div>\n";
   h += "<div class=\"figure\" id=\"topview\">\n" + topview_svg(run, world) + "</div>\n</div>\n";
   if (!run.stops.empty()) {
     h += "<h2>Along the run</h2>\n<div class=\"charts\">\n" +
@@ -311,8 +352,86 @@ std::string run_report_html(const RunResult& run, const RunOptions& options,
        "<span id=\"stop-label\"></span> <label><input id=\"stop-all\" type=\"checkbox\"> all "
        "stops</label></div>\n";
   for (const JudgedStop& s : run.stops) h += stop_article(s);
-  h += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
-  return h;
+  return page(title, h);
+}
+
+std::string markdown_html(const std::string& markdown) {
+  std::istringstream in(markdown);
+  std::string line, html, paragraph;
+  std::vector<std::string> table;
+  const auto flush = [&] {
+    if (!paragraph.empty()) html += "<p>" + xml_text(paragraph) + "</p>\n";
+    if (!table.empty()) html += table_html(table);
+    paragraph.clear();
+    table.clear();
+  };
+  while (std::getline(in, line)) {
+    if (table_line(line)) {
+      if (!paragraph.empty()) flush();
+      table.push_back(line);
+      continue;
+    }
+    if (!table.empty() || line.empty()) flush();
+    if (line.rfind("## ", 0) == 0) {
+      flush();
+      html += "<h2>" + xml_text(line.substr(3)) + "</h2>\n";
+    } else if (line.rfind("# ", 0) == 0) {
+      flush();
+      html += "<h1>" + xml_text(line.substr(2)) + "</h1>\n";
+    } else if (!line.empty()) {
+      paragraph += (paragraph.empty() ? "" : " ") + line;
+    }
+  }
+  flush();
+  return html;
+}
+
+std::string eval_report_html(const std::string& eval_markdown) {
+  return page("omninav evaluation", markdown_html(eval_markdown), false);
+}
+
+std::string leg_report_html(const Leg& leg, const LegResult& result, const Calibration& calib,
+                            const std::string& source) {
+  const LegMotion& m = result.motion;
+  int estimated = 0;
+  for (const FrameMotion& f : m.frames) estimated += f.cam0_from_camk.has_value();
+  std::string t = "<table class=\"summary\">\n";
+  t += row("images", std::to_string(leg.images.size()) +
+                         (leg.odometry_m.empty()
+                              ? ""
+                              : ", " + number(leg.odometry_m.back() - leg.odometry_m.front(), 3) +
+                                    " m by odometry"));
+  t += row("motion", yes_no(m.status == MotionStatus::kOk, "ok", to_string(m.status)) + ", " +
+                         std::to_string(estimated) + " of " + std::to_string(m.frames.size()) +
+                         " frames, " + (m.metric ? "metric" : "unit scale"));
+  t += row("tracks, points",
+           std::to_string(m.tracking.tracks.size()) + ", " + std::to_string(m.points.size()));
+  t += row("bundle adjustment", "RMS " + number(m.bundle.final_rms_rad * 1e3, 3) + " mrad");
+  if (result.floor_check.checked) {
+    t += row("floor check", yes_no(result.floor_check.passed, "passed", "failed") + " (" +
+                                std::to_string(result.floor_check.below) + " of " +
+                                std::to_string(result.floor_check.points) +
+                                " points below the floor)");
+  }
+  const EdgeResult& e = result.edges;
+  t += row("edges", std::to_string(e.detected) + " detected, " + std::to_string(e.matched) +
+                        " matched, " + std::to_string(e.triangulated) + " triangulated");
+  t += row("planes", std::to_string(result.planes.candidates.size()) + " candidates, " +
+                         std::to_string(result.planes.kept.size()) + " kept");
+  t += row("decision", xml_text(to_string(result.decision.status)) + ", heading change " +
+                           number(result.decision.heading_change_rad * kDegPerRad, 1) + "&deg;");
+  t += row("time", number(result.total_ms, 0) + " ms");
+  t += "</table>\n";
+  std::string h = t + legend() +
+                  "<article class=\"stop\" data-stop=\"0\">\n<h3>The leg's last image</h3>\n<div "
+                  "class=\"row\">\n";
+  if (!leg.images.empty()) {
+    StopSnapshot snapshot = stop_snapshot(leg.images.back(), result.floor_boundary, calib);
+    add_leg_to_snapshot(result, calib, &snapshot);
+    h += snapshot_img(snapshot);
+  }
+  h += polar_plot_svg(result.decision, result.decision.heading_change_rad) + "</div>\n</article>\n";
+  return page("omninav process: " + source, h);
 }
 
 }  // namespace omninav::report

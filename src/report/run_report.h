@@ -17,6 +17,20 @@ namespace omninav::report {
 std::string run_report_html(const RunResult& run, const RunOptions& options,
                             const sim::World& world);
 
+// report.html of one leg (`omninav process`): the motion, edges, planes and decision in short,
+// the leg's last image overlaid as a run's stops are, and the decision's polar plot. `source`:
+// where the images came from, for the title.
+std::string leg_report_html(const Leg& leg, const LegResult& result, const Calibration& calib,
+                            const std::string& source);
+
+// eval's report.html: eval.md (eval_markdown, the one owner of the evaluation's text) as a page.
+std::string eval_report_html(const std::string& eval_markdown);
+
+// The subset of Markdown eval.md is written in, as HTML: "# " and "## " headings, pipe tables
+// (the first row the header, the |---| row dropped) and paragraphs (consecutive lines); all text
+// escaped.
+std::string markdown_html(const std::string& markdown);
+
 // The stop's last image with what was measured in it (BGR, at most `max_width_px` wide): tracks
 // yellow, edge points cyan, the floor boundary red.
 cv::Mat draw_stop_snapshot(const StopSnapshot& snapshot, int max_width_px);

@@ -583,6 +583,13 @@ TEST_F(ProcessTest, WritesMotionJson) {
     ++frames;
   }
   EXPECT_EQ(frames, 11u);  // ten frames and the leg
+  // report.html: the leg in one page, its last image inline.
+  std::ifstream page(out / "report.html");
+  std::stringstream html;
+  html << page.rdbuf();
+  EXPECT_EQ(html.str().rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.str().find("data:image/jpeg;base64,"), std::string::npos);
+  EXPECT_NE(html.str().find("</html>"), std::string::npos);
 }
 
 // --bag reads a bag in an omninav built with ROS (tests/bag); without, it says so in one line.

@@ -75,3 +75,24 @@ TEST(RunReport, SnapshotOverlayMarksThePixels) {
 
 }  // namespace
 }  // namespace omninav::report
+
+namespace omninav::report {
+namespace {
+
+// eval.md's Markdown as HTML: headings, a table's header and rows (not its |---| line),
+// paragraphs joined from their lines, text escaped.
+TEST(RunReport, MarkdownOfEvalBecomesHtml) {
+  const std::string html = markdown_html(
+      "# omninav evaluation\n\nfirst line\nsecond <line>\n\n| a | b & c |\n|---|---|\n| 1 | "
+      "|\n| 2 | x |\n\n## Runs\n\ntail\n");
+  EXPECT_EQ(html,
+            "<h1>omninav evaluation</h1>\n<p>first line second &lt;line&gt;</p>\n"
+            "<table class=\"eval\">\n<tr><th>a</th><th>b &amp; c</th></tr>\n"
+            "<tr><td>1</td><td></td></tr>\n<tr><td>2</td><td>x</td></tr>\n</table>\n"
+            "<h2>Runs</h2>\n<p>tail</p>\n");
+  const std::string page = eval_report_html("# omninav evaluation\n");
+  EXPECT_EQ(count(page, "<h1>"), 1u);  // the page takes the Markdown's heading, not a second
+}
+
+}  // namespace
+}  // namespace omninav::report
