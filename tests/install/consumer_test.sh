@@ -18,6 +18,16 @@ for f in lib/cmake/omninav/omninavConfig.cmake include/omninav/camera/camera.h b
 done
 cli=$prefix/bin/omninav
 
+# The installed Python module imports from the prefix alone (Debian's python3, where numpy is).
+if [[ -d "$prefix/lib/python3/dist-packages/omninav" ]]; then
+  ray=$(cd "$tmp" && PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    'import numpy, omninav; print(omninav.load_calibration("default").camera.unproject(numpy.array([[100.0, 200.0]]))[0, 0])')
+  theirs=$("$cli" camera unproject --pixel 100,200 | cut -d' ' -f1)
+  awk -v a="$ray" -v b="$theirs" 'BEGIN { d = a - b; if (d < 0) d = -d; if (d > 1e-9) {
+    print "FAIL: the installed Python module: " a " vs " b > "/dev/stderr"; exit 1 } }'
+  echo "python: the installed module imports and agrees with the CLI"
+fi
+
 cmake -S "$src/examples/consumer" -B "$tmp/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$prefix" >"$tmp/configure.log" ||
   { cat "$tmp/configure.log" >&2; exit 1; }
