@@ -15,12 +15,14 @@ add_library(omninav_test_util INTERFACE)
 target_include_directories(omninav_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omninav_test_util INTERFACE omninav::common GTest::gtest)
 omninav_add_test(common_test SOURCES common/yaml_util_test.cc common/text_parse_test.cc common/stats_test.cc
+                              common/atomic_write_test.cc
                               common/options_test.cc
   DEPS omninav::common LABELS unit_asan)
 omninav_add_test(camera_test SOURCES camera/hyperboloid_model_test.cc camera/calibration_test.cc
                               camera/camera_models_test.cc camera/camera_model_contract_test.cc
                               camera/foreign_calibration_test.cc camera/image_test.cc
   DEPS omninav::camera omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc Ceres::ceres
+       ZLIB::ZLIB
   LABELS unit_asan)
 omninav_add_test(sim_test SOURCES sim/world_io_test.cc sim/world_generator_test.cc sim/renderer_test.cc sim/robot_test.cc
                            sim/faults_test.cc
@@ -72,7 +74,7 @@ omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.
 omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
   DEPS omninav::report LABELS scenario)
 omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc report/top_view_test.cc
-  report/run_report_test.cc
+  report/run_report_test.cc report/run_outputs_test.cc
   report/bar_chart_test.cc
   DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS unit)
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
@@ -179,3 +181,7 @@ if(OMNINAV_HAVE_PYTHON)
   set_tests_properties(Report.OpensInTheBrowser PROPERTIES LABELS scenario TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMNINAV_CLI=$<TARGET_FILE:omninav>;CHROMIUM=${OMNINAV_CHROMIUM}")
 endif()
+# SIGINT and SIGTERM while a command writes (common/atomic_write.h, remove_outputs_on_signals).
+add_test(NAME Cli.InterruptedCommandLeavesNoTrace
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/app/signal_test.sh $<TARGET_FILE:omninav>)
+set_tests_properties(Cli.InterruptedCommandLeavesNoTrace PROPERTIES LABELS scenario TIMEOUT 300)

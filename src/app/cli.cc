@@ -30,6 +30,38 @@ std::string one_line(std::string text) {
   return text;
 }
 
+// Every number a flag takes is checked as the files' numbers are: a FLOAT flag takes a finite
+// decimal number (CLI11 alone took "nan", "inf", hex floats and '' as its default), an INT flag
+// a decimal integer ('' and "0x10" too). Flags that check already (finite_number, seed_value)
+// are checked twice, to the same answer.
+CLI::Validator integer_value() {
+  return CLI::Validator(
+      [](const std::string& value) -> std::string {
+        long long n = 0;
+        const char* begin = value.data();
+        const char* end = value.data() + value.size();
+        const auto [ptr, ec] = std::from_chars(begin, end, n);
+        if (!value.empty() && ec == std::errc() && ptr == end) return "";
+        return "expected a whole number, got '" + value + "'";
+      },
+      "");
+}
+
+void strict_numbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_size() == 0) continue;  // a flag without a value
+    const std::string type = option->get_type_name();
+    if (type.rfind("FLOAT", 0) == 0) {
+      CLI::Validator number = finite_number();
+      number.name("");
+      option->check(number);
+    } else if (type.rfind("INT", 0) == 0) {
+      option->check(integer_value());
+    }
+  }
+  for (CLI::App* sub : app.get_subcommands({})) strict_numbers(*sub);
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
@@ -51,6 +83,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_calibrate_command(app, io);
   add_worlds_command(app, io);
   add_options_command(app, io);
+  strict_numbers(app);
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // the program name
@@ -158,6 +191,14 @@ void rethrow_naming_flag(const InputError& e, std::initializer_list<FlagOf> flag
                       e.problem());
   }
   throw;  // the error being handled, unchanged
+}
+
+void make_out_directory(OutputBatch& batch, const std::string& dir, const char* flag) {
+  try {
+    batch.make_directories(dir);
+  } catch (const InputError&) {
+    throw InputError(std::string(flag) + ": cannot create directory '" + dir + "'");
+  }
 }
 
 CLI::Validator finite_number() {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/atomic_write.h"
 #include "common/error.h"
 #include "common/options.h"
 #include "motion/leg_motion.h"
@@ -100,6 +101,10 @@ auto naming_flags(std::initializer_list<FlagOf> flags, Body&& body) -> decltype(
     rethrow_naming_flag(e, flags);
   }
 }
+
+// `batch.make_directories(dir)` for a command's output flag: InputError "<flag>: cannot create
+// directory '<dir>'". The batch removes it again unless the command's outputs are committed.
+void make_out_directory(OutputBatch& batch, const std::string& dir, const char* flag);
 
 // Strict flag values. CLI11's own conversions accept "nan", "inf" and hex floats for doubles and
 // wrap "-1" to 2^64 - 1 for unsigned types; these validators (option->check(...)) refuse them:

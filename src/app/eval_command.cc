@@ -136,10 +136,11 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   const Calibration calib = load_calibration(args.calib);
   const std::vector<sim::World> worlds = load_worlds(args.worlds, args.limit);
   const std::filesystem::path dir(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir / "runs", ec);
-  if (!std::filesystem::is_directory(dir / "runs"))
-    throw InputError("--out: cannot create directory '" + args.out + "'");
+  // Every file of the evaluation in one commit at the end: stopped or failed half-way, the folder
+  // keeps the earlier evaluation whole (its runs/ with its eval.*).
+  OutputBatch outputs;
+  make_out_directory(outputs, args.out, "--out");
+  make_out_directory(outputs, (dir / "runs").string(), "--out");
 
   const int total = static_cast<int>(worlds.size() * options.configs.size() * options.seeds);
   io.out << "evaluating " << worlds.size() << " worlds x " << options.configs.size()
@@ -167,21 +168,18 @@ void run_eval(const EvalArgs& args, const Streams& io) {
     const std::filesystem::path run_dir =
         dir / "runs" /
         safe_file_name(r.world + "_" + r.config.label() + "_s" + std::to_string(r.seed));
-    std::filesystem::create_directories(run_dir, ec);
-    OutputBatch outputs;
+    outputs.make_directories(run_dir);
     report::RunOptions run_options =
         report::run_options_for(r.config, r.seed, options.motion, options.settings);
     run_options.goal = run.goal;
     outputs.add_text(run_dir / "run.json", report::run_json(run, run_options));
     report::add_topview_png(outputs, run_dir / "topview.png", run,
                             report::world_for_goal(world, run.goal));
-    outputs.commit();
   };
   const std::vector<report::EvalRecord> records =
       report::run_evaluation(worlds, calib, options, progress, on_run);
   const std::vector<report::EvalSummary> summary = report::summarize(records, options);
   const std::string md = report::eval_markdown(summary, records, options);
-  OutputBatch outputs;
   outputs.add_text(dir / "eval.csv", report::eval_csv(records));
   outputs.add_text(dir / "eval.json", report::eval_json(records, summary, options));
   outputs.add_text(dir / "eval.md", md);

@@ -11,6 +11,7 @@
 #include "common/atomic_write.h"
 #include "common/error.h"
 #include "report/image_overlay.h"
+#include "report/run_outputs.h"
 
 namespace omninav::app {
 namespace {
@@ -94,9 +95,11 @@ void run_inspect(const InspectArgs& args, const Streams& io) {
   const report::ImageStage stage =
       report::run_image_stage(image, calib, options, FloorLook{&earlier, nullptr, args.measured});
   const cv::Mat drawing = report::draw_image_overlay(image, stage, overlay);
-  write_file_atomically(args.out, [&](const std::filesystem::path& tmp) {
-    return cv::imwrite(tmp.string(), drawing, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  });
+  {
+    OutputBatch outputs;
+    report::add_png(outputs, args.out, drawing, 9);
+    outputs.commit();
+  }
 
   const FloorBoundary& fb = stage.floor_boundary;
   const int bins = static_cast<int>(fb.distance_m.size());

@@ -51,25 +51,16 @@ void check_distance_flag(double distance_m) {
   }
 }
 
-// The output directory before the work: a bad --out is reported before the pipeline runs.
-void make_out_dir(const std::string& out) {
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (!std::filesystem::is_directory(out)) {
-    throw InputError("--out: cannot create directory '" + out + "'");
-  }
-}
-
 // One leg (a folder of images, a video) through the pipeline into --out.
 void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string& source,
                      const Calibration& calib, const RobotGeometry& robot,
                      const PipelineOptions& options, const Streams& io) {
-  make_out_dir(args.out);
+  OutputBatch outputs;  // the directory before the work: a bad --out is told at once
+  make_out_directory(outputs, args.out, "--out");
   io.err << "process: " << leg.images.size() << " images from " << source << "\n";
   const LegResult result = process_leg(leg, calib, robot, options);
 
   const std::filesystem::path out(args.out);
-  OutputBatch outputs;
   add_leg_outputs(out, leg, result, &outputs);
   outputs.add_text(out / "report.html", report::leg_report_html(leg, result, calib, source));
   outputs.commit();

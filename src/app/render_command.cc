@@ -79,12 +79,8 @@ void run_render(const RenderArgs& args, const Streams& io) {
     io.out << "wrote " << args.out << "\n";
     return;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  if (!std::filesystem::is_directory(args.out)) {
-    throw InputError("--out: cannot create directory '" + args.out + "'");
-  }
-  OutputBatch outputs;  // all the images or none
+  OutputBatch outputs;  // all the images or none, in a directory made for them or there before
+  make_out_directory(outputs, args.out, "--out");
   for (size_t i = 0; i < poses.size(); ++i) {
     std::ostringstream name;
     name << std::setw(6) << std::setfill('0') << i << ".png";

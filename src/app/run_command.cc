@@ -123,10 +123,10 @@ void print_stop(const report::JudgedStop& s, int max, std::ostream& out) {
       << std::flush;
 }
 
-// The run's files, all or none (OutputBatch).
+// The run's files, all or none (`outputs`, which made the directory).
 void write_run_outputs(const std::filesystem::path& dir, const report::RunResult& run,
-                       const report::RunOptions& options, const sim::World& world) {
-  OutputBatch outputs;
+                       const report::RunOptions& options, const sim::World& world,
+                       OutputBatch& outputs) {
   outputs.add_text(dir / "run.json", report::run_json(run, options));
   outputs.add_text(dir / "map.ply", report::map_ply(run));
   const sim::World judged = report::world_for_goal(world, options.goal);  // its goal drawn
@@ -144,17 +144,14 @@ void run_run(const RunArgs& args, const Streams& io) {
   const sim::World world = sim::load_world(args.world);
   options.goal = goal_flag(args.goal, world);
   const Calibration calib = load_calibration(args.calib);
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  if (!std::filesystem::is_directory(args.out)) {
-    throw InputError("--out: cannot create directory '" + args.out + "'");
-  }
+  OutputBatch outputs;  // the directory before the run: a bad --out is told at once
+  make_out_directory(outputs, args.out, "--out");
 
   const report::RunResult run = report::run_simulation(
       world, calib, options,
       [&](const report::JudgedStop& s, int max) { print_stop(s, max, io.out); });
   const std::filesystem::path dir(args.out);
-  write_run_outputs(dir, run, options, world);
+  write_run_outputs(dir, run, options, world, outputs);
   if (options.goal) {
     io.out << "goal (" << std::setprecision(2) << std::fixed << options.goal->position.x() << ", "
            << options.goal->position.y() << ") radius " << options.goal->radius_m << " m: ";

@@ -52,11 +52,8 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
   }
   if (args.out.empty()) throw InputError("worlds generate: --out DIR is required");
   const std::filesystem::path dir(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) {
-    throw InputError("worlds generate: --out: cannot create directory '" + args.out + "'");
-  }
+  OutputBatch outputs;  // every world or none, in a directory made for them or there before
+  make_out_directory(outputs, args.out, "worlds generate: --out");
   if (!(args.clutter >= 0.0 && args.clutter <= 20.0)) {
     throw InputError("worlds generate: --clutter: must be in [0, 20] obstacles per 10 m (got " +
                      std::to_string(args.clutter) + ")");
@@ -87,8 +84,8 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
            << extra_flags.str() << ": world " << i << ", " << kind_label(g) << ", legs "
            << joined(g.leg_lengths_m, " + ") << " m, widths " << joined(g.widths_m, " / ")
            << " m, shortest free path " << g.shortest_path_m << " m\n";
-    write_text_atomically(dir / safe_file_name(g.world.name + ".yaml"),
-                          header.str() + sim::world_to_yaml(g.world));
+    outputs.add_text(dir / safe_file_name(g.world.name + ".yaml"),
+                     header.str() + sim::world_to_yaml(g.world));
     std::ostringstream line;  // formatted apart, so that io.out keeps its flags
     line << std::left << std::setw(12) << g.world.name << std::setw(11) << kind_label(g)
          << std::setw(17) << ("length " + joined({g.length_m}, "") + " m") << std::setw(20)
@@ -109,6 +106,7 @@ void run_generate(const GenerateArgs& args, const Streams& io) {
     longest = std::max(longest, g.shortest_path_m);
     sum += g.shortest_path_m;
   }
+  outputs.commit();
   io.out << "wrote " << args.count << " worlds to " << args.out << " (seed " << args.seed << "): "
          << (args.building_m > 0.0
                  ? std::to_string(kinds["building"]) + " building"

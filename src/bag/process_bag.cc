@@ -27,38 +27,6 @@ std::string leg_dir_name(size_t index) {
   return name;
 }
 
-// Directories a run makes, removed again (when empty) unless the run completes: a failed run
-// leaves no trace, however far it got.
-class MadeDirectories {
- public:
-  MadeDirectories() = default;
-  MadeDirectories(const MadeDirectories&) = delete;
-  MadeDirectories& operator=(const MadeDirectories&) = delete;
-  ~MadeDirectories() {
-    if (kept_) return;
-    std::error_code ec;
-    for (auto it = made_.rbegin(); it != made_.rend(); ++it) fs::remove(*it, ec);
-  }
-  // False when `dir` cannot be a directory.
-  bool make(const fs::path& dir) {
-    std::error_code ec;
-    if (fs::is_directory(dir, ec)) return true;
-    std::vector<fs::path> missing;
-    for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-      missing.push_back(p);
-      if (p == p.parent_path()) break;
-    }
-    fs::create_directories(dir, ec);
-    made_.insert(made_.end(), missing.rbegin(), missing.rend());
-    return fs::is_directory(dir, ec);
-  }
-  void keep() { kept_ = true; }
-
- private:
-  std::vector<fs::path> made_;
-  bool kept_ = false;
-};
-
 // Directories leg_NNN in `out` from an earlier run with NNN >= `count`.
 std::vector<fs::path> stale_leg_dirs(const fs::path& out, size_t count) {
   std::vector<fs::path> stale;
@@ -141,9 +109,12 @@ std::vector<BagLegOutcome> process_bag(const fs::path& bag_file, const fs::path&
   }
   progress << ": " << legs.size() << (legs.size() == 1 ? " leg" : " legs") << "\n";
 
-  MadeDirectories made;
-  if (!made.make(out)) throw_input_error(out.string(), 0, "output directory", "cannot create");
-  OutputBatch outputs;  // destroyed before `made`: its temporaries go first
+  OutputBatch outputs;  // its directories too: a failed run leaves no trace
+  try {
+    outputs.make_directories(out);
+  } catch (const InputError&) {
+    throw_input_error(out.string(), 0, "output directory", "cannot create");
+  }
   nlohmann::json summary_legs = nlohmann::json::array();
   std::vector<BagLegOutcome> outcomes;
   for (size_t i = 0; i < legs.size(); ++i) {
@@ -158,7 +129,7 @@ std::vector<BagLegOutcome> process_bag(const fs::path& bag_file, const fs::path&
     const LegResult result = process_leg(leg, calib, robot, options);
 
     const fs::path dir = out / leg_dir_name(i);
-    if (!made.make(dir)) throw_input_error(dir.string(), 0, "", "cannot create directory");
+    outputs.make_directories(dir);
     add_leg_outputs(dir, leg, result, &outputs);
     nlohmann::json entry = leg_summary_json(static_cast<int>(i), leg, result);
     entry["dir"] = leg_dir_name(i);
@@ -200,7 +171,6 @@ std::vector<BagLegOutcome> process_bag(const fs::path& bag_file, const fs::path&
     for (const char* file : kLegFiles) outputs.remove_stale(dir / file);
   }
   outputs.commit();
-  made.keep();
   std::error_code ec;
   for (const fs::path& dir : stale) fs::remove(dir, ec);  // only when it is empty now
   return outcomes;

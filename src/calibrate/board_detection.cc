@@ -3,6 +3,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
+#include <sstream>
 
 #include "common/error.h"
 
@@ -15,8 +16,11 @@ void BoardSpec::check() const {
                       "needs at least 3x3 inner corners (got " + std::to_string(cols) + "x" +
                           std::to_string(rows) + ")");
   }
-  if (!(square_m > 0.0) || !std::isfinite(square_m)) {
-    throw_input_error("board", 0, "square_m", "must be a square size > 0 in metres");
+  if (!(square_m >= kMinSquareM && square_m <= kMaxSquareM)) {
+    std::ostringstream got;
+    got << square_m;
+    throw_input_error("board", 0, "square_m",
+                      "must be a square size from 0.001 to 10 metres (got " + got.str() + ")");
   }
 }
 

@@ -8,13 +8,17 @@
 
 namespace omninav {
 
+// A board's square size, metres: from a printed board's millimetre to a wall-sized one's.
+inline constexpr double kMinSquareM = 0.001;
+inline constexpr double kMaxSquareM = 10.0;
+
 // A checkerboard: `cols` x `rows` inner corners (OpenCV's pattern size, width x height) on
 // squares `square_m` wide. Corner (i, j) (column i, row j) is at (i, j, 0) * square_m in the
 // board frame, in the order findChessboardCornersSB returns them (row by row).
 struct BoardSpec {
   int cols = 0;
   int rows = 0;
-  double square_m = 0.0;
+  double square_m = 0.0;  // kMinSquareM to kMaxSquareM
 
   void check() const;  // InputError naming "board" and cols x rows or square_m
   int corner_count() const { return cols * rows; }

@@ -3,6 +3,8 @@
 #include <jpeglib.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cctype>
 #include <csetjmp>
 #include <cstdint>
 #include <fstream>
@@ -44,6 +46,45 @@ std::string size_problem(const char* format, double width_px, double height_px) 
   return problem.empty() ? "" : std::string(format) + " image size: " + problem;
 }
 
+// The image data of a PNG (its IDAT chunks' bytes, in order) inflated to the end and thrown away:
+// a damaged zlib stream under a valid CRC is told here, in one line, instead of by libpng's own
+// message on stderr before OpenCV gives up.
+class IdatCheck {
+ public:
+  IdatCheck() { ok_ = inflateInit(&z_) == Z_OK; }
+  ~IdatCheck() { inflateEnd(&z_); }
+  IdatCheck(const IdatCheck&) = delete;
+  IdatCheck& operator=(const IdatCheck&) = delete;
+
+  void add(const char* data, uint32_t length) {
+    if (!ok_ || ended_) return;
+    z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data));
+    z_.avail_in = length;
+    while (z_.avail_in > 0 && ok_ && !ended_) {
+      unsigned char sink[16384];
+      z_.next_out = sink;
+      z_.avail_out = sizeof sink;
+      const int status = inflate(&z_, Z_NO_FLUSH);
+      ended_ = status == Z_STREAM_END;
+      ok_ = status == Z_OK || ended_;
+      if (!ok_ && z_.msg) why_ = z_.msg;
+    }
+  }
+  // Empty when the stream inflated to its end.
+  std::string problem() const {
+    if (!ok_)
+      return "damaged PNG (its image data does not inflate" +
+             (why_.empty() ? std::string() : ": " + why_) + ")";
+    if (!ended_) return "damaged PNG (its image data ends before its compressed stream does)";
+    return "";
+  }
+
+ private:
+  z_stream z_{};
+  bool ok_ = false, ended_ = false;
+  std::string why_;
+};
+
 // PNG: the signature, then chunks (length, type, data, CRC over type and data) up to IEND; the
 // first is IHDR, whose first 8 bytes are the width and height.
 std::string png_problem(std::string_view bytes) {
@@ -53,6 +94,7 @@ std::string png_problem(std::string_view bytes) {
     if (!problem.empty()) return problem;
   }
   size_t at = 8;
+  IdatCheck idat;
   while (true) {
     if (at + 8 > bytes.size()) return "truncated PNG (it ends before its IEND chunk)";
     const uint32_t length = big_endian_u32(bytes, at);
@@ -65,7 +107,8 @@ std::string png_problem(std::string_view bytes) {
     if (crc != big_endian_u32(bytes, at + 8 + length)) {
       return "damaged PNG (the CRC of its '" + type + "' chunk does not match)";
     }
-    if (type == "IEND") return "";
+    if (type == "IDAT") idat.add(bytes.data() + at + 8, length);
+    if (type == "IEND") return idat.problem();
     at += 12 + length;
   }
 }
@@ -182,6 +225,33 @@ cv::Mat decode_jpeg_grey(std::string_view bytes, std::string* problem) {
   return image;
 }
 
+// The format a file's extension names, when its content is another (BMP, HDR, TIFF, EXR inside
+// a .png reached OpenCV's sniffing decoders, whose messages went to stderr and one of which tried
+// a 10.8 GB allocation for a 153-byte HDR header); empty when they agree or the extension is not
+// one omninav names.
+std::string extension_problem(std::string_view bytes, std::string ext) {
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto starts = [&](std::string_view magic) {
+    return bytes.substr(0, magic.size()) == magic;
+  };
+  const bool pnm = bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6';
+  const auto named = [&](const char* format, bool agrees) {
+    return agrees ? std::string()
+                  : std::string("not a ") + format + " file (its first bytes are not " + format +
+                        "'s signature)";
+  };
+  if (ext == ".png") return named("PNG", starts("\x89PNG\r\n\x1a\n"));
+  if (ext == ".jpg" || ext == ".jpeg") return named("JPEG", is_jpeg(bytes));
+  if (ext == ".pgm" || ext == ".pbm" || ext == ".ppm" || ext == ".pnm") return named("PNM", pnm);
+  if (ext == ".bmp") return named("BMP", starts("BM"));
+  if (ext == ".tif" || ext == ".tiff") {
+    return named("TIFF",
+                 starts(std::string_view("II*\0", 4)) || starts(std::string_view("MM\0*", 4)));
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string image_bytes_problem(std::string_view bytes) {
@@ -208,7 +278,12 @@ cv::Mat read_grey_image(const std::filesystem::path& file) {
   if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
     throw_input_error(name, 0, "", "cannot read file");
   }
-  return decode_grey_image({bytes.data(), bytes.size()}, name);
+  const std::string_view content(bytes.data(), bytes.size());
+  if (!content.empty()) {
+    const std::string problem = extension_problem(content, file.extension().string());
+    if (!problem.empty()) throw_input_error(name, 0, "", problem);
+  }
+  return decode_grey_image(content, name);
 }
 
 cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_name) {

@@ -79,7 +79,11 @@ void DriveSplitOptions::check() const {
   const auto bad = [](const char* field, const char* problem) {
     throw_input_error("drive split options", 0, field, problem);
   };
-  if (!(leg_length_m > 0.0 && std::isfinite(leg_length_m))) bad("leg_length_m", "must be > 0");
+  // Shorter legs cut a stretch into ever more pieces (1e-9 m spent 15 s a stretch) and have no
+  // parallax to measure.
+  if (!(leg_length_m >= kMinLegLengthM && leg_length_m <= kMaxLegLengthM)) {
+    bad("leg_length_m", "must be from 0.01 to 1000 metres");
+  }
   if (!(min_leg_fraction >= 0.0 && min_leg_fraction <= 1.0)) {
     bad("min_leg_fraction", "must be in [0, 1]");
   }

@@ -16,9 +16,13 @@ struct OdometrySample {
   double yaw_rad = 0.0;  // counter-clockwise from the odometry frame's +x
 };
 
+// The legs a drive is cut into, metres.
+inline constexpr double kMinLegLengthM = 0.01;
+inline constexpr double kMaxLegLengthM = 1000.0;
+
 struct DriveSplitOptions {
   // A straight stretch of length S becomes max(1, round(S / leg_length_m)) legs of equal length.
-  double leg_length_m = 1.25;
+  double leg_length_m = 1.25;  // kMinLegLengthM to kMaxLegLengthM
   // Legs shorter than this fraction of leg_length_m (small manoeuvres, a nudge while turning)
   // are left out; a leg a bump cut short is longer.
   double min_leg_fraction = 0.25;

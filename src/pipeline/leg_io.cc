@@ -34,12 +34,19 @@ Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   std::vector<fs::path> files;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     // Hidden files (such as another writer's temporary files) are not images of the leg.
-    if (!entry.is_regular_file() || entry.path().filename().string().front() == '.') continue;
+    if (entry.path().filename().string().front() == '.') continue;
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm")
-      files.push_back(entry.path());
+    if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".pgm") continue;
+    // An image's name on anything but a file would silently change the leg's spacing.
+    std::error_code type_ec;
+    if (!entry.is_regular_file(type_ec)) {
+      throw_input_error(entry.path().string(), 0, "images folder",
+                        "not a regular file (a directory, a FIFO, a device, or a dangling or "
+                        "looping link)");
+    }
+    files.push_back(entry.path());
   }
   if (ec)
     throw_input_error(dir.string(), 0, "images folder", "cannot list directory: " + ec.message());

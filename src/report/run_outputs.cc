@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/atomic_write.h"
+#include "common/error.h"
 #include "common/json_text.h"
 #include "common/units.h"
 #include "navigator/stop_record_json.h"
@@ -35,9 +36,14 @@ nlohmann::json faults_json(const RunResult& run, const sim::FaultSpec& spec) {
 
 }  // namespace
 
-void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image) {
-  batch.add(file,
-            [&](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), image); });
+void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image,
+             int compression) {
+  // Encoded in memory and written as bytes whose every write is checked: cv::imwrite missed a
+  // short write on a full disk and left an empty file reported as written.
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, compression}))
+    throw_input_error(file.string(), 0, "", "cannot encode the image as PNG");
+  batch.add_text(file, std::string(png.begin(), png.end()));
 }
 
 std::string run_json(const RunResult& run, const RunOptions& options) {

@@ -10,8 +10,9 @@
 
 namespace omninav::report {
 
-// A PNG file in `batch`.
-void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image);
+// A PNG file in `batch` (zlib `compression` 0-9; OpenCV's default 1 is fast).
+void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Mat& image,
+             int compression = 1);
 
 // run.json (docs/reference/outputs.md, "run.json").
 std::string run_json(const RunResult& run, const RunOptions& options);

@@ -1,6 +1,7 @@
 #include "app/cli.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -73,6 +74,19 @@ TEST_F(CliTest, StrictNumbersAndSeeds) {
       if (command == "process") args.insert(args.end(), {"--images", dir_.string()});
       expect_one_line_error(run(args), "--seed");
     }
+  }
+  // Every number flag, not only those that checked already: '' was taken as the default.
+  for (const std::string bad : {"", "nan", "0x1p0"}) {
+    expect_one_line_error(run({"render", "--pose", "0,2,90", "--out", out, "--noise", bad}),
+                          "--noise: expected a finite decimal number");
+    expect_one_line_error(run({"render", "--pose", "0,2,90", "--out", out, "--blur", bad}),
+                          "--blur: expected a finite decimal number");
+  }
+  for (const std::string bad : {"", "0x10", "1.5", "1e3"}) {
+    expect_one_line_error(run({"run", "--max-stops", bad, "--out", out}),
+                          "--max-stops: expected a whole number, got '" + bad + "'");
+    expect_one_line_error(run({"render", "--pose", "0,2,90", "--out", out, "--spp", bad}),
+                          "--spp: expected a whole number");
   }
   EXPECT_FALSE(fs::exists(out));
   // The largest seed is a seed.
@@ -321,6 +335,8 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
   expect_one_line_error(run({"run", "--max-stops", "10001", "--out", out}),
                         "--max-stops: must be >= 0 (0: the world's max_stops) and at most 10000");
   expect_one_line_error(run({"run", "--range-m", "inf", "--out", out}),
+                        "--range-m: expected a finite decimal number, got 'inf'");
+  expect_one_line_error(run({"run", "--range-m", "0", "--out", out}),
                         "--range-m: must be a finite number of metres > 0");
   EXPECT_FALSE(fs::exists(out));
   const std::string eval = (dir_ / "eval").string();
@@ -516,6 +532,10 @@ TEST_F(CliTest, WorldsGenerateWritesLoadableWorlds) {
   expect_one_line_error(
       run({"worlds", "generate", "--building", "10", "--out", (dir_ / "none").string()}),
       "--building");
+  // Checked after the directory was made: the failed command removes it again.
+  expect_one_line_error(
+      run({"worlds", "generate", "--clutter", "21", "--out", (dir_ / "none").string()}),
+      "--clutter: must be in [0, 20]");
   EXPECT_FALSE(fs::exists(dir_ / "none"));
 }
 
@@ -624,9 +644,41 @@ TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
   std::ofstream(broken / "000001.png") << "not a png";
   const Result corrupt = run2({"process", "--images", broken.string(), "--out", out.string()});
   EXPECT_EQ(corrupt.status, 2);
-  EXPECT_NE(corrupt.err.find("000001.png: cannot decode image"), std::string::npos) << corrupt.err;
+  EXPECT_NE(corrupt.err.find("000001.png: not a PNG file"), std::string::npos) << corrupt.err;
   EXPECT_EQ(std::count(corrupt.err.begin(), corrupt.err.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// An image's name on a dangling link, a link loop, a FIFO, a device or a directory is refused in
+// one line naming it (it was dropped, which changed the spacing of --distance over the rest).
+TEST_F(ProcessTest, ImageNamesOnAnythingButFilesAreRefused) {
+  const fs::path out = *dir_ / "odd_out";
+  const auto leg_with = [&](const std::string& name, const std::function<void(fs::path)>& make) {
+    const fs::path folder = *dir_ / ("odd_" + name);
+    fs::create_directories(folder);
+    for (const char* image : {"000000.png", "000001.png", "000002.png"})
+      fs::copy_file(*dir_ / "leg" / image, folder / image, fs::copy_options::overwrite_existing);
+    make(folder / ("000001b_" + name + ".png"));
+    return folder;
+  };
+  const std::vector<std::pair<std::string, std::function<void(fs::path)>>> odd = {
+      {"dangling", [](fs::path p) { fs::create_symlink("/nowhere/at/all.png", p); }},
+      {"loop", [](fs::path p) { fs::create_symlink(p.filename(), p); }},
+      {"fifo", [](fs::path p) { ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0); }},
+      {"device", [](fs::path p) { fs::create_symlink("/dev/zero", p); }},
+      {"directory", [](fs::path p) { fs::create_directories(p); }},
+  };
+  for (const auto& [name, make] : odd) {
+    const fs::path folder = leg_with(name, make);
+    const Result r =
+        run2({"process", "--images", folder.string(), "--distance", "0.3", "--out", out.string()});
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("000001b_" + name + ".png: --images: not a regular file"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out)) << name;
+  }
 }
 
 // A video of the leg read as one leg: a lossless video (FFV1) of the rendered images with a

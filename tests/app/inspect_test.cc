@@ -179,7 +179,7 @@ TEST_F(InspectTest, MissingImageIsAnInputErrorAndWritesNothing) {
 TEST_F(InspectTest, CorruptImageIsAnInputErrorAndWritesNothing) {
   const std::string bad = write("bad.png", "not a png at all\n");
   const Result r = run({"inspect", "--image", bad, "--out", path("o.png")});
-  expect_one_line_error(r, "bad.png: cannot decode image");
+  expect_one_line_error(r, "bad.png: not a PNG file");
   EXPECT_FALSE(fs::exists(path("o.png")));
 }
 

@@ -424,8 +424,13 @@ TEST(CalibrateUnits, BoardSpecNamesItsFields) {
   EXPECT_EQ(testing::input_error_of([] {
               BoardSpec{6, 7, 0.0}.check();
             }),
-            "board: square_m: must be a square size > 0 in metres");
+            "board: square_m: must be a square size from 0.001 to 10 metres (got 0)");
+  EXPECT_EQ(testing::input_error_of([] {
+              BoardSpec{6, 7, 1e308}.check();
+            }),
+            "board: square_m: must be a square size from 0.001 to 10 metres (got 1e+308)");
   EXPECT_NO_THROW((BoardSpec{6, 7, 0.03}.check()));
+  EXPECT_NO_THROW((BoardSpec{6, 7, kMaxSquareM}.check()));
 }
 
 TEST(CalibrateUnits, BoardSizeAndReportPath) {
@@ -537,9 +542,15 @@ TEST(CalibrateCli, BadArgumentsExit2) {
   };
   expect_one_line_error(with({"--board", "6by7"}), "--board");
   expect_one_line_error(with({"--board", "2x7"}), "--board: needs at least 3x3 inner corners");
-  expect_one_line_error(with({"--square", "-0.03"}), "--square: must be a square size > 0");
+  expect_one_line_error(with({"--square", "-0.03"}),
+                        "--square: must be a square size from 0.001 to 10 metres (got -0.03)");
   expect_one_line_error(with({"--square", "0"}), "--square");
   expect_one_line_error(with({"--square", "abc"}), "--square");
+  // Refused at once, before any board is searched for (1e308 searched for 15 s), and NaN is not
+  // taken for a missing value.
+  expect_one_line_error(with({"--square", "1e308"}), "--square: must be a square size from");
+  expect_one_line_error(with({"--square", "nan"}),
+                        "--square: expected a finite decimal number, got 'nan'");
   expect_one_line_error(with({"--model", "fisheye"}), "--model");
   expect_one_line_error(with({"--out", (dir.path() / "c.txt").string()}), "--out");
   expect_one_line_error(with({"--out", (dir.path() / "missing" / "c.yaml").string()}), "--out");

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,52 @@ TEST_F(ImageFile, DamagedPngChunkIsACrcError) {
   EXPECT_EQ(image_bytes_problem(png), "damaged PNG (the CRC of its 'IDAT' chunk does not match)");
 }
 
+// A PNG whose compressed image data is damaged under a valid CRC (reliability case D18): told in
+// one line by omninav, not by libpng's "IDAT: invalid block type" on stderr first.
+TEST_F(ImageFile, DamagedPngDataUnderAValidCrcIsNamed) {
+  std::string png = encoded(gradient(CV_8UC1), ".png");
+  const size_t idat = png.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const auto u32 = [&](size_t at) {
+    return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+           (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+  };
+  const uint32_t length = u32(idat - 4);
+  png[idat + 6] = static_cast<char>(png[idat + 6] | 0x06);  // the first block's type: 3, invalid
+  const uLong crc =
+      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(&png[idat]), length + 4);
+  for (int k = 0; k < 4; ++k) png[idat + 4 + length + k] = static_cast<char>(crc >> (24 - 8 * k));
+  EXPECT_EQ(image_bytes_problem(png),
+            "damaged PNG (its image data does not inflate: invalid block type)");
+  testing::internal::CaptureStderr();
+  const fs::path file = write("bad_zlib.png", png);
+  EXPECT_EQ(error_of(file),
+            file.string() + ": damaged PNG (its image data does not inflate: invalid block type)");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // nothing from libpng
+}
+
+// Another format's content under an image's name is refused before any decoder sniffs it (an HDR
+// header in a .png made OpenCV try a 10.8 GB allocation; BMP, TIFF and EXR printed their own
+// messages), while the content its name says is read.
+TEST_F(ImageFile, ContentOfAnotherFormatThanItsNameIsRefused) {
+  const std::string bmp = encoded(gradient(CV_8UC1), ".bmp");
+  const std::string pgm = encoded(gradient(CV_8UC1), ".pgm");
+  const std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 99999 +X 99999\n";
+  for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
+           {"bmp.png", bmp}, {"pgm.png", pgm}, {"hdr.png", hdr}}) {
+    testing::internal::CaptureStderr();
+    const fs::path file = write(name, bytes);
+    EXPECT_EQ(error_of(file),
+              file.string() + ": not a PNG file (its first bytes are not PNG's signature)");
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  }
+  const fs::path as_jpeg = write("png.jpg", encoded(gradient(CV_8UC1), ".png"));
+  EXPECT_EQ(error_of(as_jpeg),
+            as_jpeg.string() + ": not a JPEG file (its first bytes are not JPEG's signature)");
+  EXPECT_EQ(read_grey_image(write("ok.bmp", bmp)).size(), gradient(CV_8UC1).size());
+  EXPECT_EQ(read_grey_image(write("ok.pgm", pgm)).size(), gradient(CV_8UC1).size());
+}
+
 TEST_F(ImageFile, TruncatedJpegAndPgmAreRefused) {
   const std::string jpeg = encoded(gradient(CV_8UC1), ".jpg");
   EXPECT_EQ(image_bytes_problem(jpeg), "");
@@ -115,8 +162,11 @@ TEST_F(ImageFile, DamagedJpegIsRefusedNotPapered) {
 TEST_F(ImageFile, OneLineErrorsForWhatIsNotAnImage) {
   EXPECT_EQ(error_of(dir_ / "missing.png"), (dir_ / "missing.png").string() + ": no such file");
   EXPECT_EQ(error_of(write("empty.png", "")), (dir_ / "empty.png").string() + ": empty file");
-  EXPECT_EQ(error_of(write("text.png", "hello\n")),
-            (dir_ / "text.png").string() + ": cannot decode image");
+  EXPECT_EQ(
+      error_of(write("text.png", "hello\n")),
+      (dir_ / "text.png").string() + ": not a PNG file (its first bytes are not PNG's signature)");
+  EXPECT_EQ(error_of(write("text.gif", "hello\n")),
+            (dir_ / "text.gif").string() + ": cannot decode image");
   EXPECT_EQ(error_of(dir_), dir_.string() + ": no such file");  // a directory
 }
 

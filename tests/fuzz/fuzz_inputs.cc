@@ -275,8 +275,12 @@ Target make_target(const std::string& name, int render_every) {
             }};
   }
   if (name == "image") {
-    return {".png",
-            [](const fs::path& file, const std::string&) { omninav::read_grey_image(file); }};
+    // The decoders on any content: the seeds are PNG, JPEG and PGM under one name, so the file's
+    // name is not checked against its content here (read_grey_image does; camera/image_test.cc).
+    return {".png", [](const fs::path& file, const std::string&) {
+              const std::string bytes = read_file(file);
+              omninav::decode_grey_image(bytes, file.string());
+            }};
   }
   throw std::runtime_error("unknown target '" + name + "'");
 }

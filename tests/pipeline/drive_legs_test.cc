@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "common/units.h"
@@ -322,6 +323,17 @@ TEST(DriveSplitOptions, NonsenseIsAnInputErrorNamingTheField) {
   options = DriveSplitOptions{};
   options.max_heading_change_deg = std::nan("");
   EXPECT_THROW(options.check(), InputError);
+  // Legs of a nanometre cut a stretch into billions (1.2e-9 m spent 15 s a stretch).
+  for (const double bad : {1e-9, 0.009, 1001.0, std::numeric_limits<double>::infinity()}) {
+    options = DriveSplitOptions{};
+    options.leg_length_m = bad;
+    EXPECT_THROW(options.check(), InputError) << bad;
+  }
+  for (const double good : {kMinLegLengthM, 1.25, kMaxLegLengthM}) {
+    options = DriveSplitOptions{};
+    options.leg_length_m = good;
+    EXPECT_NO_THROW(options.check()) << good;
+  }
 }
 
 }  // namespace
