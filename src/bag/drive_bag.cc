@@ -1,5 +1,6 @@
 #include "bag/drive_bag.h"
 
+#include <console_bridge/console.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
@@ -138,6 +139,9 @@ DriveBag::DriveBag(const std::filesystem::path& file, const BagTopics& topics, c
   if (!std::filesystem::is_regular_file(file, ec))
     throw_input_error(d.file, 0, "bag file", "not a file");
   ros::Time::init();  // rosbag reads ros::Time; without a master it must be told to use the wall
+  // rosbag's reader prints its own complaints (console_bridge: "Received an invalid TCPROS
+  // header") before throwing; the exception becomes omninav's one line, so they are silenced.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   try {
     d.bag.open(d.file, rosbag::bagmode::Read);
     std::map<std::string, std::string> topic_types;

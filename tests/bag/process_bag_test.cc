@@ -380,6 +380,28 @@ fs::path drive_with(const fs::path& file, size_t broken, const cv::Mat& image,
 }
 
 // A damaged compressed image is found before any work.
+// A bag whose connection headers have lost their '=' signs: rosbag's own "Received an invalid
+// TCPROS header" (console_bridge, on the process's stderr) no longer precedes omninav's line.
+TEST_F(BadBagTest, DamagedConnectionHeaderIsOneLineAndRosbagStaysQuiet) {
+  std::ifstream in(bag_path(), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int broken = 0;
+  for (const std::string key : {"md5sum=", "type=", "message_definition=", "callerid="}) {
+    for (size_t at = bytes.find(key); at != std::string::npos; at = bytes.find(key, at + 1)) {
+      bytes[at + key.size() - 1] = 'X';
+      ++broken;
+    }
+  }
+  ASSERT_GT(broken, 4);
+  const fs::path bad = *dir_ / "headers.bag";
+  std::ofstream(bad, std::ios::binary) << bytes;
+  ::testing::internal::CaptureStderr();
+  const Result r = run({"process", "--bag", bad.string(), "--image-topic", kRaw, "--out",
+                        (*dir_ / "headers_out").string()});
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  expect_one_line_error(r, {"headers.bag", "not a readable ROS 1 bag"});
+}
+
 TEST_F(BadBagTest, DamagedCompressedImageIsFoundFirst) {
   const fs::path bag = drive_with(*dir_ / "truncated.bag", 6, (*images_)[5], (*images_), 1000);
   expect_one_line_error(

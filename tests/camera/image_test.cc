@@ -95,11 +95,11 @@ TEST_F(ImageFile, DamagedPngDataUnderAValidCrcIsNamed) {
   for (int k = 0; k < 4; ++k) png[idat + 4 + length + k] = static_cast<char>(crc >> (24 - 8 * k));
   EXPECT_EQ(image_bytes_problem(png),
             "damaged PNG (its image data does not inflate: invalid block type)");
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   const fs::path file = write("bad_zlib.png", png);
   EXPECT_EQ(error_of(file),
             file.string() + ": damaged PNG (its image data does not inflate: invalid block type)");
-  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // nothing from libpng
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");  // nothing from libpng
 }
 
 // Another format's content under an image's name is refused before any decoder sniffs it (an HDR
@@ -111,11 +111,11 @@ TEST_F(ImageFile, ContentOfAnotherFormatThanItsNameIsRefused) {
   const std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 99999 +X 99999\n";
   for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
            {"bmp.png", bmp}, {"pgm.png", pgm}, {"hdr.png", hdr}}) {
-    testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStderr();
     const fs::path file = write(name, bytes);
     EXPECT_EQ(error_of(file),
               file.string() + ": not a PNG file (its first bytes are not PNG's signature)");
-    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   }
   const fs::path as_jpeg = write("png.jpg", encoded(gradient(CV_8UC1), ".png"));
   EXPECT_EQ(error_of(as_jpeg),
