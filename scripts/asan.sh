@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 label=unit_asan
 [[ "${1:-}" == "--all" ]] && label=unit
 ./scripts/deps.sh
+# ccache keys on paths relative to the checkout: a second clone (CI's) reuses the first's cache.
+export CCACHE_BASEDIR="$PWD"
 [[ -f build/asan/build.ninja ]] || cmake --preset asan >/dev/null
 # Build only what the selected tests run (the <label>_tests target: tests/CMakeLists.txt).
 targets=("${label}_tests")
