@@ -180,6 +180,9 @@ std::vector<EvalRecord> run_evaluation(
   // more threads than cores only trade places.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads_per_job = std::max(1, cores / jobs);
+  // The first exception of on_run or progress (a full disk under --keep-runs): no task starts
+  // after it, and it is rethrown once every thread has joined (it terminated the process).
+  std::exception_ptr failure;
   const auto worker = [&]() {
     omp_set_num_threads(threads_per_job);
     for (size_t i = next++; i < tasks.size(); i = next++) {
@@ -205,14 +208,22 @@ std::vector<EvalRecord> run_evaluation(
       records[i] = record;
       const std::lock_guard<std::mutex> lock(report_mutex);
       ++done;
-      if (on_run && record.error.empty()) on_run(world, record, run);
-      if (progress) progress(done, static_cast<int>(tasks.size()), record);
+      try {
+        if (failure) break;
+        if (on_run && record.error.empty()) on_run(world, record, run);
+        if (progress) progress(done, static_cast<int>(tasks.size()), record);
+      } catch (...) {
+        failure = std::current_exception();
+        next = tasks.size();
+        break;
+      }
     }
   };
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
   return records;
 }
 

@@ -259,3 +259,31 @@ TEST(Evaluation, BadOptionsAreNamed) {
 
 }  // namespace
 }  // namespace omninav::report
+
+namespace omninav::report {
+namespace {
+
+// An error writing a run's files (a full disk under --keep-runs) reaches the caller as the error
+// it is, after every job has stopped: it was thrown on a worker thread and terminated the process.
+TEST(RunEvaluation, AnErrorOfOnRunIsRethrownAfterTheJobsStop) {
+  sim::World world = sim::load_world("corridor_20m");
+  world.max_stops = 1;
+  EvalOptions options;
+  options.seeds = 3;
+  options.jobs = 2;
+  int calls = 0;
+  try {
+    run_evaluation({world}, load_calibration("default"), options, {},
+                   [&](const sim::World&, const EvalRecord&, const RunResult&) {
+                     ++calls;
+                     throw_input_error("runs/x/run.json", 0, "", "cannot write file");
+                   });
+    FAIL() << "the error was lost";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "runs/x/run.json: cannot write file");
+  }
+  EXPECT_EQ(calls, 1);  // no run is reported after the first failure
+}
+
+}  // namespace
+}  // namespace omninav::report
