@@ -132,6 +132,18 @@ omninav_add_fuzz_test(ocam 200 --seed-file ${S}/tests/data/ocam/calib_results.tx
 omninav_add_fuzz_test(poses 1500 --seed-file ${S}/tests/fuzz/corpus/poses.csv)
 omninav_add_fuzz_test(image 1500)
 
+# The CLI's flags (fuzz_flags: the same driver linking the CLI, so not in the asan preset's build).
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_executable(fuzz_flags fuzz/fuzz_inputs.cc)
+  target_compile_definitions(fuzz_flags PRIVATE OMNINAV_FUZZ_FLAGS=1)
+  target_link_libraries(fuzz_flags PRIVATE omninav::app omninav::sim omninav::camera CLI11::CLI11
+                                           opencv_imgcodecs omninav_warnings)
+  file(GLOB flag_seeds ${S}/tests/fuzz/corpus/flags/*.txt)
+  add_test(NAME fuzz_flags COMMAND fuzz_flags --target flags --cases 1500 --case-timeout 30
+                                   --seed-file ${flag_seeds})
+  set_tests_properties(fuzz_flags PROPERTIES LABELS fuzz)
+endif()
+
 omninav_add_label_target(unit_asan EXTRA fuzz_inputs)
 omninav_add_label_target(unit EXTRA fuzz_inputs)
 

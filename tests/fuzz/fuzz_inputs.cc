@@ -7,6 +7,10 @@
 //   fuzz_inputs --target T --seed S --first N --cases 1 --keep DIR
 // reproduces it and keeps its input. Built in every preset; the asan preset's ctest runs it
 // under AddressSanitizer and UndefinedBehaviorSanitizer.
+//
+// Built a second time as fuzz_flags (OMNINAV_FUZZ_FLAGS, release only: it links the CLI), whose
+// target `flags` runs mutated command lines through the CLI in process: each must end in exit
+// 0, 1 or 2, and a 2 must be one error line ("omninav: error: ..."), never an internal error.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +32,11 @@
 #include "common/text_parse.h"
 #include "sim/renderer.h"
 #include "sim/world_io.h"
+#ifdef OMNINAV_FUZZ_FLAGS
+#include <algorithm>
+
+#include "app/cli.h"
+#endif
 
 namespace {
 
@@ -282,6 +291,38 @@ Target make_target(const std::string& name, int render_every) {
               omninav::decode_grey_image(bytes, file.string());
             }};
   }
+#ifdef OMNINAV_FUZZ_FLAGS
+  if (name == "flags") {
+    // Up to four command lines a case (words split at blanks); none may write files (no --out in
+    // the seeds).
+    return {
+        ".txt", [](const fs::path&, const std::string& bytes) {
+          std::istringstream lines(bytes);
+          std::string line;
+          for (int n = 0; n < 4 && std::getline(lines, line); ++n) {
+            std::vector<std::string> args{"omninav"};
+            std::istringstream words(line);
+            for (std::string w; words >> w;) args.push_back(w);
+            std::ostringstream out, err;
+            std::istringstream in;
+            const int status = omninav::app::run_cli(args, out, err, in);
+            const std::string e = err.str();
+            const auto errors = [&] {
+              int count = 0;
+              for (size_t at = e.find("omninav: error: "); at != std::string::npos;
+                   at = e.find("omninav: error: ", at + 1))
+                ++count;
+              return count;
+            }();
+            const bool one_error_line = errors == 1 && !e.empty() && e.back() == '\n' &&
+                                        e.find('\n', e.find("omninav: error: ")) == e.size() - 1;
+            if (status < 0 || status > 2 || (status == 2 && !one_error_line)) {
+              throw std::runtime_error("'" + line + "': exit " + std::to_string(status) + ": " + e);
+            }
+          }
+        }};
+  }
+#endif
   throw std::runtime_error("unknown target '" + name + "'");
 }
 
