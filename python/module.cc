@@ -42,30 +42,33 @@ Array rows_of(Array a, py::ssize_t cols, const char* what) {
   return a;
 }
 
-// unproject: (N, 2) pixels (column, row) -> (N, 3) unit rays, NaN rows outside the valid region.
-Array unproject_rows(const Camera& camera, const Array& pixels_in) {
-  const Array pixels = rows_of(pixels_in, 2, "pixels");
-  const auto p = pixels.unchecked<2>();
-  Array rays({pixels.shape(0), py::ssize_t{3}});
-  auto r = rays.mutable_unchecked<2>();
+// Each row of `in_rows` (an (N, In) array, named `what` in errors) through `f`, a vector of In
+// -> an optional vector of Out: an (N, Out) array, NaN rows where f gives none.
+template <int In, int Out, typename F>
+Array map_rows(const Array& in_rows, const char* what, F&& f) {
+  const Array in = rows_of(in_rows, In, what);
+  const auto p = in.unchecked<2>();
+  Array out({in.shape(0), py::ssize_t{Out}});
+  auto r = out.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < p.shape(0); ++i) {
-    const auto ray = camera.unproject({p(i, 0), p(i, 1)});
-    for (int k = 0; k < 3; ++k) r(i, k) = ray ? (*ray)(k) : kNaN;
+    Eigen::Matrix<double, In, 1> v;
+    for (int k = 0; k < In; ++k) v(k) = p(i, k);
+    const auto mapped = f(v);
+    for (int k = 0; k < Out; ++k) r(i, k) = mapped ? (*mapped)(k) : kNaN;
   }
-  return rays;
+  return out;
+}
+
+// unproject: (N, 2) pixels (column, row) -> (N, 3) unit rays, NaN rows outside the valid region.
+Array unproject_rows(const Camera& camera, const Array& pixels) {
+  return map_rows<2, 3>(pixels, "pixels",
+                        [&](const Eigen::Vector2d& v) { return camera.unproject(v); });
 }
 
 // project: (N, 3) points in the camera frame -> (N, 2) pixels, NaN rows where there is none.
-Array project_rows(const Camera& camera, const Array& points_in) {
-  const Array points = rows_of(points_in, 3, "points");
-  const auto p = points.unchecked<2>();
-  Array pixels({points.shape(0), py::ssize_t{2}});
-  auto r = pixels.mutable_unchecked<2>();
-  for (py::ssize_t i = 0; i < p.shape(0); ++i) {
-    const auto pixel = camera.project({p(i, 0), p(i, 1), p(i, 2)});
-    for (int k = 0; k < 2; ++k) r(i, k) = pixel ? (*pixel)(k) : kNaN;
-  }
-  return pixels;
+Array project_rows(const Camera& camera, const Array& points) {
+  return map_rows<3, 2>(points, "points",
+                        [&](const Eigen::Vector3d& v) { return camera.project(v); });
 }
 
 // A numpy image as 8-bit grey: (H, W) uint8 as it is, (H, W, 3) uint8 as RGB (numpy's
@@ -181,10 +184,7 @@ py::dict result_of(const Leg& leg, const LegResult& result) {
 
 py::dict process(const py::object& images, const Calibration& calib, double distance_m,
                  const py::dict& settings, uint64_t seed, double robot_radius_m) {
-  if (!(distance_m >= 1e-3 && std::isfinite(distance_m))) {
-    throw InputError("distance_m: must be at least 0.001 metres, got " +
-                     std::to_string(distance_m));
-  }
+  check_leg_distance(distance_m, "distance_m");
   const PipelineOptions options = options_of(settings, seed);
   const RobotGeometry robot{robot_radius_m};
   robot.check();

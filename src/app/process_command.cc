@@ -40,17 +40,6 @@ struct ProcessArgs {
   SettingsFlags settings;  // of the pipeline's options (pipeline.*, as run names them)
 };
 
-// A leg shorter than a millimetre has no parallax to measure (the papers' legs are 1.25 m).
-constexpr double kMinDistanceM = 1e-3;
-
-void check_distance_flag(double distance_m) {
-  if (!std::isnan(distance_m) && !(distance_m >= kMinDistanceM && std::isfinite(distance_m))) {
-    std::ostringstream got;
-    got << distance_m;
-    throw InputError("--distance: must be at least 0.001 metres, got " + got.str());
-  }
-}
-
 // One leg (a folder of images, a video) through the pipeline into --out.
 void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string& source,
                      const Calibration& calib, const RobotGeometry& robot,
@@ -66,12 +55,10 @@ void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string&
   outputs.commit();
 
   const LegMotion& m = result.motion;
-  int estimated = 0;
-  for (const FrameMotion& f : m.frames) estimated += f.cam0_from_camk.has_value();
-  io.out << "motion: " << to_string(m.status) << ", " << estimated << "/" << m.frames.size()
-         << " frames, " << m.tracking.tracks.size() << " tracks, " << m.points.size()
-         << " points, scale " << (m.metric ? "metric" : "unit") << ", " << std::fixed
-         << std::setprecision(0) << result.total_ms << " ms\n";
+  io.out << "motion: " << to_string(m.status) << ", " << m.frames_estimated() << "/"
+         << m.frames.size() << " frames, " << m.tracking.tracks.size() << " tracks, "
+         << m.points.size() << " points, scale " << (m.metric ? "metric" : "unit") << ", "
+         << std::fixed << std::setprecision(0) << result.total_ms << " ms\n";
   if (m.status == MotionStatus::kOk) {
     const EdgeResult& e = result.edges;
     io.out << "edges: " << e.detected << " detected, " << e.ambiguous << " ambiguous, " << e.matched
@@ -134,7 +121,7 @@ void run_process(const ProcessArgs& args, const Streams& io) {
   if (args.out.empty()) throw InputError("process: --out DIR is required");
   const RobotGeometry robot{args.robot_radius_m};
   naming_flags({{"robot", "radius_m", "--robot-radius"}}, [&] { robot.check(); });
-  check_distance_flag(args.distance);
+  if (!std::isnan(args.distance)) check_leg_distance(args.distance, "--distance");
   if (!args.video.empty() && std::isnan(args.distance)) {
     throw InputError(
         "--video: needs --distance M, the metres driven from the first to the last frame");

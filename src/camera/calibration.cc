@@ -369,6 +369,12 @@ Calibration parse_calibration(const std::string& yaml_text, const std::string& d
   return calib;
 }
 
+std::optional<Eigen::Vector2d> floor_point_pixel(const Calibration& calib,
+                                                 const Eigen::Vector2d& robot_xy) {
+  const Rigid3d cam_from_robot = calib.mount.robot_from_cam().inverse();
+  return calib.camera.project(cam_from_robot * Eigen::Vector3d(robot_xy.x(), robot_xy.y(), 0.0));
+}
+
 Calibration load_calibration(const std::string& file_or_name) {
   const std::string builtin = builtin_calibration_text(file_or_name);
   if (!builtin.empty() && !fs::exists(file_or_name)) {

@@ -41,6 +41,11 @@ struct Calibration {
   std::string source;  // file path or "builtin:<name>", for messages and reports
 };
 
+// The pixel where the camera sees the floor point `robot_xy` (robot frame, on the floor), or
+// nullopt when it has none.
+std::optional<Eigen::Vector2d> floor_point_pixel(const Calibration& calib,
+                                                 const Eigen::Vector2d& robot_xy);
+
 // Loads a calibration (formats in docs/reference/calibration.md): a built-in name ("default"),
 // omninav's YAML (model hyperboloid, mei or ocam), an OpenCV FileStorage file (YAML or XML) as
 // cv::omnidir's calibration writes it, or OCamCalib's calib_results.txt. The kind is recognised

@@ -793,6 +793,12 @@ LegMotion estimate_leg_motion(const std::vector<cv::Mat>& images, const Camera& 
   return estimate_leg_motion(images, camera, odometry_m, options);
 }
 
+int LegMotion::frames_estimated() const {
+  return static_cast<int>(std::count_if(frames.begin(), frames.end(), [](const FrameMotion& f) {
+    return f.cam0_from_camk.has_value();
+  }));
+}
+
 void reject_leg_motion(LegMotion* motion, MotionStatus status) {
   motion->status = status;
   withdraw_poses(motion);

@@ -157,6 +157,7 @@ enum class FloorModel { kNone, kFree, kLevel };
 std::string to_string(FloorModel model);
 
 struct LegMotion {
+  int frames_estimated() const;  // frames whose cam0_from_camk was estimated
   MotionStatus status = MotionStatus::kTooFewTracks;
   bool metric = false;  // translation in metres (odometry given) or a unit direction
   std::vector<FrameMotion> frames;

@@ -8,10 +8,8 @@ StopSnapshot stop_snapshot(const cv::Mat& image, const FloorBoundary& fb,
                            const Calibration& calib) {
   StopSnapshot view;
   view.image = image;  // shared, not copied: the navigator does not write captured images
-  const Rigid3d cam_from_robot = calib.mount.robot_from_cam().inverse();
   for (const Eigen::Vector2d& p : fb.points) {
-    const auto pixel = calib.camera.project(cam_from_robot * Eigen::Vector3d(p.x(), p.y(), 0.0));
-    if (pixel) view.floor_boundary.push_back(*pixel);
+    if (const auto pixel = floor_point_pixel(calib, p)) view.floor_boundary.push_back(*pixel);
   }
   return view;
 }

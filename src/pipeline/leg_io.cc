@@ -26,6 +26,13 @@ void check_image_size(const cv::Mat& image, const Camera& camera, const std::str
   }
 }
 
+void check_leg_distance(double metres, const std::string& field) {
+  if (metres >= kMinLegDistanceM && std::isfinite(metres)) return;
+  std::ostringstream got;
+  got << metres;
+  throw InputError(field + ": must be at least 0.001 metres, got " + got.str());
+}
+
 Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {
   namespace fs = std::filesystem;
   std::error_code ec;

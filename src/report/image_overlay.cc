@@ -41,10 +41,9 @@ ImageStage run_image_stage(const cv::Mat& image, const Calibration& calib,
   stage.edge_pixels = cv::countNonZero(stage.edges);
 
   stage.floor_boundary = look_at_floor(image, calib, options, look);
-  const Rigid3d cam_from_robot = calib.mount.robot_from_cam().inverse();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Eigen::Vector2d& p : stage.floor_boundary.points) {
-    const auto pixel = camera.project(cam_from_robot * Eigen::Vector3d(p.x(), p.y(), 0.0));
+    const auto pixel = floor_point_pixel(calib, p);
     stage.boundary_pixels.push_back(pixel ? *pixel : Eigen::Vector2d(nan, nan));
   }
   std::vector<double> seen;

@@ -393,8 +393,6 @@ std::string eval_report_html(const std::string& eval_markdown) {
 std::string leg_report_html(const Leg& leg, const LegResult& result, const Calibration& calib,
                             const std::string& source) {
   const LegMotion& m = result.motion;
-  int estimated = 0;
-  for (const FrameMotion& f : m.frames) estimated += f.cam0_from_camk.has_value();
   std::string t = "<table class=\"summary\">\n";
   t += row("images", std::to_string(leg.images.size()) +
                          (leg.odometry_m.empty()
@@ -402,8 +400,9 @@ std::string leg_report_html(const Leg& leg, const LegResult& result, const Calib
                               : ", " + number(leg.odometry_m.back() - leg.odometry_m.front(), 3) +
                                     " m by odometry"));
   t += row("motion", yes_no(m.status == MotionStatus::kOk, "ok", to_string(m.status)) + ", " +
-                         std::to_string(estimated) + " of " + std::to_string(m.frames.size()) +
-                         " frames, " + (m.metric ? "metric" : "unit scale"));
+                         std::to_string(m.frames_estimated()) + " of " +
+                         std::to_string(m.frames.size()) + " frames, " +
+                         (m.metric ? "metric" : "unit scale"));
   t += row("tracks, points",
            std::to_string(m.tracking.tracks.size()) + ", " + std::to_string(m.points.size()));
   t += row("bundle adjustment", "RMS " + number(m.bundle.final_rms_rad * 1e3, 3) + " mrad");

@@ -5,15 +5,12 @@
 #include <string>
 
 #include "sim/world_io.h"
+#include "support/test_util.h"
 
 namespace omninav::report {
 namespace {
 
-size_t count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using omninav::testing::occurrences;
 
 TEST(RunReport, Base64IsRfc4648) {  // the RFC's own test vectors
   EXPECT_EQ(base64(""), "");
@@ -51,11 +48,11 @@ TEST(RunReport, HasAnArticlePerStopAndEscapesNames) {
   run.world = "a <script>alert(1)</script> & \"b\"";
   run.stops = {stop(0, true), stop(1, false), stop(2, true)};
   const std::string html = run_report_html(run, RunOptions{}, sim::load_world("corridor_20m"));
-  EXPECT_EQ(count(html, "<article class=\"stop\" data-stop="), 3u);
-  EXPECT_EQ(count(html, "data-stop=\"1\""), 1u);
-  EXPECT_EQ(count(html, "data:image/jpeg;base64,"), 2u);
-  EXPECT_EQ(count(html, "<script>alert"), 0u);
-  EXPECT_GE(count(html, "a &lt;script&gt;alert(1)&lt;/script&gt; &amp; &quot;b&quot;"), 1u);
+  EXPECT_EQ(occurrences(html, "<article class=\"stop\" data-stop="), 3u);
+  EXPECT_EQ(occurrences(html, "data-stop=\"1\""), 1u);
+  EXPECT_EQ(occurrences(html, "data:image/jpeg;base64,"), 2u);
+  EXPECT_EQ(occurrences(html, "<script>alert"), 0u);
+  EXPECT_GE(occurrences(html, "a &lt;script&gt;alert(1)&lt;/script&gt; &amp; &quot;b&quot;"), 1u);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("</html>"), std::string::npos);
 }
@@ -91,7 +88,7 @@ TEST(RunReport, MarkdownOfEvalBecomesHtml) {
             "<tr><td>1</td><td></td></tr>\n<tr><td>2</td><td>x</td></tr>\n</table>\n"
             "<h2>Runs</h2>\n<p>tail</p>\n");
   const std::string page = eval_report_html("# omninav evaluation\n");
-  EXPECT_EQ(count(page, "<h1>"), 1u);  // the page takes the Markdown's heading, not a second
+  EXPECT_EQ(occurrences(page, "<h1>"), 1u);  // the page takes the Markdown's heading, not a second
 }
 
 }  // namespace

@@ -5,15 +5,12 @@
 #include <string>
 
 #include "sim/world_io.h"
+#include "support/test_util.h"
 
 namespace omninav::report {
 namespace {
 
-size_t count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using omninav::testing::occurrences;
 
 cv::Vec3b png_colour(const cv::Mat& img, const TopViewFrame& f, const Eigen::Vector2d& p) {
   return img.at<cv::Vec3b>(f.pixel(p));
@@ -77,10 +74,10 @@ TEST(TopView, BothRenderersDrawEveryLayerOfTheScene) {
 
   const std::string svg = draw_topview_svg(scene);
   EXPECT_NE(svg.find("<title>a &lt;test&gt;</title>"), std::string::npos);
-  EXPECT_EQ(count(svg, "<line "), 1u);
-  EXPECT_EQ(count(svg, "<circle "), 3u);  // two dots and the ring
-  EXPECT_EQ(count(svg, "<polygon "), 1u);
-  EXPECT_EQ(count(svg, "<g "), 4u);  // the empty layer has no group
+  EXPECT_EQ(occurrences(svg, "<line "), 1u);
+  EXPECT_EQ(occurrences(svg, "<circle "), 3u);  // two dots and the ring
+  EXPECT_EQ(occurrences(svg, "<polygon "), 1u);
+  EXPECT_EQ(occurrences(svg, "<g "), 4u);  // the empty layer has no group
   EXPECT_EQ(svg.find("nothing"), std::string::npos);
   size_t last = 0;  // the groups in the scene's order, each in its layer's colour
   for (const auto& [title, colour] : {std::pair{"a segment", "stroke=\"#0a141e\""},

@@ -19,6 +19,13 @@ inline std::string replace_once(std::string text, const std::string& from, const
   return pos == std::string::npos ? text : text.replace(pos, from.size(), to);
 }
 
+// How many times `what` occurs in `text` (overlapping occurrences counted).
+inline size_t occurrences(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // The one-line InputError message `parse` throws; a test failure if it throws none.
 inline std::string input_error_of(const std::function<void()>& parse) {
   try {
