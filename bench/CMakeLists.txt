@@ -28,3 +28,7 @@ add_executable(motion_study motion_study.cc)
 target_link_libraries(motion_study PRIVATE
   omninav::pipeline omninav_testing OpenMP::OpenMP_CXX Threads::Threads omninav_warnings)
 target_compile_definitions(motion_study PRIVATE OMNINAV_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The grid planner on a building floor's occupancy grid (the stop's latency budget).
+add_executable(planner_bench planner_bench.cc)
+target_link_libraries(planner_bench PRIVATE omninav::navigation benchmark::benchmark omninav_warnings)

@@ -64,8 +64,9 @@ omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
-omninav_add_test(navigation_test SOURCES navigation/heading_decision_test.cc
-  navigation/local_path_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
+omninav_add_test(navigation_test SOURCES navigation/grid_planner_test.cc
+  navigation/heading_decision_test.cc navigation/local_path_test.cc
+  navigation/occupancy_grid_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
   DEPS omninav::navigation LABELS unit_asan)
 omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
   DEPS omninav::pipeline LABELS unit)

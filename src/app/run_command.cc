@@ -133,6 +133,8 @@ void write_run_outputs(const std::filesystem::path& dir, const report::RunResult
   report::add_topview_png(outputs, dir / "topview.png", run, judged);
   outputs.add_text(dir / "topview.svg", report::topview_svg(run, judged));
   outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
+  report::add_occupancy_map(outputs, dir, run);
+  report::add_occupancy_png(outputs, dir / "occupancy.png", run);
   report::add_floor_boundary_png(outputs, dir / "floor_boundary.png", run, judged);
   report::add_floor_boundary_edge_points_png(outputs, dir / "floor_boundary_edge_points.png", run);
   outputs.add_text(dir / "report.html", report::run_report_html(run, options, judged));
@@ -172,7 +174,8 @@ void run_run(const RunArgs& args, const Streams& io) {
   }
   io.out << "wrote " << (dir / "report.html").string()
          << " (open it in a browser), run.json, topview.png, topview.svg, floor_boundary.csv, "
-         << "floor_boundary.png, floor_boundary_edge_points.png, map.ply\n";
+         << "floor_boundary.png, floor_boundary_edge_points.png, map.ply, occupancy.pgm + "
+         << "occupancy.yaml (ROS map_server), occupancy.png\n";
   if (!run.success) io.status = 1;
 }
 

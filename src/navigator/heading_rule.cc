@@ -10,6 +10,7 @@
 namespace omninav {
 
 double StopView::wanted_rad() const {
+  if (stop.plan_bearing_rad) return *stop.plan_bearing_rad;
   return stop.goal_bearing_rad.value_or(stop.way_on_bearing_rad.value_or(0.0));
 }
 
@@ -31,6 +32,18 @@ TurnChoice fixed_turn_choice(double turn_rad) {
 bool heads_on(const StopView& stop, const std::optional<TurnChoice>& so_far) {
   return so_far && !so_far->looks_again &&
          std::abs(wrap_angle(so_far->turn_rad - stop.wanted_rad())) <= M_PI_2;
+}
+
+PathView seen_path_view(const StopView& stop, double unseen_floor_m, int max_points) {
+  const FloorBoundary& fb = stop.last_floor;
+  return {fb, fb.seen_distance_m(unseen_floor_m), stop.seen_points, max_points};
+}
+
+bool seen_free(const StopView& stop, const PathView& path, double heading_rad, double length_m,
+               double half_width_m, double blind_rad) {
+  const bool blind = stop.trusted_points && std::abs(heading_rad) < blind_rad &&
+                     !in_empty_area(stop.stop.decision.empty_areas, heading_rad);
+  return !blind && path_free(path, heading_rad, length_m, half_width_m);
 }
 
 void HeadingRuleRegistry::add(const std::string& name, HeadingRuleFactory make) {

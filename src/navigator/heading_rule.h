@@ -11,6 +11,7 @@
 
 #include "edges/floor_boundary.h"
 #include "navigation/heading_decision.h"
+#include "navigator/path_check.h"
 #include "navigator/stop_record.h"
 
 namespace omninav {
@@ -35,8 +36,8 @@ struct StopView {
   bool trusted_points = false;  // seen_points holds a trusted leg's points, not only movers
 
   bool exploring() const { return !stop.goal_bearing_rad; }
-  // Where the robot wants to go, robot frame: the goal's bearing, else the way on's, else
-  // straight on.
+  // Where the robot wants to go, robot frame: the first stretch of the plan to the goal
+  // (StopRecord::plan_bearing_rad), else the goal's bearing, else the way on's, else straight on.
   double wanted_rad() const;
 };
 
@@ -101,6 +102,17 @@ TurnChoice fixed_turn_choice(double turn_rad);
 // Whether the choice so far heads where the robot wants to go (StopView::wanted_rad): a turn
 // toward something seen free, within 90 deg of that direction.
 bool heads_on(const StopView& stop, const std::optional<TurnChoice>& so_far);
+
+// The free path's check (the free_path and plan rules): the last image's floor boundary with its
+// unseen bins at `unseen_floor_m` (none filled from its neighbours: these rules override the
+// decision), and the seen points, of which a path tolerates `max_points`.
+PathView seen_path_view(const StopView& stop, double unseen_floor_m, int max_points);
+// Whether the swept path along `heading_rad` is free in `path`; after a trusted leg, a heading
+// within `blind_rad` of the direction of travel only inside one of the decision's empty areas:
+// nothing there has parallax, so the points cannot show a table top and the floor boundary
+// places it too far.
+bool seen_free(const StopView& stop, const PathView& path, double heading_rad, double length_m,
+               double half_width_m, double blind_rad);
 
 // Runs `rules` in order until one settles its choice; the fixed turn (`fixed_turn_rad`,
 // kFixedTurnRule, looks again) when none chose.

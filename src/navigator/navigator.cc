@@ -65,6 +65,8 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
         Bounds::greater(0.0));
   t.add("map_plane_voxel_m", &o.map_plane_voxel_m, "the map's voxel for plane points",
         Bounds::greater(0.0));
+  t.nest("occupancy", &o.occupancy);
+  t.nest("planner", &o.planner);
   t.nest("pipeline", &o.pipeline);
 }
 
@@ -76,6 +78,8 @@ void NavigatorOptions::check() const {
   goal_heading.check();
   local_path_options.check();
   unvisited.check();
+  occupancy.check();
+  planner.check();
 }
 
 void NavigationTask::check() const {
@@ -98,6 +102,7 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
   moving_ = MovingMemory(options_.remember_moving_images, options_.moving);
   map_.edges = FusedCloud(options_.map_edge_voxel_m);
   map_.planes = FusedCloud(options_.map_plane_voxel_m);
+  map_.occupancy = OccupancyGrid(options_.occupancy);
 }
 
 const StopRecord& Navigator::step(Robot& robot) {
@@ -134,6 +139,10 @@ const StopRecord& Navigator::step(Robot& robot) {
   pose_ = rec.end_estimate;
   remember_stopped_by(&rec);
   observe_floor_boundary(last_floor, captures_, &rec);
+  add_leg_to_grid(rec);
+  add_look_to_grid(last_floor,
+                   trusted ? standing_edges(result, rec) : std::vector<Eigen::Vector2d>{});
+  map_.occupancy.fade();
   reflections_ = last_floor.reflection_points;
   reflections_heading_rad_ = rec.end_estimate.heading_rad;
   if (!leg.images.empty())
@@ -182,6 +191,7 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   }
   if (options_.keep_way_on && !task_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
+  plan_to_goal(rec);
   const std::vector<Eigen::Vector2d> points = seen_points_now(seen_points_);
   const std::vector<Eigen::Vector2d> edges = seen_points_now(seen_edges_);
   const StopView view{*rec, stops_, last_floor, points, edges, !seen_points_.empty()};
@@ -468,6 +478,7 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     const FloorBoundary fb = look_at_floor(*image, calib_, options_.pipeline,
                                            FloorLook{&behind, &remembered, behind_measured_});
     observe_floor_boundary(fb, captures_, rec);
+    add_look_to_grid(fb, {});
     if (options_.keep_stop_snapshots) rec->snapshot = stop_snapshot(*image, fb, calib_);
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
                         seen_points_now(local ? seen_edges_ : seen_points_),
@@ -496,6 +507,70 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     rec->pre_turn_rad += turn_in_place(robot, turn);
     *image = capture(robot, rec);
   }
+}
+
+std::vector<Eigen::Vector2d> Navigator::standing_edges(const LegResult& result,
+                                                       const StopRecord& rec) const {
+  const OccupancyGridOptions& o = options_.occupancy;
+  const Rigid3d map_from_cam0 =
+      rec.start_estimate.world_from_robot() * calib_.mount.robot_from_cam();
+  std::vector<Eigen::Vector2d> standing;
+  for (const EdgePoint& e : result.edges.points) {
+    const Eigen::Vector3d p = map_from_cam0 * e.position;
+    if (e.depth_sigma <= o.max_edge_sigma_m && p.z() >= o.min_edge_height_m &&
+        p.z() <= o.max_edge_height_m && (p.head<2>() - pose_.position_m).norm() <= o.max_range_m)
+      standing.push_back(p.head<2>());
+  }
+  // The decision's points: the planes' samples on the floor plan (a closed door between its
+  // jambs, which the floor boundary sees as floor), the edges standing in the way.
+  for (const Eigen::Vector2d& p : result.floor_points)
+    if (p.norm() <= o.max_range_m) standing.push_back(pose_ * p);
+  return standing;
+}
+
+void Navigator::add_look_to_grid(const FloorBoundary& fb,
+                                 const std::vector<Eigen::Vector2d>& standing) {
+  if (fb.distance_m.empty()) return;
+  const double reach = map_.occupancy.options().max_range_m;
+  const double unseen = std::min(reach, options_.pipeline.unseen_floor_distance_m);
+  GridEvidence evidence(map_.occupancy.cell_m());
+  const Eigen::Vector2d at = pose_.position_m;
+  for (size_t i = 0; i < fb.distance_m.size(); ++i) {
+    const double azimuth = pose_.heading_rad + fb.bin_centre_rad(static_cast<int>(i));
+    const Eigen::Vector2d direction(std::cos(azimuth), std::sin(azimuth));
+    const double d = fb.distance_m[i];
+    // An unseen bin is floor only as far as unseen_floor_distance_m (free means seen as floor).
+    evidence.free_ray(at, at + std::min(d < 0.0 ? unseen : d, reach) * direction);
+    if (d >= 0.0 && d <= reach) evidence.occupied(at + d * direction);
+  }
+  for (const Eigen::Vector2d& p : standing) evidence.occupied(p);
+  map_.occupancy.add(evidence);
+}
+
+void Navigator::add_leg_to_grid(const StopRecord& rec) {
+  GridEvidence evidence(map_.occupancy.cell_m());
+  evidence.free_swept(rec.start_estimate.position_m, rec.end_estimate.position_m, robot_.radius_m);
+  map_.occupancy.add(evidence);
+}
+
+void Navigator::plan_to_goal(StopRecord* rec) const {
+  if (!task_.goal || !options_.planner.enabled) return;
+  const auto start = std::chrono::steady_clock::now();
+  const double radius =
+      std::max(task_.goal->radius_m - options_.goal_arrival_margin_m, map_.occupancy.cell_m());
+  const Eigen::Vector2d from = rec->end_estimate.position_m;
+  const auto plan = plan_on_grid(map_.occupancy, from, task_.goal->position_m, radius,
+                                 robot_.radius_m, options_.planner, &planner_workspace_);
+  rec->plan_ms = ms_since(start);
+  if (!plan || plan->points.size() < 2) return;
+  const Eigen::Vector2d end = first_stretch_end(*plan, from, options_.leg_length_m);
+  const Eigen::Vector2d to_end = end - from;
+  rec->plan_bearing_rad =
+      wrap_angle(std::atan2(to_end.y(), to_end.x()) - rec->end_estimate.heading_rad);
+  rec->plan_stretch_m = to_end.norm();
+  rec->plan_length_m = plan->length_m;
+  rec->plan_unknown_cells = plan->unknown_cells;
+  rec->plan_ms = ms_since(start);
 }
 
 }  // namespace omninav

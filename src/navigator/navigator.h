@@ -8,7 +8,9 @@
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "navigation/grid_planner.h"
 #include "navigation/local_path.h"
+#include "navigation/occupancy_grid.h"
 #include "navigation/unvisited.h"
 #include "navigation/way_on.h"
 #include "navigator/fused_cloud.h"
@@ -56,9 +58,9 @@ struct NavigatorOptions {
   // leave, replace or settle it; the fixed turn when none chose. A method is a list of rules
   // (navigator/method.cc); the names are builtin_heading_rules()'s, or a registry's the navigator
   // is given.
-  std::vector<std::string> heading_rules = {"goal",       "planes",     "floor_boundary",
-                                            "early_stop", "fixed_turn", "unvisited",
-                                            "free_path",  "local_path"};
+  std::vector<std::string> heading_rules = {"plan",           "goal",       "planes",
+                                            "floor_boundary", "early_stop", "fixed_turn",
+                                            "unvisited",      "free_path",  "local_path"};
   // The free_path rule: its scan step and its blind cone round the direction of travel.
   double free_path_step_deg = 5.0;
   double free_path_blind_deg = 15.0;
@@ -118,6 +120,12 @@ struct NavigatorOptions {
   // points are sampled every PlaneOptions::interpolation_spacing_m.
   double map_edge_voxel_m = 0.02;
   double map_plane_voxel_m = 0.05;
+  // Extension to the papers: every look at the floor (the leg's last image, each look before a
+  // leg) is fused into an occupancy grid (EnvironmentMap::occupancy), and with a goal the planner
+  // plans on it at every stop (StopRecord::plan_bearing_rad): the rules head along the plan
+  // (StopView::wanted_rad), the plan rule drives its first straight stretch.
+  OccupancyGridOptions occupancy;
+  GridPlannerOptions planner;
   // Each stop keeps its last image and what was measured in it (StopRecord::snapshot) for the run's
   // report (report.html): one image per stop in memory. An output choice, not a tuning.
   bool keep_stop_snapshots = false;
@@ -155,6 +163,8 @@ struct EnvironmentMap {
   // floor.
   std::vector<Eigen::Vector2d> floor_boundary;
   std::vector<int> floor_boundary_stop;
+  // Every look at the floor fused (NavigatorOptions::occupancy), map frame.
+  OccupancyGrid occupancy;
 };
 
 // The closed loop of [Textureless-Nav] §II on any Robot: advance capturing images, process the leg,
@@ -238,6 +248,18 @@ class Navigator {
   // and a path's cells would not).
   std::optional<LocalPath> local_path_near(const FloorBoundary& last_floor,
                                            double wanted_rad) const;
+  // The floor boundary `fb` seen at the current estimate into the occupancy grid (free out to it,
+  // occupied at its feet), with `standing` (map frame: measured edges of something standing)
+  // occupied too.
+  void add_look_to_grid(const FloorBoundary& fb, const std::vector<Eigen::Vector2d>& standing);
+  // A trusted leg's edges on something standing (OccupancyGridOptions::min_edge_height_m ...),
+  // and its decision's points (LegResult::floor_points), map frame.
+  std::vector<Eigen::Vector2d> standing_edges(const LegResult& result, const StopRecord& rec) const;
+  // The body's swept path of the record's leg, free in the occupancy grid.
+  void add_leg_to_grid(const StopRecord& rec);
+  // With a goal and the planner on: the plan from the leg's end to the goal (the record's plan
+  // fields).
+  void plan_to_goal(StopRecord* rec) const;
   // The seen points (path_check_sees_points: `seen`, seen_points_ or seen_edges_) in the robot
   // frame at the current estimated pose (turned since they were seen), and the moving obstacles
   // remembered (MovingMemory); none when the options are off.
@@ -279,7 +301,8 @@ class Navigator {
   std::optional<double> next_leg_m_;
   // keep_way_on when exploring: the way on and the headings it follows.
   WayOn way_on_;
-  void follow_way_on();  // the heading and position of the current estimate
+  void follow_way_on();                         // the heading and position of the current estimate
+  mutable PlannerWorkspace planner_workspace_;  // plan_to_goal's buffers, kept between stops
 };
 
 }  // namespace omninav

@@ -72,6 +72,13 @@ struct StopRecord {
   double goal_distance_m = 0.0;
   bool arrived =
       false;  // the leg ended where the estimate entered the goal (goal_arrival_margin_m)
+  // With a goal and the grid planner (NavigatorOptions::planner): the plan on the occupancy grid
+  // from the leg's estimated end, its first straight stretch's bearing (robot frame, before the
+  // turn) and length, the whole path's length, its cells through unknown and the time it took.
+  // plan_bearing_rad unset: the planner is off, or found no path (the goal's bearing rules then).
+  std::optional<double> plan_bearing_rad;
+  double plan_stretch_m = 0.0, plan_length_m = 0.0, plan_ms = 0.0;
+  int plan_unknown_cells = 0;
   // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
   // turn), the direction the free_path and local_path rules turn toward; unset with a goal, without
   // keep_way_on, and on a stop that drove no leg (its looks found no path free).

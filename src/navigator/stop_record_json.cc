@@ -170,6 +170,12 @@ json stop_record_json(const StopRecord& r) {
                                              {"distance_m", r.goal_distance_m},
                                              {"arrived", r.arrived}}
                                       : json(nullptr)},
+          {"plan", r.plan_bearing_rad ? json{{"bearing_deg", *r.plan_bearing_rad * kDegPerRad},
+                                             {"stretch_m", r.plan_stretch_m},
+                                             {"length_m", r.plan_length_m},
+                                             {"unknown_cells", r.plan_unknown_cells},
+                                             {"ms", r.plan_ms}}
+                                      : json(nullptr)},
           {"path_check",
            {{"images", r.path_checks},
             {"clear", r.path_clear},
@@ -221,6 +227,15 @@ StopRecord stop_record_from_json(const json& doc) {
     r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
     r.goal_distance_m = number(goal, "distance_m");
     r.arrived = boolean(goal, "arrived");
+  }
+  // Written since the grid planner; a record without it had none.
+  if (doc.contains("plan") && !doc["plan"].is_null()) {
+    const json& plan = field(doc, "plan");
+    r.plan_bearing_rad = number(plan, "bearing_deg") * kRadPerDeg;
+    r.plan_stretch_m = number(plan, "stretch_m");
+    r.plan_length_m = number(plan, "length_m");
+    r.plan_unknown_cells = integer(plan, "unknown_cells");
+    r.plan_ms = number(plan, "ms");
   }
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");

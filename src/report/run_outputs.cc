@@ -46,6 +46,49 @@ void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Ma
   batch.add_text(file, std::string(png.begin(), png.end()));
 }
 
+void add_occupancy_map(OutputBatch& batch, const std::filesystem::path& dir, const RunResult& run) {
+  batch.add_text(dir / "occupancy.pgm", map_server_pgm(run.map_world.occupancy));
+  batch.add_text(dir / "occupancy.yaml", map_server_yaml(run.map_world.occupancy, "occupancy.pgm"));
+}
+
+void add_occupancy_png(OutputBatch& batch, const std::filesystem::path& file,
+                       const RunResult& run) {
+  const OccupancyGrid& grid = run.map_world.occupancy;
+  const Eigen::Vector2i size = grid.empty() ? Eigen::Vector2i(1, 1) : grid.size();
+  // About 1600 px along the longer side, at least 2 px a cell.
+  const int scale = std::clamp(1600 / std::max(size.x(), size.y()), 2, 8);
+  cv::Mat grey(size.y(), size.x(), CV_8UC3);
+  for (int row = 0; row < size.y(); ++row) {
+    for (int col = 0; col < size.x(); ++col) {
+      const CellState s = grid.state(grid.min_cell() + Eigen::Vector2i(col, size.y() - 1 - row));
+      const uchar v = s == CellState::kFree ? 255 : s == CellState::kOccupied ? 0 : 160;
+      grey.at<cv::Vec3b>(row, col) = {v, v, v};
+    }
+  }
+  cv::Mat image;
+  cv::resize(grey, image, {}, scale, scale, cv::INTER_NEAREST);
+  const double px_per_m = scale / grid.cell_m();
+  const Eigen::Vector2d origin = grid.min_cell().cast<double>() * grid.cell_m();
+  const auto pixel = [&](const Eigen::Vector2d& p_map) {
+    return cv::Point(
+        static_cast<int>(std::lround((p_map.x() - origin.x()) * px_per_m)),
+        static_cast<int>(std::lround(image.rows - (p_map.y() - origin.y()) * px_per_m)));
+  };
+  const Pose2 map_from_world = run.world_from_map.inverse();
+  for (const JudgedStop& s : run.stops) {
+    const cv::Point a = pixel(map_from_world * s.estimated_start.position_m);
+    const cv::Point b = pixel(map_from_world * s.estimated_end.position_m);
+    cv::line(image, a, b, {200, 80, 0}, 2, cv::LINE_AA);
+    cv::circle(image, b, 3, {200, 80, 0}, cv::FILLED, cv::LINE_AA);
+  }
+  if (run.goal) {
+    const double r = run.goal->radius_m * px_per_m;
+    cv::circle(image, pixel(map_from_world * run.goal->position), static_cast<int>(std::lround(r)),
+               {0, 160, 0}, 2, cv::LINE_AA);
+  }
+  add_png(batch, file, image);
+}
+
 std::string run_json(const RunResult& run, const RunOptions& options) {
   using nlohmann::json;
   json stops = json::array();
@@ -79,6 +122,17 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                                 {"y", run.goal->position.y()},
                                 {"radius_m", run.goal->radius_m}}
                          : json(nullptr);
+  // The true start pose, which anchors the navigator's map frame (occupancy.yaml's frame): a
+  // judge lays the grid over the world with it. Perception never sees it.
+  doc["map_frame_in_world"] = {{"x", run.world_from_map.position_m.x()},
+                               {"y", run.world_from_map.position_m.y()},
+                               {"heading_deg", run.world_from_map.heading_rad * kDegPerRad}};
+  const OccupancyGrid& grid = run.map_world.occupancy;
+  doc["occupancy"] = {{"cell_m", grid.cell_m()},
+                      {"free_m2", grid.area_m2(CellState::kFree)},
+                      {"occupied_m2", grid.area_m2(CellState::kOccupied)},
+                      {"width", grid.size().x()},
+                      {"height", grid.size().y()}};
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",

@@ -16,6 +16,12 @@ void add_png(OutputBatch& batch, const std::filesystem::path& file, const cv::Ma
 
 // run.json (docs/reference/outputs.md, "run.json").
 std::string run_json(const RunResult& run, const RunOptions& options);
+// occupancy.pgm + occupancy.yaml: the navigator's occupancy grid in its map frame, in ROS
+// map_server's format (navigation/occupancy_grid.h; run.json's map_frame_in_world places it).
+void add_occupancy_map(OutputBatch& batch, const std::filesystem::path& dir, const RunResult& run);
+// occupancy.png: that grid for people (free white, occupied black, unknown grey; north up, the map
+// frame's y), with the estimated path (blue), the stops and the goal (green).
+void add_occupancy_png(OutputBatch& batch, const std::filesystem::path& file, const RunResult& run);
 // map.ply: the map's edge points (blue) and plane points (orange), world frame, ASCII PLY.
 std::string map_ply(const RunResult& run);
 // topview.png: the run's top view (report/top_view.h, topview_scene) drawn by draw_topview_png.

@@ -206,6 +206,7 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   for (auto& p : result.map_world.floor_boundary) {
     p = world_from_map * p;
   }
+  result.world_from_map = world_from_map;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;

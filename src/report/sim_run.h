@@ -78,7 +78,10 @@ struct RunResult {
   double final_heading_drift_deg = 0.0;
   std::vector<JudgedFault> faults;
   int wrong_trusted_legs = 0;  // legs the navigator trusted whose estimate was wrong (JudgedStop)
-  EnvironmentMap map_world;    // the navigator's map, placed in the world by the true start pose
+  // The navigator's map, placed in the world by the true start pose; its occupancy grid stays
+  // in the map frame (a grid does not turn): `occupancy`, placed by `world_from_map`.
+  EnvironmentMap map_world;
+  Pose2 world_from_map;  // the true start pose, which anchors the navigator's map frame
   double wall_time_s = 0.0;
 };
 

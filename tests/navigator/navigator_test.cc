@@ -461,10 +461,12 @@ TEST(Navigator, NoEarlyStopOnOpenFloor) {
 }
 
 // A goal in the map frame: after a leg along +x (odometry: 1.25 m) on open floor (everything
-// empty) the robot turns straight at the goal's bearing from its estimated pose.
+// empty) the robot turns straight at the goal's bearing from its estimated pose (the goal rule,
+// without the grid's plan).
 TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
   const Calibration calib = load_calibration("default");
   NavigatorOptions options;
+  options.planner.enabled = false;
   const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(0.0, 3.0), 0.75}};
   Navigator navigator(calib, RobotGeometry{}, options, task);
   RoomRobot robot(calib, open_floor);
@@ -476,6 +478,25 @@ TEST(Navigator, GoalTurnsStraightAtTheGoalOnOpenFloor) {
   ASSERT_EQ(rec.decision_status, DecisionStatus::kOk);
   EXPECT_EQ(rec.decided_by, "goal");
   EXPECT_NEAR(rec.executed_turn_rad, bearing, 1e-9);
+  EXPECT_FALSE(rec.plan_bearing_rad);
+
+  // With the plan on the occupancy grid: the floor seen free all round, the plan is the straight
+  // line, and the plan rule drives its first stretch, a whole leg.
+  Navigator planned(calib, RobotGeometry{}, NavigatorOptions{}, task);
+  RoomRobot planned_robot(calib, open_floor);
+  const StopRecord& p = planned.step(planned_robot);
+  ASSERT_TRUE(p.plan_bearing_rad);
+  EXPECT_EQ(p.decided_by, "plan");
+  // Straight into the goal's circle (the plan ends where it enters it): the goal lies within its
+  // radius of the line along the plan's bearing.
+  const Eigen::Vector2d along(std::cos(*p.plan_bearing_rad), std::sin(*p.plan_bearing_rad));
+  const Eigen::Vector2d to_goal = Eigen::Vector2d(-options.leg_length_m, 3.0);  // robot frame
+  EXPECT_LT(std::abs(along.x() * to_goal.y() - along.y() * to_goal.x()), 0.75);
+  EXPECT_NEAR(*p.plan_bearing_rad, bearing, 15 * kRadPerDeg);
+  EXPECT_NEAR(p.executed_turn_rad, *p.plan_bearing_rad, 1e-9);
+  EXPECT_NEAR(p.plan_stretch_m, NavigatorOptions{}.leg_length_m, 1e-9);
+  EXPECT_NEAR(p.plan_length_m, std::hypot(3.0, options.leg_length_m) - 0.65, 0.3);
+  EXPECT_GT(planned.map().occupancy.area_m2(CellState::kFree), 5.0);
 }
 
 // A goal 0.7 m ahead (radius 0.75): the leg ends at the first image whose estimated position is
@@ -500,6 +521,7 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
   NavigatorOptions options = without_path_check();
   const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(1.25, -5.0), 0.75}};  // at -90 deg
   options.goal_heading.max_offset_deg = 60.0;
+  options.planner.enabled = false;  // the local rules alone
   drop_rule(&options, "free_path");
   drop_rule(&options, "local_path");  // tried when no free path is found
   Navigator navigator(calib, RobotGeometry{}, options, task);
@@ -517,6 +539,24 @@ TEST(Navigator, GoalNoAreaFacingItExplores) {
   const StopRecord& toward_rec = toward.step(toward_robot);
   EXPECT_EQ(toward_rec.decided_by, "free_path");
   EXPECT_NEAR(toward_rec.executed_turn_rad, *toward_rec.goal_bearing_rad, 1e-9);
+}
+
+// The plan on the occupancy grid: the goal lies behind the walls the leg's last image shows (at
+// -90 deg); the grid holds them, so the plan leaves by the opening at 60 deg, and the plan rule
+// turns into it rather than toward the goal's bearing.
+TEST(Navigator, ThePlanLeavesByTheOpeningForAGoalBehindAWall) {
+  const Calibration calib = load_calibration("default");
+  const NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(1.25, -5.0), 0.75}};
+  Navigator navigator(calib, RobotGeometry{}, NavigatorOptions{}, task);
+  RoomRobot robot(calib, opening_at_60_deg);
+  const StopRecord& rec = navigator.step(robot);
+  ASSERT_TRUE(rec.plan_bearing_rad);
+  EXPECT_EQ(rec.decided_by, "plan");
+  EXPECT_GT(rec.executed_turn_rad, 40 * kRadPerDeg);  // into the opening
+  EXPECT_LT(rec.executed_turn_rad, 80 * kRadPerDeg);
+  EXPECT_GT(rec.plan_length_m, (Eigen::Vector2d(1.25, -5.0) - rec.end_estimate.position_m).norm());
+  const OccupancyGrid& grid = navigator.map().occupancy;
+  EXPECT_GT(grid.area_m2(CellState::kOccupied), 0.5);  // the walls
 }
 
 // decided_by, early_stop and goal survive stop_record_json and its inverse (the ROS node's path).

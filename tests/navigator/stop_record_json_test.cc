@@ -44,6 +44,9 @@ StopRecord populated_record() {
   r.floor_boundary_edge_points = 233;
   r.moving_movers = 2, r.moving_points = 41;
   r.leg_length_m = 0.625;
+  r.plan_bearing_rad = 0.42;
+  r.plan_stretch_m = 0.875, r.plan_length_m = 31.5, r.plan_ms = 12.25;
+  r.plan_unknown_cells = 118;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
   r.latency_ms = 391.75;
   return r;
@@ -94,6 +97,12 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(b.moving_movers, 2);
   EXPECT_EQ(b.moving_points, 41);
   EXPECT_DOUBLE_EQ(b.leg_length_m, 0.625);
+  ASSERT_TRUE(b.plan_bearing_rad.has_value());
+  EXPECT_NEAR(*b.plan_bearing_rad, 0.42, 1e-12);
+  EXPECT_DOUBLE_EQ(b.plan_stretch_m, 0.875);
+  EXPECT_DOUBLE_EQ(b.plan_length_m, 31.5);
+  EXPECT_DOUBLE_EQ(b.plan_ms, 12.25);
+  EXPECT_EQ(b.plan_unknown_cells, 118);
   EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
   EXPECT_DOUBLE_EQ(b.latency_ms, 391.75);

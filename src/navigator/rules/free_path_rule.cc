@@ -7,9 +7,9 @@
 // pillar is free for the leg but no sector sees it, and the robot turned back and forth in front
 // of it. An extension to the papers.
 //
-// Near the leg's direction of travel nothing has parallax: the points cannot show a table top
-// there, and the floor boundary places it too far. After a trusted leg, a free path within
-// free_path_blind_deg of that direction is taken only where the decision's empty areas hold it.
+// Near the leg's direction of travel nothing has parallax (seen_free): after a trusted leg, a free
+// path within free_path_blind_deg of that direction is taken only where the decision's empty
+// areas hold it.
 #include <cmath>
 
 #include "common/units.h"
@@ -51,18 +51,15 @@ class FreePathRule : public HeadingRule {
   // The heading change nearest the wanted direction (within 90 deg of it) whose swept path the
   // last image's floor boundary and the seen points show free; nullopt when none is.
   std::optional<double> free_heading_near(const StopView& view) const {
-    const FloorBoundary& fb = view.last_floor;
     // No bin where the floor's boundary went unseen is filled from its neighbours: this rule
     // overrides the decision (a wall's foot unseen over 25 deg next to a door was filled 0.4 m
     // too far, and the rule drove into the wall).
-    const PathView path{fb, fb.seen_distance_m(unseen_floor_m_), view.seen_points, max_points_};
+    const PathView path = seen_path_view(view, unseen_floor_m_, max_points_);
     const double wanted = view.wanted_rad();
     for (int k = 0; k * step_rad_ <= M_PI_2 + 1e-9; ++k) {
       for (double side : {1.0, -1.0}) {
         const double heading = wrap_angle(wanted + side * k * step_rad_);
-        const bool blind = view.trusted_points && std::abs(heading) < blind_rad_ &&
-                           !in_empty_area(view.stop.decision.empty_areas, heading);
-        if (!blind && path_free(path, heading, length_m_, half_width_m_)) return heading;
+        if (seen_free(view, path, heading, length_m_, half_width_m_, blind_rad_)) return heading;
       }
     }
     return std::nullopt;

@@ -1,5 +1,6 @@
-// The goal: with a goal, among the decision's empty areas the one facing the goal's bearing
-// (choose_goal_heading). An extension to the papers, which only explore.
+// The goal: with a goal, among the decision's empty areas the one facing the goal's bearing, or
+// the plan's on the occupancy grid when there is one (choose_goal_heading). An extension to the
+// papers, which only explore.
 #include "navigator/goal_heading.h"
 #include "navigator/navigator.h"
 #include "navigator/rules/rules.h"
@@ -20,8 +21,9 @@ class GoalRule : public HeadingRule {
     const StopRecord& stop = view.stop;
     if (so_far || !stop.goal_bearing_rad || stop.decision_status != DecisionStatus::kOk)
       return std::nullopt;
-    const auto heading = choose_goal_heading(stop.decision.empty_areas, *stop.goal_bearing_rad,
-                                             min_width_rad_, options_);
+    // Along the plan on the grid when there is one (StopView::wanted_rad).
+    const auto heading =
+        choose_goal_heading(stop.decision.empty_areas, view.wanted_rad(), min_width_rad_, options_);
     if (!heading) return std::nullopt;
     return choice(heading->heading_change_rad);
   }

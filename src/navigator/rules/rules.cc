@@ -12,6 +12,7 @@ HeadingRuleRegistry builtin_heading_rules() {
   r.add("unvisited", make_unvisited_rule);
   r.add("free_path", make_free_path_rule);
   r.add("local_path", make_local_path_rule);
+  r.add("plan", make_plan_rule);
   return r;
 }
 

@@ -19,6 +19,7 @@ std::unique_ptr<HeadingRule> make_fixed_turn_rule(const NavigatorOptions&, const
 std::unique_ptr<HeadingRule> make_unvisited_rule(const NavigatorOptions&, const RobotGeometry&);
 std::unique_ptr<HeadingRule> make_free_path_rule(const NavigatorOptions&, const RobotGeometry&);
 std::unique_ptr<HeadingRule> make_local_path_rule(const NavigatorOptions&, const RobotGeometry&);
+std::unique_ptr<HeadingRule> make_plan_rule(const NavigatorOptions&, const RobotGeometry&);
 
 // All of them, registered under their names.
 HeadingRuleRegistry builtin_heading_rules();
