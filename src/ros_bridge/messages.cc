@@ -130,4 +130,26 @@ sensor_msgs::PointCloud2 point_cloud(const std::vector<Eigen::Vector3d>& points,
   return cloud;
 }
 
+nav_msgs::OccupancyGrid occupancy_grid_message(const OccupancyGrid& grid, const ros::Time& stamp,
+                                               const std::string& frame_id) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame_id;
+  msg.info.map_load_time = stamp;
+  msg.info.resolution = static_cast<float>(grid.cell_m());
+  msg.info.width = static_cast<uint32_t>(grid.size().x());
+  msg.info.height = static_cast<uint32_t>(grid.size().y());
+  msg.info.origin.position.x = grid.min_cell().x() * grid.cell_m();
+  msg.info.origin.position.y = grid.min_cell().y() * grid.cell_m();
+  msg.info.origin.orientation = yaw_quaternion(0.0);
+  msg.data.reserve(static_cast<size_t>(grid.size().x()) * grid.size().y());
+  for (int y = 0; y < grid.size().y(); ++y) {
+    for (int x = 0; x < grid.size().x(); ++x) {
+      const CellState s = grid.state(grid.min_cell() + Eigen::Vector2i(x, y));
+      msg.data.push_back(s == CellState::kFree ? 0 : s == CellState::kOccupied ? 100 : -1);
+    }
+  }
+  return msg;
+}
+
 }  // namespace omninav::ros_bridge

@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "geometry/rigid3.h"
+#include "navigation/occupancy_grid.h"
 
 // Conversions between ROS 1 messages and omninav's types, shared by the navigator node and the
 // simulator node. ROS frames are z up, x forward, as omninav's robot frame and map frame are.
@@ -41,5 +43,10 @@ geometry_msgs::TransformStamped transform_message(const Pose2& parent_from_child
 // Points as an unorganised PointCloud2 of float32 x, y, z (RViz, rosbag, pcl).
 sensor_msgs::PointCloud2 point_cloud(const std::vector<Eigen::Vector3d>& points,
                                      const ros::Time& stamp, const std::string& frame_id);
+
+// The occupancy grid as nav_msgs/OccupancyGrid (map_server's and RViz's map): row-major from
+// the grid's lowest cell (the origin pose, yaw 0), free 0, occupied 100, unknown -1.
+nav_msgs::OccupancyGrid occupancy_grid_message(const OccupancyGrid& grid, const ros::Time& stamp,
+                                               const std::string& frame_id);
 
 }  // namespace omninav::ros_bridge

@@ -133,6 +133,7 @@ StopPublisher::StopPublisher(ros::NodeHandle& nh, FrameNames frames) : frames_(s
   edges_ = nh.advertise<sensor_msgs::PointCloud2>("edge_points", 10, true);
   planes_ = nh.advertise<sensor_msgs::PointCloud2>("plane_points", 10, true);
   markers_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 10, true);
+  map_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
 }
 
 void StopPublisher::publish_stop(const StepReport& r, const EnvironmentMap& map,
@@ -148,6 +149,7 @@ void StopPublisher::publish_stop(const StepReport& r, const EnvironmentMap& map,
                      triangles_marker(r, map, frames_.map),
                      floor_boundary_marker(r, map, frames_.map)};
   markers_.publish(markers);
+  map_.publish(ros_bridge::occupancy_grid_message(map.occupancy, r.end, frames_.map));
   map_from_odom_ = r.estimate_after * odom_pose.inverse();
   publish_tf(r.end);
 }

@@ -28,8 +28,9 @@ std::string step_report_json(const StepReport& report);
 
 // Publishes, per stop, in the map frame: the stop's edge points and plane points
 // (sensor_msgs/PointCloud2 on ~edge_points, ~plane_points), its kept triangles, the chosen heading,
-// the empty areas and the floor boundary (visualization_msgs/MarkerArray on ~markers), the step
-// report (std_msgs/String JSON on ~stop); the node's status (std_msgs/String on ~status, latched);
+// the empty areas and the floor boundary (visualization_msgs/MarkerArray on ~markers), the
+// occupancy grid (nav_msgs/OccupancyGrid on ~map, latched), the step report (std_msgs/String JSON
+// on ~stop); the node's status (std_msgs/String on ~status, latched);
 // and tf map -> odom from the estimated pose and the odometry pose at the stop.
 class StopPublisher {
  public:
@@ -42,7 +43,7 @@ class StopPublisher {
 
  private:
   FrameNames frames_;
-  ros::Publisher stop_, status_, edges_, planes_, markers_;
+  ros::Publisher stop_, status_, edges_, planes_, markers_, map_;
   tf2_ros::TransformBroadcaster tf_;
   Pose2 map_from_odom_;
 };

@@ -121,5 +121,29 @@ TEST(RosBridge, PointCloudHoldsThePoints) {
   }
 }
 
+// The occupancy grid as RViz reads it: row-major from the origin cell, free 0, occupied 100,
+// unknown -1, the origin the grid's lowest cell corner.
+TEST(RosBridge, OccupancyGridMessageHoldsTheGrid) {
+  OccupancyGrid grid;
+  GridEvidence e(grid.cell_m());
+  e.free_ray({0.0, 0.0}, {1.0, 0.0});
+  e.occupied({1.0, 0.0});
+  grid.add(e);
+  const nav_msgs::OccupancyGrid msg = occupancy_grid_message(grid, ros::Time(5.0), "map");
+  EXPECT_EQ(msg.header.frame_id, "map");
+  EXPECT_FLOAT_EQ(msg.info.resolution, 0.05f);
+  ASSERT_EQ(msg.info.width, static_cast<uint32_t>(grid.size().x()));
+  ASSERT_EQ(msg.info.height, static_cast<uint32_t>(grid.size().y()));
+  ASSERT_EQ(msg.data.size(), static_cast<size_t>(msg.info.width) * msg.info.height);
+  const auto at = [&](double x, double y) {
+    const int col = static_cast<int>(std::floor((x - msg.info.origin.position.x) / 0.05));
+    const int row = static_cast<int>(std::floor((y - msg.info.origin.position.y) / 0.05));
+    return msg.data[static_cast<size_t>(row) * msg.info.width + col];
+  };
+  EXPECT_EQ(at(1.01, 0.01), 100);
+  EXPECT_EQ(at(0.51, 0.01), 0);
+  EXPECT_EQ(at(0.51, 1.01), -1);
+}
+
 }  // namespace
 }  // namespace omninav::ros_bridge
