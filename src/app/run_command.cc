@@ -31,8 +31,29 @@ struct RunArgs {
   std::string method = "full";
   std::optional<std::string> motion;  // unset: the method's (auto for full, 8point for seeds)
   std::string goal;                   // empty: explore
+  std::string start;                  // empty: the world's
   SettingsFlags settings;
 };
+
+// --start X,Y,HEADING_DEG (world frame; simulation only): the robot's start instead of the
+// world's, on its floor plan and at least the robot's radius from everything.
+sim::World with_start_flag(sim::World world, const std::string& text) {
+  if (text.empty()) return world;
+  const auto v = split_commas(text).size() == 3 ? parse_numbers(text, 3) : std::nullopt;
+  if (!v || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
+    throw InputError("--start: expected X,Y,HEADING_DEG (metres, degrees), got '" + text + "'");
+  const Eigen::Vector2d p((*v)[0], (*v)[1]);
+  const auto [lo, hi] = sim::floor_plan_bounds(world);
+  if (!((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()))
+    throw InputError("--start: (" + text + ") lies outside world '" + world.name + "'");
+  if (!(sim::clearance_m(world, p) >= world.robot_radius_m)) {
+    throw InputError("--start: (" + text + ") is nearer than the robot's radius (" +
+                     std::to_string(world.robot_radius_m) + " m) to a wall or an obstacle");
+  }
+  world.start.position_m = p;
+  world.start.heading_rad = wrap_angle((*v)[2] * kRadPerDeg);
+  return world;
+}
 
 // --goal X,Y[,R] (world frame, metres; R default 0.75 m) or 'world' (the world's goal nearest to
 // its start).
@@ -143,7 +164,7 @@ void write_run_outputs(const std::filesystem::path& dir, const report::RunResult
 
 void run_run(const RunArgs& args, const Streams& io) {
   report::RunOptions options = run_options_of(args);
-  const sim::World world = sim::load_world(args.world);
+  const sim::World world = with_start_flag(sim::load_world(args.world), args.start);
   options.goal = goal_flag(args.goal, world);
   const Calibration calib = load_calibration(args.calib);
   OutputBatch outputs;  // the directory before the run: a bad --out is told at once
@@ -207,6 +228,9 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--goal", args->goal,
                   "Goal X,Y[,R] in the world frame (metres; R default 0.75), or 'world' (the "
                   "world's goal nearest to the start); default: explore, any goal counts");
+  cmd->add_option("--start", args->start,
+                  "Start X,Y,HEADING_DEG in the world frame (metres, degrees CCW from +x) instead "
+                  "of the world's (simulation only)");
   add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() { run_run(*args, io); });
 }

@@ -360,6 +360,34 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
 
 // Bad input exits 2, a programming error inside the library 3 (not a user's mistake), each with
 // one line; OpenCV's assertion messages end with a line break of their own.
+// --start puts the simulated robot where it is told (run.json's map_frame_in_world, which anchors
+// the map frame and its occupancy grid), and a start off the floor plan, in a wall or malformed
+// is a one-line error with nothing written. The occupancy grid is written in map_server's format.
+TEST_F(CliTest, RunStartsWhereToldAndWritesItsOccupancyGrid) {
+  const fs::path out = dir_ / "run";
+  for (const std::string& bad : {"0,5", "5,5,0", "0,nan,0", "0.8,3,0"}) {
+    expect_one_line_error(run({"run", "--start", bad, "--out", out.string()}), "--start");
+  }
+  EXPECT_FALSE(fs::exists(out));
+  const Result r = run({"run", "--start", "0.2,3,45", "--max-stops", "1", "--out", out.string()});
+  ASSERT_NE(r.status, 2) << r.err;
+  std::ifstream in(out / "run.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  EXPECT_DOUBLE_EQ(doc["map_frame_in_world"]["x"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(doc["map_frame_in_world"]["y"].get<double>(), 3.0);
+  EXPECT_NEAR(doc["map_frame_in_world"]["heading_deg"].get<double>(), 45.0, 1e-9);
+  EXPECT_GT(doc["occupancy"]["free_m2"].get<double>(), 1.0);
+  std::ifstream yaml_in(out / "occupancy.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(yaml_in)), {});
+  EXPECT_NE(yaml.find("image: occupancy.pgm\n"), std::string::npos) << yaml;
+  std::ifstream pgm(out / "occupancy.pgm", std::ios::binary);
+  std::string magic;
+  pgm >> magic;
+  EXPECT_EQ(magic, "P5");
+  const cv::Mat png = cv::imread((out / "occupancy.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_FALSE(png.empty());
+}
+
 TEST(ExitStatus, InputErrorsExit2AndInternalErrorsExit3OnOneLine) {
   const auto status = [](const std::function<int()>& body, std::string* message) {
     std::ostringstream err;
