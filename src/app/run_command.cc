@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -30,7 +31,7 @@ struct RunArgs {
   std::string faults;
   std::string method = "full";
   std::optional<std::string> motion;  // unset: the method's (auto for full, 8point for seeds)
-  std::string goal;                   // empty: explore
+  std::vector<std::string> goals;     // empty: explore; more than one: a patrol
   std::string start;                  // empty: the world's
   SettingsFlags settings;
 };
@@ -87,6 +88,16 @@ std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& wo
   if (!(g.radius_m <= sim::kMaxWorldSpanM))
     throw InputError("--goal: the radius must be at most the world's largest span, 1000 m");
   return g;
+}
+
+// --goal given once or more: the goal, then a patrol's waypoints in order ('world' alone only).
+void patrol_flags(const std::vector<std::string>& goals, const sim::World& world,
+                  report::RunOptions* options) {
+  if (goals.empty()) return;
+  if (goals.size() > 1 && std::find(goals.begin(), goals.end(), "world") != goals.end())
+    throw InputError("--goal world: given alone only, not in a patrol of several --goal");
+  options->goal = goal_flag(goals.front(), world);
+  for (size_t i = 1; i < goals.size(); ++i) options->patrol.push_back(*goal_flag(goals[i], world));
 }
 
 // The run's options from the flags: the method, then the other flags, then --options and --set.
@@ -150,7 +161,8 @@ void write_run_outputs(const std::filesystem::path& dir, const report::RunResult
                        OutputBatch& outputs) {
   outputs.add_text(dir / "run.json", report::run_json(run, options));
   outputs.add_text(dir / "map.ply", report::map_ply(run));
-  const sim::World judged = report::world_for_goal(world, options.goal);  // its goal drawn
+  sim::World judged = report::world_for_goal(world, options.goal);  // its goals drawn
+  judged.goals.insert(judged.goals.end(), options.patrol.begin(), options.patrol.end());
   report::add_topview_png(outputs, dir / "topview.png", run, judged);
   outputs.add_text(dir / "topview.svg", report::topview_svg(run, judged));
   outputs.add_text(dir / "floor_boundary.csv", report::floor_boundary_csv(run));
@@ -165,7 +177,7 @@ void write_run_outputs(const std::filesystem::path& dir, const report::RunResult
 void run_run(const RunArgs& args, const Streams& io) {
   report::RunOptions options = run_options_of(args);
   const sim::World world = with_start_flag(sim::load_world(args.world), args.start);
-  options.goal = goal_flag(args.goal, world);
+  patrol_flags(args.goals, world, &options);
   const Calibration calib = load_calibration(args.calib);
   OutputBatch outputs;  // the directory before the run: a bad --out is told at once
   make_out_directory(outputs, args.out, "--out");
@@ -178,6 +190,10 @@ void run_run(const RunArgs& args, const Streams& io) {
   if (options.goal) {
     io.out << "goal (" << std::setprecision(2) << std::fixed << options.goal->position.x() << ", "
            << options.goal->position.y() << ") radius " << options.goal->radius_m << " m: ";
+  }
+  if (!options.patrol.empty()) {
+    io.out << "patrol of " << options.patrol.size() + 1 << " goals, " << run.goals_reached
+           << " reached in order: ";
   }
   io.out << (run.success     ? "success"
              : run.collision ? "collision"
@@ -225,9 +241,12 @@ void add_run_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--method", args->method, kMethodFlagHelp)->capture_default_str();
   cmd->add_option_function<std::string>(
       "--motion", [args](const std::string& v) { args->motion = v; }, kMotionFlagMethodHelp);
-  cmd->add_option("--goal", args->goal,
+  cmd->add_option("--goal", args->goals,
                   "Goal X,Y[,R] in the world frame (metres; R default 0.75), or 'world' (the "
-                  "world's goal nearest to the start); default: explore, any goal counts");
+                  "world's goal nearest to the start); given several times, a patrol: each in "
+                  "order; default: explore, any goal counts")
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->add_option("--start", args->start,
                   "Start X,Y,HEADING_DEG in the world frame (metres, degrees CCW from +x) instead "
                   "of the world's (simulation only)");

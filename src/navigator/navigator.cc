@@ -83,10 +83,26 @@ void NavigatorOptions::check() const {
 }
 
 void NavigationTask::check() const {
-  if (goal && !(goal->position_m.allFinite()))
-    throw_input_error("navigation task", 0, "goal", "position must be finite");
-  if (goal && !(goal->radius_m > 0.0 && std::isfinite(goal->radius_m)))
-    throw_input_error("navigation task", 0, "goal.radius_m", "must be > 0 and finite");
+  const auto check_goal = [](const Goal& g, const std::string& name) {
+    if (!g.position_m.allFinite())
+      throw_input_error("navigation task", 0, name, "position must be finite");
+    if (!(g.radius_m > 0.0 && std::isfinite(g.radius_m)))
+      throw_input_error("navigation task", 0, name + ".radius_m", "must be > 0 and finite");
+  };
+  if (goal) check_goal(*goal, "goal");
+  if (!goal && !waypoints.empty())
+    throw_input_error("navigation task", 0, "waypoints", "a patrol needs a goal first");
+  for (size_t i = 0; i < waypoints.size(); ++i)
+    check_goal(waypoints[i], "waypoints[" + std::to_string(i) + "]");
+}
+
+void Navigator::next_waypoint(StopRecord* rec) {
+  if (!task_.goal || goal_index_ >= static_cast<int>(task_.waypoints.size())) return;
+  const double inside = task_.goal->radius_m - options_.goal_arrival_margin_m;
+  if ((task_.goal->position_m - pose_.position_m).norm() >= std::max(inside, 0.0) && !rec->arrived)
+    return;
+  task_.goal = task_.waypoints[goal_index_];
+  ++goal_index_;
 }
 
 Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions options,
@@ -108,6 +124,7 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
 const StopRecord& Navigator::step(Robot& robot) {
   StopRecord rec;
   rec.index = static_cast<int>(stops_.size());
+  rec.goal_index = goal_index_;
   rec.first_capture = captures_ + 1;
   cv::Mat first = capture(robot, &rec);
   // A local path's stretch is looked at as it was planned: the plane samples' false planes are
@@ -162,6 +179,8 @@ const StopRecord& Navigator::step(Robot& robot) {
   } else if (options_.decide_without_motion && result.motion.status != MotionStatus::kOk) {
     decide_from_floor_boundary(last_floor, &rec);
   }
+  next_waypoint(&rec);  // arrived: the turn after the leg heads for the next waypoint
+  rec.goal_index = goal_index_;
   const double turn = choose_turn(last_floor, &rec);
   rec.latency_ms = ms_since(last_image_time);
   rec.executed_turn_rad = turn_in_place(robot, turn);

@@ -144,6 +144,9 @@ struct NavigationTask {
     double radius_m = 0.75;
   };
   std::optional<Goal> goal;  // unset: explore
+  // A patrol (Nav2's waypoint follower): after `goal`, these in order. When the estimate arrives
+  // at the goal (goal_arrival_margin_m inside its radius), the next waypoint becomes the goal.
+  std::vector<Goal> waypoints;
 
   void check() const;  // throws InputError naming the field
 };
@@ -188,6 +191,8 @@ class Navigator {
   const std::vector<StopRecord>& stops() const { return stops_; }
   const EnvironmentMap& map() const { return map_; }
   const Pose2& pose_estimate() const { return pose_; }
+  // With a patrol: the goal being headed for (0: NavigationTask::goal, k: waypoints[k - 1]).
+  int goal_index() const { return goal_index_; }
 
  private:
   // Captures an image; an unusable one (missing, flat, a repeat of the last) is retaken up to
@@ -303,6 +308,9 @@ class Navigator {
   WayOn way_on_;
   void follow_way_on();                         // the heading and position of the current estimate
   mutable PlannerWorkspace planner_workspace_;  // plan_to_goal's buffers, kept between stops
+  int goal_index_ = 0;
+  // A patrol: when the estimate at the stop's end lies inside the goal, the next waypoint.
+  void next_waypoint(StopRecord* rec);
 };
 
 }  // namespace omninav

@@ -77,6 +77,9 @@ struct StopRecord {
   // turn) and length, the whole path's length, its cells through unknown and the time it took.
   // plan_bearing_rad unset: the planner is off, or found no path (the goal's bearing rules then).
   std::optional<double> plan_bearing_rad;
+  // A patrol's goal the goal fields above and the turn after the leg are for
+  // (Navigator::goal_index: the next one once the leg arrived).
+  int goal_index = 0;
   double plan_stretch_m = 0.0, plan_length_m = 0.0, plan_ms = 0.0;
   int plan_unknown_cells = 0;
   // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the

@@ -168,7 +168,8 @@ json stop_record_json(const StopRecord& r) {
            r.way_on_bearing_rad ? json(*r.way_on_bearing_rad * kDegPerRad) : json(nullptr)},
           {"goal", r.goal_bearing_rad ? json{{"bearing_deg", *r.goal_bearing_rad * kDegPerRad},
                                              {"distance_m", r.goal_distance_m},
-                                             {"arrived", r.arrived}}
+                                             {"arrived", r.arrived},
+                                             {"index", r.goal_index}}
                                       : json(nullptr)},
           {"plan", r.plan_bearing_rad ? json{{"bearing_deg", *r.plan_bearing_rad * kDegPerRad},
                                              {"stretch_m", r.plan_stretch_m},
@@ -227,6 +228,7 @@ StopRecord stop_record_from_json(const json& doc) {
     r.goal_bearing_rad = number(goal, "bearing_deg") * kRadPerDeg;
     r.goal_distance_m = number(goal, "distance_m");
     r.arrived = boolean(goal, "arrived");
+    if (goal.contains("index")) r.goal_index = integer(goal, "index");  // since the patrol
   }
   // Written since the grid planner; a record without it had none.
   if (doc.contains("plan") && !doc["plan"].is_null()) {

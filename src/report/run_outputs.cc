@@ -133,6 +133,12 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                       {"occupied_m2", grid.area_m2(CellState::kOccupied)},
                       {"width", grid.size().x()},
                       {"height", grid.size().y()}};
+  // A patrol's waypoints after the goal (world frame), and the goals reached in order.
+  json patrol = json::array();
+  for (const sim::Goal& g : run.patrol)
+    patrol.push_back({{"x", g.position.x()}, {"y", g.position.y()}, {"radius_m", g.radius_m}});
+  doc["patrol"] = std::move(patrol);
+  doc["goals_reached"] = run.goals_reached;
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/error.h"
 #include "common/units.h"
 #include "sim/sim_robot_driver.h"
 
@@ -151,16 +152,26 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   result.world = world_in.name;
   result.seed = options.seed;
   result.goal = options.goal;
+  result.patrol = options.patrol;
   // With a goal, the robot's goal test sees that goal only.
   const sim::World world = world_for_goal(world_in, options.goal);
+  if (!options.patrol.empty() && !options.goal)
+    throw InputError("a patrol's waypoints need a goal first");
   NavigationTask task;
   if (options.goal) {
     // The navigator never sees the world frame: its map frame is the robot at its start.
     task.goal = NavigationTask::Goal{world.start.inverse() * options.goal->position,
                                      options.goal->radius_m};
+    for (const sim::Goal& g : options.patrol)
+      task.waypoints.push_back({world.start.inverse() * g.position, g.radius_m});
   }
   Navigator navigator(calib, RobotGeometry{world.robot_radius_m}, options.navigator, task);
   sim::SimRobotDriver robot(world, calib, options.render, sim::MotionNoiseOptions{}, options.seed);
+  if (!options.patrol.empty()) {  // the goal and the waypoints, in order
+    std::vector<sim::Goal> route = {*options.goal};
+    route.insert(route.end(), options.patrol.begin(), options.patrol.end());
+    robot.follow_route(std::move(route));
+  }
   // Faults have a stream of their own: the same seed with and without them renders alike.
   sim::FaultyRobot faulty(robot, options.faults, options.seed * 7919 + 17);
   Robot& navigated = options.faults.any() ? static_cast<Robot&>(faulty) : robot;
@@ -193,6 +204,8 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
       break;
     }
   }
+  result.goals_reached =
+      !options.patrol.empty() ? robot.route_reached() : static_cast<int>(result.success);
   result.faults = judge_faults(faulty.log(), result.stops);
   judge_final_pose(world_from_map * navigator.pose_estimate(), robot.truth().true_pose(), &result);
   const Rigid3d world_from_map3 = world_from_map.world_from_robot();

@@ -25,6 +25,8 @@ struct RunOptions {
   // The navigator gets it in its map frame (anchored at the start pose). Unset: explore, and any
   // of the world's goals counts.
   std::optional<sim::Goal> goal;
+  // A patrol: after `goal`, these in order (world frame); success is every one reached in order.
+  std::vector<sim::Goal> patrol;
 };
 
 // The world's goal nearest to its start (straight-line distance); nullopt when it has none.
@@ -67,6 +69,8 @@ struct JudgedFault {
 struct RunResult {
   std::string world;
   std::optional<sim::Goal> goal;  // the run's goal (RunOptions::goal), world frame
+  std::vector<sim::Goal> patrol;  // ... and the patrol's waypoints after it (RunOptions::patrol)
+  int goals_reached = 0;          // of the goal and the patrol, in order (truth)
   uint64_t seed = 0;
   bool success = false;
   bool collision = false;

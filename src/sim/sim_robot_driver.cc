@@ -31,7 +31,21 @@ bool SimRobotDriver::advance(double distance_m) {
   for (const Goal& g : world_.goals) {
     goal_reached_ = goal_reached_ || distance_to_segment(g.position, before, after) <= g.radius_m;
   }
+  pass_route(before, after);
   return ok;
+}
+
+void SimRobotDriver::follow_route(std::vector<Goal> route) {
+  route_ = std::move(route);
+  next_ = 0;
+  const Eigen::Vector2d at = robot_.true_pose().position_m;
+  pass_route(at, at);
+}
+
+void SimRobotDriver::pass_route(const Eigen::Vector2d& before, const Eigen::Vector2d& after) {
+  while (next_ < route_.size() &&
+         distance_to_segment(route_[next_].position, before, after) <= route_[next_].radius_m)
+    ++next_;
 }
 
 }  // namespace omninav::sim

@@ -30,7 +30,12 @@ class SimRobotDriver : public Robot {
   double min_clearance_m() const { return min_clearance_m_; }  // at every image taken
   // Whether the robot's true path has passed through a goal region (the start and every advance,
   // not only the stops: the robot reaches a goal it drives through).
-  bool goal_reached() const { return goal_reached_; }
+  // With a route (follow_route): every goal of it reached, in order.
+  bool goal_reached() const { return route_.empty() ? goal_reached_ : next_ == route_.size(); }
+  // A patrol: the goal test is the route's goals in order (the world's goals are not looked at),
+  // from the robot's true position now on. The goals of the route reached so far.
+  void follow_route(std::vector<Goal> route);
+  int route_reached() const { return static_cast<int>(next_); }
 
  private:
   Renderer renderer_;
@@ -38,6 +43,9 @@ class SimRobotDriver : public Robot {
   uint64_t image_seed_;
   double min_clearance_m_;
   bool goal_reached_ = false;
+  std::vector<Goal> route_;
+  size_t next_ = 0;  // the route's next goal
+  void pass_route(const Eigen::Vector2d& before, const Eigen::Vector2d& after);
   World world_;
 };
 

@@ -515,6 +515,29 @@ TEST(Navigator, GoalLegEndsWhereTheEstimateArrives) {
   EXPECT_EQ(rec.leg_images, 2);
 }
 
+// A patrol: the goal 0.7 m ahead is reached in the first leg (its estimate arrives), and the
+// next waypoint becomes the goal: the turn after that leg and the second leg head for it.
+TEST(Navigator, APatrolTakesTheNextWaypointOnArrival) {
+  const Calibration calib = load_calibration("default");
+  NavigationTask task{NavigationTask::Goal{Eigen::Vector2d(0.7, 0.0), 0.75}};
+  task.waypoints = {NavigationTask::Goal{Eigen::Vector2d(0.0, 3.0), 0.75}};
+  Navigator navigator(calib, RobotGeometry{}, NavigatorOptions{}, task);
+  RoomRobot robot(calib, open_floor);
+  const StopRecord first = navigator.step(robot);
+  EXPECT_TRUE(first.arrived);
+  EXPECT_EQ(first.goal_index, 1);
+  EXPECT_EQ(navigator.goal_index(), 1);
+  EXPECT_NEAR(first.goal_distance_m,
+              (Eigen::Vector2d(0.0, 3.0) - first.end_estimate.position_m).norm(), 1e-9);
+  const StopRecord& second = navigator.step(robot);
+  EXPECT_EQ(second.goal_index, 1);
+  EXPECT_LT(second.goal_distance_m, first.goal_distance_m - 1.0);  // a leg toward it
+  // A waypoint without a goal first is refused.
+  NavigationTask bad;
+  bad.waypoints = {NavigationTask::Goal{}};
+  EXPECT_THROW(bad.check(), InputError);
+}
+
 // A goal no empty area faces (behind the walls): the decision's own rule, into the opening.
 TEST(Navigator, GoalNoAreaFacingItExplores) {
   const Calibration calib = load_calibration("default");

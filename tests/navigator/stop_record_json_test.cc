@@ -47,6 +47,7 @@ StopRecord populated_record() {
   r.plan_bearing_rad = 0.42;
   r.plan_stretch_m = 0.875, r.plan_length_m = 31.5, r.plan_ms = 12.25;
   r.plan_unknown_cells = 118;
+  r.goal_bearing_rad = 1.1, r.goal_distance_m = 7.5, r.goal_index = 2;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
   r.latency_ms = 391.75;
   return r;
@@ -103,6 +104,7 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(b.plan_length_m, 31.5);
   EXPECT_DOUBLE_EQ(b.plan_ms, 12.25);
   EXPECT_EQ(b.plan_unknown_cells, 118);
+  EXPECT_EQ(b.goal_index, 2);
   EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
   EXPECT_DOUBLE_EQ(b.latency_ms, 391.75);

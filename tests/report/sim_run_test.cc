@@ -102,12 +102,43 @@ TEST(SimRun, CornerGoalWorldReachedWithSplAbove0_9) {
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
   EXPECT_GE(r.spl, 0.9);
+  // The turns follow the plan on the occupancy grid (the plan rule, or the goal rule along it).
   int by_goal = 0;
-  for (const JudgedStop& s : run.stops) by_goal += s.stop.decided_by == "goal";
+  for (const JudgedStop& s : run.stops)
+    by_goal += s.stop.decided_by == "goal" || s.stop.decided_by == "plan";
   EXPECT_GE(by_goal, static_cast<int>(run.stops.size()) / 2);
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
   EXPECT_NEAR(doc["goal"]["x"].get<double>(), options.goal->position.x(), 1e-12);
-  EXPECT_EQ(doc["per_stop"][0]["decided_by"], "goal");
+  EXPECT_FALSE(doc["per_stop"][0]["plan"].is_null());
+  EXPECT_EQ(doc["goals_reached"], 1);
+}
+
+// A patrol: the goal 6 m up the corridor, then one 3 m up. The robot passes the second on its way
+// to the first; that does not count (the judge takes them in order), so it must come back.
+TEST(SimRun, APatrolReachesItsGoalsInOrder) {
+  const sim::World world = sim::load_world("corridor_20m");
+  RunOptions options;
+  options.seed = 0;
+  options.max_stops = 14;
+  options.goal = sim::Goal{{0.0, 6.0}, 0.6};
+  options.patrol = {sim::Goal{{0.0, 3.0}, 0.6}};
+  const RunResult run = run_simulation(world, load_calibration("default"), options);
+  std::cout << "corridor_20m patrol (0,6) then (0,3): " << run.goals_reached << " reached, "
+            << run.stops.size() << " stops, path " << run.path_length_m << " m\n";
+  EXPECT_TRUE(run.success);
+  EXPECT_FALSE(run.collision);
+  EXPECT_EQ(run.goals_reached, 2);
+  EXPECT_GT(run.path_length_m, 6.0 + 3.0 - 2 * 0.6 - 0.2);  // there and back
+  EXPECT_EQ(run.stops.front().stop.goal_index, 0);          // the first leg does not get there
+  EXPECT_EQ(run.stops.back().stop.goal_index, 1);
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
+  ASSERT_EQ(doc["patrol"].size(), 1u);
+  EXPECT_EQ(doc["goals_reached"], 2);
+  // The same patrol with too few stops to come back: the first goal only, not a success.
+  options.max_stops = 5;
+  const RunResult short_run = run_simulation(world, load_calibration("default"), options);
+  EXPECT_FALSE(short_run.success);
+  EXPECT_EQ(short_run.goals_reached, 1);
 }
 
 // The papers' method alone (--method seeds) runs the closed loop with every extension off: no stop
