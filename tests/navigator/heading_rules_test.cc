@@ -159,6 +159,37 @@ TEST(HeadingRules, FreePathSettlesATurnThatHeadsOnAndReplacesOneThatTurnsBack) {
   EXPECT_FALSE(rule->propose(s.view(), back));
 }
 
+// The plan rule: the plan's first stretch when the last image shows it free (settled, the next leg
+// the stretch when shorter than a leg); nothing when it is blocked (the rules after it head
+// along the plan), without a plan, or when a rule before it chose.
+TEST(HeadingRules, PlanTakesItsStretchWhenSeenFree) {
+  Scene s;
+  s.floor = floor_all_round([](double az) { return std::abs(az) < 0.3 ? 0.8 : 3.0; });
+  EXPECT_FALSE(make("plan")->propose(s.view(), std::nullopt));  // no plan
+  s.stop.plan_bearing_rad = 60 * kRadPerDeg;
+  s.stop.plan_stretch_m = 0.9;
+  const auto c = make("plan")->propose(s.view(), std::nullopt);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->rule, "plan");
+  EXPECT_NEAR(c->turn_rad, 60 * kRadPerDeg, 1e-12);
+  ASSERT_TRUE(c->next_leg_m);
+  EXPECT_NEAR(*c->next_leg_m, 0.9, 1e-12);
+  EXPECT_TRUE(c->settled);
+  s.stop.plan_stretch_m = 5.0;  // a whole leg: no shorter next leg
+  const auto whole = make("plan")->propose(s.view(), std::nullopt);
+  ASSERT_TRUE(whole);
+  EXPECT_FALSE(whole->next_leg_m);
+  s.stop.plan_bearing_rad = 0.0;  // straight at the obstacle 0.8 m ahead
+  EXPECT_FALSE(make("plan")->propose(s.view(), std::nullopt));
+  s.stop.plan_bearing_rad = 60 * kRadPerDeg;
+  s.stop.plan_stretch_m = 0.1;  // shorter than a leg can be
+  EXPECT_FALSE(make("plan")->propose(s.view(), std::nullopt));
+  s.stop.plan_stretch_m = 0.9;
+  TurnChoice before;
+  before.rule = "goal";
+  EXPECT_FALSE(make("plan")->propose(s.view(), before));
+}
+
 TEST(HeadingRules, LocalPathStepsAsideWhereNoStraightPathLeadsOn) {
   Scene s;
   // A bar across the right part of the way 0.6 m ahead, open floor to its left.
