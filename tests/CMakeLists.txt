@@ -64,7 +64,7 @@ omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
-omninav_add_test(navigation_test SOURCES navigation/grid_planner_test.cc
+omninav_add_test(navigation_test SOURCES navigation/frontiers_test.cc navigation/grid_planner_test.cc
   navigation/heading_decision_test.cc navigation/local_path_test.cc
   navigation/occupancy_grid_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
   DEPS omninav::navigation LABELS unit_asan)
@@ -76,7 +76,7 @@ omninav_add_test(sim_run_test SOURCES report/sim_run_test.cc
   DEPS omninav::report LABELS scenario)
 omninav_add_test(evaluation_test SOURCES report/evaluation_test.cc report/top_view_test.cc
   report/run_report_test.cc report/run_outputs_test.cc
-  report/bar_chart_test.cc
+  report/bar_chart_test.cc report/exploration_judge_test.cc
   DEPS omninav::report omninav_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS unit)
 omninav_add_test(calibrate_test SOURCES calibrate/calibrate_test.cc
   DEPS omninav::calibrate omninav::app omninav_test_util opencv_ccalib opencv_imgcodecs opencv_imgproc

@@ -32,7 +32,8 @@ struct EvalArgs {
   std::string faults;
   std::string methods = "full";
   std::optional<std::string> motion;  // unset: each method's (auto for full, 8point for seeds)
-  std::string goal;  // empty: explore; "world": each world's goal nearest to its start
+  std::string goal;      // empty: explore; "world": each world's goal nearest to its start
+  bool explore = false;  // explore to completion
   SettingsFlags settings;
 };
 
@@ -131,6 +132,9 @@ void run_eval(const EvalArgs& args, const Streams& io) {
     throw InputError("--goal: expected 'world' (each world's goal nearest to its start), got '" +
                      args.goal + "'");
   options.goal_world = args.goal == "world";
+  if (args.explore && options.goal_world)
+    throw InputError("--explore: explores to completion; not with --goal");
+  options.explore = args.explore;
   options.settings = args.settings.settings();
   options.check();
   const Calibration calib = load_calibration(args.calib);
@@ -223,6 +227,9 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--goal", args->goal,
                   "'world': each world's goal nearest to its start is the goal (success and SPL "
                   "mean it); default: explore, any goal counts");
+  cmd->add_flag("--explore", args->explore,
+                "Each run explores to completion over the occupancy grid's frontiers (success: "
+                "explored, 90 % of the reachable floor seen free; with --method full)");
   add_settings_flags(cmd, &args->settings);
   cmd->callback([args, &io]() {
     naming_flags({{"eval options", "seeds", "--seeds"},

@@ -32,6 +32,7 @@ struct RunArgs {
   std::string method = "full";
   std::optional<std::string> motion;  // unset: the method's (auto for full, 8point for seeds)
   std::vector<std::string> goals;     // empty: explore; more than one: a patrol
+  bool explore = false;               // explore to completion (frontiers), not with --goal
   std::string start;                  // empty: the world's
   SettingsFlags settings;
 };
@@ -155,6 +156,18 @@ void print_stop(const report::JudgedStop& s, int max, std::ostream& out) {
       << std::flush;
 }
 
+// --explore: to completion over frontiers, which the grid planner finds (not with a goal, nor
+// with the planner off: the seeds' method, planner.enabled=false).
+void explore_flag(bool explore, report::RunOptions* options) {
+  if (!explore) return;
+  if (options->goal) throw InputError("--explore: explores to completion; not with --goal");
+  if (!options->navigator.planner.enabled)
+    throw InputError(
+        "--explore: needs the grid planner (not with --method seeds or "
+        "planner.enabled=false)");
+  options->explore = true;
+}
+
 // The run's files, all or none (`outputs`, which made the directory).
 void write_run_outputs(const std::filesystem::path& dir, const report::RunResult& run,
                        const report::RunOptions& options, const sim::World& world,
@@ -178,6 +191,7 @@ void run_run(const RunArgs& args, const Streams& io) {
   report::RunOptions options = run_options_of(args);
   const sim::World world = with_start_flag(sim::load_world(args.world), args.start);
   patrol_flags(args.goals, world, &options);
+  explore_flag(args.explore, &options);
   const Calibration calib = load_calibration(args.calib);
   OutputBatch outputs;  // the directory before the run: a bad --out is told at once
   make_out_directory(outputs, args.out, "--out");
@@ -195,9 +209,18 @@ void run_run(const RunArgs& args, const Streams& io) {
     io.out << "patrol of " << options.patrol.size() + 1 << " goals, " << run.goals_reached
            << " reached in order: ";
   }
-  io.out << (run.success     ? "success"
-             : run.collision ? "collision"
-                             : "goal not reached")
+  if (run.exploration) {
+    io.out << "explore: " << (run.exploration->explored ? "no frontier left" : "frontiers left")
+           << ", " << std::setprecision(0) << std::fixed << run.exploration->free_m2
+           << " m^2 free, " << run.exploration->given_up
+           << " frontiers given up; the judge: " << std::setprecision(1)
+           << 100.0 * run.exploration->judged.free_share << " % of " << std::setprecision(0)
+           << run.exploration->judged.reachable_floor_m2 << " m^2 reachable floor free: ";
+  }
+  io.out << (run.success       ? "success"
+             : run.collision   ? "collision"
+             : run.exploration ? "not explored"
+                               : "goal not reached")
          << ": " << run.stops.size() << " stops, path " << std::setprecision(1) << std::fixed
          << run.path_length_m << " m, min clearance " << std::setprecision(2) << run.min_clearance_m
          << " m, map drift " << run.final_position_drift_m << " m / " << std::setprecision(1)
@@ -247,6 +270,10 @@ void add_run_command(CLI::App& app, const Streams& io) {
                   "order; default: explore, any goal counts")
       ->take_all()
       ->allow_extra_args(false);
+  cmd->add_flag("--explore", args->explore,
+                "Explore to completion: head for the occupancy grid's frontiers until none is "
+                "left (success: explored, 90 % of the reachable floor seen free); default without "
+                "--goal: wander by the heading rules, any goal counts");
   cmd->add_option("--start", args->start,
                   "Start X,Y,HEADING_DEG in the world frame (metres, degrees CCW from +x) instead "
                   "of the world's (simulation only)");

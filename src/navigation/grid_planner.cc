@@ -32,23 +32,6 @@ void GridPlannerOptions::check() const {
 
 namespace {
 
-// The cells a plan is searched over, with their costs per metre (+inf: blocked).
-struct Window {
-  Eigen::Vector2i min_cell, size;
-  std::vector<float>& cost;
-  bool inside(const Eigen::Vector2i& c) const {
-    const Eigen::Vector2i r = c - min_cell;
-    return r.x() >= 0 && r.y() >= 0 && r.x() < size.x() && r.y() < size.y();
-  }
-  int index(const Eigen::Vector2i& c) const {
-    const Eigen::Vector2i r = c - min_cell;
-    return r.y() * size.x() + r.x();
-  }
-  Eigen::Vector2i cell(int index) const {
-    return min_cell + Eigen::Vector2i(index % size.x(), index / size.x());
-  }
-};
-
 constexpr float kBlocked = std::numeric_limits<float>::infinity();
 // A blocked cell next to the start (the robot stands there) costs this much per metre.
 constexpr float kStartBlockedCost = 20.0f;
@@ -70,16 +53,16 @@ std::vector<Offset> disk(double radius_m, double cell_m) {
   return out;
 }
 
-Window window_over(const OccupancyGrid& grid, const Eigen::Vector2i& start,
-                   const Eigen::Vector2i& goal, double margin_m, std::vector<float>* cost) {
+CostWindow window_over(const OccupancyGrid& grid, const Eigen::Vector2i& start,
+                       const Eigen::Vector2i& goal, double margin_m, std::vector<float>* cost) {
   const int margin = static_cast<int>(std::ceil(margin_m / grid.cell_m()));
   Eigen::Vector2i lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
   if (!grid.empty()) {
     lo = lo.cwiseMin(grid.min_cell());
     hi = hi.cwiseMax(grid.min_cell() + grid.size() - Eigen::Vector2i::Ones());
   }
-  Window w{lo - Eigen::Vector2i::Constant(margin),
-           hi - lo + Eigen::Vector2i::Constant(2 * margin + 1), *cost};
+  CostWindow w{lo - Eigen::Vector2i::Constant(margin),
+               hi - lo + Eigen::Vector2i::Constant(2 * margin + 1), *cost};
   w.cost.assign(static_cast<size_t>(w.size.x()) * w.size.y(), 1.0f);
   return w;
 }
@@ -87,7 +70,7 @@ Window window_over(const OccupancyGrid& grid, const Eigen::Vector2i& start,
 // Unknown cells cost unknown_cost; every occupied cell blocks the cells within the robot's
 // radius and makes those within near_margin_m beyond it dearer.
 void add_costs(const OccupancyGrid& grid, double robot_radius_m, const GridPlannerOptions& o,
-               std::vector<float>* extra_buffer, Window* w) {
+               std::vector<float>* extra_buffer, CostWindow* w) {
   for (int y = 0; y < w->size.y(); ++y) {
     for (int x = 0; x < w->size.x(); ++x) {
       if (grid.state(w->min_cell + Eigen::Vector2i(x, y)) == CellState::kUnknown)
@@ -114,7 +97,8 @@ void add_costs(const OccupancyGrid& grid, double robot_radius_m, const GridPlann
 }
 
 // The robot stands at the start: the blocked cells under it are passable, dearly.
-void unblock_start(const Eigen::Vector2d& start, double robot_radius_m, double cell_m, Window* w) {
+void unblock_start(const Eigen::Vector2d& start, double robot_radius_m, double cell_m,
+                   CostWindow* w) {
   const Eigen::Vector2i s = (start / cell_m).array().floor().cast<int>();
   for (const Offset& o : disk(robot_radius_m, cell_m)) {
     const Eigen::Vector2i c = s + o.d;
@@ -122,7 +106,8 @@ void unblock_start(const Eigen::Vector2d& start, double robot_radius_m, double c
   }
 }
 
-std::vector<Eigen::Vector2i> path_cells(const Window& w, const std::vector<int>& parent, int end) {
+std::vector<Eigen::Vector2i> path_cells(const CostWindow& w, const std::vector<int>& parent,
+                                        int end) {
   std::vector<Eigen::Vector2i> cells;
   for (int i = end; i >= 0; i = parent[i]) cells.push_back(w.cell(i));
   std::reverse(cells.begin(), cells.end());
@@ -130,7 +115,7 @@ std::vector<Eigen::Vector2i> path_cells(const Window& w, const std::vector<int>&
 }
 
 // The largest cost per metre along the segment between two cells' centres (+inf: blocked).
-float segment_cost(const Window& w, const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+float segment_cost(const CostWindow& w, const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
   const Eigen::Vector2d d = (b - a).cast<double>();
   const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * d.norm())));
   float worst = 0.0f;
@@ -146,7 +131,7 @@ float segment_cost(const Window& w, const Eigen::Vector2i& a, const Eigen::Vecto
 // GridPlan::waypoint: the path's points from the start on while the straight line to each is no
 // dearer than the path's own cells up to it (a tolerance of kSmoothingSlack a metre).
 constexpr float kSmoothingSlack = 0.25f;
-Eigen::Vector2i waypoint_of(const Window& w, const std::vector<Eigen::Vector2i>& cells) {
+Eigen::Vector2i waypoint_of(const CostWindow& w, const std::vector<Eigen::Vector2i>& cells) {
   Eigen::Vector2i best = cells.size() > 1 ? cells[1] : cells[0];
   float path_worst = w.cost[w.index(cells[0])];
   for (size_t j = 1; j < cells.size(); ++j) {
@@ -158,7 +143,7 @@ Eigen::Vector2i waypoint_of(const Window& w, const std::vector<Eigen::Vector2i>&
 }
 
 GridPlan plan_of(const std::vector<Eigen::Vector2i>& cells, const OccupancyGrid& grid,
-                 const Window& w, double cost, int expanded) {
+                 const CostWindow& w, double cost, int expanded) {
   GridPlan plan;
   plan.waypoint = grid.centre(waypoint_of(w, cells));
   plan.cost = cost;
@@ -173,6 +158,16 @@ GridPlan plan_of(const std::vector<Eigen::Vector2i>& cells, const OccupancyGrid&
 
 }  // namespace
 
+CostWindow cost_window(const OccupancyGrid& grid, const Eigen::Vector2d& start,
+                       const Eigen::Vector2d& goal, double robot_radius_m,
+                       const GridPlannerOptions& options, PlannerWorkspace* workspace) {
+  CostWindow w = window_over(grid, grid.cell_of(start), grid.cell_of(goal), options.window_margin_m,
+                             &workspace->cost);
+  add_costs(grid, robot_radius_m, options, &workspace->extra, &w);
+  unblock_start(start, robot_radius_m, grid.cell_m(), &w);
+  return w;
+}
+
 std::optional<GridPlan> plan_on_grid(const OccupancyGrid& grid, const Eigen::Vector2d& start,
                                      const Eigen::Vector2d& goal, double goal_radius_m,
                                      double robot_radius_m, const GridPlannerOptions& options,
@@ -181,9 +176,7 @@ std::optional<GridPlan> plan_on_grid(const OccupancyGrid& grid, const Eigen::Vec
   PlannerWorkspace& ws = workspace ? *workspace : local;
   const double cell = grid.cell_m();
   const Eigen::Vector2i start_cell = grid.cell_of(start);
-  Window w = window_over(grid, start_cell, grid.cell_of(goal), options.window_margin_m, &ws.cost);
-  add_costs(grid, robot_radius_m, options, &ws.extra, &w);
-  unblock_start(start, robot_radius_m, cell, &w);
+  const CostWindow w = cost_window(grid, start, goal, robot_radius_m, options, &ws);
   // The goal in cell units (cell centres at integer + 0.5).
   const Eigen::Vector2d goal_cells = goal / cell - Eigen::Vector2d::Constant(0.5);
   const double goal_radius_cells = goal_radius_m / cell;

@@ -51,6 +51,29 @@ struct PlannerWorkspace {
   std::vector<int> parent;
 };
 
+// The cells a plan is searched over: the grid's and `start`'s and `goal`'s cells with
+// window_margin_m round them, each with its cost per metre (1 on free floor, unknown_cost on
+// unknown, more near an occupied cell, +inf within `robot_radius_m` of one; the blocked cells
+// under the robot at `start` passable dearly). Its costs live in the workspace.
+struct CostWindow {
+  Eigen::Vector2i min_cell, size;
+  std::vector<float>& cost;
+  bool inside(const Eigen::Vector2i& c) const {
+    const Eigen::Vector2i r = c - min_cell;
+    return r.x() >= 0 && r.y() >= 0 && r.x() < size.x() && r.y() < size.y();
+  }
+  int index(const Eigen::Vector2i& c) const {
+    const Eigen::Vector2i r = c - min_cell;
+    return r.y() * size.x() + r.x();
+  }
+  Eigen::Vector2i cell(int index) const {
+    return min_cell + Eigen::Vector2i(index % size.x(), index / size.x());
+  }
+};
+CostWindow cost_window(const OccupancyGrid& grid, const Eigen::Vector2d& start,
+                       const Eigen::Vector2d& goal, double robot_radius_m,
+                       const GridPlannerOptions& options, PlannerWorkspace* workspace);
+
 // The cheapest path from `start` to within `goal_radius_m` of `goal` (map frame, metres) through
 // cells farther than `robot_radius_m` from every occupied cell (blocked cells within
 // `robot_radius_m` of the start are passable at a high cost: the robot stands there). nullopt when

@@ -143,6 +143,12 @@ float OccupancyGrid::log_odds(const Eigen::Vector2i& cell) const {
   return log_odds_[static_cast<size_t>(r.y()) * size_.x() + r.x()];
 }
 
+bool OccupancyGrid::observed(const Eigen::Vector2i& cell) const {
+  const Eigen::Vector2i r = cell - min_cell_;
+  if (r.x() < 0 || r.y() < 0 || r.x() >= size_.x() || r.y() >= size_.y()) return false;
+  return observed_[static_cast<size_t>(r.y()) * size_.x() + r.x()] != 0;
+}
+
 float& OccupancyGrid::at(const Eigen::Vector2i& cell) {
   const Eigen::Vector2i r = cell - min_cell_;
   return log_odds_[static_cast<size_t>(r.y()) * size_.x() + r.x()];
@@ -161,13 +167,18 @@ void OccupancyGrid::cover(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi) 
                                       ? Eigen::Vector2i(hi.array() + margin)
                                       : max_cell.cwiseMax(hi + Eigen::Vector2i::Constant(margin));
   const Eigen::Vector2i new_size = new_max - new_min + Eigen::Vector2i::Ones();
-  std::vector<float> grown(static_cast<size_t>(new_size.x()) * new_size.y(), 0.0f);
+  const size_t cells = static_cast<size_t>(new_size.x()) * new_size.y();
+  std::vector<float> grown(cells, 0.0f);
+  std::vector<uint8_t> grown_observed(cells, 0);
   for (int y = 0; y < size_.y(); ++y) {
     const Eigen::Vector2i row = min_cell_ + Eigen::Vector2i(0, y) - new_min;
-    std::copy_n(log_odds_.begin() + static_cast<size_t>(y) * size_.x(), size_.x(),
-                grown.begin() + static_cast<size_t>(row.y()) * new_size.x() + row.x());
+    const size_t from = static_cast<size_t>(y) * size_.x();
+    const size_t to = static_cast<size_t>(row.y()) * new_size.x() + row.x();
+    std::copy_n(log_odds_.begin() + from, size_.x(), grown.begin() + to);
+    std::copy_n(observed_.begin() + from, size_.x(), grown_observed.begin() + to);
   }
   log_odds_ = std::move(grown);
+  observed_ = std::move(grown_observed);
   min_cell_ = new_min;
   size_ = new_size;
 }
@@ -192,6 +203,12 @@ void OccupancyGrid::add(const GridEvidence& evidence) {
     at(c) = std::max(lo_clamp, at(c) - static_cast<float>(options_.miss_log_odds));
   for (const Eigen::Vector2i& c : occupied)
     at(c) = std::min(hi_clamp, at(c) + static_cast<float>(options_.hit_log_odds));
+  for (const auto* cells : {&free, &occupied}) {
+    for (const Eigen::Vector2i& c : *cells) {
+      const Eigen::Vector2i r = c - min_cell_;
+      observed_[static_cast<size_t>(r.y()) * size_.x() + r.x()] = 1;
+    }
+  }
 }
 
 void OccupancyGrid::fade() {

@@ -93,6 +93,9 @@ class OccupancyGrid {
   Eigen::Vector2d centre(const Eigen::Vector2i& cell) const;
   float log_odds(const Eigen::Vector2i& cell) const;  // 0 (unknown) outside the stored cells
   CellState state(const Eigen::Vector2i& cell) const { return cell_state(log_odds(cell)); }
+  // Whether any look's evidence ever reached the cell (free or occupied): a faded wall is unknown
+  // to the planner but observed, so that exploring does not take it for a frontier.
+  bool observed(const Eigen::Vector2i& cell) const;
   // The stored cells: [min_cell, min_cell + size), empty before the first evidence.
   Eigen::Vector2i min_cell() const { return min_cell_; }
   Eigen::Vector2i size() const { return size_; }
@@ -108,7 +111,8 @@ class OccupancyGrid {
   OccupancyGridOptions options_;
   Eigen::Vector2i min_cell_ = Eigen::Vector2i::Zero();
   Eigen::Vector2i size_ = Eigen::Vector2i::Zero();
-  std::vector<float> log_odds_;  // row-major, y rows from min_cell_.y()
+  std::vector<float> log_odds_;    // row-major, y rows from min_cell_.y()
+  std::vector<uint8_t> observed_;  // the same cells: 1 once evidence reached it
 };
 
 // The grid in ROS map_server's format (docs/reference/outputs.md, "occupancy.pgm"): a binary

@@ -67,6 +67,7 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
         Bounds::greater(0.0));
   t.nest("occupancy", &o.occupancy);
   t.nest("planner", &o.planner);
+  t.nest("frontiers", &o.frontiers);
   t.nest("pipeline", &o.pipeline);
 }
 
@@ -80,6 +81,7 @@ void NavigatorOptions::check() const {
   unvisited.check();
   occupancy.check();
   planner.check();
+  frontiers.check();
 }
 
 void NavigationTask::check() const {
@@ -94,6 +96,8 @@ void NavigationTask::check() const {
     throw_input_error("navigation task", 0, "waypoints", "a patrol needs a goal first");
   for (size_t i = 0; i < waypoints.size(); ++i)
     check_goal(waypoints[i], "waypoints[" + std::to_string(i) + "]");
+  if (explore && goal)
+    throw_input_error("navigation task", 0, "explore", "explores, or heads for a goal: not both");
 }
 
 void Navigator::next_waypoint(StopRecord* rec) {
@@ -110,10 +114,13 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
     : calib_(std::move(calib)),
       robot_(robot),
       options_(std::move(options)),
-      task_(std::move(task)) {
+      task_(std::move(task)),
+      frontier_progress_(options_.frontiers) {
   robot_.check();
   options_.check();
   task_.check();
+  if (task_.explore && !options_.planner.enabled)
+    throw_input_error("navigation task", 0, "explore", "needs the grid planner (planner.enabled)");
   rules_ = rules.make(options_.heading_rules, options_, robot_);
   moving_ = MovingMemory(options_.remember_moving_images, options_.moving);
   map_.edges = FusedCloud(options_.map_edge_voxel_m);
@@ -211,6 +218,7 @@ double Navigator::choose_turn(const FloorBoundary& last_floor, StopRecord* rec) 
   if (options_.keep_way_on && !task_.goal)
     rec->way_on_bearing_rad = way_on_.bearing_rad(rec->end_estimate.heading_rad);
   plan_to_goal(rec);
+  plan_to_frontier(rec);
   const std::vector<Eigen::Vector2d> points = seen_points_now(seen_points_);
   const std::vector<Eigen::Vector2d> edges = seen_points_now(seen_edges_);
   const StopView view{*rec, stops_, last_floor, points, edges, !seen_points_.empty()};
@@ -577,11 +585,17 @@ void Navigator::plan_to_goal(StopRecord* rec) const {
   const auto start = std::chrono::steady_clock::now();
   const double radius =
       std::max(task_.goal->radius_m - options_.goal_arrival_margin_m, map_.occupancy.cell_m());
+  plan_to(task_.goal->position_m, radius, robot_.radius_m, start, rec);
+}
+
+bool Navigator::plan_to(const Eigen::Vector2d& goal, double radius_m, double inflation_m,
+                        std::chrono::steady_clock::time_point start, StopRecord* rec) const {
   const Eigen::Vector2d from = rec->end_estimate.position_m;
-  const auto plan = plan_on_grid(map_.occupancy, from, task_.goal->position_m, radius,
-                                 robot_.radius_m, options_.planner, &planner_workspace_);
+  const auto plan = plan_on_grid(map_.occupancy, from, goal, radius_m, inflation_m,
+                                 options_.planner, &planner_workspace_);
   rec->plan_ms = ms_since(start);
-  if (!plan || plan->points.size() < 2) return;
+  if (!plan) return false;
+  if (plan->points.size() < 2) return true;
   const Eigen::Vector2d end = first_stretch_end(*plan, from, options_.leg_length_m);
   const Eigen::Vector2d to_end = end - from;
   rec->plan_bearing_rad =
@@ -589,6 +603,35 @@ void Navigator::plan_to_goal(StopRecord* rec) const {
   rec->plan_stretch_m = to_end.norm();
   rec->plan_length_m = plan->length_m;
   rec->plan_unknown_cells = plan->unknown_cells;
+  rec->plan_ms = ms_since(start);
+  return true;
+}
+
+void Navigator::plan_to_frontier(StopRecord* rec) {
+  if (!task_.explore || !options_.planner.enabled) return;
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::Vector2d from = rec->end_estimate.position_m;
+  StopRecord::Exploration& e = rec->exploration.emplace();
+  const double inflation = options_.frontiers.radius_share * robot_.radius_m;
+  for (;;) {  // the best frontier that is not given up now, and a plan to it
+    const FrontierSearch found = find_frontiers(map_.occupancy, from, inflation, options_.planner,
+                                                options_.frontiers, frontier_progress_.target(),
+                                                frontier_progress_.given_up(), &planner_workspace_);
+    e.frontiers = static_cast<int>(found.frontiers.size());
+    e.reachable_free_m2 = found.reachable_free_m2;
+    if (found.frontiers.empty()) break;
+    const Frontier& best = found.frontiers.front();
+    if (frontier_progress_.head_for(best)) continue;  // given up: the next best
+    // Arrived when the robot's centre is within a cell of the frontier's target: the look there
+    // saw beyond it, or it will be given up.
+    if (plan_to(best.target, map_.occupancy.cell_m(), inflation, start, rec)) {
+      e.target = best.target;
+      break;
+    }
+    frontier_progress_.give_up(best.target);
+  }
+  e.given_up = static_cast<int>(frontier_progress_.given_up().size());
+  e.explored = !e.target;
   rec->plan_ms = ms_since(start);
 }
 

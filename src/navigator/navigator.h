@@ -2,12 +2,14 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "camera/calibration.h"
 #include "geometry/rigid3.h"
+#include "navigation/frontiers.h"
 #include "navigation/grid_planner.h"
 #include "navigation/local_path.h"
 #include "navigation/occupancy_grid.h"
@@ -126,6 +128,9 @@ struct NavigatorOptions {
   // (StopView::wanted_rad), the plan rule drives its first straight stretch.
   OccupancyGridOptions occupancy;
   GridPlannerOptions planner;
+  // Exploring to completion (NavigationTask::explore): the frontier headed for at every stop,
+  // and the plan on the grid to it as with a goal (the plan rule, StopView::wanted_rad).
+  FrontierOptions frontiers;
   // Each stop keeps its last image and what was measured in it (StopRecord::snapshot) for the run's
   // report (report.html): one image per stop in memory. An output choice, not a tuning.
   bool keep_stop_snapshots = false;
@@ -147,6 +152,10 @@ struct NavigationTask {
   // A patrol (Nav2's waypoint follower): after `goal`, these in order. When the estimate arrives
   // at the goal (goal_arrival_margin_m inside its radius), the next waypoint becomes the goal.
   std::vector<Goal> waypoints;
+  // Explore to completion (with the planner on; not with a goal): head for a frontier of the
+  // occupancy grid at every stop, until none is left (StopRecord::exploration's explored).
+  // Unset, and without a goal: the heading rules wander, as the papers' robot does.
+  bool explore = false;
 
   void check() const;  // throws InputError naming the field
 };
@@ -265,6 +274,14 @@ class Navigator {
   // With a goal and the planner on: the plan from the leg's end to the goal (the record's plan
   // fields).
   void plan_to_goal(StopRecord* rec) const;
+  // The plan from the leg's end to within `radius_m` of `goal`, the occupied cells inflated by
+  // `inflation_m`, into the record's plan fields (its time from `start`); false when there is
+  // none.
+  bool plan_to(const Eigen::Vector2d& goal, double radius_m, double inflation_m,
+               std::chrono::steady_clock::time_point start, StopRecord* rec) const;
+  // Exploring to completion: the best frontier (given up after no progress), the plan to it,
+  // the record's exploration.
+  void plan_to_frontier(StopRecord* rec);
   // The seen points (path_check_sees_points: `seen`, seen_points_ or seen_edges_) in the robot
   // frame at the current estimated pose (turned since they were seen), and the moving obstacles
   // remembered (MovingMemory); none when the options are off.
@@ -308,6 +325,7 @@ class Navigator {
   WayOn way_on_;
   void follow_way_on();                         // the heading and position of the current estimate
   mutable PlannerWorkspace planner_workspace_;  // plan_to_goal's buffers, kept between stops
+  FrontierProgress frontier_progress_;          // exploring: the frontier headed for
   int goal_index_ = 0;
   // A patrol: when the estimate at the stop's end lies inside the goal, the next waypoint.
   void next_waypoint(StopRecord* rec);

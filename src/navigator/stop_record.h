@@ -82,6 +82,18 @@ struct StopRecord {
   int goal_index = 0;
   double plan_stretch_m = 0.0, plan_length_m = 0.0, plan_ms = 0.0;
   int plan_unknown_cells = 0;
+  // Exploring to completion (NavigationTask::explore): the frontiers the robot could head for
+  // from the leg's end (navigation/frontiers.h), the one it heads for (map frame; the plan
+  // fields above are the plan to it), those given up so far, and whether none was left: the
+  // floor is explored and the run ends.
+  struct Exploration {
+    int frontiers = 0;
+    int given_up = 0;
+    std::optional<Eigen::Vector2d> target;
+    double reachable_free_m2 = 0.0;
+    bool explored = false;
+  };
+  std::optional<Exploration> exploration;
   // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
   // turn), the direction the free_path and local_path rules turn toward; unset with a goal, without
   // keep_way_on, and on a stop that drove no leg (its looks found no path free).

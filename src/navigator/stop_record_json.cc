@@ -112,6 +112,27 @@ json odometry_events_json(const StopRecord& r) {
   return events;
 }
 
+json exploration_json(const std::optional<StopRecord::Exploration>& e) {
+  if (!e) return nullptr;
+  return {
+      {"frontiers", e->frontiers},
+      {"given_up", e->given_up},
+      {"target", e->target ? json{{"x", e->target->x()}, {"y", e->target->y()}} : json(nullptr)},
+      {"reachable_free_m2", e->reachable_free_m2},
+      {"explored", e->explored}};
+}
+
+StopRecord::Exploration exploration_from(const json& doc) {
+  StopRecord::Exploration e;
+  e.frontiers = integer(doc, "frontiers");
+  e.given_up = integer(doc, "given_up");
+  const json& target = field(doc, "target");
+  if (!target.is_null()) e.target = Eigen::Vector2d(number(target, "x"), number(target, "y"));
+  e.reachable_free_m2 = number(doc, "reachable_free_m2");
+  e.explored = boolean(doc, "explored");
+  return e;
+}
+
 HeadingDecision decision_from_json(const json& doc) {
   HeadingDecision d;
   d.status = enum_field(doc, "status", kDecisionStatuses);
@@ -177,6 +198,7 @@ json stop_record_json(const StopRecord& r) {
                                              {"unknown_cells", r.plan_unknown_cells},
                                              {"ms", r.plan_ms}}
                                       : json(nullptr)},
+          {"explore", exploration_json(r.exploration)},
           {"path_check",
            {{"images", r.path_checks},
             {"clear", r.path_clear},
@@ -239,6 +261,9 @@ StopRecord stop_record_from_json(const json& doc) {
     r.plan_unknown_cells = integer(plan, "unknown_cells");
     r.plan_ms = number(plan, "ms");
   }
+  // Written since exploring to completion; a record without it was not exploring so.
+  if (doc.contains("explore") && !doc["explore"].is_null())
+    r.exploration = exploration_from(field(doc, "explore"));
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");
   r.path_clear = boolean(path, "clear");

@@ -65,6 +65,12 @@ void EvalOptions::check() const {
   if (configs.empty()) {
     throw_input_error("eval options", 0, "configs", "at least one configuration is needed");
   }
+  if (explore && goal_world)
+    throw_input_error("eval options", 0, "explore", "explores, or heads for a goal: not both");
+  if (explore && std::any_of(configs.begin(), configs.end(),
+                             [](const EvalConfig& c) { return c.method == Method::kSeeds; }))
+    throw_input_error("eval options", 0, "explore",
+                      "needs the grid planner, which the seeds' method has not");
   if (!(parallel_tolerance_deg > 0.0 && parallel_tolerance_deg < 90.0)) {
     throw_input_error("eval options", 0, "parallel_tolerance_deg", "must be in (0, 90)");
   }
@@ -117,8 +123,13 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   r.wall_time_s = run.wall_time_s;
   r.wrong_trusted_legs = run.wrong_trusted_legs;
   r.faults = run.faults;
-  r.shortest_path_m = sim::shortest_free_path_m(world_for_goal(world, run.goal),
-                                                world.start.position_m, world.robot_radius_m);
+  if (run.exploration) {  // no goal: no shortest path, no SPL
+    r.free_share = run.exploration->judged.free_share;
+    r.occupied_near_share = run.exploration->judged.occupied_near_obstacle_share;
+  } else {
+    r.shortest_path_m = sim::shortest_free_path_m(world_for_goal(world, run.goal),
+                                                  world.start.position_m, world.robot_radius_m);
+  }
   if (r.success && r.shortest_path_m) {
     r.spl = *r.shortest_path_m / std::max(r.path_length_m, *r.shortest_path_m);
   }
@@ -196,6 +207,7 @@ std::vector<EvalRecord> run_evaluation(
         run_options.render = render;
         run_options.faults = options.faults;
         if (options.goal_world) run_options.goal = nearest_goal(world);
+        run_options.explore = options.explore;
         run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
@@ -235,7 +247,7 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
     s.config = c;
     std::vector<double> clearance, motion, edges, planes, decision, total, latency;
     double spl = 0.0, stops = 0.0;
-    int decisions = 0, parallel = 0;
+    int decisions = 0, parallel = 0, explored_runs = 0;
     s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
     for (const EvalRecord& r : records) {
       if (r.config.label() != c.label()) continue;
@@ -271,6 +283,15 @@ std::vector<EvalSummary> summarize(const std::vector<EvalRecord>& records,
       total.push_back(r.median_stop_ms);
       latency.push_back(r.median_latency_ms);
       s.max_latency_ms = std::max(s.max_latency_ms, r.max_latency_ms);
+      if (r.free_share) {
+        ++explored_runs;
+        s.mean_free_share += *r.free_share;
+        s.mean_occupied_near_share += r.occupied_near_share.value_or(0.0);
+      }
+    }
+    if (explored_runs > 0) {
+      s.mean_free_share /= explored_runs;
+      s.mean_occupied_near_share /= explored_runs;
     }
     if (s.runs > 0) {
       s.success_rate = static_cast<double>(s.successes) / s.runs;
@@ -390,6 +411,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
            {"latency", r.median_latency_ms}}},
          {"max_latency_ms", r.max_latency_ms},
          {"map_drift_m", r.map_drift_m},
+         {"reachable_floor_free_share", r.free_share ? json(*r.free_share) : json(nullptr)},
+         {"occupied_near_obstacle_share",
+          r.occupied_near_share ? json(*r.occupied_near_share) : json(nullptr)},
          {"wall_time_s", r.wall_time_s},
          {"trusted_legs", r.trusted_legs},
          {"wrong_trusted_legs", r.wrong_trusted_legs},
@@ -433,7 +457,9 @@ std::string eval_json(const std::vector<EvalRecord>& records,
   doc["parallel_tolerance_deg"] = options.parallel_tolerance_deg;
   doc["conditions"] = options.conditions;
   doc["faults"] = options.faults.text();
-  doc["goal"] = options.goal_world ? "world" : "explore";
+  doc["goal"] = options.goal_world ? "world"
+                : options.explore  ? "explore_to_completion"
+                                   : "explore";
   // The motion every run was given, or null: each method's own (auto for full, 8point for seeds).
   doc["motion"] = options.motion ? json{{"solver", to_string(options.motion->solver)},
                                         {"floor_prior", options.motion->floor_prior}}
@@ -487,6 +513,18 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   }
   if (options.goal_world) {
     o << "\nGoal: each world's goal nearest to its start (success and SPL mean that goal).\n";
+  }
+  if (options.explore) {
+    o << "\nExplored to completion (success: no frontier left and " << std::setprecision(0)
+      << 100 * kExploredFreeShare
+      << " % of the reachable floor seen free; no SPL). Mean share of the reachable floor seen "
+         "free, and of the occupied cells within "
+      << 100 * kNearObstacleM << " cm of an obstacle:";
+    for (const EvalSummary& s : summary) {
+      o << " " << s.config.label() << " " << std::setprecision(1) << 100 * s.mean_free_share
+        << " % / " << 100 * s.mean_occupied_near_share << " %;";
+    }
+    o << "\n";
   }
   o << "\nCollisions with a person walking (of all the collisions):";
   for (const EvalSummary& s : summary) {

@@ -37,6 +37,8 @@ struct EvalOptions {
   // Goal-directed runs: each world's goal nearest to its start (report::nearest_goal) is the goal,
   // success and SPL mean that goal. False: explore, any goal counts.
   bool goal_world = false;
+  // Explore to completion (RunOptions::explore; not with goal_world): success means explored.
+  bool explore = false;
   // The user's settings of the declared options (common/options.h: `--set`, `--options`), applied
   // to every run after its configuration's method and strategy.
   std::vector<Setting> settings;
@@ -67,6 +69,9 @@ struct EvalRecord {
   int early_stops = 0;                           // legs that stopped early (StopRecord::early_stop)
   std::vector<JudgedFault> faults;               // injected, with the navigator's response
   std::string error;                             // a run that threw (reported, never hidden)
+  // Exploring to completion (EvalOptions::explore): the share of the reachable floor its grid
+  // marks free, and of its occupied cells near an obstacle (GridJudgement).
+  std::optional<double> free_share, occupied_near_share;
 };
 
 // The faults of one kind over a configuration's runs.
@@ -88,6 +93,8 @@ struct EvalSummary {
   double median_motion_ms = 0, median_edges_ms = 0, median_planes_ms = 0, median_decision_ms = 0,
          median_stop_ms = 0;
   double median_latency_ms = 0, max_latency_ms = 0;  // of the runs' medians; the worst stop
+  // Exploring: the means of EvalRecord::free_share and occupied_near_share (0 without).
+  double mean_free_share = 0, mean_occupied_near_share = 0;
 };
 
 // The options a configuration runs with (its method's, apply_method; the navigator's defaults

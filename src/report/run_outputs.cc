@@ -139,6 +139,18 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
     patrol.push_back({{"x", g.position.x()}, {"y", g.position.y()}, {"radius_m", g.radius_m}});
   doc["patrol"] = std::move(patrol);
   doc["goals_reached"] = run.goals_reached;
+  // Exploring to completion (run --explore), or null: the navigator's last word (explored: no
+  // frontier left) and the judge's look at its grid against the world (truth).
+  doc["exploration"] =
+      run.exploration ? json{{"explored", run.exploration->explored},
+                             {"frontiers_left", run.exploration->frontiers_left},
+                             {"frontiers_given_up", run.exploration->given_up},
+                             {"free_m2", run.exploration->free_m2},
+                             {"reachable_floor_m2", run.exploration->judged.reachable_floor_m2},
+                             {"reachable_floor_free_share", run.exploration->judged.free_share},
+                             {"occupied_near_obstacle_share",
+                              run.exploration->judged.occupied_near_obstacle_share}}
+                      : json(nullptr);
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",

@@ -144,6 +144,25 @@ sim::World world_for_goal(const sim::World& world, const std::optional<sim::Goal
   return out;
 }
 
+namespace {
+
+// Exploring to completion: the navigator's last word on it and the judge's look at its grid.
+void judge_exploration(const Navigator& navigator, const sim::World& world,
+                       const Pose2& world_from_map, RunResult* run) {
+  RunResult::Exploration& e = run->exploration.emplace();
+  const std::vector<StopRecord>& stops = navigator.stops();
+  if (!stops.empty() && stops.back().exploration) {
+    e.explored = stops.back().exploration->explored;
+    e.frontiers_left = stops.back().exploration->frontiers;
+    e.given_up = stops.back().exploration->given_up;
+  }
+  e.free_m2 = navigator.map().occupancy.area_m2(CellState::kFree);
+  e.judged = judge_grid(navigator.map().occupancy, world_from_map, world, world.robot_radius_m);
+  run->success = !run->collision && e.explored && e.judged.free_share >= kExploredFreeShare;
+}
+
+}  // namespace
+
 RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
                          const RunOptions& options,
                          const std::function<void(const JudgedStop&, int)>& progress) {
@@ -153,11 +172,14 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   result.seed = options.seed;
   result.goal = options.goal;
   result.patrol = options.patrol;
-  // With a goal, the robot's goal test sees that goal only.
-  const sim::World world = world_for_goal(world_in, options.goal);
+  // With a goal, the robot's goal test sees that goal only; exploring, none.
+  sim::World world = world_for_goal(world_in, options.goal);
   if (!options.patrol.empty() && !options.goal)
     throw InputError("a patrol's waypoints need a goal first");
+  if (options.explore && options.goal) throw InputError("explore, or head for a goal: not both");
+  if (options.explore) world.goals.clear();
   NavigationTask task;
+  task.explore = options.explore;
   if (options.goal) {
     // The navigator never sees the world frame: its map frame is the robot at its start.
     task.goal = NavigationTask::Goal{world.start.inverse() * options.goal->position,
@@ -203,7 +225,9 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
       result.success = true;
       break;
     }
+    if (step.stop.exploration && step.stop.exploration->explored) break;
   }
+  if (options.explore) judge_exploration(navigator, world, world_from_map, &result);
   result.goals_reached =
       !options.patrol.empty() ? robot.route_reached() : static_cast<int>(result.success);
   result.faults = judge_faults(faulty.log(), result.stops);

@@ -7,6 +7,7 @@
 
 #include "navigator/method.h"
 #include "navigator/navigator.h"
+#include "report/exploration_judge.h"
 #include "sim/faults.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -27,7 +28,13 @@ struct RunOptions {
   std::optional<sim::Goal> goal;
   // A patrol: after `goal`, these in order (world frame); success is every one reached in order.
   std::vector<sim::Goal> patrol;
+  // Explore to completion (NavigationTask::explore; not with a goal): the world's goals are not
+  // looked at; the run ends when the navigator finds no frontier left, and succeeds when it did
+  // with kExploredFreeShare of the reachable floor marked free (judged, RunResult::exploration).
+  bool explore = false;
 };
+
+inline constexpr double kExploredFreeShare = 0.9;
 
 // The world's goal nearest to its start (straight-line distance); nullopt when it has none.
 std::optional<sim::Goal> nearest_goal(const sim::World& world);
@@ -82,6 +89,15 @@ struct RunResult {
   double final_heading_drift_deg = 0.0;
   std::vector<JudgedFault> faults;
   int wrong_trusted_legs = 0;  // legs the navigator trusted whose estimate was wrong (JudgedStop)
+  // Exploring to completion: what the navigator said at its last stop (no frontier left, the
+  // frontiers left and given up, the free area of its grid) and the judge's look at its grid.
+  struct Exploration {
+    bool explored = false;
+    int frontiers_left = 0, given_up = 0;
+    double free_m2 = 0.0;
+    GridJudgement judged;
+  };
+  std::optional<Exploration> exploration;
   // The navigator's map, placed in the world by the true start pose; its occupancy grid stays
   // in the map frame (a grid does not turn): `occupancy`, placed by `world_from_map`.
   EnvironmentMap map_world;

@@ -111,6 +111,11 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
   param(nh, "image_timeout_s", &r.image_timeout_s);
   param(nh, "odometry_timeout_s", &r.odometry_timeout_s);
   param(nh, "no_progress_s", &r.no_progress_s);
+  param(nh, "explore", &o.explore);
+  if (o.explore && !n.planner.enabled)
+    throw InputError(
+        "parameter explore: needs the grid planner (not with method seeds or "
+        "planner.enabled false)");
   param(nh, "map_frame", &o.frames.map);
   param(nh, "odom_frame", &o.frames.odom);
   param(nh, "base_frame", &o.frames.base);
@@ -124,7 +129,9 @@ NodeOptions read_node_options(const ros::NodeHandle& nh) {
 int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeOptions& options,
                        const std::atomic<bool>& interrupted) {
   const Calibration calib = load_calibration(options.calib);
-  Navigator navigator(calib, options.robot, options.navigator);
+  NavigationTask task;
+  task.explore = options.explore;
+  Navigator navigator(calib, options.robot, options.navigator, task);
   RosRobot robot(nh, options.ros_robot, interrupted);
   StopPublisher publisher(private_nh, options.frames);
   ros::Timer tf_timer = nh.createTimer(
@@ -146,8 +153,12 @@ int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const N
       publisher.publish_stop(report, navigator.map(), robot.odometry_pose());
       publisher.publish_status(stop_status(report.stop));
       ROS_INFO_STREAM("omninav: " << stop_status(report.stop));
+      if (report.stop.exploration && report.stop.exploration->explored) break;
     }
-    publisher.publish_status("done: " + std::to_string(navigator.stops().size()) + " stops");
+    const bool explored = !navigator.stops().empty() && navigator.stops().back().exploration &&
+                          navigator.stops().back().exploration->explored;
+    publisher.publish_status("done: " + std::to_string(navigator.stops().size()) + " stops" +
+                             (explored ? ", explored (no frontier left)" : ""));
   } catch (const SafetyStop& e) {
     robot.stop();
     const std::string why = e.what();

@@ -19,6 +19,8 @@ struct NodeOptions {
   RosRobotOptions ros_robot;
   FrameNames frames;
   int max_stops = 0;  // 0: until stopped
+  // Explore to completion (NavigationTask::explore): the node ends when no frontier is left.
+  bool explore = false;
 };
 
 // Reads NodeOptions from `private_nh` (defaults for the parameters not set); throws InputError

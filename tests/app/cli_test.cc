@@ -388,6 +388,30 @@ TEST_F(CliTest, RunStartsWhereToldAndWritesItsOccupancyGrid) {
   EXPECT_FALSE(png.empty());
 }
 
+// --explore: with a goal, or with the seeds' method (no planner), it is refused in one line with
+// nothing written; a run of two stops is not explored (frontiers are left), and says so.
+TEST_F(CliTest, ExploreIsRefusedWithAGoalOrWithoutThePlannerAndSaysWhatIsLeft) {
+  const fs::path out = dir_ / "explore";
+  expect_one_line_error(run({"run", "--explore", "--goal", "world", "--out", out.string()}),
+                        "--explore");
+  expect_one_line_error(run({"run", "--explore", "--method", "seeds", "--out", out.string()}),
+                        "--explore");
+  expect_one_line_error(
+      run({"eval", "--explore", "--goal", "world", "--worlds", "corner", "--out", out.string()}),
+      "--explore");
+  EXPECT_FALSE(fs::exists(out));
+  const Result r = run({"run", "--explore", "--max-stops", "2", "--out", out.string()});
+  ASSERT_EQ(r.status, 1) << r.err;  // not a success
+  EXPECT_NE(r.out.find("not explored"), std::string::npos) << r.out;
+  std::ifstream in(out / "run.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  EXPECT_FALSE(doc["success"].get<bool>());
+  EXPECT_FALSE(doc["exploration"]["explored"].get<bool>());
+  EXPECT_GT(doc["exploration"]["frontiers_left"].get<int>(), 0);
+  EXPECT_LT(doc["exploration"]["reachable_floor_free_share"].get<double>(), 0.9);
+  EXPECT_FALSE(doc["per_stop"][0]["explore"]["target"].is_null());
+}
+
 TEST(ExitStatus, InputErrorsExit2AndInternalErrorsExit3OnOneLine) {
   const auto status = [](const std::function<int()>& body, std::string* message) {
     std::ostringstream err;

@@ -128,8 +128,9 @@ TEST(SimRun, APatrolReachesItsGoalsInOrder) {
   EXPECT_TRUE(run.success);
   EXPECT_FALSE(run.collision);
   EXPECT_EQ(run.goals_reached, 2);
-  EXPECT_GT(run.path_length_m, 6.0 + 3.0 - 2 * 0.6 - 0.2);  // there and back
-  EXPECT_EQ(run.stops.front().stop.goal_index, 0);          // the first leg does not get there
+  // There and back: into the first goal's disk (y >= 5.4), then into the second's (y <= 3.6).
+  EXPECT_GT(run.path_length_m, (6.0 - 0.6) + (6.0 - 0.6) - (3.0 + 0.6) - 0.05);
+  EXPECT_EQ(run.stops.front().stop.goal_index, 0);  // the first leg does not get there
   EXPECT_EQ(run.stops.back().stop.goal_index, 1);
   const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
   ASSERT_EQ(doc["patrol"].size(), 1u);
@@ -139,6 +140,44 @@ TEST(SimRun, APatrolReachesItsGoalsInOrder) {
   const RunResult short_run = run_simulation(world, load_calibration("default"), options);
   EXPECT_FALSE(short_run.success);
   EXPECT_EQ(short_run.goals_reached, 1);
+}
+
+// Exploring to completion: the corner's two legs explored, no frontier left, the judge finding
+// 90 % of the reachable floor free; the world's goal is not what ends the run. With too few
+// stops the same run is not explored and says so.
+TEST(SimRun, ExploresTheCornerToCompletion) {
+  const sim::World world = sim::load_world("corner");
+  RunOptions options;
+  options.seed = 1;
+  options.max_stops = 30;
+  options.explore = true;
+  const RunResult run = run_simulation(world, load_calibration("default"), options);
+  ASSERT_TRUE(run.exploration.has_value());
+  std::cout << "corner explored: " << run.exploration->explored << " in " << run.stops.size()
+            << " stops, path " << run.path_length_m << " m, "
+            << 100 * run.exploration->judged.free_share << " % of "
+            << run.exploration->judged.reachable_floor_m2 << " m^2 free, occupied near a wall "
+            << 100 * run.exploration->judged.occupied_near_obstacle_share << " %\n";
+  EXPECT_TRUE(run.exploration->explored);
+  EXPECT_TRUE(run.success);
+  EXPECT_FALSE(run.collision);
+  EXPECT_EQ(run.wrong_trusted_legs, 0);
+  EXPECT_GE(run.exploration->judged.free_share, kExploredFreeShare);
+  EXPECT_EQ(run.exploration->frontiers_left, 0);
+  // The second leg was driven into: the robot went round the corner (x > 3 m).
+  double farthest_x = 0.0;
+  for (const JudgedStop& s : run.stops)
+    farthest_x = std::max(farthest_x, s.true_end.position_m.x());
+  EXPECT_GT(farthest_x, 3.0);
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
+  EXPECT_TRUE(doc["exploration"]["explored"].get<bool>());
+  options.max_stops = 3;
+  const RunResult short_run = run_simulation(world, load_calibration("default"), options);
+  ASSERT_TRUE(short_run.exploration.has_value());
+  EXPECT_FALSE(short_run.exploration->explored);
+  EXPECT_FALSE(short_run.success);
+  EXPECT_GT(short_run.exploration->frontiers_left, 0);
+  EXPECT_LT(short_run.exploration->judged.free_share, kExploredFreeShare);
 }
 
 // The papers' method alone (--method seeds) runs the closed loop with every extension off: no stop

@@ -1,6 +1,7 @@
 // The goal: with a goal, among the decision's empty areas the one facing the goal's bearing, or
-// the plan's on the occupancy grid when there is one (choose_goal_heading). An extension to the
-// papers, which only explore.
+// the plan's on the occupancy grid when there is one (choose_goal_heading); exploring to
+// completion, the one facing the plan to the frontier headed for. An extension to the papers,
+// whose robot turns to the empty area nearest its heading.
 #include "navigator/goal_heading.h"
 #include "navigator/navigator.h"
 #include "navigator/rules/rules.h"
@@ -19,7 +20,8 @@ class GoalRule : public HeadingRule {
   std::optional<TurnChoice> propose(const StopView& view,
                                     const std::optional<TurnChoice>& so_far) override {
     const StopRecord& stop = view.stop;
-    if (so_far || !stop.goal_bearing_rad || stop.decision_status != DecisionStatus::kOk)
+    if (so_far || !(stop.goal_bearing_rad || stop.plan_bearing_rad) ||
+        stop.decision_status != DecisionStatus::kOk)
       return std::nullopt;
     // Along the plan on the grid when there is one (StopView::wanted_rad).
     const auto heading =
