@@ -4,7 +4,7 @@
 # (app) are not part of the package.
 include(CMakePackageConfigHelpers)
 
-omninav_install_modules(common geometry camera calibrate tracking motion edges planes robot
+omninav_install_modules(common geometry camera calibrate tracking motion edges planes places robot
                         navigation pipeline navigator sim report)
 install(TARGETS omninav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -1,5 +1,6 @@
 # Modules link strictly downward:
 #   common -> geometry -> camera -> tracking -> motion -> edges, planes, navigation -> pipeline
+#   (places: camera -> place recognition, beside them)
 #   -> navigator (the Navigator: the closed loop on any robot/Robot, its heading rules and map)
 #   -> report (runs judged on truth)
 #   sim (simulator: world, renderer, robot, ground truth) depends on camera/geometry; nothing on the
@@ -13,6 +14,7 @@ add_subdirectory(tracking)
 add_subdirectory(motion)
 add_subdirectory(edges)
 add_subdirectory(planes)
+add_subdirectory(places)
 add_subdirectory(robot)
 add_subdirectory(navigation)
 add_subdirectory(pipeline)

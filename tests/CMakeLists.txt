@@ -62,6 +62,8 @@ omninav_add_test(edge_steps_test SOURCES edges/edge_steps_test.cc
 omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_test.cc
   edges/floor_boundary_test.cc edges/floor_reflections_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
+omninav_add_test(places_test SOURCES places/place_descriptor_test.cc places/place_memory_test.cc
+  DEPS omninav::navigator omninav::sim LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/frontiers_test.cc navigation/grid_planner_test.cc

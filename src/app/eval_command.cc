@@ -34,6 +34,7 @@ struct EvalArgs {
   std::optional<std::string> motion;  // unset: each method's (auto for full, 8point for seeds)
   std::string goal;      // empty: explore; "world": each world's goal nearest to its start
   bool explore = false;  // explore to completion
+  int max_stops = 0;     // 0: each world's
   SettingsFlags settings;
 };
 
@@ -135,6 +136,10 @@ void run_eval(const EvalArgs& args, const Streams& io) {
   if (args.explore && options.goal_world)
     throw InputError("--explore: explores to completion; not with --goal");
   options.explore = args.explore;
+  if (args.max_stops < 0 || args.max_stops > sim::kMaxStops)
+    throw InputError("--max-stops: must be >= 0 (0: each world's max_stops) and at most " +
+                     std::to_string(sim::kMaxStops));
+  if (args.max_stops > 0) options.max_stops = args.max_stops;
   options.settings = args.settings.settings();
   options.check();
   const Calibration calib = load_calibration(args.calib);
@@ -157,13 +162,9 @@ void run_eval(const EvalArgs& args, const Streams& io) {
     const int width = 30, filled = width * done / n;
     io.out << "[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
            << std::setw(4) << done << "/" << n << "  " << r.world << " " << r.config.label()
-           << " seed " << r.seed << ": "
-           << (!r.error.empty() ? "error: " + r.error
-               : r.success      ? "success"
-               : r.collision    ? "collision"
-                                : "stops used up")
-           << ", " << r.stops << " stops, " << std::fixed << std::setprecision(1) << r.wall_time_s
-           << " s (" << successes << " successes so far)\n"
+           << " seed " << r.seed << ": " << report::outcome_text(r) << ", " << r.stops << " stops, "
+           << std::fixed << std::setprecision(1) << r.wall_time_s << " s (" << successes
+           << " successes so far)\n"
            << std::flush;
   };
   const auto on_run = [&](const sim::World& world, const report::EvalRecord& r,
@@ -208,6 +209,9 @@ void add_eval_command(CLI::App& app, const Streams& io) {
   cmd->add_option("--jobs", args->jobs, "Runs in parallel")->capture_default_str();
   cmd->add_option("--strategy", args->strategy, "sectors, lines or both")->capture_default_str();
   cmd->add_option("--range-m", args->ranges, "Search ranges, comma-separated metres or 'unlimited'")
+      ->capture_default_str();
+  cmd->add_option("--max-stops", args->max_stops,
+                  "Stops at most per run (0: each world's max_stops)")
       ->capture_default_str();
   cmd->add_option("--limit", args->limit, "Only the first N worlds (0: all)")
       ->capture_default_str();

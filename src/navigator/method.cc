@@ -35,7 +35,7 @@ std::vector<Setting> method_settings(Method method) {
         "pipeline.floor_check.enabled", "pipeline.swept_body.enabled",
         // The papers' motion: the 8-point and bundle adjustment on the rays alone
         // (set_motion_solver's pairing).
-        "pipeline.motion.floor_prior", "planner.enabled"})
+        "pipeline.motion.floor_prior", "planner.enabled", "loop_candidates.enabled"})
     set(off, "false");
   set("remember_moving_images", "0");
   set("pipeline.motion.solver", to_string(RelativePoseSolver::kEightPoint));

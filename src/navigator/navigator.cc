@@ -68,6 +68,7 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
   t.nest("occupancy", &o.occupancy);
   t.nest("planner", &o.planner);
   t.nest("frontiers", &o.frontiers);
+  t.nest("loop_candidates", &o.loop_candidates);
   t.nest("pipeline", &o.pipeline);
 }
 
@@ -82,6 +83,7 @@ void NavigatorOptions::check() const {
   occupancy.check();
   planner.check();
   frontiers.check();
+  loop_candidates.check();
 }
 
 void NavigationTask::check() const {
@@ -115,7 +117,8 @@ Navigator::Navigator(Calibration calib, RobotGeometry robot, NavigatorOptions op
       robot_(robot),
       options_(std::move(options)),
       task_(std::move(task)),
-      frontier_progress_(options_.frontiers) {
+      frontier_progress_(options_.frontiers),
+      places_(calib_, options_.loop_candidates) {
   robot_.check();
   options_.check();
   task_.check();
@@ -161,6 +164,9 @@ const StopRecord& Navigator::step(Robot& robot) {
   const bool trusted = result.motion.status == MotionStatus::kOk && result.motion.metric;
   rec.end_estimate = pose_ * Pose2::planar_part(leg_motion(result, rec, trusted));
   pose_ = rec.end_estimate;
+  driven_m_ += rec.odometry_distance_m;
+  if (!leg.images.empty())
+    rec.loop_candidate = places_.observe(rec.index, pose_, driven_m_, leg.images.back());
   remember_stopped_by(&rec);
   observe_floor_boundary(last_floor, captures_, &rec);
   add_leg_to_grid(rec);

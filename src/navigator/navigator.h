@@ -21,6 +21,7 @@
 #include "navigator/moving_memory.h"
 #include "navigator/moving_obstacles.h"
 #include "navigator/path_check.h"
+#include "navigator/place_memory.h"
 #include "navigator/raised_edges.h"
 #include "navigator/rules/rules.h"
 #include "navigator/stop_record.h"
@@ -131,6 +132,10 @@ struct NavigatorOptions {
   // Exploring to completion (NavigationTask::explore): the frontier headed for at every stop,
   // and the plan on the grid to it as with a goal (the plan rule, StopView::wanted_rad).
   FrontierOptions frontiers;
+  // Every stop's last image described as a place, and loop-closure candidates among the earlier
+  // stops nearby (navigator/place_memory.h; StopRecord::loop_candidate). No candidate moves a
+  // pose: their verification is not built yet.
+  LoopCandidateOptions loop_candidates;
   // Each stop keeps its last image and what was measured in it (StopRecord::snapshot) for the run's
   // report (report.html): one image per stop in memory. An output choice, not a tuning.
   bool keep_stop_snapshots = false;
@@ -326,6 +331,8 @@ class Navigator {
   void follow_way_on();                         // the heading and position of the current estimate
   mutable PlannerWorkspace planner_workspace_;  // plan_to_goal's buffers, kept between stops
   FrontierProgress frontier_progress_;          // exploring: the frontier headed for
+  PlaceMemory places_;                          // loop_candidates
+  double driven_m_ = 0.0;                       // the odometry's distance over every leg
   int goal_index_ = 0;
   // A patrol: when the estimate at the stop's end lies inside the goal, the next waypoint.
   void next_waypoint(StopRecord* rec);

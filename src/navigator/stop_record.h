@@ -8,6 +8,7 @@
 #include "geometry/rigid3.h"
 #include "motion/leg_motion.h"
 #include "navigation/heading_decision.h"
+#include "navigator/place_memory.h"
 #include "navigator/stop_snapshot.h"
 
 namespace omninav {
@@ -94,6 +95,9 @@ struct StopRecord {
     bool explored = false;
   };
   std::optional<Exploration> exploration;
+  // The earlier stop whose place the leg's last image matched (NavigatorOptions::loop_candidates):
+  // a candidate for closing a loop, not used for any pose.
+  std::optional<LoopCandidate> loop_candidate;
   // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
   // turn), the direction the free_path and local_path rules turn toward; unset with a goal, without
   // keep_way_on, and on a stop that drove no leg (its looks found no path free).

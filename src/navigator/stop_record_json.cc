@@ -199,6 +199,12 @@ json stop_record_json(const StopRecord& r) {
                                              {"ms", r.plan_ms}}
                                       : json(nullptr)},
           {"explore", exploration_json(r.exploration)},
+          {"loop_candidate", r.loop_candidate
+                                 ? json{{"stop", r.loop_candidate->stop},
+                                        {"score", r.loop_candidate->score},
+                                        {"yaw_deg", r.loop_candidate->yaw_rad * kDegPerRad},
+                                        {"distance_m", r.loop_candidate->distance_m}}
+                                 : json(nullptr)},
           {"path_check",
            {{"images", r.path_checks},
             {"clear", r.path_clear},
@@ -264,6 +270,11 @@ StopRecord stop_record_from_json(const json& doc) {
   // Written since exploring to completion; a record without it was not exploring so.
   if (doc.contains("explore") && !doc["explore"].is_null())
     r.exploration = exploration_from(field(doc, "explore"));
+  if (doc.contains("loop_candidate") && !doc["loop_candidate"].is_null()) {
+    const json& c = field(doc, "loop_candidate");
+    r.loop_candidate = LoopCandidate{integer(c, "stop"), number(c, "score"),
+                                     number(c, "yaw_deg") * kRadPerDeg, number(c, "distance_m")};
+  }
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");
   r.path_clear = boolean(path, "clear");

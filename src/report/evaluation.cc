@@ -65,6 +65,9 @@ void EvalOptions::check() const {
   if (configs.empty()) {
     throw_input_error("eval options", 0, "configs", "at least one configuration is needed");
   }
+  if (max_stops && (*max_stops < 1 || *max_stops > sim::kMaxStops))
+    throw_input_error("eval options", 0, "max_stops",
+                      "must be in [1, " + std::to_string(sim::kMaxStops) + "]");
   if (explore && goal_world)
     throw_input_error("eval options", 0, "explore", "explores, or heads for a goal: not both");
   if (explore && std::any_of(configs.begin(), configs.end(),
@@ -106,6 +109,19 @@ RunOptions run_options_for(const EvalConfig& config, uint64_t seed,
   return options;
 }
 
+std::string outcome_text(const EvalRecord& r) {
+  if (!r.error.empty()) return "error: " + r.error;
+  if (r.success) return "success";
+  if (r.collision) return "collision";
+  if (r.explored && r.free_share) {
+    std::ostringstream s;
+    s << "explored, " << std::fixed << std::setprecision(1) << 100 * *r.free_share
+      << " % of the floor free";
+    return s.str();
+  }
+  return "stops used up";
+}
+
 EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const RunResult& run,
                      double parallel_tolerance_deg) {
   EvalRecord r;
@@ -126,6 +142,7 @@ EvalRecord judge_run(const sim::World& world, const EvalConfig& config, const Ru
   if (run.exploration) {  // no goal: no shortest path, no SPL
     r.free_share = run.exploration->judged.free_share;
     r.occupied_near_share = run.exploration->judged.occupied_near_obstacle_share;
+    r.explored = run.exploration->explored;
   } else {
     r.shortest_path_m = sim::shortest_free_path_m(world_for_goal(world, run.goal),
                                                   world.start.position_m, world.robot_radius_m);
@@ -208,6 +225,7 @@ std::vector<EvalRecord> run_evaluation(
         run_options.faults = options.faults;
         if (options.goal_world) run_options.goal = nearest_goal(world);
         run_options.explore = options.explore;
+        run_options.max_stops = options.max_stops;
         run = run_simulation(world, calib, run_options);
         record = judge_run(world, t.config, run, options.parallel_tolerance_deg);
       } catch (const std::exception& e) {
@@ -545,10 +563,7 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
            "stops | min clearance (m) |\n|---|---|---|---|---|---|\n";
       header = true;
     }
-    o << "| " << r.world << " | " << r.config.label() << " | " << r.seed << " | "
-      << (!r.error.empty() ? "error: " + r.error
-          : r.collision    ? std::string("collision")
-                           : std::string("stops used up"))
+    o << "| " << r.world << " | " << r.config.label() << " | " << r.seed << " | " << outcome_text(r)
       << " | " << r.stops << " | " << std::setprecision(2) << r.min_clearance_m << " |\n";
   }
   return o.str();

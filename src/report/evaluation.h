@@ -39,6 +39,7 @@ struct EvalOptions {
   bool goal_world = false;
   // Explore to completion (RunOptions::explore; not with goal_world): success means explored.
   bool explore = false;
+  std::optional<int> max_stops;  // every run's (RunOptions::max_stops); unset: each world's
   // The user's settings of the declared options (common/options.h: `--set`, `--options`), applied
   // to every run after its configuration's method and strategy.
   std::vector<Setting> settings;
@@ -72,7 +73,12 @@ struct EvalRecord {
   // Exploring to completion (EvalOptions::explore): the share of the reachable floor its grid
   // marks free, and of its occupied cells near an obstacle (GridJudgement).
   std::optional<double> free_share, occupied_near_share;
+  bool explored = false;  // ... and the navigator found no frontier left
 };
+
+// A run's outcome in words: "success", "collision", "stops used up", "error: ..."; exploring,
+// "explored, N % of the floor free" when it said explored short of the share success needs.
+std::string outcome_text(const EvalRecord& r);
 
 // The faults of one kind over a configuration's runs.
 struct FaultTally {

@@ -151,6 +151,11 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                              {"occupied_near_obstacle_share",
                               run.exploration->judged.occupied_near_obstacle_share}}
                       : json(nullptr);
+  // Loop closing, its first step: the candidates found (each stop's `loop_candidate`), those
+  // judged true (the two stops truly within 1 m), and those accepted (used for a pose): none yet.
+  doc["loop_closures"] = {{"candidates", run.loop_candidates},
+                          {"candidates_true", run.loop_candidates_true},
+                          {"accepted", 0}};
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",

@@ -161,6 +161,18 @@ void judge_exploration(const Navigator& navigator, const sim::World& world,
   run->success = !run->collision && e.explored && e.judged.free_share >= kExploredFreeShare;
 }
 
+// Each candidate against the truth: the two stops' true end positions.
+void judge_loop_candidates(RunResult* run) {
+  for (const JudgedStop& s : run->stops) {
+    if (!s.stop.loop_candidate) continue;
+    ++run->loop_candidates;
+    const int k = s.stop.loop_candidate->stop;
+    if (k >= 0 && k < static_cast<int>(run->stops.size()) &&
+        (run->stops[k].true_end.position_m - s.true_end.position_m).norm() <= kSamePlaceM)
+      ++run->loop_candidates_true;
+  }
+}
+
 }  // namespace
 
 RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
@@ -228,6 +240,7 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
     if (step.stop.exploration && step.stop.exploration->explored) break;
   }
   if (options.explore) judge_exploration(navigator, world, world_from_map, &result);
+  judge_loop_candidates(&result);
   result.goals_reached =
       !options.patrol.empty() ? robot.route_reached() : static_cast<int>(result.success);
   result.faults = judge_faults(faulty.log(), result.stops);

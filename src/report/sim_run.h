@@ -35,6 +35,7 @@ struct RunOptions {
 };
 
 inline constexpr double kExploredFreeShare = 0.9;
+inline constexpr double kSamePlaceM = 1.0;
 
 // The world's goal nearest to its start (straight-line distance); nullopt when it has none.
 std::optional<sim::Goal> nearest_goal(const sim::World& world);
@@ -98,6 +99,10 @@ struct RunResult {
     GridJudgement judged;
   };
   std::optional<Exploration> exploration;
+  // The loop-closure candidates the navigator found (StopRecord::loop_candidate) and, judged,
+  // those whose two stops truly ended within kSamePlaceM of each other. None is accepted (used for
+  // a pose) yet.
+  int loop_candidates = 0, loop_candidates_true = 0;
   // The navigator's map, placed in the world by the true start pose; its occupancy grid stays
   // in the map frame (a grid does not turn): `occupancy`, placed by `world_from_map`.
   EnvironmentMap map_world;

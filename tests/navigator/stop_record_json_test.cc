@@ -48,6 +48,7 @@ StopRecord populated_record() {
   r.plan_stretch_m = 0.875, r.plan_length_m = 31.5, r.plan_ms = 12.25;
   r.plan_unknown_cells = 118;
   r.exploration = StopRecord::Exploration{3, 1, Eigen::Vector2d(4.25, -1.5), 37.5, false};
+  r.loop_candidate = LoopCandidate{4, 0.875, 0.5, 1.25};
   r.goal_bearing_rad = 1.1, r.goal_distance_m = 7.5, r.goal_index = 2;
   r.motion_ms = 180.5, r.edges_ms = 150.25, r.planes_ms = 44, r.decision_ms = 0.5, r.total_ms = 380;
   r.latency_ms = 391.75;
@@ -113,6 +114,10 @@ TEST(StopRecordJson, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(b.exploration->target->x(), 4.25);
   EXPECT_DOUBLE_EQ(b.exploration->reachable_free_m2, 37.5);
   EXPECT_FALSE(b.exploration->explored);
+  ASSERT_TRUE(b.loop_candidate.has_value());
+  EXPECT_EQ(b.loop_candidate->stop, 4);
+  EXPECT_DOUBLE_EQ(b.loop_candidate->score, 0.875);
+  EXPECT_NEAR(b.loop_candidate->yaw_rad, 0.5, 1e-12);
   EXPECT_EQ(stop_record_json(a)["decision"]["floor_triangles_refuted"], 2);
   EXPECT_DOUBLE_EQ(b.edges_ms, 150.25);
   EXPECT_DOUBLE_EQ(b.latency_ms, 391.75);
