@@ -90,7 +90,18 @@ std::string row(const std::string& name, const std::string& value) {
 
 std::string summary_table(const RunResult& run, const RunOptions& options) {
   std::string t = "<table class=\"summary\">\n";
-  t += row("result", yes_no(run.success, "reached the goal", "did not reach the goal"));
+  if (run.exploration) {
+    const RunResult::Exploration& e = *run.exploration;
+    t += row("result", yes_no(run.success, "explored", "not explored"));
+    t += row("exploration",
+             std::string(e.explored ? "no frontier left" : "frontiers left") + ", " +
+                 std::to_string(e.given_up) + " given up; " + number(100 * e.judged.free_share, 1) +
+                 " % of the reachable floor (" + number(e.judged.reachable_floor_m2, 0) +
+                 " m&sup2;) seen free, " + number(100 * e.judged.occupied_near_obstacle_share, 1) +
+                 " % of the occupied cells within 10 cm of a wall (judged)");
+  } else {
+    t += row("result", yes_no(run.success, "reached the goal", "did not reach the goal"));
+  }
   t += row("collision", run.collision ? yes_no(false, "", "yes") : yes_no(true, "none", ""));
   t += row("method", xml_text(to_string(options.method)));
   if (run.goal) {
@@ -103,6 +114,9 @@ std::string summary_table(const RunResult& run, const RunOptions& options) {
   t += row("map drift at the end", number(run.final_position_drift_m, 3) + " m, " +
                                        number(run.final_heading_drift_deg, 2) + "&deg;");
   t += row("trusted legs found wrong", std::to_string(run.wrong_trusted_legs));
+  t += row("loop-closure candidates", std::to_string(run.loop_candidates) + " (" +
+                                          std::to_string(run.loop_candidates_true) +
+                                          " true, judged); none used for a pose");
   t += row("wall time", number(run.wall_time_s, 1) + " s");
   return t + "</table>\n";
 }

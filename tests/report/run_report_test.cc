@@ -57,6 +57,25 @@ TEST(RunReport, HasAnArticlePerStopAndEscapesNames) {
   EXPECT_NE(html.find("</html>"), std::string::npos);
 }
 
+// An explored run says so, with the judge's shares, not "reached the goal"; the loop-closure
+// candidates are counted.
+TEST(RunReport, AnExploredRunSaysHowMuchOfTheFloorItSaw) {
+  RunResult run;
+  run.stops = {stop(0, false)};
+  run.success = true;
+  run.exploration.emplace();
+  run.exploration->explored = true;
+  run.exploration->judged.free_share = 0.955;
+  run.exploration->judged.reachable_floor_m2 = 147.0;
+  run.loop_candidates = 3;
+  run.loop_candidates_true = 2;
+  const std::string html = run_report_html(run, RunOptions{}, sim::load_world("ring"));
+  EXPECT_NE(html.find("no frontier left"), std::string::npos);
+  EXPECT_NE(html.find("95.5 % of the reachable floor (147 m&sup2;) seen free"), std::string::npos);
+  EXPECT_EQ(html.find("reached the goal"), std::string::npos);
+  EXPECT_NE(html.find("3 (2 true, judged)"), std::string::npos);
+}
+
 // The overlay marks what the stop measured where it lies in the (scaled) image.
 TEST(RunReport, SnapshotOverlayMarksThePixels) {
   const JudgedStop s = stop(0, true);
