@@ -114,9 +114,10 @@ std::string summary_table(const RunResult& run, const RunOptions& options) {
   t += row("map drift at the end", number(run.final_position_drift_m, 3) + " m, " +
                                        number(run.final_heading_drift_deg, 2) + "&deg;");
   t += row("trusted legs found wrong", std::to_string(run.wrong_trusted_legs));
-  t += row("loop-closure candidates", std::to_string(run.loop_candidates) + " (" +
-                                          std::to_string(run.loop_candidates_true) +
-                                          " true, judged); none used for a pose");
+  if (run.loop_candidates > 0)  // a place seen again
+    t += row("loop-closure candidates", std::to_string(run.loop_candidates) + " (" +
+                                            std::to_string(run.loop_candidates_true) +
+                                            " true, judged); none used for a pose");
   t += row("wall time", number(run.wall_time_s, 1) + " s");
   return t + "</table>\n";
 }
