@@ -559,7 +559,9 @@ std::string eval_markdown(const std::vector<EvalSummary>& summary,
   for (const EvalRecord& r : records) {
     if (r.success) continue;
     if (!header) {
-      o << "\n## Runs that did not reach a goal\n\n| world | configuration | seed | outcome | "
+      o << (options.explore ? "\n## Runs that did not explore their floor\n\n"
+                            : "\n## Runs that did not reach a goal\n\n")
+        << "| world | configuration | seed | outcome | "
            "stops | min clearance (m) |\n|---|---|---|---|---|---|\n";
       header = true;
     }

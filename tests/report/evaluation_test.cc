@@ -287,3 +287,44 @@ TEST(RunEvaluation, AnErrorOfOnRunIsRethrownAfterTheJobsStop) {
 
 }  // namespace
 }  // namespace omninav::report
+
+namespace omninav::report {
+namespace {
+
+// --explore: two stops are not enough to explore the corner, and the eval says so in words and in
+// its shares; exploring with a goal or with the seeds' method (no planner) is refused, named.
+TEST(RunEvaluation, ExploringRunsAreJudgedByTheFloorTheySaw) {
+  EvalOptions options;
+  options.seeds = 1;
+  options.explore = true;
+  options.max_stops = 2;
+  const std::vector<EvalRecord> records =
+      run_evaluation({sim::load_world("corner")}, load_calibration("default"), options);
+  ASSERT_EQ(records.size(), 1u);
+  const EvalRecord& r = records[0];
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.stops, 2);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.explored);
+  ASSERT_TRUE(r.free_share.has_value());
+  EXPECT_GT(*r.free_share, 0.05);
+  EXPECT_LT(*r.free_share, 0.9);
+  EXPECT_FALSE(r.shortest_path_m.has_value());  // no goal, no SPL
+  EXPECT_EQ(outcome_text(r), "stops used up");
+  const std::string md = eval_markdown(summarize(records, options), records, options);
+  EXPECT_NE(md.find("Explored to completion"), std::string::npos);
+  EXPECT_NE(md.find("Runs that did not explore their floor"), std::string::npos);
+  EvalOptions both = options;
+  both.goal_world = true;
+  EXPECT_THROW(both.check(), InputError);
+  EvalOptions seeds = options;
+  seeds.configs = {EvalConfig{}};
+  seeds.configs[0].method = Method::kSeeds;
+  EXPECT_THROW(seeds.check(), InputError);
+  EvalOptions zero = options;
+  zero.max_stops = 0;
+  EXPECT_THROW(zero.check(), InputError);
+}
+
+}  // namespace
+}  // namespace omninav::report
