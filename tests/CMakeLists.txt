@@ -69,7 +69,7 @@ omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
 omninav_add_test(navigation_test SOURCES navigation/frontiers_test.cc navigation/grid_planner_test.cc
   navigation/heading_decision_test.cc navigation/local_path_test.cc
   navigation/occupancy_grid_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
-  DEPS omninav::navigation LABELS unit_asan)
+  DEPS omninav::navigation omninav_test_util LABELS unit_asan)
 omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
   DEPS omninav::pipeline LABELS unit)
 omninav_add_test(decision_scenarios_test SOURCES planes/decision_scenarios_test.cc

@@ -20,4 +20,10 @@ double median_or_nan(std::vector<double> values) {
   return values.empty() ? std::numeric_limits<double>::quiet_NaN() : median(std::move(values));
 }
 
+double parabola_peak_offset(double left, double centre, double right) {
+  const double curvature = left - 2.0 * centre + right;
+  if (!(curvature < 0.0)) return 0.0;
+  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+}
+
 }  // namespace omninav

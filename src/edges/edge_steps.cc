@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "common/stats.h"
 #include "common/units.h"
 #include "geometry/bearing.h"
 
@@ -109,12 +110,8 @@ void find_peaks(const CurveScores& s, double min_score, std::vector<Peak>* peaks
     Peak peak{s.rhos[i], static_cast<float>(score[i]), s.pixels[i], false};
     if (i > 0 && i < n - 1 && score[i - 1] > kNoScore && score[i + 1] > kNoScore) {
       // The vertex of the parabola through the three samples, kept within half a step.
-      const double sm = score[i - 1], s0 = score[i], sp = score[i + 1];
-      const double denom = sm - 2 * s0 + sp;
-      if (denom < 0) {
-        peak.rho +=
-            std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5) * (s.rho_hi - s.rho_lo) / (n - 1);
-      }
+      peak.rho += parabola_peak_offset(score[i - 1], score[i], score[i + 1]) *
+                  (s.rho_hi - s.rho_lo) / (n - 1);
     } else if (i == 0 || i == n - 1) {
       peak.at_window_edge = true;
     }

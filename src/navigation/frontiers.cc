@@ -54,7 +54,6 @@ void reach_over_free(const OccupancyGrid& grid, const CostWindow& w, const Eigen
     if (!w.inside(c) || std::isinf(w.cost[w.index(c)])) return false;
     return grid.state(c) == CellState::kFree || (grid.centre(c) - start).norm() <= robot_radius_m;
   };
-  static const double kStep[3] = {0.0, 1.0, std::sqrt(2.0)};
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const Eigen::Vector2i s = grid.cell_of(start);
@@ -71,8 +70,7 @@ void reach_over_free(const OccupancyGrid& grid, const CostWindow& w, const Eigen
         const Eigen::Vector2i n = c + Eigen::Vector2i(dx, dy);
         if ((dx == 0 && dy == 0) || !passable(n)) continue;
         const int j = w.index(n);
-        const double step =
-            cell * kStep[std::abs(dx) + std::abs(dy)] * 0.5 * (w.cost[i] + w.cost[j]);
+        const double step = step_cost(w, i, j, dx != 0 && dy != 0, cell);
         if (g[i] + step < g[j]) {
           g[j] = g[i] + step;
           open.push({g[j], j});

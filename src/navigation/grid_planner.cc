@@ -158,6 +158,11 @@ GridPlan plan_of(const std::vector<Eigen::Vector2i>& cells, const OccupancyGrid&
 
 }  // namespace
 
+double step_cost(const CostWindow& w, int from, int to, bool diagonal, double cell_m) {
+  static const double kDiagonal = std::sqrt(2.0);
+  return cell_m * (diagonal ? kDiagonal : 1.0) * 0.5 * (w.cost[from] + w.cost[to]);
+}
+
 CostWindow cost_window(const OccupancyGrid& grid, const Eigen::Vector2d& start,
                        const Eigen::Vector2d& goal, double robot_radius_m,
                        const GridPlannerOptions& options, PlannerWorkspace* workspace) {
@@ -186,7 +191,6 @@ std::optional<GridPlan> plan_on_grid(const OccupancyGrid& grid, const Eigen::Vec
   const auto h = [&](const Eigen::Vector2i& c) {
     return options.heuristic_weight * cell * std::max(0.0, to_goal_cells(c) - goal_radius_cells);
   };
-  static const double kStep[3] = {0.0, 1.0, std::sqrt(2.0)};  // by |dx| + |dy|
   std::vector<double>& g = ws.g;
   g.assign(w.cost.size(), std::numeric_limits<double>::infinity());
   std::vector<int>& parent = ws.parent;
@@ -211,8 +215,7 @@ std::optional<GridPlan> plan_on_grid(const OccupancyGrid& grid, const Eigen::Vec
         if ((dx == 0 && dy == 0) || !w.inside(n)) continue;
         const int j = w.index(n);
         if (std::isinf(w.cost[j])) continue;
-        const double step =
-            cell * kStep[std::abs(dx) + std::abs(dy)] * 0.5 * (w.cost[i] + w.cost[j]);
+        const double step = step_cost(w, i, j, dx != 0 && dy != 0, cell);
         if (g[i] + step < g[j]) {
           g[j] = g[i] + step;
           parent[j] = i;

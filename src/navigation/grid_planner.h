@@ -73,6 +73,9 @@ struct CostWindow {
 CostWindow cost_window(const OccupancyGrid& grid, const Eigen::Vector2d& start,
                        const Eigen::Vector2d& goal, double robot_radius_m,
                        const GridPlannerOptions& options, PlannerWorkspace* workspace);
+// The cost of the step between two 8-neighbour cells of the window (indices; `diagonal` when they
+// differ in x and y): its length times the mean of their costs per metre.
+double step_cost(const CostWindow& w, int from, int to, bool diagonal, double cell_m);
 
 // The cheapest path from `start` to within `goal_radius_m` of `goal` (map frame, metres) through
 // cells farther than `robot_radius_m` from every occupied cell (blocked cells within

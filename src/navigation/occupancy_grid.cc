@@ -137,21 +137,20 @@ Eigen::Vector2d OccupancyGrid::centre(const Eigen::Vector2i& cell) const {
   return (cell.cast<double>().array() + 0.5) * options_.cell_m;
 }
 
-float OccupancyGrid::log_odds(const Eigen::Vector2i& cell) const {
+std::optional<size_t> OccupancyGrid::index_of(const Eigen::Vector2i& cell) const {
   const Eigen::Vector2i r = cell - min_cell_;
-  if (r.x() < 0 || r.y() < 0 || r.x() >= size_.x() || r.y() >= size_.y()) return 0.0f;
-  return log_odds_[static_cast<size_t>(r.y()) * size_.x() + r.x()];
+  if (r.x() < 0 || r.y() < 0 || r.x() >= size_.x() || r.y() >= size_.y()) return std::nullopt;
+  return static_cast<size_t>(r.y()) * size_.x() + r.x();
+}
+
+float OccupancyGrid::log_odds(const Eigen::Vector2i& cell) const {
+  const auto i = index_of(cell);
+  return i ? log_odds_[*i] : 0.0f;
 }
 
 bool OccupancyGrid::observed(const Eigen::Vector2i& cell) const {
-  const Eigen::Vector2i r = cell - min_cell_;
-  if (r.x() < 0 || r.y() < 0 || r.x() >= size_.x() || r.y() >= size_.y()) return false;
-  return observed_[static_cast<size_t>(r.y()) * size_.x() + r.x()] != 0;
-}
-
-float& OccupancyGrid::at(const Eigen::Vector2i& cell) {
-  const Eigen::Vector2i r = cell - min_cell_;
-  return log_odds_[static_cast<size_t>(r.y()) * size_.x() + r.x()];
+  const auto i = index_of(cell);
+  return i && observed_[*i] != 0;
 }
 
 void OccupancyGrid::cover(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi) {
@@ -199,15 +198,16 @@ void OccupancyGrid::add(const GridEvidence& evidence) {
   cover(lo, hi);
   const auto lo_clamp = static_cast<float>(options_.min_log_odds);
   const auto hi_clamp = static_cast<float>(options_.max_log_odds);
-  for (const Eigen::Vector2i& c : free)
-    at(c) = std::max(lo_clamp, at(c) - static_cast<float>(options_.miss_log_odds));
-  for (const Eigen::Vector2i& c : occupied)
-    at(c) = std::min(hi_clamp, at(c) + static_cast<float>(options_.hit_log_odds));
-  for (const auto* cells : {&free, &occupied}) {
-    for (const Eigen::Vector2i& c : *cells) {
-      const Eigen::Vector2i r = c - min_cell_;
-      observed_[static_cast<size_t>(r.y()) * size_.x() + r.x()] = 1;
-    }
+  // Every cell is inside now (cover).
+  for (const Eigen::Vector2i& c : free) {
+    const size_t i = *index_of(c);
+    log_odds_[i] = std::max(lo_clamp, log_odds_[i] - static_cast<float>(options_.miss_log_odds));
+    observed_[i] = 1;
+  }
+  for (const Eigen::Vector2i& c : occupied) {
+    const size_t i = *index_of(c);
+    log_odds_[i] = std::min(hi_clamp, log_odds_[i] + static_cast<float>(options_.hit_log_odds));
+    observed_[i] = 1;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,7 +107,8 @@ class OccupancyGrid {
 
  private:
   void cover(const Eigen::Vector2i& lo, const Eigen::Vector2i& hi);  // grows to hold [lo, hi]
-  float& at(const Eigen::Vector2i& cell);
+  // The cell's index into log_odds_ and observed_; nullopt outside the stored cells.
+  std::optional<size_t> index_of(const Eigen::Vector2i& cell) const;
 
   OccupancyGridOptions options_;
   Eigen::Vector2i min_cell_ = Eigen::Vector2i::Zero();

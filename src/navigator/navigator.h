@@ -205,6 +205,10 @@ class Navigator {
   const std::vector<StopRecord>& stops() const { return stops_; }
   const EnvironmentMap& map() const { return map_; }
   const Pose2& pose_estimate() const { return pose_; }
+  // Exploring to completion: the last stop found no frontier left.
+  bool explored() const {
+    return !stops_.empty() && stops_.back().exploration && stops_.back().exploration->explored;
+  }
   // With a patrol: the goal being headed for (0: NavigationTask::goal, k: waypoints[k - 1]).
   int goal_index() const { return goal_index_; }
 

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "common/stats.h"
 
 namespace omninav {
 
@@ -136,10 +137,8 @@ PlaceMatch match_places(const PlaceDescriptor& a, const PlaceDescriptor& b) {
   const int n = correlation.cols;
   const int s = best.x;
   // The peak between bins: a parabola through it and its neighbours.
-  const double left = correlation.at<float>(0, (s + n - 1) % n);
-  const double right = correlation.at<float>(0, (s + 1) % n);
-  const double curvature = left - 2.0 * peak + right;
-  const double offset = curvature < 0.0 ? 0.5 * (left - right) / curvature : 0.0;
+  const double offset = parabola_peak_offset(correlation.at<float>(0, (s + n - 1) % n), peak,
+                                             correlation.at<float>(0, (s + 1) % n));
   double yaw = 2.0 * M_PI * (s + offset) / n;
   yaw = std::remainder(yaw, 2.0 * M_PI);
   if (yaw <= -M_PI) yaw += 2.0 * M_PI;

@@ -151,8 +151,8 @@ void judge_exploration(const Navigator& navigator, const sim::World& world,
                        const Pose2& world_from_map, RunResult* run) {
   RunResult::Exploration& e = run->exploration.emplace();
   const std::vector<StopRecord>& stops = navigator.stops();
+  e.explored = navigator.explored();
   if (!stops.empty() && stops.back().exploration) {
-    e.explored = stops.back().exploration->explored;
     e.frontiers_left = stops.back().exploration->frontiers;
     e.given_up = stops.back().exploration->given_up;
   }
@@ -237,7 +237,7 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
       result.success = true;
       break;
     }
-    if (step.stop.exploration && step.stop.exploration->explored) break;
+    if (navigator.explored()) break;
   }
   if (options.explore) judge_exploration(navigator, world, world_from_map, &result);
   judge_loop_candidates(&result);

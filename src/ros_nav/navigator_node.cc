@@ -153,12 +153,10 @@ int run_navigator_node(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const N
       publisher.publish_stop(report, navigator.map(), robot.odometry_pose());
       publisher.publish_status(stop_status(report.stop));
       ROS_INFO_STREAM("omninav: " << stop_status(report.stop));
-      if (report.stop.exploration && report.stop.exploration->explored) break;
+      if (navigator.explored()) break;
     }
-    const bool explored = !navigator.stops().empty() && navigator.stops().back().exploration &&
-                          navigator.stops().back().exploration->explored;
     publisher.publish_status("done: " + std::to_string(navigator.stops().size()) + " stops" +
-                             (explored ? ", explored (no frontier left)" : ""));
+                             (navigator.explored() ? ", explored (no frontier left)" : ""));
   } catch (const SafetyStop& e) {
     robot.stop();
     const std::string why = e.what();

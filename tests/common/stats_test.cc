@@ -21,5 +21,15 @@ TEST(Median, OrNanForNoValues) {
   EXPECT_EQ(median_or_nan({8.0, 2.0, 6.0, 4.0}), 5.0);
 }
 
+// A parabola's vertex from three samples: exact for a parabola, half a step at most, 0 without a
+// maximum.
+TEST(Stats, ParabolaPeakOffsetIsTheVertex) {
+  const auto f = [](double x) { return 5.0 - 2.0 * (x - 0.3) * (x - 0.3); };
+  EXPECT_NEAR(parabola_peak_offset(f(-1), f(0), f(1)), 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(parabola_peak_offset(1.0, 1.0, 0.0), -0.5);  // a plateau to the left
+  EXPECT_DOUBLE_EQ(parabola_peak_offset(1.0, 0.0, 1.0), 0.0);   // a minimum
+  EXPECT_DOUBLE_EQ(parabola_peak_offset(2.0, 2.0, 2.0), 0.0);   // flat
+}
+
 }  // namespace
 }  // namespace omninav

@@ -4,17 +4,13 @@
 
 #include <cmath>
 
+#include "support/grid_drawing.h"
+
 namespace omninav {
 namespace {
 
-void wall(GridEvidence* e, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const int n = static_cast<int>(std::ceil((b - a).norm() / (0.5 * e->cell_m())));
-  for (int k = 0; k <= n; ++k) e->occupied(a + (b - a) * (double(k) / n));
-}
-void floor(GridEvidence* e, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  for (double y = lo.y(); y <= hi.y(); y += 0.5 * e->cell_m())
-    e->free_ray({lo.x(), y}, {hi.x(), y});
-}
+using grid_drawing::floor;
+using grid_drawing::wall;
 
 constexpr double kRadius = 0.25;
 
@@ -24,15 +20,21 @@ FrontierSearch search(const OccupancyGrid& grid, const Eigen::Vector2d& at,
   return find_frontiers(grid, at, kRadius, GridPlannerOptions{}, options, std::nullopt, given_up);
 }
 
-// A stretch of a 2 m corridor seen from x = 0, its two ends open into the unseen: two frontiers
-// across it, the nearer end's first; each as wide as the robot's centre can reach.
-TEST(Frontiers, ACorridorsTwoOpenEndsNearerFirst) {
+// A stretch of a 2 m corridor from x = -1 to 3 seen whole, its two ends open into the unseen.
+OccupancyGrid corridor_stretch() {
   OccupancyGrid grid;
   GridEvidence e(grid.cell_m());
   floor(&e, {-1, -0.95}, {3, 0.95});
   wall(&e, {-1, -0.97}, {3, -0.97});
   wall(&e, {-1, 0.97}, {3, 0.97});
   grid.add(e);
+  return grid;
+}
+
+// A stretch of a 2 m corridor seen from x = 0, its two ends open into the unseen: two frontiers
+// across it, the nearer end's first; each as wide as the robot's centre can reach.
+TEST(Frontiers, ACorridorsTwoOpenEndsNearerFirst) {
+  const OccupancyGrid grid = corridor_stretch();
   const FrontierSearch s = search(grid, {0, 0});
   ASSERT_EQ(s.frontiers.size(), 2u);
   EXPECT_NEAR(s.frontiers[0].target.x(), -1.0, 0.1);
@@ -127,12 +129,7 @@ TEST(Frontiers, TheGainWeighsALongFrontierAgainstANearOne) {
 
 // A frontier near one given up is not headed for, and is counted.
 TEST(Frontiers, AGivenUpFrontierIsSkipped) {
-  OccupancyGrid grid;
-  GridEvidence e(grid.cell_m());
-  floor(&e, {-1, -0.95}, {3, 0.95});
-  wall(&e, {-1, -0.97}, {3, -0.97});
-  wall(&e, {-1, 0.97}, {3, 0.97});
-  grid.add(e);
+  const OccupancyGrid grid = corridor_stretch();
   const FrontierSearch s = search(grid, {0, 0}, {}, {Eigen::Vector2d(-1.0, 0.1)});
   ASSERT_EQ(s.frontiers.size(), 1u);
   EXPECT_NEAR(s.frontiers[0].target.x(), 3.0, 0.1);

@@ -4,19 +4,13 @@
 
 #include <cmath>
 
+#include "support/grid_drawing.h"
+
 namespace omninav {
 namespace {
 
-// Occupied cells along a straight wall from a to b.
-void wall(GridEvidence* e, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const int n = static_cast<int>(std::ceil((b - a).norm() / (0.5 * e->cell_m())));
-  for (int k = 0; k <= n; ++k) e->occupied(a + (b - a) * (double(k) / n));
-}
-// Free floor over the rectangle [lo, hi].
-void floor(GridEvidence* e, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  for (double y = lo.y(); y <= hi.y(); y += 0.5 * e->cell_m())
-    e->free_ray({lo.x(), y}, {hi.x(), y});
-}
+using grid_drawing::floor;
+using grid_drawing::wall;
 double clearance(const OccupancyGrid& grid, const Eigen::Vector2d& p) {
   double c = 1e9;
   for (const Eigen::Vector2i& o : grid.cells(CellState::kOccupied))
