@@ -147,8 +147,21 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(fuzz_flags PROPERTIES LABELS fuzz)
 endif()
 
-omninav_add_label_target(unit_asan EXTRA fuzz_inputs)
-omninav_add_label_target(unit EXTRA fuzz_inputs)
+# Recorded bags (fuzz_bags: the same driver with the bag reader; C++17, it writes its seed bags
+# with the rosbag API).
+set(fuzz_extra fuzz_inputs)
+if(OMNINAV_HAVE_ROS)
+  add_executable(fuzz_bags fuzz/fuzz_inputs.cc fuzz/bag_seeds.cc)
+  target_compile_definitions(fuzz_bags PRIVATE OMNINAV_FUZZ_BAGS=1)
+  target_link_libraries(fuzz_bags PRIVATE omninav::bag omninav::sim omninav::camera CLI11::CLI11
+                                          opencv_imgcodecs omninav_rosbag_deps omninav_warnings)
+  omninav_ros_target(fuzz_bags)
+  add_test(NAME fuzz_bag COMMAND fuzz_bags --target bag --cases 300)
+  set_tests_properties(fuzz_bag PROPERTIES LABELS "unit_asan;fuzz")
+  list(APPEND fuzz_extra fuzz_bags)
+endif()
+omninav_add_label_target(unit_asan EXTRA ${fuzz_extra})
+omninav_add_label_target(unit EXTRA ${fuzz_extra})
 
 # ROS 1 (label ros): the navigator and the simulator nodes on a private rosmaster, through
 # scripts/ros-sim.sh, as a user runs them.

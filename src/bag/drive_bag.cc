@@ -1,14 +1,18 @@
 #include "bag/drive_bag.h"
 
 #include <console_bridge/console.h>
+#include <fcntl.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -71,6 +75,35 @@ double yaw_of(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
 }
 
+// Runs `read` in a forked child first (its stderr to /dev/null): when it does not end as `read`
+// returning or throwing would, exit status 0 (a crash inside a library that trusts the file's
+// sizes: a signal, or a crash handler's or a sanitizer's exit), an InputError naming `file`;
+// otherwise (an error the caller's own reading reports, success) the caller goes on.
+template <typename Read>
+void read_in_child_first(const std::string& file, Read&& read) {
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return;  // no process to spare: read in place, as without the guard
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2);
+    try {
+      read();
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  throw_input_error(file, 0, "",
+                    "damaged ROS 1 bag: reading its messages crashed the bag reader (" +
+                        (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                             : "exit " + std::to_string(WEXITSTATUS(status))) +
+                        ")");
+}
+
 }  // namespace
 
 struct DriveBag::Impl {
@@ -81,6 +114,9 @@ struct DriveBag::Impl {
   std::vector<double> stamps_s;
   std::vector<std::string> names;
   std::vector<OdometrySample> odometry;
+
+  // Opens the bag and reads its image stamps and odometry (DriveBag's constructor).
+  void read(const BagTopics& topics);
 
   [[noreturn]] void damaged(const std::exception& e) const {
     throw_input_error(file, 0, "", std::string("not a readable ROS 1 bag: ") + e.what());
@@ -142,6 +178,21 @@ DriveBag::DriveBag(const std::filesystem::path& file, const BagTopics& topics, c
   // rosbag's reader prints its own complaints (console_bridge: "Received an invalid TCPROS
   // header") before throwing; the exception becomes omninav's one line, so they are silenced.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  // rosbag trusts a record's sizes: a damaged one reads past its chunk and crashes the process
+  // (a fuzzed odometry record did, in Bag::instantiateBuffer). The messages are read first in a
+  // child process, which dies alone; its death is the bag's error.
+  read_in_child_first(d.file, [&] {
+    Impl probe;
+    probe.file = d.file;
+    probe.width_px = d.width_px;
+    probe.height_px = d.height_px;
+    probe.read(topics);
+  });
+  d.read(topics);
+}
+
+void DriveBag::Impl::read(const BagTopics& topics) {
+  Impl& d = *this;
   try {
     d.bag.open(d.file, rosbag::bagmode::Read);
     std::map<std::string, std::string> topic_types;

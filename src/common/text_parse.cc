@@ -100,6 +100,16 @@ void check_plain_text(std::string_view text, const std::string& display_name) {
 }
 
 std::string read_text_file(const std::filesystem::path& file) {
+  // A FIFO or a socket would block the open until something writes to it (a hang, not an error);
+  // a link loop is no file at all.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw_input_error(file.string(), 0, "", "cannot open file: " + ec.message());
+  if (status.type() == std::filesystem::file_type::fifo ||
+      status.type() == std::filesystem::file_type::socket) {
+    throw_input_error(file.string(), 0, "", "not a regular file (a FIFO or a socket)");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw_input_error(file.string(), 0, "", "cannot open file");
   // Read in chunks up to the limit: /dev/zero or a mistaken multi-gigabyte file would otherwise

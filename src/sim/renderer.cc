@@ -512,6 +512,53 @@ Scene build_scene(const World& world, const RenderOptions& options) {
   return scene;
 }
 
+}  // namespace
+
+double estimated_bake_tests(const World& world) {
+  // The occluders every shadow ray is tested against (occluded(): no spatial index).
+  const double occluders = static_cast<double>(world.walls.size()) + 5.0 * world.boxes.size() +
+                           2.0 * world.cylinders.size() + 10.0 * world.tables.size();
+  // The lamps near each floor-plan cell of kLampCutoffM (its 3 x 3 neighbourhood, as LampGrid).
+  const auto [lo, hi] = floor_plan_bounds(world);
+  const int nx = static_cast<int>((hi.x() - lo.x()) / kLampCutoffM) + 1;
+  const int ny = static_cast<int>((hi.y() - lo.y()) / kLampCutoffM) + 1;
+  const auto cell = [&](const Eigen::Vector2d& p) {
+    const int i = std::clamp(static_cast<int>((p.x() - lo.x()) / kLampCutoffM), 0, nx - 1);
+    const int j = std::clamp(static_cast<int>((p.y() - lo.y()) / kLampCutoffM), 0, ny - 1);
+    return static_cast<size_t>(j) * nx + i;
+  };
+  std::vector<double> lamps(static_cast<size_t>(nx) * ny, 0.0), near(lamps.size(), 0.0);
+  for (const Light& l : world.lights) lamps[cell(l.position.head<2>())] += 1.0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      for (int b = std::max(0, j - 1); b <= std::min(ny - 1, j + 1); ++b) {
+        for (int a = std::max(0, i - 1); a <= std::min(nx - 1, i + 1); ++a)
+          near[static_cast<size_t>(j) * nx + i] += lamps[static_cast<size_t>(b) * nx + a];
+      }
+    }
+  }
+  // The texels of each cell times its lamps: floor and ceiling spread over the plan (at most
+  // ~1M texels each, as build_scene), the walls' and the objects' sides where they stand.
+  const double area = (hi.x() - lo.x() + 2.0) * (hi.y() - lo.y() + 2.0);
+  const double flat_texel = std::max(0.10, std::sqrt(area / 1.0e6));
+  const double cell_area = kLampCutoffM * kLampCutoffM;
+  double work = 0.0;
+  for (double n : near) work += 2.0 * std::min(area, cell_area) / (flat_texel * flat_texel) * n;
+  constexpr double kWallTexel = 0.05;
+  const auto side = [&](const Eigen::Vector2d& at, double length_m, double height_m) {
+    work +=
+        2.0 * std::ceil(length_m / kWallTexel) * std::ceil(height_m / kWallTexel) * near[cell(at)];
+  };
+  for (const Wall& w : world.walls) side(0.5 * (w.from + w.to), (w.to - w.from).norm(), w.height_m);
+  for (const Box& b : world.boxes) side(b.center, 2.0 * (b.size_m.x() + b.size_m.y()), b.height_m);
+  for (const Table& t : world.tables) side(t.center, 4.0 * (t.size_m.x() + t.size_m.y()), 1.0);
+  for (const Cylinder& c : world.cylinders) side(c.center, 2.0 * M_PI * c.radius_m, c.height_m);
+  // Four corner rays per lamp (the soft-shadow grid only where they disagree).
+  return work * 4.0 * occluders;
+}
+
+namespace {
+
 // The effects of RenderOptions that act on shading (0: off).
 struct SurfaceEffects {
   float texture_contrast = 0.0f;

@@ -52,6 +52,11 @@ struct RenderOptions {
   void check() const;
 };
 
+// An upper bound of the occluder tests baking a world's light maps costs (texels times the lamps
+// within reach times the occluders, four shadow rays a lamp): what bounds a world's render time
+// (kMaxBakeTests in world.h; at about 1e9 tests a second on two cores).
+double estimated_bake_tests(const World& world);
+
 // Ray-casts the omnidirectional image the calibrated camera sees from a robot pose.
 //
 // Every pixel of the mirror's annulus is sampled at `samples_per_pixel` sub-pixel positions; each

@@ -115,6 +115,10 @@ inline constexpr size_t kMaxLights = 2000;  // the default lighting too (its spa
 inline constexpr size_t kMaxGoals = 100;
 inline constexpr int kMaxStops = 10000;
 inline constexpr size_t kMaxPoses = 100000;  // render --poses
+// The light maps' bake (sim/renderer.h, estimated_bake_tests): at about 5e9 tests a second on two
+// cores, a few minutes at most; the largest generated building (worlds generate --building 2000)
+// needs about 3e12.
+inline constexpr double kMaxBakeTests = 5e12;
 
 struct World {
   std::string name;

@@ -1,6 +1,7 @@
 #include "sim/world_io.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -13,6 +14,7 @@
 #include "common/text_parse.h"
 #include "common/units.h"
 #include "common/yaml_util.h"
+#include "sim/renderer.h"
 
 namespace omninav {
 extern const std::vector<std::pair<std::string_view, std::string_view>> kBuiltinWorlds;
@@ -356,6 +358,15 @@ World parse_root(const YamlField& root) {
   }
   world.default_lighting = world.lights.empty();
   if (world.default_lighting) world.lights = default_lights(world);
+  // Each count within its limit, the light maps' bake may still be out of reach (every lamp near
+  // a texel times every occluder): the world as a whole is bounded too.
+  const double bake_tests = estimated_bake_tests(world);
+  root[world.default_lighting ? "walls" : "lights"].require(
+      bake_tests <= kMaxBakeTests,
+      "beyond what the renderer bakes in bounded time: about " +
+          quantity(bake_tests, "shadow tests") +
+          " for the light maps (texels x lamps within 12 m x occluders), " +
+          at_most(kMaxBakeTests, "") + ": fewer lamps, walls or objects");
   return world;
 }
 
@@ -416,10 +427,13 @@ World parse_world(const std::string& yaml_text, const std::string& display_name)
 
 World load_world(const std::string& name_or_path) {
   const std::string builtin = builtin_world_text(name_or_path);
-  if (!builtin.empty() && !std::filesystem::exists(name_or_path)) {
+  // A link loop is an error of its own (read_text_file names it), not a missing file.
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(name_or_path, ec) || ec.value() == ELOOP;
+  if (!builtin.empty() && !exists) {
     return parse_world(builtin, "builtin:" + name_or_path);
   }
-  if (!std::filesystem::exists(name_or_path)) {
+  if (!exists) {
     std::string names;
     for (const auto& n : builtin_world_names()) names += (names.empty() ? "" : ", ") + n;
     throw_input_error(name_or_path, 0, "",

@@ -402,6 +402,21 @@ TEST_F(BadBagTest, DamagedConnectionHeaderIsOneLineAndRosbagStaysQuiet) {
   expect_one_line_error(r, {"headers.bag", "not a readable ROS 1 bag"});
 }
 
+// A record whose sizes point past its chunk (found by the fuzz target `fuzz_bag`): rosbag read past
+// its buffer in Bag::instantiateBuffer and the process died of SIGSEGV. Now the messages are read
+// in a child process first, and its death is the bag's one-line error.
+TEST_F(BadBagTest, RecordPastItsChunkIsAnErrorNotACrash) {
+  const std::string hostile = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/hostile/";
+  const fs::path out = *dir_ / "past_out";
+  ::testing::internal::CaptureStderr();
+  const Result r = run({"process", "--bag", hostile + "odometry_record_past_its_chunk.bag",
+                        "--calib", hostile + "tiny.yaml", "--out", out.string()});
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  expect_one_line_error(
+      r, {"odometry_record_past_its_chunk.bag", "damaged ROS 1 bag", "crashed the bag reader"});
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(BadBagTest, DamagedCompressedImageIsFoundFirst) {
   const fs::path bag = drive_with(*dir_ / "truncated.bag", 6, (*images_)[5], (*images_), 1000);
   expect_one_line_error(

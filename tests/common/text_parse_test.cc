@@ -1,9 +1,14 @@
 #include "common/text_parse.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
+#include <utility>
+
+#include "common/error.h"
 
 namespace omninav {
 namespace {
@@ -52,6 +57,30 @@ TEST(SafeFileName, NeverLeavesTheFolder) {
     EXPECT_EQ(p.parent_path(), "out") << name;
     EXPECT_NE(p.filename().string().front(), '.') << name;
   }
+}
+
+// A FIFO would block the open until something writes (the audit's `camera info --calib f.yaml` and
+// `worlds check f.yaml` hung); a link to itself is no file. Both are a one-line error naming it.
+TEST(ReadTextFile, FifoAndLinkLoopAreErrorsNamingTheFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("omninav_text_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "f.yaml", loop = dir / "l.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_symlink(loop, loop);
+  for (const auto& [file, needle] :
+       {std::pair{fifo, "not a regular file"}, {loop, "Too many levels of symbolic links"}}) {
+    try {
+      read_text_file(file);
+      ADD_FAILURE() << file << " was read";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(file.string(), 0), 0u) << msg;
+      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -8,6 +8,10 @@
 // reproduces it and keeps its input. Built in every preset; the asan preset's ctest runs it
 // under AddressSanitizer and UndefinedBehaviorSanitizer.
 //
+// Built a third time as fuzz_bags (OMNINAV_FUZZ_BAGS, with ROS: C++17, it writes its seed bags
+// with the rosbag API), whose target `bag` opens mutated bags of a drive as `process --bag` does
+// and decodes every image.
+//
 // Built a second time as fuzz_flags (OMNINAV_FUZZ_FLAGS, release only: it links the CLI), whose
 // target `flags` runs mutated command lines through the CLI in process: each must end in exit
 // 0, 1 or 2, and a 2 must be one error line ("omninav: error: ..."), never an internal error.
@@ -19,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -36,6 +41,12 @@
 #include <algorithm>
 
 #include "app/cli.h"
+#endif
+#ifdef OMNINAV_FUZZ_BAGS
+#include <numeric>
+
+#include "bag/drive_bag.h"
+#include "bag_seeds.h"
 #endif
 
 namespace {
@@ -291,6 +302,16 @@ Target make_target(const std::string& name, int render_every) {
               omninav::decode_grey_image(bytes, file.string());
             }};
   }
+#ifdef OMNINAV_FUZZ_BAGS
+  if (name == "bag") {
+    return {".bag", [](const fs::path& file, const std::string&) {
+              const omninav::DriveBag bag(file, omninav::BagTopics{}, tiny_camera().camera);
+              std::vector<int> all(bag.image_stamps_s().size());
+              std::iota(all.begin(), all.end(), 0);
+              bag.read_images(all);
+            }};
+  }
+#endif
 #ifdef OMNINAV_FUZZ_FLAGS
   if (name == "flags") {
     // Up to four command lines a case (words split at blanks); none may write files (no --out in
@@ -336,7 +357,9 @@ int main(int argc, char** argv) {
   int first = 0, cases = 1000, render_every = 25, case_timeout_s = 20;
   std::string keep;
   bool numbers_only = false;
-  app.add_option("--target", target_name, "world, calibration, ocam, poses or image")->required();
+  app.add_option("--target", target_name,
+                 "world, calibration, ocam, poses, image (fuzz_flags: flags; fuzz_bags: bag)")
+      ->required();
   app.add_option("--seed-file", seed_files, "Seed inputs (the image target encodes its own)");
   app.add_option("--seed", seed, "Mutation seed");
   app.add_option("--first", first, "First case number");
@@ -357,6 +380,9 @@ int main(int argc, char** argv) {
   const Target target = make_target(target_name, render_every);
   std::vector<std::string> seeds =
       target_name == "image" ? image_seeds() : std::vector<std::string>{};
+#ifdef OMNINAV_FUZZ_BAGS
+  if (target_name == "bag") seeds = omninav::fuzz::bag_seeds(tiny_camera().camera.width_px());
+#endif
   for (const std::string& f : seed_files) seeds.push_back(read_file(f));
   if (seeds.empty()) {
     std::cerr << "fuzz_inputs: no seed inputs\n";

@@ -191,6 +191,48 @@ TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
   expect(replace_once(kWorld, "walls:\n", many_walls), "walls: at most 2000 elements (got 2003)");
 }
 
+// Every count within its limit, the whole can still be beyond what the renderer bakes in bounded
+// time (reliability case D20: 2000 lamps 0.6 m apart among 2000 walls and 500 tables, whose light
+// maps were still baking after 150 s): refused naming the lamps, while the same walls lit by a
+// lamp every 3 m load.
+TEST(WorldIo, RefusesAWorldWhoseLightMapsAreOutOfReach) {
+  std::string walls = "walls:\n";
+  for (int i = 0; i < static_cast<int>(kMaxWalls) - 6; ++i) {  // kWorld's two and a room's four
+    const double x = -15.0 + 0.015 * i;
+    walls +=
+        "  - {from: [" + std::to_string(x) + ", -15], to: [" + std::to_string(x) + ", -14.99]}\n";
+  }
+  std::string tables = "tables:\n";
+  for (int i = 0; i < static_cast<int>(kMaxTables); ++i) {
+    tables += "  - {center: [" + std::to_string(-12.0 + 1.0 * (i % 25)) + ", " +
+              std::to_string(-14.0 + 0.5 * (i / 25)) + "], size: [0.5, 0.4], height: 0.7}\n";
+  }
+  const auto lights_every = [](double step_m) {
+    std::string lights = "lights:\n";
+    for (double y = -14.5; y < 14.5; y += step_m) {
+      for (double x = -14.5; x < 14.5; x += step_m)
+        lights += "  - {position: [" + std::to_string(x) + ", " + std::to_string(y) + ", 2.4]}\n";
+    }
+    return lights;
+  };
+  const std::string room =
+      "walls:\n  - {from: [-16, -16], to: [16, -16]}\n  - {from: [16, -16], to: [16, 16]}\n"
+      "  - {from: [16, 16], to: [-16, 16]}\n  - {from: [-16, 16], to: [-16, -16]}\n";
+  const auto world = [&](double step_m) {
+    std::string w =
+        replace_once(kWorld, "walls:\n",
+                     walls.substr(0, walls.size()) + room.substr(std::string("walls:\n").size()));
+    w = replace_once(w, "lights:\n  - {position: [0.0, 5.0, 2.4], intensity: 2.0}\n",
+                     lights_every(step_m) + tables);
+    return w;
+  };
+  const std::string msg = error_of(world(0.7));
+  EXPECT_NE(msg.find("lights: beyond what the renderer bakes in bounded time"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("at most 5e+12"), std::string::npos) << msg;
+  EXPECT_NO_THROW(parse_world(world(3.0), "w.yaml"));
+}
+
 // A square hall 1000 m on a side is within bounds and loads (the renderer draws a 200 m one:
 // renderer_test).
 TEST(WorldIo, AcceptsAKilometreHall) {
