@@ -62,6 +62,11 @@ void add_settings_flags(CLI::App* cmd, SettingsFlags* flags);
 // with the floor prior in bundle adjustment) or 8point (the papers' path: the 8-point and
 // adjustment on the rays alone). InputError naming the flag for anything else.
 void apply_motion_flag(const std::string& value, MotionOptions* options);
+// The decision's search range a flag may give (--range-m of run and eval), metres: from a tenth
+// of a metre to the world's span (sim/world.h's kMaxWorldSpanM).
+inline constexpr double kMinRangeM = 0.1;
+inline constexpr double kMaxRangeM = 1000.0;
+
 inline constexpr const char* kMotionFlagHelp =
     "Motion estimation: auto (planar 2-point hypotheses, 8-point refit with enough inliers, floor "
     "prior), planar (planar 2-point, floor prior) or 8point (the papers' path)";

@@ -103,8 +103,9 @@ std::vector<report::EvalConfig> parse_configs(const std::string& methods,
     }
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
-      throw InputError("--range-m: expected positive metres or 'unlimited', got '" + item + "'");
+    if (item.empty() || *end != '\0' || !(v >= kMinRangeM && v <= kMaxRangeM)) {
+      throw InputError("--range-m: expected metres in [0.1, 1000] or 'unlimited', got '" + item +
+                       "'");
     }
     if (std::find(values.begin(), values.end(), std::optional<double>(v)) != values.end())
       throw InputError("--range-m: " + item + " given twice");

@@ -46,7 +46,8 @@ void process_one_leg(const ProcessArgs& args, const Leg& leg, const std::string&
                      const PipelineOptions& options, const Streams& io) {
   OutputBatch outputs;  // the directory before the work: a bad --out is told at once
   make_out_directory(outputs, args.out, "--out");
-  io.err << "process: " << leg.images.size() << " images from " << source << "\n";
+  // On stdout, with the results: stderr holds nothing but a failure's one line.
+  io.out << "process: " << leg.images.size() << " images from " << source << "\n";
   const LegResult result = process_leg(leg, calib, robot, options);
 
   const std::filesystem::path out(args.out);

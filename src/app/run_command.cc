@@ -44,6 +44,9 @@ sim::World with_start_flag(sim::World world, const std::string& text) {
   const auto v = split_commas(text).size() == 3 ? parse_numbers(text, 3) : std::nullopt;
   if (!v || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
     throw InputError("--start: expected X,Y,HEADING_DEG (metres, degrees), got '" + text + "'");
+  if (std::abs((*v)[2]) > sim::kMaxAngleDeg)  // as a world's heading_deg
+    throw InputError("--start: the heading's magnitude must be at most 360 degrees, got '" + text +
+                     "'");
   const Eigen::Vector2d p((*v)[0], (*v)[1]);
   const auto [lo, hi] = sim::floor_plan_bounds(world);
   if (!((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()))
@@ -60,7 +63,7 @@ sim::World with_start_flag(sim::World world, const std::string& text) {
 // --goal X,Y[,R] (world frame, metres; R default 0.75 m) or 'world' (the world's goal nearest to
 // its start).
 std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& world) {
-  if (text.empty()) return std::nullopt;
+  if (text.empty()) throw InputError("--goal: expected X,Y[,R] or 'world', got ''");
   if (text == "world") {
     const std::optional<sim::Goal> g = report::nearest_goal(world);
     if (!g) throw InputError("--goal world: world '" + world.name + "' has no goals");
@@ -117,8 +120,8 @@ report::RunOptions run_options_of(const RunArgs& args) {
   } else {
     throw InputError("--strategy: expected sectors or lines, got '" + args.strategy + "'");
   }
-  if (!(args.range_m > 0.0 && std::isfinite(args.range_m)))
-    throw InputError("--range-m: must be a finite number of metres > 0");
+  if (!(args.range_m >= kMinRangeM && args.range_m <= kMaxRangeM))
+    throw InputError("--range-m: must be in [0.1, 1000] m");
   options.navigator.pipeline.decision.range_m = args.range_m;
   options.method = method_flag(args.method);
   apply_method(options.method, &options.navigator);

@@ -147,6 +147,12 @@ OpencvOmnidirFile parse_opencv_omnidir(const cv::FileStorage& fs, const std::str
   const cv::Mat K = read_matrix(fs, path, "camera_matrix", 3, 3);
   const cv::Mat D = read_matrix(fs, path, "distortion_coefficients", 1, 4);
   const cv::Mat xi = read_matrix(fs, path, "xi", 1, 1);
+  // A pinhole matrix: [fx s cx; 0 fy cy; 0 0 1] (its other entries were never read, so a last row
+  // of zeros passed).
+  if (K.at<double>(1, 0) != 0.0 || K.at<double>(2, 0) != 0.0 || K.at<double>(2, 1) != 0.0 ||
+      K.at<double>(2, 2) != 1.0) {
+    throw_input_error(path, 0, "camera_matrix", "must be [fx s cx; 0 fy cy; 0 0 1]");
+  }
   MeiModel& m = out.model;
   m.fx = K.at<double>(0, 0);
   m.skew = K.at<double>(0, 1);

@@ -291,6 +291,12 @@ std::string value_text(const OptionRef& ref) {
 void check_bounds(const OptionTable& table, const std::string& source) {
   for (const OptionEntry& e : table.entries()) {
     for (double v : numbers_of(e.ref)) {
+      // No option means anything by an infinity (--set leg_length_m=inf passed "> 0").
+      if (!std::isfinite(v))
+        throw_input_error(source, 0, e.name,
+                          "must be a finite number" +
+                              (e.bounds.text().empty() ? "" : " " + e.bounds.text()) + " (got " +
+                              number_text(v) + ")");
       if (!e.bounds.holds(v))
         throw_input_error(source, 0, e.name,
                           "must be " + e.bounds.text() + " (got " + number_text(v) + ")");

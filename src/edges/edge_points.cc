@@ -46,7 +46,7 @@ void declare_options(OptionTable& t, EdgeOptions& o) {
   t.add("min_edge_curve_angle_deg", &o.min_edge_curve_angle_deg,
         "edges closer than this to the epipolar curve are ambiguous", Bounds::from_below(0, 90));
   t.add("min_parallax_deg", &o.min_parallax_deg, "between the first and the last supporting ray",
-        Bounds::at_least(0));
+        Bounds::from_below(0, 180));
   t.add("min_frames", &o.min_frames, "frames a point must be followed through",
         Bounds::at_least(2));
   t.add("localization_sigma_px", &o.localization_sigma_px,

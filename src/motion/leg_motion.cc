@@ -84,7 +84,7 @@ void declare_options(OptionTable& t, MotionOptions& o) {
   t.add("min_tracks", &o.min_tracks, "tracks spanning frame 0 and the anchor frame, at least",
         Bounds::at_least(8));
   t.add("min_parallax_deg", &o.min_parallax_deg,
-        "median rotation-compensated ray angle; below: no translation", Bounds::at_least(0));
+        "median rotation-compensated ray angle; below: no translation", Bounds::from_below(0, 180));
   t.add("unusable_stddev", &o.unusable_stddev,
         "a frame whose annulus has a smaller grey-level spread is unusable (finite)",
         Bounds::at_least(0));
@@ -96,7 +96,7 @@ void declare_options(OptionTable& t, MotionOptions& o) {
         Bounds::above_to(0, 180));
   t.add("track_precision_px", &o.track_precision_px,
         "quality gate: tracking precision, 1 sigma per image axis (px, finite)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("max_rms_noise_ratio", &o.max_rms_noise_ratio,
         "quality gate: final RMS at most this multiple of the tracking noise", Bounds::greater(0));
   t.add("max_rms_growth", &o.max_rms_growth,

@@ -39,7 +39,7 @@ void declare_options(OptionTable& t, DecisionOptions& o) {
       "lines to "
       "the points ([IAS-12])");
   t.add("range_m", &o.range_m, "points farther than this are ignored ([Textureless-Nav] §V.B)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 1000));
   t.add("sector_width_deg", &o.sector_width_deg, "sectors strategy: sector width (divides 360)",
         Bounds::above_to(0, 90));
   t.add("empty_sector_max_points", &o.empty_sector_max_points,

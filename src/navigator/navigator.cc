@@ -15,9 +15,9 @@ namespace omninav {
 
 void declare_options(OptionTable& t, NavigatorOptions& o) {
   // not options: keep_stop_snapshots (what a run keeps for its report, set by the command)
-  t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres", Bounds::greater(0.0));
+  t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres", Bounds::above_to(0.0, 100.0));
   t.add("images_per_leg", &o.images_per_leg,
-        "images per leg, equally spaced, the first at the stop", Bounds::at_least(3));
+        "images per leg, equally spaced, the first at the stop", Bounds::in(3, 200));
   t.add("turn_step_deg", &o.turn_step_deg, "the fixed turn when there is no empty area",
         Bounds::between(0.0, 360.0));
   t.add("decide_with_map", &o.decide_with_map,

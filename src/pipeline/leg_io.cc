@@ -27,10 +27,10 @@ void check_image_size(const cv::Mat& image, const Camera& camera, const std::str
 }
 
 void check_leg_distance(double metres, const std::string& field) {
-  if (metres >= kMinLegDistanceM && std::isfinite(metres)) return;
+  if (metres >= kMinLegDistanceM && metres <= kMaxLegDistanceM) return;
   std::ostringstream got;
   got << metres;
-  throw InputError(field + ": must be at least 0.001 metres, got " + got.str());
+  throw InputError(field + ": must be 0.001 to 1000 metres, got " + got.str());
 }
 
 Leg load_leg_images(const std::filesystem::path& dir, const Camera& camera) {

@@ -10,9 +10,10 @@
 namespace omninav {
 
 // A recorded leg's distance (`process --distance`, Python's distance_m) is at least this, and
-// finite: a shorter leg has no parallax to measure (the papers' legs are 1.25 m).
+// at most kMaxLegDistanceM: a shorter leg has no parallax to measure (the papers' legs are 1.25 m).
 inline constexpr double kMinLegDistanceM = 1e-3;
-// InputError "<field>: must be at least 0.001 metres, got <metres>" unless it is.
+inline constexpr double kMaxLegDistanceM = 1000.0;  // as a bag's legs (drive_legs.h)
+// InputError "<field>: must be 0.001 to 1000 metres, got <metres>" unless it is.
 void check_leg_distance(double metres, const std::string& field);
 
 // Reads every PNG, JPEG and PGM file of `dir` (extension case-insensitive; hidden files skipped),

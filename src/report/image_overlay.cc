@@ -142,7 +142,9 @@ cv::Mat draw_image_overlay(const cv::Mat& image, const ImageStage& stage,
   if (!reflections.empty() && reflections.size() == gray.size())
     cv::resize(reflections, small_reflections, image_size, 0, 0, interpolation);
 
-  cv::Mat canvas(image_size.height, image_size.width + column, CV_8UC3, cv::Scalar(255, 255, 255));
+  // At least the top view's height: an image under 64 px has a taller top view than itself.
+  cv::Mat canvas(std::max(image_size.height, column), image_size.width + column, CV_8UC3,
+                 cv::Scalar(255, 255, 255));
   cv::Mat left = canvas(cv::Rect(0, 0, image_size.width, image_size.height));
   for (int row = 0; row < image_size.height; ++row) {
     const unsigned char* g = small_gray.ptr<unsigned char>(row);

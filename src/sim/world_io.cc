@@ -332,9 +332,19 @@ World parse_root(const YamlField& root) {
   world.name = root["name"].as_string();
   // A name is shown in tables and lines (and becomes a file name only through safe_file_name):
   // one line of printable text.
-  const bool printable = std::all_of(world.name.begin(), world.name.end(), [](char c) {
+  // (UTF-8: no C0 control, no DEL, no C1 control U+0080-U+009F such as NEL, no U+2028 or U+2029,
+  // the line and paragraph separators.)
+  const std::string& n = world.name;
+  bool printable = std::all_of(n.begin(), n.end(), [](char c) {
     return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
   });
+  for (size_t i = 0; printable && i + 1 < n.size(); ++i) {
+    const auto b = [&](size_t k) { return static_cast<unsigned char>(n[k]); };
+    if (b(i) == 0xC2 && b(i + 1) >= 0x80 && b(i + 1) <= 0x9F) printable = false;
+    if (i + 2 < n.size() && b(i) == 0xE2 && b(i + 1) == 0x80 &&
+        (b(i + 2) == 0xA8 || b(i + 2) == 0xA9))
+      printable = false;
+  }
   root["name"].require(!world.name.empty() && world.name.size() <= 200 && printable,
                        "must be one line of printable text, 1 to 200 characters");
   world.source = root.file();

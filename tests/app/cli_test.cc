@@ -337,12 +337,27 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
   expect_one_line_error(run({"run", "--range-m", "inf", "--out", out}),
                         "--range-m: expected a finite decimal number, got 'inf'");
   expect_one_line_error(run({"run", "--range-m", "0", "--out", out}),
-                        "--range-m: must be a finite number of metres > 0");
+                        "--range-m: must be in [0.1, 1000] m");
+  // The fresh audit of session 22: absurd values that were taken.
+  expect_one_line_error(run({"run", "--range-m", "1e308", "--out", out}),
+                        "--range-m: must be in [0.1, 1000] m");
+  expect_one_line_error(run({"run", "--range-m", "1e-300", "--out", out}),
+                        "--range-m: must be in [0.1, 1000] m");
+  expect_one_line_error(run({"run", "--start", "0,0,1e308", "--out", out}),
+                        "--start: the heading's magnitude must be at most 360 degrees");
+  expect_one_line_error(run({"run", "--goal", "", "--out", out}),
+                        "--goal: expected X,Y[,R] or 'world', got ''");
+  expect_one_line_error(run({"run", "--set", "leg_length_m=inf", "--out", out}),
+                        "leg_length_m: must be a finite number in (0, 100] (got inf)");
+  expect_one_line_error(run({"run", "--set", "leg_length_m=1e300", "--out", out}),
+                        "leg_length_m: must be in (0, 100]");
+  expect_one_line_error(run({"run", "--set", "images_per_leg=1000000", "--out", out}),
+                        "images_per_leg: must be in [3, 200]");
   EXPECT_FALSE(fs::exists(out));
   const std::string eval = (dir_ / "eval").string();
   expect_one_line_error(
       run({"eval", "--worlds", "corridor_20m", "--range-m", "inf", "--out", eval}),
-      "--range-m: expected positive metres or 'unlimited', got 'inf'");
+      "--range-m: expected metres in [0.1, 1000] or 'unlimited', got 'inf'");
   expect_one_line_error(
       run({"eval", "--worlds", "corridor_20m", "--range-m", "2,2", "--out", eval}),
       "--range-m: 2 given twice");
@@ -684,6 +699,22 @@ TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
       {"process", "--images", (*dir_ / "leg").string(), "--distance", "-1", "--out", out.string()});
   EXPECT_EQ(neg.status, 2);
   EXPECT_NE(neg.err.find("--distance"), std::string::npos);
+  // 1e20 m was taken (the audit of session 22): motion.json said t = 1e20 m.
+  const Result far = run2({"process", "--images", (*dir_ / "leg").string(), "--distance", "1e20",
+                           "--out", out.string()});
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("--distance: must be 0.001 to 1000 metres, got 1e+20"), std::string::npos)
+      << far.err;
+  // A failure found only at the commit is still the one line on stderr (the progress line went
+  // there first; the audit of session 22).
+  const fs::path taken = *dir_ / "taken_out";
+  fs::create_directories(taken / "motion.json");
+  const Result late = run2(
+      {"process", "--images", (*dir_ / "leg").string(), "--distance", "1", "--out", taken.string()});
+  EXPECT_EQ(late.status, 2);
+  EXPECT_EQ(std::count(late.err.begin(), late.err.end(), '\n'), 1) << late.err;
+  EXPECT_NE(late.err.find("motion.json: cannot write file: it is a directory"), std::string::npos)
+      << late.err;
   const Result missing =
       run2({"process", "--images", (*dir_ / "nowhere").string(), "--out", out.string()});
   EXPECT_EQ(missing.status, 2);

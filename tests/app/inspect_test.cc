@@ -132,6 +132,25 @@ TEST_F(InspectTest, MaxWidthScalesTheDrawing) {
   EXPECT_EQ(drawing.rows, 400);
 }
 
+// A camera of 24 x 24 px: the top view (at least 32 px) is taller than the image; inspect exited 3
+// on 16 and 24 px images (an OpenCV roi assertion; the audit of session 22).
+TEST_F(InspectTest, TinyImagesAreDrawnToo) {
+  const std::string tiny =
+      write("c24.yaml",
+            "model: hyperboloid\nimage: {width: 24, height: 24}\nmirror: {a: 0.030, b: 0.020}\n"
+            "focal_px: 13.5\nprincipal_point: [11.5, 11.5]\nvalid_radius_px: [1.5, 11.5]\n"
+            "mount: {height_m: 1.0}\n");
+  const std::string image = path("tiny.png");
+  ASSERT_EQ(run({"render", "--pose", "0,2,90", "--calib", tiny, "--out", image}).status, 0);
+  const std::string out = path("tiny_overlay.png");
+  const Result r = run({"inspect", "--image", image, "--calib", tiny, "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat drawing = cv::imread(out, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(drawing.empty());
+  EXPECT_EQ(drawing.cols, 24 + 32);
+  EXPECT_EQ(drawing.rows, 32);
+}
+
 TEST_F(InspectTest, MountHeightScalesTheDistances) {
   const std::string image = render_corridor();
   const Result low = run({"inspect", "--image", image, "--out", path("a.png")});

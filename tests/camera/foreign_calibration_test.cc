@@ -309,6 +309,11 @@ TEST_F(ForeignCalibrationTest, OpencvBadInput) {
     const std::string u = write("dt_u.yaml", saturating);
     EXPECT_EQ(error_of_file(u),
               u + ": camera_matrix.dt: expected d or f (floating point), got 'u'");
+    // The audit of session 22: a last row of zeros was never read, and passed.
+    std::string no_last_row = head;
+    no_last_row.replace(no_last_row.find("0., 0., 1. ]"), 12, "0., 0., 0. ]");
+    const std::string z = write("k_zero_row.yaml", no_last_row);
+    EXPECT_EQ(error_of_file(z), z + ": camera_matrix: must be [fx s cx; 0 fy cy; 0 0 1]");
   }
   {
     const std::string file = write("garbage.yml", "%YAML:1.0\n---\ncamera_matrix: [1, 2\n");

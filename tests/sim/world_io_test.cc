@@ -79,6 +79,16 @@ TEST(WorldIo, NameIsOneLineOfPrintableText) {
             std::string::npos);
   EXPECT_NO_THROW(parse_world(
       replace_once(kWorld, "name: test_world", "name: ../odd, but one line"), "w.yaml"));
+  // Unicode's own line breaks (the audit of session 22: NEL and U+2028 were taken, and reached
+  // eval.md); other non-ASCII letters stay.
+  for (const char* line_break : {"\u0085", "\u2028", "\u2029"}) {
+    SCOPED_TRACE(line_break);
+    const std::string name = std::string("name: \"a") + line_break + "b\"";
+    EXPECT_NE(error_of(replace_once(kWorld, "name: test_world", name)).find("name"),
+              std::string::npos);
+  }
+  EXPECT_NO_THROW(
+      parse_world(replace_once(kWorld, "name: test_world", "name: Zaragoza_pasillo_é"), "w.yaml"));
 }
 
 TEST(WorldIo, YamlRoundTrip) {
