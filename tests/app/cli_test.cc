@@ -709,8 +709,8 @@ TEST_F(ProcessTest, BadInputIsOneLineAndWritesNothing) {
   // there first; the audit of session 22).
   const fs::path taken = *dir_ / "taken_out";
   fs::create_directories(taken / "motion.json");
-  const Result late = run2(
-      {"process", "--images", (*dir_ / "leg").string(), "--distance", "1", "--out", taken.string()});
+  const Result late = run2({"process", "--images", (*dir_ / "leg").string(), "--distance", "1",
+                            "--out", taken.string()});
   EXPECT_EQ(late.status, 2);
   EXPECT_EQ(std::count(late.err.begin(), late.err.end(), '\n'), 1) << late.err;
   EXPECT_NE(late.err.find("motion.json: cannot write file: it is a directory"), std::string::npos)
