@@ -42,11 +42,20 @@ struct EvalArgs {
 // built-in names.
 std::vector<sim::World> load_worlds(const std::string& spec, int limit) {
   std::vector<std::string> names;
-  if (std::filesystem::is_directory(spec)) {
-    for (const auto& entry : std::filesystem::directory_iterator(spec)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml")
-        names.push_back(entry.path().string());
+  std::error_code ec;
+  if (std::filesystem::is_directory(spec, ec)) {
+    for (const auto& entry : std::filesystem::directory_iterator(spec, ec)) {
+      if (entry.path().extension() != ".yaml") continue;
+      // A .yaml that is no file (a link loop, a dangling link, a FIFO, a folder) is refused, as
+      // --images does: dropped silently it would change the set evaluated.
+      std::error_code file_ec;
+      if (!entry.is_regular_file(file_ec)) {
+        throw InputError(entry.path().string() + ": --worlds: not a regular file" +
+                         (file_ec ? " (" + file_ec.message() + ")" : ""));
+      }
+      names.push_back(entry.path().string());
     }
+    if (ec) throw InputError(spec + ": --worlds: cannot read directory: " + ec.message());
     std::sort(names.begin(), names.end());
     if (names.empty())
       throw InputError("--worlds: no .yaml world files in directory '" + spec + "'");

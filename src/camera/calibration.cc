@@ -1,5 +1,6 @@
 #include "camera/calibration.h"
 
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,7 +63,11 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
 // A file referenced from the YAML: its resolved path, or an error at the referring field.
 std::string existing_file(const YamlField& field, const std::string& base_dir) {
   const std::string path = resolve(base_dir, field.as_string());
-  if (!fs::is_regular_file(path)) field.fail("no such file '" + path + "'");
+  std::error_code ec;  // a link loop is told, not thrown as a filesystem error
+  if (!fs::is_regular_file(path, ec))
+    field.fail((ec && ec != std::errc::no_such_file_or_directory
+                    ? "cannot open '" + path + "': " + ec.message()
+                    : "no such file '" + path + "'"));
   return path;
 }
 
@@ -106,7 +111,11 @@ cv::Mat parse_mask(const YamlField& root, const std::string& base_dir) {
   }
   const YamlField field = root["mask"];
   const std::string path = resolve(base_dir, field.as_string());
-  if (!fs::exists(path)) field.fail("no such file '" + path + "'");
+  std::error_code ec;  // a link loop is told, not thrown as a filesystem error
+  if (!fs::exists(path, ec))
+    field.fail((ec && ec != std::errc::no_such_file_or_directory
+                    ? "cannot open '" + path + "': " + ec.message()
+                    : "no such file '" + path + "'"));
   cv::Mat mask;
   try {
     mask = read_grey_image(path);
@@ -377,7 +386,8 @@ std::optional<Eigen::Vector2d> floor_point_pixel(const Calibration& calib,
 
 Calibration load_calibration(const std::string& file_or_name) {
   const std::string builtin = builtin_calibration_text(file_or_name);
-  if (!builtin.empty() && !fs::exists(file_or_name)) {
+  std::error_code ec;  // a link loop is read_text_file's error to tell
+  if (!builtin.empty() && !fs::exists(file_or_name, ec) && ec.value() != ELOOP) {
     return parse_calibration(builtin, "builtin:" + file_or_name);
   }
   const std::string text = read_text_file(file_or_name);

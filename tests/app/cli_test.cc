@@ -325,6 +325,26 @@ TEST_F(CliTest, EvalKeepsAWorldsNameInsideItsOutput) {
   EXPECT_EQ(row.rfind("\"../../escaped, with \"\"quotes\"\"\",", 0), 0u) << row;
 }
 
+// A link loop where a world or a calibration's file goes is a one-line error (the audit of session
+// 22: `worlds check`, `eval --worlds` over a folder holding one and a calibration's `opencv_file:`
+// exited 3 with a filesystem error).
+TEST_F(CliTest, LinkLoopsAreOneLineErrors) {
+  const fs::path worlds = dir_ / "worlds";
+  fs::create_directories(worlds);
+  fs::create_symlink(worlds / "loop.yaml", worlds / "loop.yaml");
+  expect_one_line_error(run({"worlds", "check", (worlds / "loop.yaml").string()}),
+                        "loop.yaml: cannot open file: Too many levels of symbolic links");
+  const std::string eval = (dir_ / "eval_loop").string();
+  expect_one_line_error(run({"eval", "--worlds", worlds.string(), "--out", eval}),
+                        "loop.yaml: --worlds: not a regular file");
+  EXPECT_FALSE(fs::exists(eval));
+  fs::create_symlink(dir_ / "omnidir.yaml", dir_ / "omnidir.yaml");
+  const fs::path calib = dir_ / "mei.yaml";
+  std::ofstream(calib) << "model: mei\nopencv_file: omnidir.yaml\n";
+  expect_one_line_error(run({"camera", "info", "--calib", calib.string()}),
+                        "opencv_file: cannot open");
+}
+
 // Flags out of range are refused at the entry (issue 35): a goal off the world's floor plan or
 // of a radius larger than any world, a mount height of 1e308 or nan.
 TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
