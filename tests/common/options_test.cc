@@ -199,9 +199,12 @@ TEST(OptionTable, ChecksBoundsNamingTheOptionAndTheValue) {
             "toy options: range_m: must be > 0 (got 0)");
   toy.range_m = std::nan("");
   EXPECT_EQ(message_of([&] { check_bounds(table, "toy options"); }),
-            "toy options: range_m: must be > 0 (got nan)");
-  toy.range_m = std::numeric_limits<double>::infinity();  // > 0
-  EXPECT_NO_THROW(check_bounds(table, "toy options"));
+            "toy options: range_m: must be a finite number > 0 (got nan)");
+  // No option means anything by an infinity (--set leg_length_m=inf passed "> 0").
+  toy.range_m = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message_of([&] { check_bounds(table, "toy options"); }),
+            "toy options: range_m: must be a finite number > 0 (got inf)");
+  toy.range_m = 2.0;
   toy.tries = 0;
   EXPECT_EQ(message_of([&] { check_bounds(table, "toy options"); }),
             "toy options: tries: must be >= 1 (got 0)");

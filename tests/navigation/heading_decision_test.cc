@@ -148,7 +148,7 @@ TEST(HeadingDecision, UncheckedOptionsAreTheCallersBug) {
     with([](DecisionOptions& o) { o.range_m = 0.0; }).check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "decision options: range_m: must be > 0 (got 0)");
+    EXPECT_EQ(std::string(e.what()), "decision options: range_m: must be in (0, 1000] (got 0)");
   }
 }
 
