@@ -64,11 +64,13 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
 std::string existing_file(const YamlField& field, const std::string& base_dir) {
   const std::string path = resolve(base_dir, field.as_string());
   std::error_code ec;  // a link loop is told, not thrown as a filesystem error
-  if (!fs::is_regular_file(path, ec))
-    field.fail((ec && ec != std::errc::no_such_file_or_directory
-                    ? "cannot open '" + path + "': " + ec.message()
-                    : "no such file '" + path + "'"));
-  return path;
+  if (fs::is_regular_file(path, ec)) return path;
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    field.fail("cannot open '" + path + "': " + ec.message());
+  std::error_code exists_ec;
+  if (fs::exists(path, exists_ec))  // a FIFO, a folder, a device
+    field.fail("not a regular file '" + path + "'");
+  field.fail("no such file '" + path + "'");
 }
 
 // Everything a calibration says about the image besides the model.

@@ -328,7 +328,7 @@ TEST_F(CliTest, EvalKeepsAWorldsNameInsideItsOutput) {
 // A link loop where a world or a calibration's file goes is a one-line error (the audit of session
 // 22: `worlds check`, `eval --worlds` over a folder holding one and a calibration's `opencv_file:`
 // exited 3 with a filesystem error).
-TEST_F(CliTest, LinkLoopsAreOneLineErrors) {
+TEST_F(CliTest, LinkLoopsAndFifosAreOneLineErrors) {
   const fs::path worlds = dir_ / "worlds";
   fs::create_directories(worlds);
   fs::create_symlink(worlds / "loop.yaml", worlds / "loop.yaml");
@@ -343,6 +343,11 @@ TEST_F(CliTest, LinkLoopsAreOneLineErrors) {
   std::ofstream(calib) << "model: mei\nopencv_file: omnidir.yaml\n";
   expect_one_line_error(run({"camera", "info", "--calib", calib.string()}),
                         "opencv_file: cannot open");
+  // ... and a FIFO there is no file (it was "no such file").
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.yaml").c_str(), 0600), 0);
+  std::ofstream(calib) << "model: mei\nopencv_file: fifo.yaml\n";
+  expect_one_line_error(run({"camera", "info", "--calib", calib.string()}),
+                        "opencv_file: not a regular file");
 }
 
 // Flags out of range are refused at the entry (issue 35): a goal off the world's floor plan or
