@@ -26,6 +26,7 @@ find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG chunk CRCs (camera/image.cc)
 find_package(JPEG REQUIRED)  # strict JPEG decoding (camera/image.cc)
+find_package(PNG REQUIRED)  # PNG read through by libpng before OpenCV decodes it (camera/image.cc)
 find_package(Ceres 2.1 REQUIRED)
 include(OmninavRos)
 

@@ -70,7 +70,7 @@ def test_bad_input_raises_input_error_with_the_cli_message(tmp_path):
                             1.0, settings={"pipeline.decision.range_m": -1})
     cli_line = cli("process", "--images", str(tmp_path), "--distance", "1", "--out",
                    str(tmp_path / "out"), "--set", "pipeline.decision.range_m=-1", check=False)
-    assert "range_m: must be > 0" in str(raised.value)
+    assert "range_m: must be in (0, 1000]" in str(raised.value)
     assert cli_line.stderr.strip() == "omninav: error: " + str(raised.value)
     with pytest.raises(omninav.InputError, match="pipeline.no_such_option"):
         omninav.process_leg([np.zeros((2, 2), np.uint8)] * 2, omninav.load_calibration("default"),

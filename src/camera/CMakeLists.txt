@@ -6,4 +6,4 @@ omninav_add_library(camera
           calibration.cc image.cc ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cc
   DEPS omninav::geometry omninav::common Eigen3::Eigen opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs OpenMP::OpenMP_CXX ZLIB::ZLIB
-               JPEG::JPEG)
+               JPEG::JPEG PNG::PNG)

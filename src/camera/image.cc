@@ -1,13 +1,16 @@
 #include "camera/image.h"
 
 #include <jpeglib.h>
+#include <png.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
 #include <csetjmp>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -85,6 +88,94 @@ class IdatCheck {
   std::string why_;
 };
 
+// libpng's first complaint about a PNG, read through to its end with libpng's own handlers: an
+// error (a bad IHDR, filter byte or interlace method, short image data, an unknown critical chunk)
+// or a warning (too much image data, a truncated ancillary chunk). OpenCV's decoder lets libpng
+// print these to stderr, and decodes what it can after a warning; read here first, they are the
+// file's one-line error. Empty when libpng reads it without a word.
+struct PngComplaint {
+  std::string message;
+  std::jmp_buf jump;
+};
+
+void on_png_error(png_structp png, png_const_charp message) {
+  auto* c = static_cast<PngComplaint*>(png_get_error_ptr(png));
+  if (c->message.empty()) c->message = message;
+  std::longjmp(c->jump, 1);
+}
+
+// A warning about an ancillary chunk ("iCCP: known incorrect sRGB profile", "zTXt: truncated":
+// its name's first letter lower case) says nothing of the pixels: the image is decoded without
+// those chunks (png_critical_chunks). Any other warning is damage.
+void on_png_warning(png_structp png, png_const_charp message) {
+  auto* c = static_cast<PngComplaint*>(png_get_error_ptr(png));
+  const std::string_view m(message);
+  const bool ancillary =
+      m.size() > 5 && m[4] == ':' && std::islower(static_cast<unsigned char>(m[0]));
+  if (!ancillary && c->message.empty()) c->message = message;
+}
+
+struct PngSource {
+  std::string_view bytes;
+  size_t at = 0;
+};
+
+void read_png_bytes(png_structp png, png_bytep out, png_size_t length) {
+  auto* s = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (length > s->bytes.size() - s->at) png_error(png, "Read past the end of the file");
+  std::memcpy(out, s->bytes.data() + s->at, length);
+  s->at += length;
+}
+
+// What a read changes between setjmp and a longjmp lives on the heap (automatic variables changed
+// there are indeterminate after the jump).
+struct PngRead {
+  PngComplaint complaint;
+  PngSource source;
+  std::vector<png_byte> row;
+  bool done = false;
+};
+
+std::string libpng_complaint(std::string_view bytes) {
+  const auto r = std::make_unique<PngRead>();
+  r->source.bytes = bytes;
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &r->complaint, on_png_error, on_png_warning);
+  if (!png) return "";
+  png_infop info = png_create_info_struct(png);
+  if (info && setjmp(r->complaint.jump) == 0) {
+    png_set_read_fn(png, &r->source, read_png_bytes);
+    png_read_info(png, info);
+    const int passes = png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    r->row.resize(png_get_rowbytes(png, info));
+    const png_uint_32 height = png_get_image_height(png, info);
+    for (int pass = 0; pass < passes; ++pass) {
+      for (png_uint_32 y = 0; y < height; ++y) png_read_row(png, r->row.data(), nullptr);
+    }
+    png_read_end(png, info);
+    r->done = true;
+  }
+  png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+  if (!r->done && r->complaint.message.empty()) r->complaint.message = "unreadable";
+  return r->complaint.message;
+}
+
+// A checked PNG (png_problem) with only its critical chunks (IHDR, PLTE, IDAT, IEND): what OpenCV
+// decodes, so that libpng has nothing to say about the ancillary ones (colour profiles, text,
+// transparency: a grey image needs none of them) on stderr.
+std::string png_critical_chunks(std::string_view bytes) {
+  std::string out(bytes.substr(0, 8));
+  for (size_t at = 8; at + 12 <= bytes.size();) {
+    const size_t length = big_endian_u32(bytes, at);
+    const char first = bytes[at + 4];
+    if (std::isupper(static_cast<unsigned char>(first))) out.append(bytes.substr(at, 12 + length));
+    if (bytes.substr(at + 4, 4) == "IEND") break;
+    at += 12 + length;
+  }
+  return out;
+}
+
 // PNG: the signature, then chunks (length, type, data, CRC over type and data) up to IEND; the
 // first is IHDR, whose first 8 bytes are the width and height.
 std::string png_problem(std::string_view bytes) {
@@ -108,7 +199,12 @@ std::string png_problem(std::string_view bytes) {
       return "damaged PNG (the CRC of its '" + type + "' chunk does not match)";
     }
     if (type == "IDAT") idat.add(bytes.data() + at + 8, length);
-    if (type == "IEND") return idat.problem();
+    if (type == "IEND") {
+      const std::string problem = idat.problem();
+      if (!problem.empty()) return problem;
+      const std::string complaint = libpng_complaint(bytes);
+      return complaint.empty() ? "" : "damaged PNG (" + complaint + ")";
+    }
     at += 12 + length;
   }
 }
@@ -296,6 +392,9 @@ cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_nam
     return jpeg;
   }
   cv::Mat image;
+  const bool png = bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8);
+  const std::string critical = png ? png_critical_chunks(bytes) : std::string();
+  if (png) bytes = critical;
   try {
     const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
                          const_cast<char*>(bytes.data()));

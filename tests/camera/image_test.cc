@@ -102,6 +102,47 @@ TEST_F(ImageFile, DamagedPngDataUnderAValidCrcIsNamed) {
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");  // nothing from libpng
 }
 
+// A chunk (length, type, data, CRC) as a PNG holds it.
+std::string png_chunk(const std::string& type, const std::string& data) {
+  std::string c;
+  for (int k = 3; k >= 0; --k) c += static_cast<char>(data.size() >> (8 * k));
+  c += type + data;
+  const uLong crc = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(c.data() + 4),
+                          static_cast<uInt>(type.size() + data.size()));
+  for (int k = 3; k >= 0; --k) c += static_cast<char>(crc >> (8 * k));
+  return c;
+}
+
+// What libpng itself finds (the audit of session 22: its own lines reached stderr before
+// omninav's, and an IDAT with more data than the image was decoded): damage is one line, and an
+// ancillary chunk's fault (a truncated colour profile) leaves the pixels read, silently.
+TEST_F(ImageFile, WhatLibpngFindsIsOneLineAndAncillaryFaultsAreQuiet) {
+  const cv::Mat grey = gradient(CV_8UC1);
+  const std::string png = encoded(grey, ".png");
+  const size_t idat = png.find("IDAT") - 4;
+  // An unknown critical chunk before the image data.
+  const std::string critical = png.substr(0, idat) + png_chunk("ABCD", "xyz") + png.substr(idat);
+  // IHDR says one row fewer than the data holds.
+  std::string shorter = png;
+  shorter[8 + 8 + 7] = static_cast<char>(shorter[8 + 8 + 7] - 1);  // the height's low byte
+  const uLong ihdr_crc =
+      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(&shorter[12]), 17);
+  for (int k = 0; k < 4; ++k) shorter[29 + k] = static_cast<char>(ihdr_crc >> (24 - 8 * k));
+  ::testing::internal::CaptureStderr();
+  for (const auto& [name, bytes, problem] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"critical.png", critical, "damaged PNG (ABCD: unhandled critical chunk)"},
+           {"shorter.png", shorter, "damaged PNG (IDAT: Too much image data)"}}) {
+    const fs::path file = write(name, bytes);
+    EXPECT_EQ(error_of(file), file.string() + ": " + problem);
+  }
+  // A colour profile too short to be one: the image reads as without it.
+  const std::string profile = png.substr(0, idat) + png_chunk("iCCP", "p") + png.substr(idat);
+  const cv::Mat read = read_grey_image(write("profile.png", profile));
+  EXPECT_EQ(cv::norm(read, grey, cv::NORM_INF), 0.0);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");  // nothing from libpng
+}
+
 // Another format's content under an image's name is refused before any decoder sniffs it (an HDR
 // header in a .png made OpenCV try a 10.8 GB allocation; BMP, TIFF and EXR printed their own
 // messages), while the content its name says is read.
