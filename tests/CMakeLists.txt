@@ -134,6 +134,9 @@ omninav_add_fuzz_test(calibration 400 --seed-file ${S}/calib/default.yaml ${S}/c
 omninav_add_fuzz_test(ocam 200 --seed-file ${S}/tests/data/ocam/calib_results.txt)
 omninav_add_fuzz_test(poses 1500 --seed-file ${S}/tests/fuzz/corpus/poses.csv)
 omninav_add_fuzz_test(image 1500)
+# The output commit under injected failures (a writer failing or throwing, a directory where a file
+# goes, a file-size limit as a full disk): all the new files or all the earlier ones.
+omninav_add_fuzz_test(commit 400)
 
 # The CLI's flags (fuzz_flags: the same driver linking the CLI, so not in the asan preset's build).
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")

@@ -15,6 +15,7 @@
 // Built a second time as fuzz_flags (OMNINAV_FUZZ_FLAGS, release only: it links the CLI), whose
 // target `flags` runs mutated command lines through the CLI in process: each must end in exit
 // 0, 1 or 2, and a 2 must be one error line ("omninav: error: ..."), never an internal error.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -33,6 +34,7 @@
 
 #include "camera/calibration.h"
 #include "camera/image.h"
+#include "common/atomic_write.h"
 #include "common/error.h"
 #include "common/text_parse.h"
 #include "sim/renderer.h"
@@ -251,6 +253,104 @@ std::vector<std::string> image_seeds() {
   return seeds;
 }
 
+// The output commit (common/atomic_write.h) under injected failures: each case draws from its
+// bytes a folder of earlier files, a batch of new ones (some in a new subfolder) and one failure: a
+// writer returning false or throwing at some file, a target that is a directory, or a file-size
+// limit (RLIMIT_FSIZE, a full disk without root) some file exceeds. Then the folder must hold the
+// new files all, or (after an InputError) the earlier ones all, with no temporary, no backup and
+// no new subfolder left; anything else throws std::logic_error (a failure of the case).
+void commit_case(const fs::path& root, const std::string& bytes) {
+  std::mt19937_64 rng(std::hash<std::string>{}(bytes));
+  const auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path sub = root / "sub";
+  const bool sub_new = pick(2) == 0;
+  if (!sub_new) fs::create_directories(sub);
+  const int files = 1 + pick(6);
+  std::vector<fs::path> targets;
+  std::vector<std::string> earlier(files), next(files);
+  for (int i = 0; i < files; ++i) {
+    targets.push_back((i % 2 && !sub_new ? sub
+                       : i % 3 == 2      ? sub
+                                         : root) /
+                      ("f" + std::to_string(i) + (i % 2 ? ".png" : ".json")));
+    next[i] = std::string(static_cast<size_t>(1 + pick(3000)), static_cast<char>('a' + i));
+    if (pick(2) && fs::is_directory(targets[i].parent_path())) {
+      earlier[i] = "earlier " + std::to_string(i);
+      std::ofstream(targets[i]) << earlier[i];
+    }
+  }
+  enum Failure { kNone, kWriterFalse, kWriterThrows, kDirectoryTarget, kFileSize };
+  const Failure failure = static_cast<Failure>(pick(5));
+  const int at = pick(files);
+  if (failure == kDirectoryTarget && fs::is_directory(targets[at].parent_path())) {
+    fs::remove(targets[at]);
+    earlier[at].clear();
+    fs::create_directories(targets[at] / "inside");
+  }
+  const size_t limit = 1 + static_cast<size_t>(pick(3000));
+  bool failed = false;
+  rlimit old_limit{};
+  ::getrlimit(RLIMIT_FSIZE, &old_limit);
+  if (failure == kFileSize) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit small{limit, old_limit.rlim_max};
+    ::setrlimit(RLIMIT_FSIZE, &small);
+  }
+  try {
+    omninav::OutputBatch batch;
+    batch.make_directories(sub);
+    for (int i = 0; i < files; ++i) {
+      if (i == at && failure == kWriterFalse) {
+        batch.add(targets[i], [](const fs::path&) { return false; });
+      } else if (i == at && failure == kWriterThrows) {
+        batch.add(targets[i], [](const fs::path&) -> bool { throw InputError("injected"); });
+      } else {
+        batch.add_text(targets[i], next[i]);
+      }
+    }
+    batch.commit();
+  } catch (const InputError&) {
+    failed = true;
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  bool must_fail = failure == kWriterFalse || failure == kWriterThrows ||
+                   (failure == kDirectoryTarget && fs::is_directory(targets[at]));
+  bool may_fail = must_fail;
+  if (failure == kFileSize) {
+    for (const std::string& n : next) {
+      must_fail = must_fail || n.size() > limit;
+      may_fail = may_fail || n.size() >= limit;
+    }
+  }
+  const auto broken = [&](const std::string& what) {
+    throw std::logic_error("commit case (failure " + std::to_string(failure) + ", " +
+                           std::to_string(files) + " files, " + (failed ? "failed" : "committed") +
+                           "): " + what);
+  };
+  if (must_fail && !failed) broken("should have failed");
+  if (failed && !may_fail) broken("failed without cause");
+  for (int i = 0; i < files; ++i) {
+    if (failure == kDirectoryTarget && i == at && fs::is_directory(targets[i])) continue;
+    std::error_code ec;
+    const bool exists = fs::is_regular_file(targets[i], ec);
+    const std::string content = exists ? read_file(targets[i]) : "";
+    if (!failed && content != next[i]) broken(targets[i].string() + " does not hold the new file");
+    if (failed && content != earlier[i])
+      broken(targets[i].string() + " does not hold the earlier file");
+    if (failed && earlier[i].empty() && exists)
+      broken(targets[i].string() + " is new after a failure");
+  }
+  if (failed && sub_new && fs::exists(sub)) broken("a new subfolder is left after a failure");
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const std::string name = entry.path().filename().string();
+    if (name.front() == '.' || name.find(".old") != std::string::npos ||
+        name.find(".tmp") != std::string::npos)
+      broken("left " + entry.path().string());
+  }
+}
+
 struct Target {
   std::string extension;  // of the temporary file a case is written to
   std::function<void(const fs::path& file, const std::string& bytes)> parse;
@@ -300,6 +400,11 @@ Target make_target(const std::string& name, int render_every) {
     return {".png", [](const fs::path& file, const std::string&) {
               const std::string bytes = read_file(file);
               omninav::decode_grey_image(bytes, file.string());
+            }};
+  }
+  if (name == "commit") {
+    return {".txt", [](const fs::path& file, const std::string& bytes) {
+              commit_case(file.parent_path() / "commit", bytes);
             }};
   }
 #ifdef OMNINAV_FUZZ_BAGS
@@ -357,8 +462,9 @@ int main(int argc, char** argv) {
   int first = 0, cases = 1000, render_every = 25, case_timeout_s = 20;
   std::string keep;
   bool numbers_only = false;
-  app.add_option("--target", target_name,
-                 "world, calibration, ocam, poses, image (fuzz_flags: flags; fuzz_bags: bag)")
+  app.add_option(
+         "--target", target_name,
+         "world, calibration, ocam, poses, image, commit (fuzz_flags: flags; fuzz_bags: bag)")
       ->required();
   app.add_option("--seed-file", seed_files, "Seed inputs (the image target encodes its own)");
   app.add_option("--seed", seed, "Mutation seed");
@@ -383,6 +489,7 @@ int main(int argc, char** argv) {
 #ifdef OMNINAV_FUZZ_BAGS
   if (target_name == "bag") seeds = omninav::fuzz::bag_seeds(tiny_camera().camera.width_px());
 #endif
+  if (target_name == "commit") seeds = {"a folder", "of outputs", "committed together"};
   for (const std::string& f : seed_files) seeds.push_back(read_file(f));
   if (seeds.empty()) {
     std::cerr << "fuzz_inputs: no seed inputs\n";
