@@ -259,6 +259,27 @@ std::string pgm_problem(std::string_view bytes) {
   return "";
 }
 
+// A plain (ASCII) PGM, P2: its header, then width x height samples, each at most maxval. OpenCV's
+// reader prints its own message on stderr for anything short or malformed (and for a last sample
+// not followed by whitespace, which is valid: decode_grey_image adds the newline).
+std::string plain_pgm_problem(std::string_view bytes) {
+  std::istringstream in{std::string(bytes)};
+  std::string magic;
+  long width = 0, height = 0, maxval = 0;
+  in >> magic >> width >> height >> maxval;
+  if (!in || width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) {
+    return "malformed PGM header (expected 'P2 width height maxval')";
+  }
+  const std::string problem = size_problem("PGM", width, height);
+  if (!problem.empty()) return problem;
+  for (long k = 0; k < width * height; ++k) {
+    long v = -1;
+    if (!(in >> v)) return "truncated PGM (fewer samples than its header)";
+    if (v < 0 || v > maxval) return "malformed PGM (a sample beyond its maxval)";
+  }
+  return "";
+}
+
 // libjpeg decodes a damaged JPEG with a warning on stderr and grey where its data is missing: a
 // camera image partly made up. Decoded here with an error manager that keeps libjpeg's message
 // and refuses the image at its first warning or error.
@@ -355,6 +376,7 @@ std::string image_bytes_problem(std::string_view bytes) {
   if (bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)) return png_problem(bytes);
   if (is_jpeg(bytes)) return jpeg_problem(bytes);
   if (bytes.substr(0, 2) == "P5") return pgm_problem(bytes);
+  if (bytes.substr(0, 2) == "P2") return plain_pgm_problem(bytes);
   return "";
 }
 
@@ -393,8 +415,14 @@ cv::Mat decode_grey_image(std::string_view bytes, const std::string& display_nam
   }
   cv::Mat image;
   const bool png = bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8);
-  const std::string critical = png ? png_critical_chunks(bytes) : std::string();
-  if (png) bytes = critical;
+  // A plain PGM whose last sample ends the file is valid; OpenCV's reader wants whitespace after
+  // it.
+  const bool plain_pgm =
+      bytes.substr(0, 2) == "P2" && !std::isspace(static_cast<unsigned char>(bytes.back()));
+  const std::string copy = png         ? png_critical_chunks(bytes)
+                           : plain_pgm ? std::string(bytes) + "\n"
+                                       : std::string();
+  if (png || plain_pgm) bytes = copy;
   try {
     const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
                          const_cast<char*>(bytes.data()));

@@ -143,6 +143,21 @@ TEST_F(ImageFile, WhatLibpngFindsIsOneLineAndAncillaryFaultsAreQuiet) {
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");  // nothing from libpng
 }
 
+// A plain (ASCII) PGM: valid without whitespace after its last sample (OpenCV failed on it, with
+// its own message on stderr; the audit of session 22), and short or out-of-range ones are one line.
+TEST_F(ImageFile, PlainPgmIsReadOrRefusedInOneLine) {
+  ::testing::internal::CaptureStderr();
+  const cv::Mat read = read_grey_image(write("plain.pgm", "P2\n3 2\n255\n1 2 3\n4 5 6"));
+  ASSERT_EQ(read.size(), cv::Size(3, 2));
+  EXPECT_EQ(read.at<uchar>(1, 2), 6);
+  const fs::path shorter = write("short.pgm", "P2\n3 2\n255\n1 2 3\n");
+  EXPECT_EQ(error_of(shorter),
+            shorter.string() + ": truncated PGM (fewer samples than its header)");
+  const fs::path beyond = write("beyond.pgm", "P2\n3 2\n255\n1 2 3\n4 5 300\n");
+  EXPECT_EQ(error_of(beyond), beyond.string() + ": malformed PGM (a sample beyond its maxval)");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 // Another format's content under an image's name is refused before any decoder sniffs it (an HDR
 // header in a .png made OpenCV try a 10.8 GB allocation; BMP, TIFF and EXR printed their own
 // messages), while the content its name says is read.
