@@ -1,8 +1,11 @@
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -81,16 +84,20 @@ void run_render(const RenderArgs& args, const Streams& io) {
   }
   OutputBatch outputs;  // all the images or none, in a directory made for them or there before
   make_out_directory(outputs, args.out, "--out");
+  // The count as it goes, on a terminal only: in a log or a pipe, stderr holds nothing but a
+  // failure's one line.
+  const bool progress = &io.err == &std::cerr && ::isatty(2);
   for (size_t i = 0; i < poses.size(); ++i) {
     std::ostringstream name;
     name << std::setw(6) << std::setfill('0') << i << ".png";
     // Each image gets its own noise; the sequence is reproducible from --seed.
     report::add_png(outputs, std::filesystem::path(args.out) / name.str(),
                     renderer.render(poses[i], args.seed + i, args.time_s));
-    io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
+    if (progress)
+      io.err << "\rrender: " << (i + 1) << "/" << poses.size() << " images" << std::flush;
   }
+  if (progress) io.err << "\n";
   outputs.commit();
-  io.err << "\n";
   io.out << "wrote " << poses.size() << " images to " << args.out << "\n";
 }
 

@@ -15,8 +15,9 @@ void declare_options(OptionTable& t, ReflectionOptions& o) {
         "the lowest source looked for, above the camera (m)", Bounds::greater(0));
   t.add("max_height_m", &o.max_height_m, "the highest source looked for, above the floor (m)",
         Bounds::greater(0));
+  // At least 5 mm: 1e-9 made billions of heights to vote for (a fresh audit's hang).
   t.add("height_step_m", &o.height_step_m, "the step of the heights voted for (m)",
-        Bounds::greater(0));
+        Bounds::in(0.005, 1));
   t.add("cell_deg", &o.cell_deg, "the source table's cell, azimuth and elevation (deg)",
         Bounds::above_to(0, 5));
   t.add("max_floor_distance_m", &o.max_floor_distance_m,

@@ -28,8 +28,9 @@ void declare_options(OptionTable& t, PlaneOptions& o) {
         "slivers: a candidate lower than this fraction of its longest side is not considered "
         "(0: off)",
         Bounds::from_below(0, 1));
+  // At least 5 mm: 1e-9 sampled every triangle's sides without end (a fresh audit's hang).
   t.add("side_sample_m", &o.side_sample_m, "density test: sample spacing along each side",
-        Bounds::greater(0));
+        Bounds::in(0.005, 10));
   t.add("min_support_radius_m", &o.min_support_radius_m,
         "density test: a sample is supported by an edge point within this radius at least",
         Bounds::greater(0));

@@ -378,6 +378,21 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
                         "leg_length_m: must be in (0, 100]");
   expect_one_line_error(run({"run", "--set", "images_per_leg=1000000", "--out", out}),
                         "images_per_leg: must be in [3, 200]");
+  // A second fresh audit: steps so fine that a run never ended (one used 10 GB first).
+  expect_one_line_error(run({"run", "--set", "pipeline.planes.side_sample_m=1e-9", "--out", out}),
+                        "side_sample_m: must be in [0.005, 10]");
+  expect_one_line_error(
+      run({"run", "--set", "pipeline.floor_boundary.reflections.height_step_m=1e-9", "--out", out}),
+      "height_step_m: must be in [0.005, 1]");
+  // render --poses counted its images on stderr (\r lines) before a late failure's line.
+  const fs::path poses = dir_ / "p.csv";
+  std::ofstream(poses) << "0,4,90\n0,4.5,90\n0,5,90\n";
+  const fs::path taken = dir_ / "taken";
+  fs::create_directories(taken / "000001.png");
+  const std::string tiny = std::string(OMNINAV_SOURCE_DIR) + "/tests/data/hostile/tiny.yaml";
+  expect_one_line_error(run({"render", "--calib", tiny, "--poses", poses.string(), "--spp", "1",
+                             "--out", taken.string()}),
+                        "000001.png: cannot write file: it is a directory");
   EXPECT_FALSE(fs::exists(out));
   const std::string eval = (dir_ / "eval").string();
   expect_one_line_error(
