@@ -61,16 +61,24 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
 }
 
 // A file referenced from the YAML: its resolved path, or an error at the referring field.
+// The error at the referring field for a file that is not there: `ec` (from the filesystem query)
+// tells a link loop or an unreadable folder from a missing file.
+[[noreturn]] void fail_missing(const YamlField& field, const std::string& path,
+                               const std::error_code& ec) {
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    field.fail("cannot open '" + path + "': " + ec.message());
+  field.fail("no such file '" + path + "'");
+}
+
 std::string existing_file(const YamlField& field, const std::string& base_dir) {
   const std::string path = resolve(base_dir, field.as_string());
   std::error_code ec;  // a link loop is told, not thrown as a filesystem error
   if (fs::is_regular_file(path, ec)) return path;
-  if (ec && ec != std::errc::no_such_file_or_directory)
-    field.fail("cannot open '" + path + "': " + ec.message());
+  if (ec && ec != std::errc::no_such_file_or_directory) fail_missing(field, path, ec);
   std::error_code exists_ec;
   if (fs::exists(path, exists_ec))  // a FIFO, a folder, a device
     field.fail("not a regular file '" + path + "'");
-  field.fail("no such file '" + path + "'");
+  fail_missing(field, path, ec);
 }
 
 // Everything a calibration says about the image besides the model.
@@ -114,10 +122,7 @@ cv::Mat parse_mask(const YamlField& root, const std::string& base_dir) {
   const YamlField field = root["mask"];
   const std::string path = resolve(base_dir, field.as_string());
   std::error_code ec;  // a link loop is told, not thrown as a filesystem error
-  if (!fs::exists(path, ec))
-    field.fail((ec && ec != std::errc::no_such_file_or_directory
-                    ? "cannot open '" + path + "': " + ec.message()
-                    : "no such file '" + path + "'"));
+  if (!fs::exists(path, ec)) fail_missing(field, path, ec);
   cv::Mat mask;
   try {
     mask = read_grey_image(path);

@@ -242,17 +242,27 @@ std::string jpeg_problem(std::string_view bytes) {
   return "";
 }
 
+// The header both PGM forms begin with, "Px width height maxval", read from `in`: its problem, or
+// "" with `in` just past maxval.
+struct PgmHeader {
+  long width = 0, height = 0, maxval = 0;
+};
+std::string pgm_header_problem(std::istream& in, const char* form, PgmHeader* h) {
+  std::string magic;
+  in >> magic >> h->width >> h->height >> h->maxval;
+  if (!in || h->width <= 0 || h->height <= 0 || h->maxval <= 0 || h->maxval > 65535) {
+    return std::string("malformed PGM header (expected '") + form + " width height maxval')";
+  }
+  return size_problem("PGM", h->width, h->height);
+}
+
 // Binary PGM (P5): "P5 width height maxval" and one whitespace byte, then the pixels.
 std::string pgm_problem(std::string_view bytes) {
   std::istringstream header{std::string(bytes.substr(0, 256))};
-  std::string magic;
-  long width = 0, height = 0, maxval = 0;
-  header >> magic >> width >> height >> maxval;
-  if (!header || width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) {
-    return "malformed PGM header (expected 'P5 width height maxval')";
-  }
-  const std::string problem = size_problem("PGM", width, height);
+  PgmHeader h;
+  const std::string problem = pgm_header_problem(header, "P5", &h);
   if (!problem.empty()) return problem;
+  const long width = h.width, height = h.height, maxval = h.maxval;
   const auto pixels_at = static_cast<size_t>(header.tellg()) + 1;
   const size_t pixel_bytes = static_cast<size_t>(width) * height * (maxval > 255 ? 2 : 1);
   if (bytes.size() < pixels_at + pixel_bytes) return "truncated PGM (fewer pixels than its header)";
@@ -264,18 +274,13 @@ std::string pgm_problem(std::string_view bytes) {
 // not followed by whitespace, which is valid: decode_grey_image adds the newline).
 std::string plain_pgm_problem(std::string_view bytes) {
   std::istringstream in{std::string(bytes)};
-  std::string magic;
-  long width = 0, height = 0, maxval = 0;
-  in >> magic >> width >> height >> maxval;
-  if (!in || width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) {
-    return "malformed PGM header (expected 'P2 width height maxval')";
-  }
-  const std::string problem = size_problem("PGM", width, height);
+  PgmHeader h;
+  const std::string problem = pgm_header_problem(in, "P2", &h);
   if (!problem.empty()) return problem;
-  for (long k = 0; k < width * height; ++k) {
+  for (long k = 0; k < h.width * h.height; ++k) {
     long v = -1;
     if (!(in >> v)) return "truncated PGM (fewer samples than its header)";
-    if (v < 0 || v > maxval) return "malformed PGM (a sample beyond its maxval)";
+    if (v < 0 || v > h.maxval) return "malformed PGM (a sample beyond its maxval)";
   }
   return "";
 }

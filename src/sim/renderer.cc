@@ -222,6 +222,15 @@ float lamp_visibility(const Scene& scene, const Eigen::Vector3f& p, const Light&
 
 constexpr float kLampCutoffM = 12.0f;  // lamps farther than 12 m contribute < 1 %
 
+// The light maps' texels: 5 cm on walls and objects; on floor and ceiling, which cover the floor
+// plan's bounds plus kPlanMarginM (a map of x_len by y_len metres), 10 cm or coarser, so that a
+// large world's bake stays bounded (~1M texels per horizontal map).
+constexpr float kWallTexelM = 0.05f;
+constexpr float kPlanMarginM = 1.0f;
+float flat_texel_m(float x_len, float y_len) {
+  return std::max(0.10f, std::sqrt(x_len * y_len / 1.0e6f));
+}
+
 // The lamps binned on a floor-plan grid of kLampCutoffM cells, so that a point gathers only the
 // lamps of the 3 x 3 cells around it (a 200 m hall has thousands of lamps).
 class LampGrid {
@@ -465,13 +474,12 @@ Scene build_scene(const World& world, const RenderOptions& options) {
   // Light maps. Floor and ceiling cover the floor plan's bounds plus a margin; beyond it the
   // edge texel is repeated (only ever seen at a great distance).
   const auto [lo, hi] = floor_plan_bounds(world);
-  const float margin = 1.0f;
+  const float margin = kPlanMarginM;
   const float fx0 = static_cast<float>(lo.x()) - margin, fy0 = static_cast<float>(lo.y()) - margin;
   const float fxl = static_cast<float>(hi.x() - lo.x()) + 2 * margin;
   const float fyl = static_cast<float>(hi.y() - lo.y()) + 2 * margin;
-  // Keep the bake bounded on large worlds: at most ~1M texels per horizontal map.
-  const float flat_texel = std::max(0.10f, std::sqrt(fxl * fyl / 1.0e6f));
-  const float wall_texel = 0.05f;
+  const float flat_texel = flat_texel_m(fxl, fyl);
+  const float wall_texel = kWallTexelM;
   const double ambient = options.ambient;
   const LampGrid lights(world.lights);
 
@@ -539,15 +547,16 @@ double estimated_bake_tests(const World& world) {
   }
   // The texels of each cell times its lamps: floor and ceiling spread over the plan (at most
   // ~1M texels each, as build_scene), the walls' and the objects' sides where they stand.
-  const double area = (hi.x() - lo.x() + 2.0) * (hi.y() - lo.y() + 2.0);
-  const double flat_texel = std::max(0.10, std::sqrt(area / 1.0e6));
+  const double x_len = hi.x() - lo.x() + 2.0 * kPlanMarginM;
+  const double y_len = hi.y() - lo.y() + 2.0 * kPlanMarginM;
+  const double area = x_len * y_len;
+  const double flat_texel = flat_texel_m(static_cast<float>(x_len), static_cast<float>(y_len));
   const double cell_area = kLampCutoffM * kLampCutoffM;
   double work = 0.0;
   for (double n : near) work += 2.0 * std::min(area, cell_area) / (flat_texel * flat_texel) * n;
-  constexpr double kWallTexel = 0.05;
   const auto side = [&](const Eigen::Vector2d& at, double length_m, double height_m) {
-    work +=
-        2.0 * std::ceil(length_m / kWallTexel) * std::ceil(height_m / kWallTexel) * near[cell(at)];
+    work += 2.0 * std::ceil(length_m / kWallTexelM) * std::ceil(height_m / kWallTexelM) *
+            near[cell(at)];
   };
   for (const Wall& w : world.walls) side(0.5 * (w.from + w.to), (w.to - w.from).norm(), w.height_m);
   for (const Box& b : world.boxes) side(b.center, 2.0 * (b.size_m.x() + b.size_m.y()), b.height_m);
