@@ -14,6 +14,7 @@
 #include "report/run_outputs.h"
 #include "report/run_report.h"
 #include "report/sim_run.h"
+#include "robot/robot_geometry.h"
 #include "sim/world_io.h"
 
 namespace omninav::app {
@@ -91,6 +92,8 @@ std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& wo
   }
   if (!(g.radius_m <= sim::kMaxWorldSpanM))
     throw InputError("--goal: the radius must be at most the world's largest span, 1000 m");
+  if (!(g.radius_m >= kMinGoalRadiusM))
+    throw InputError("--goal: the radius must be at least 0.05 m");
   return g;
 }
 

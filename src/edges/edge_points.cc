@@ -16,47 +16,49 @@ namespace omninav {
 
 void declare_options(OptionTable& t, EdgeOptions& o) {
   t.add("canny_low", &o.canny_low, "Canny hysteresis low threshold on the Sobel gradient magnitude",
-        Bounds::greater(0));
-  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)");
+        Bounds::above_to(0, 1000));
+  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)",
+        Bounds::above_to(0, 1000));
   t.add("pixel_step", &o.pixel_step, "use every n-th edge pixel (row-major), bounding the cost",
-        Bounds::at_least(1));
+        Bounds::in(1, 64));
   t.add("mask_margin_px", &o.mask_margin_px,
         "edge pixels this close to the annulus edges are ignored (px, reference scale)",
-        Bounds::at_least(0));
+        Bounds::in(0, 1000));
   t.add("patch_radius_px", &o.patch_radius_px, "matching template radius r: (2r+1)^2 pixels",
         Bounds::in(1, 10));
   t.add("min_depth_m", &o.min_depth_m, "nearest depth searched along the epipolar curve",
-        Bounds::greater(0));
+        Bounds::above_to(0, 1000));
   t.add("max_depth_m", &o.max_depth_m,
-        "farthest depth searched along the epipolar curve (> min_depth_m)");
+        "farthest depth searched along the epipolar curve (> min_depth_m)",
+        Bounds::above_to(0, 10000));
   t.add("sample_spacing_px", &o.sample_spacing_px,
-        "spacing of the candidate positions along the curve", Bounds::greater(0));
+        "spacing of the candidate positions along the curve", Bounds::in(0.05, 10));
   t.add("search_px", &o.search_px, "after the first match, the search window along the curve",
-        Bounds::greater(0));
+        Bounds::above_to(0, 50));
   t.add("min_score", &o.min_score, "ZNCC below this ends the point's track",
         Bounds::between(-1, 1));
   t.add("hypothesis_margin", &o.hypothesis_margin,
-        "first frame: every peak within this of the best is followed", Bounds::at_least(0));
+        "first frame: every peak within this of the best is followed", Bounds::in(0, 10));
   t.add("max_hypotheses", &o.max_hypotheses,
-        "more such peaks than this: ambiguous (repetitive pattern)", Bounds::at_least(1));
+        "more such peaks than this: ambiguous (repetitive pattern)", Bounds::in(1, 100));
   t.add("ambiguity_margin", &o.ambiguity_margin,
-        "later frames: a second peak within this of the best is ambiguous", Bounds::at_least(0));
+        "later frames: a second peak within this of the best is ambiguous", Bounds::in(0, 10));
   t.add("ambiguity_separation_px", &o.ambiguity_separation_px,
-        "... when at least this far from the best along the curve", Bounds::greater(0));
+        "... when at least this far from the best along the curve", Bounds::above_to(0, 100));
   t.add("min_edge_curve_angle_deg", &o.min_edge_curve_angle_deg,
         "edges closer than this to the epipolar curve are ambiguous", Bounds::from_below(0, 90));
   t.add("min_parallax_deg", &o.min_parallax_deg, "between the first and the last supporting ray",
         Bounds::from_below(0, 180));
-  t.add("min_frames", &o.min_frames, "frames a point must be followed through",
-        Bounds::at_least(2));
+  t.add("min_frames", &o.min_frames, "frames a point must be followed through", Bounds::in(2, 200));
   t.add("localization_sigma_px", &o.localization_sigma_px,
-        "matching precision, for the depth uncertainty", Bounds::greater(0));
+        "matching precision, for the depth uncertainty", Bounds::above_to(0, 100));
   t.add("motion_angle_sigma_deg", &o.motion_angle_sigma_deg,
         "angular uncertainty of the estimated motion, for the depth uncertainty",
         Bounds::from_below(0, 90));
   t.add("running_curve_tolerance_px", &o.running_curve_tolerance_px,
         "streaming: an edge followed along the running motion's curves is kept when the final "
-        "curves pass within this of them");
+        "curves pass within this of them",
+        Bounds::in(0, 100));
 }
 
 void EdgeOptions::check() const {

@@ -15,25 +15,26 @@
 namespace omninav {
 
 void declare_options(OptionTable& t, FloorBoundaryOptions& o) {
-  t.add("bin_deg", &o.bin_deg, "azimuth resolution (divides 360)", Bounds::above_to(0, 45));
+  t.add("bin_deg", &o.bin_deg, "azimuth resolution (divides 360)", Bounds::in(0.05, 45));
   t.add("canny_low", &o.canny_low, "Canny hysteresis low threshold, as the edge stage",
-        Bounds::at_least(0));
-  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)");
+        Bounds::in(0, 1000));
+  t.add("canny_high", &o.canny_high, "Canny hysteresis high threshold (>= canny_low)",
+        Bounds::in(0, 1000));
   t.add("mask_margin_px", &o.mask_margin_px,
         "edge pixels this close to the annulus edges are ignored (px, reference scale)",
-        Bounds::at_least(0));
+        Bounds::in(0, 1000));
   t.add("min_depression_deg", &o.min_depression_deg,
         "edges closer to the horizon than this are not floor evidence", Bounds::from_below(0, 90));
   t.add("min_edge_pixels", &o.min_edge_pixels,
         "edge chains (8-connected) of fewer pixels are not floor evidence (reference scale)",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000000));
   t.nest("reflections", &o.reflections);
   t.nest("parallax", &o.parallax);
   t.add("max_left_out_per_bin", &o.max_left_out_per_bin,
-        "edges left out per bin at most; the next is the boundary", Bounds::at_least(0));
+        "edges left out per bin at most; the next is the boundary", Bounds::in(0, 1000000));
   t.add("remembered_tolerance_m", &o.remembered_tolerance_m,
         "a remembered reflection matches an edge whose floor point is this near (m)",
-        Bounds::at_least(0));
+        Bounds::in(0, 10));
   t.add("remembered_fraction", &o.remembered_fraction, "... plus this fraction of its distance",
         Bounds::in(0, 1));
 }

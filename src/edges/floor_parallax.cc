@@ -10,33 +10,33 @@ namespace omninav {
 void declare_options(OptionTable& t, ParallaxOptions& o) {
   t.add("match_px", &o.match_px,
         "an earlier edge this near a hypothesis's pixel matches it (px, reference scale)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("floor_px", &o.floor_px,
         "hypotheses this near the floor's pixel count as the floor (px, reference scale)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.add("min_span_px", &o.min_span_px,
         "a pixel is told only when its below-floor curve is this long (px, reference scale)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 10000));
   t.add("min_depth_heights", &o.min_depth_heights,
-        "below means at least this many camera heights below the floor", Bounds::greater(0));
+        "below means at least this many camera heights below the floor", Bounds::above_to(0, 1000));
   t.add("max_hit_fraction", &o.max_hit_fraction,
         "an edge whose hypotheses hold at this fraction of all lies along its epipolar curve",
         Bounds::above_to(0, 1));
   t.add(
       "min_floor_bins", &o.min_floor_bins,
       "the floor boundary trusts the parallax when this many bins' nearest edges are on the floor",
-      Bounds::at_least(0));
+      Bounds::in(0, 100000));
   t.add("tip_max_azimuth_deg", &o.tip_max_azimuth_deg,
         "an edge along the way this near its line is told by where it ends (deg)",
         Bounds::between(0, 90));
   t.add("tip_min_misses", &o.tip_min_misses,
-        "... when this many hypotheses beyond its end find no edge", Bounds::at_least(1));
+        "... when this many hypotheses beyond its end find no edge", Bounds::in(1, 1000));
   t.add("min_distance_m", &o.min_distance_m,
         "hypotheses nearer than this to the camera's axis are inside the robot (m)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.add("line_run", &o.line_run,
         "hypotheses holding off the floor on both sides of its own: a line along the way",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000));
   t.add("samples", &o.samples, "hypotheses on each side of the floor", Bounds::in(4, 1000));
 }
 

@@ -12,35 +12,36 @@ namespace omninav {
 void declare_options(OptionTable& t, ReflectionOptions& o) {
   t.add("enabled", &o.enabled, "edges explained as the floor's mirror images are not obstacles");
   t.add("min_height_above_camera_m", &o.min_height_above_camera_m,
-        "the lowest source looked for, above the camera (m)", Bounds::greater(0));
+        "the lowest source looked for, above the camera (m)", Bounds::above_to(0, 100));
   t.add("max_height_m", &o.max_height_m, "the highest source looked for, above the floor (m)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   // At least 5 mm: 1e-9 made billions of heights to vote for (a fresh audit's hang).
   t.add("height_step_m", &o.height_step_m, "the step of the heights voted for (m)",
         Bounds::in(0.005, 1));
   t.add("cell_deg", &o.cell_deg, "the source table's cell, azimuth and elevation (deg)",
-        Bounds::above_to(0, 5));
+        Bounds::in(0.01, 5));
   t.add("max_floor_distance_m", &o.max_floor_distance_m,
-        "only edge pixels whose ray meets the floor this near are tested (m)", Bounds::greater(0));
+        "only edge pixels whose ray meets the floor this near are tested (m)",
+        Bounds::above_to(0, 1000));
   t.add("radial_deg", &o.radial_deg,
         "edges within this angle of the radial direction (vertical edges) are not tested (deg)",
         Bounds::from_below(0, 90));
   t.add("max_foot_distance_m", &o.max_foot_distance_m,
-        "feet farther than this on the floor are not looked for (m)", Bounds::greater(0));
+        "feet farther than this on the floor are not looked for (m)", Bounds::above_to(0, 1000));
   t.add("foot_radial_deg", &o.foot_radial_deg,
         "edges within this angle of the radial direction are no feet (deg)",
         Bounds::from_below(0, 90));
   t.add("min_votes", &o.min_votes, "a height needs at least these votes (reference scale)",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000000));
   t.add("peak_over_median", &o.peak_over_median,
-        "a height needs this many times the median votes over all heights", Bounds::at_least(1));
+        "a height needs this many times the median votes over all heights", Bounds::in(1, 1e6));
   t.add("peak_fraction", &o.peak_fraction, "heights with this fraction of the best's votes count",
         Bounds::above_to(0, 1));
   t.add("min_explained_fraction", &o.min_explained_fraction,
         "a chain is a reflection when this fraction of its tested pixels is explained",
         Bounds::above_to(0, 1));
   t.add("min_chain_pixels", &o.min_chain_pixels, "chains with fewer tested pixels are kept",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000000));
 }
 
 void ReflectionOptions::check() const {

@@ -11,9 +11,9 @@ std::string to_string(EpipolarResidual residual) {
 }
 
 void declare_options(OptionTable& t, RansacOptions& o) {
-  t.add("max_iterations", &o.max_iterations, "RANSAC iterations at most", Bounds::at_least(1));
+  t.add("max_iterations", &o.max_iterations, "RANSAC iterations at most", Bounds::in(1, 1000000));
   t.add("min_iterations", &o.min_iterations, "RANSAC iterations at least (<= max_iterations)",
-        Bounds::at_least(0));
+        Bounds::in(0, 1000000));
   t.add("confidence", &o.confidence, "adaptive stop: P(an all-inlier sample was drawn)",
         Bounds::between(0, 1));
   t.add("adaptive", &o.adaptive,
@@ -23,9 +23,10 @@ void declare_options(OptionTable& t, RansacOptions& o) {
       [](EpipolarResidual r) { return to_string(r); },
       "inlier measure: algebraic |r1^T E r0| (unitless) or angular (mean angle to the epipolar "
       "planes, rad)");
-  t.add("threshold", &o.threshold, "inlier threshold, in the residual's unit", Bounds::greater(0));
+  t.add("threshold", &o.threshold, "inlier threshold, in the residual's unit",
+        Bounds::above_to(0, 1));
   t.add("refine_rounds", &o.refine_rounds,
-        "re-estimate on all inliers, re-select inliers, this many times", Bounds::at_least(0));
+        "re-estimate on all inliers, re-select inliers, this many times", Bounds::in(0, 100));
   // not options: seed (the run's --seed sets it; a table holds no 64-bit integers)
 }
 

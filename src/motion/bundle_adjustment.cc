@@ -33,10 +33,10 @@ void FloorPrior::check() const {
 
 void declare_options(OptionTable& t, BundleOptions& o) {
   t.add("loss_scale_rad", &o.loss_scale_rad, "Cauchy loss scale on the angular residual (rad)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 1));
   t.add("max_iterations", &o.max_iterations, "solver iterations per adjustment",
-        Bounds::at_least(1));
-  t.add("num_threads", &o.num_threads, "solver threads", Bounds::at_least(1));
+        Bounds::in(1, 100000));
+  t.add("num_threads", &o.num_threads, "solver threads", Bounds::in(1, 256));
   // not options: floor_prior (estimate_leg_motion sets it from MotionOptions' floor_* and level_*)
 }
 

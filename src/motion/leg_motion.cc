@@ -24,9 +24,10 @@ void declare_options(OptionTable& t, FeatureCountOptions& o) {
         "choose how many of the strongest features to use from the outlier curve's slope (seed "
         "001 Eq. (5)-(6)); false: all of them");
   t.add("step", &o.step, "the outlier curve is sampled every this many features",
-        Bounds::at_least(1));
-  t.add("window_a", &o.window_a, "a of Eq. (5), in features (>= step)");
-  t.add("slope_t", &o.slope_t, "t of Eq. (6), outliers per extra feature", Bounds::greater(0));
+        Bounds::in(1, 1000));
+  t.add("window_a", &o.window_a, "a of Eq. (5), in features (>= step)", Bounds::in(1, 100000));
+  t.add("slope_t", &o.slope_t, "t of Eq. (6), outliers per extra feature",
+        Bounds::above_to(0, 100));
 }
 
 void FeatureCountOptions::check() const {
@@ -55,41 +56,42 @@ void declare_options(OptionTable& t, MotionOptions& o) {
       "two-view motion (--motion): 8point (the papers'), planar 2-point, or auto (planar, refit "
       "with the 8-point when it explains clearly more pairs)");
   t.add("eight_point_min_inliers", &o.eight_point_min_inliers,
-        "auto: with fewer pairs than this, planar only", Bounds::at_least(8));
+        "auto: with fewer pairs than this, planar only", Bounds::in(8, 100000));
   t.add("eight_point_min_gain", &o.eight_point_min_gain,
         "auto: the 8-point estimate is kept when its inliers exceed the planar's by this fraction",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.add("floor_prior", &o.floor_prior,
         "bundle adjustment keeps every frame level with frame 0 and at its height (within the "
         "floor_* tolerances)");
   t.add("floor_tilt_sigma_deg", &o.floor_tilt_sigma_deg, "floor prior: 1 sigma of a frame's tilt",
-        Bounds::greater(0));
+        Bounds::above_to(0, 90));
   t.add("floor_height_sigma", &o.floor_height_sigma,
         "floor prior: 1 sigma of a frame's height, per unit of the scale frame's distance",
-        Bounds::greater(0));
+        Bounds::above_to(0, 10));
   t.add("level_model", &o.level_model,
         "with the floor prior, also adjust as a planar motion (the level_* tolerances) and keep it "
         "unless the free model is clearly better");
   t.add("level_tilt_sigma_deg", &o.level_tilt_sigma_deg, "level model: 1 sigma of a frame's tilt",
-        Bounds::greater(0));
+        Bounds::above_to(0, 90));
   t.add("level_height_sigma", &o.level_height_sigma,
         "level model: 1 sigma of a frame's height, per unit of the scale frame's distance",
-        Bounds::greater(0));
+        Bounds::above_to(0, 10));
   t.add("level_max_rms_excess", &o.level_max_rms_excess,
         "the level model is kept unless the free one lowers the final RMS by more than this "
         "fraction",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.nest("feature_count", &o.feature_count);
   t.nest("bundle", &o.bundle);
   t.add("min_tracks", &o.min_tracks, "tracks spanning frame 0 and the anchor frame, at least",
-        Bounds::at_least(8));
+        Bounds::in(8, 100000));
   t.add("min_parallax_deg", &o.min_parallax_deg,
         "median rotation-compensated ray angle; below: no translation", Bounds::from_below(0, 180));
   t.add("unusable_stddev", &o.unusable_stddev,
         "a frame whose annulus has a smaller grey-level spread is unusable (finite)",
-        Bounds::at_least(0));
+        Bounds::in(0, 65535));
   t.add("outlier_angle_rad", &o.outlier_angle_rad,
-        "after bundle adjustment, observations worse than this are dropped", Bounds::greater(0));
+        "after bundle adjustment, observations worse than this are dropped",
+        Bounds::above_to(0, 3.14159));
   t.add("bundle_adjustment", &o.bundle_adjustment, "adjust the leg's poses and points (Ceres)");
   t.add("max_direction_deviation_deg", &o.max_direction_deviation_deg,
         "the estimated translation may deviate this much from the direction of travel",
@@ -98,21 +100,23 @@ void declare_options(OptionTable& t, MotionOptions& o) {
         "quality gate: tracking precision, 1 sigma per image axis (px, finite)",
         Bounds::above_to(0, 100));
   t.add("max_rms_noise_ratio", &o.max_rms_noise_ratio,
-        "quality gate: final RMS at most this multiple of the tracking noise", Bounds::greater(0));
+        "quality gate: final RMS at most this multiple of the tracking noise",
+        Bounds::above_to(0, 1e6));
   t.add("max_rms_growth", &o.max_rms_growth,
-        "quality gate: final RMS at most this multiple of the initial RMS", Bounds::greater(0));
+        "quality gate: final RMS at most this multiple of the initial RMS",
+        Bounds::above_to(0, 1e6));
   t.add("min_last_frame_inliers", &o.min_last_frame_inliers,
-        "quality gate: the last frame's inlier rays, at least", Bounds::at_least(0));
+        "quality gate: the last frame's inlier rays, at least", Bounds::in(0, 100000));
   t.add("min_ray_spread_deg", &o.min_ray_spread_deg,
         "quality gate: RMS angle of those rays from their best-fitting plane through the camera, "
         "at least",
         Bounds::from_below(0, 90));
   t.add("max_progress_error", &o.max_progress_error,
         "quality gate: largest error of a frame's distance from frame 0, fraction of the leg",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("max_lateral_error", &o.max_lateral_error,
         "quality gate: largest distance of a frame from the line of travel, fraction of the leg",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   // not options: up_direction, forward_direction (set from the mount by process_leg)
 }
 

@@ -11,25 +11,26 @@ namespace omninav {
 
 void declare_options(OptionTable& t, FrontierOptions& o) {
   t.add("min_length_m", &o.min_length_m, "a frontier shorter than this is not headed for",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 100.0));
   t.add("gain_weight", &o.gain_weight, "a metre of frontier is worth this many metres of path",
         Bounds::in(0.0, 100.0));
-  t.add("max_gain_m", &o.max_gain_m, "... up to this much frontier", Bounds::at_least(0.0));
+  t.add("max_gain_m", &o.max_gain_m, "... up to this much frontier", Bounds::in(0.0, 1000.0));
   t.add("keep_bonus_m", &o.keep_bonus_m,
         "the frontier headed for is kept unless another is this much cheaper",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 1000.0));
   t.add("keep_radius_m", &o.keep_radius_m,
         "a frontier whose target lies this near the last one's is the one headed for",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 100.0));
   t.add("patience_stops", &o.patience_stops,
-        "a frontier headed for this many stops without progress is given up", Bounds::at_least(1));
+        "a frontier headed for this many stops without progress is given up",
+        Bounds::in(1, 100000));
   t.add("progress_m", &o.progress_m, "... progress: its path this much shorter",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 100.0));
   t.add("radius_share", &o.radius_share,
         "reaching a frontier inflates obstacles by this share of the robot's radius",
         Bounds::above_to(0.0, 1.0));
   t.add("give_up_radius_m", &o.give_up_radius_m,
-        "frontiers this near a given-up one are not headed for again", Bounds::at_least(0.0));
+        "frontiers this near a given-up one are not headed for again", Bounds::in(0.0, 100.0));
 }
 
 void FrontierOptions::check() const {

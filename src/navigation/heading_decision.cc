@@ -41,12 +41,12 @@ void declare_options(OptionTable& t, DecisionOptions& o) {
   t.add("range_m", &o.range_m, "points farther than this are ignored ([Textureless-Nav] §V.B)",
         Bounds::above_to(0, 1000));
   t.add("sector_width_deg", &o.sector_width_deg, "sectors strategy: sector width (divides 360)",
-        Bounds::above_to(0, 90));
+        Bounds::in(0.1, 90));
   t.add("empty_sector_max_points", &o.empty_sector_max_points,
         "a sector with at most this many points is empty ([Textureless-Nav] Fig. 6)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100000));
   t.add("clearance_margin_m", &o.clearance_margin_m, "clearance on each side of the robot",
-        Bounds::at_least(0));
+        Bounds::in(0.0, 2.0));
   t.add("min_width_deg", &o.min_width_deg,
         "minimum width of an empty area; none: the angle the robot's width plus margins subtends "
         "at the search range",

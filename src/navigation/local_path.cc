@@ -12,13 +12,13 @@
 namespace omninav {
 
 void declare_options(OptionTable& t, LocalPathOptions& o) {
-  t.add("cell_m", &o.cell_m, "the grid's resolution", Bounds::above_to(0, 0.5));
+  t.add("cell_m", &o.cell_m, "the grid's resolution", Bounds::in(0.005, 0.5));
   t.add("reach_m", &o.reach_m, "the path searched reaches this far from the robot (> 2 cell_m)",
         Bounds::above_to(0, 10));
   t.add("max_offset_deg", &o.max_offset_deg,
         "the path may end on the ring within this of the wanted bearing", Bounds::above_to(0, 180));
   t.add("min_leg_m", &o.min_leg_m, "a first straight stretch shorter than this is no leg",
-        Bounds::at_least(0));
+        Bounds::in(0.0, 100.0));
 }
 
 void LocalPathOptions::check() const {

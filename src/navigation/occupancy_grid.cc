@@ -21,13 +21,13 @@ void declare_options(OptionTable& t, OccupancyGridOptions& o) {
         Bounds::above_to(0.0, 20.0));
   t.add("occupied_half_life_stops", &o.occupied_half_life_stops,
         "occupied cells fade toward unknown with this half-life in stops (0: never)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100000));
   t.add("min_edge_height_m", &o.min_edge_height_m,
         "a trusted leg's edge points this high above the floor or more mark cells occupied",
-        Bounds::at_least(0.0));
-  t.add("max_edge_height_m", &o.max_edge_height_m, "... up to this high", Bounds::at_least(0.0));
+        Bounds::in(0.0, 10.0));
+  t.add("max_edge_height_m", &o.max_edge_height_m, "... up to this high", Bounds::in(0.0, 10.0));
   t.add("max_edge_sigma_m", &o.max_edge_sigma_m, "... when measured to this depth sigma",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, 1.0));
 }
 
 void OccupancyGridOptions::check() const {

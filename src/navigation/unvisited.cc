@@ -12,13 +12,13 @@ void declare_options(OptionTable& t, UnvisitedOptions& o) {
   t.add("look_m", &o.look_m,
         "a heading leads somewhere new when the point this far along it (finite) is far from the "
         "track",
-        Bounds::greater(0));
+        Bounds::above_to(0.0, 100.0));
   t.add("seen_radius_m", &o.seen_radius_m,
         "... farther than this from it: what the robot saw round its stops (< look_m)",
-        Bounds::greater(0));
+        Bounds::above_to(0.0, 100.0));
   t.add("turned_back_radius_m", &o.turned_back_radius_m,
         "nor a heading whose way passes within this of a place ahead where the robot turned back",
-        Bounds::at_least(0));
+        Bounds::in(0.0, 100.0));
   t.add("turned_back_deg", &o.turned_back_deg,
         "a turn at least this large, at a stop or a look, turns back", Bounds::above_to(0, 180));
 }

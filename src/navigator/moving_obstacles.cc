@@ -12,17 +12,17 @@ namespace omninav {
 
 void declare_options(OptionTable& t, MovingObstacleOptions& o) {
   t.add("min_change_m", &o.min_change_m, "a bin's floor distance changed by at least this",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, 100.0));
   t.add("min_relative_change", &o.min_relative_change, "... and by this fraction of it",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 100.0));
   t.add("min_width_deg", &o.min_width_deg, "runs of changed bins at least this wide count",
         Bounds::between(0.0, 360.0));
   t.add("max_range_m", &o.max_range_m, "changes farther than this are not looked at",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, 1000.0));
   t.add("max_pair_distance_m", &o.max_pair_distance_m,
         "a place left and one arrived at at most this far apart are one mover",
-        Bounds::at_least(0.0));
-  t.add("way_spacing_m", &o.way_spacing_m, "points along a mover's way", Bounds::greater(0.0));
+        Bounds::in(0.0, 1000.0));
+  t.add("way_spacing_m", &o.way_spacing_m, "points along a mover's way", Bounds::in(0.01, 10.0));
 }
 
 void MovingObstacleOptions::check() const {

@@ -15,27 +15,27 @@ namespace omninav {
 
 void declare_options(OptionTable& t, NavigatorOptions& o) {
   // not options: keep_stop_snapshots (what a run keeps for its report, set by the command)
-  t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres", Bounds::above_to(0.0, 100.0));
+  t.add("leg_length_m", &o.leg_length_m, "advance per stop, metres",
+        Bounds::above_to(0.0, kMaxOptionLegM));
   t.add("images_per_leg", &o.images_per_leg,
         "images per leg, equally spaced, the first at the stop", Bounds::in(3, 200));
   t.add("turn_step_deg", &o.turn_step_deg, "the fixed turn when there is no empty area",
-        Bounds::between(0.0, 360.0));
+        Bounds::from_below(0.1, 360.0));
   t.add("decide_with_map", &o.decide_with_map,
         "the decision also sees the earlier stops' plane points nearby");
   t.add("check_path_before_leg", &o.check_path_before_leg,
         "look before each leg: its swept path must be seen free");
   t.add("path_margin_m", &o.path_margin_m, "the swept path's margin beside the robot, a side",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 10.0));
   t.add("path_scan_step_deg", &o.path_scan_step_deg,
-        "the look's and the early stop's scan step for a free heading",
-        Bounds::above_to(0.0, 180.0));
-  t.add("max_path_checks", &o.max_path_checks, "turns before a leg at most", Bounds::at_least(1));
+        "the look's and the early stop's scan step for a free heading", Bounds::in(0.1, 180.0));
+  t.add("max_path_checks", &o.max_path_checks, "turns before a leg at most", Bounds::in(1, 100));
   t.add("path_check_sees_points", &o.path_check_sees_points,
         "the path checks also see the last trusted leg's points");
   t.add("heading_rules", &o.heading_rules,
         "the rules for the turn after a leg, in order (docs/design/navigation-rules.md)");
   t.add("free_path_step_deg", &o.free_path_step_deg, "free_path rule: its scan step",
-        Bounds::above_to(0.0, 90.0));
+        Bounds::in(0.1, 90.0));
   t.add("free_path_blind_deg", &o.free_path_blind_deg,
         "free_path rule: the cone round the direction of travel taken only inside an empty area",
         Bounds::from_below(0.0, 90.0));
@@ -45,26 +45,26 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
   t.add("cautious_leg", &o.cautious_leg,
         "a blocked look on a mirroring floor drives a cautious leg up to what blocks it");
   t.add("cautious_leg_min_m", &o.cautious_leg_min_m, "the shortest cautious leg (m)",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, kMaxOptionLegM));
   t.add("keep_way_on", &o.keep_way_on, "exploring, the rules turn toward the way on");
   t.add("way_on_retry_m", &o.way_on_retry_m,
         "a second turn away from the way on within this of the first takes it",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 1000.0));
   t.nest("unvisited", &o.unvisited);
   t.add("early_stop", &o.early_stop, "a leg ends early when something enters its path ahead");
   t.nest("raised_edges", &o.raised_edges);
   t.add("decide_without_motion", &o.decide_without_motion,
         "a leg without a motion decides on its last image's floor boundary");
   t.add("remember_moving_images", &o.remember_moving_images,
-        "moving obstacles are remembered for this many images (0: off)", Bounds::at_least(0));
+        "moving obstacles are remembered for this many images (0: off)", Bounds::in(0, 100000));
   t.nest("moving", &o.moving);
   t.nest("goal_heading", &o.goal_heading);
   t.add("goal_arrival_margin_m", &o.goal_arrival_margin_m,
-        "with a goal, a leg ends this far inside the goal's radius", Bounds::at_least(0.0));
+        "with a goal, a leg ends this far inside the goal's radius", Bounds::in(0.0, 100.0));
   t.add("map_edge_voxel_m", &o.map_edge_voxel_m, "the map's voxel for edge points",
-        Bounds::greater(0.0));
+        Bounds::in(0.001, 10.0));
   t.add("map_plane_voxel_m", &o.map_plane_voxel_m, "the map's voxel for plane points",
-        Bounds::greater(0.0));
+        Bounds::in(0.001, 10.0));
   t.nest("occupancy", &o.occupancy);
   t.nest("planner", &o.planner);
   t.nest("frontiers", &o.frontiers);
@@ -90,8 +90,8 @@ void NavigationTask::check() const {
   const auto check_goal = [](const Goal& g, const std::string& name) {
     if (!g.position_m.allFinite())
       throw_input_error("navigation task", 0, name, "position must be finite");
-    if (!(g.radius_m > 0.0 && std::isfinite(g.radius_m)))
-      throw_input_error("navigation task", 0, name + ".radius_m", "must be > 0 and finite");
+    if (!(g.radius_m >= kMinGoalRadiusM && std::isfinite(g.radius_m)))
+      throw_input_error("navigation task", 0, name + ".radius_m", "must be >= 0.05 m and finite");
   };
   if (goal) check_goal(*goal, "goal");
   if (!goal && !waypoints.empty())

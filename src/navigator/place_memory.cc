@@ -10,9 +10,9 @@ void declare_options(OptionTable& t, LoopCandidateOptions& o) {
   t.add("min_score", &o.min_score, "a candidate's place match scores at least this",
         Bounds::in(0.0, 1.0));
   t.add("min_gap_stops", &o.min_gap_stops, "a candidate is this many stops back or more",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000000));
   t.add("search_radius_m", &o.search_radius_m,
-        "a candidate's estimate lies within this of the current one", Bounds::at_least(0.0));
+        "a candidate's estimate lies within this of the current one", Bounds::in(0.0, 1000.0));
   t.add("drift_share", &o.drift_share, "... plus this share of the distance driven since",
         Bounds::in(0.0, 1.0));
 }

@@ -14,17 +14,18 @@ void declare_options(OptionTable& t, RaisedEdgeOptions& o) {
   t.add("max_bearing_deg", &o.max_bearing_deg, "bins this far either side of straight ahead",
         Bounds::between(0.0, 90.0));
   t.add("max_distance_m", &o.max_distance_m,
-        "boundary farther than this in either image: too coarse", Bounds::greater(0.0));
+        "boundary farther than this in either image: too coarse", Bounds::above_to(0.0, 100.0));
   t.add("min_factor", &o.min_factor, "an edge coming nearer this many times as fast as the floor",
-        Bounds::greater(1.0));
+        Bounds::between(1.0, 1000.0));
   t.add("min_approach_m", &o.min_approach_m, "... and at least this much nearer",
-        Bounds::at_least(0.0));
+        Bounds::in(0.0, 100.0));
   t.add("max_factor", &o.max_factor,
-        "faster than this: not an edge that stands still (> min_factor)");
+        "faster than this: not an edge that stands still (> min_factor)",
+        Bounds::above_to(1.0, 1e6));
   t.add("min_width_deg", &o.min_width_deg, "in runs of raised bins at least this wide",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, 180.0));
   t.add("confirm_m", &o.confirm_m, "two successive pairs put it within this of each other",
-        Bounds::greater(0.0));
+        Bounds::above_to(0.0, 100.0));
 }
 
 void RaisedEdgeOptions::check() const {

@@ -16,23 +16,23 @@ void declare_options(OptionTable& t, FloorCheckOptions& o) {
         "the leg fails when more than this fraction of the points looking down is below the floor",
         Bounds::from_below(0, 1));
   t.add("min_points", &o.min_points, "fewer points looking down: the test cannot tell",
-        Bounds::at_least(1));
+        Bounds::in(1, 1000000));
   t.add("mirror_depth_heights", &o.mirror_depth_heights,
         "points deeper than this many camera heights below the floor are mirror images",
-        Bounds::greater(0));
+        Bounds::above_to(0, 1000));
   t.add("floor_layer_tolerance", &o.floor_layer_tolerance,
         "the floor's layer: points within this fraction of the camera's height of the floor",
         Bounds::between(0, 1));
   t.add("mirror_floor_ratio", &o.mirror_floor_ratio,
         "over a mirroring floor a leg passes when its floor layer holds this many times the points "
         "below the floor",
-        Bounds::greater(0));
+        Bounds::above_to(0, 1000));
   t.add("min_depression_deg", &o.min_depression_deg,
         "points at least this far below the horizon are the ones that can reach the floor",
         Bounds::from_below(0, 90));
   t.add("max_relative_sigma", &o.max_relative_sigma,
         "only points whose depth sigma is at most this fraction of their distance count",
-        Bounds::greater(0));
+        Bounds::above_to(0, 10));
 }
 
 void FloorCheckOptions::check() const {

@@ -193,17 +193,17 @@ void declare_options(OptionTable& t, PipelineOptions& o) {
   t.nest("motion", &o.motion);
   t.nest("edges", &o.edges);
   t.add("assumed_leg_length_m", &o.assumed_leg_length_m,
-        "a leg without odometry is taken to be this long", Bounds::greater(0));
+        "a leg without odometry is taken to be this long", Bounds::above_to(0, kMaxOptionLegM));
   t.nest("planes", &o.planes);
   t.add("planes_max_depth_sigma_m", &o.planes_max_depth_sigma_m,
-        "edge points less certain than this do not make planes", Bounds::greater(0));
+        "edge points less certain than this do not make planes", Bounds::above_to(0, 10));
   t.nest("decision", &o.decision);
   t.add("unmeasured_floor_edges", &o.unmeasured_floor_edges,
         "edge pixels with no 3-D point looking down at the floor are placed where their ray meets "
         "it");
   t.add("max_obstacle_height_m", &o.max_obstacle_height_m,
         "plane and edge points higher than this above the floor cannot block the robot",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("floor_edge_min_depression_deg", &o.floor_edge_min_depression_deg,
         "unmeasured floor edges: at least this far below the horizon", Bounds::from_below(0, 90));
   t.add("edge_points_in_decision", &o.edge_points_in_decision,
@@ -211,13 +211,14 @@ void declare_options(OptionTable& t, PipelineOptions& o) {
   t.add("obstacle_edge_min_height_m", &o.obstacle_edge_min_height_m,
         "such edge points: higher than this above the floor, plus twice their height's sigma "
         "(< max_obstacle_height_m)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.add("obstacle_edge_max_relative_sigma", &o.obstacle_edge_max_relative_sigma,
-        "such edge points: depth sigma within this fraction of their distance", Bounds::greater(0));
+        "such edge points: depth sigma within this fraction of their distance",
+        Bounds::above_to(0, 10));
   t.add("floor_triangle_height_m", &o.floor_triangle_height_m,
         "a kept triangle with its corners within this of the floor lies on it "
         "(< max_obstacle_height_m)",
-        Bounds::at_least(0));
+        Bounds::in(0, 10));
   t.add("refute_floor_triangles", &o.refute_floor_triangles,
         "floor triangles with measured edge points seen past them stay out of the decision");
   t.add("floor_boundary_in_decision", &o.floor_boundary_in_decision,
@@ -225,15 +226,15 @@ void declare_options(OptionTable& t, PipelineOptions& o) {
   t.nest("floor_boundary", &o.floor_boundary);
   t.add("mirror_depth_m", &o.mirror_depth_m,
         "points deeper than this below the floor are mirror images, no obstacles (m)",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("floor_parallax", &o.floor_parallax,
         "a leg's floor boundary is told by the parallax against an earlier image of it");
   t.add("floor_parallax_baseline_m", &o.floor_parallax_baseline_m,
-        "the earlier image is the latest this far back (m)", Bounds::greater(0));
+        "the earlier image is the latest this far back (m)", Bounds::above_to(0, 100));
   t.add("unseen_floor_distance_m", &o.unseen_floor_distance_m,
-        "floor boundary: the distance taken where none was seen at all", Bounds::greater(0));
+        "floor boundary: the distance taken where none was seen at all", Bounds::above_to(0, 1000));
   t.add("floor_boundary_range_m", &o.floor_boundary_range_m,
-        "how far the floor must be seen; none: the decision's range_m", Bounds::greater(0));
+        "how far the floor must be seen; none: the decision's range_m", Bounds::above_to(0, 1000));
   t.nest("floor_check", &o.floor_check);
   t.nest("swept_body", &o.swept_body);
 }

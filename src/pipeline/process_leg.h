@@ -31,6 +31,9 @@ struct Leg {
   std::vector<double> stamps_s;
 };
 
+// The longest leg an option may ask for (a stop's advance, an assumed or cautious leg), metres.
+inline constexpr double kMaxOptionLegM = 100.0;
+
 struct PipelineOptions {
   MotionOptions motion;
   EdgeOptions edges;

@@ -10,7 +10,7 @@ namespace omninav {
 void declare_options(OptionTable& t, SweptBodyOptions& o) {
   t.add("enabled", &o.enabled, "remove a metric leg's edge points inside the body the robot swept");
   t.add("margin_m", &o.margin_m, "the body carved is the robot's radius less this",
-        Bounds::at_least(0));
+        Bounds::in(0, 10));
 }
 
 void SweptBodyOptions::check() const {

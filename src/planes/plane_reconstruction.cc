@@ -20,10 +20,10 @@ namespace omninav {
 void declare_options(OptionTable& t, PlaneOptions& o) {
   t.add("density_cells_deg", &o.density_cells_deg,
         "candidate triangulations: one point per grid cell of this many degrees, per density "
-        "(0: every point); at least one",
+        "(0: every point, Bounds::in(0, 90)); at least one",
         Bounds::in(0, 90));
   t.add("max_side_m", &o.max_side_m, "longer triangle sides are not considered",
-        Bounds::greater(0));
+        Bounds::above_to(0, 100));
   t.add("min_height_ratio", &o.min_height_ratio,
         "slivers: a candidate lower than this fraction of its longest side is not considered "
         "(0: off)",
@@ -33,10 +33,9 @@ void declare_options(OptionTable& t, PlaneOptions& o) {
         Bounds::in(0.005, 10));
   t.add("min_support_radius_m", &o.min_support_radius_m,
         "density test: a sample is supported by an edge point within this radius at least",
-        Bounds::greater(0));
+        Bounds::above_to(0, 10));
   t.add("support_radius_per_m", &o.support_radius_per_m,
-        "density test: the radius grown per metre of distance from the camera",
-        Bounds::at_least(0));
+        "density test: the radius grown per metre of distance from the camera", Bounds::in(0, 10));
   t.add("min_side_density", &o.min_side_density,
         "density test: a side is dense when at least this fraction of its samples is supported",
         Bounds::in(0, 1));
@@ -44,13 +43,13 @@ void declare_options(OptionTable& t, PlaneOptions& o) {
         Bounds::in(0, 3));
   t.add("visibility_margin_m", &o.visibility_margin_m,
         "visibility: a point seen through a triangle this far in front of it rejects it",
-        Bounds::at_least(0));
+        Bounds::in(0, 10));
   t.add("visibility_margin_per_m", &o.visibility_margin_per_m,
-        "visibility: the margin grown per metre of the point's distance", Bounds::at_least(0));
+        "visibility: the margin grown per metre of the point's distance", Bounds::in(0, 10));
   t.add("grid_cells_per_deg", &o.grid_cells_per_deg,
         "resolution of the direction grid used to find such points", Bounds::in(1, 10));
   t.add("interpolation_spacing_m", &o.interpolation_spacing_m,
-        "sampling of kept triangles for the dense map", Bounds::greater(0));
+        "sampling of kept triangles for the dense map", Bounds::in(0.005, 10));
   t.add("test_every_candidate", &o.test_every_candidate,
         "run the visibility test on every candidate (statistics per stage); else only on the "
         "dense ones");

@@ -14,6 +14,7 @@
 #include "common/text_parse.h"
 #include "common/units.h"
 #include "common/yaml_util.h"
+#include "robot/robot_geometry.h"
 #include "sim/renderer.h"
 
 namespace omninav {
@@ -44,6 +45,10 @@ std::string quantity(double value, const char* unit) {
 
 std::string at_most(double limit, const char* unit) {
   return "at most " + quantity(limit, unit);
+}
+
+std::string at_least(double limit, const char* unit) {
+  return "at least " + quantity(limit, unit);
 }
 
 double angle_deg(const YamlField& field) {
@@ -146,6 +151,7 @@ double object_height(const YamlField& field, const World& world) {
 double object_radius(const YamlField& field) {
   const double r = field.as_positive();
   field.require(r <= kMaxObjectRadiusM, at_most(kMaxObjectRadiusM, "m"));
+  field.require(r >= kMinObjectRadiusM, at_least(kMinObjectRadiusM, "m"));
   return r;
 }
 
@@ -235,6 +241,8 @@ void parse_robot(const YamlField& robot, World& world) {
     world.robot_radius_m = robot["radius"].as_positive();
     robot["radius"].require(world.robot_radius_m <= kMaxRobotRadiusM,
                             at_most(kMaxRobotRadiusM, "m"));
+    robot["radius"].require(world.robot_radius_m >= kMinRobotRadiusM,
+                            at_least(kMinRobotRadiusM, "m"));
   }
   if (robot.has("speed_mps")) {
     world.robot_speed_mps = robot["speed_mps"].as_positive();
@@ -319,6 +327,7 @@ void parse_goals(const YamlField& goals, WorldExtent& extent, World& world) {
     if (g.has("radius")) {
       goal.radius_m = g["radius"].as_positive();
       g["radius"].require(goal.radius_m <= kMaxWorldSpanM, at_most(kMaxWorldSpanM, "m"));
+      g["radius"].require(goal.radius_m >= kMinGoalRadiusM, at_least(kMinGoalRadiusM, "m"));
     }
     world.goals.push_back(goal);
   }

@@ -12,34 +12,34 @@ namespace omninav {
 
 void declare_options(OptionTable& t, TrackerOptions& o) {
   t.add("max_features", &o.max_features, "Shi-Tomasi corners kept per detection, strongest first",
-        Bounds::at_least(8));
+        Bounds::in(8, 100000));
   t.add("quality_level", &o.quality_level,
         "corner strength relative to the frame's strongest corner", Bounds::between(0, 1));
   t.add("min_corner_strength", &o.min_corner_strength,
-        "corner strength in absolute terms (cv::cornerMinEigenVal units)", Bounds::at_least(0));
+        "corner strength in absolute terms (cv::cornerMinEigenVal units)", Bounds::in(0, 1e9));
   t.add("min_distance_px", &o.min_distance_px,
         "between corners, and from live tracks when replenishing (px, reference scale)",
-        Bounds::at_least(0));
+        Bounds::in(0, 1000));
   t.add("block_size", &o.block_size, "corner detection block size (px, reference scale)",
-        Bounds::at_least(3));
+        Bounds::in(3, 99));
   t.add("mask_margin_px", &o.mask_margin_px,
         "corners stay this far inside the mirror's annulus (px, reference scale)",
-        Bounds::at_least(0));
+        Bounds::in(0, 1000));
   t.add("window_px", &o.window_px, "Lucas-Kanade window, odd (px, reference scale)",
-        Bounds::at_least(5));
+        Bounds::in(5, 201));
   t.add("pyramid_levels", &o.pyramid_levels, "Lucas-Kanade pyramid levels", Bounds::in(0, 8));
   t.add("max_forward_backward_px", &o.max_forward_backward_px,
-        "forward-backward check: largest round-trip error (px)", Bounds::greater(0));
+        "forward-backward check: largest round-trip error (px)", Bounds::above_to(0, 100));
   t.add("replenish", &o.replenish, "detect new corners where tracks died");
   t.add("subpixel_window_px", &o.subpixel_window_px,
         "> 0: refine every position with cv::cornerSubPix, this half window (0: off)",
-        Bounds::at_least(0));
+        Bounds::in(0, 100));
   t.add("max_subpixel_shift_px", &o.max_subpixel_shift_px,
-        "a refinement moving a point further ends its track (px)", Bounds::greater(0));
+        "a refinement moving a point further ends its track (px)", Bounds::above_to(0, 100));
   t.add("exposure_compensation_threshold", &o.exposure_compensation_threshold,
         "a frame's mean grey level differing from the previous one's by more than this fraction "
         "is scaled to it before tracking (0: never)",
-        Bounds::at_least(0));
+        Bounds::in(0, 10));
 }
 
 void TrackerOptions::check() const {

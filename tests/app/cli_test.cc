@@ -370,6 +370,17 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
                         "--range-m: must be in [0.1, 1000] m");
   expect_one_line_error(run({"run", "--start", "0,0,1e308", "--out", out}),
                         "--start: the heading's magnitude must be at most 360 degrees");
+  // In range but without sense (session 23): a goal no estimate can be told to be in, a robot
+  // of 1e-300 m, an option's step that a scan over headings never ends.
+  expect_one_line_error(run({"run", "--goal", "0,5,1e-300", "--out", out}),
+                        "--goal: the radius must be at least 0.05 m");
+  expect_one_line_error(run({"run", "--set", "path_scan_step_deg=1e-300", "--out", out}),
+                        "path_scan_step_deg: must be in [0.1, 180]");
+  expect_one_line_error(run({"run", "--set", "pipeline.assumed_leg_length_m=1e200", "--out", out}),
+                        "pipeline.assumed_leg_length_m: must be in (0, 100]");
+  expect_one_line_error(
+      run({"process", "--images", dir_.string(), "--robot-radius", "1e-300", "--out", out}),
+      "--robot-radius: must be in [0.05, 5] metres");
   expect_one_line_error(run({"run", "--goal", "", "--out", out}),
                         "--goal: expected X,Y[,R] or 'world', got ''");
   expect_one_line_error(run({"run", "--set", "leg_length_m=inf", "--out", out}),

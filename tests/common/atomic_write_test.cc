@@ -109,7 +109,8 @@ TEST_F(OutputCommit, DirectoriesMadeGoWithAFailedBatch) {
 // Killed by a signal mid-write: the handlers remove the temporaries and the new directories, and
 // the process still dies of the signal. Each case in a child process (a death test).
 TEST_F(OutputCommit, ASignalLeavesNoTemporaryOrNewDirectory) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  // Fork only: the child keeps dir_ (a re-executed one ran a SetUp of its own, leaving its folder).
+  GTEST_FLAG_SET(death_test_style, "fast");
   for (const int signal_number : {SIGINT, SIGTERM}) {
     const fs::path out = dir_ / ("out_" + std::to_string(signal_number));
     EXPECT_EXIT(

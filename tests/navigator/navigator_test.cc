@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <set>
+#include <variant>
 #include <vector>
 
 #include "camera/calibration.h"
@@ -892,6 +894,29 @@ TEST(StopRecordJson, DecidedByEarlyStopAndGoalRoundTrip) {
   r.goal_bearing_rad.reset();
   EXPECT_TRUE(stop_record_json(r)["goal"].is_null());
   EXPECT_FALSE(stop_record_from_json(stop_record_json(r)).goal_bearing_rad);
+}
+
+// Every number an option takes has a physical range, both ends: an in-bound absurd value (a
+// 1e200 m assumed leg, a step of 1e-300 deg that a scan over headings never ends) is refused
+// where it is set, naming the option, not met in the loop (issue 35).
+TEST(NavigatorOptions, EveryNumberHasBothBounds) {
+  NavigatorOptions options;
+  const OptionTable table = option_table(&options);
+  int numbers = 0;
+  for (const OptionEntry& e : table.entries()) {
+    const bool number = std::holds_alternative<double*>(e.ref) ||
+                        std::holds_alternative<int*>(e.ref) ||
+                        std::holds_alternative<std::optional<double>*>(e.ref) ||
+                        std::holds_alternative<std::vector<double>*>(e.ref);
+    if (!number) continue;
+    ++numbers;
+    EXPECT_TRUE(e.bounds.min && std::isfinite(*e.bounds.min)) << e.name << ": no lower bound";
+    EXPECT_TRUE(e.bounds.max && std::isfinite(*e.bounds.max)) << e.name << ": no upper bound";
+  }
+  EXPECT_GT(numbers, 100);
+  // A step that scans headings is at least a tenth of a degree.
+  options.path_scan_step_deg = 1e-300;
+  EXPECT_THROW(options.check(), InputError);
 }
 
 }  // namespace

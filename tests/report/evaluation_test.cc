@@ -253,7 +253,7 @@ TEST(Evaluation, BadOptionsAreNamed) {
     o.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "motion options: min_tracks: must be >= 8 (got 3)");
+    EXPECT_EQ(std::string(e.what()), "motion options: min_tracks: must be in [8, 100000] (got 3)");
   }
 }
 

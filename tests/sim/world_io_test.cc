@@ -185,6 +185,9 @@ TEST(WorldIo, RefusesWorldsBeyondTheSimulatorsBounds) {
          "lights[0].intensity: at most 100 (the default lamp's is 1)");
   expect(replace_once(kWorld, "robot: {radius: 0.3}", "robot: {radius: 1e9}"),
          "robot.radius: at most 5 m");
+  expect(replace_once(kWorld, "{position: [0.0, 9.0], radius: 0.5}",
+                      "{position: [0.0, 9.0], radius: 1e-300}"),
+         "goals[0].radius: at least 0.05 m");
   expect(replace_once(kWorld, "max_stops: 12", "max_stops: 1000000"),
          "max_stops: must be >= 1 and at most 10000");
   std::string many_lights = "lights:\n";
@@ -339,6 +342,12 @@ TEST(WorldIo, ObjectErrorsNameTheField) {
   expect("radius: 0.2, ", "", "cylinders[0].radius: missing required key");
   expect("radius: 0.2,", "radius: -0.2,", "cylinders[0].radius: must be > 0");
   expect("radius: 0.2,", "radius: 20,", "cylinders[0].radius: at most 10 m");
+  // Radii without sense (a fresh audit's 1e-300): at least 5 mm, a table leg's is 15 mm or more.
+  expect("radius: 0.2,", "radius: 1e-300,", "cylinders[0].radius: at least 0.005 m");
+  expect("leg_radius: 0.025", "leg_radius: 0.001", "tables[0].leg_radius: at least 0.005 m");
+  expect("radius: 0.25, height: 1.7", "radius: 1e-9, height: 1.7",
+         "people[0].radius: at least 0.005 m");
+  expect("robot: {radius: 0.3,", "robot: {radius: 1e-300,", "robot.radius: at least 0.05 m");
   expect("height: 1.2,", "height: 3.0,", "cylinders[0].height: exceeds the ceiling height");
   expect("center: [0.5, 3.0]", "center: [1e9, 3.0]",
          "cylinders[0].center: coordinates must be within +-10000 m");
