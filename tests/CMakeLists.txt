@@ -100,6 +100,7 @@ omninav_add_test(goal_heading_test SOURCES navigator/goal_heading_test.cc
 omninav_add_test(navigator_test SOURCES navigator/navigator_test.cc navigator/stop_record_json_test.cc
   navigator/fused_cloud_test.cc navigator/heading_rules_test.cc navigator/toy_rule_test.cc
   navigator/method_test.cc navigator/moving_obstacles_test.cc navigator/raised_edges_test.cc
+  navigator/path_check_test.cc
   DEPS omninav::navigator LABELS unit)
 
 # The code style of docs/reference/building.md (scripts/check_format.sh; clang-format from scripts/deps.sh).

@@ -28,9 +28,9 @@ std::vector<Setting> method_settings(Method method) {
   };
   set("heading_rules", "goal,planes," + std::string(kFixedTurnRule));
   for (const char* off :
-       {"check_path_before_leg", "early_stop", "path_check_sees_points", "look_steps_aside",
-        "keep_way_on", "decide_without_motion", "decide_with_map",
-        "pipeline.unmeasured_floor_edges", "pipeline.floor_boundary_in_decision",
+       {"check_path_before_leg", "early_stop", "path_check_sees_points", "path_check_sees_grid",
+        "look_steps_aside", "raised_edges.enabled", "keep_way_on", "decide_without_motion",
+        "decide_with_map", "pipeline.unmeasured_floor_edges", "pipeline.floor_boundary_in_decision",
         "pipeline.edge_points_in_decision", "pipeline.refute_floor_triangles",
         "pipeline.floor_check.enabled", "pipeline.swept_body.enabled",
         // The papers' motion: the 8-point and bundle adjustment on the rays alone

@@ -30,6 +30,10 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
   t.add("path_scan_step_deg", &o.path_scan_step_deg,
         "the look's and the early stop's scan step for a free heading", Bounds::in(0.1, 180.0));
   t.add("max_path_checks", &o.max_path_checks, "turns before a leg at most", Bounds::in(1, 100));
+  t.add("path_check_sees_grid", &o.path_check_sees_grid,
+        "the look before the leg also sees the grid's cells earlier looks held occupied");
+  t.add("path_check_grid_log_odds", &o.path_check_grid_log_odds,
+        "... those of at least this log-odds", Bounds::in(0.0, 20.0));
   t.add("path_check_sees_points", &o.path_check_sees_points,
         "the path checks also see the last trusted leg's points");
   t.add("heading_rules", &o.heading_rules,
@@ -511,11 +515,19 @@ void Navigator::look_before_leg(Robot& robot, bool local, cv::Mat* image, StopRe
     const FloorBoundary fb = look_at_floor(*image, calib_, options_.pipeline,
                                            FloorLook{&behind, &remembered, behind_measured_});
     observe_floor_boundary(fb, captures_, rec);
+    // The earlier looks' obstacles, before this look's evidence frees what it does not show.
+    std::vector<Eigen::Vector2d> points;
+    if (options_.path_check_sees_grid) {
+      points = grid_obstacles(map_.occupancy, pose_, length + half_width,
+                              options_.path_check_grid_log_odds);
+    }
     add_look_to_grid(fb, {});
     if (options_.keep_stop_snapshots) rec->snapshot = stop_snapshot(*image, fb, calib_);
+    rec->path_grid_points = static_cast<int>(points.size());
+    const std::vector<Eigen::Vector2d> seen = seen_points_now(local ? seen_edges_ : seen_points_);
+    points.insert(points.end(), seen.begin(), seen.end());
     const PathView view{fb, fb.filled_distance_m(options_.pipeline.unseen_floor_distance_m),
-                        seen_points_now(local ? seen_edges_ : seen_points_),
-                        options_.pipeline.decision.empty_sector_max_points};
+                        std::move(points), options_.pipeline.decision.empty_sector_max_points};
     rec->path_clear = path_free(view, 0.0, length, half_width);
     if (rec->path_clear) return;
     // A mirroring floor: one image cannot tell; a cautious leg lets the parallax decide.

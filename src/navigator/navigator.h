@@ -56,6 +56,12 @@ struct NavigatorOptions {
   // stands above the floor (a table top) too far, so alone it would turn the robot under a table
   // the decision saw.
   bool path_check_sees_points = true;
+  // Extension to the papers: the look before the leg also sees the occupancy grid's cells that
+  // earlier looks held occupied (log-odds at least `path_check_grid_log_odds`: two hits, a fade
+  // less) within the leg's reach, as a local costmap sees its obstacle layer: a wall's foot that
+  // this image does not show (a lamp's glare on a pale wall) was seen from the stops before.
+  bool path_check_sees_grid = true;
+  double path_check_grid_log_odds = 2.5;
   // The rules for the turn after a leg, in order (navigator/heading_rule.h; each rule's file in
   // navigator/rules/ says what it does): a rule sees the choice of the rules before it and may
   // leave, replace or settle it; the fixed turn when none chose. A method is a list of rules

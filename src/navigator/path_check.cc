@@ -69,4 +69,23 @@ bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad) {
   });
 }
 
+std::vector<Eigen::Vector2d> grid_obstacles(const OccupancyGrid& grid, const Pose2& pose,
+                                            double range_m, double min_log_odds) {
+  std::vector<Eigen::Vector2d> points;
+  if (grid.empty()) return points;
+  const Eigen::Vector2d reach(range_m, range_m);
+  const Eigen::Vector2i lo = grid.cell_of(pose.position_m - reach);
+  const Eigen::Vector2i hi = grid.cell_of(pose.position_m + reach);
+  const Pose2 robot_from_map = pose.inverse();
+  for (int y = lo.y(); y <= hi.y(); ++y) {
+    for (int x = lo.x(); x <= hi.x(); ++x) {
+      const Eigen::Vector2i cell(x, y);
+      if (grid.log_odds(cell) < min_log_odds) continue;
+      const Eigen::Vector2d p = robot_from_map * grid.centre(cell);
+      if (p.norm() <= range_m) points.push_back(p);
+    }
+  }
+  return points;
+}
+
 }  // namespace omninav

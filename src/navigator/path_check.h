@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "edges/floor_boundary.h"
+#include "geometry/rigid3.h"
 #include "navigation/heading_decision.h"
 #include "navigation/local_path.h"
+#include "navigation/occupancy_grid.h"
 
 namespace omninav {
 
@@ -56,6 +58,11 @@ std::optional<LocalPath> local_path_over(const FloorBoundary& fb, double unseen_
                                          std::vector<Eigen::Vector2d> points, double wanted_rad,
                                          double half_width_m, double max_leg_m,
                                          const LocalPathOptions& options);
+
+// The centres of `grid`'s cells of log-odds at least `min_log_odds` within `range_m` of the robot
+// at `pose` (map frame), robot frame: the path checks' obstacle layer.
+std::vector<Eigen::Vector2d> grid_obstacles(const OccupancyGrid& grid, const Pose2& pose,
+                                            double range_m, double min_log_odds);
 
 // Whether one of `areas` holds `heading_rad` (robot frame).
 bool in_empty_area(const std::vector<EmptyArea>& areas, double heading_rad);

@@ -16,13 +16,13 @@ namespace omninav {
 // the leg's motion cannot see it there (no parallax along the direction of travel), and the
 // floor under the table is seen free.
 struct RaisedEdgeOptions {
-  // Off by default: on the cluttered worlds of `worlds generate --seed 9201 --clutter 2
-  // --people 1` it stops too many legs early (the floor boundary's nearest edge changes between
-  // images for more reasons than height): a first version (without max_factor) let 10 of the
-  // first 34 runs reach a goal, against 32 of the same runs without it; with max_factor and
-  // confirm_m 21 of the first 28, against 26 (docs/experiments/2026-12-24-clutter-and-people.md).
-  // Kept, tested, for the table top the navigator can still drive into.
-  bool enabled = false;
+  // On by default since 2026-12-25: with the look's step aside and the rest of today's navigator,
+  // on 16 cluttered worlds it lost no run and it stopped the robot before the table tops it drove
+  // into (docs/experiments/2026-12-25-tables-and-option-ranges.md). It was off before: the floor
+  // boundary's nearest edge changes between images for more reasons than height, and on the
+  // worlds of `worlds generate --seed 9201 --clutter 2 --people 1` the navigator of 2026-12-24
+  // reached 21 of 28 goals with it against 26 (docs/experiments/2026-12-24-clutter-and-people.md).
+  bool enabled = true;
   double max_bearing_deg = 40.0;  // bins this far either side of straight ahead
   double max_distance_m = 6.0;    // boundary farther than this in either image: too coarse
   // A boundary point that came at least this many times the step nearer (and at least

@@ -53,6 +53,7 @@ struct StopRecord {
   bool path_clear = true;           // the leg's path was seen free before it was driven
   bool look_stepped_aside = false;  // ... after a local path's step aside (local_path)
   bool look_cautious = false;       // ... or not seen free: a cautious leg (cautious_leg)
+  int path_grid_points = 0;  // the grid's occupied cells the last look saw (path_check_sees_grid)
   HeadingDecision decision;
   // The decision came from the last image's floor boundary alone (the leg's motion was not
   // estimated: NavigatorOptions::decide_without_motion), not from the leg's planes.

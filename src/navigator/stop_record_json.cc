@@ -210,6 +210,7 @@ json stop_record_json(const StopRecord& r) {
             {"clear", r.path_clear},
             {"stepped_aside", r.look_stepped_aside},
             {"cautious", r.look_cautious},
+            {"grid_points", r.path_grid_points},
             {"turn_before_leg_deg", r.pre_turn_rad * kDegPerRad}}},
           {"edge_points", r.edge_points},
           {"edge_points_swept", r.swept_edge_points},
@@ -280,6 +281,7 @@ StopRecord stop_record_from_json(const json& doc) {
   r.path_clear = boolean(path, "clear");
   r.look_stepped_aside = boolean(path, "stepped_aside");
   r.look_cautious = path.contains("cautious") && boolean(path, "cautious");
+  r.path_grid_points = path.contains("grid_points") ? integer(path, "grid_points") : 0;
   r.pre_turn_rad = number(path, "turn_before_leg_deg") * kRadPerDeg;
   r.edge_points = integer(doc, "edge_points");
   r.swept_edge_points = integer(doc, "edge_points_swept");
