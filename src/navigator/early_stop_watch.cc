@@ -1,5 +1,7 @@
 #include "navigator/early_stop_watch.h"
 
+#include <algorithm>
+
 #include "navigator/path_check.h"
 
 namespace omninav {
@@ -33,7 +35,10 @@ bool EarlyStopWatch::entered(const cv::Mat& image, double ahead_m, double step_m
     const PathView confirmed{
         fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
         confirmed_raised_edges(previous_raised_, raised, step_m, raised_options_), 0};
-    by_raised_edge_ = entered = !path_free(confirmed, 0.0, length, half_width_m_);
+    const double reach = raised_options_.stop_within_m
+                             ? std::min(length, radius_m_ + *raised_options_.stop_within_m)
+                             : length;
+    by_raised_edge_ = entered = !path_free(confirmed, 0.0, reach, half_width_m_);
     previous_raised_ = std::move(raised);
   }
   previous_ = std::move(fb);

@@ -24,6 +24,9 @@ void declare_options(OptionTable& t, RaisedEdgeOptions& o) {
         Bounds::above_to(1.0, 1e6));
   t.add("min_width_deg", &o.min_width_deg, "in runs of raised bins at least this wide",
         Bounds::above_to(0.0, 180.0));
+  t.add("stop_within_m", &o.stop_within_m,
+        "stop when a confirmed raised edge is this near the robot's front (none: anywhere ahead)",
+        Bounds::in(0.0, 10.0));
   t.add("confirm_m", &o.confirm_m, "two successive pairs put it within this of each other",
         Bounds::above_to(0.0, 100.0));
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "common/options.h"
@@ -37,6 +38,14 @@ struct RaisedEdgeOptions {
   // (within confirm_m): the nearest edge of one pair changes for other reasons (an occlusion's
   // end, an edge come into view), an edge above the floor stays where it stands.
   double confirm_m = 0.15;
+  // The early stop ends the leg when a confirmed raised edge lies in the swept path within this
+  // of the robot's front (unset: anywhere in the rest of the leg). Near, the look after the stop
+  // sees the edge in its path by itself (it meets the floor k times as far, inside the leg's
+  // length), where a stop far from it leaves the decision to choose the same way again: with
+  // the stop anywhere ahead, 9 of 100 runs on fresh cluttered worlds used up their stops turning
+  // away from a table top and back (docs/experiments/2026-12-25-tables-and-option-ranges.md).
+  // The leg's images are 0.14 m apart: 0.25 m leaves one image to spare.
+  std::optional<double> stop_within_m = 0.25;
 
   void check() const;  // throws InputError naming the option
 };
