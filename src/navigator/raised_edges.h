@@ -39,9 +39,9 @@ struct RaisedEdgeOptions {
   // end, an edge come into view), an edge above the floor stays where it stands.
   double confirm_m = 0.15;
   // The early stop ends the leg when a confirmed raised edge lies in the swept path within this
-  // of the robot's front (unset: anywhere in the rest of the leg). Near, the look after the stop
-  // sees the edge in its path by itself (it meets the floor k times as far, inside the leg's
-  // length), where a stop far from it leaves the decision to choose the same way again: with
+  // of the robot's front (unset: anywhere in the rest of the leg). Near, the floor boundary puts
+  // the edge about the look's reach (k times as far), and a leg driven at it again ends within
+  // its first images, where a stop far from it leaves the decision to choose the same way: with
   // the stop anywhere ahead, 9 of 100 runs on fresh cluttered worlds used up their stops turning
   // away from a table top and back (docs/experiments/2026-12-25-tables-and-option-ranges.md).
   // The leg's images are 0.14 m apart: 0.25 m leaves one image to spare.
