@@ -32,13 +32,9 @@ bool EarlyStopWatch::entered(const cv::Mat& image, double ahead_m, double step_m
   bool entered = !stopped_by_.empty();
   if (!entered && raised_options_.enabled) {  // entered: the leg ends, no next image
     std::vector<Eigen::Vector2d> raised = raised_edges(previous_, fb, step_m, raised_options_);
-    const PathView confirmed{
-        fb, std::vector<double>(fb.distance_m.size(), kNoEvidence),
-        confirmed_raised_edges(previous_raised_, raised, step_m, raised_options_), 0};
-    const double reach = raised_options_.stop_within_m
-                             ? std::min(length, radius_m_ + *raised_options_.stop_within_m)
-                             : length;
-    by_raised_edge_ = entered = !path_free(confirmed, 0.0, reach, half_width_m_);
+    by_raised_edge_ = entered = raised_edge_stops_leg(
+        confirmed_raised_edges(previous_raised_, raised, step_m, raised_options_), ahead_m,
+        radius_m_, half_width_m_, raised_options_);
     previous_raised_ = std::move(raised);
   }
   previous_ = std::move(fb);

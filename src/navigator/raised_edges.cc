@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/units.h"
 #include "navigator/moving_obstacles.h"
+#include "navigator/path_check.h"
 
 namespace omninav {
 
@@ -85,6 +86,16 @@ std::vector<Eigen::Vector2d> confirmed_raised_edges(const std::vector<Eigen::Vec
     if (seen_before) out.push_back(p);
   }
   return out;
+}
+
+bool raised_edge_stops_leg(const std::vector<Eigen::Vector2d>& confirmed, double ahead_m,
+                           double radius_m, double half_width_m, const RaisedEdgeOptions& options) {
+  const double length = ahead_m + radius_m;
+  const double reach =
+      options.stop_within_m ? std::min(length, radius_m + *options.stop_within_m) : length;
+  return std::any_of(confirmed.begin(), confirmed.end(), [&](const Eigen::Vector2d& p) {
+    return in_swept_path(p, 0.0, reach, half_width_m);
+  });
 }
 
 }  // namespace omninav

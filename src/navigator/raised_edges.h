@@ -63,4 +63,10 @@ std::vector<Eigen::Vector2d> confirmed_raised_edges(const std::vector<Eigen::Vec
                                                     double step_m,
                                                     const RaisedEdgeOptions& options);
 
+// Whether the confirmed raised edges `confirmed` (robot frame) end a leg with `ahead_m` of it
+// still to drive: one lies in the swept path (`half_width_m` a side) within the rest of the leg
+// plus the robot's radius, and within stop_within_m of the robot's front when that is set.
+bool raised_edge_stops_leg(const std::vector<Eigen::Vector2d>& confirmed, double ahead_m,
+                           double radius_m, double half_width_m, const RaisedEdgeOptions& options);
+
 }  // namespace omninav

@@ -69,6 +69,25 @@ TEST(RaisedEdges, ConfirmedWhereTwoPairsPutIt) {
   EXPECT_TRUE(confirmed_raised_edges(elsewhere, second, step, o).empty());
 }
 
+// A confirmed table top's edge ends the leg once it is within stop_within_m (0.25 m) of the
+// robot's front (radius 0.25 m), in the swept path (0.3 m a side), and within the leg's rest:
+// farther, the leg goes on (a stop 1.3 m short of it left the decision to choose it again);
+// unset, anywhere in the rest of the leg does.
+TEST(RaisedEdges, TheLegEndsNearTheEdgeNotFarFromIt) {
+  RaisedEdgeOptions o;
+  const double radius = 0.25, half_width = 0.3;
+  const std::vector<Eigen::Vector2d> near{{0.45, 0.1}}, far{{1.0, 0.1}}, aside{{0.45, 0.4}};
+  EXPECT_TRUE(raised_edge_stops_leg(near, 1.0, radius, half_width, o));
+  EXPECT_FALSE(raised_edge_stops_leg(far, 1.0, radius, half_width, o));
+  EXPECT_FALSE(raised_edge_stops_leg(aside, 1.0, radius, half_width, o));
+  EXPECT_FALSE(raised_edge_stops_leg({}, 1.0, radius, half_width, o));
+  // Past the leg's end and the robot's radius nothing stops it, however near.
+  EXPECT_FALSE(raised_edge_stops_leg(near, 0.1, radius, half_width, o));
+  o.stop_within_m.reset();
+  EXPECT_TRUE(raised_edge_stops_leg(far, 1.0, radius, half_width, o));
+  EXPECT_FALSE(raised_edge_stops_leg(far, 0.5, radius, half_width, o));
+}
+
 TEST(RaisedEdges, OptionsAreChecked) {
   RaisedEdgeOptions o;
   EXPECT_NO_THROW(o.check());
