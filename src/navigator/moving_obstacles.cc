@@ -23,8 +23,6 @@ void declare_options(OptionTable& t, MovingObstacleOptions& o) {
         "a place left and one arrived at at most this far apart are one mover",
         Bounds::in(0.0, 1000.0));
   t.add("way_spacing_m", &o.way_spacing_m, "points along a mover's way", Bounds::in(0.01, 10.0));
-  t.add("way_beyond_m", &o.way_beyond_m, "a mover's way goes on this far past both places",
-        Bounds::in(0.0, 10.0));
 }
 
 void MovingObstacleOptions::check() const {
@@ -96,16 +94,11 @@ std::vector<Run> change_runs(const std::vector<Change>& changes,
   return runs;
 }
 
-// Points every `spacing_m` from a to b, going on `beyond_m` past both ends.
-void add_way(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double spacing_m, double beyond_m,
+// Points every `spacing_m` from a to b.
+void add_way(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double spacing_m,
              std::vector<Eigen::Vector2d>* points) {
-  const double length = (b - a).norm();
-  if (length <= 0.0) return;  // no direction to go on in
-  const Eigen::Vector2d along = (b - a) / length;
-  const Eigen::Vector2d start = a - beyond_m * along;
-  const double span = length + 2.0 * beyond_m;
-  const int steps = static_cast<int>(std::ceil(span / spacing_m));
-  for (int s = 0; s <= steps; ++s) points->push_back(start + along * (span * s / steps));
+  const int steps = static_cast<int>(std::ceil((b - a).norm() / spacing_m));
+  for (int s = 1; s < steps; ++s) points->push_back(a + (b - a) * s / steps);
 }
 
 }  // namespace
@@ -136,7 +129,7 @@ MovingObstacles moving_obstacles(const FloorBoundary& before, const FloorBoundar
     ++out.movers;
     out.points.insert(out.points.end(), left.points.begin(), left.points.end());
     out.points.insert(out.points.end(), nearest->points.begin(), nearest->points.end());
-    add_way(from, nearest->centroid(), options.way_spacing_m, options.way_beyond_m, &out.points);
+    add_way(from, nearest->centroid(), options.way_spacing_m, &out.points);
   }
   return out;
 }

@@ -29,11 +29,6 @@ struct MovingObstacleOptions {
   // and not in the other is one).
   double max_pair_distance_m = 2.5;
   double way_spacing_m = 0.1;  // points along that way
-  // The way goes on this far past both places: the floor boundary sees a person's near side
-  // only (the body reaches a radius beyond it), and a person pacing back and forth turns beyond
-  // where the two images happened to catch it (two people walked into the robot standing
-  // 0.3-0.4 m past the way's seen end on 50 fresh cluttered worlds).
-  double way_beyond_m = 0.5;
 
   void check() const;  // throws InputError naming the option
 };

@@ -55,30 +55,11 @@ TEST(MovingObstacles, WhereThePersonWasIsAndTheWayBetween) {
   EXPECT_TRUE(near_any(moved.points, after_from_room * was, 0.3));
   EXPECT_TRUE(near_any(moved.points, after_from_room * is, 0.3));
   EXPECT_TRUE(near_any(moved.points, after_from_room * Eigen::Vector2d(1.3, 0.0), 0.1));
-  // Nothing but the person's places and way, which goes on way_beyond_m (0.5 m) past both.
   for (const Eigen::Vector2d& p : moved.points) {
     const Eigen::Vector2d room = after_from_room.inverse() * p;
-    EXPECT_GT(room.x(), 1.1) << room.transpose();
-    EXPECT_LT(std::abs(room.y()), 0.6 + 0.5 + 0.05) << room.transpose();
+    EXPECT_GT(room.x(), 1.1) << room.transpose();  // nothing but the person's places and way
+    EXPECT_LT(std::abs(room.y()), 0.9) << room.transpose();
   }
-}
-
-// A person pacing back and forth turns beyond where the two images caught it, and its body
-// reaches past the near side the floor boundary sees: the way goes on past both places, as far
-// as way_beyond_m says, and no farther.
-TEST(MovingObstacles, TheWayGoesOnPastBothPlaces) {
-  const Eigen::Vector2d was(1.5, 0.3), is(1.5, -0.3);
-  MovingObstacleOptions o;
-  MovingObstacles moved = moving_obstacles(room_boundary(0.0, was), room_boundary(0.0, is), 0.0, o);
-  ASSERT_EQ(moved.movers, 1);
-  // Where the person turns, 0.5 m past either place it was seen at.
-  EXPECT_TRUE(near_any(moved.points, Eigen::Vector2d(1.3, 0.75), 0.1));
-  EXPECT_TRUE(near_any(moved.points, Eigen::Vector2d(1.3, -0.75), 0.1));
-  o.way_beyond_m = 0.0;
-  moved = moving_obstacles(room_boundary(0.0, was), room_boundary(0.0, is), 0.0, o);
-  ASSERT_EQ(moved.movers, 1);
-  EXPECT_FALSE(near_any(moved.points, Eigen::Vector2d(1.3, 0.75), 0.15));
-  EXPECT_FALSE(near_any(moved.points, Eigen::Vector2d(1.3, -0.75), 0.15));
 }
 
 // What stands still gives the same boundary however the robot turned: nothing moved; an edge
@@ -129,9 +110,6 @@ TEST(MovingObstacles, OptionsAreChecked) {
   EXPECT_THROW(o.check(), InputError);
   o = {};
   o.way_spacing_m = -1.0;
-  EXPECT_THROW(o.check(), InputError);
-  o = {};
-  o.way_beyond_m = -0.1;
   EXPECT_THROW(o.check(), InputError);
 }
 
