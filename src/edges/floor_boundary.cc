@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <unordered_map>
-#include <utility>
 
 #include "camera/image.h"
 #include "common/error.h"
@@ -32,11 +30,6 @@ void declare_options(OptionTable& t, FloorBoundaryOptions& o) {
         Bounds::in(1, 1000000));
   t.nest("reflections", &o.reflections);
   t.nest("parallax", &o.parallax);
-  t.add("max_island_deg", &o.max_island_deg,
-        "seen runs this narrow, far inside an unseen run, are filled with it (deg; 0: off)",
-        Bounds::in(0, 90));
-  t.add("island_far_factor", &o.island_far_factor,
-        "... when this many times as far as the unseen run's seen ends", Bounds::in(1, 1000));
   t.add("max_left_out_per_bin", &o.max_left_out_per_bin,
         "edges left out per bin at most; the next is the boundary", Bounds::in(0, 1000000));
   t.add("remembered_tolerance_m", &o.remembered_tolerance_m,
@@ -86,12 +79,7 @@ std::vector<double> FloorBoundary::seen_distance_m(double unseen_m) const {
   return out;
 }
 
-namespace {
-
-// Every unseen run (negative distances) filled with the nearer of its two seen ends (the farther
-// with `farther`), `fallback_m` everywhere when nothing was seen.
-std::vector<double> fill_unseen_runs(const std::vector<double>& distance_m, double fallback_m,
-                                     bool farther = false) {
+std::vector<double> FloorBoundary::filled_distance_m(double fallback_m) const {
   const int n = static_cast<int>(distance_m.size());
   std::vector<double> out = distance_m;
   int first_seen = -1;
@@ -107,49 +95,11 @@ std::vector<double> fill_unseen_runs(const std::vector<double>& distance_m, doub
   for (int k = 1; k <= n; ++k) {
     const int i = (first_seen + k) % n;
     if (distance_m[i] < 0.0) continue;
-    const double fill = farther ? std::max(distance_m[prev], distance_m[i])
-                                : std::min(distance_m[prev], distance_m[i]);
+    const double fill = std::min(distance_m[prev], distance_m[i]);
     for (int j = (prev + 1) % n; j != i; j = (j + 1) % n) out[j] = fill;
     prev = i;
   }
   return out;
-}
-
-// The seen runs at most `max_bins` long with unseen bins on both sides (the circle wraps), as
-// (first bin, length).
-std::vector<std::pair<int, int>> narrow_seen_runs(const std::vector<double>& d, int max_bins) {
-  const int n = static_cast<int>(d.size());
-  std::vector<std::pair<int, int>> runs;
-  for (int i = 0; i < n; ++i) {
-    if (d[i] < 0.0 || d[(i + n - 1) % n] >= 0.0) continue;  // not a seen run's first bin
-    int len = 0;
-    while (len < n && d[(i + len) % n] >= 0.0) ++len;
-    if (len <= max_bins && len < n) runs.push_back({i, len});
-  }
-  return runs;
-}
-
-}  // namespace
-
-std::vector<double> FloorBoundary::filled_distance_m(double fallback_m) const {
-  if (island_bins <= 0) return fill_unseen_runs(distance_m, fallback_m);
-  const int n = static_cast<int>(distance_m.size());
-  // The narrow runs taken out, each unseen run around them bounded by its seen ends; a run stays
-  // seen unless it is far beyond both.
-  const std::vector<std::pair<int, int>> narrow = narrow_seen_runs(distance_m, island_bins);
-  std::vector<double> without = distance_m;
-  for (const auto& [first, len] : narrow)
-    for (int k = 0; k < len; ++k) without[(first + k) % n] = -1.0;
-  const std::vector<double> farther_end = fill_unseen_runs(without, -1.0, true);
-  std::vector<double> kept = distance_m;
-  for (const auto& [first, len] : narrow) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < len; ++k) nearest = std::min(nearest, distance_m[(first + k) % n]);
-    const double end = farther_end[first];  // the farther seen end of the unseen run around it
-    if (end >= 0.0 && nearest > island_far_factor * end)
-      for (int k = 0; k < len; ++k) kept[(first + k) % n] = -1.0;
-  }
-  return fill_unseen_runs(kept, fallback_m);
 }
 
 int FloorBoundary::bin_of(double azimuth_rad) const {
@@ -245,8 +195,6 @@ FloorBoundary detect_floor_boundary(const cv::Mat& image, const Calibration& cal
   FloorBoundary out;
   const int bins = static_cast<int>(std::lround(360.0 / options.bin_deg));
   out.bin_rad = 2.0 * M_PI / bins;
-  out.island_bins = static_cast<int>(std::floor(options.max_island_deg / options.bin_deg + 1e-9));
-  out.island_far_factor = options.island_far_factor;
   out.distance_m.assign(bins, -1.0);
   if (image.empty()) return out;
   if (image.cols != calib.camera.width_px() || image.rows != calib.camera.height_px()) {

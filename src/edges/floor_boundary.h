@@ -43,15 +43,6 @@ struct FloorBoundaryOptions {
   // At most this many edges are left out per bin (the walk outward along it, each edge tested,
   // stops there: the next is the boundary).
   int max_left_out_per_bin = 64;
-  // A glimpse far through an unseen run is no opening: a run of seen bins at most
-  // `max_island_deg` wide with unseen bins on both sides, all farther than `island_far_factor`
-  // times the farther seen end of the unseen run around it, is filled with that run
-  // (FloorBoundary::filled_distance_m). A closed door whose foot does not contrast with the floor
-  // shows its handle, 2 cm below a 1 m camera, on the floor 56 m away: the door's unseen bins were
-  // filled from the handle's end and the near jamb's far end, beyond a leg that drove into the
-  // door. 0: off. A doorway seen through spans more (0.9 m at 6 m: 8.6 deg).
-  double max_island_deg = 8.0;
-  double island_far_factor = 2.0;
   double remembered_tolerance_m = 0.03;
   double remembered_fraction = 0.03;
 
@@ -68,9 +59,6 @@ struct FloorBoundary {
   // is unknown: a closed door whose foot does not contrast with the floor, the image's blind
   // spots).
   std::vector<double> distance_m;
-  // FloorBoundaryOptions::max_island_deg in bins (0: off), and island_far_factor.
-  int island_bins = 0;
-  double island_far_factor = 2.0;
   std::vector<Eigen::Vector2d> points;  // the seen boundary points, robot frame, metres
   // The mirror test (FloorBoundaryOptions::reflections): the edge pixels it explains as mirror
   // images and the heights of what they mirror. One image alone cannot refute a chance
@@ -96,8 +84,7 @@ struct FloorBoundary {
   int bin_of(double azimuth_rad) const;
   // Every bin's distance with the unseen ones filled: a run of unseen bins takes the nearer of the
   // distances seen at its two ends (a wall whose foot did not show continues between its seen
-  // parts, as a closed door between its jambs), far islands in it with it (island_bins);
-  // `fallback_m` when no bin was seen.
+  // parts, as a closed door between its jambs); `fallback_m` when no bin was seen.
   std::vector<double> filled_distance_m(double fallback_m) const;
   // Every bin's distance with the unseen ones at `unseen_m` (infinity: no evidence of anything;
   // near: free means seen to be floor).

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "common/error.h"
-#include "common/units.h"
 #include "edges/floor_truth.h"
 #include "sim/ground_truth.h"
 #include "sim/render_conditions.h"
@@ -96,40 +95,6 @@ TEST(FloorBoundary, UnseenRunsTakeTheNearerSeenEnd) {
   EXPECT_EQ(filled, expected);
   fb.distance_m.assign(8, -1.0);
   EXPECT_EQ(fb.filled_distance_m(0.5), std::vector<double>(8, 0.5));
-}
-
-// A closed door whose foot did not show, seen obliquely: its unseen bins between the wall's
-// foot at 1.72 m and at 1.15 m, broken by its handle 2 cm below the camera, seen on the floor
-// 56 m away. The handle is a far glimpse, not an opening: the door's bins take the nearer end,
-// 1.15 m, the handle's too. Off (island_bins 0), the first part took 1.72 m and the handle 56 m.
-// A narrow run that is not far (a jamb) stays, and so does a wide far one (a doorway seen
-// through).
-TEST(FloorBoundary, AFarGlimpseInsideAnUnseenRunIsFilledWithIt) {
-  FloorBoundary fb;
-  fb.bin_rad = kRadPerDeg;
-  fb.distance_m.assign(360, 3.0);
-  for (int i = 180; i < 200; ++i) fb.distance_m[i] = -1.0;  // the door, part one
-  for (int i = 200; i < 206; ++i) fb.distance_m[i] = 56.0;  // the handle
-  for (int i = 206; i < 208; ++i) fb.distance_m[i] = -1.0;  // the door, part two
-  fb.distance_m[179] = 1.72;
-  fb.distance_m[208] = 1.15;
-  EXPECT_DOUBLE_EQ(fb.filled_distance_m(0.5)[190], 1.72);  // off: as before
-  EXPECT_DOUBLE_EQ(fb.filled_distance_m(0.5)[202], 56.0);
-  fb.island_bins = 8;
-  std::vector<double> filled = fb.filled_distance_m(0.5);
-  for (int i = 180; i < 208; ++i) EXPECT_DOUBLE_EQ(filled[i], 1.15) << i;
-  EXPECT_DOUBLE_EQ(filled[179], 1.72);
-  EXPECT_DOUBLE_EQ(filled[100], 3.0);
-  // A jamb, not far beyond the ends: stays.
-  for (int i = 200; i < 206; ++i) fb.distance_m[i] = 1.5;
-  filled = fb.filled_distance_m(0.5);
-  EXPECT_DOUBLE_EQ(filled[202], 1.5);
-  EXPECT_DOUBLE_EQ(filled[190], 1.5);
-  // A doorway seen through, wider than island_bins: stays.
-  for (int i = 196; i < 208; ++i) fb.distance_m[i] = 56.0;
-  filled = fb.filled_distance_m(0.5);
-  EXPECT_DOUBLE_EQ(filled[202], 56.0);
-  EXPECT_DOUBLE_EQ(filled[190], 1.72);
 }
 
 // The bins' azimuths have one owner: a bin's centre falls in that bin; -pi starts bin 0 and pi
