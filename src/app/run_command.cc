@@ -91,9 +91,10 @@ std::optional<sim::Goal> goal_flag(const std::string& text, const sim::World& wo
                      std::to_string(hi.y()) + ")");
   }
   if (!(g.radius_m <= sim::kMaxWorldSpanM))
-    throw InputError("--goal: the radius must be at most the world's largest span, 1000 m");
+    throw InputError("--goal: the radius must be at most the world's largest span, " +
+                     quantity(sim::kMaxWorldSpanM, "m"));
   if (!(g.radius_m >= kMinGoalRadiusM))
-    throw InputError("--goal: the radius must be at least 0.05 m");
+    throw InputError("--goal: the radius must be at least " + quantity(kMinGoalRadiusM, "m"));
   return g;
 }
 

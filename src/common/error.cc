@@ -41,4 +41,10 @@ void expect_checked(bool holds, const char* function, const char* field) {
   }
 }
 
+std::string quantity(double v, const char* unit) {
+  std::ostringstream out;
+  out << v << (*unit ? " " : "") << unit;
+  return out.str();
+}
+
 }  // namespace omninav

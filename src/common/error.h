@@ -32,6 +32,10 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+// `v` and its unit, as a message quotes a limit or a value: "0.25 m", "5e+12 shadow tests"
+// (six significant digits); no unit: the number alone.
+std::string quantity(double v, const char* unit);
+
 // Formats "<file>:<line>: <field>: <problem>"; line <= 0 omits the line, an empty file or field
 // omits it.
 std::string input_error_message(const std::string& file, int line, const std::string& field,

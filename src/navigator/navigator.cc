@@ -95,7 +95,8 @@ void NavigationTask::check() const {
     if (!g.position_m.allFinite())
       throw_input_error("navigation task", 0, name, "position must be finite");
     if (!(g.radius_m >= kMinGoalRadiusM && std::isfinite(g.radius_m)))
-      throw_input_error("navigation task", 0, name + ".radius_m", "must be >= 0.05 m and finite");
+      throw_input_error("navigation task", 0, name + ".radius_m",
+                        "must be at least " + quantity(kMinGoalRadiusM, "m") + " and finite");
   };
   if (goal) check_goal(*goal, "goal");
   if (!goal && !waypoints.empty())

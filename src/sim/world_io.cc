@@ -36,13 +36,6 @@ size_t bounded_size(const YamlField& list, size_t limit) {
   return n;
 }
 
-// "0.25 m", "1000 m along each axis", "10000".
-std::string quantity(double value, const char* unit) {
-  std::ostringstream out;
-  out << value << (*unit ? " " : "") << unit;
-  return out.str();
-}
-
 std::string at_most(double limit, const char* unit) {
   return "at most " + quantity(limit, unit);
 }

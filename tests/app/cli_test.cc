@@ -380,7 +380,7 @@ TEST_F(CliTest, FlagsOutOfRangeAreRefusedAtTheEntry) {
                         "pipeline.assumed_leg_length_m: must be in (0, 100]");
   expect_one_line_error(
       run({"process", "--images", dir_.string(), "--robot-radius", "1e-300", "--out", out}),
-      "--robot-radius: must be in [0.05, 5] metres");
+      "--robot-radius: must be from 0.05 m to 5 m");
   expect_one_line_error(run({"run", "--goal", "", "--out", out}),
                         "--goal: expected X,Y[,R] or 'world', got ''");
   expect_one_line_error(run({"run", "--set", "leg_length_m=inf", "--out", out}),
