@@ -63,12 +63,13 @@ omninav_add_test(edges_test SOURCES edges/edge_points_test.cc edges/edge_stream_
   edges/floor_boundary_test.cc edges/floor_reflections_test.cc
   DEPS omninav::edges omninav::motion omninav_testing LABELS scenario)
 omninav_add_test(places_test SOURCES places/place_descriptor_test.cc places/place_memory_test.cc
-  DEPS omninav::navigator omninav::sim LABELS scenario)
+  places/place_verification_test.cc
+  DEPS omninav::navigator omninav::sim omninav_testing LABELS scenario)
 omninav_add_test(planes_test SOURCES planes/plane_reconstruction_test.cc
   DEPS omninav::pipeline omninav_testing LABELS scenario)
 omninav_add_test(navigation_test SOURCES navigation/frontiers_test.cc navigation/grid_planner_test.cc
   navigation/heading_decision_test.cc navigation/local_path_test.cc
-  navigation/occupancy_grid_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
+  navigation/occupancy_grid_test.cc navigation/pose_graph_test.cc navigation/unvisited_test.cc navigation/way_on_test.cc
   DEPS omninav::navigation omninav_test_util LABELS unit_asan)
 omninav_add_test(process_leg_test SOURCES pipeline/process_leg_test.cc
   DEPS omninav::pipeline LABELS unit)

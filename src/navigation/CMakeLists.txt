@@ -2,5 +2,6 @@
 # plane points projected onto the floor.
 omninav_add_library(navigation
   SOURCES frontiers.cc grid_planner.cc heading_decision.cc local_path.cc occupancy_grid.cc
-    unvisited.cc way_on.cc
-  DEPS omninav::robot omninav::geometry omninav::common Eigen3::Eigen)
+    pose_graph.cc unvisited.cc way_on.cc
+  DEPS omninav::robot omninav::geometry omninav::common Eigen3::Eigen
+  PRIVATE_DEPS Ceres::ceres)

@@ -73,6 +73,7 @@ void declare_options(OptionTable& t, NavigatorOptions& o) {
   t.nest("planner", &o.planner);
   t.nest("frontiers", &o.frontiers);
   t.nest("loop_candidates", &o.loop_candidates);
+  t.nest("pose_graph", &o.pose_graph);
   t.nest("pipeline", &o.pipeline);
 }
 
@@ -88,6 +89,7 @@ void NavigatorOptions::check() const {
   planner.check();
   frontiers.check();
   loop_candidates.check();
+  pose_graph.check();
 }
 
 void NavigationTask::check() const {
@@ -171,13 +173,15 @@ const StopRecord& Navigator::step(Robot& robot) {
   pose_ = rec.end_estimate;
   driven_m_ += rec.odometry_distance_m;
   if (!leg.images.empty())
-    rec.loop_candidate = places_.observe(rec.index, pose_, driven_m_, leg.images.back());
+    rec.loop_candidate = places_.observe(rec.index, pose_, driven_m_, leg.images.back(),
+                                         places_.landmarks(result.motion, result.edges));
+  if (!leg.images.empty()) add_to_pose_graph(trusted, &rec);
   remember_stopped_by(&rec);
   observe_floor_boundary(last_floor, captures_, &rec);
   add_leg_to_grid(rec);
   add_look_to_grid(last_floor,
                    trusted ? standing_edges(result, rec) : std::vector<Eigen::Vector2d>{});
-  map_.occupancy.fade();
+  fade_grid();
   reflections_ = last_floor.reflection_points;
   reflections_heading_rad_ = rec.end_estimate.heading_rad;
   if (!leg.images.empty())
@@ -574,29 +578,120 @@ std::vector<Eigen::Vector2d> Navigator::standing_edges(const LegResult& result,
   return standing;
 }
 
-void Navigator::add_look_to_grid(const FloorBoundary& fb,
-                                 const std::vector<Eigen::Vector2d>& standing) {
-  if (fb.distance_m.empty()) return;
+Navigator::GridRecord Navigator::grid_record(GridRecord::Kind kind) const {
+  GridRecord r;
+  r.kind = kind;
+  r.node = static_cast<int>(graph_nodes_.size()) - 1;
+  r.node_from_robot = r.node >= 0 ? graph_nodes_.back().inverse() * pose_ : pose_;
+  return r;
+}
+
+void Navigator::fuse(const GridRecord& r, const Pose2& robot) {
+  if (r.kind == GridRecord::Kind::kFade) {
+    map_.occupancy.fade();
+    return;
+  }
+  GridEvidence evidence(map_.occupancy.cell_m());
+  if (r.kind == GridRecord::Kind::kLeg) {
+    evidence.free_swept(robot * r.leg_start, robot.position_m, robot_.radius_m);
+    map_.occupancy.add(evidence);
+    return;
+  }
   const double reach = map_.occupancy.options().max_range_m;
   const double unseen = std::min(reach, options_.pipeline.unseen_floor_distance_m);
-  GridEvidence evidence(map_.occupancy.cell_m());
-  const Eigen::Vector2d at = pose_.position_m;
+  const Eigen::Vector2d at = robot.position_m;
+  const FloorBoundary& fb = r.floor;
   for (size_t i = 0; i < fb.distance_m.size(); ++i) {
-    const double azimuth = pose_.heading_rad + fb.bin_centre_rad(static_cast<int>(i));
+    const double azimuth = robot.heading_rad + fb.bin_centre_rad(static_cast<int>(i));
     const Eigen::Vector2d direction(std::cos(azimuth), std::sin(azimuth));
     const double d = fb.distance_m[i];
     // An unseen bin is floor only as far as unseen_floor_distance_m (free means seen as floor).
     evidence.free_ray(at, at + std::min(d < 0.0 ? unseen : d, reach) * direction);
     if (d >= 0.0 && d <= reach) evidence.occupied(at + d * direction);
   }
-  for (const Eigen::Vector2d& p : standing) evidence.occupied(p);
+  for (const Eigen::Vector2d& p : r.standing) evidence.occupied(robot * p);
   map_.occupancy.add(evidence);
 }
 
+void Navigator::rebuild_grid() {
+  map_.occupancy = OccupancyGrid(options_.occupancy);
+  for (const GridRecord& r : grid_log_) {
+    const Pose2 node = r.node >= 0 ? graph_nodes_[r.node] : Pose2{};
+    fuse(r, node * r.node_from_robot);
+  }
+}
+
+void Navigator::add_look_to_grid(const FloorBoundary& fb,
+                                 const std::vector<Eigen::Vector2d>& standing) {
+  if (fb.distance_m.empty()) return;
+  GridRecord r = grid_record(GridRecord::Kind::kLook);
+  r.floor.bin_rad = fb.bin_rad;
+  r.floor.distance_m = fb.distance_m;
+  const Pose2 robot_from_map = pose_.inverse();
+  for (const Eigen::Vector2d& p : standing) r.standing.push_back(robot_from_map * p);
+  fuse(r, pose_);
+  grid_log_.push_back(std::move(r));
+}
+
 void Navigator::add_leg_to_grid(const StopRecord& rec) {
-  GridEvidence evidence(map_.occupancy.cell_m());
-  evidence.free_swept(rec.start_estimate.position_m, rec.end_estimate.position_m, robot_.radius_m);
-  map_.occupancy.add(evidence);
+  // A loop closure moved the leg's end (loop_correction): its start moves with it.
+  const Pose2 chained_end =
+      rec.loop_correction ? rec.end_estimate * rec.loop_correction->inverse() : rec.end_estimate;
+  GridRecord r = grid_record(GridRecord::Kind::kLeg);
+  r.leg_start = (chained_end.inverse() * rec.start_estimate).position_m;
+  fuse(r, pose_);
+  grid_log_.push_back(std::move(r));
+}
+
+void Navigator::fade_grid() {
+  const GridRecord r = grid_record(GridRecord::Kind::kFade);
+  fuse(r, pose_);
+  grid_log_.push_back(r);
+}
+
+void Navigator::add_to_pose_graph(bool trusted, StopRecord* rec) {
+  const PoseGraphOptions& o = options_.pose_graph;
+  const int node = static_cast<int>(graph_nodes_.size());
+  if (node > 0) {
+    PoseGraphEdge e{node - 1, node, last_node_pose_.inverse() * pose_};
+    const double length = e.from_to.position_m.norm();
+    e.sigma_m =
+        o.chain_sigma_m + (trusted ? o.chain_sigma_per_m : o.untrusted_sigma_per_m) * length;
+    e.sigma_rad =
+        o.chain_sigma_deg * kRadPerDeg + o.chain_sigma_per_turn * std::abs(e.from_to.heading_rad);
+    graph_edges_.push_back(e);
+  }
+  graph_nodes_.push_back(pose_);
+  graph_node_of_stop_.resize(rec->index + 1, -1);
+  graph_node_of_stop_[rec->index] = node;
+  last_node_pose_ = pose_;
+  const auto& c = rec->loop_candidate;
+  if (!o.enabled || !c || !c->accepted() ||
+      c->stop >= static_cast<int>(graph_node_of_stop_.size()) || graph_node_of_stop_[c->stop] < 0)
+    return;
+  const int earlier = graph_node_of_stop_[c->stop];
+  const PlaceVerification& v = *c->verification;
+  PoseGraphEdge closure{earlier, node, v.earlier_from_current};
+  closure.sigma_m = std::max(o.closure_min_sigma_m, o.closure_sigma_factor * v.position_sigma_m);
+  closure.sigma_rad =
+      std::max(o.closure_min_sigma_deg, o.closure_sigma_factor * v.heading_sigma_deg) * kRadPerDeg;
+  closure.closure = true;
+  graph_edges_.push_back(closure);
+  const Pose2 off = (graph_nodes_[earlier].inverse() * pose_).inverse() * v.earlier_from_current;
+  if (off.position_m.norm() < o.min_correction_m &&
+      std::abs(off.heading_rad) < o.min_correction_deg * kRadPerDeg)
+    return;
+  const std::vector<Pose2> optimised = optimize_pose_graph(graph_nodes_, graph_edges_, o);
+  rec->loop_correction = pose_.inverse() * optimised[node];
+  chain_correction_ = optimised[node] * (chain_correction_.inverse() * pose_).inverse();
+  graph_nodes_ = optimised;
+  for (size_t stop = 0; stop < graph_node_of_stop_.size(); ++stop)
+    if (graph_node_of_stop_[stop] >= 0)
+      places_.set_estimate(static_cast<int>(stop), graph_nodes_[graph_node_of_stop_[stop]]);
+  pose_ = optimised[node];
+  last_node_pose_ = pose_;
+  rec->end_estimate = pose_;  // what the stop goes on from: its goal, its points, its grid
+  rebuild_grid();
 }
 
 void Navigator::plan_to_goal(StopRecord* rec) const {

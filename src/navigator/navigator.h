@@ -13,6 +13,7 @@
 #include "navigation/grid_planner.h"
 #include "navigation/local_path.h"
 #include "navigation/occupancy_grid.h"
+#include "navigation/pose_graph.h"
 #include "navigation/unvisited.h"
 #include "navigation/way_on.h"
 #include "navigator/fused_cloud.h"
@@ -139,9 +140,11 @@ struct NavigatorOptions {
   // and the plan on the grid to it as with a goal (the plan rule, StopView::wanted_rad).
   FrontierOptions frontiers;
   // Every stop's last image described as a place, and loop-closure candidates among the earlier
-  // stops nearby (navigator/place_memory.h; StopRecord::loop_candidate). No candidate moves a
-  // pose: their verification is not built yet.
+  // stops nearby, verified (navigator/place_memory.h; StopRecord::loop_candidate).
   LoopCandidateOptions loop_candidates;
+  // The stops' pose graph (navigation/pose_graph.h): an accepted closure that disagrees with the
+  // chain optimises it and moves the current estimate (StopRecord::loop_correction).
+  PoseGraphOptions pose_graph;
   // Each stop keeps its last image and what was measured in it (StopRecord::snapshot) for the run's
   // report (report.html): one image per stop in memory. An output choice, not a tuning.
   bool keep_stop_snapshots = false;
@@ -211,6 +214,9 @@ class Navigator {
   const std::vector<StopRecord>& stops() const { return stops_; }
   const EnvironmentMap& map() const { return map_; }
   const Pose2& pose_estimate() const { return pose_; }
+  // The estimate as the chain alone gives it, without the loop closures' corrections: the legs'
+  // and turns' increments composed from the start.
+  Pose2 chained_pose_estimate() const { return chain_correction_.inverse() * pose_; }
   // Exploring to completion: the last stop found no frontier left.
   bool explored() const {
     return !stops_.empty() && stops_.back().exploration && stops_.back().exploration->explored;
@@ -342,7 +348,41 @@ class Navigator {
   mutable PlannerWorkspace planner_workspace_;  // plan_to_goal's buffers, kept between stops
   FrontierProgress frontier_progress_;          // exploring: the frontier headed for
   PlaceMemory places_;                          // loop_candidates
-  double driven_m_ = 0.0;                       // the odometry's distance over every leg
+  // The pose graph (NavigatorOptions::pose_graph): a node per stop whose place was described (the
+  // estimate at its last image), the node of each stop (-1: none), the edges; the estimate when
+  // the last node was added (or corrected), which the next increment starts from; and the
+  // corrections so far (pose_ = chain_correction_ * the chained estimate).
+  std::vector<Pose2> graph_nodes_;
+  std::vector<int> graph_node_of_stop_;
+  std::vector<PoseGraphEdge> graph_edges_;
+  Pose2 last_node_pose_;
+  Pose2 chain_correction_;
+  // Adds the stop's node (and its increment from the last), and its accepted loop closure; when
+  // that disagrees with the chain, optimises the graph, moves the estimate and re-derives the
+  // grid.
+  void add_to_pose_graph(bool trusted, StopRecord* rec);
+  // Everything fused into the occupancy grid, in order, each anchored to the pose-graph node
+  // that was the last when it was fused (in that node's frame; node -1: the map frame, before the
+  // first), so that a correction re-derives the grid from the corrected nodes.
+  struct GridRecord {
+    enum class Kind { kLook, kLeg, kFade } kind = Kind::kLook;
+    int node = -1;
+    Pose2 node_from_robot;  // the robot when it was fused
+    // A look: the floor boundary's bins and distances (nothing else of it kept), the points
+    // standing (robot frame).
+    FloorBoundary floor;
+    std::vector<Eigen::Vector2d> standing;
+    Eigen::Vector2d leg_start =
+        Eigen::Vector2d::Zero();  // a leg: its start, robot frame at its end
+  };
+  std::vector<GridRecord> grid_log_;
+  // The record made at the estimate now, anchored to the last node.
+  GridRecord grid_record(GridRecord::Kind kind) const;
+  // Fuses a record into the grid with the robot at `robot`.
+  void fuse(const GridRecord& r, const Pose2& robot);
+  void rebuild_grid();
+  void fade_grid();        // once a stop
+  double driven_m_ = 0.0;  // the odometry's distance over every leg
   int goal_index_ = 0;
   // A patrol: when the estimate at the stop's end lies inside the goal, the next waypoint.
   void next_waypoint(StopRecord* rec);

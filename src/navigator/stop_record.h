@@ -96,9 +96,12 @@ struct StopRecord {
     bool explored = false;
   };
   std::optional<Exploration> exploration;
-  // The earlier stop whose place the leg's last image matched (NavigatorOptions::loop_candidates):
-  // a candidate for closing a loop, not used for any pose.
+  // The earlier stop whose place the leg's last image matched (NavigatorOptions::loop_candidates),
+  // with its verification; an accepted one is a loop closure.
   std::optional<LoopCandidate> loop_candidate;
+  // When the closure moved the estimate (the pose graph optimised): the corrected pose at the
+  // last image in the chain's (end_estimate is the corrected one).
+  std::optional<Pose2> loop_correction;
   // Exploring with keep_way_on: the way on's bearing (robot frame at the leg's end, before the
   // turn), the direction the free_path and local_path rules turn toward; unset with a goal, without
   // keep_way_on, and on a stop that drove no leg (its looks found no path free).

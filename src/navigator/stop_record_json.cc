@@ -29,6 +29,11 @@ constexpr std::array kDecisionStatuses = {DecisionStatus::kOk, DecisionStatus::k
 constexpr std::array kStrategies = {DecisionStrategy::kSectors, DecisionStrategy::kLines};
 constexpr std::array kImageProblems = {ImageProblem::kMissing, ImageProblem::kFlat,
                                        ImageProblem::kRepeated};
+constexpr std::array kPlaceVerifyStatuses = {
+    PlaceVerifyStatus::kAccepted,         PlaceVerifyStatus::kNoLandmarks,
+    PlaceVerifyStatus::kTooFewInliers,    PlaceVerifyStatus::kPoorSpread,
+    PlaceVerifyStatus::kResidualTooLarge, PlaceVerifyStatus::kUncertain,
+    PlaceVerifyStatus::kAmbiguous,        PlaceVerifyStatus::kYawDisagrees};
 
 [[noreturn]] void bad_field(const std::string& field, const std::string& why) {
   throw InputError("stop record: field '" + field + "': " + why);
@@ -165,6 +170,55 @@ Pose2 pose_from_json(const json& doc) {
   return p;
 }
 
+namespace {
+
+json loop_candidate_json(const std::optional<LoopCandidate>& c) {
+  if (!c) return nullptr;
+  json v = nullptr;
+  if (const auto& f = c->verification) {
+    v = {{"status", to_string(f->status)},
+         {"landmarks", f->landmarks},
+         {"tracked", f->tracked},
+         {"inliers", f->inliers},
+         {"edge_points", f->edge_points},
+         {"edge_visible", f->edge_visible},
+         {"edge_inliers", f->edge_inliers},
+         {"octants", f->octants},
+         {"second_share", f->second_share},
+         {"rms_rad", f->rms_rad},
+         {"position_sigma_m", f->position_sigma_m},
+         {"heading_sigma_deg", f->heading_sigma_deg},
+         {"ms", f->ms},
+         {"earlier_from_current", pose_json(f->earlier_from_current)}};
+  }
+  return {{"stop", c->stop},
+          {"score", c->score},
+          {"yaw_deg", c->yaw_rad * kDegPerRad},
+          {"distance_m", c->distance_m},
+          {"verification", v}};
+}
+
+PlaceVerification verification_from_json(const json& doc) {
+  PlaceVerification v;
+  v.status = enum_field(doc, "status", kPlaceVerifyStatuses);
+  v.landmarks = integer(doc, "landmarks");
+  v.tracked = integer(doc, "tracked");
+  v.inliers = integer(doc, "inliers");
+  v.edge_points = integer(doc, "edge_points");
+  v.edge_visible = integer(doc, "edge_visible");
+  v.edge_inliers = integer(doc, "edge_inliers");
+  v.octants = integer(doc, "octants");
+  v.second_share = number(doc, "second_share");
+  v.rms_rad = number(doc, "rms_rad");
+  v.position_sigma_m = number(doc, "position_sigma_m");
+  v.heading_sigma_deg = number(doc, "heading_sigma_deg");
+  v.ms = number(doc, "ms");
+  v.earlier_from_current = pose_from_json(field(doc, "earlier_from_current"));
+  return v;
+}
+
+}  // namespace
+
 json stop_record_json(const StopRecord& r) {
   json decision = heading_decision_json(r.decision);
   decision["status"] = to_string(r.decision_status);  // the stop's: set when no decision ran
@@ -199,12 +253,8 @@ json stop_record_json(const StopRecord& r) {
                                              {"ms", r.plan_ms}}
                                       : json(nullptr)},
           {"explore", exploration_json(r.exploration)},
-          {"loop_candidate", r.loop_candidate
-                                 ? json{{"stop", r.loop_candidate->stop},
-                                        {"score", r.loop_candidate->score},
-                                        {"yaw_deg", r.loop_candidate->yaw_rad * kDegPerRad},
-                                        {"distance_m", r.loop_candidate->distance_m}}
-                                 : json(nullptr)},
+          {"loop_candidate", loop_candidate_json(r.loop_candidate)},
+          {"loop_correction", r.loop_correction ? pose_json(*r.loop_correction) : json(nullptr)},
           {"path_check",
            {{"images", r.path_checks},
             {"clear", r.path_clear},
@@ -273,9 +323,16 @@ StopRecord stop_record_from_json(const json& doc) {
     r.exploration = exploration_from(field(doc, "explore"));
   if (doc.contains("loop_candidate") && !doc["loop_candidate"].is_null()) {
     const json& c = field(doc, "loop_candidate");
-    r.loop_candidate = LoopCandidate{integer(c, "stop"), number(c, "score"),
-                                     number(c, "yaw_deg") * kRadPerDeg, number(c, "distance_m")};
+    r.loop_candidate =
+        LoopCandidate{integer(c, "stop"), number(c, "score"), number(c, "yaw_deg") * kRadPerDeg,
+                      number(c, "distance_m"), std::nullopt};
+    // Written since the verification; a record without it had none.
+    if (c.contains("verification") && !c["verification"].is_null())
+      r.loop_candidate->verification = verification_from_json(field(c, "verification"));
   }
+  // Written since the pose graph.
+  if (doc.contains("loop_correction") && !doc["loop_correction"].is_null())
+    r.loop_correction = pose_from_json(field(doc, "loop_correction"));
   const json& path = field(doc, "path_check");
   r.path_checks = integer(path, "images");
   r.path_clear = boolean(path, "clear");

@@ -99,6 +99,7 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
     stop["estimated_end"] = pose_json(s.estimated_end);
     stop["true_start"] = pose_json(s.true_start);
     stop["true_end"] = pose_json(s.true_end);
+    stop["true_last_image"] = pose_json(s.true_last_image);
     stop["clearance_m"] = s.clearance_m;
     stop["judged_leg"] = {{"trusted", s.trusted},
                           {"wrong", s.trusted && s.wrong()},
@@ -151,11 +152,19 @@ std::string run_json(const RunResult& run, const RunOptions& options) {
                              {"occupied_near_obstacle_share",
                               run.exploration->judged.occupied_near_obstacle_share}}
                       : json(nullptr);
-  // Loop closing, its first step: the candidates found (each stop's `loop_candidate`), those
-  // judged true (the two stops truly within 1 m), and those accepted (used for a pose): none yet.
+  // Loop closing: the candidates found (each stop's `loop_candidate`), those judged true (the two
+  // stops truly within 1 m), those the verification accepted, and of those the ones whose pose
+  // the judge finds wrong, with the largest error of the accepted.
   doc["loop_closures"] = {{"candidates", run.loop_candidates},
                           {"candidates_true", run.loop_candidates_true},
-                          {"accepted", 0}};
+                          {"accepted", run.loop_closures_accepted},
+                          {"accepted_wrong", run.loop_closures_wrong},
+                          {"accepted_max_error_m", run.loop_closure_max_error_m},
+                          {"accepted_max_error_deg", run.loop_closure_max_error_deg},
+                          {"corrections", run.loop_corrections},
+                          {"drift_without_closures",
+                           {{"position_m", run.chained_position_drift_m},
+                            {"heading_deg", run.chained_heading_drift_deg}}}};
   doc["success"] = run.success;
   doc["collision"] = run.collision;
   // What the robot touched while driving: "obstacle" (walls, boxes, cylinders, tables), "person",

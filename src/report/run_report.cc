@@ -115,9 +115,13 @@ std::string summary_table(const RunResult& run, const RunOptions& options) {
                                        number(run.final_heading_drift_deg, 2) + "&deg;");
   t += row("trusted legs found wrong", std::to_string(run.wrong_trusted_legs));
   if (run.loop_candidates > 0)  // a place seen again
-    t += row("loop-closure candidates", std::to_string(run.loop_candidates) + " (" +
-                                            std::to_string(run.loop_candidates_true) +
-                                            " true, judged); none used for a pose");
+    t += row("loop closures", std::to_string(run.loop_candidates) + " candidates (" +
+                                  std::to_string(run.loop_candidates_true) + " true, judged), " +
+                                  std::to_string(run.loop_closures_accepted) + " accepted (" +
+                                  std::to_string(run.loop_closures_wrong) + " wrong, judged), " +
+                                  std::to_string(run.loop_corrections) +
+                                  " moved the estimate; the chain alone drifted " +
+                                  number(run.chained_position_drift_m, 3) + " m");
   t += row("wall time", number(run.wall_time_s, 1) + " s");
   return t + "</table>\n";
 }

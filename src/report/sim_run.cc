@@ -99,6 +99,7 @@ JudgedStop judge_stop(const StepObservation& step, const sim::World& world,
   s.stop = step.stop;
   s.true_start = step.true_before;
   s.true_end = step.true_after;
+  s.true_last_image = step.true_last_image;
   s.estimated_start = world_from_map * step.stop.start_estimate;
   s.estimated_end = world_from_map * step.stop.end_estimate;
   s.clearance_m = sim::clearance_m(world, s.true_end.position_m);
@@ -166,10 +167,23 @@ void judge_loop_candidates(RunResult* run) {
   for (const JudgedStop& s : run->stops) {
     if (!s.stop.loop_candidate) continue;
     ++run->loop_candidates;
+    run->loop_corrections += s.stop.loop_correction.has_value();
     const int k = s.stop.loop_candidate->stop;
     if (k >= 0 && k < static_cast<int>(run->stops.size()) &&
         (run->stops[k].true_end.position_m - s.true_end.position_m).norm() <= kSamePlaceM)
       ++run->loop_candidates_true;
+    if (!s.stop.loop_candidate->accepted() || k < 0 || k >= static_cast<int>(run->stops.size()))
+      continue;
+    ++run->loop_closures_accepted;
+    // The places are the stops' last images: their true poses, before the turns after the legs.
+    const Pose2 truth = run->stops[k].true_last_image.inverse() * s.true_last_image;
+    const Pose2& found = s.stop.loop_candidate->verification->earlier_from_current;
+    const double error_m = (found.position_m - truth.position_m).norm();
+    const double error_deg =
+        std::abs(wrap_angle(found.heading_rad - truth.heading_rad)) * kDegPerRad;
+    run->loop_closure_max_error_m = std::max(run->loop_closure_max_error_m, error_m);
+    run->loop_closure_max_error_deg = std::max(run->loop_closure_max_error_deg, error_deg);
+    if (error_m > kClosureRightM || error_deg > kClosureRightDeg) ++run->loop_closures_wrong;
   }
 }
 
@@ -217,12 +231,14 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
   for (int i = 0; i < max_stops; ++i) {
     StepObservation step;
     step.true_before = robot.truth().true_pose();
-    step.estimate_before = navigator.pose_estimate();
+    // The legs are judged on the chain: a loop closure's correction is not the leg's.
+    step.estimate_before = navigator.chained_pose_estimate();
     step.true_turned_rad = -robot.truth().true_rotation_rad();
     step.odometry_turned_rad = -navigated.odometry_rotation_rad();
     step.stop = navigator.step(navigated);
     step.true_after = robot.truth().true_pose();
-    step.estimate_after = navigator.pose_estimate();
+    step.true_last_image = robot.last_capture_pose();
+    step.estimate_after = navigator.chained_pose_estimate();
     step.true_turned_rad += robot.truth().true_rotation_rad();
     step.odometry_turned_rad += navigated.odometry_rotation_rad();
     add_judged_stop(judge_stop(step, world, world_from_map), &result);
@@ -245,6 +261,12 @@ RunResult run_simulation(const sim::World& world_in, const Calibration& calib,
       !options.patrol.empty() ? robot.route_reached() : static_cast<int>(result.success);
   result.faults = judge_faults(faulty.log(), result.stops);
   judge_final_pose(world_from_map * navigator.pose_estimate(), robot.truth().true_pose(), &result);
+  const Pose2 chained = world_from_map * navigator.chained_pose_estimate();
+  result.chained_position_drift_m =
+      (chained.position_m - robot.truth().true_pose().position_m).norm();
+  result.chained_heading_drift_deg =
+      std::abs(wrap_angle(chained.heading_rad - robot.truth().true_pose().heading_rad)) *
+      kDegPerRad;
   const Rigid3d world_from_map3 = world_from_map.world_from_robot();
   const EnvironmentMap& map = navigator.map();
   result.map_world = map;

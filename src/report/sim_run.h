@@ -36,6 +36,10 @@ struct RunOptions {
 
 inline constexpr double kExploredFreeShare = 0.9;
 inline constexpr double kSamePlaceM = 1.0;
+// An accepted loop closure is right when its pose of the current stop in the earlier one is
+// within these of the truth.
+inline constexpr double kClosureRightM = 0.1;
+inline constexpr double kClosureRightDeg = 1.0;
 
 // The world's goal nearest to its start (straight-line distance); nullopt when it has none.
 std::optional<sim::Goal> nearest_goal(const sim::World& world);
@@ -48,6 +52,7 @@ sim::World world_for_goal(const sim::World& world, const std::optional<sim::Goal
 struct JudgedStop {
   StopRecord stop;
   Pose2 true_start, true_end;            // world frame
+  Pose2 true_last_image;                 // where the stop's last image was taken (world frame)
   Pose2 estimated_start, estimated_end;  // the navigator's map frame placed at the true start
   double clearance_m = 0.0;              // at the end of the leg
   // The navigator's estimate of the stop's motion against the truth: position error in metres
@@ -88,6 +93,9 @@ struct RunResult {
   double min_clearance_m = 0.0;
   double final_position_drift_m = 0.0;
   double final_heading_drift_deg = 0.0;
+  // The same for the chain alone, without the loop closures' corrections.
+  double chained_position_drift_m = 0.0, chained_heading_drift_deg = 0.0;
+  int loop_corrections = 0;  // closures that moved the estimate (the graph optimised)
   std::vector<JudgedFault> faults;
   int wrong_trusted_legs = 0;  // legs the navigator trusted whose estimate was wrong (JudgedStop)
   // Exploring to completion: what the navigator said at its last stop (no frontier left, the
@@ -100,9 +108,12 @@ struct RunResult {
   };
   std::optional<Exploration> exploration;
   // The loop-closure candidates the navigator found (StopRecord::loop_candidate) and, judged,
-  // those whose two stops truly ended within kSamePlaceM of each other. None is accepted (used for
-  // a pose) yet.
+  // those whose two stops truly ended within kSamePlaceM of each other; the verified ones
+  // accepted, and of those the ones whose pose is wrong (off the truth by more than
+  // kClosureRightM or kClosureRightDeg), with the largest error of the accepted ones.
   int loop_candidates = 0, loop_candidates_true = 0;
+  int loop_closures_accepted = 0, loop_closures_wrong = 0;
+  double loop_closure_max_error_m = 0.0, loop_closure_max_error_deg = 0.0;
   // The navigator's map, placed in the world by the true start pose; its occupancy grid stays
   // in the map frame (a grid does not turn): `occupancy`, placed by `world_from_map`.
   EnvironmentMap map_world;
@@ -116,6 +127,7 @@ struct RunResult {
 struct StepObservation {
   StopRecord stop;
   Pose2 true_before, true_after;
+  Pose2 true_last_image;  // where the stop's last image was taken (its leg's last)
   Pose2 estimate_before, estimate_after;
   double true_turned_rad = 0.0, odometry_turned_rad = 0.0;
 };

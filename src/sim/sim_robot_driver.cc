@@ -21,6 +21,7 @@ cv::Mat SimRobotDriver::capture() {
   const double t = robot_.time_s();
   min_clearance_m_ =
       std::min(min_clearance_m_, clearance_m(world_, robot_.true_pose().position_m, t));
+  last_capture_pose_ = robot_.true_pose();
   return renderer_.render(robot_.true_pose(), image_seed_++, t);
 }
 

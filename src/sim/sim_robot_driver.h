@@ -27,7 +27,8 @@ class SimRobotDriver : public Robot {
 
   // Ground truth, for the judge and the report only.
   const SimRobot& truth() const { return robot_; }
-  double min_clearance_m() const { return min_clearance_m_; }  // at every image taken
+  double min_clearance_m() const { return min_clearance_m_; }            // at every image taken
+  const Pose2& last_capture_pose() const { return last_capture_pose_; }  // where the last was
   // Whether the robot's true path has passed through a goal region (the start and every advance,
   // not only the stops: the robot reaches a goal it drives through).
   // With a route (follow_route): every goal of it reached, in order.
@@ -42,6 +43,7 @@ class SimRobotDriver : public Robot {
   SimRobot robot_;
   uint64_t image_seed_;
   double min_clearance_m_;
+  Pose2 last_capture_pose_;
   bool goal_reached_ = false;
   std::vector<Goal> route_;
   size_t next_ = 0;  // the route's next goal

@@ -69,11 +69,16 @@ TEST(RunReport, AnExploredRunSaysHowMuchOfTheFloorItSaw) {
   run.exploration->judged.reachable_floor_m2 = 147.0;
   run.loop_candidates = 3;
   run.loop_candidates_true = 2;
+  run.loop_closures_accepted = 2;
+  run.loop_corrections = 1;
+  run.chained_position_drift_m = 0.25;
   const std::string html = run_report_html(run, RunOptions{}, sim::load_world("ring"));
   EXPECT_NE(html.find("no frontier left"), std::string::npos);
   EXPECT_NE(html.find("95.5 % of the reachable floor (147 m&sup2;) seen free"), std::string::npos);
   EXPECT_EQ(html.find("reached the goal"), std::string::npos);
-  EXPECT_NE(html.find("3 (2 true, judged)"), std::string::npos);
+  EXPECT_NE(html.find("3 candidates (2 true, judged), 2 accepted (0 wrong, judged), 1 moved the "
+                      "estimate; the chain alone drifted 0.250 m"),
+            std::string::npos);
 }
 
 // The overlay marks what the stop measured where it lies in the (scaled) image.

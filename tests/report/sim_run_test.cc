@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -140,6 +141,36 @@ TEST(SimRun, APatrolReachesItsGoalsInOrder) {
   const RunResult short_run = run_simulation(world, load_calibration("default"), options);
   EXPECT_FALSE(short_run.success);
   EXPECT_EQ(short_run.goals_reached, 1);
+}
+
+// Out and back up the ring's west corridor: back near the start the place is recognised and
+// verified, the closure is right (judged), and the estimate it corrects ends nearer the truth than
+// the chain alone.
+TEST(SimRun, OutAndBackClosesTheLoop) {
+  sim::World world = sim::load_world("ring");
+  world.start.position_m = {-7.0, -3.5};
+  world.start.heading_rad = M_PI / 2.0;
+  RunOptions options;
+  options.seed = 0;
+  options.max_stops = 30;
+  options.goal = sim::Goal{{-7.0, 2.0}, 0.75};
+  options.patrol = {sim::Goal{{-7.0, -3.5}, 0.75}};
+  const RunResult run = run_simulation(world, load_calibration("default"), options);
+  std::cout << "ring out and back: " << run.stops.size() << " stops, " << run.loop_candidates
+            << " candidates, " << run.loop_closures_accepted << " accepted, "
+            << run.loop_corrections << " corrections; drift " << run.final_position_drift_m
+            << " m against the chain's " << run.chained_position_drift_m << " m\n";
+  EXPECT_TRUE(run.success);
+  EXPECT_GE(run.loop_closures_accepted, 1);
+  EXPECT_EQ(run.loop_closures_wrong, 0);
+  EXPECT_GE(run.loop_corrections, 1);
+  EXPECT_LT(run.final_position_drift_m, 0.5 * run.chained_position_drift_m);
+  const nlohmann::json doc = nlohmann::json::parse(run_json(run, options));
+  EXPECT_EQ(doc["loop_closures"]["accepted"], run.loop_closures_accepted);
+  options.navigator.pose_graph.enabled = false;  // the same run without closing: the chain's
+  const RunResult open = run_simulation(world, load_calibration("default"), options);
+  EXPECT_EQ(open.loop_corrections, 0);
+  EXPECT_NEAR(open.final_position_drift_m, open.chained_position_drift_m, 1e-9);
 }
 
 // Exploring to completion: the corner's two legs explored, no frontier left, the judge finding
