@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -33,6 +34,10 @@ void declare_options(OptionTable& t, PoseGraphOptions& o) {
   t.add("min_correction_m", &o.min_correction_m,
         "a closure disagreeing with the chain by less than this ...", Bounds::in(0.0, 1000.0));
   t.add("min_correction_deg", &o.min_correction_deg, "... and this moves nothing",
+        Bounds::in(0.0, 1000.0));
+  t.add("regrid_min_m", &o.regrid_min_m,
+        "the grid is re-derived when a node's looks moved more than this", Bounds::in(0.0, 1000.0));
+  t.add("regrid_reach_m", &o.regrid_reach_m, "... its shift plus its turn times this",
         Bounds::in(0.0, 1000.0));
 }
 
@@ -69,6 +74,17 @@ struct EdgeResidual {
 };
 
 }  // namespace
+
+double largest_look_shift(const std::vector<Pose2>& before, const std::vector<Pose2>& after,
+                          double reach_m) {
+  double largest = 0.0;
+  for (size_t i = 0; i < before.size() && i < after.size(); ++i) {
+    const double turn = std::abs(wrap_angle(after[i].heading_rad - before[i].heading_rad));
+    largest =
+        std::max(largest, (after[i].position_m - before[i].position_m).norm() + reach_m * turn);
+  }
+  return largest;
+}
 
 std::vector<Pose2> optimize_pose_graph(const std::vector<Pose2>& initial,
                                        const std::vector<PoseGraphEdge>& edges,

@@ -32,6 +32,10 @@ struct PoseGraphOptions {
   // only when one disagrees more.
   double min_correction_m = 0.03;
   double min_correction_deg = 0.3;
+  // The navigator re-derives its grid after an optimisation that moved a node's looks by more
+  // than this: the node's shift plus its turn times regrid_reach_m (how far its looks reach).
+  double regrid_min_m = 0.05;
+  double regrid_reach_m = 3.0;
 
   void check() const;  // throws InputError naming the option
 };
@@ -49,5 +53,10 @@ struct PoseGraphEdge {
 std::vector<Pose2> optimize_pose_graph(const std::vector<Pose2>& initial,
                                        const std::vector<PoseGraphEdge>& edges,
                                        const PoseGraphOptions& options);
+
+// The most any node's looks moved between two sets of the nodes' poses: its shift plus its turn
+// times `reach_m`.
+double largest_look_shift(const std::vector<Pose2>& before, const std::vector<Pose2>& after,
+                          double reach_m);
 
 }  // namespace omninav

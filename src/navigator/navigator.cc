@@ -684,6 +684,8 @@ void Navigator::add_to_pose_graph(bool trusted, StopRecord* rec) {
   const std::vector<Pose2> optimised = optimize_pose_graph(graph_nodes_, graph_edges_, o);
   rec->loop_correction = pose_.inverse() * optimised[node];
   chain_correction_ = optimised[node] * (chain_correction_.inverse() * pose_).inverse();
+  const bool regrid =
+      largest_look_shift(graph_nodes_, optimised, o.regrid_reach_m) > o.regrid_min_m;
   graph_nodes_ = optimised;
   for (size_t stop = 0; stop < graph_node_of_stop_.size(); ++stop)
     if (graph_node_of_stop_[stop] >= 0)
@@ -691,7 +693,7 @@ void Navigator::add_to_pose_graph(bool trusted, StopRecord* rec) {
   pose_ = optimised[node];
   last_node_pose_ = pose_;
   rec->end_estimate = pose_;  // what the stop goes on from: its goal, its points, its grid
-  rebuild_grid();
+  if (regrid) rebuild_grid();
 }
 
 void Navigator::plan_to_goal(StopRecord* rec) const {

@@ -30,11 +30,11 @@ void declare_options(OptionTable& t, PlaceVerifyOptions& o) {
   t.add("min_tracked", &o.min_tracked, "corners count when this many are found again",
         Bounds::in(2, 100000));
   t.add("search_m", &o.search_m, "the pose is searched this far round the chain's guess",
-        Bounds::in(0.0, 10.0));
-  t.add("search_step_m", &o.search_step_m, "... in steps of this", Bounds::above_to(0.0, 10.0));
+        Bounds::in(0.0, 3.0));
+  t.add("search_step_m", &o.search_step_m, "... in steps of this", Bounds::in(0.05, 1.0));
   t.add("yaw_search_deg", &o.yaw_search_deg, "... the yaw this far round the match's",
-        Bounds::in(0.0, 45.0));
-  t.add("yaw_step_deg", &o.yaw_step_deg, "... in steps of this", Bounds::above_to(0.0, 45.0));
+        Bounds::in(0.0, 10.0));
+  t.add("yaw_step_deg", &o.yaw_step_deg, "... in steps of this", Bounds::in(0.25, 10.0));
   t.add("canny_low", &o.canny_low, "current image's edges: low hysteresis threshold",
         Bounds::in(0.0, 2000.0));
   t.add("canny_high", &o.canny_high, "... high threshold", Bounds::in(0.0, 2000.0));
@@ -49,8 +49,6 @@ void declare_options(OptionTable& t, PlaceVerifyOptions& o) {
         "largest forward-backward disagreement, px", Bounds::above_to(0.0, 100.0));
   t.add("inlier_angle_rad", &o.inlier_angle_rad, "a landmark's ray explained to within this",
         Bounds::above_to(0.0, 0.5));
-  t.add("ransac_iterations", &o.ransac_iterations, "two-point hypotheses drawn",
-        Bounds::in(1, 100000));
   t.add("min_edge_inliers", &o.min_edge_inliers, "accepted with this many edge points agreeing",
         Bounds::in(1, 100000));
   t.add("min_edge_inlier_share", &o.min_edge_inlier_share, "... and this share of those in view",
@@ -512,7 +510,9 @@ PlaceVerification verify_place(const cv::Mat& earlier_image, const PlaceLandmark
   constexpr const char* kFunction = "verify_place";
   expect_checked(o.window_px >= 5, kFunction, "window_px");
   expect_checked(o.pyramid_levels >= 0, kFunction, "pyramid_levels");
-  expect_checked(o.search_step_m > 0.0 && o.yaw_step_deg > 0.0, kFunction, "search_step_m");
+  // The search's grid at the bounds: at most 121^2 positions by 81 yaws.
+  expect_checked(o.search_step_m >= 0.05 && o.search_m <= 3.0, kFunction, "search_step_m");
+  expect_checked(o.yaw_step_deg >= 0.25 && o.yaw_search_deg <= 10.0, kFunction, "yaw_step_deg");
   expect_checked(o.edge_truncation_px > 0.0, kFunction, "edge_truncation_px");
   const auto started = std::chrono::steady_clock::now();
   PlaceVerification v =

@@ -78,7 +78,6 @@ struct PlaceVerifyOptions {
   double max_forward_backward_px = 1.0;
   // A landmark agrees with a pose when its ray is explained to within this angle.
   double inlier_angle_rad = 0.012;
-  int ransac_iterations = 400;
   // Acceptance: agreeing edge points (count, and share of those the pose lays in the image), or
   // without them agreeing corners (count, share of those found again; corners found again must
   // agree by that share in any case), in how many of the eight octants round the robot they lie,

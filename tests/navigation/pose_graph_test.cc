@@ -75,6 +75,16 @@ TEST(PoseGraph, AWrongClosureWeighsLessThanItsSquare) {
   EXPECT_LT(moved_robust, 0.5 * moved_plain);
 }
 
+// How far a node's looks moved: its shift, plus its turn times the looks' reach.
+TEST(PoseGraph, TheLargestLookShiftCountsTheTurnAtItsReach) {
+  const std::vector<Pose2> before = {pose(0, 0, 0), pose(1, 0, 0)};
+  const std::vector<Pose2> shifted = {pose(0, 0, 0), pose(1.02, 0, 0)};
+  EXPECT_NEAR(largest_look_shift(before, shifted, 3.0), 0.02, 1e-12);
+  const std::vector<Pose2> turned = {pose(0, 0, 0), pose(1, 0, 0.01)};
+  EXPECT_NEAR(largest_look_shift(before, turned, 3.0), 0.03, 1e-12);
+  EXPECT_NEAR(largest_look_shift(before, turned, 0.0), 0.0, 1e-12);
+}
+
 TEST(PoseGraph, AnEdgeNamingNoNodeIsRefused) {
   const std::vector<Pose2> nodes(3);
   const std::vector<PoseGraphEdge> edges = {{0, 5, Pose2{}, 0.1, 0.1, false}};
