@@ -479,6 +479,10 @@ PlaceVerifyStatus judge(const PlaceVerification& v, double yaw_rad, const PlaceV
   const bool corners_found = v.tracked >= o.min_tracked;
   const bool corners_agree = corners_found && v.inliers >= o.min_inlier_share * v.tracked;
   if (corners_found && !corners_agree) return PlaceVerifyStatus::kTooFewInliers;
+  // Edge points enough in view to tell must agree too: corners alone decide only without them
+  // (on a fresh building floor, 54 of 70 corners agreed with a pose 0.27 m off that 30 % of the
+  // edge points did).
+  if (v.edge_visible >= o.min_edge_points && !edges_agree) return PlaceVerifyStatus::kTooFewInliers;
   if (!edges_agree && !(corners_agree && v.inliers >= o.min_inliers))
     return PlaceVerifyStatus::kTooFewInliers;
   if (v.octants < o.min_octants) return PlaceVerifyStatus::kPoorSpread;

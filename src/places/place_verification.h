@@ -78,12 +78,13 @@ struct PlaceVerifyOptions {
   double max_forward_backward_px = 1.0;
   // A landmark agrees with a pose when its ray is explained to within this angle.
   double inlier_angle_rad = 0.012;
-  // Acceptance: agreeing edge points (count, and share of those the pose lays in the image), or
-  // without them agreeing corners (count, share of those found again; corners found again must
-  // agree by that share in any case), in how many of the eight octants round the robot they lie,
-  // the corners' RMS angular residual, the pose's 1-sigma uncertainty (from the residuals), no
-  // second pose at least min_second_distance_m or min_second_yaw_deg away with
-  // max_second_share of the best one's agreeing points, and the pose's yaw against the match's.
+  // Acceptance: agreeing edge points (count, and share of those the pose lays in the image; with
+  // min_edge_points of them in view they must agree), or without them agreeing corners (count,
+  // share of those found again; corners found again must agree by that share in any case), in how
+  // many of the eight octants round the robot they lie, the corners' RMS angular residual, the
+  // pose's 1-sigma uncertainty (from the residuals), no second pose at least min_second_distance_m
+  // or min_second_yaw_deg away with max_second_share of the best one's agreeing points, and the
+  // pose's yaw against the match's.
   int min_edge_inliers = 80;
   double min_edge_inlier_share = 0.6;
   int min_inliers = 12;
